@@ -13,7 +13,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DRAGON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DRAGON_VERIFY "Build dragon-verify (needs CGAL, GMP, MPFR, Arb)" ON)
+option(DRAGON_VERIFY "Build dragon-verify (needs CGAL, GMP, MPFR, Arb)" OFF)
 option(DRAGON_TESTS "Build the Boost.Test suites" ON)
 
 # No -ffast-math anywhere: the solver relies on IEEE semantics.
@@ -33,7 +33,7 @@ find_library(M_LIB m)
 # ---- libdragon -----------------------------------------------------------
 add_library(dragon_lib
   src/status.c src/model.c src/spiral.c src/chain.c src/geom.c
-  src/collide.c src/pitch.c src/casefile.c src/xlsx.c src/uturn.c src/draw.c)
+  src/collide.c src/pitch.c src/casefile.c src/xlsx.c)
 add_library(dragon::dragon ALIAS dragon_lib)
 set_target_properties(dragon_lib PROPERTIES OUTPUT_NAME dragon)
 target_include_directories(dragon_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -56,7 +56,7 @@ if(DRAGON_VERIFY)
   # The verifier core is a library so that the tests can reach it; only
   # verify/exact.cpp includes CGAL headers (each CGAL TU costs ~30 s).
   add_library(dragon_verify_core STATIC
-    verify/ball.cpp verify/exact.cpp verify/claims.cpp verify/report.cpp verify/boxes.cpp)
+    verify/ball.cpp verify/exact.cpp verify/claims.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})
   target_compile_options(dragon_verify_core PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMP_LIB} Threads::Threads)

@@ -1,0 +1,62 @@
+/* dragon/collide.h - the smallest bench-to-bench margin and the first collision instant. */
+#ifndef DRAGON_COLLIDE_H
+#define DRAGON_COLLIDE_H
+#include "status.h"
+#include "model.h"
+#include "chain.h"
+#include "geom.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** The smallest margin over all pairs of non-adjacent benches (|k - m| >= 2). */
+typedef struct dragon_pair_margin_t {
+    double margin;             /**< signed margin (m): > 0 apart, < 0 overlapping */
+    int k, m;                  /**< bench indices, k < m (0 = head) */
+    dragon_contact_t contact;  /**< corner_of 0 means bench k's corner */
+    int pairs_tested;          /**< pairs that passed the broad phase */
+} dragon_pair_margin_t;
+
+/**
+ * Minimum signed margin over every non-adjacent pair at the state @p st.
+ * Broad phase: a pair is skipped only if the distance between the benches'
+ * centres exceeds the sum of their circumradii plus @p cutoff, which proves their
+ * margin is larger than @p cutoff (no pair that might touch is ever skipped; pass
+ * cutoff = INFINITY to test every pair). If every pair is skipped,
+ * out->margin = INFINITY and k = m = -1.
+ */
+dragon_status dragon_state_min_margin(const dragon_model_t *m, const dragon_state_t *st,
+                                      double cutoff, dragon_pair_margin_t *out);
+
+/** The first collision instant, as a bracket. */
+typedef struct dragon_collision_t {
+    double t_lo, t_hi;        /**< no collision found at t_lo (margin > 0), collision at t_hi */
+    double margin_lo, margin_hi; /**< the minimum margins at t_lo and t_hi */
+    int k, m;                 /**< colliding pair at t_hi */
+    dragon_contact_t contact; /**< the feature pair at t_hi */
+    double head_x, head_y, head_theta; /**< handle 0 at t_hi */
+    int evaluations;          /**< chain + margin evaluations spent */
+} dragon_collision_t;
+
+/**
+ * Earliest sign change of the minimum margin on [t_from, t_to], bracketed to
+ * width <= @p tol (>= 1e-12).
+ * Method: conservative advancement. At a safe instant with pair margins m_ij,
+ * the next instant is t + min_ij m_ij / L_ij, where L_ij bounds how fast pair
+ * (i,j) can close (relative speed of their front handles plus |omega| times the
+ * reach of each bench, times a safety factor 1.5 for the change of these
+ * speeds over the step); the step is floored at 1e-4 s. Heuristic limit,
+ * stated plainly: a contact that begins and ends within one floored step and
+ * penetrates less than ~L * 1e-4 m can be missed; `dragon-verify` proves or
+ * refutes the answer. Then bisection on the sign of the minimum margin.
+ * If the troupe already collides at t_from, t_lo = t_hi = t_from.
+ * Returns DRAGON_E_NOTFOUND if no collision is found on [t_from, t_to]; then
+ * out->t_lo = t_to and out->margin_lo is the smallest margin seen at a sample.
+ */
+dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, double t_to,
+                                   double tol, dragon_collision_t *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

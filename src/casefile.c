@@ -1,0 +1,648 @@
+/* casefile.c - strict claim-file loading: jansson parses (syntax, duplicate
+ * keys); a second pass over the same text records where each value stands and
+ * its exact decimal text, so every later error names line, column and field. */
+#include "dragon/casefile.h"
+#include <jansson.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- locator ---------------------------------------------------------------- */
+
+typedef struct loc_entry {
+    char path[128];
+    int line, col;
+    char raw[64];
+} loc_entry;
+
+typedef struct locator {
+    const char *s;
+    size_t n, i;
+    int line, col;
+    loc_entry *e;
+    size_t ne, cap;
+    int depth;
+} locator;
+
+static void adv(locator *L)
+{
+    if (L->i < L->n) {
+        if (L->s[L->i] == '\n') { L->line++; L->col = 1; }
+        else if (((unsigned char)L->s[L->i] & 0xC0) != 0x80) L->col++;
+        L->i++;
+    }
+}
+
+static void skip_ws(locator *L)
+{
+    while (L->i < L->n && (L->s[L->i] == ' ' || L->s[L->i] == '\t' || L->s[L->i] == '\n' || L->s[L->i] == '\r'))
+        adv(L);
+}
+
+static void record(locator *L, const char *path, int line, int col, const char *raw, size_t rawlen)
+{
+    if (L->ne == L->cap) {
+        size_t nc = L->cap ? 2 * L->cap : 64;
+        loc_entry *ne = realloc(L->e, nc * sizeof *ne);
+        if (!ne) return;
+        L->e = ne;
+        L->cap = nc;
+    }
+    loc_entry *e = &L->e[L->ne++];
+    snprintf(e->path, sizeof e->path, "%s", path);
+    e->line = line;
+    e->col = col;
+    if (rawlen >= sizeof e->raw) rawlen = sizeof e->raw - 1;
+    memcpy(e->raw, raw, rawlen);
+    e->raw[rawlen] = 0;
+}
+
+/* Reads a string token, leaving its undecoded body (escapes kept) in buf. */
+static void scan_string(locator *L, char *buf, size_t len)
+{
+    size_t k = 0;
+    adv(L); /* opening quote */
+    while (L->i < L->n && L->s[L->i] != '"') {
+        if (L->s[L->i] == '\\') {
+            if (k + 1 < len) buf[k++] = L->s[L->i];
+            adv(L);
+        }
+        if (L->i < L->n) {
+            if (k + 1 < len) buf[k++] = L->s[L->i];
+            adv(L);
+        }
+    }
+    adv(L);
+    if (len) buf[k < len ? k : len - 1] = 0;
+}
+
+static void scan_value(locator *L, const char *path)
+{
+    if (++L->depth > 4096) return;
+    skip_ws(L);
+    int line = L->line, col = L->col;
+    size_t start = L->i;
+    if (L->i >= L->n) return;
+    char c = L->s[L->i];
+    char sub[128];
+    if (c == '{') {
+        record(L, path, line, col, "{", 1);
+        adv(L);
+        skip_ws(L);
+        while (L->i < L->n && L->s[L->i] != '}') {
+            char key[96];
+            scan_string(L, key, sizeof key);
+            skip_ws(L);
+            adv(L); /* ':' */
+            if (path[0]) snprintf(sub, sizeof sub, "%s.%s", path, key);
+            else snprintf(sub, sizeof sub, "%s", key);
+            scan_value(L, sub);
+            skip_ws(L);
+            if (L->i < L->n && L->s[L->i] == ',') { adv(L); skip_ws(L); }
+            else break;
+        }
+        adv(L);
+    } else if (c == '[') {
+        record(L, path, line, col, "[", 1);
+        adv(L);
+        skip_ws(L);
+        int idx = 0;
+        while (L->i < L->n && L->s[L->i] != ']') {
+            snprintf(sub, sizeof sub, "%s[%d]", path, idx++);
+            scan_value(L, sub);
+            skip_ws(L);
+            if (L->i < L->n && L->s[L->i] == ',') adv(L);
+            else break;
+        }
+        adv(L);
+    } else if (c == '"') {
+        char tmp[2];
+        scan_string(L, tmp, sizeof tmp);
+        record(L, path, line, col, "\"", 1);
+    } else {
+        while (L->i < L->n && strchr(",]} \t\r\n", L->s[L->i]) == NULL) adv(L);
+        record(L, path, line, col, L->s + start, L->i - start);
+    }
+    L->depth--;
+}
+
+static const loc_entry *loc_find(const locator *L, const char *path)
+{
+    for (size_t i = 0; i < L->ne; ++i)
+        if (strcmp(L->e[i].path, path) == 0) return &L->e[i];
+    return NULL;
+}
+
+/* ---- errors -------------------------------------------------------------------- */
+
+typedef struct ctx {
+    locator L;
+    dragon_error_t *err;
+    const char *source;
+} ctx;
+
+static dragon_status errf(ctx *X, const char *path, const char *fmt, ...)
+{
+    dragon_error_t *e = X->err;
+    if (!e) return DRAGON_E_PARSE;
+    memset(e, 0, sizeof *e);
+    snprintf(e->source, sizeof e->source, "%s", X->source);
+    snprintf(e->field, sizeof e->field, "%s", path);
+    /* the value itself, else its nearest enclosing container */
+    char p[128];
+    snprintf(p, sizeof p, "%s", path);
+    for (;;) {
+        const loc_entry *le = loc_find(&X->L, p);
+        if (le) { e->line = le->line; e->column = le->col; break; }
+        char *cut = strrchr(p, '.');
+        char *br = strrchr(p, '[');
+        if (br && (!cut || br > cut)) cut = br;
+        if (!cut) { le = loc_find(&X->L, ""); if (le) { e->line = le->line; e->column = le->col; } break; }
+        *cut = 0;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e->text, sizeof e->text, fmt, ap);
+    va_end(ap);
+    return DRAGON_E_PARSE;
+}
+
+const char *dragon_error_format(const dragon_error_t *e, char *buf, size_t len)
+{
+    if (e->field[0])
+        snprintf(buf, len, "%s:%d:%d: error: %s: %s", e->source, e->line, e->column, e->field, e->text);
+    else
+        snprintf(buf, len, "%s:%d:%d: error: %s", e->source, e->line, e->column, e->text);
+    return buf;
+}
+
+/* ---- names ----------------------------------------------------------------------- */
+
+static const char *KIND_NAMES[DRAGON_CLAIM_KIND_COUNT] = {
+    "state", "collision_at", "safe_until", "first_collision", "min_pitch", "uturn", "max_head_speed"};
+
+const char *dragon_claim_kind_name(dragon_claim_kind k)
+{
+    return (k >= 0 && k < DRAGON_CLAIM_KIND_COUNT) ? KIND_NAMES[k] : "?";
+}
+
+const char *dragon_expect_name(dragon_expect e)
+{
+    switch (e) {
+    case DRAGON_EXPECT_CERTIFIED: return "certified";
+    case DRAGON_EXPECT_REFUTED: return "refuted";
+    case DRAGON_EXPECT_UNDECIDED: return "undecided";
+    default: return "none";
+    }
+}
+
+/* ---- field readers ----------------------------------------------------------------- */
+
+static const char *type_name(const json_t *v)
+{
+    switch (json_typeof(v)) {
+    case JSON_OBJECT: return "an object";
+    case JSON_ARRAY: return "an array";
+    case JSON_STRING: return "a string";
+    case JSON_INTEGER: case JSON_REAL: return "a number";
+    case JSON_TRUE: case JSON_FALSE: return "a boolean";
+    default: return "null";
+    }
+}
+
+static dragon_status check_keys(ctx *X, json_t *obj, const char *path, const char *const *allowed, const char *what)
+{
+    const char *key;
+    json_t *v;
+    json_object_foreach(obj, key, v) {
+        int ok = 0;
+        for (const char *const *a = allowed; *a; ++a)
+            if (strcmp(*a, key) == 0) ok = 1;
+        if (!ok) {
+            char p[128], list[256] = "";
+            snprintf(p, sizeof p, "%s%s%s", path, path[0] ? "." : "", key);
+            for (const char *const *a = allowed; *a; ++a) {
+                strncat(list, *a, sizeof list - strlen(list) - 1);
+                if (a[1]) strncat(list, ", ", sizeof list - strlen(list) - 1);
+            }
+            return errf(X, p, "unknown field in %s (allowed: %s)", what, list);
+        }
+    }
+    return DRAGON_OK;
+}
+
+static void set_default(dragon_number_t *n, const char *text)
+{
+    n->present = 0;
+    n->value = strtod(text, NULL);
+    snprintf(n->text, sizeof n->text, "%s", text);
+    n->line = n->column = 0;
+}
+
+/* Reads a number field; absent -> default text (or "required" error if def == NULL and req). */
+static dragon_status read_num(ctx *X, json_t *obj, const char *objpath, const char *key, int required,
+                              const char *def, dragon_number_t *out, const char *kindname)
+{
+    char p[128];
+    snprintf(p, sizeof p, "%s%s%s", objpath, objpath[0] ? "." : "", key);
+    json_t *v = json_object_get(obj, key);
+    if (!v) {
+        if (required) {
+            if (kindname) return errf(X, p, "required for kind \"%s\" but missing", kindname);
+            return errf(X, p, "required but missing");
+        }
+        if (def) set_default(out, def);
+        else memset(out, 0, sizeof *out);
+        return DRAGON_OK;
+    }
+    if (!json_is_number(v)) return errf(X, p, "must be a number, not %s", type_name(v));
+    const loc_entry *le = loc_find(&X->L, p);
+    out->present = 1;
+    out->value = json_number_value(v);
+    snprintf(out->text, sizeof out->text, "%s", le ? le->raw : "");
+    out->line = le ? le->line : 0;
+    out->column = le ? le->col : 0;
+    if (!isfinite(out->value)) return errf(X, p, "must be a finite number (got %s)", out->text);
+    if (le && strlen(le->raw) >= sizeof out->text - 1) return errf(X, p, "has too many digits (at most 60)");
+    return DRAGON_OK;
+}
+
+static dragon_status range_err(ctx *X, const char *path, const dragon_number_t *n, const char *what)
+{
+    return errf(X, path, "%s (got %s)", what, n->text);
+}
+
+#define NEED(cond, path, num, what)                                    \
+    do {                                                               \
+        if ((num)->present && !(cond)) return range_err(X, path, num, what); \
+    } while (0)
+
+static dragon_status read_int(ctx *X, json_t *obj, const char *objpath, const char *key, int lo, int hi, int *out)
+{
+    char p[128];
+    snprintf(p, sizeof p, "%s%s%s", objpath, objpath[0] ? "." : "", key);
+    json_t *v = json_object_get(obj, key);
+    if (!v) return DRAGON_OK;
+    if (!json_is_integer(v)) {
+        if (json_is_real(v)) return errf(X, p, "must be a whole number (no fraction or exponent)");
+        return errf(X, p, "must be a whole number, not %s", type_name(v));
+    }
+    json_int_t x = json_integer_value(v);
+    if (x < lo || x > hi) return errf(X, p, "must be from %d to %d (got %lld)", lo, hi, (long long)x);
+    *out = (int)x;
+    return DRAGON_OK;
+}
+
+static dragon_status read_pair_num(ctx *X, json_t *obj, const char *objpath, const char *key, dragon_number_t out[2],
+                                   const char *d0, const char *d1)
+{
+    char p[128], q[160];
+    snprintf(p, sizeof p, "%s.%s", objpath, key);
+    json_t *v = json_object_get(obj, key);
+    if (!v) {
+        if (d0) { set_default(&out[0], d0); set_default(&out[1], d1); }
+        else memset(out, 0, 2 * sizeof *out);
+        return DRAGON_OK;
+    }
+    if (!json_is_array(v) || json_array_size(v) != 2) return errf(X, p, "must be an array of two numbers [low, high]");
+    for (int i = 0; i < 2; ++i) {
+        json_t *x = json_array_get(v, (size_t)i);
+        snprintf(q, sizeof q, "%s[%d]", p, i);
+        if (!json_is_number(x)) return errf(X, q, "must be a number, not %s", type_name(x));
+        const loc_entry *le = loc_find(&X->L, q);
+        out[i].present = 1;
+        out[i].value = json_number_value(x);
+        snprintf(out[i].text, sizeof out[i].text, "%s", le ? le->raw : "");
+        out[i].line = le ? le->line : 0;
+        out[i].column = le ? le->col : 0;
+        if (!isfinite(out[i].value)) return errf(X, q, "must be a finite number");
+    }
+    if (!(out[0].value < out[1].value)) return errf(X, p, "low end must be below high end (got [%s, %s])", out[0].text, out[1].text);
+    return DRAGON_OK;
+}
+
+static dragon_status read_model(ctx *X, json_t *mo, dragon_case_t *c)
+{
+    dragon_model_t *m = &c->model;
+    dragon_model_text_t *t = &c->model_text;
+    *m = dragon_model_default();
+    set_default(&t->pitch, "0.55");
+    set_default(&t->head_speed, "1");
+    set_default(&t->head_length, "3.41");
+    set_default(&t->body_length, "2.20");
+    set_default(&t->width, "0.30");
+    set_default(&t->handle_inset, "0.275");
+    if (!mo) return DRAGON_OK;
+    if (!json_is_object(mo)) return errf(X, "model", "must be an object, not %s", type_name(mo));
+    static const char *const allowed[] = {"pitch", "head_speed", "start_turn", "benches", "head_length",
+                                          "body_length", "width", "handle_inset", NULL};
+    dragon_status s = check_keys(X, mo, "model", allowed, "model");
+    if (s) return s;
+    struct { const char *k; dragon_number_t *n; double *d; } f[] = {
+        {"pitch", &t->pitch, &m->pitch}, {"head_speed", &t->head_speed, &m->head_speed},
+        {"head_length", &t->head_length, &m->head_length}, {"body_length", &t->body_length, &m->body_length},
+        {"width", &t->width, &m->width}, {"handle_inset", &t->handle_inset, &m->handle_inset}};
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; ++i) {
+        if (!json_object_get(mo, f[i].k)) continue;
+        if ((s = read_num(X, mo, "model", f[i].k, 0, NULL, f[i].n, NULL))) return s;
+        *f[i].d = f[i].n->value;
+    }
+    if ((s = read_int(X, mo, "model", "start_turn", -2147483647, 2147483647, &m->start_turn))) return s;
+    if ((s = read_int(X, mo, "model", "benches", -2147483647, 2147483647, &m->benches))) return s;
+    char field[64], why[256], p[96];
+    if (dragon_model_check(m, field, sizeof field, why, sizeof why) != DRAGON_OK) {
+        snprintf(p, sizeof p, "model.%s", field);
+        return errf(X, p, "%s", why);
+    }
+    return DRAGON_OK;
+}
+
+static dragon_status read_handles(ctx *X, json_t *cl, dragon_case_t *c)
+{
+    json_t *hs = json_object_get(cl, "handles");
+    if (!hs) return errf(X, "claim.handles", "required for kind \"state\" but missing");
+    if (!json_is_array(hs) || json_array_size(hs) == 0)
+        return errf(X, "claim.handles", "must be a non-empty array of {index, x, y, speed?}");
+    size_t n = json_array_size(hs);
+    if (n > 100000) return errf(X, "claim.handles", "has too many entries");
+    c->handles = calloc(n, sizeof *c->handles);
+    if (!c->handles) return errf(X, "claim.handles", "out of memory");
+    c->n_handles = (int)n;
+    static const char *const allowed[] = {"index", "x", "y", "speed", NULL};
+    for (size_t i = 0; i < n; ++i) {
+        char p[96];
+        snprintf(p, sizeof p, "claim.handles[%zu]", i);
+        json_t *h = json_array_get(hs, i);
+        if (!json_is_object(h)) return errf(X, p, "must be an object {index, x, y, speed?}, not %s", type_name(h));
+        dragon_status s = check_keys(X, h, p, allowed, "a handle");
+        if (s) return s;
+        dragon_handle_claim_t *hc = &c->handles[i];
+        const loc_entry *le = loc_find(&X->L, p);
+        hc->line = le ? le->line : 0;
+        hc->column = le ? le->col : 0;
+        char q[128];
+        snprintf(q, sizeof q, "%s.index", p);
+        if (!json_object_get(h, "index")) return errf(X, q, "required but missing");
+        hc->index = -1;
+        if ((s = read_int(X, h, p, "index", 0, c->model.benches, &hc->index))) return s;
+        if ((s = read_num(X, h, p, "x", 1, NULL, &hc->x, NULL))) return s;
+        if ((s = read_num(X, h, p, "y", 1, NULL, &hc->y, NULL))) return s;
+        if ((s = read_num(X, h, p, "speed", 0, NULL, &hc->speed, NULL))) return s;
+        snprintf(q, sizeof q, "%s.x", p);
+        NEED(fabs(hc->x.value) <= 1e4, q, &hc->x, "must be within 10 km of the centre");
+        snprintf(q, sizeof q, "%s.y", p);
+        NEED(fabs(hc->y.value) <= 1e4, q, &hc->y, "must be within 10 km of the centre");
+        snprintf(q, sizeof q, "%s.speed", p);
+        NEED(hc->speed.value >= 0 && hc->speed.value <= 1e3, q, &hc->speed, "must be >= 0 and <= 1000 m/s");
+    }
+    return DRAGON_OK;
+}
+
+static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
+{
+    if (!cl) return errf(X, "claim", "required but missing");
+    if (!json_is_object(cl)) return errf(X, "claim", "must be an object, not %s", type_name(cl));
+    const loc_entry *le = loc_find(&X->L, "claim");
+    c->claim_line = le ? le->line : 0;
+    c->claim_column = le ? le->col : 0;
+    json_t *k = json_object_get(cl, "kind");
+    if (!k) return errf(X, "claim.kind", "required but missing (one of state, collision_at, safe_until, first_collision, min_pitch, uturn, max_head_speed)");
+    if (!json_is_string(k)) return errf(X, "claim.kind", "must be a string, not %s", type_name(k));
+    int kind = -1;
+    for (int i = 0; i < DRAGON_CLAIM_KIND_COUNT; ++i)
+        if (strcmp(json_string_value(k), KIND_NAMES[i]) == 0) kind = i;
+    if (kind < 0)
+        return errf(X, "claim.kind", "unknown kind \"%.40s\" (one of state, collision_at, safe_until, first_collision, min_pitch, uturn, max_head_speed)",
+                    json_string_value(k));
+    c->kind = (dragon_claim_kind)kind;
+    const char *kn = KIND_NAMES[kind];
+    static const char *const a_state[] = {"kind", "time", "handles", "tolerance", NULL};
+    static const char *const a_coll[] = {"kind", "time", "pair", "collides", NULL};
+    static const char *const a_safe[] = {"kind", "time", NULL};
+    static const char *const a_first[] = {"kind", "time", "tolerance", "pair", NULL};
+    static const char *const a_pitch[] = {"kind", "pitch", "tolerance", "radius", "range", NULL};
+    static const char *const a_uturn[] = {"kind", "pitch", "radius", "ratio", "length", "tolerance", "r1", "r2", NULL};
+    static const char *const a_speed[] = {"kind", "speed", "tolerance", "limit", "window", NULL};
+    static const char *const *allowed[] = {a_state, a_coll, a_safe, a_first, a_pitch, a_uturn, a_speed};
+    char what[64];
+    snprintf(what, sizeof what, "a \"%s\" claim", kn);
+    dragon_status s = check_keys(X, cl, "claim", allowed[kind], what);
+    if (s) return s;
+    int needs_time = kind <= DRAGON_CLAIM_FIRST_COLLISION;
+    int needs_tol = kind == DRAGON_CLAIM_STATE || kind == DRAGON_CLAIM_FIRST_COLLISION || kind >= DRAGON_CLAIM_MIN_PITCH;
+    if ((s = read_num(X, cl, "claim", "time", needs_time, NULL, &c->time, kn))) return s;
+    if ((s = read_num(X, cl, "claim", "tolerance", needs_tol, NULL, &c->tolerance, kn))) return s;
+    if (kind == DRAGON_CLAIM_SAFE_UNTIL || kind == DRAGON_CLAIM_FIRST_COLLISION)
+        NEED(c->time.value >= 0 && c->time.value <= 1e5, "claim.time", &c->time, "must be >= 0 s and <= 100000 s");
+    else
+        NEED(fabs(c->time.value) <= 1e5, "claim.time", &c->time, "must be within +-100000 s");
+    NEED(c->tolerance.value > 0 && c->tolerance.value <= 1e3, "claim.tolerance", &c->tolerance, "must be > 0 and <= 1000");
+    switch (kind) {
+    case DRAGON_CLAIM_STATE:
+        return read_handles(X, cl, c);
+    case DRAGON_CLAIM_COLLISION_AT:
+    case DRAGON_CLAIM_FIRST_COLLISION: {
+        json_t *pr = json_object_get(cl, "pair");
+        if (pr) {
+            if (!json_is_array(pr) || json_array_size(pr) != 2 || !json_is_integer(json_array_get(pr, 0)) ||
+                !json_is_integer(json_array_get(pr, 1)))
+                return errf(X, "claim.pair", "must be an array of two bench indices [k, m] (0 = head)");
+            for (int i = 0; i < 2; ++i) {
+                json_int_t v = json_integer_value(json_array_get(pr, (size_t)i));
+                char q[32];
+                snprintf(q, sizeof q, "claim.pair[%d]", i);
+                if (v < 0 || v >= c->model.benches)
+                    return errf(X, q, "bench index must be from 0 to %d (got %lld)", c->model.benches - 1, (long long)v);
+                c->pair[i] = (int)v;
+            }
+            if (abs(c->pair[0] - c->pair[1]) < 2)
+                return errf(X, "claim.pair", "benches %d and %d are %s: only benches at least two apart can collide (adjacent benches overlap at their hinge and are exempt)",
+                            c->pair[0], c->pair[1], c->pair[0] == c->pair[1] ? "the same bench" : "adjacent");
+            c->has_pair = 1;
+        } else if (kind == DRAGON_CLAIM_COLLISION_AT) {
+            return errf(X, "claim.pair", "required for kind \"collision_at\" but missing");
+        }
+        if (kind == DRAGON_CLAIM_COLLISION_AT) {
+            json_t *co = json_object_get(cl, "collides");
+            if (!co) return errf(X, "claim.collides", "required for kind \"collision_at\" but missing");
+            if (!json_is_boolean(co)) return errf(X, "claim.collides", "must be true or false, not %s", type_name(co));
+            c->has_collides = 1;
+            c->collides = json_is_true(co);
+        }
+        return DRAGON_OK;
+    }
+    case DRAGON_CLAIM_MIN_PITCH: {
+        if ((s = read_num(X, cl, "claim", "pitch", 1, NULL, &c->pitch, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
+        if ((s = read_pair_num(X, cl, "claim", "range", c->range, NULL, NULL))) return s;
+        char why[200];
+        snprintf(why, sizeof why, "must exceed the bench width %.17g m (the benches cannot fit otherwise) and be <= 100 m", c->model.width);
+        NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, why);
+        NEED(c->pitch.value - c->tolerance.value > c->model.width, "claim.tolerance", &c->tolerance,
+             "pitch - tolerance must stay above the bench width (the benches cannot fit otherwise)");
+        NEED(c->radius.value > 0 && c->radius.value <= 1e3, "claim.radius", &c->radius, "must be > 0 and <= 1000 m");
+        NEED(c->range[0].value > c->model.width, "claim.range[0]", &c->range[0], why);
+        NEED(c->range[1].value <= 100, "claim.range[1]", &c->range[1], "must be <= 100 m");
+        if (c->range[0].present && !(c->range[0].value <= c->pitch.value - c->tolerance.value))
+            return errf(X, "claim.range", "range must start at or below pitch - tolerance");
+        return DRAGON_OK;
+    }
+    case DRAGON_CLAIM_UTURN:
+        if ((s = read_num(X, cl, "claim", "pitch", 0, "1.7", &c->pitch, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "length", 1, NULL, &c->length, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "r1", 0, NULL, &c->r1, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "r2", 0, NULL, &c->r2, kn))) return s;
+        NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, "must exceed the bench width and be <= 100 m");
+        NEED(c->radius.value > 0 && c->radius.value <= 1e3, "claim.radius", &c->radius, "must be > 0 and <= 1000 m");
+        NEED(c->ratio.value > 0 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be > 0 and <= 1000");
+        NEED(c->length.value > 0 && c->length.value <= 1e4, "claim.length", &c->length, "must be > 0 and <= 10000 m");
+        NEED(c->r1.value > 0 && c->r1.value <= 1e3, "claim.r1", &c->r1, "must be > 0 and <= 1000 m");
+        NEED(c->r2.value > 0 && c->r2.value <= 1e3, "claim.r2", &c->r2, "must be > 0 and <= 1000 m");
+        return DRAGON_OK;
+    case DRAGON_CLAIM_MAX_HEAD_SPEED:
+        if ((s = read_num(X, cl, "claim", "speed", 1, NULL, &c->speed, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "limit", 0, "2", &c->limit, kn))) return s;
+        if ((s = read_pair_num(X, cl, "claim", "window", c->window, "-100", "100"))) return s;
+        NEED(c->speed.value > 0 && c->speed.value <= 1e3, "claim.speed", &c->speed, "must be > 0 and <= 1000 m/s");
+        NEED(c->speed.value - c->tolerance.value > 0, "claim.tolerance", &c->tolerance, "speed - tolerance must stay > 0");
+        NEED(c->limit.value > 0 && c->limit.value <= 1e3, "claim.limit", &c->limit, "must be > 0 and <= 1000 m/s");
+        NEED(fabs(c->window[0].value) <= 1e5, "claim.window[0]", &c->window[0], "must be within +-100000 s");
+        NEED(fabs(c->window[1].value) <= 1e5, "claim.window[1]", &c->window[1], "must be within +-100000 s");
+        return DRAGON_OK;
+    default:
+        return DRAGON_OK;
+    }
+}
+
+dragon_status dragon_case_load_string(const char *text, size_t len, const char *source, dragon_case_t *c,
+                                      dragon_error_t *err)
+{
+    if (!c) return DRAGON_E_INVAL;
+    memset(c, 0, sizeof *c);
+    ctx X;
+    memset(&X, 0, sizeof X);
+    X.err = err;
+    X.source = source ? source : "<input>";
+    if (!text) return errf(&X, "", "no input");
+    json_error_t je;
+    json_t *root = json_loadb(text, len, JSON_REJECT_DUPLICATES, &je);
+    if (!root) {
+        if (err) {
+            memset(err, 0, sizeof *err);
+            snprintf(err->source, sizeof err->source, "%s", X.source);
+            err->line = je.line > 0 ? je.line : 1;
+            err->column = je.column > 0 ? je.column : 1;
+            const char *hint = "";
+            if (strstr(je.text, "invalid token") && (strstr(je.text, "NaN") || strstr(je.text, "Infinity") ||
+                                                      strstr(je.text, "nan") || strstr(je.text, "inf")))
+                hint = " (JSON has no NaN or Infinity: give a finite number)";
+            snprintf(err->text, sizeof err->text, "malformed JSON: %s%s", je.text, hint);
+        }
+        return DRAGON_E_PARSE;
+    }
+    X.L.s = text;
+    X.L.n = len;
+    X.L.line = 1;
+    X.L.col = 1;
+    scan_value(&X.L, "");
+    dragon_status s = DRAGON_OK;
+    static const char *const top[] = {"id", "source", "model", "claim", "expect", "note", NULL};
+    if (!json_is_object(root)) { s = errf(&X, "", "the case must be a JSON object"); goto out; }
+    if ((s = check_keys(&X, root, "", top, "a case"))) goto out;
+    json_t *id = json_object_get(root, "id");
+    if (!id) { s = errf(&X, "id", "required but missing (a short name for the case)"); goto out; }
+    if (!json_is_string(id) || json_string_length(id) == 0 || json_string_length(id) >= sizeof c->id) {
+        s = errf(&X, "id", "must be a non-empty string of at most %zu bytes", sizeof c->id - 1);
+        goto out;
+    }
+    snprintf(c->id, sizeof c->id, "%s", json_string_value(id));
+    json_t *src = json_object_get(root, "source");
+    if (src) {
+        if (!json_is_string(src)) { s = errf(&X, "source", "must be a string, not %s", type_name(src)); goto out; }
+        snprintf(c->source, sizeof c->source, "%s", json_string_value(src));
+    }
+    json_t *note = json_object_get(root, "note");
+    if (note && !json_is_string(note)) { s = errf(&X, "note", "must be a string, not %s", type_name(note)); goto out; }
+    json_t *ex = json_object_get(root, "expect");
+    c->expect = DRAGON_EXPECT_NONE;
+    if (ex) {
+        const char *v = json_is_string(ex) ? json_string_value(ex) : NULL;
+        if (v && strcmp(v, "certified") == 0) c->expect = DRAGON_EXPECT_CERTIFIED;
+        else if (v && strcmp(v, "refuted") == 0) c->expect = DRAGON_EXPECT_REFUTED;
+        else if (v && strcmp(v, "undecided") == 0) c->expect = DRAGON_EXPECT_UNDECIDED;
+        else { s = errf(&X, "expect", "must be \"certified\", \"refuted\" or \"undecided\""); goto out; }
+    }
+    if ((s = read_model(&X, json_object_get(root, "model"), c))) goto out;
+    if ((s = read_claim(&X, json_object_get(root, "claim"), c))) goto out;
+out:
+    json_decref(root);
+    free(X.L.e);
+    if (s != DRAGON_OK) {
+        dragon_case_free(c);
+        memset(c, 0, sizeof *c);
+    }
+    return s;
+}
+
+dragon_status dragon_case_load_file(const char *path, dragon_case_t *c, dragon_error_t *err)
+{
+    if (!c || !path) return DRAGON_E_INVAL;
+    memset(c, 0, sizeof *c);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        if (err) {
+            memset(err, 0, sizeof *err);
+            snprintf(err->source, sizeof err->source, "%s", path);
+            snprintf(err->text, sizeof err->text, "cannot open the file");
+        }
+        return DRAGON_E_IO;
+    }
+    size_t cap = 4096, n = 0;
+    char *buf = malloc(cap);
+    for (;;) {
+        if (!buf) { fclose(f); return DRAGON_E_NOMEM; }
+        size_t r = fread(buf + n, 1, cap - n, f);
+        n += r;
+        if (n < cap) break;
+        if (cap > (16u << 20)) {
+            free(buf);
+            fclose(f);
+            if (err) {
+                memset(err, 0, sizeof *err);
+                snprintf(err->source, sizeof err->source, "%s", path);
+                snprintf(err->text, sizeof err->text, "file larger than 16 MiB: not a case file");
+            }
+            return DRAGON_E_PARSE;
+        }
+        char *nb = realloc(buf, cap * 2);
+        if (!nb) { free(buf); fclose(f); return DRAGON_E_NOMEM; }
+        buf = nb;
+        cap *= 2;
+    }
+    int rd_err = ferror(f);
+    fclose(f);
+    if (rd_err) {
+        free(buf);
+        if (err) {
+            memset(err, 0, sizeof *err);
+            snprintf(err->source, sizeof err->source, "%s", path);
+            snprintf(err->text, sizeof err->text, "read error (is it a directory?)");
+        }
+        return DRAGON_E_IO;
+    }
+    dragon_status s = dragon_case_load_string(buf, n, path, c, err);
+    free(buf);
+    return s;
+}
+
+void dragon_case_free(dragon_case_t *c)
+{
+    if (!c) return;
+    free(c->handles);
+    c->handles = NULL;
+    c->n_handles = 0;
+}

@@ -1,0 +1,121 @@
+/* chain.c - handles behind the head (first root behind) and exact speeds. */
+#include "dragon/chain.h"
+#include "dragon/spiral.h"
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+
+static const double PI = 3.14159265358979323846;
+
+dragon_state_t *dragon_state_alloc(int benches)
+{
+    if (benches < 1) return NULL;
+    dragon_state_t *s = calloc(1, sizeof *s);
+    if (!s) return NULL;
+    int n = benches + 1;
+    double *blk = calloc((size_t)n * 7, sizeof(double));
+    if (!blk) { free(s); return NULL; }
+    s->n_handles = n;
+    s->theta = blk;
+    s->thetadot = blk + n;
+    s->x = blk + 2 * n;
+    s->y = blk + 3 * n;
+    s->vx = blk + 4 * n;
+    s->vy = blk + 5 * n;
+    s->speed = blk + 6 * n;
+    return s;
+}
+
+void dragon_state_free(dragon_state_t *s)
+{
+    if (!s) return;
+    free(s->theta);
+    free(s);
+}
+
+/* g(delta) = |P(theta+delta) - P(theta)|^2 / b^2 - (d/b)^2 in a cancellation-free form. */
+static double link_g(double theta, double D2, double delta, double *dg)
+{
+    double h = 0.5 * delta;
+    double sh = sin(h), ch = cos(h);
+    double s2 = sh * sh;
+    if (dg) *dg = 2.0 * delta + 4.0 * theta * s2 + 4.0 * theta * (theta + delta) * sh * ch;
+    return delta * delta + 4.0 * theta * (theta + delta) * s2 - D2;
+}
+
+dragon_status dragon_chain_link(double b, double theta, double d, double hint, double *delta)
+{
+    if (!delta || !(b > 0) || !(theta >= 0) || !(d > 0) || !isfinite(theta) || !isfinite(d))
+        return DRAGON_E_INVAL;
+    double D = d / b, D2 = D * D;
+    double lo = 0.0, hi = PI;
+    if (!(link_g(theta, D2, hi, NULL) > 0.0)) return DRAGON_E_DOMAIN;
+    double x = (hint > 0.0 && hint < PI) ? hint : fmin(0.5 * PI, D / sqrt(1.0 + theta * theta));
+    for (int it = 0; it < 100; ++it) {
+        double dg, g = link_g(theta, D2, x, &dg);
+        if (g == 0.0) { *delta = x; return DRAGON_OK; }
+        if (g < 0.0) lo = x; else hi = x;
+        double nx = x - g / dg;
+        if (!(nx > lo && nx < hi)) nx = 0.5 * (lo + hi);
+        double step = fabs(nx - x);
+        x = nx;
+        if (step <= 2.0 * DBL_EPSILON * x || hi - lo <= 4.0 * DBL_EPSILON * x) {
+            *delta = x;
+            return DRAGON_OK;
+        }
+    }
+    *delta = x;
+    return DRAGON_E_NOCONV;
+}
+
+dragon_status dragon_chain_solve(const dragon_model_t *m, double theta0, double thetadot0, dragon_state_t *st)
+{
+    if (!m || !st || st->n_handles != m->benches + 1 || !isfinite(theta0) || !(theta0 >= 0))
+        return DRAGON_E_INVAL;
+    double b = dragon_model_b(m);
+    int n = st->n_handles;
+    int warm = st->valid;
+    st->valid = 0;
+    st->theta[0] = theta0;
+    for (int k = 0; k + 1 < n; ++k) {
+        double hint = warm ? st->theta[k + 1] - st->theta[k] : -1.0;
+        double delta;
+        dragon_status s = dragon_chain_link(b, st->theta[k], dragon_model_spacing(m, k), hint, &delta);
+        if (s != DRAGON_OK) return s;
+        st->theta[k + 1] = st->theta[k] + delta;
+    }
+    /* positions; vx, vy temporarily hold dP/dtheta (one sin/cos per handle) */
+    for (int k = 0; k < n; ++k) {
+        double th = st->theta[k], sn = sin(th), cs = cos(th);
+        st->x[k] = b * th * cs;
+        st->y[k] = b * th * sn;
+        st->vx[k] = b * (cs - th * sn);
+        st->vy[k] = b * (sn + th * cs);
+    }
+    /* Rigid bench: (P_{k+1}-P_k) . (P'_{k+1} thd_{k+1} - P'_k thd_k) = 0. */
+    st->thetadot[0] = thetadot0;
+    for (int k = 0; k + 1 < n; ++k) {
+        double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
+        double num = Dx * st->vx[k] + Dy * st->vy[k];
+        double den = Dx * st->vx[k + 1] + Dy * st->vy[k + 1];
+        if (!(den > 0.0)) return DRAGON_E_DOMAIN; /* cannot happen on (0, pi]: f' > 0 */
+        st->thetadot[k + 1] = st->thetadot[k] * num / den;
+    }
+    for (int k = 0; k < n; ++k) {
+        st->vx[k] *= st->thetadot[k];
+        st->vy[k] *= st->thetadot[k];
+        st->speed[k] = fabs(st->thetadot[k]) * b * sqrt(1.0 + st->theta[k] * st->theta[k]);
+    }
+    st->valid = 1;
+    return DRAGON_OK;
+}
+
+dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_state_t *st)
+{
+    double th, thd;
+    dragon_status s = dragon_head_theta(m, t, &th, &thd);
+    if (s != DRAGON_OK) return s;
+    s = dragon_chain_solve(m, th, thd, st);
+    if (s == DRAGON_OK) st->t = t;
+    return s;
+}

@@ -1,0 +1,487 @@
+/* cli.c - option parsing and output of the `dragon` subcommands. */
+#define _POSIX_C_SOURCE 200809L
+#include "cli.h"
+#include <dragon.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* ---- shared option handling --------------------------------------------------- */
+
+typedef struct opts {
+    const char *cmd;
+    dragon_model_t model;
+    int bad;                 /* set once an error was printed */
+} opts;
+
+static int bad_input(opts *o, const char *fmt, const char *a, const char *b)
+{
+    fprintf(stderr, "dragon %s: error: ", o->cmd);
+    fprintf(stderr, fmt, a, b);
+    fprintf(stderr, "\n");
+    o->bad = 1;
+    return 2;
+}
+
+static int parse_double(opts *o, const char *name, const char *s, double *out)
+{
+    if (!s) return bad_input(o, "%s needs a value%s", name, "");
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end || errno == ERANGE || !isfinite(v))
+        return bad_input(o, "%s: '%s' is not a finite number", name, s);
+    *out = v;
+    return 0;
+}
+
+static int parse_int(opts *o, const char *name, const char *s, int lo, int hi, int *out)
+{
+    if (!s) return bad_input(o, "%s needs a value%s", name, "");
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || errno == ERANGE || v < lo || v > hi) {
+        char rng[64];
+        snprintf(rng, sizeof rng, "a whole number from %d to %d", lo, hi);
+        fprintf(stderr, "dragon %s: error: %s: '%s' is not %s\n", o->cmd, name, s, rng);
+        o->bad = 1;
+        return 2;
+    }
+    *out = (int)v;
+    return 0;
+}
+
+/* --case FILE: read the model of a claim file (same loader as dragon-verify). */
+static int load_case_model(opts *o, const char *path)
+{
+    if (!path) return bad_input(o, "--case needs a file%s", "", "");
+    dragon_case_t c;
+    dragon_error_t e;
+    if (dragon_case_load_file(path, &c, &e) != DRAGON_OK) {
+        char buf[1024];
+        fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
+        o->bad = 1;
+        return 2;
+    }
+    o->model = c.model;
+    dragon_case_free(&c);
+    return 0;
+}
+
+/* Model options shared by every subcommand; returns 1 if argv[*i] was one. */
+static int model_option(opts *o, int argc, char **argv, int *i, int *rc)
+{
+    const char *a = argv[*i];
+    const char *v = *i + 1 < argc ? argv[*i + 1] : NULL;
+    *rc = 0;
+    if (!strcmp(a, "--pitch")) { *rc = parse_double(o, a, v, &o->model.pitch); ++*i; return 1; }
+    if (!strcmp(a, "--speed")) { *rc = parse_double(o, a, v, &o->model.head_speed); ++*i; return 1; }
+    if (!strcmp(a, "--benches")) { *rc = parse_int(o, a, v, 1, 100000, &o->model.benches); ++*i; return 1; }
+    if (!strcmp(a, "--start-turn")) { *rc = parse_int(o, a, v, 1, 10000, &o->model.start_turn); ++*i; return 1; }
+    if (!strcmp(a, "--case")) { ++*i; return 1; } /* handled first, in prescan */
+    return 0;
+}
+
+static int prescan_case(opts *o, int argc, char **argv)
+{
+    o->model = dragon_model_default();
+    for (int i = 1; i < argc; ++i)
+        if (!strcmp(argv[i], "--case")) return load_case_model(o, i + 1 < argc ? argv[i + 1] : NULL);
+    return 0;
+}
+
+static int check_model(opts *o)
+{
+    char field[64], why[256];
+    if (dragon_model_check(&o->model, field, sizeof field, why, sizeof why) != DRAGON_OK) {
+        fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, field, why);
+        o->bad = 1;
+        return 2;
+    }
+    return 0;
+}
+
+static int wants_help(int argc, char **argv)
+{
+    for (int i = 1; i < argc; ++i)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return 1;
+    return 0;
+}
+
+static const char MODEL_HELP[] =
+    "  --pitch P        spiral pitch in m (default 0.55)\n"
+    "  --speed V        head speed in m/s (default 1)\n"
+    "  --benches N      number of benches (default 223)\n"
+    "  --start-turn K   the head starts on turn K, theta = 2 pi K (default 16)\n"
+    "  --case FILE      read the model from a claim file (options after it override)\n";
+
+static int failed(opts *o, const char *what, dragon_status s)
+{
+    fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, what, dragon_strerror(s));
+    return 1;
+}
+
+/* Output to FILE.tmp, renamed on success, so no half-written file is left. */
+typedef struct outfile {
+    FILE *f;
+    char *path, *tmp;
+} outfile;
+
+static int out_open(opts *o, outfile *of, const char *path)
+{
+    memset(of, 0, sizeof *of);
+    if (!path || !strcmp(path, "-")) { of->f = stdout; return 0; }
+    size_t n = strlen(path) + 8;
+    of->tmp = malloc(n);
+    if (!of->tmp) return 1;
+    snprintf(of->tmp, n, "%s.tmp", path);
+    of->path = strdup(path);
+    of->f = fopen(of->tmp, "w");
+    if (!of->f) {
+        fprintf(stderr, "dragon %s: error: %s: cannot write (%s)\n", o->cmd, path, strerror(errno));
+        free(of->tmp);
+        free(of->path);
+        o->bad = 1;
+        return 2;
+    }
+    return 0;
+}
+
+static int out_close(opts *o, outfile *of, int ok)
+{
+    if (of->f == stdout) { fflush(stdout); return 0; }
+    int err = fclose(of->f) != 0;
+    int rc = 0;
+    if (!ok || err || rename(of->tmp, of->path) != 0) {
+        remove(of->tmp);
+        if (ok) {
+            fprintf(stderr, "dragon %s: error: %s: cannot write\n", o->cmd, of->path);
+            rc = 1;
+        }
+    }
+    free(of->tmp);
+    free(of->path);
+    return rc;
+}
+
+/* ---- trace ---------------------------------------------------------------------- */
+
+int dragon_cli_trace(int argc, char **argv)
+{
+    opts o = {"trace", dragon_model_default(), 0};
+    if (wants_help(argc, argv)) {
+        printf("usage: dragon trace [--from T0] [--to T1] [--step DT] [--format csv|json] [-o FILE] [model options]\n"
+               "Positions and exact speeds (rigid-bench relation, no differences) of handles 0..N\n"
+               "at T0, T0+DT, ..., up to T1 (defaults 0, 300, 1). CSV header: t,handle,label,x,y,speed.\n%s",
+               MODEL_HELP);
+        return 0;
+    }
+    if (prescan_case(&o, argc, argv)) return 2;
+    double from = 0, to = 300, step = 1;
+    const char *fmt = "csv", *out = NULL;
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--from")) { if (parse_double(&o, a, v, &from)) return 2; ++i; }
+        else if (!strcmp(a, "--to")) { if (parse_double(&o, a, v, &to)) return 2; ++i; }
+        else if (!strcmp(a, "--step")) { if (parse_double(&o, a, v, &step)) return 2; ++i; }
+        else if (!strcmp(a, "--format")) {
+            if (!v || (strcmp(v, "csv") && strcmp(v, "json"))) return bad_input(&o, "--format must be csv or json (got '%s')%s", v ? v : "", "");
+            fmt = v;
+            ++i;
+        } else if (!strcmp(a, "-o")) { if (!v) return bad_input(&o, "-o needs a file%s%s", "", ""); out = v; ++i; }
+        else return bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    if (check_model(&o)) return 2;
+    if (!(step > 0)) return bad_input(&o, "--step must be > 0%s%s", "", "");
+    if (!(to >= from)) return bad_input(&o, "--to must not be below --from%s%s", "", "");
+    double n_inst = floor((to - from) / step + 1e-9) + 1;
+    if (n_inst > 1e6) return bad_input(&o, "too many instants (more than 1e6): raise --step%s%s", "", "");
+    dragon_state_t *st = dragon_state_alloc(o.model.benches);
+    if (!st) return failed(&o, "allocation", DRAGON_E_NOMEM);
+    outfile of;
+    int rc = out_open(&o, &of, out);
+    if (rc) { dragon_state_free(st); return rc; }
+    int json = !strcmp(fmt, "json");
+    if (json) fprintf(of.f, "{\"model\":{\"pitch\":%.17g,\"head_speed\":%.17g,\"benches\":%d},\"instants\":[",
+                      o.model.pitch, o.model.head_speed, o.model.benches);
+    else fprintf(of.f, "t,handle,label,x,y,speed\n");
+    char label[32];
+    dragon_status s = DRAGON_OK;
+    for (long j = 0; j < (long)n_inst; ++j) {
+        double t = from + (double)j * step;
+        s = dragon_state_at_time(&o.model, t, st);
+        if (s != DRAGON_OK) {
+            char tb[64];
+            snprintf(tb, sizeof tb, "the troupe at t = %.9g s", t);
+            failed(&o, tb, s);
+            break;
+        }
+        if (json) fprintf(of.f, "%s{\"t\":%.17g,\"handles\":[", j ? "," : "", t);
+        for (int k = 0; k < st->n_handles; ++k) {
+            dragon_handle_label(k, o.model.benches, label, sizeof label);
+            if (json)
+                fprintf(of.f, "%s{\"index\":%d,\"label\":\"%s\",\"x\":%.17g,\"y\":%.17g,\"speed\":%.17g}", k ? "," : "",
+                        k, label, st->x[k], st->y[k], st->speed[k]);
+            else
+                fprintf(of.f, "%.10g,%d,%s,%.12f,%.12f,%.12f\n", t, k, label, st->x[k], st->y[k], st->speed[k]);
+        }
+        if (json) fprintf(of.f, "]}");
+    }
+    if (json) fprintf(of.f, "]}\n");
+    dragon_state_free(st);
+    rc = out_close(&o, &of, s == DRAGON_OK);
+    return s != DRAGON_OK ? 1 : rc;
+}
+
+/* ---- collide -------------------------------------------------------------------- */
+
+static void print_contact_text(const dragon_model_t *m, int k, int mm, const dragon_contact_t *c)
+{
+    char a[32], b[32];
+    int cb = c->corner_of == 0 ? k : mm, eb = c->corner_of == 0 ? mm : k;
+    printf("contact: %s corner of %s meets the %s edge of %s\n", dragon_corner_name(c->corner),
+           dragon_bench_label(cb, m->benches, a, sizeof a), dragon_edge_name(c->edge),
+           dragon_bench_label(eb, m->benches, b, sizeof b));
+}
+
+static void print_contact_json(FILE *f, int k, int mm, const dragon_contact_t *c)
+{
+    int cb = c->corner_of == 0 ? k : mm, eb = c->corner_of == 0 ? mm : k;
+    fprintf(f, "\"contact\":{\"corner_bench\":%d,\"corner\":\"%s\",\"edge_bench\":%d,\"edge\":\"%s\"}", cb,
+            dragon_corner_name(c->corner), eb, dragon_edge_name(c->edge));
+}
+
+int dragon_cli_collide(int argc, char **argv)
+{
+    opts o = {"collide", dragon_model_default(), 0};
+    if (wants_help(argc, argv)) {
+        printf("usage: dragon collide [--from T0] [--to T1] [--tol DT] [--json] [model options]\n"
+               "First instant in [T0, T1] (defaults 0 and the head's last instant on the spiral)\n"
+               "at which two non-adjacent benches touch, as a bracket [t_lo, t_hi] of width <= DT\n"
+               "(default 1e-9 s): the minimum margin is > 0 at t_lo and <= 0 at t_hi.\n"
+               "The search steps adaptively in time and is a heuristic; dragon-verify proves it.\n%s",
+               MODEL_HELP);
+        return 0;
+    }
+    if (prescan_case(&o, argc, argv)) return 2;
+    double from = 0, to = NAN, tol = 1e-9;
+    int json = 0;
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--from")) { if (parse_double(&o, a, v, &from)) return 2; ++i; }
+        else if (!strcmp(a, "--to")) { if (parse_double(&o, a, v, &to)) return 2; ++i; }
+        else if (!strcmp(a, "--tol")) { if (parse_double(&o, a, v, &tol)) return 2; ++i; }
+        else if (!strcmp(a, "--json")) json = 1;
+        else return bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    if (check_model(&o)) return 2;
+    if (!(tol >= 1e-12 && tol <= 10)) return bad_input(&o, "--tol must be from 1e-12 to 10 s%s%s", "", "");
+    if (isnan(to)) {
+        /* the head's last instant before the chain leaves the model's domain */
+        double b = dragon_model_b(&o.model);
+        double s0 = dragon_spiral_arclength(b, dragon_model_theta_start(&o.model));
+        to = 0.999 * s0 / o.model.head_speed;
+    }
+    if (!(to >= from)) return bad_input(&o, "--to must not be below --from%s%s", "", "");
+    dragon_collision_t c;
+    dragon_status s = dragon_collide_first(&o.model, from, to, tol, &c);
+    if (s == DRAGON_E_DOMAIN) {
+        fprintf(stderr, "dragon collide: error: the chain left the spiral model before any collision "
+                        "(a bench would span more than half a turn near the centre); lower --to\n");
+        return 1;
+    }
+    if (s == DRAGON_E_NOTFOUND) {
+        if (json) printf("{\"collision\":false,\"t_from\":%.17g,\"t_to\":%.17g,\"smallest_margin\":%.17g,\"evaluations\":%d}\n", from, to, c.margin_lo, c.evaluations);
+        else printf("no collision found in [%.9g, %.9g] s (smallest margin sampled %.6g m)\n", from, to, c.margin_lo);
+        return 0;
+    }
+    if (s != DRAGON_OK) return failed(&o, "collision search", s);
+    char a[32], b[32];
+    double r = hypot(c.head_x, c.head_y);
+    if (json) {
+        printf("{\"collision\":true,\"t_lo\":%.17g,\"t_hi\":%.17g,\"width\":%.3g,\"pair\":[%d,%d],"
+               "\"pair_labels\":[\"%s\",\"%s\"],", c.t_lo, c.t_hi, c.t_hi - c.t_lo, c.k, c.m,
+               dragon_bench_label(c.k, o.model.benches, a, sizeof a), dragon_bench_label(c.m, o.model.benches, b, sizeof b));
+        print_contact_json(stdout, c.k, c.m, &c.contact);
+        printf(",\"head\":{\"x\":%.17g,\"y\":%.17g,\"theta\":%.17g,\"radius\":%.17g},\"margin_lo\":%.3g,\"margin_hi\":%.3g,"
+               "\"evaluations\":%d,\"method\":\"adaptive event location then bisection (heuristic; dragon-verify proves)\"}\n",
+               c.head_x, c.head_y, c.head_theta, r, c.margin_lo, c.margin_hi, c.evaluations);
+    } else {
+        printf("first collision: t in [%.10f, %.10f] s (width %.2g s)\n", c.t_lo, c.t_hi, c.t_hi - c.t_lo);
+        printf("pair: %s (bench %d) and %s (bench %d)\n", dragon_bench_label(c.k, o.model.benches, a, sizeof a), c.k,
+               dragon_bench_label(c.m, o.model.benches, b, sizeof b), c.m);
+        print_contact_text(&o.model, c.k, c.m, &c.contact);
+        printf("head: x = %.9f m, y = %.9f m, theta = %.9f rad (radius %.9f m)\n", c.head_x, c.head_y, c.head_theta, r);
+        printf("margin: %.3g m at t_lo, %.3g m at t_hi; %d evaluations\n", c.margin_lo, c.margin_hi, c.evaluations);
+    }
+    return 0;
+}
+
+/* ---- pitch ------------------------------------------------------------------------ */
+
+int dragon_cli_pitch(int argc, char **argv)
+{
+    opts o = {"pitch", dragon_model_default(), 0};
+    if (wants_help(argc, argv)) {
+        printf("usage: dragon pitch [--radius R] [--range LO HI] [--scan N] [--tol DP] [--json] [model options]\n"
+               "Least pitch in [LO, HI] (default [0.35, 0.55]) for which the troupe, started as in\n"
+               "the model, brings the head to radius R (default 4.5) with no collision on the way.\n"
+               "The range is scanned with N samples (default 21) and every change of feasibility\n"
+               "is reported; the lowest infeasible->feasible change is bisected to width DP\n"
+               "(default 1e-8 m). Heuristic (the collision search samples time); dragon-verify proves.\n%s",
+               MODEL_HELP);
+        return 0;
+    }
+    if (prescan_case(&o, argc, argv)) return 2;
+    double R = 4.5, lo = 0.35, hi = 0.55, tol = 1e-8;
+    int n = 21, json = 0;
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--radius")) { if (parse_double(&o, a, v, &R)) return 2; ++i; }
+        else if (!strcmp(a, "--range")) {
+            if (parse_double(&o, a, v, &lo)) return 2;
+            if (parse_double(&o, a, i + 2 < argc ? argv[i + 2] : NULL, &hi)) return 2;
+            i += 2;
+        } else if (!strcmp(a, "--scan")) { if (parse_int(&o, a, v, 2, 4096, &n)) return 2; ++i; }
+        else if (!strcmp(a, "--tol")) { if (parse_double(&o, a, v, &tol)) return 2; ++i; }
+        else if (!strcmp(a, "--json")) json = 1;
+        else return bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    if (check_model(&o)) return 2;
+    if (!(R > 0 && R <= 1000)) return bad_input(&o, "--radius must be > 0 and <= 1000 m%s%s", "", "");
+    if (!(lo < hi)) return bad_input(&o, "--range: LO must be below HI%s%s", "", "");
+    if (!(lo > o.model.width)) {
+        char w[32];
+        snprintf(w, sizeof w, "%g", o.model.width);
+        return bad_input(&o, "--range: LO must exceed the bench width %s m (the benches cannot fit otherwise)%s", w, "");
+    }
+    if (!(hi <= 100)) return bad_input(&o, "--range: HI must be <= 100 m%s%s", "", "");
+    if (!(tol >= 1e-14 && tol <= 1)) return bad_input(&o, "--tol must be from 1e-14 to 1 m%s%s", "", "");
+    if (R >= hi * o.model.start_turn) return bad_input(&o, "--radius must be below the start radius%s%s", "", "");
+    dragon_pitch_result_t r;
+    dragon_status s = dragon_pitch_min(&o.model, R, lo, hi, n, tol, &r);
+    if (s == DRAGON_E_NOTFOUND) {
+        if (json) printf("{\"feasible_in_range\":false,\"range\":[%.17g,%.17g],\"scan\":%d}\n", lo, hi, n);
+        else printf("no pitch in [%g, %g] is feasible for radius %g (scan of %d)\n", lo, hi, R, n);
+        return 0;
+    }
+    if (s != DRAGON_OK) return failed(&o, "pitch search", s);
+    char a[32], b[32];
+    if (json) {
+        printf("{\"feasible_in_range\":true,\"pitch_lo\":%.17g,\"pitch_hi\":%.17g,\"width\":%.3g,\"radius\":%.17g,"
+               "\"range\":[%.17g,%.17g],\"lo_feasible\":%s,",
+               r.pitch_lo, r.pitch_hi, r.pitch_hi - r.pitch_lo, R, lo, hi, r.lo_feasible ? "true" : "false");
+        if (!r.lo_feasible) {
+            printf("\"pair\":[%d,%d],", r.k, r.m);
+            print_contact_json(stdout, r.k, r.m, &r.contact);
+            printf(",\"head_radius\":%.17g,\"t_collision\":%.17g,", r.head_radius, r.t_collision);
+        }
+        printf("\"scan\":{\"samples\":%d,\"flips\":[", r.n_scan);
+        for (int i = 0; i < r.n_flips && i < DRAGON_PITCH_MAX_FLIPS; ++i) printf("%s%.17g", i ? "," : "", r.flips[i]);
+        printf("],\"nonmonotone\":%s}}\n", r.nonmonotone ? "true" : "false");
+    } else {
+        if (r.lo_feasible) {
+            printf("the low end of the range, %g m, is already feasible: widen --range\n", lo);
+            return 0;
+        }
+        printf("minimum pitch: in [%.10f, %.10f] m (width %.2g m): infeasible below, feasible above\n", r.pitch_lo,
+               r.pitch_hi, r.pitch_hi - r.pitch_lo);
+        printf("critical contact at pitch %.10f: %s and %s at t = %.6f s, head radius %.6f m\n", r.pitch_lo,
+               dragon_bench_label(r.k, o.model.benches, a, sizeof a), dragon_bench_label(r.m, o.model.benches, b, sizeof b),
+               r.t_collision, r.head_radius);
+        print_contact_text(&o.model, r.k, r.m, &r.contact);
+        printf("scan: %d samples in [%g, %g], %d change(s) of feasibility%s\n", r.n_scan, lo, hi, r.n_flips,
+               r.nonmonotone ? " -- feasibility is NOT monotone in the pitch here" : "");
+    }
+    return 0;
+}
+
+/* ---- solve --------------------------------------------------------------------------- */
+
+int dragon_cli_solve(int argc, char **argv)
+{
+    opts o = {"solve", dragon_model_default(), 0};
+    if (wants_help(argc, argv)) {
+        printf("usage: dragon solve [-o DIR] [model options]\n"
+               "Answers the competition's questions 1-3 and writes DIR/result1.xlsx (every handle\n"
+               "each second 0..300 s: sheets 位置 and 速度) and DIR/result2.xlsx (every handle at the\n"
+               "first collision instant). DIR defaults to the current folder.\n%s", MODEL_HELP);
+        return 0;
+    }
+    if (prescan_case(&o, argc, argv)) return 2;
+    const char *dir = ".";
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "-o")) { if (!v) return bad_input(&o, "-o needs a folder%s%s", "", ""); dir = v; ++i; }
+        else return bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    if (check_model(&o)) return 2;
+    struct stat sb;
+    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode)) return bad_input(&o, "-o: '%s' is not a folder%s", dir, "");
+    size_t dl = strlen(dir) + 32;
+    char *p1 = malloc(dl), *p2 = malloc(dl);
+    if (!p1 || !p2) { free(p1); free(p2); return failed(&o, "allocation", DRAGON_E_NOMEM); }
+    snprintf(p1, dl, "%s/result1.xlsx", dir);
+    snprintf(p2, dl, "%s/result2.xlsx", dir);
+    double times[301];
+    for (int j = 0; j <= 300; ++j) times[j] = j;
+    int rc = 0;
+    dragon_status s = dragon_xlsx_write_trace(p1, &o.model, times, 301);
+    if (s != DRAGON_OK) { rc = failed(&o, p1, s); goto out; }
+    printf("Q1: wrote %s (positions and speeds of %d handles, 0..300 s)\n", p1, o.model.benches + 1);
+    dragon_state_t *st = dragon_state_alloc(o.model.benches);
+    if (!st) { rc = failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
+    static const int show[] = {0, 1, 51, 101, 151, 201, -1, -2};
+    printf("    %-14s", "handle");
+    for (int t = 0; t <= 300; t += 60) printf("  %22d s", t);
+    printf("\n");
+    char lab[32];
+    for (int q = 0; q < 8; ++q) {
+        int k = show[q] == -1 ? o.model.benches - 1 : show[q] == -2 ? o.model.benches : show[q];
+        if (k > o.model.benches) continue;
+        printf("    %-14s", dragon_handle_label(k, o.model.benches, lab, sizeof lab));
+        for (int t = 0; t <= 300; t += 60) {
+            if (dragon_state_at_time(&o.model, t, st) != DRAGON_OK) { printf("  %24s", "-"); continue; }
+            printf("  (%9.6f,%9.6f) %8.6f", st->x[k], st->y[k], st->speed[k]);
+        }
+        printf("\n");
+    }
+    dragon_state_free(st);
+    double b = dragon_model_b(&o.model);
+    double to = 0.999 * dragon_spiral_arclength(b, dragon_model_theta_start(&o.model)) / o.model.head_speed;
+    dragon_collision_t c;
+    s = dragon_collide_first(&o.model, 0, to, 1e-9, &c);
+    if (s == DRAGON_OK) {
+        s = dragon_xlsx_write_snapshot(p2, &o.model, c.t_hi);
+        if (s != DRAGON_OK) { rc = failed(&o, p2, s); goto out; }
+        char a[32], bb[32];
+        printf("Q2: first collision in [%.10f, %.10f] s: %s and %s; wrote %s (state at %.10f s)\n", c.t_lo, c.t_hi,
+               dragon_bench_label(c.k, o.model.benches, a, sizeof a), dragon_bench_label(c.m, o.model.benches, bb, sizeof bb),
+               p2, c.t_hi);
+    } else {
+        printf("Q2: no collision found (%s); result2.xlsx not written\n", dragon_strerror(s));
+    }
+    dragon_pitch_result_t pr;
+    s = dragon_pitch_min(&o.model, 4.5, 0.35, 0.55, 21, 1e-8, &pr);
+    if (s == DRAGON_OK && !pr.lo_feasible)
+        printf("Q3: minimum pitch for the 4.5 m circle in [%.10f, %.10f] m (scan 0.35..0.55, %d flip(s)%s)\n",
+               pr.pitch_lo, pr.pitch_hi, pr.n_flips, pr.nonmonotone ? ", NOT monotone" : "");
+    else
+        printf("Q3: no bracket in [0.35, 0.55] (%s)\n", dragon_strerror(s));
+out:
+    free(p1);
+    free(p2);
+    return rc;
+}

@@ -1,0 +1,30 @@
+/* main.c - `dragon`: the double-precision solver's command line. */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: dragon <command> [options]\n"
+            "  trace    positions and exact speeds of every handle over time (CSV or JSON)\n"
+            "  collide  first collision instant between two benches, as a bracket\n"
+            "  pitch    minimum pitch that lets the head reach the U-turn circle\n"
+            "  solve    write the competition's result files and print the answers\n"
+            "Run 'dragon <command> --help' for the options of each command.\n"
+            "Exit status: 0 ok, 1 failed computation, 2 bad input.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) { usage(stderr); return 2; }
+    const char *c = argv[1];
+    if (!strcmp(c, "--help") || !strcmp(c, "-h") || !strcmp(c, "help")) { usage(stdout); return 0; }
+    if (!strcmp(c, "trace")) return dragon_cli_trace(argc - 1, argv + 1);
+    if (!strcmp(c, "collide")) return dragon_cli_collide(argc - 1, argv + 1);
+    if (!strcmp(c, "pitch")) return dragon_cli_pitch(argc - 1, argv + 1);
+    if (!strcmp(c, "solve")) return dragon_cli_solve(argc - 1, argv + 1);
+    fprintf(stderr, "dragon: error: unknown command '%s'\n", c);
+    usage(stderr);
+    return 2;
+}

@@ -1,0 +1,17 @@
+/* status.c - dragon_strerror. */
+#include "dragon/status.h"
+
+const char *dragon_strerror(dragon_status s)
+{
+    switch (s) {
+    case DRAGON_OK: return "success";
+    case DRAGON_E_INVAL: return "invalid argument";
+    case DRAGON_E_DOMAIN: return "outside the model's domain";
+    case DRAGON_E_NOCONV: return "iteration did not converge";
+    case DRAGON_E_NOMEM: return "out of memory";
+    case DRAGON_E_IO: return "input/output error";
+    case DRAGON_E_PARSE: return "malformed case file";
+    case DRAGON_E_NOTFOUND: return "event not found in the range";
+    }
+    return "unknown status";
+}

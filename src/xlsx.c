@@ -1,0 +1,127 @@
+/* xlsx.c - the competition's result workbooks, written atomically. */
+#include "dragon/xlsx.h"
+#include "dragon/chain.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <xlsxwriter.h>
+
+static const char *handle_name(int k, int benches, char *buf, size_t len)
+{
+    if (k == 0) snprintf(buf, len, "龙头");
+    else if (k == benches) snprintf(buf, len, "龙尾（后）");
+    else if (k == benches - 1) snprintf(buf, len, "龙尾");
+    else snprintf(buf, len, "第%d节龙身", k);
+    return buf;
+}
+
+const char *dragon_xlsx_row_label(int k, int benches, char axis, char *buf, size_t len)
+{
+    char name[64];
+    handle_name(k, benches, name, sizeof name);
+    if (axis) snprintf(buf, len, "%s%c (m)", name, axis);
+    else snprintf(buf, len, "%s (m/s)", name);
+    return buf;
+}
+
+static double round6(double v)
+{
+    double r = round(v * 1e6) / 1e6;
+    return r == 0.0 ? 0.0 : r; /* no "-0.000000" */
+}
+
+static dragon_status finish(lxw_workbook *wb, const char *tmp, const char *path)
+{
+    lxw_error e = workbook_close(wb);
+    if (e != LXW_NO_ERROR) { remove(tmp); return DRAGON_E_IO; }
+    if (rename(tmp, path) != 0) { remove(tmp); return DRAGON_E_IO; }
+    return DRAGON_OK;
+}
+
+static char *tmp_name(const char *path)
+{
+    size_t n = strlen(path) + 8;
+    char *t = malloc(n);
+    if (t) snprintf(t, n, "%s.tmp", path);
+    return t;
+}
+
+dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m, const double *times, int n_times)
+{
+    if (!path || !m || !times || n_times < 1 || n_times > 16000) return DRAGON_E_INVAL;
+    int N = m->benches;
+    dragon_state_t *st = dragon_state_alloc(N);
+    double *val = malloc(sizeof(double) * (size_t)(N + 1) * 3 * (size_t)n_times);
+    char *tmp = tmp_name(path);
+    if (!st || !val || !tmp) { dragon_state_free(st); free(val); free(tmp); return DRAGON_E_NOMEM; }
+    dragon_status s = DRAGON_OK;
+    for (int j = 0; j < n_times && s == DRAGON_OK; ++j) {
+        s = dragon_state_at_time(m, times[j], st);
+        for (int k = 0; k <= N && s == DRAGON_OK; ++k) {
+            size_t base = ((size_t)j * (size_t)(N + 1) + (size_t)k) * 3;
+            val[base] = st->x[k];
+            val[base + 1] = st->y[k];
+            val[base + 2] = st->speed[k];
+        }
+    }
+    dragon_state_free(st);
+    if (s != DRAGON_OK) { free(val); free(tmp); return s; }
+    lxw_workbook *wb = workbook_new(tmp);
+    if (!wb) { free(val); free(tmp); return DRAGON_E_IO; }
+    lxw_format *num = workbook_add_format(wb);
+    format_set_num_format(num, "0.000000");
+    lxw_worksheet *pos = workbook_add_worksheet(wb, "位置");
+    lxw_worksheet *spd = workbook_add_worksheet(wb, "速度");
+    char buf[96];
+    for (int j = 0; j < n_times; ++j) {
+        snprintf(buf, sizeof buf, "%.10g s", times[j]);
+        worksheet_write_string(pos, 0, (lxw_col_t)(j + 1), buf, NULL);
+        worksheet_write_string(spd, 0, (lxw_col_t)(j + 1), buf, NULL);
+    }
+    for (int k = 0; k <= N; ++k) {
+        worksheet_write_string(pos, (lxw_row_t)(2 * k + 1), 0, dragon_xlsx_row_label(k, N, 'x', buf, sizeof buf), NULL);
+        worksheet_write_string(pos, (lxw_row_t)(2 * k + 2), 0, dragon_xlsx_row_label(k, N, 'y', buf, sizeof buf), NULL);
+        worksheet_write_string(spd, (lxw_row_t)(k + 1), 0, dragon_xlsx_row_label(k, N, 0, buf, sizeof buf), NULL);
+        for (int j = 0; j < n_times; ++j) {
+            size_t base = ((size_t)j * (size_t)(N + 1) + (size_t)k) * 3;
+            worksheet_write_number(pos, (lxw_row_t)(2 * k + 1), (lxw_col_t)(j + 1), round6(val[base]), num);
+            worksheet_write_number(pos, (lxw_row_t)(2 * k + 2), (lxw_col_t)(j + 1), round6(val[base + 1]), num);
+            worksheet_write_number(spd, (lxw_row_t)(k + 1), (lxw_col_t)(j + 1), round6(val[base + 2]), num);
+        }
+    }
+    free(val);
+    s = finish(wb, tmp, path);
+    free(tmp);
+    return s;
+}
+
+dragon_status dragon_xlsx_write_snapshot(const char *path, const dragon_model_t *m, double t)
+{
+    if (!path || !m || !isfinite(t)) return DRAGON_E_INVAL;
+    int N = m->benches;
+    dragon_state_t *st = dragon_state_alloc(N);
+    char *tmp = tmp_name(path);
+    if (!st || !tmp) { dragon_state_free(st); free(tmp); return DRAGON_E_NOMEM; }
+    dragon_status s = dragon_state_at_time(m, t, st);
+    if (s != DRAGON_OK) { dragon_state_free(st); free(tmp); return s; }
+    lxw_workbook *wb = workbook_new(tmp);
+    if (!wb) { dragon_state_free(st); free(tmp); return DRAGON_E_IO; }
+    lxw_format *num = workbook_add_format(wb);
+    format_set_num_format(num, "0.000000");
+    lxw_worksheet *ws = workbook_add_worksheet(wb, NULL);
+    worksheet_write_string(ws, 0, 1, "横坐标x (m)", NULL);
+    worksheet_write_string(ws, 0, 2, "纵坐标y (m)", NULL);
+    worksheet_write_string(ws, 0, 3, "速度 (m/s)", NULL);
+    char name[64];
+    for (int k = 0; k <= N; ++k) {
+        worksheet_write_string(ws, (lxw_row_t)(k + 1), 0, handle_name(k, N, name, sizeof name), NULL);
+        worksheet_write_number(ws, (lxw_row_t)(k + 1), 1, round6(st->x[k]), num);
+        worksheet_write_number(ws, (lxw_row_t)(k + 1), 2, round6(st->y[k]), num);
+        worksheet_write_number(ws, (lxw_row_t)(k + 1), 3, round6(st->speed[k]), num);
+    }
+    dragon_state_free(st);
+    s = finish(wb, tmp, path);
+    free(tmp);
+    return s;
+}
