@@ -92,12 +92,15 @@ static void scan_value(locator *L, const char *path)
         adv(L);
         skip_ws(L);
         while (L->i < L->n && L->s[L->i] != '}') {
-            char key[96];
+            char key[96], at[130];
+            int kl = L->line, kc = L->col;
             scan_string(L, key, sizeof key);
             skip_ws(L);
             adv(L); /* ':' */
             if (path[0]) snprintf(sub, sizeof sub, "%s.%s", path, key);
             else snprintf(sub, sizeof sub, "%s", key);
+            snprintf(at, sizeof at, "@%s", sub); /* where the key itself stands */
+            record(L, at, kl, kc, "", 0);
             scan_value(L, sub);
             skip_ws(L);
             if (L->i < L->n && L->s[L->i] == ',') { adv(L); skip_ws(L); }
@@ -143,17 +146,20 @@ typedef struct ctx {
     const char *source;
 } ctx;
 
-static dragon_status errf(ctx *X, const char *path, const char *fmt, ...)
+static dragon_status verrf(ctx *X, int at_key, const char *path, const char *fmt, va_list ap)
 {
     dragon_error_t *e = X->err;
     if (!e) return DRAGON_E_PARSE;
     memset(e, 0, sizeof *e);
     snprintf(e->source, sizeof e->source, "%s", X->source);
     snprintf(e->field, sizeof e->field, "%s", path);
-    /* the value itself, else its nearest enclosing container */
-    char p[128];
+    /* the key (for unknown fields) or the value itself, else its nearest enclosing container */
+    char p[130];
+    snprintf(p, sizeof p, "@%s", path);
+    const loc_entry *ke = at_key ? loc_find(&X->L, p) : NULL;
     snprintf(p, sizeof p, "%s", path);
     for (;;) {
+        if (ke) { e->line = ke->line; e->column = ke->col; break; }
         const loc_entry *le = loc_find(&X->L, p);
         if (le) { e->line = le->line; e->column = le->col; break; }
         char *cut = strrchr(p, '.');
@@ -162,11 +168,26 @@ static dragon_status errf(ctx *X, const char *path, const char *fmt, ...)
         if (!cut) { le = loc_find(&X->L, ""); if (le) { e->line = le->line; e->column = le->col; } break; }
         *cut = 0;
     }
+    vsnprintf(e->text, sizeof e->text, fmt, ap);
+    return DRAGON_E_PARSE;
+}
+
+static dragon_status errf(ctx *X, const char *path, const char *fmt, ...)
+{
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(e->text, sizeof e->text, fmt, ap);
+    dragon_status s = verrf(X, 0, path, fmt, ap);
     va_end(ap);
-    return DRAGON_E_PARSE;
+    return s;
+}
+
+static dragon_status errf_key(ctx *X, const char *path, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    dragon_status s = verrf(X, 1, path, fmt, ap);
+    va_end(ap);
+    return s;
 }
 
 const char *dragon_error_format(const dragon_error_t *e, char *buf, size_t len)
@@ -227,7 +248,7 @@ static dragon_status check_keys(ctx *X, json_t *obj, const char *path, const cha
                 strncat(list, *a, sizeof list - strlen(list) - 1);
                 if (a[1]) strncat(list, ", ", sizeof list - strlen(list) - 1);
             }
-            return errf(X, p, "unknown field in %s (allowed: %s)", what, list);
+            return errf_key(X, p, "unknown field in %s (allowed: %s)", what, list);
         }
     }
     return DRAGON_OK;
@@ -536,6 +557,16 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
             snprintf(err->source, sizeof err->source, "%s", X.source);
             err->line = je.line > 0 ? je.line : 1;
             err->column = je.column > 0 ? je.column : 1;
+            /* jansson points at the last character of the token it names
+               ("... near 'tok'"); point at its first character instead. */
+            const char *q = strstr(je.text, "near '");
+            const char *qe = q ? strrchr(je.text, '\'') : NULL;
+            if (q && qe && qe > q + 6) {
+                int chars = 0;
+                for (const char *ch = q + 6; ch < qe; ++ch)
+                    if (((unsigned char)*ch & 0xC0) != 0x80) ++chars;
+                if (err->column - (chars - 1) >= 1) err->column -= chars - 1;
+            }
             const char *hint = "";
             if (strstr(je.text, "invalid token") && (strstr(je.text, "NaN") || strstr(je.text, "Infinity") ||
                                                       strstr(je.text, "nan") || strstr(je.text, "inf")))

@@ -25,9 +25,13 @@ const char *dragon_xlsx_row_label(int k, int benches, char axis, char *buf, size
     return buf;
 }
 
+/* The double nearest the 6-decimal rounding of v (round(v*1e6)/1e6 is not:
+   it gives 8.800000000000001 for 8.8). */
 static double round6(double v)
 {
-    double r = round(v * 1e6) / 1e6;
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.6f", v);
+    double r = strtod(buf, NULL);
     return r == 0.0 ? 0.0 : r; /* no "-0.000000" */
 }
 

@@ -1,0 +1,127 @@
+// Claim-file loading: valid files keep exact decimals; every invalid file gives
+// "file:line:col: error: field: what" naming the right place.
+#define BOOST_TEST_MODULE casefile
+#include <boost/test/unit_test.hpp>
+#include <cstring>
+#include <string>
+#include <dragon.h>
+
+namespace {
+std::string load_error(const std::string &text)
+{
+    dragon_case_t c;
+    dragon_error_t e;
+    dragon_status s = dragon_case_load_string(text.data(), text.size(), "case.json", &c, &e);
+    if (s == DRAGON_OK) { dragon_case_free(&c); return "OK"; }
+    char buf[1024];
+    return dragon_error_format(&e, buf, sizeof buf);
+}
+}
+
+BOOST_AUTO_TEST_CASE(valid_case_keeps_exact_decimals)
+{
+    std::string text = "{\n  \"id\": \"t\",\n  \"source\": \"s\",\n  \"model\": {\"pitch\": 0.55, \"benches\": 223},\n"
+                       "  \"claim\": {\"kind\": \"state\", \"time\": 300, \"tolerance\": 5e-7,\n"
+                       "    \"handles\": [{\"index\": 0, \"x\": 4.420274, \"y\": 2.320429, \"speed\": 1.000000}]},\n"
+                       "  \"expect\": \"certified\"\n}\n";
+    dragon_case_t c;
+    dragon_error_t e;
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(text.data(), text.size(), "x", &c, &e), DRAGON_OK);
+    BOOST_CHECK_EQUAL(c.kind, DRAGON_CLAIM_STATE);
+    BOOST_CHECK_EQUAL(std::string(c.model_text.pitch.text), "0.55");
+    BOOST_CHECK_EQUAL(std::string(c.model_text.width.text), "0.30");  // default, as text
+    BOOST_CHECK_EQUAL(std::string(c.tolerance.text), "5e-7");
+    BOOST_REQUIRE_EQUAL(c.n_handles, 1);
+    BOOST_CHECK_EQUAL(std::string(c.handles[0].x.text), "4.420274");
+    BOOST_CHECK_EQUAL(c.handles[0].x.line, 6);
+    BOOST_CHECK_EQUAL(c.handles[0].speed.present, 1);
+    BOOST_CHECK_EQUAL(c.expect, DRAGON_EXPECT_CERTIFIED);
+    dragon_case_free(&c);
+}
+
+BOOST_AUTO_TEST_CASE(defaults_per_kind)
+{
+    std::string text = R"({"id":"p","claim":{"kind":"min_pitch","pitch":0.45,"tolerance":0.01}})";
+    dragon_case_t c;
+    dragon_error_t e;
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(text.data(), text.size(), "x", &c, &e), DRAGON_OK);
+    BOOST_CHECK_EQUAL(std::string(c.radius.text), "4.5");
+    BOOST_CHECK_EQUAL(c.radius.present, 0);
+    BOOST_CHECK_EQUAL(c.range[0].present, 0);
+    dragon_case_free(&c);
+}
+
+BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
+{
+    struct Row { const char *text; const char *expected; } rows[] = {
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": NaN}}",
+         "case.json:1:53: error: malformed JSON: invalid token near 'NaN' (JSON has no NaN or Infinity: give a finite number)"},
+        {"{\"id\": \"a\",\n \"claim\": {\"kind\": \"safe_until\" \"time\": 1}}",
+         "case.json:2:33: error: malformed JSON: '}' expected near '\"time\"'"},
+        {"{\"id\": \"a\", \"id\": \"b\", \"claim\": {}}",
+         "case.json:1:13: error: malformed JSON: duplicate object key near '\"id\"'"},
+        {"[1, 2]", "case.json:1:1: error: the case must be a JSON object"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1}, \"colour\": 3}",
+         "case.json:1:57: error: colour: unknown field in a case (allowed: id, source, model, claim, expect, note)"},
+        {"{\"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
+         "case.json:1:1: error: id: required but missing (a short name for the case)"},
+        {"{\"id\": \"a\"}", "case.json:1:1: error: claim: required but missing"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_untl\", \"time\": 1}}",
+         "case.json:1:31: error: claim.kind: unknown kind \"safe_untl\" (one of state, collision_at, safe_until, first_collision, min_pitch, uturn, max_head_speed)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\"}}",
+         "case.json:1:22: error: claim.time: required for kind \"safe_until\" but missing"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": \"414\"}}",
+         "case.json:1:53: error: claim.time: must be a number, not a string"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": -5}}",
+         "case.json:1:53: error: claim.time: must be >= 0 s and <= 100000 s (got -5)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1e300}}",
+         "case.json:1:53: error: claim.time: must be >= 0 s and <= 100000 s (got 1e300)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1e999}}",
+         "case.json:1:53: error: malformed JSON: real number overflow near '1e999'"},
+        {"{\"id\": \"a\", \"model\": {\"pitch\": 0.25}, \"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
+         "case.json:1:32: error: model.pitch: 0.25 m is too small for the benches to fit: adjacent turns overlap unless pitch > width (0.3 m)"},
+        {"{\"id\": \"a\", \"model\": {\"pitch\": -1}, \"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
+         "case.json:1:32: error: model.pitch: must be > 0"},
+        {"{\"id\": \"a\", \"model\": {\"benches\": 2.5}, \"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
+         "case.json:1:34: error: model.benches: must be a whole number (no fraction or exponent)"},
+        {"{\"id\": \"a\", \"model\": {\"pitchh\": 1}, \"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
+         "case.json:1:23: error: model.pitchh: unknown field in model (allowed: pitch, head_speed, start_turn, benches, head_length, body_length, width, handle_inset)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"collision_at\", \"time\": 1, \"pair\": [3, 4], \"collides\": true}}",
+         "case.json:1:66: error: claim.pair: benches 3 and 4 are adjacent: only benches at least two apart can collide (adjacent benches overlap at their hinge and are exempt)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"collision_at\", \"time\": 1, \"pair\": [0, 223], \"collides\": true}}",
+         "case.json:1:70: error: claim.pair[1]: bench index must be from 0 to 222 (got 223)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"collision_at\", \"time\": 1, \"pair\": [0, 8], \"collides\": 1}}",
+         "case.json:1:86: error: claim.collides: must be true or false, not a number"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"state\", \"time\": 1, \"tolerance\": 0, \"handles\": [{\"index\": 0, \"x\": 1, \"y\": 2}]}}",
+         "case.json:1:64: error: claim.tolerance: must be > 0 and <= 1000 (got 0)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"state\", \"time\": 1, \"tolerance\": 1,\n \"handles\": [{\"index\": 0, \"x\": 1}]}}",
+         "case.json:2:14: error: claim.handles[0].y: required but missing"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"state\", \"time\": 1, \"tolerance\": 1, \"handles\": [{\"index\": 224, \"x\": 1, \"y\": 1}]}}",
+         "case.json:1:89: error: claim.handles[0].index: must be from 0 to 223 (got 224)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"state\", \"time\": 1, \"tolerance\": 1, \"handles\": []}}",
+         "case.json:1:78: error: claim.handles: must be a non-empty array of {index, x, y, speed?}"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"min_pitch\", \"pitch\": 0.45, \"tolerance\": 0.2}}",
+         "case.json:1:72: error: claim.tolerance: pitch - tolerance must stay above the bench width (the benches cannot fit otherwise) (got 0.2)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"min_pitch\", \"pitch\": 0.45, \"tolerance\": 0.01, \"range\": [0.5, 0.4]}}",
+         "case.json:1:87: error: claim.range: low end must be below high end (got [0.5, 0.4])"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1, \"tolerance\": 1}}",
+         "case.json:1:56: error: claim.tolerance: unknown field in a \"safe_until\" claim (allowed: kind, time)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1}, \"expect\": \"proved\"}",
+         "case.json:1:67: error: expect: must be \"certified\", \"refuted\" or \"undecided\""},
+        {"", "case.json:1:1: error: malformed JSON: '[' or '{' expected near end of file"},
+    };
+    for (auto &r : rows) {
+        BOOST_TEST_INFO("input: " << r.text);
+        BOOST_CHECK_EQUAL(load_error(r.text), std::string(r.expected));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(missing_file_is_an_io_error)
+{
+    dragon_case_t c;
+    dragon_error_t e;
+    BOOST_CHECK_EQUAL(dragon_case_load_file("/nonexistent/x.json", &c, &e), DRAGON_E_IO);
+    char buf[512];
+    BOOST_CHECK_EQUAL(std::string(dragon_error_format(&e, buf, sizeof buf)),
+                      "/nonexistent/x.json:0:0: error: cannot open the file");
+}

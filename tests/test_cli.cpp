@@ -1,0 +1,191 @@
+// The dragon command: outputs, result workbooks, bad input and exit statuses.
+#define BOOST_TEST_MODULE cli
+#include <boost/test/unit_test.hpp>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+struct Run { int status; std::string out, err; };
+Run run(const std::string &args)
+{
+    char tmpl[] = "/tmp/dragon_cli_XXXXXX";
+    int fd = mkstemp(tmpl);
+    close(fd);
+    std::string errf = std::string(tmpl) + ".err";
+    std::string cmd = std::string(DRAGON_BIN) + " " + args + " 2>" + errf;
+    FILE *p = popen(cmd.c_str(), "r");
+    Run r{-1, "", ""};
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    std::ifstream e(errf);
+    std::stringstream ss;
+    ss << e.rdbuf();
+    r.err = ss.str();
+    std::remove(errf.c_str());
+    std::remove(tmpl);
+    return r;
+}
+std::string slurp_cmd(const std::string &cmd)
+{
+    FILE *p = popen(cmd.c_str(), "r");
+    std::string s;
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) s.append(buf.data(), n);
+    pclose(p);
+    return s;
+}
+// The number in cell REF of a worksheet's XML (NAN if absent).
+double cell(const std::string &xml, const std::string &ref)
+{
+    std::string key = "<c r=\"" + ref + "\"";
+    size_t p = xml.find(key);
+    if (p == std::string::npos) return NAN;
+    size_t v = xml.find("<v>", p);
+    if (v == std::string::npos) return NAN;
+    return std::strtod(xml.c_str() + v + 3, nullptr);
+}
+std::string tmpdir()
+{
+    char t[] = "/tmp/dragon_solve_XXXXXX";
+    return mkdtemp(t);
+}
+}
+
+BOOST_AUTO_TEST_CASE(trace_csv_layout)
+{
+    Run r = run("trace --from 0 --to 2 --step 1");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    std::istringstream in(r.out);
+    std::string line;
+    std::getline(in, line);
+    BOOST_CHECK_EQUAL(line, "t,handle,label,x,y,speed");
+    int rows = 0;
+    std::string last;
+    while (std::getline(in, line)) { ++rows; last = line; }
+    BOOST_CHECK_EQUAL(rows, 3 * 224);
+    BOOST_CHECK_EQUAL(last.substr(0, 18), "2,223,tail (rear),");
+    // at least 9 decimals
+    BOOST_CHECK_NE(r.out.find("0,0,head,8.800000000000,"), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(trace_json_and_file_output)
+{
+    std::string d = tmpdir();
+    Run r = run("trace --to 1 --format json -o " + d + "/t.json");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    std::string s = slurp_cmd("cat " + d + "/t.json");
+    BOOST_CHECK_EQUAL(s.substr(0, 10), "{\"model\":{");
+    BOOST_CHECK_NE(s.find("\"label\":\"tail (rear)\""), std::string::npos);
+    BOOST_CHECK_EQUAL(slurp_cmd("ls " + d), "t.json\n");  // no temporary left
+    std::system(("rm -rf " + d).c_str());
+}
+
+BOOST_AUTO_TEST_CASE(collide_json_keys)
+{
+    Run r = run("collide --json");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    for (const char *k : {"\"t_lo\":", "\"t_hi\":", "\"pair\":[", "\"head\":{\"x\":", "\"theta\":", "\"contact\":{"})
+        BOOST_CHECK_NE(r.out.find(k), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(pitch_json_keys)
+{
+    Run r = run("pitch --range 0.40 0.50 --scan 6 --json");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    for (const char *k : {"\"pitch_lo\":", "\"pitch_hi\":", "\"pair\":[", "\"head_radius\":", "\"nonmonotone\":false"})
+        BOOST_CHECK_NE(r.out.find(k), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(solve_writes_contest_workbooks)
+{
+    std::string d = tmpdir();
+    Run r = run("solve -o " + d);
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    BOOST_CHECK_NE(r.out.find("Q2: first collision"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("Q3: minimum pitch"), std::string::npos);
+    std::string wb = slurp_cmd("unzip -p " + d + "/result1.xlsx xl/workbook.xml");
+    BOOST_CHECK_NE(wb.find("name=\"位置\""), std::string::npos);
+    BOOST_CHECK_NE(wb.find("name=\"速度\""), std::string::npos);
+    std::string ss = slurp_cmd("unzip -p " + d + "/result1.xlsx xl/sharedStrings.xml");
+    for (const char *lab : {"龙头x (m)", "龙头y (m)", "第1节龙身x (m)", "第221节龙身y (m)", "龙尾x (m)", "龙尾（后）y (m)",
+                            "龙头 (m/s)", "龙尾（后） (m/s)", "0 s", "300 s"})
+        BOOST_CHECK_MESSAGE(ss.find(lab) != std::string::npos, "missing label " << lab);
+    std::string pos = slurp_cmd("unzip -p " + d + "/result1.xlsx xl/worksheets/sheet1.xml");
+    // B2 is the head's x at 0 s: 8.8; the last row is 龙尾（后）y: row 449; columns B..KP (301 instants)
+    BOOST_CHECK_EQUAL(cell(pos, "B2"), 8.8);
+    BOOST_CHECK_NE(pos.find("r=\"KP449\""), std::string::npos);
+    BOOST_CHECK_EQUAL(pos.find("r=\"KQ"), std::string::npos);
+    // 300 s head x (column KP, row 2) to 6 decimals
+    BOOST_CHECK_EQUAL(cell(pos, "KP2"), 4.420274);
+    BOOST_CHECK_EQUAL(cell(pos, "KP3"), 2.320429);
+    std::string spd = slurp_cmd("unzip -p " + d + "/result1.xlsx xl/worksheets/sheet2.xml");
+    BOOST_CHECK_EQUAL(cell(spd, "B2"), 1.0);
+    BOOST_CHECK(std::isnan(cell(spd, "B226")));  // 224 handles: rows 2..225
+    std::string r2 = slurp_cmd("unzip -p " + d + "/result2.xlsx xl/sharedStrings.xml");
+    BOOST_CHECK_NE(r2.find("横坐标x (m)"), std::string::npos);
+    BOOST_CHECK_NE(r2.find("龙尾（后）"), std::string::npos);
+    std::string r2s = slurp_cmd("unzip -p " + d + "/result2.xlsx xl/worksheets/sheet1.xml");
+    BOOST_CHECK_NE(r2s.find("r=\"D225\""), std::string::npos);
+    BOOST_CHECK_EQUAL(slurp_cmd("ls " + d), "result1.xlsx\nresult2.xlsx\n");
+    std::system(("rm -rf " + d).c_str());
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message)
+{
+    struct Row { const char *args; const char *msg; } rows[] = {
+        {"", "usage: dragon <command>"},
+        {"fly", "dragon: error: unknown command 'fly'"},
+        {"trace --pitch abc", "dragon trace: error: --pitch: 'abc' is not a finite number"},
+        {"trace --pitch nan", "dragon trace: error: --pitch: 'nan' is not a finite number"},
+        {"trace --pitch 0.2", "dragon trace: error: pitch: 0.2 m is too small for the benches to fit"},
+        {"trace --speed -1", "dragon trace: error: head_speed: must be > 0 and <= 100 m/s"},
+        {"trace --step 0", "dragon trace: error: --step must be > 0"},
+        {"trace --format xml", "dragon trace: error: --format must be csv or json (got 'xml')"},
+        {"trace --to", "dragon trace: error: --to needs a value"},
+        {"trace --benches 0", "dragon trace: error: --benches: '0' is not a whole number from 1 to 100000"},
+        {"trace --wat", "dragon trace: error: unknown option '--wat'"},
+        {"trace -o /nonexistent/dir/x.csv", "dragon trace: error: /nonexistent/dir/x.csv: cannot write"},
+        {"collide --tol 0", "dragon collide: error: --tol must be from 1e-12 to 10 s"},
+        {"pitch --range 0.2 0.5", "dragon pitch: error: --range: LO must exceed the bench width 0.3 m"},
+        {"pitch --range 0.5 0.4", "dragon pitch: error: --range: LO must be below HI"},
+        {"pitch --radius -3", "dragon pitch: error: --radius must be > 0 and <= 1000 m"},
+        {"solve -o /nonexistent", "dragon solve: error: -o: '/nonexistent' is not a folder"},
+        {"trace --case /nonexistent.json", "/nonexistent.json:0:0: error: cannot open the file"},
+    };
+    for (auto &r : rows) {
+        Run x = run(r.args);
+        BOOST_TEST_INFO("dragon " << r.args << " -> " << x.err);
+        BOOST_CHECK_EQUAL(x.status, 2);
+        BOOST_CHECK_NE(x.err.find(r.msg), std::string::npos);
+        BOOST_CHECK(x.out.empty() || std::string(r.args).empty());
+    }
+}
+
+BOOST_AUTO_TEST_CASE(case_file_model_is_used)
+{
+    char t[] = "/tmp/dragon_case_XXXXXX";
+    int fd = mkstemp(t);
+    std::string body = R"({"id":"m","model":{"pitch":0.6},"claim":{"kind":"safe_until","time":1}})";
+    BOOST_REQUIRE_EQUAL(write(fd, body.data(), body.size()), (ssize_t)body.size());
+    close(fd);
+    Run a = run(std::string("trace --to 0 --case ") + t);
+    Run b = run("trace --to 0 --pitch 0.6");
+    BOOST_CHECK_EQUAL(a.status, 0);
+    BOOST_CHECK_EQUAL(a.out, b.out);
+    std::ofstream(t) << "{\"id\":\"m\",\n\"model\":{\"pitch\":0.1},\"claim\":{\"kind\":\"safe_until\",\"time\":1}}";
+    Run c = run(std::string("trace --case ") + t);
+    BOOST_CHECK_EQUAL(c.status, 2);
+    BOOST_CHECK_NE(c.err.find(std::string(t) + ":2:18: error: model.pitch: 0.1 m is too small"), std::string::npos);
+    std::remove(t);
+}

@@ -1,0 +1,115 @@
+// Minimum margin, first collision bracket, minimum pitch bracket.
+#define BOOST_TEST_MODULE collide
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <random>
+#include <dragon.h>
+
+namespace {
+struct State {
+    dragon_state_t *s;
+    explicit State(int n) : s(dragon_state_alloc(n)) {}
+    ~State() { dragon_state_free(s); }
+};
+// every non-adjacent pair, no broad phase
+double brute_min_margin(const dragon_model_t &m, const dragon_state_t *st, int *bk, int *bm)
+{
+    std::vector<dragon_rect_t> r(m.benches);
+    for (int k = 0; k < m.benches; ++k) dragon_bench_rect(&m, st, k, &r[k]);
+    double best = INFINITY;
+    for (int i = 0; i < m.benches; ++i)
+        for (int j = i + 2; j < m.benches; ++j) {
+            double g = dragon_rect_margin(&r[i], &r[j], nullptr);
+            if (g < best) { best = g; *bk = i; *bm = j; }
+        }
+    return best;
+}
+double margin_at(const dragon_model_t &m, double t)
+{
+    State st(m.benches);
+    BOOST_REQUIRE_EQUAL(dragon_state_at_time(&m, t, st.s), DRAGON_OK);
+    dragon_pair_margin_t pm;
+    BOOST_REQUIRE_EQUAL(dragon_state_min_margin(&m, st.s, INFINITY, &pm), DRAGON_OK);
+    return pm.margin;
+}
+}
+
+BOOST_AUTO_TEST_CASE(broad_phase_never_loses_the_minimum)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> tt(0, 412.47), pp(0.32, 0.9);
+    for (int i = 0; i < 40; ++i) {
+        dragon_model_t m = dragon_model_default();
+        if (i % 2) m.pitch = pp(rng);
+        State st(m.benches);
+        double t = tt(rng) * (i % 2 ? 0.5 : 1.0);
+        if (dragon_state_at_time(&m, t, st.s) != DRAGON_OK) continue;
+        dragon_pair_margin_t pm;
+        BOOST_REQUIRE_EQUAL(dragon_state_min_margin(&m, st.s, INFINITY, &pm), DRAGON_OK);
+        int bk, bm;
+        double bf = brute_min_margin(m, st.s, &bk, &bm);
+        BOOST_TEST_INFO("pitch " << m.pitch << " t " << t);
+        BOOST_CHECK_EQUAL(pm.margin, bf);
+        BOOST_CHECK_GE(std::abs(pm.k - pm.m), 2);
+        BOOST_CHECK_LT(pm.pairs_tested, m.benches * (m.benches - 1) / 2);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(first_collision_brackets_a_sign_change)
+{
+    dragon_model_t m = dragon_model_default();
+    dragon_collision_t c;
+    BOOST_REQUIRE_EQUAL(dragon_collide_first(&m, 0, 430, 1e-9, &c), DRAGON_OK);
+    BOOST_CHECK_LE(c.t_hi - c.t_lo, 1e-9);
+    BOOST_CHECK_GT(margin_at(m, c.t_lo), 0.0);
+    BOOST_CHECK_LE(margin_at(m, c.t_hi), 0.0);
+    BOOST_CHECK_GE(std::abs(c.k - c.m), 2);
+    // nothing collides at sampled earlier instants
+    State st(m.benches);
+    for (double t = 0; t < c.t_lo; t += 0.25) BOOST_CHECK_GT(margin_at(m, t), 0.0);
+    BOOST_CHECK_GT(margin_at(m, c.t_lo - 1e-3), 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(collision_at_start_and_none_in_range)
+{
+    dragon_model_t m = dragon_model_default();
+    dragon_collision_t c;
+    BOOST_CHECK_EQUAL(dragon_collide_first(&m, 0, 100, 1e-9, &c), DRAGON_E_NOTFOUND);
+    BOOST_CHECK_GT(c.margin_lo, 0.0);
+    m.pitch = 0.4;  // the head already overlaps a body bench at t = 0
+    BOOST_REQUIRE_EQUAL(dragon_collide_first(&m, 0, 100, 1e-9, &c), DRAGON_OK);
+    BOOST_CHECK_EQUAL(c.t_lo, 0.0);
+    BOOST_CHECK_EQUAL(c.t_hi, 0.0);
+    BOOST_CHECK_LE(c.margin_hi, 0.0);
+    BOOST_CHECK_EQUAL(dragon_collide_first(&m, 10, 0, 1e-9, &c), DRAGON_E_INVAL);
+}
+
+BOOST_AUTO_TEST_CASE(pitch_bracket_ends_are_infeasible_and_feasible)
+{
+    dragon_model_t m = dragon_model_default();
+    dragon_pitch_result_t r;
+    BOOST_REQUIRE_EQUAL(dragon_pitch_min(&m, 4.5, 0.40, 0.50, 6, 1e-8, &r), DRAGON_OK);
+    BOOST_CHECK_LE(r.pitch_hi - r.pitch_lo, 1e-8);
+    BOOST_CHECK_EQUAL(r.lo_feasible, 0);
+    dragon_feasibility_t f;
+    m.pitch = r.pitch_hi;
+    BOOST_REQUIRE_EQUAL(dragon_pitch_feasible(&m, 4.5, 1e-6, &f), DRAGON_OK);
+    BOOST_CHECK_EQUAL(f.feasible, 1);
+    m.pitch = r.pitch_lo;
+    BOOST_REQUIRE_EQUAL(dragon_pitch_feasible(&m, 4.5, 1e-6, &f), DRAGON_OK);
+    BOOST_CHECK_EQUAL(f.feasible, 0);
+    // the critical contact happens on the way in, before the head reaches 4.5 m
+    BOOST_CHECK_LE(f.hit.t_hi, f.t_reach);
+    BOOST_CHECK_GE(f.head_radius, 4.5);
+    BOOST_CHECK_CLOSE(r.head_radius, f.head_radius, 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(pitch_range_already_feasible_or_never)
+{
+    dragon_model_t m = dragon_model_default();
+    dragon_pitch_result_t r;
+    BOOST_REQUIRE_EQUAL(dragon_pitch_min(&m, 4.5, 0.50, 0.55, 2, 1e-8, &r), DRAGON_OK);
+    BOOST_CHECK_EQUAL(r.lo_feasible, 1);
+    BOOST_CHECK_EQUAL(dragon_pitch_min(&m, 4.5, 0.31, 0.33, 3, 1e-8, &r), DRAGON_E_NOTFOUND);
+    BOOST_CHECK_EQUAL(dragon_pitch_min(&m, 4.5, 0.5, 0.4, 3, 1e-8, &r), DRAGON_E_INVAL);
+}
