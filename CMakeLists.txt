@@ -13,7 +13,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DRAGON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DRAGON_VERIFY "Build dragon-verify (needs CGAL, GMP, MPFR, Arb)" OFF)
+option(DRAGON_VERIFY "Build dragon-verify (needs CGAL, GMP, MPFR, Arb)" ON)
 option(DRAGON_TESTS "Build the Boost.Test suites" ON)
 
 # No -ffast-math anywhere: the solver relies on IEEE semantics.
@@ -68,10 +68,6 @@ endif()
 # ---- benchmarks (not tests) ---------------------------------------------
 add_executable(dragon-bench bench/bench.c)
 target_link_libraries(dragon-bench PRIVATE dragon::dragon)
-if(DRAGON_VERIFY)
-  add_executable(dragon-verify-bench bench/bench_verify.cpp)
-  target_link_libraries(dragon-verify-bench PRIVATE dragon_verify_core)
-endif()
 
 # ---- tests -------------------------------------------------------------------
 if(DRAGON_TESTS)

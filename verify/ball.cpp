@@ -1,0 +1,395 @@
+// ball.cpp - Arb enclosures (see ball.h). Soundness notes are next to each step.
+#include "ball.h"
+#include <cmath>
+#include <functional>
+#include <cstring>
+
+namespace dv {
+
+bool ball_from_decimal(arb_t out, const char *text, slong prec)
+{
+    if (!text || !*text) return false;
+    // arb_set_str rounds the decimal into a ball that contains it.
+    return arb_set_str(out, text, prec) == 0;
+}
+
+double ball_lo(const arb_t x)
+{
+    arf_t t;
+    arf_init(t);
+    arb_get_lbound_arf(t, x, 53);
+    double d = arf_get_d(t, ARF_RND_FLOOR);
+    arf_clear(t);
+    return d;
+}
+
+double ball_hi(const arb_t x)
+{
+    arf_t t;
+    arf_init(t);
+    arb_get_ubound_arf(t, x, 53);
+    double d = arf_get_d(t, ARF_RND_CEIL);
+    arf_clear(t);
+    return d;
+}
+
+double ball_mid(const arb_t x) { return arf_get_d(arb_midref(x), ARF_RND_NEAR); }
+
+std::string ball_str(const arb_t x, slong digits)
+{
+    char *s = arb_get_str(x, digits, 0);
+    std::string r(s);
+    flint_free(s);
+    return r;
+}
+
+bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::string &why, const char *plo,
+                     const char *phi)
+{
+    m.prec = prec;
+    m.N = c.model.benches;
+    m.dbl = c.model;
+    const dragon_model_text_t &t = c.model_text;
+    Ball hl, bl, w;
+    if (!ball_from_decimal(m.v.v, t.head_speed.text, prec) || !ball_from_decimal(hl.v, t.head_length.text, prec) ||
+        !ball_from_decimal(bl.v, t.body_length.text, prec) || !ball_from_decimal(w.v, t.width.text, prec) ||
+        !ball_from_decimal(m.inset.v, t.handle_inset.text, prec)) {
+        why = "a model value is not a decimal number";
+        return false;
+    }
+    if (plo && phi) {
+        Ball a, b;
+        if (!ball_from_decimal(a.v, plo, prec) || !ball_from_decimal(b.v, phi, prec)) {
+            why = "pitch interval is not decimal";
+            return false;
+        }
+        arb_union(m.pitch.v, a.v, b.v, prec);
+        m.dbl.pitch = 0.5 * (std::strtod(plo, nullptr) + std::strtod(phi, nullptr));
+    } else if (!ball_from_decimal(m.pitch.v, t.pitch.text, prec)) {
+        why = "pitch is not a decimal number";
+        return false;
+    }
+    arb_const_pi(m.pi.v, prec);
+    arb_div(m.b.v, m.pitch.v, m.pi.v, prec);
+    arb_mul_2exp_si(m.b.v, m.b.v, -1);
+    arb_mul_2exp_si(m.halfw.v, w.v, -1);
+    Ball two_e;
+    arb_mul_2exp_si(two_e.v, m.inset.v, 1);
+    arb_sub(m.d[0].v, hl.v, two_e.v, prec);
+    arb_sub(m.d[1].v, bl.v, two_e.v, prec);
+    for (int i = 0; i < 2; ++i) {
+        arb_div(m.D2[i].v, m.d[i].v, m.b.v, prec);
+        arb_sqr(m.D2[i].v, m.D2[i].v, prec);
+    }
+    arb_mul_si(m.theta0.v, m.pi.v, 2 * c.model.start_turn, prec);
+    return true;
+}
+
+namespace {
+
+// S(theta) = b/2 (theta sqrt(1+theta^2) + asinh theta)
+void arclength(arb_t out, const arb_t b, const arb_t th, slong prec)
+{
+    Ball q, a;
+    arb_sqr(q.v, th, prec);
+    arb_add_ui(q.v, q.v, 1, prec);
+    arb_sqrt(q.v, q.v, prec);
+    arb_mul(q.v, q.v, th, prec);
+    arb_asinh(a.v, th, prec);
+    arb_add(q.v, q.v, a.v, prec);
+    arb_mul(q.v, q.v, b, prec);
+    arb_mul_2exp_si(out, q.v, -1);
+}
+
+// Interval Newton with epsilon-inflation. F(out, m) encloses F at the exact point
+// m for every parameter in the boxes; dF(out, X) encloses F' over X (and the
+// boxes). On success X holds N(X) with N(X) inside the previous X: by the mean
+// value theorem every root of F in X lies in N(X), and since 0 is not in F'(X)
+// F is strictly monotone on X, while N(X) subset of X gives existence (Brouwer).
+// The later iterations X <- N(X) intersect X keep the root.
+bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
+                     double x0, double h0, arb_t X, slong prec, std::string &why)
+{
+    Ball m, fm, dfx, N, tmp;
+    arb_set_d(X, x0);
+    mag_set_d(arb_radref(X), h0);
+    bool ok = false;
+    for (int it = 0; it < 60; ++it) {
+        arb_get_mid_arb(m.v, X);
+        F(fm.v, m.v);
+        dF(dfx.v, X);
+        if (arb_contains_zero(dfx.v)) {
+            why = "derivative enclosure contains zero";
+            if (ok) return true;
+            mag_mul_2exp_si(arb_radref(X), arb_radref(X), -1);
+            continue;
+        }
+        arb_div(tmp.v, fm.v, dfx.v, prec);
+        arb_sub(N.v, m.v, tmp.v, prec);
+        if (!arb_is_finite(N.v)) { why = "Newton step not finite"; return false; }
+        if (arb_contains(X, N.v)) {
+            if (ok) {
+                // already proven; stop when no longer shrinking
+                if (mag_cmp(arb_radref(N.v), arb_radref(X)) >= 0) return true;
+                mag_t r;
+                mag_init(r);
+                mag_mul_2exp_si(r, arb_radref(X), -1);
+                bool slow = mag_cmp(arb_radref(N.v), r) > 0;
+                mag_clear(r);
+                arb_set(X, N.v);
+                if (slow) return true;  // no longer halving: the parameters' width dominates
+            } else {
+                ok = true;
+                arb_set(X, N.v);
+            }
+        } else if (ok) {
+            arb_intersection(tmp.v, X, N.v, prec);
+            arb_set(X, tmp.v);
+            return true;
+        } else {
+            // inflate: hull of X and N, doubled
+            arb_union(tmp.v, X, N.v, prec);
+            arb_set(X, tmp.v);
+            mag_mul_2exp_si(arb_radref(X), arb_radref(X), 1);
+        }
+    }
+    if (!ok) why = "interval Newton did not contract";
+    return ok;
+}
+
+// The link function and its partial derivatives; th may be a ball.
+// g = delta^2 + 4 th (th+delta) s^2 - D2, s = sin(delta/2)
+void link_g(arb_t out, const arb_t th, const arb_t delta, const arb_t D2, slong prec)
+{
+    Ball h, s, a, bb;
+    arb_mul_2exp_si(h.v, delta, -1);
+    arb_sin(s.v, h.v, prec);
+    arb_sqr(s.v, s.v, prec);
+    arb_add(a.v, th, delta, prec);
+    arb_mul(a.v, a.v, th, prec);
+    arb_mul(a.v, a.v, s.v, prec);
+    arb_mul_2exp_si(a.v, a.v, 2);
+    arb_sqr(bb.v, delta, prec);
+    arb_add(a.v, a.v, bb.v, prec);
+    arb_sub(out, a.v, D2, prec);
+}
+// dg/dtheta = 4 (2 th + delta) s^2
+void link_g_th(arb_t out, const arb_t th, const arb_t delta, slong prec)
+{
+    Ball h, s, a;
+    arb_mul_2exp_si(h.v, delta, -1);
+    arb_sin(s.v, h.v, prec);
+    arb_sqr(s.v, s.v, prec);
+    arb_mul_2exp_si(a.v, th, 1);
+    arb_add(a.v, a.v, delta, prec);
+    arb_mul(a.v, a.v, s.v, prec);
+    arb_mul_2exp_si(out, a.v, 2);
+}
+// dg/ddelta = 2 delta + 4 th s^2 + 2 th (th+delta) sin(delta)
+void link_g_delta(arb_t out, const arb_t th, const arb_t delta, slong prec)
+{
+    Ball h, s, a, c, sd;
+    arb_mul_2exp_si(h.v, delta, -1);
+    arb_sin(s.v, h.v, prec);
+    arb_sqr(s.v, s.v, prec);
+    arb_mul(a.v, th, s.v, prec);
+    arb_mul_2exp_si(a.v, a.v, 2);
+    arb_sin(sd.v, delta, prec);
+    arb_add(c.v, th, delta, prec);
+    arb_mul(c.v, c.v, th, prec);
+    arb_mul(c.v, c.v, sd.v, prec);
+    arb_mul_2exp_si(c.v, c.v, 1);
+    arb_add(a.v, a.v, c.v, prec);
+    arb_mul_2exp_si(c.v, delta, 1);
+    arb_add(out, a.v, c.v, prec);
+}
+
+void spiral_point(arb_t x, arb_t y, const arb_t b, const arb_t th, slong prec)
+{
+    Ball s, c, r;
+    arb_sin_cos(s.v, c.v, th, prec);
+    arb_mul(r.v, b, th, prec);
+    arb_mul(x, r.v, c.v, prec);
+    arb_mul(y, r.v, s.v, prec);
+}
+
+void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec)
+{
+    Ball s, c, t;
+    arb_sin_cos(s.v, c.v, th, prec);
+    arb_mul(t.v, th, s.v, prec);
+    arb_sub(dx, c.v, t.v, prec);
+    arb_mul(dx, dx, b, prec);
+    arb_mul(t.v, th, c.v, prec);
+    arb_add(dy, s.v, t.v, prec);
+    arb_mul(dy, dy, b, prec);
+}
+
+}  // namespace
+
+bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, std::string &why)
+{
+    slong prec = m.prec;
+    Ball target, s0, vt;
+    arclength(s0.v, m.b.v, m.theta0.v, prec);
+    arb_mul(vt.v, m.v.v, t, prec);
+    arb_sub(target.v, s0.v, vt.v, prec);
+    if (!arb_is_positive(target.v)) {
+        why = "the head is not certainly on the spiral at this time (past the centre)";
+        return false;
+    }
+    auto F = [&](arb_t o, const arb_t x) {
+        arclength(o, m.b.v, x, prec);
+        arb_sub(o, o, target.v, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t X) {
+        Ball q;
+        arb_sqr(q.v, X, prec);
+        arb_add_ui(q.v, q.v, 1, prec);
+        arb_sqrt(q.v, q.v, prec);
+        arb_mul(o, q.v, m.b.v, prec);
+    };
+    double h0 = 1e-9 * (1.0 + std::fabs(hint)) + 2.0 * (ball_hi(t) - ball_lo(t)) / std::fmax(1e-3, ball_mid(m.b.v) * std::fabs(hint));
+    if (!interval_newton(F, dF, hint, h0, out, prec, why)) {
+        why = "head angle: " + why;
+        return false;
+    }
+    if (!arb_is_positive(out)) { why = "head angle not certainly positive"; return false; }
+    return true;
+}
+
+bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, BallState &st, std::string &why,
+                const arb_t thetadot0)
+{
+    slong prec = m.prec;
+    int n = m.N + 1;
+    st.theta.assign(n, Ball());
+    st.x.assign(n, Ball());
+    st.y.assign(n, Ball());
+    arb_set(st.theta[0].v, theta0);
+    Ball c, dev, X, gc, gth, tmp;
+    for (int k = 0; k + 1 < n; ++k) {
+        const arb_struct *Th = st.theta[k].v;
+        const arb_struct *D2 = m.D2[k == 0 ? 0 : 1].v;
+        arb_get_mid_arb(c.v, Th);
+        arb_sub(dev.v, Th, c.v, prec);  // Theta - c, a ball around 0
+        // g(m; theta) for all theta in Theta, centred form (mean value theorem in theta)
+        auto F = [&](arb_t o, const arb_t x) {
+            link_g(gc.v, c.v, x, D2, prec);
+            link_g_th(gth.v, Th, x, prec);
+            arb_mul(gth.v, gth.v, dev.v, prec);
+            arb_add(o, gc.v, gth.v, prec);
+        };
+        auto dF = [&](arb_t o, const arb_t Xb) { link_g_delta(o, Th, Xb, prec); };
+        double hint = hints[k + 1] - hints[k];
+        double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
+        if (!interval_newton(F, dF, hint, h0, X.v, prec, why)) {
+            why = "handle " + std::to_string(k + 1) + ": " + why;
+            return false;
+        }
+        // First root behind: g(.; theta) is strictly increasing on [0, pi] (delta^2
+        // strictly, 4 theta (theta+delta) sin^2(delta/2) non-decreasing there), so a
+        // root proven inside (0, pi) is the only one in (0, pi] and hence the first.
+        if (!arb_is_positive(X.v) || !arb_lt(X.v, m.pi.v)) {
+            why = "handle " + std::to_string(k + 1) + ": root not certainly in (0, pi): cannot prove it is the first root behind";
+            return false;
+        }
+        arb_add(st.theta[k + 1].v, Th, X.v, prec);
+    }
+    for (int k = 0; k < n; ++k) spiral_point(st.x[k].v, st.y[k].v, m.b.v, st.theta[k].v, prec);
+    if (thetadot0) {
+        st.thetadot.assign(n, Ball());
+        st.speed.assign(n, Ball());
+        arb_set(st.thetadot[0].v, thetadot0);
+        std::vector<Ball> px(n), py(n);
+        for (int k = 0; k < n; ++k) spiral_dpoint(px[k].v, py[k].v, m.b.v, st.theta[k].v, prec);
+        Ball Dx, Dy, num, den, t2;
+        for (int k = 0; k + 1 < n; ++k) {
+            // rigid bench: D . (P'_{k+1} thd_{k+1} - P'_k thd_k) = 0
+            arb_sub(Dx.v, st.x[k + 1].v, st.x[k].v, prec);
+            arb_sub(Dy.v, st.y[k + 1].v, st.y[k].v, prec);
+            arb_mul(num.v, Dx.v, px[k].v, prec);
+            arb_addmul(num.v, Dy.v, py[k].v, prec);
+            arb_mul(den.v, Dx.v, px[k + 1].v, prec);
+            arb_addmul(den.v, Dy.v, py[k + 1].v, prec);
+            if (!arb_is_positive(den.v)) { why = "speed relation: denominator not certainly positive"; return false; }
+            arb_mul(t2.v, st.thetadot[k].v, num.v, prec);
+            arb_div(st.thetadot[k + 1].v, t2.v, den.v, prec);
+        }
+        for (int k = 0; k < n; ++k) {
+            arb_sqr(t2.v, st.theta[k].v, prec);
+            arb_add_ui(t2.v, t2.v, 1, prec);
+            arb_sqrt(t2.v, t2.v, prec);
+            arb_mul(t2.v, t2.v, m.b.v, prec);
+            arb_abs(tmp.v, st.thetadot[k].v);
+            arb_mul(st.speed[k].v, t2.v, tmp.v, prec);
+        }
+    }
+    return true;
+}
+
+void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4])
+{
+    slong prec = m.prec;
+    const Ball &d = m.d[k == 0 ? 0 : 1];
+    // true |B - F| = d exactly, so u = (B - F) / d
+    Ball ux, uy, tx, ty, lx, ly, fx, fy, bx, by, a, w;
+    arb_sub(ux.v, st.x[k + 1].v, st.x[k].v, prec);
+    arb_div(ux.v, ux.v, d.v, prec);
+    arb_sub(uy.v, st.y[k + 1].v, st.y[k].v, prec);
+    arb_div(uy.v, uy.v, d.v, prec);
+    arb_neg(tx.v, ux.v);
+    arb_neg(ty.v, uy.v);
+    arb_set(lx.v, uy.v);
+    arb_neg(ly.v, ux.v);
+    // front end F + inset t, rear end B - inset t
+    arb_set(fx.v, st.x[k].v);
+    arb_addmul(fx.v, m.inset.v, tx.v, prec);
+    arb_set(fy.v, st.y[k].v);
+    arb_addmul(fy.v, m.inset.v, ty.v, prec);
+    arb_set(bx.v, st.x[k + 1].v);
+    arb_submul(bx.v, m.inset.v, tx.v, prec);
+    arb_set(by.v, st.y[k + 1].v);
+    arb_submul(by.v, m.inset.v, ty.v, prec);
+    // FR = front - w l, FL = front + w l, RL = rear + w l, RR = rear - w l
+    arb_mul(a.v, m.halfw.v, lx.v, prec);
+    arb_mul(w.v, m.halfw.v, ly.v, prec);
+    arb_sub(cx[DRAGON_FR], fx.v, a.v, prec);
+    arb_sub(cy[DRAGON_FR], fy.v, w.v, prec);
+    arb_add(cx[DRAGON_FL], fx.v, a.v, prec);
+    arb_add(cy[DRAGON_FL], fy.v, w.v, prec);
+    arb_add(cx[DRAGON_RL], bx.v, a.v, prec);
+    arb_add(cy[DRAGON_RL], by.v, w.v, prec);
+    arb_sub(cx[DRAGON_RR], bx.v, a.v, prec);
+    arb_sub(cy[DRAGON_RR], by.v, w.v, prec);
+}
+
+bool ball_state_at_time(const BallModel &m, const char *t_text, BallState &st, std::string &why)
+{
+    Ball t, th0, thd0, q;
+    if (!ball_from_decimal(t.v, t_text, m.prec)) { why = "time is not a decimal number"; return false; }
+    // hints from the double solver
+    dragon_state_t *ds = dragon_state_alloc(m.N);
+    if (!ds) { why = "out of memory"; return false; }
+    dragon_status s = dragon_state_at_time(&m.dbl, std::strtod(t_text, nullptr), ds);
+    if (s != DRAGON_OK) {
+        dragon_state_free(ds);
+        why = std::string("the solver found no state to start from: ") + dragon_strerror(s);
+        return false;
+    }
+    bool ok = ball_head_theta(m, t.v, ds->theta[0], th0.v, why);
+    if (ok) {
+        // thetadot0 = -v / (b sqrt(1 + theta0^2))
+        arb_sqr(q.v, th0.v, m.prec);
+        arb_add_ui(q.v, q.v, 1, m.prec);
+        arb_sqrt(q.v, q.v, m.prec);
+        arb_mul(q.v, q.v, m.b.v, m.prec);
+        arb_div(thd0.v, m.v.v, q.v, m.prec);
+        arb_neg(thd0.v, thd0.v);
+        ok = ball_chain(m, th0.v, ds->theta, st, why, thd0.v);
+    }
+    dragon_state_free(ds);
+    return ok;
+}
+
+}  // namespace dv

@@ -1,0 +1,73 @@
+// ball.h - rigorous Arb enclosures of the troupe: head angle, every handle
+// (first root behind, proven), corners and speeds. Never trusts a double: the
+// solver's doubles are used only as starting guesses for interval Newton.
+#ifndef DRAGON_VERIFY_BALL_H
+#define DRAGON_VERIFY_BALL_H
+#include <arb.h>
+#include <string>
+#include <vector>
+#include <dragon.h>
+
+namespace dv {
+
+/// RAII arb_t.
+struct Ball {
+    arb_t v;
+    Ball() { arb_init(v); }
+    Ball(const Ball &o) { arb_init(v); arb_set(v, o.v); }
+    Ball &operator=(const Ball &o) { if (this != &o) arb_set(v, o.v); return *this; }
+    ~Ball() { arb_clear(v); }
+};
+
+/// An exact decimal (as written in a case file) enclosed in a ball at prec bits;
+/// false if the text is not a number.
+bool ball_from_decimal(arb_t out, const char *text, slong prec);
+
+/// Lower/upper end of a ball as a double rounded outward (for messages and hints only).
+double ball_lo(const arb_t x);
+double ball_hi(const arb_t x);
+double ball_mid(const arb_t x);
+std::string ball_str(const arb_t x, slong digits = 12);
+
+/// The model as balls: every length from the case file's exact decimals.
+struct BallModel {
+    slong prec = 128;
+    int N = 223;
+    Ball pitch, b, v, inset, halfw, theta0, pi;
+    Ball d[2];       ///< handle spacing: [0] head, [1] body
+    Ball D2[2];      ///< (d / b)^2
+    dragon_model_t dbl;  ///< the same model in doubles, for hints
+};
+
+/// Build from a case's model texts. If pitch_lo/pitch_hi are given, the pitch is
+/// the whole interval [pitch_lo, pitch_hi] (a pitch box). Returns false with why.
+bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::string &why,
+                     const char *pitch_lo = nullptr, const char *pitch_hi = nullptr);
+
+/// Handle angles, positions and (optionally) speeds, each a ball that contains the
+/// true value for every parameter in the boxes the model and head were given.
+struct BallState {
+    std::vector<Ball> theta, x, y, thetadot, speed;
+};
+
+/// Head angle at time t (t may be a ball: then every t in it). Proven by interval
+/// Newton on the monotone arc length: existence and uniqueness of the root in
+/// the returned ball. hint: the solver's double.
+bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, std::string &why);
+
+/// The whole chain from a head angle ball. Each link is the unique root in
+/// (0, pi] of g(delta) = delta^2 + 4 theta (theta + delta) sin^2(delta/2) - (d/b)^2,
+/// proven by parametric interval Newton with a centred form in theta (first-order
+/// tight, so radii grow only like the chain's true sensitivity). hints: the
+/// solver's angles (size N+1). with_speeds needs thetadot0.
+bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, BallState &st, std::string &why,
+                const arb_t thetadot0 = nullptr);
+
+/// Corners (FR, FL, RL, RR; counter-clockwise) of bench k.
+void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4]);
+
+/// The troupe at time t (exact decimal text), with speeds.
+bool ball_state_at_time(const BallModel &m, const char *t_text, BallState &st, std::string &why);
+
+}  // namespace dv
+#endif

@@ -1,0 +1,31 @@
+// claims.h - deciding one claim file: CERTIFIED, REFUTED (with a proven witness)
+// or UNDECIDED (with the reason and what would decide it).
+#ifndef DRAGON_VERIFY_CLAIMS_H
+#define DRAGON_VERIFY_CLAIMS_H
+#include <string>
+#include <dragon.h>
+
+namespace dv {
+
+enum class Verdict { CERTIFIED, REFUTED, UNDECIDED };
+const char *verdict_name(Verdict v);
+
+struct Options {
+    double budget_seconds = 120;  ///< per case
+    long max_prec = 1024;         ///< precision escalation stops here (bits)
+};
+
+struct Outcome {
+    Verdict verdict = Verdict::UNDECIDED;
+    std::string sentence;      ///< one sentence with the numbers that decided it
+    std::string witness_json;  ///< the certificate ("null" if none)
+    double seconds = 0;
+    long prec_used = 0;
+};
+
+Outcome decide_case(const dragon_case_t &c, const Options &opt);
+
+std::string json_escape(const std::string &s);
+
+}  // namespace dv
+#endif

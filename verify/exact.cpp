@@ -1,0 +1,227 @@
+// exact.cpp - the verifier's one CGAL translation unit (see exact.h).
+#include "exact.h"
+#include <CGAL/Gmpq.h>
+#include <CGAL/Simple_cartesian.h>
+#include <flint/fmpz.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace dv {
+namespace {
+
+typedef CGAL::Gmpq Q;
+typedef CGAL::Simple_cartesian<Q> K;
+typedef K::Point_2 P2;
+typedef K::Line_2 L2;
+
+// An arf (binary floating point) is a rational: m 2^e, converted exactly.
+Q arf_to_q(const arf_t a)
+{
+    fmpz_t man, ex;
+    fmpz_init(man);
+    fmpz_init(ex);
+    arf_get_fmpz_2exp(man, ex, a);
+    mpz_t zm;
+    mpz_init(zm);
+    fmpz_get_mpz(zm, man);
+    slong e = fmpz_get_si(ex);
+    mpq_t q;
+    mpq_init(q);
+    mpq_set_z(q, zm);
+    if (e > 0) mpq_mul_2exp(q, q, (mp_bitcnt_t)e);
+    else if (e < 0) mpq_div_2exp(q, q, (mp_bitcnt_t)(-e));
+    Q r(q);
+    mpq_clear(q);
+    mpz_clear(zm);
+    fmpz_clear(man);
+    fmpz_clear(ex);
+    return r;
+}
+
+Q mag_to_q(const mag_t m)
+{
+    arf_t a;
+    arf_init(a);
+    arf_set_mag(a, m);  // exact: a mag is a (short) binary float
+    Q r = arf_to_q(a);
+    arf_clear(a);
+    return r;
+}
+
+std::string qstr(const Q &q)
+{
+    std::ostringstream o;
+    o << q.numerator() << "/" << q.denominator();
+    return o.str();
+}
+
+struct Rect {
+    P2 c[4];
+    Q r;  // every true corner is within r of its stand-in (r = rad x + rad y >= euclidean)
+    double d[4][2];
+};
+
+Rect make_rect(arb_srcptr const x[4], arb_srcptr const y[4])
+{
+    Rect R;
+    R.r = Q(0);
+    for (int i = 0; i < 4; ++i) {
+        R.c[i] = P2(arf_to_q(arb_midref(x[i])), arf_to_q(arb_midref(y[i])));
+        Q ri = mag_to_q(arb_radref(x[i])) + mag_to_q(arb_radref(y[i]));
+        if (ri > R.r) R.r = ri;
+        R.d[i][0] = arf_get_d(arb_midref(x[i]), ARF_RND_NEAR);
+        R.d[i][1] = arf_get_d(arb_midref(y[i]), ARF_RND_NEAR);
+    }
+    return R;
+}
+
+std::string rect_json(const Rect &R)
+{
+    std::ostringstream o;
+    o << "{\"corners\":[";
+    for (int i = 0; i < 4; ++i)
+        o << (i ? "," : "") << "[\"" << qstr(R.c[i].x()) << "\",\"" << qstr(R.c[i].y()) << "\"]";
+    o << "],\"radius\":\"" << qstr(R.r) << "\"}";
+    return o.str();
+}
+
+double q_to_d(const Q &q) { return CGAL::to_double(q); }
+
+// Separating line along an edge normal of P: P on the negative side, S on the positive.
+bool try_separate(const Rect &P, const Rect &S, int e, L2 &line, double &clear)
+{
+    const P2 &a = P.c[e], &b = P.c[(e + 1) & 3];
+    Q nx = b.y() - a.y(), ny = a.x() - b.x();  // outward normal of a CCW polygon
+    if (nx == 0 && ny == 0) return false;
+    Q maxP, minS;
+    for (int i = 0; i < 4; ++i) {
+        Q s = nx * P.c[i].x() + ny * P.c[i].y();
+        if (i == 0 || s > maxP) maxP = s;
+        Q t = nx * S.c[i].x() + ny * S.c[i].y();
+        if (i == 0 || t < minS) minS = t;
+    }
+    if (!(minS > maxP)) return false;
+    Q c = (maxP + minS) / 2;
+    line = L2(nx, ny, -c);
+    double best = INFINITY;
+    for (int i = 0; i < 4; ++i) {
+        if (line.oriented_side(P.c[i]) != CGAL::ON_NEGATIVE_SIDE) return false;
+        if (line.oriented_side(S.c[i]) != CGAL::ON_POSITIVE_SIDE) return false;
+        Q dp = CGAL::squared_distance(P.c[i], line), ds = CGAL::squared_distance(S.c[i], line);
+        if (!(dp > P.r * P.r) || !(ds > S.r * S.r)) return false;
+        best = std::min(best, std::min(std::sqrt(q_to_d(dp)) - q_to_d(P.r), std::sqrt(q_to_d(ds)) - q_to_d(S.r)));
+    }
+    clear = best;
+    return true;
+}
+
+// q inside stand-in R with the budget of exact.h
+bool inside_with_budget(const Rect &R, const P2 &q, double &clear)
+{
+    double best = INFINITY;
+    Q r4 = R.r * R.r * 4;
+    for (int e = 0; e < 4; ++e) {
+        const P2 &a = R.c[e], &b = R.c[(e + 1) & 3];
+        if (a == b) return false;
+        L2 l(a, b);  // CCW: interior on the left = positive side
+        CGAL::Oriented_side side = l.oriented_side(q);
+        Q d2 = CGAL::squared_distance(q, l);
+        Q ex = b.x() - a.x(), ey = b.y() - a.y();
+        Q len2 = ex * ex + ey * ey;
+        Q lam = ((q.x() - a.x()) * ex + (q.y() - a.y()) * ey) / len2;
+        if (lam < 0 || lam > 1) return false;
+        if (R.r == 0) {
+            if (side == CGAL::ON_NEGATIVE_SIDE) return false;
+        } else {
+            if (side != CGAL::ON_POSITIVE_SIDE || !(d2 > r4)) return false;
+            if (!(len2 >= R.r * R.r * 16)) return false;  // r <= L/4
+        }
+        best = std::min(best, std::sqrt(q_to_d(d2)) - 2 * q_to_d(R.r));
+    }
+    clear = best;
+    return true;
+}
+
+// Candidate interior point: centroid of the intersection of the double stand-ins
+// (Sutherland-Hodgman); only a guess, checked exactly afterwards.
+bool candidate_point(const Rect &A, const Rect &B, double out[2])
+{
+    std::vector<std::array<double, 2>> poly;
+    for (int i = 0; i < 4; ++i) poly.push_back({A.d[i][0], A.d[i][1]});
+    for (int e = 0; e < 4 && !poly.empty(); ++e) {
+        const double *a = B.d[e], *b = B.d[(e + 1) & 3];
+        auto side = [&](const std::array<double, 2> &p) {
+            return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+        };
+        std::vector<std::array<double, 2>> out2;
+        for (size_t i = 0; i < poly.size(); ++i) {
+            auto &p = poly[i], &q = poly[(i + 1) % poly.size()];
+            double sp = side(p), sq = side(q);
+            if (sp >= 0) out2.push_back(p);
+            if ((sp >= 0) != (sq >= 0)) {
+                double t = sp / (sp - sq);
+                out2.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])});
+            }
+        }
+        poly.swap(out2);
+    }
+    if (poly.empty()) return false;
+    out[0] = out[1] = 0;
+    for (auto &p : poly) { out[0] += p[0]; out[1] += p[1]; }
+    out[0] /= (double)poly.size();
+    out[1] /= (double)poly.size();
+    return true;
+}
+
+}  // namespace
+
+GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcptr const bx[4], arb_srcptr const by[4])
+{
+    GeoResult g;
+    Rect A = make_rect(ax, ay), B = make_rect(bx, by);
+    L2 line;
+    double clear;
+    for (int who = 0; who < 2; ++who)
+        for (int e = 0; e < 4; ++e) {
+            bool ok = who == 0 ? try_separate(A, B, e, line, clear) : try_separate(B, A, e, line, clear);
+            if (!ok) continue;
+            g.verdict = Geo::DISJOINT;
+            g.clearance = clear;
+            std::ostringstream h, j;
+            h << "a line along the " << (e == 0 ? "front" : e == 1 ? "left" : e == 2 ? "rear" : "right")
+              << " edge normal of bench " << (who == 0 ? "A" : "B") << " separates them with clearance >= "
+              << clear << " m beyond the enclosure radii";
+            g.how = h.str();
+            j << "{\"kind\":\"separating_line\",\"line\":{\"a\":\"" << qstr(line.a()) << "\",\"b\":\"" << qstr(line.b())
+              << "\",\"c\":\"" << qstr(line.c()) << "\"},\"a_side\":\"" << (who == 0 ? "negative" : "positive")
+              << "\",\"A\":" << rect_json(A) << ",\"B\":" << rect_json(B) << "}";
+            g.cert_json = j.str();
+            return g;
+        }
+    double qd[2];
+    if (candidate_point(A, B, qd)) {
+        P2 q{Q(qd[0]), Q(qd[1])};  // a double is an exact rational
+        double ca, cb;
+        if (inside_with_budget(A, q, ca) && inside_with_budget(B, q, cb)) {
+            g.verdict = Geo::OVERLAP;
+            g.clearance = std::min(ca, cb);
+            std::ostringstream h, j;
+            h.precision(17);
+            h << "the point (" << qd[0] << ", " << qd[1] << ") lies inside both, at least " << std::min(ca, cb)
+              << " m inside every edge beyond twice the enclosure radii";
+            g.how = h.str();
+            j << "{\"kind\":\"interior_point\",\"point\":[\"" << qstr(q.x()) << "\",\"" << qstr(q.y())
+              << "\"],\"A\":" << rect_json(A) << ",\"B\":" << rect_json(B) << "}";
+            g.cert_json = j.str();
+            return g;
+        }
+    }
+    g.verdict = Geo::UNKNOWN;
+    g.how = "neither a separating line nor a common interior point clears the enclosure radii";
+    return g;
+}
+
+}  // namespace dv

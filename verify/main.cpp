@@ -1,0 +1,146 @@
+// main.cpp - dragon-verify: certify or refute the claims in case files.
+// Exit status: 0 every verdict matches its "expect" (CERTIFIED where none is
+// given), 1 some verdict differs, 2 bad input (after reporting every file).
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+#include "claims.h"
+
+namespace {
+
+void usage(FILE *f)
+{
+    std::fprintf(f,
+                 "usage: dragon-verify [--json] [--certificates DIR] [--budget SECONDS] [--max-prec BITS] FILE...\n"
+                 "Certifies or refutes the claim in each case file (DESIGN.md §3) with Arb ball\n"
+                 "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
+                 "witness), UNDECIDED (with the reason). Exit 0 when every verdict matches the case's\n"
+                 "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n");
+}
+
+bool write_atomic(const std::string &path, const std::string &text)
+{
+    std::string tmp = path + ".tmp";
+    FILE *f = std::fopen(tmp.c_str(), "w");
+    if (!f) return false;
+    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    ok = (std::fclose(f) == 0) && ok;
+    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+bool parse_num(const char *s, double lo, double hi, double &out)
+{
+    if (!s) return false;
+    char *end;
+    errno = 0;
+    double v = std::strtod(s, &end);
+    if (end == s || *end || errno || !(v >= lo && v <= hi)) return false;
+    out = v;
+    return true;
+}
+
+dv::Verdict expected_verdict(dragon_expect e)
+{
+    switch (e) {
+    case DRAGON_EXPECT_REFUTED: return dv::Verdict::REFUTED;
+    case DRAGON_EXPECT_UNDECIDED: return dv::Verdict::UNDECIDED;
+    default: return dv::Verdict::CERTIFIED;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    dv::Options opt;
+    bool json = false;
+    std::string cert_dir;
+    std::vector<std::string> files;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
+        if (a == "--help" || a == "-h") { usage(stdout); return 0; }
+        if (a == "--json") json = true;
+        else if (a == "--certificates") {
+            if (!v) { std::fprintf(stderr, "dragon-verify: error: --certificates needs a folder\n"); return 2; }
+            cert_dir = v;
+            ++i;
+            struct stat sb;
+            if (stat(cert_dir.c_str(), &sb) != 0 || !S_ISDIR(sb.st_mode)) {
+                std::fprintf(stderr, "dragon-verify: error: --certificates: '%s' is not a folder\n", cert_dir.c_str());
+                return 2;
+            }
+        } else if (a == "--budget") {
+            if (!parse_num(v, 0.01, 1e6, opt.budget_seconds)) {
+                std::fprintf(stderr, "dragon-verify: error: --budget needs seconds from 0.01 to 1e6 (got '%s')\n", v ? v : "");
+                return 2;
+            }
+            ++i;
+        } else if (a == "--max-prec") {
+            double p;
+            if (!parse_num(v, 64, 65536, p)) {
+                std::fprintf(stderr, "dragon-verify: error: --max-prec needs bits from 64 to 65536 (got '%s')\n", v ? v : "");
+                return 2;
+            }
+            opt.max_prec = (long)p;
+            ++i;
+        } else if (!a.empty() && a[0] == '-') {
+            std::fprintf(stderr, "dragon-verify: error: unknown option '%s'\n", a.c_str());
+            usage(stderr);
+            return 2;
+        } else files.push_back(a);
+    }
+    if (files.empty()) { usage(stderr); return 2; }
+    bool bad = false, mismatch = false;
+    std::string report = "[";
+    int n_json = 0;
+    for (const std::string &f : files) {
+        dragon_case_t c;
+        dragon_error_t e;
+        if (dragon_case_load_file(f.c_str(), &c, &e) != DRAGON_OK) {
+            char buf[1024];
+            std::fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
+            bad = true;
+            continue;
+        }
+        dv::Outcome o = dv::decide_case(c, opt);
+        dv::Verdict want = expected_verdict(c.expect);
+        bool ok = o.verdict == want;
+        if (!ok) mismatch = true;
+        if (json) {
+            char sec[32];
+            std::snprintf(sec, sizeof sec, "%.3f", o.seconds);
+            report += std::string(n_json++ ? "," : "") + "\n{\"file\":\"" + dv::json_escape(f) + "\",\"id\":\"" +
+                      dv::json_escape(c.id) + "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
+                      dv::verdict_name(o.verdict) + "\",\"expect\":\"" + dv::verdict_name(want) + "\",\"matches\":" +
+                      (ok ? "true" : "false") + ",\"reason\":\"" + dv::json_escape(o.sentence) + "\",\"seconds\":" + sec +
+                      ",\"witness\":" + o.witness_json + "}";
+        } else {
+            std::printf("%-10s %s  %s: %s (%.2f s)%s\n", dv::verdict_name(o.verdict), f.c_str(), c.id, o.sentence.c_str(),
+                        o.seconds, ok ? "" : (std::string("  [expected ") + dv::verdict_name(want) + "]").c_str());
+            std::fflush(stdout);
+        }
+        if (!cert_dir.empty()) {
+            std::string body = std::string("{\"id\":\"") + dv::json_escape(c.id) + "\",\"file\":\"" + dv::json_escape(f) +
+                               "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
+                               dv::verdict_name(o.verdict) + "\",\"reason\":\"" + dv::json_escape(o.sentence) +
+                               "\",\"witness\":" + o.witness_json + "}\n";
+            std::string path = cert_dir + "/" + c.id + ".json";
+            if (!write_atomic(path, body)) {
+                std::fprintf(stderr, "dragon-verify: error: cannot write %s\n", path.c_str());
+                bad = true;
+            }
+        }
+        dragon_case_free(&c);
+    }
+    if (json) std::printf("%s\n]\n", report.c_str());
+    return bad ? 2 : mismatch ? 1 : 0;
+}
