@@ -1,1 +1,64 @@
-int main(void) { return 0; }
+/* bench.c - solver benchmarks (not tests): median wall time of repeated runs.
+ * Goals on the 2-core reference machine: trace 0..300 s (all 224 handles) <= 10 ms,
+ * collide <= 50 ms, pitch (default scan 0.35..0.55, 21 samples, bisection to 1e-8) <= 1 s. */
+#define _POSIX_C_SOURCE 200809L
+#include <dragon.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int main(int argc, char **argv)
+{
+    int reps = argc > 1 ? atoi(argv[1]) : 9;
+    if (reps < 1 || reps > 1000) reps = 9;
+    dragon_model_t m = dragon_model_default();
+    dragon_state_t *st = dragon_state_alloc(m.benches);
+    double v[1000], sink = 0;
+    for (int r = 0; r < reps; ++r) {
+        double t0 = now();
+        for (int t = 0; t <= 300; ++t) {
+            if (dragon_state_at_time(&m, t, st) != DRAGON_OK) return 1;
+            sink += st->x[m.benches];
+        }
+        v[r] = now() - t0;
+    }
+    printf("trace 0..300 s, 301 instants x 224 handles: median %.3f ms over %d runs (goal 10 ms)\n", 1e3 * median(v, reps), reps);
+    dragon_collision_t c;
+    for (int r = 0; r < reps; ++r) {
+        double t0 = now();
+        if (dragon_collide_first(&m, 0, 440, 1e-9, &c) != DRAGON_OK) return 1;
+        v[r] = now() - t0;
+    }
+    printf("collide (bracket %.10f..%.10f s, %d evaluations): median %.3f ms over %d runs (goal 50 ms)\n", c.t_lo, c.t_hi,
+           c.evaluations, 1e3 * median(v, reps), reps);
+    int preps = reps < 5 ? reps : 5;
+    dragon_pitch_result_t p;
+    for (int r = 0; r < preps; ++r) {
+        double t0 = now();
+        if (dragon_pitch_min(&m, 4.5, 0.35, 0.55, 21, 1e-8, &p) != DRAGON_OK) return 1;
+        v[r] = now() - t0;
+    }
+    printf("pitch (bracket %.10f..%.10f m): median %.3f s over %d runs (goal 1 s)\n", p.pitch_lo, p.pitch_hi,
+           median(v, preps), preps);
+    dragon_state_free(st);
+    return sink == 12345.678 ? 2 : 0;
+}

@@ -385,7 +385,7 @@ static dragon_status read_handles(ctx *X, json_t *cl, dragon_case_t *c)
     json_t *hs = json_object_get(cl, "handles");
     if (!hs) return errf(X, "claim.handles", "required for kind \"state\" but missing");
     if (!json_is_array(hs) || json_array_size(hs) == 0)
-        return errf(X, "claim.handles", "must be a non-empty array of {index, x, y, speed?}");
+        return errf(X, "claim.handles", "must be a non-empty array of {index, x?, y?, speed?}");
     size_t n = json_array_size(hs);
     if (n > 100000) return errf(X, "claim.handles", "has too many entries");
     c->handles = calloc(n, sizeof *c->handles);
@@ -408,9 +408,11 @@ static dragon_status read_handles(ctx *X, json_t *cl, dragon_case_t *c)
         if (!json_object_get(h, "index")) return errf(X, q, "required but missing");
         hc->index = -1;
         if ((s = read_int(X, h, p, "index", 0, c->model.benches, &hc->index))) return s;
-        if ((s = read_num(X, h, p, "x", 1, NULL, &hc->x, NULL))) return s;
-        if ((s = read_num(X, h, p, "y", 1, NULL, &hc->y, NULL))) return s;
+        if ((s = read_num(X, h, p, "x", 0, NULL, &hc->x, NULL))) return s;
+        if ((s = read_num(X, h, p, "y", 0, NULL, &hc->y, NULL))) return s;
         if ((s = read_num(X, h, p, "speed", 0, NULL, &hc->speed, NULL))) return s;
+        if (!hc->x.present && !hc->y.present && !hc->speed.present)
+            return errf(X, p, "claims nothing: give at least one of x, y, speed");
         snprintf(q, sizeof q, "%s.x", p);
         NEED(fabs(hc->x.value) <= 1e4, q, &hc->x, "must be within 10 km of the centre");
         snprintf(q, sizeof q, "%s.y", p);

@@ -56,10 +56,14 @@ dragon_status dragon_chain_link(double b, double theta, double d, double hint, d
         if (g == 0.0) { *delta = x; return DRAGON_OK; }
         if (g < 0.0) lo = x; else hi = x;
         double nx = x - g / dg;
-        if (!(nx > lo && nx < hi)) nx = 0.5 * (lo + hi);
+        int newton = nx > lo && nx < hi;
+        if (!newton) nx = 0.5 * (lo + hi);
         double step = fabs(nx - x);
         x = nx;
-        if (step <= 2.0 * DBL_EPSILON * x || hi - lo <= 4.0 * DBL_EPSILON * x) {
+        /* Newton converges quadratically here (g' > 0, |g''/g'| <~ 1/delta): after
+           a Newton step below 1e-9 delta the error is ~1e-18 delta, below an ulp.
+           (Not after a bisection step: its error is the step itself.) */
+        if ((newton && step <= 1e-9 * x) || step <= 2.0 * DBL_EPSILON * x || hi - lo <= 4.0 * DBL_EPSILON * x) {
             *delta = x;
             return DRAGON_OK;
         }

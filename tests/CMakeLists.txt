@@ -18,3 +18,10 @@ dragon_test(test_collide SOURCES test_collide.cpp LIBS dragon::dragon LABELS "sa
 dragon_test(test_casefile SOURCES test_casefile.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 dragon_test(test_cli SOURCES test_cli.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 add_dependencies(test_cli dragon)
+
+if(DRAGON_VERIFY)
+  dragon_test(test_verify SOURCES test_verify.cpp LIBS dragon_verify_core LABELS "verify")
+  dragon_test(test_verify_cli SOURCES test_verify_cli.cpp LIBS dragon::dragon LABELS "verify")
+  target_compile_definitions(test_verify_cli PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>")
+  add_dependencies(test_verify_cli dragon-verify)
+endif()

@@ -48,7 +48,7 @@ typedef enum dragon_expect {
 typedef struct dragon_handle_claim_t {
     int index;
     int line, column;
-    dragon_number_t x, y, speed;   /* speed optional */
+    dragon_number_t x, y, speed;   /* each optional; at least one present */
 } dragon_handle_claim_t;
 
 /** The model as exact decimal texts (defaults filled in): "0.55", "1", ... */

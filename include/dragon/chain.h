@@ -29,8 +29,9 @@ void dragon_state_free(dragon_state_t *s);
  *            = b^2 delta^2 + 4 b^2 theta (theta+delta) sin^2(delta/2) - d^2,
  * which is strictly increasing on [0, pi] (both terms are), so the root there
  * is the *first* root behind theta. Newton steps kept inside a bisection
- * bracket; @p hint_delta (or <= 0 for none) seeds it. Guarantees on success:
- * the returned delta brackets a sign change of f to within 4 ulp.
+ * bracket; @p hint_delta (or <= 0 for none) seeds it. Stops after a Newton step
+ * below 1e-9 delta (quadratic convergence leaves an error ~1e-18 delta) or when
+ * the bracket is 4 ulp wide. Tested: | |P_{k+1} - P_k| - d | <= 1e-12 m.
  * DRAGON_E_DOMAIN when f(pi) <= 0 (the handle would sit more than half a turn
  * behind: only possible within about d / (2 b) of the centre).
  */

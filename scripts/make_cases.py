@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Writes the claim files in cases/ that transcribe published tables and the
+solver's own answers. The paper's numbers are copied as printed (seed paper,
+Tables 1 and 2); "expect" records the verdict dragon-verify proved when the
+file was added (decided by running it, never by wishing)."""
+import json, os, subprocess, sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASES = os.path.join(ROOT, "cases")
+TIMES = [0, 60, 120, 180, 240, 300]
+# Table 1 of the seed paper: (handle index, axis) -> six values. The paper's
+# table stops at the tail (rear) x row; its y row is missing.
+T1 = {
+    (0, "x"): [8.800000, 5.799165, -4.088683, -2.924664, 2.631660, 4.419575],
+    (0, "y"): [0.000000, -5.771135, -6.301955, 6.112949, -5.339255, 2.321818],
+    (1, "x"): [8.366286, 7.452784, -1.460651, -5.200249, 4.835382, 2.480084],
+    (1, "y"): [2.819001, -3.448764, -7.402721, 4.402417, -3.543280, 4.390431],
+    (51, "x"): [-9.512018, -8.671372, -5.494043, 2.996475, 5.952480, -6.289513],
+    (51, "y"): [1.385148, 2.588941, 6.419419, 7.204716, -3.869304, 0.587078],
+    (101, "x"): [2.841064, 5.616358, 5.276274, 1.741172, -4.998817, -6.133162],
+    (101, "y"): [-9.938777, -8.050273, -7.616497, -8.503753, -6.314817, 4.092999],
+    (151, "x"): [10.877538, 6.770928, 2.521627, 1.202159, 3.103582, 7.162351],
+    (151, "y"): [1.727014, 8.059672, 9.692577, 9.399804, 8.348097, 4.186814],
+    (201, "x"): [4.671434, -6.503727, -10.603486, -9.379430, -7.571611, -7.614541],
+    (201, "y"): [10.673920, 9.108100, 1.524393, -4.035083, -6.037306, -5.030362],
+    (223, "x"): [-5.427245, 7.245898, 10.985131, 7.553761, 3.426761, 2.074396],
+}
+# Table 2 of the seed paper: speeds (m/s).
+T2 = {
+    0: [1.000000, 1.000000, 1.000000, 1.000000, 1.000000, 1.000000],
+    1: [0.999454, 0.999350, 1.000237, 0.998174, 0.998063, 0.998329],
+    51: [0.999385, 0.999260, 1.000115, 0.997997, 0.997785, 0.997833],
+    101: [0.999334, 0.999197, 1.000033, 0.997888, 0.997632, 0.997601],
+    151: [0.999296, 0.999150, 0.999975, 0.997814, 0.997535, 0.997467],
+    201: [0.999265, 0.999114, 0.999932, 0.997760, 0.997467, 0.997380],
+    223: [0.999254, 0.999101, 0.999916, 0.997741, 0.997444, 0.997350],
+}
+
+
+def num(v):
+    return json.loads("%.6f" % v)  # the printed 6 decimals
+
+
+def write(name, obj):
+    path = os.path.join(CASES, name + ".json")
+    with open(path + ".tmp", "w") as f:
+        f.write(json.dumps(obj, indent=2, ensure_ascii=False) + "\n")
+    os.replace(path + ".tmp", path)
+
+
+def main():
+    for j, t in enumerate(TIMES):
+        handles = {}
+        for (k, ax), vals in T1.items():
+            handles.setdefault(k, {"index": k})[ax] = vals[j]
+        write("paper-table1-t%d" % t, {
+            "id": "paper-table1-t%d" % t,
+            "source": "seed paper, Table 1, column %d s (positions as printed to 6 decimals: tolerance half a unit of the last digit; the table prints no y for the tail (rear))" % t,
+            "claim": {"kind": "state", "time": t, "tolerance": 5e-7,
+                      "handles": [handles[k] for k in sorted(handles)]},
+            "expect": "refuted"})
+        write("paper-table2-t%d" % t, {
+            "id": "paper-table2-t%d" % t,
+            "source": "seed paper, Table 2, column %d s (speeds as printed to 6 decimals, tolerance 5e-7; the paper uses a 1 s forward difference)" % t,
+            "claim": {"kind": "state", "time": t, "tolerance": 5e-7,
+                      "handles": [{"index": k, "speed": v[j]} for k, v in sorted(T2.items())]},
+            "expect": "refuted"})
+    # the solver's own answers at the same instants, every handle, 6 decimals
+    dragon = os.path.join(ROOT, "build", "dragon")
+    for t in TIMES:
+        out = subprocess.run([dragon, "trace", "--from", str(t), "--to", str(t)], check=True,
+                             capture_output=True, text=True).stdout.splitlines()[1:]
+        hs = []
+        for line in out:
+            _, k, _, x, y, v = line.split(",")
+            hs.append({"index": int(k), "x": float("%.6f" % float(x)), "y": float("%.6f" % float(y)),
+                       "speed": float("%.6f" % float(v))})
+        write("dragon-state-t%d" % t, {
+            "id": "dragon-state-t%d" % t,
+            "source": "dragon trace at %d s, all 224 handles rounded to 6 decimals (the contest's result1 precision)" % t,
+            "claim": {"kind": "state", "time": t, "tolerance": 5e-7, "handles": hs},
+            "expect": "certified"})
+    sys.stdout.write("wrote %d cases\n" % (3 * len(TIMES)))
+
+
+if __name__ == "__main__":
+    main()

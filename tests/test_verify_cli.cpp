@@ -1,0 +1,103 @@
+// dragon-verify as a user runs it: the shipped cases match their "expect", bad
+// input exits 2 with file:line:col messages, certificates are written whole.
+#define BOOST_TEST_MODULE verify_cli
+#include <boost/test/unit_test.hpp>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+struct Run { int status; std::string out, err; };
+Run run(const std::string &args)
+{
+    std::string errf = "/tmp/dv_cli_" + std::to_string(getpid()) + ".err";
+    std::string cmd = std::string("cd ") + DRAGON_SOURCE_DIR + " && " + DRAGON_VERIFY_BIN + " " + args + " 2>" + errf;
+    FILE *p = popen(cmd.c_str(), "r");
+    Run r{-1, "", ""};
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+    int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    std::ifstream e(errf);
+    std::stringstream ss;
+    ss << e.rdbuf();
+    r.err = ss.str();
+    std::remove(errf.c_str());
+    return r;
+}
+std::string write_tmp(const std::string &body)
+{
+    char t[] = "/tmp/dv_case_XXXXXX";
+    int fd = mkstemp(t);
+    BOOST_REQUIRE(write(fd, body.data(), body.size()) == (ssize_t)body.size());
+    close(fd);
+    return t;
+}
+}
+
+BOOST_AUTO_TEST_CASE(shipped_instant_cases_match_their_expectations)
+{
+    Run r = run("cases/paper-*.json cases/dragon-state-*.json cases/collide-*.json");
+    BOOST_TEST_INFO(r.out << r.err);
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK_NE(r.out.find("REFUTED    cases/paper-safe-time.json"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("REFUTED    cases/paper-min-pitch.json"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("CERTIFIED  cases/dragon-state-t300.json"), std::string::npos);
+    BOOST_CHECK_EQUAL(r.out.find("[expected"), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_verdict_against_expect_exits_1)
+{
+    std::string f = write_tmp(R"({"id":"w","claim":{"kind":"collision_at","time":413,"pair":[0,8],"collides":false},"expect":"certified"})");
+    Run r = run(f);
+    BOOST_CHECK_EQUAL(r.status, 1);
+    BOOST_CHECK_NE(r.out.find("REFUTED"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("[expected CERTIFIED]"), std::string::npos);
+    std::remove(f.c_str());
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_exits_2_and_names_the_place)
+{
+    std::string f = write_tmp("{\"id\": \"b\",\n  \"claim\": {\"kind\": \"safe_until\", \"time\": -3}}");
+    std::string good = write_tmp(R"({"id":"g","claim":{"kind":"collision_at","time":413,"pair":[0,8],"collides":true}})");
+    Run r = run(f + " " + good);
+    BOOST_CHECK_EQUAL(r.status, 2);
+    BOOST_CHECK_NE(r.err.find(f + ":2:43: error: claim.time: must be >= 0 s and <= 100000 s (got -3)"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("CERTIFIED"), std::string::npos);  // the good file is still decided
+    Run m = run("/nonexistent.json");
+    BOOST_CHECK_EQUAL(m.status, 2);
+    BOOST_CHECK_NE(m.err.find("/nonexistent.json:0:0: error: cannot open the file"), std::string::npos);
+    Run o = run("--budget nope " + good);
+    BOOST_CHECK_EQUAL(o.status, 2);
+    BOOST_CHECK_NE(o.err.find("--budget needs seconds"), std::string::npos);
+    Run d = run("--certificates /nonexistent " + good);
+    BOOST_CHECK_EQUAL(d.status, 2);
+    Run none = run("");
+    BOOST_CHECK_EQUAL(none.status, 2);
+    std::remove(f.c_str());
+    std::remove(good.c_str());
+}
+
+BOOST_AUTO_TEST_CASE(json_report_and_certificates)
+{
+    char t[] = "/tmp/dv_certs_XXXXXX";
+    std::string dir = mkdtemp(t);
+    Run r = run("--json --certificates " + dir + " cases/collide-head-body8-at-413.json cases/paper-table2-t60.json");
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK_NE(r.out.find("\"verdict\":\"CERTIFIED\""), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("\"kind\":\"interior_point\""), std::string::npos);
+    std::ifstream c(dir + "/collide-head-body8-at-413.json");
+    std::stringstream ss;
+    ss << c.rdbuf();
+    BOOST_CHECK_NE(ss.str().find("\"point\":[\""), std::string::npos);
+    BOOST_CHECK_NE(ss.str().find("\"radius\":\""), std::string::npos);
+    std::ifstream c2(dir + "/paper-table2-t60.json");
+    BOOST_CHECK(c2.good());
+    std::system(("rm -rf " + dir).c_str());
+}
