@@ -52,14 +52,15 @@ if(DRAGON_VERIFY)
   find_library(FLINT_LIB flint REQUIRED)
   find_library(MPFR_LIB mpfr REQUIRED)
   find_library(GMP_LIB gmp REQUIRED)
+  find_library(GMPXX_LIB gmpxx REQUIRED)
   find_package(Threads REQUIRED)
   # The verifier core is a library so that the tests can reach it; only
   # verify/exact.cpp includes CGAL headers (each CGAL TU costs ~30 s).
   add_library(dragon_verify_core STATIC
-    verify/ball.cpp verify/exact.cpp verify/claims.cpp)
+    verify/ball.cpp verify/exact.cpp verify/claims.cpp verify/boxes.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})
   target_compile_options(dragon_verify_core PRIVATE ${DRAGON_WARN_CXX})
-  target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMP_LIB} Threads::Threads)
+  target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB} Threads::Threads)
   add_executable(dragon-verify verify/main.cpp)
   target_compile_options(dragon-verify PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon-verify PRIVATE dragon_verify_core)

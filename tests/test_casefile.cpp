@@ -125,3 +125,36 @@ BOOST_AUTO_TEST_CASE(missing_file_is_an_io_error)
     BOOST_CHECK_EQUAL(std::string(dragon_error_format(&e, buf, sizeof buf)),
                       "/nonexistent/x.json:0:0: error: cannot open the file");
 }
+
+// Replays the fuzzing seeds and every crasher kept from tests/fuzz/run.sh:
+// each must load or fail with a parse error, never crash (this suite also runs
+// under ASan+UBSan).
+#include <dirent.h>
+#include <fstream>
+#include <sstream>
+BOOST_AUTO_TEST_CASE(fuzz_corpus_and_crashers_replay)
+{
+    int n = 0;
+    for (const char *sub : {"/tests/fuzz/corpus", "/tests/fuzz/crashers"}) {
+        std::string dir = std::string(DRAGON_SOURCE_DIR) + sub;
+        DIR *d = opendir(dir.c_str());
+        if (!d) continue;
+        while (dirent *e = readdir(d)) {
+            if (e->d_name[0] == '.') continue;
+            std::ifstream f(dir + "/" + e->d_name, std::ios::binary);
+            std::stringstream ss;
+            ss << f.rdbuf();
+            std::string text = ss.str();
+            dragon_case_t c;
+            dragon_error_t er;
+            dragon_status s = dragon_case_load_string(text.data(), text.size(), e->d_name, &c, &er);
+            BOOST_TEST_INFO(e->d_name);
+            BOOST_CHECK(s == DRAGON_OK || s == DRAGON_E_PARSE);
+            if (s == DRAGON_OK) dragon_case_free(&c);
+            else BOOST_CHECK(er.text[0] != 0);
+            ++n;
+        }
+        closedir(d);
+    }
+    BOOST_CHECK_GT(n, 10);
+}

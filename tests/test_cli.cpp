@@ -10,31 +10,10 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "run_cmd.h"
 
 namespace {
-struct Run { int status; std::string out, err; };
-Run run(const std::string &args)
-{
-    char tmpl[] = "/tmp/dragon_cli_XXXXXX";
-    int fd = mkstemp(tmpl);
-    close(fd);
-    std::string errf = std::string(tmpl) + ".err";
-    std::string cmd = std::string(DRAGON_BIN) + " " + args + " 2>" + errf;
-    FILE *p = popen(cmd.c_str(), "r");
-    Run r{-1, "", ""};
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream e(errf);
-    std::stringstream ss;
-    ss << e.rdbuf();
-    r.err = ss.str();
-    std::remove(errf.c_str());
-    std::remove(tmpl);
-    return r;
-}
+Run run(const std::string &args) { return run_shell(std::string(DRAGON_BIN) + " " + args); }
 std::string slurp_cmd(const std::string &cmd)
 {
     FILE *p = popen(cmd.c_str(), "r");

@@ -10,26 +10,12 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "run_cmd.h"
 
 namespace {
-struct Run { int status; std::string out, err; };
 Run run(const std::string &args)
 {
-    std::string errf = "/tmp/dv_cli_" + std::to_string(getpid()) + ".err";
-    std::string cmd = std::string("cd ") + DRAGON_SOURCE_DIR + " && " + DRAGON_VERIFY_BIN + " " + args + " 2>" + errf;
-    FILE *p = popen(cmd.c_str(), "r");
-    Run r{-1, "", ""};
-    std::array<char, 4096> buf;
-    size_t n;
-    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    std::ifstream e(errf);
-    std::stringstream ss;
-    ss << e.rdbuf();
-    r.err = ss.str();
-    std::remove(errf.c_str());
-    return r;
+    return run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && " + DRAGON_VERIFY_BIN + " " + args);
 }
 std::string write_tmp(const std::string &body)
 {

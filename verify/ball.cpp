@@ -266,6 +266,9 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
     st.theta.assign(n, Ball());
     st.x.assign(n, Ball());
     st.y.assign(n, Ball());
+    st.tc.assign(n - 1, Ball());
+    st.phic.assign(n - 1, Ball());
+    st.dphi.assign(n - 1, Ball());
     arb_set(st.theta[0].v, theta0);
     Ball c, dev, X, gc, gth, tmp;
     for (int k = 0; k + 1 < n; ++k) {
@@ -294,9 +297,44 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
             why = "handle " + std::to_string(k + 1) + ": root not certainly in (0, pi): cannot prove it is the first root behind";
             return false;
         }
-        arb_add(st.theta[k + 1].v, Th, X.v, prec);
+        arb_add(st.theta[k + 1].v, Th, X.v, prec);  // direct enclosure
+        arb_set(st.tc[k].v, c.v);
+        if (mag_is_zero(arb_radref(dev.v))) {
+            arb_set(st.phic[k].v, st.theta[k + 1].v);
+            arb_one(st.dphi[k].v);
+            continue;
+        }
+        // the root at the exact centre c, then the mean-value form
+        auto Fc = [&](arb_t o, const arb_t x) { link_g(o, c.v, x, D2, prec); };
+        auto dFc = [&](arb_t o, const arb_t Xb) { link_g_delta(o, c.v, Xb, prec); };
+        Ball Xc, gd, mv, inter;
+        if (!interval_newton(Fc, dFc, ball_mid(X.v), 1e-12 + ball_hi(X.v) - ball_lo(X.v), Xc.v, prec, why)) continue;
+        arb_add(st.phic[k].v, c.v, Xc.v, prec);
+        link_g_th(gth.v, Th, X.v, prec);
+        link_g_delta(gd.v, Th, X.v, prec);
+        arb_div(tmp.v, gth.v, gd.v, prec);
+        arb_sub_ui(tmp.v, tmp.v, 1, prec);
+        arb_neg(st.dphi[k].v, tmp.v);  // phi' = 1 - g_theta / g_delta over the box
+        arb_mul(mv.v, st.dphi[k].v, dev.v, prec);
+        arb_add(mv.v, mv.v, st.phic[k].v, prec);
+        if (arb_intersection(inter.v, st.theta[k + 1].v, mv.v, prec)) arb_set(st.theta[k + 1].v, inter.v);
     }
-    for (int k = 0; k < n; ++k) spiral_point(st.x[k].v, st.y[k].v, m.b.v, st.theta[k].v, prec);
+    for (int k = 0; k < n; ++k) {
+        spiral_point(st.x[k].v, st.y[k].v, m.b.v, st.theta[k].v, prec);
+        if (mag_is_zero(arb_radref(st.theta[k].v))) continue;
+        // mean-value form of the position in theta: P(c) + P'(Theta) (Theta - c)
+        Ball cc, dv2, px, py, dx, dy, t1, t2;
+        arb_get_mid_arb(cc.v, st.theta[k].v);
+        arb_sub(dv2.v, st.theta[k].v, cc.v, prec);
+        spiral_point(px.v, py.v, m.b.v, cc.v, prec);
+        spiral_dpoint(dx.v, dy.v, m.b.v, st.theta[k].v, prec);
+        arb_mul(t1.v, dx.v, dv2.v, prec);
+        arb_add(t1.v, t1.v, px.v, prec);
+        arb_mul(t2.v, dy.v, dv2.v, prec);
+        arb_add(t2.v, t2.v, py.v, prec);
+        if (arb_intersection(px.v, st.x[k].v, t1.v, prec)) arb_set(st.x[k].v, px.v);
+        if (arb_intersection(py.v, st.y[k].v, t2.v, prec)) arb_set(st.y[k].v, py.v);
+    }
     if (thetadot0) {
         st.thetadot.assign(n, Ball());
         st.speed.assign(n, Ball());
@@ -328,28 +366,34 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
     return true;
 }
 
-void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4])
+namespace {
+// Corners from the front and rear handle (F, B), or - with derivative inputs -
+// the derivatives of the corners from those of F and B (the map is linear in
+// (F, B) given u, and u = (B - F) / d is linear too).
+void corners_from(const BallModel &m, int k, const arb_t Fx, const arb_t Fy, const arb_t Bx, const arb_t By, bool deriv,
+                  arb_ptr cx[4], arb_ptr cy[4])
 {
     slong prec = m.prec;
     const Ball &d = m.d[k == 0 ? 0 : 1];
-    // true |B - F| = d exactly, so u = (B - F) / d
+    // true |B - F| = d exactly, so u = (B - F) / d; t = -u; l = (u_y, -u_x)
     Ball ux, uy, tx, ty, lx, ly, fx, fy, bx, by, a, w;
-    arb_sub(ux.v, st.x[k + 1].v, st.x[k].v, prec);
+    arb_sub(ux.v, Bx, Fx, prec);
     arb_div(ux.v, ux.v, d.v, prec);
-    arb_sub(uy.v, st.y[k + 1].v, st.y[k].v, prec);
+    arb_sub(uy.v, By, Fy, prec);
     arb_div(uy.v, uy.v, d.v, prec);
     arb_neg(tx.v, ux.v);
     arb_neg(ty.v, uy.v);
     arb_set(lx.v, uy.v);
     arb_neg(ly.v, ux.v);
+    (void)deriv;  // the same linear formulas hold for derivatives
     // front end F + inset t, rear end B - inset t
-    arb_set(fx.v, st.x[k].v);
+    arb_set(fx.v, Fx);
     arb_addmul(fx.v, m.inset.v, tx.v, prec);
-    arb_set(fy.v, st.y[k].v);
+    arb_set(fy.v, Fy);
     arb_addmul(fy.v, m.inset.v, ty.v, prec);
-    arb_set(bx.v, st.x[k + 1].v);
+    arb_set(bx.v, Bx);
     arb_submul(bx.v, m.inset.v, tx.v, prec);
-    arb_set(by.v, st.y[k + 1].v);
+    arb_set(by.v, By);
     arb_submul(by.v, m.inset.v, ty.v, prec);
     // FR = front - w l, FL = front + w l, RL = rear + w l, RR = rear - w l
     arb_mul(a.v, m.halfw.v, lx.v, prec);
@@ -362,6 +406,44 @@ void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4],
     arb_add(cy[DRAGON_RL], by.v, w.v, prec);
     arb_sub(cx[DRAGON_RR], bx.v, a.v, prec);
     arb_sub(cy[DRAGON_RR], by.v, w.v, prec);
+}
+}  // namespace
+
+void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4])
+{
+    slong prec = m.prec;
+    corners_from(m, k, st.x[k].v, st.y[k].v, st.x[k + 1].v, st.y[k + 1].v, false, cx, cy);
+    if (st.dphi.empty() || mag_is_zero(arb_radref(st.theta[k].v))) return;
+    // Mean-value form over the box theta_k in Theta: with F(theta) = P(theta),
+    // B(theta) = P(phi(theta)), each corner is an affine function of (F, B), so
+    // corner(theta) in corner(c) + corner'(Theta) (Theta - c), with
+    // F' = P'(Theta_k) and B' = P'(Theta_{k+1}) phi'(Theta_k).
+    Ball fx, fy, bx, by, dfx, dfy, dbx, dby, dev, t;
+    spiral_point(fx.v, fy.v, m.b.v, st.tc[k].v, prec);
+    spiral_point(bx.v, by.v, m.b.v, st.phic[k].v, prec);
+    spiral_dpoint(dfx.v, dfy.v, m.b.v, st.theta[k].v, prec);
+    spiral_dpoint(dbx.v, dby.v, m.b.v, st.theta[k + 1].v, prec);
+    arb_mul(dbx.v, dbx.v, st.dphi[k].v, prec);
+    arb_mul(dby.v, dby.v, st.dphi[k].v, prec);
+    arb_sub(dev.v, st.theta[k].v, st.tc[k].v, prec);
+    Ball c0x[4], c0y[4], c1x[4], c1y[4];
+    arb_ptr p0x[4], p0y[4], p1x[4], p1y[4];
+    for (int i = 0; i < 4; ++i) { p0x[i] = c0x[i].v; p0y[i] = c0y[i].v; p1x[i] = c1x[i].v; p1y[i] = c1y[i].v; }
+    corners_from(m, k, fx.v, fy.v, bx.v, by.v, false, p0x, p0y);
+    // derivatives: the corner map is affine in (F, B) with the inset / half-width
+    // terms linear in u = (B - F)/d, so the derivative is the same map applied to
+    // (F', B') without the constant part: corners_from(F', B') - corners_from(0, 0)
+    // = corners_from(F', B') since corners_from(0,0) = 0.
+    corners_from(m, k, dfx.v, dfy.v, dbx.v, dby.v, true, p1x, p1y);
+    for (int i = 0; i < 4; ++i) {
+        Ball mx, my, ix, iy;
+        arb_mul(mx.v, c1x[i].v, dev.v, prec);
+        arb_add(mx.v, mx.v, c0x[i].v, prec);
+        arb_mul(my.v, c1y[i].v, dev.v, prec);
+        arb_add(my.v, my.v, c0y[i].v, prec);
+        if (arb_intersection(ix.v, cx[i], mx.v, prec)) arb_set(cx[i], ix.v);
+        if (arb_intersection(iy.v, cy[i], my.v, prec)) arb_set(cy[i], iy.v);
+    }
 }
 
 bool ball_state_at_time(const BallModel &m, const char *t_text, BallState &st, std::string &why)

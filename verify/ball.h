@@ -48,6 +48,10 @@ bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::stri
 /// true value for every parameter in the boxes the model and head were given.
 struct BallState {
     std::vector<Ball> theta, x, y, thetadot, speed;
+    /// Per link k (bench k), for mean-value forms over the box: the exact centre
+    /// c_k of theta_k, an enclosure of phi(c_k) (= theta_{k+1} when theta_k = c_k),
+    /// and of the derivative dtheta_{k+1}/dtheta_k over the box.
+    std::vector<Ball> tc, phic, dphi;
 };
 
 /// Head angle at time t (t may be a ball: then every t in it). Proven by interval
@@ -57,13 +61,17 @@ bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, 
 
 /// The whole chain from a head angle ball. Each link is the unique root in
 /// (0, pi] of g(delta) = delta^2 + 4 theta (theta + delta) sin^2(delta/2) - (d/b)^2,
-/// proven by parametric interval Newton with a centred form in theta (first-order
-/// tight, so radii grow only like the chain's true sensitivity). hints: the
-/// solver's angles (size N+1). with_speeds needs thetadot0.
+/// proven by parametric interval Newton (a centred form in theta). The next
+/// angle is then enclosed by the mean-value form
+///   theta_{k+1} in phi(c) + phi'(Theta, X) (Theta - c),  phi' = 1 - g_theta / g_delta,
+/// (implicit function theorem), which keeps the correlation between theta_k and
+/// delta_k, so radii grow only like the chain's true sensitivity dtheta_k/dtheta_0.
+/// hints: the solver's angles (size N+1). Speeds need thetadot0.
 bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, BallState &st, std::string &why,
                 const arb_t thetadot0 = nullptr);
 
-/// Corners (FR, FL, RL, RR; counter-clockwise) of bench k.
+/// Corners (FR, FL, RL, RR; counter-clockwise) of bench k: the intersection of
+/// the direct enclosure and the mean-value form corner(c) + corner'(Theta) (Theta - c).
 void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4]);
 
 /// The troupe at time t (exact decimal text), with speeds.

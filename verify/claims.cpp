@@ -2,8 +2,11 @@
 #include "claims.h"
 #include "ball.h"
 #include "exact.h"
+#include "boxes.h"
+#include <thread>
 #include <algorithm>
 #include <chrono>
+#include <gmp.h>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -71,6 +74,96 @@ std::string ceil_decimal(double t, int j)
     return b;
 }
 
+// Exact sum of two decimal texts (a + sign * b), as a decimal text; "" if either
+// is not a plain decimal (digits, '.', exponent). Claims are decimals, so their
+// sums and differences are decimals too.
+bool parse_decimal(const char *s, mpz_t m, long &e)
+{
+    std::string digits;
+    bool neg = false, dot = false, any = false;
+    long frac = 0, ex = 0;
+    const char *p = s;
+    if (*p == '-' || *p == '+') neg = *p++ == '-';
+    for (; *p && *p != 'e' && *p != 'E'; ++p) {
+        if (*p == '.') { if (dot) return false; dot = true; continue; }
+        if (*p < '0' || *p > '9') return false;
+        digits += *p;
+        any = true;
+        if (dot) ++frac;
+    }
+    if (!any) return false;
+    if (*p) {
+        char *end;
+        ex = std::strtol(p + 1, &end, 10);
+        if (*end) return false;
+    }
+    mpz_set_str(m, digits.c_str(), 10);
+    if (neg) mpz_neg(m, m);
+    e = ex - frac;
+    return true;
+}
+
+std::string decimal_add(const char *a, const char *b, int sign)
+{
+    mpz_t ma, mb;
+    mpz_init(ma);
+    mpz_init(mb);
+    long ea, eb;
+    std::string out;
+    if (parse_decimal(a, ma, ea) && parse_decimal(b, mb, eb)) {
+        long e = std::min(ea, eb);
+        mpz_t t;
+        mpz_init(t);
+        mpz_ui_pow_ui(t, 10, (unsigned long)(ea - e));
+        mpz_mul(ma, ma, t);
+        mpz_ui_pow_ui(t, 10, (unsigned long)(eb - e));
+        mpz_mul(mb, mb, t);
+        if (sign < 0) mpz_sub(ma, ma, mb); else mpz_add(ma, ma, mb);
+        bool neg = mpz_sgn(ma) < 0;
+        mpz_abs(ma, ma);
+        char *d = mpz_get_str(nullptr, 10, ma);
+        std::string digits(d);
+        free(d);
+        mpz_clear(t);
+        if (e >= 0) {
+            out = digits + std::string((size_t)e, '0');
+        } else {
+            size_t f = (size_t)(-e);
+            if (digits.size() <= f) digits = std::string(f - digits.size() + 1, '0') + digits;
+            out = digits.substr(0, digits.size() - f) + "." + digits.substr(digits.size() - f);
+            while (!out.empty() && out.back() == '0') out.pop_back();
+            if (!out.empty() && out.back() == '.') out.pop_back();
+        }
+        if (neg && out != "0") out = "-" + out;
+    }
+    mpz_clear(ma);
+    mpz_clear(mb);
+    return out;
+}
+
+// Exact decision for benches k and m of an enclosed state.
+GeoResult decide_benches(const BallModel &bm, const BallState &st, int k, int m)
+{
+    Ball ax[4], ay[4], bx[4], by[4];
+    arb_ptr pax[4], pay[4], pbx[4], pby[4];
+    for (int i = 0; i < 4; ++i) { pax[i] = ax[i].v; pay[i] = ay[i].v; pbx[i] = bx[i].v; pby[i] = by[i].v; }
+    ball_corners(bm, st, k, pax, pay);
+    ball_corners(bm, st, m, pbx, pby);
+    arb_srcptr sax[4] = {pax[0], pax[1], pax[2], pax[3]}, say[4] = {pay[0], pay[1], pay[2], pay[3]};
+    arb_srcptr sbx[4] = {pbx[0], pbx[1], pbx[2], pbx[3]}, sby[4] = {pby[0], pby[1], pby[2], pby[3]};
+    return exact_decide(sax, say, sbx, sby);
+}
+
+// value - tol and value + tol as balls (from the claim's exact decimals)
+void plus_minus(const dragon_number_t &value, const dragon_number_t &tol, slong prec, arb_t lo, arb_t hi)
+{
+    Ball v, t;
+    ball_from_decimal(v.v, value.text, prec);
+    ball_from_decimal(t.v, tol.text, prec);
+    arb_sub(lo, v.v, t.v, prec);
+    arb_add(hi, v.v, t.v, prec);
+}
+
 // ---- a proven overlap of two benches at one instant ------------------------------
 
 struct PairProof {
@@ -88,14 +181,7 @@ bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int 
         if (!ball_model_init(bm, c, prec, out.why)) return false;
         BallState st;
         if (!ball_state_at_time(bm, t_text, st, out.why)) return false;
-        Ball ax[4], ay[4], bx[4], by[4];
-        arb_ptr pax[4], pay[4], pbx[4], pby[4];
-        for (int i = 0; i < 4; ++i) { pax[i] = ax[i].v; pay[i] = ay[i].v; pbx[i] = bx[i].v; pby[i] = by[i].v; }
-        ball_corners(bm, st, k, pax, pay);
-        ball_corners(bm, st, m, pbx, pby);
-        arb_srcptr sax[4] = {pax[0], pax[1], pax[2], pax[3]}, say[4] = {pay[0], pay[1], pay[2], pay[3]};
-        arb_srcptr sbx[4] = {pbx[0], pbx[1], pbx[2], pbx[3]}, sby[4] = {pby[0], pby[1], pby[2], pby[3]};
-        out.g = exact_decide(sax, say, sbx, sby);
+        out.g = decide_benches(bm, st, k, m);
         out.k = k;
         out.m = m;
         out.prec = prec;
@@ -135,7 +221,7 @@ std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, doub
 bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp)
 {
     std::vector<std::string> cands;
-    for (int j = 0; j <= 9; ++j) cands.push_back(ceil_decimal(solver_t_hi, j));
+    for (int j = 0; j <= 12; ++j) cands.push_back(ceil_decimal(solver_t_hi, j));
     for (const std::string &ts : cands) {
         if (X.over_budget()) return false;
         Ball tb;
@@ -167,6 +253,79 @@ std::string pair_witness_json(const std::string &t, const PairProof &p)
     o << "{\"time\":\"" << t << "\",\"pair\":[" << p.k << "," << p.m << "],\"precision_bits\":" << p.prec
       << ",\"geometry\":" << (p.g.cert_json.empty() ? "null" : p.g.cert_json) << "}";
     return o.str();
+}
+
+// ---- sweeps over the approach ---------------------------------------------------------
+
+// Sweep boxes are far wider than 2^-64 relative: 64-bit balls lose nothing there
+// and cost half as much as 128-bit ones.
+const slong SWEEP_PREC = 64;
+
+int sweep_threads()
+{
+    unsigned n = std::thread::hardware_concurrency();
+    return n >= 2 ? 2 : 1;
+}
+
+// No pair collides for any t in [0, T] (T a decimal text): the head angles
+// [theta0(T), theta_start] are covered by certified boxes.
+bool head_angle_ball(Ctx &X, const BallModel &bm, const char *T_text, arb_t th, std::string &why)
+{
+    Ball T;
+    double h, hd;
+    if (!ball_from_decimal(T.v, T_text, 128) ||
+        dragon_head_theta(&X.c.model, std::strtod(T_text, nullptr), &h, &hd) != DRAGON_OK ||
+        !ball_head_theta(bm, T.v, h, th, why)) {
+        why = "cannot enclose the head angle at " + std::string(T_text) + " s: " + why;
+        return false;
+    }
+    return true;
+}
+
+// ... and for t in [T0, T] when T0_text is given.
+SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k = -1, int ex_m = -1, int only_k = -1, int only_m = -1,
+                          const char *T0_text = nullptr)
+{
+    SweepOut o;
+    std::string why;
+    BallModel bm;
+    if (!ball_model_init(bm, X.c, SWEEP_PREC, why)) { o.why = why; return o; }
+    Ball th, th0;
+    if (!head_angle_ball(X, bm, T_text, th.v, why)) { o.why = why; return o; }
+    double top = ball_hi(bm.theta0.v);
+    if (T0_text) {
+        if (!head_angle_ball(X, bm, T0_text, th0.v, why)) { o.why = why; return o; }
+        top = ball_hi(th0.v);
+    }
+    double budget = X.opt.budget_seconds - X.elapsed();
+    return sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m);
+}
+
+std::string sweep_stats(const SweepOut &s)
+{
+    std::ostringstream o;
+    o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by ball projections), "
+      << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, " << fmt(s.seconds, 3) << " s";
+    return o.str();
+}
+
+std::string sweep_json(const SweepOut &s)
+{
+    std::ostringstream o;
+    o << "{\"boxes\":" << s.boxes << ",\"pair_certificates\":" << s.pairs << ",\"exact_certificates\":" << s.exact
+      << ",\"pruned_pairs\":" << s.pruned << ",\"splits\":" << s.splits << ",\"seconds\":" << s.seconds;
+    if (s.result == Sweep::COLLISION) o << ",\"collision\":" << s.witness_json;
+    o << "}";
+    return o.str();
+}
+
+std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s)
+{
+    std::string r = s.why;
+    if (s.k >= 0)
+        r += " [benches " + label(s.k, c.model.benches) + " and " + label(s.m, c.model.benches) + ", head angle in [" +
+             fmt(s.box_lo, 15) + ", " + fmt(s.box_hi, 15) + "] rad]";
+    return r + "; a larger --budget or a claim farther from contact would decide it";
 }
 
 // ---- state ------------------------------------------------------------------------
@@ -302,9 +461,19 @@ Outcome decide_safe_until(Ctx &X)
         return o;
     }
     if (s == DRAGON_E_NOTFOUND) {
-        o.sentence = "no collision found up to " + std::string(c.time.text) +
-                     " s by the solver (a heuristic); certifying it needs validated enclosures over time boxes, "
-                     "which this version of dragon-verify does not implement";
+        SweepOut sw = sweep_until_time(X, c.time.text);
+        o.witness_json = sweep_json(sw);
+        if (sw.result == Sweep::SAFE) {
+            o.verdict = Verdict::CERTIFIED;
+            o.sentence = "no two benches touch at any t in [0, " + std::string(c.time.text) + "] s: " + sweep_stats(sw);
+        } else if (sw.result == Sweep::COLLISION) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) +
+                         " overlap for every head angle in [" + fmt(sw.box_lo, 15) + ", " + fmt(sw.box_hi, 15) +
+                         "] rad, reached before " + c.time.text + " s (" + sw.why + ")";
+        } else {
+            o.sentence = "not certified: " + sweep_undecided(c, sw);
+        }
         return o;
     }
     o.sentence = std::string("the solver could not search: ") + dragon_strerror(s);
@@ -315,12 +484,8 @@ Outcome decide_first_collision(Ctx &X)
 {
     const dragon_case_t &c = X.c;
     Outcome o;
-    int P = 128;
-    Ball tau, tol, lo, hi;
-    ball_from_decimal(tau.v, c.time.text, P);
-    ball_from_decimal(tol.v, c.tolerance.text, P);
-    arb_sub(lo.v, tau.v, tol.v, P);
-    arb_add(hi.v, tau.v, tol.v, P);
+    Ball lo, hi;
+    plus_minus(c.time, c.tolerance, 128, lo.v, hi.v);
     dragon_collision_t hit;
     dragon_status s = dragon_collide_first(&c.model, 0.0, ball_hi(hi.v) + 1.0, 1e-9, &hit);
     if (s == DRAGON_OK && hit.t_hi < ball_lo(lo.v)) {
@@ -339,20 +504,66 @@ Outcome decide_first_collision(Ctx &X)
         return o;
     }
     if (s == DRAGON_OK && hit.t_hi <= ball_lo(hi.v)) {
+        // certify: a proven collision by the upper end, and no collision before the lower end
         std::string tw;
         PairProof pp;
-        std::string half;
-        if (witness_collision(X, hit.t_hi, -1.0, hi, tw, pp))
-            half = "a collision by the upper end is proven (" + overlap_sentence(c, tw, pp) + ")";
-        else
-            half = "the solver's collision at " + fmt(hit.t_hi, 13) + " s could not be proven";
-        o.sentence = half + "; that nothing collides before " + std::string(c.time.text) + " - " + c.tolerance.text +
-                     " s needs validated enclosures over time boxes, which this version does not implement";
-        if (!tw.empty()) o.witness_json = pair_witness_json(tw, pp);
+        if (!witness_collision(X, hit.t_hi, -1.0, hi, tw, pp)) {
+            o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s could not be proven by the upper end";
+            return o;
+        }
+        std::string lo_text = decimal_add(c.time.text, c.tolerance.text, -1);  // exact
+        if (lo_text.empty()) { o.sentence = "time or tolerance is not a plain decimal"; return o; }
+        SweepOut sw = sweep_until_time(X, lo_text.c_str());
+        std::string wit = "{\"collision\":" + pair_witness_json(tw, pp) + ",\"safe_before\":" + sweep_json(sw) + "}";
+        o.witness_json = wit;
+        if (sw.result == Sweep::COLLISION) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
+                         label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) + " overlap for head angles in [" +
+                         fmt(sw.box_lo, 15) + ", " + fmt(sw.box_hi, 15) + "] rad";
+            return o;
+        }
+        if (sw.result != Sweep::SAFE) {
+            o.sentence = overlap_sentence(c, tw, pp) + ", but safety before the lower end is not certified: " + sweep_undecided(c, sw);
+            return o;
+        }
+        std::string both = "no collision for t in [0, " + lo_text + "] s (" + sweep_stats(sw) + ") and " + overlap_sentence(c, tw, pp);
+        if (c.has_pair) {
+            int k = std::min(c.pair[0], c.pair[1]), m = std::max(c.pair[0], c.pair[1]);
+            if (k != pp.k || m != pp.m) {
+                // the claimed pair must not touch before the witness instant
+                SweepOut sp = sweep_until_time(X, tw.c_str(), -1, -1, k, m);
+                if (sp.result == Sweep::SAFE) {
+                    o.verdict = Verdict::REFUTED;
+                    o.sentence = "the first collision is in the claimed interval but not between " + label(k, c.model.benches) +
+                                 " and " + label(m, c.model.benches) + ": they stay apart up to " + tw + " s, while " + both;
+                } else {
+                    o.sentence = both + "; which pair touches first is not decided (" + sweep_undecided(c, sp) + ")";
+                }
+                return o;
+            }
+            // no other pair may touch in [lo, t_w] (before lo none touches at all)
+            SweepOut so = sweep_until_time(X, tw.c_str(), k, m, -1, -1, lo_text.c_str());
+            if (so.result != Sweep::SAFE) {
+                o.sentence = both + "; that no other pair touches first is not certified (" + sweep_undecided(c, so) + ")";
+                return o;
+            }
+            both += "; no other pair touches up to " + tw + " s";
+        }
+        o.verdict = Verdict::CERTIFIED;
+        o.sentence = "the first collision is in [" + lo_text + ", " + tw + "] s: " + both;
         return o;
     }
-    o.sentence = "the solver finds no collision up to the claimed interval's upper end; refuting the claim needs a "
-                 "proof of safety over time boxes, which this version does not implement";
+    // the solver sees no collision by the upper end: refute by certifying safety there
+    std::string hi_text = decimal_add(c.time.text, c.tolerance.text, +1);
+    SweepOut sw = sweep_until_time(X, hi_text.c_str());
+    o.witness_json = sweep_json(sw);
+    if (sw.result == Sweep::SAFE) {
+        o.verdict = Verdict::REFUTED;
+        o.sentence = "no collision happens by " + std::string(c.time.text) + " + " + c.tolerance.text + " s: " + sweep_stats(sw);
+    } else {
+        o.sentence = "the solver finds no collision by the upper end, but that is not certified: " + sweep_undecided(c, sw);
+    }
     return o;
 }
 
@@ -362,6 +573,36 @@ struct PitchBoxProof {
     std::string lo, hi, theta;
     PairProof p;
 };
+
+void set_pitch(BallModel &bm, const arb_t pitch)
+{
+    slong prec = bm.prec;
+    arb_set(bm.pitch.v, pitch);
+    arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
+    arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
+    for (int i = 0; i < 2; ++i) {
+        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
+        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
+    }
+    bm.dbl.pitch = ball_mid(pitch);
+}
+
+// Feasibility of every pitch in the ball: no collision for any head angle in
+// [R / b, theta_start], i.e. on the whole approach up to and including the
+// moment the head reaches radius R.
+SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
+{
+    SweepOut o;
+    std::string why;
+    BallModel bm;
+    if (!ball_model_init(bm, X.c, SWEEP_PREC, why)) { o.why = why; return o; }
+    set_pitch(bm, pitch);
+    Ball R, thR;
+    ball_from_decimal(R.v, X.c.radius.text, 128);
+    arb_div(thR.v, R.v, bm.b.v, 128);
+    if (!arb_lt(thR.v, bm.theta0.v)) { o.why = "the head starts inside the circle"; return o; }
+    return sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads());
+}
 
 // A configuration to try: head at angle theta (decimal), benches k and m.
 struct Cand { double margin, theta; int k, m; };
@@ -415,14 +656,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
     for (long prec = 128; prec <= 256; prec *= 2) {
         BallModel bm;
         if (!ball_model_init(bm, c, prec, why)) return false;
-        arb_set(bm.pitch.v, box);
-        arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);  // what depends on the pitch
-        arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
-        for (int i = 0; i < 2; ++i) {
-            arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
-            arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
-        }
-        bm.dbl.pitch = md.pitch;
+        set_pitch(bm, box);
         Ball T, R, lhs;
         ball_from_decimal(T.v, th, prec);
         ball_from_decimal(R.v, c.radius.text, prec);
@@ -437,14 +671,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
         bool ok = ball_chain(bm, T.v, hs->theta, bs, why);
         dragon_state_free(hs);
         if (!ok) return false;
-        Ball ax[4], ay[4], bx[4], by[4];
-        arb_ptr pax[4], pay[4], pbx[4], pby[4];
-        for (int i = 0; i < 4; ++i) { pax[i] = ax[i].v; pay[i] = ay[i].v; pbx[i] = bx[i].v; pby[i] = by[i].v; }
-        ball_corners(bm, bs, cd.k, pax, pay);
-        ball_corners(bm, bs, cd.m, pbx, pby);
-        arb_srcptr sax[4] = {pax[0], pax[1], pax[2], pax[3]}, say[4] = {pay[0], pay[1], pay[2], pay[3]};
-        arb_srcptr sbx[4] = {pbx[0], pbx[1], pbx[2], pbx[3]}, sby[4] = {pby[0], pby[1], pby[2], pby[3]};
-        GeoResult g = exact_decide(sax, say, sbx, sby);
+        GeoResult g = decide_benches(bm, bs, cd.k, cd.m);
         if (g.verdict == Geo::OVERLAP) {
             out.lo = fmt(ball_lo(box), 15);
             out.hi = fmt(ball_hi(box), 15);
@@ -457,26 +684,27 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
         }
         if (g.verdict == Geo::DISJOINT) return false;
         // radii dominated by the box width do not shrink with precision
-        if (mag_cmp_2exp_si(arb_radref(ax[0].v), -60) > 0) return false;
+        if (mag_cmp_2exp_si(arb_radref(bs.x[cd.k].v), -60) > 0) return false;
     }
     return false;
 }
 
 // Cover [lo, hi] (balls) by pitch boxes proven infeasible: an adaptive sweep from
 // lo (widen after a success, halve after a failure); the last successful
-// configuration is tried first on the next box. Consecutive boxes share their
-// exact dyadic end points, so their union covers [lo, hi].
-bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
+// configuration is tried again on narrower boxes before the solver is asked for
+// fresh ones. Consecutive boxes share their exact dyadic end points, so their
+// union covers [lo, hi].
+bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
 {
     const slong P = 256;
-    Ball pos, next, box, w, end, width;
+    Ball pos, next, box, w, width, wmin;
     arb_set(pos.v, lo);
     arb_sub(width.v, hi, lo, P);
     arb_get_mid_arb(w.v, width.v);
     arb_mul_2exp_si(w.v, w.v, -3);
-    Ball wmin;
-    arb_mul_2exp_si(wmin.v, w.v, -20);
+    arb_mul_2exp_si(wmin.v, w.v, -24);
     std::vector<Cand> last;
+    int misses = 0;
     while (!X.over_budget()) {
         arb_add(next.v, pos.v, w.v, P);
         arb_get_mid_arb(next.v, next.v);
@@ -487,7 +715,7 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
         bool ok = false;
         for (const Cand &cd : last)
             if ((ok = try_candidate(X, box.v, cd, pb))) break;
-        if (!ok) {
+        if (!ok && (last.empty() || misses >= 2)) {
             std::vector<Cand> fresh = pitch_candidates(X, box.v, why);
             for (size_t i = 0; i < fresh.size() && !ok; ++i)
                 if ((ok = try_candidate(X, box.v, fresh[i], pb))) {
@@ -497,11 +725,13 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
                 }
         }
         if (ok) {
+            misses = 0;
             proofs.push_back(pb);
             if (final) return true;
             arb_set(pos.v, next.v);
             arb_mul_2exp_si(w.v, w.v, 1);  // try a box twice as wide next
         } else {
+            ++misses;
             arb_mul_2exp_si(w.v, w.v, -1);
             if (arb_lt(w.v, wmin.v)) {
                 why = "no overlap could be proven for pitches just above " + fmt(ball_lo(pos.v), 12) +
@@ -512,6 +742,25 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     }
     why = "the time budget ran out after " + std::to_string(proofs.size()) + " pitch boxes, at pitch " + fmt(ball_lo(pos.v), 12);
     return false;
+}
+
+// The same on both cores: the two halves of [lo, hi] (split at a dyadic point).
+bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
+{
+    if (sweep_threads() < 2 || arb_equal(lo, hi)) return cover_range(X, lo, hi, proofs, why);
+    Ball mid;
+    arb_add(mid.v, lo, hi, 256);
+    arb_mul_2exp_si(mid.v, mid.v, -1);
+    arb_get_mid_arb(mid.v, mid.v);
+    std::vector<PitchBoxProof> p2;
+    std::string why2;
+    bool ok2 = false;
+    std::thread t([&] { ok2 = cover_range(X, mid.v, hi, p2, why2); });
+    bool ok1 = cover_range(X, lo, mid.v, proofs, why);
+    t.join();
+    proofs.insert(proofs.end(), p2.begin(), p2.end());
+    if (ok1 && !ok2) why = why2;
+    return ok1 && ok2;
 }
 
 std::string boxes_json(const std::vector<PitchBoxProof> &ps)
@@ -530,12 +779,9 @@ Outcome decide_min_pitch(Ctx &X)
 {
     const dragon_case_t &c = X.c;
     Outcome o;
-    int P = 256;
-    Ball p, tol, lo, hi;
-    ball_from_decimal(p.v, c.pitch.text, P);
-    ball_from_decimal(tol.v, c.tolerance.text, P);
-    arb_sub(lo.v, p.v, tol.v, P);
-    arb_add(hi.v, p.v, tol.v, P);
+    const slong P = 256;
+    Ball lo, hi;
+    plus_minus(c.pitch, c.tolerance, P, lo.v, hi.v);
     // does the solver see the minimum above the whole claimed interval?
     dragon_model_t md = c.model;
     md.pitch = ball_hi(hi.v);
@@ -558,18 +804,54 @@ Outcome decide_min_pitch(Ctx &X)
         o.sentence = "the solver finds the whole interval infeasible but the proof did not close: " + why;
         return o;
     }
-    // otherwise the claimed minimum may be right or too high: prove the lower end infeasible
-    std::vector<PitchBoxProof> proofs;
-    std::string half;
-    if (cover_infeasible(X, lo.v, lo.v, proofs, why)) {
-        half = "pitch - tolerance is proven infeasible (head at theta = " + proofs[0].theta + " rad: " +
-               label(proofs[0].p.k, c.model.benches) + " and " + label(proofs[0].p.m, c.model.benches) + " overlap)";
-        o.witness_json = "{\"infeasible_boxes\":" + boxes_json(proofs) + "}";
-    } else {
-        half = "pitch - tolerance could not be proven infeasible (" + why + ")";
+    // p + tol feasible?
+    SweepOut sf = sweep_pitch(X, hi.v);
+    std::string stats_json = "\"feasible_above\":" + sweep_json(sf);
+    if (sf.result == Sweep::UNDECIDED) {
+        o.sentence = "feasibility of pitch + tolerance is not certified: " + sweep_undecided(c, sf);
+        o.witness_json = "{" + stats_json + "}";
+        return o;
     }
-    o.sentence = half + "; proving pitch + tolerance feasible (no collision over the whole approach) needs validated "
-                        "enclosures over boxes of the head position, which this version does not implement";
+    if (sf.result == Sweep::COLLISION) {
+        o.sentence = "pitch + tolerance is proven infeasible (" + label(sf.k, c.model.benches) + " and " +
+                     label(sf.m, c.model.benches) + " overlap for head angles in [" + fmt(sf.box_lo, 15) + ", " +
+                     fmt(sf.box_hi, 15) + "] rad), so the minimum is not below it; the solver saw it feasible";
+        o.witness_json = "{" + stats_json + "}";
+        return o;
+    }
+    // p - tol infeasible?
+    std::vector<PitchBoxProof> proofs;
+    if (!cover_infeasible(X, lo.v, lo.v, proofs, why)) {
+        SweepOut sl = sweep_pitch(X, lo.v);
+        if (sl.result == Sweep::SAFE) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "pitch - tolerance is itself feasible (" + sweep_stats(sl) + "): the minimum lies lower";
+            o.witness_json = "{" + stats_json + ",\"feasible_below\":" + sweep_json(sl) + "}";
+            return o;
+        }
+        o.sentence = "pitch + tolerance is proven feasible (" + sweep_stats(sf) + ") but pitch - tolerance is neither proven "
+                     "infeasible (" + why + ") nor feasible (" + sweep_undecided(c, sl) + ")";
+        o.witness_json = "{" + stats_json + "}";
+        return o;
+    }
+    std::string below = "pitch - tolerance is proven infeasible (head at theta = " + proofs[0].theta + " rad: " +
+                        label(proofs[0].p.k, c.model.benches) + " and " + label(proofs[0].p.m, c.model.benches) + " overlap)";
+    if (c.range[0].present) {
+        Ball r0;
+        ball_from_decimal(r0.v, c.range[0].text, P);
+        std::vector<PitchBoxProof> rp;
+        if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
+            o.sentence = "pitch + tolerance is feasible and " + below + ", but the range below is not proven infeasible: " + why;
+            return o;
+        }
+        below += "; every pitch in [" + std::string(c.range[0].text) + ", pitch - tolerance] is proven infeasible by " +
+                 std::to_string(rp.size()) + " pitch boxes";
+        proofs.insert(proofs.end(), rp.begin(), rp.end());
+    }
+    o.verdict = Verdict::CERTIFIED;
+    o.sentence = "the minimum pitch is in [" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text +
+                 " + " + c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
+    o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(proofs) + "}";
     return o;
 }
 

@@ -1,7 +1,7 @@
 // exact.cpp - the verifier's one CGAL translation unit (see exact.h).
 #include "exact.h"
-#include <CGAL/Gmpq.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <gmpxx.h>
 #include <flint/fmpz.h>
 #include <algorithm>
 #include <array>
@@ -12,8 +12,11 @@
 namespace dv {
 namespace {
 
-typedef CGAL::Gmpq Q;
-typedef CGAL::Simple_cartesian<Q> K;
+// Exact rationals (GMP mpq) behind CGAL's lazy filtered kernel: comparisons and
+// orientations are first tried with interval arithmetic and fall back to the
+// exact rationals whenever the intervals cannot decide, so every answer is exact.
+typedef CGAL::Exact_predicates_exact_constructions_kernel K;
+typedef K::FT Q;
 typedef K::Point_2 P2;
 typedef K::Line_2 L2;
 
@@ -33,7 +36,7 @@ Q arf_to_q(const arf_t a)
     mpq_set_z(q, zm);
     if (e > 0) mpq_mul_2exp(q, q, (mp_bitcnt_t)e);
     else if (e < 0) mpq_div_2exp(q, q, (mp_bitcnt_t)(-e));
-    Q r(q);
+    Q r{mpq_class(q)};
     mpq_clear(q);
     mpz_clear(zm);
     fmpz_clear(man);
@@ -53,8 +56,9 @@ Q mag_to_q(const mag_t m)
 
 std::string qstr(const Q &q)
 {
+    mpq_class e(CGAL::exact(q));
     std::ostringstream o;
-    o << q.numerator() << "/" << q.denominator();
+    o << e.get_num() << "/" << e.get_den();
     return o.str();
 }
 
@@ -176,16 +180,31 @@ bool candidate_point(const Rect &A, const Rect &B, double out[2])
     return true;
 }
 
-}  // namespace
-
-GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcptr const bx[4], arb_srcptr const by[4])
+GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
 {
     GeoResult g;
-    Rect A = make_rect(ax, ay), B = make_rect(bx, by);
     L2 line;
     double clear;
+    // try the edge normals in the order of their separation in doubles (a guess:
+    // the exact test below decides)
+    std::array<std::pair<double, int>, 8> order;
     for (int who = 0; who < 2; ++who)
         for (int e = 0; e < 4; ++e) {
+            const Rect &P = who == 0 ? A : B, &S = who == 0 ? B : A;
+            const double *a = P.d[e], *b = P.d[(e + 1) & 3];
+            double nx = b[1] - a[1], ny = a[0] - b[0];
+            double mp = -INFINITY, ms = INFINITY;
+            for (int i = 0; i < 4; ++i) {
+                mp = std::max(mp, nx * P.d[i][0] + ny * P.d[i][1]);
+                ms = std::min(ms, nx * S.d[i][0] + ny * S.d[i][1]);
+            }
+            double L = std::hypot(nx, ny);
+            order[4 * who + e] = {L > 0 ? (ms - mp) / L : -INFINITY, 4 * who + e};
+        }
+    std::sort(order.begin(), order.end(), [](const std::pair<double, int> &x, const std::pair<double, int> &y) { return x.first > y.first; });
+    for (auto &oe : order) {
+        int who = oe.second / 4, e = oe.second % 4;
+        {
             bool ok = who == 0 ? try_separate(A, B, e, line, clear) : try_separate(B, A, e, line, clear);
             if (!ok) continue;
             g.verdict = Geo::DISJOINT;
@@ -195,12 +214,14 @@ GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcpt
               << " edge normal of bench " << (who == 0 ? "A" : "B") << " separates them with clearance >= "
               << clear << " m beyond the enclosure radii";
             g.how = h.str();
+            if (!want_cert) return g;
             j << "{\"kind\":\"separating_line\",\"line\":{\"a\":\"" << qstr(line.a()) << "\",\"b\":\"" << qstr(line.b())
               << "\",\"c\":\"" << qstr(line.c()) << "\"},\"a_side\":\"" << (who == 0 ? "negative" : "positive")
               << "\",\"A\":" << rect_json(A) << ",\"B\":" << rect_json(B) << "}";
             g.cert_json = j.str();
             return g;
         }
+    }
     double qd[2];
     if (candidate_point(A, B, qd)) {
         P2 q{Q(qd[0]), Q(qd[1])};  // a double is an exact rational
@@ -213,6 +234,7 @@ GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcpt
             h << "the point (" << qd[0] << ", " << qd[1] << ") lies inside both, at least " << std::min(ca, cb)
               << " m inside every edge beyond twice the enclosure radii";
             g.how = h.str();
+            if (!want_cert) return g;
             j << "{\"kind\":\"interior_point\",\"point\":[\"" << qstr(q.x()) << "\",\"" << qstr(q.y())
               << "\"],\"A\":" << rect_json(A) << ",\"B\":" << rect_json(B) << "}";
             g.cert_json = j.str();
@@ -222,6 +244,30 @@ GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcpt
     g.verdict = Geo::UNKNOWN;
     g.how = "neither a separating line nor a common interior point clears the enclosure radii";
     return g;
+}
+
+}  // namespace
+
+struct PreparedRect::Impl {
+    Rect r;
+};
+
+PreparedRect exact_prepare(arb_srcptr const x[4], arb_srcptr const y[4])
+{
+    PreparedRect p;
+    p.impl = std::make_shared<PreparedRect::Impl>();
+    p.impl->r = make_rect(x, y);
+    return p;
+}
+
+GeoResult exact_decide_prepared(const PreparedRect &a, const PreparedRect &b, bool want_cert)
+{
+    return decide_rects(a.impl->r, b.impl->r, want_cert);
+}
+
+GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcptr const bx[4], arb_srcptr const by[4])
+{
+    return decide_rects(make_rect(ax, ay), make_rect(bx, by), true);
 }
 
 }  // namespace dv

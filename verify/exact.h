@@ -5,6 +5,7 @@
 #ifndef DRAGON_VERIFY_EXACT_H
 #define DRAGON_VERIFY_EXACT_H
 #include <arb.h>
+#include <memory>
 #include <string>
 
 namespace dv {
@@ -33,6 +34,15 @@ struct GeoResult {
 ///  UNKNOWN otherwise (too close to decide at this precision).
 GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcptr const bx[4],
                        arb_srcptr const by[4]);
+
+/// The same decision with each rectangle's rational stand-in prepared once (for
+/// deciding one rectangle against many); want_cert = false skips the witness text.
+struct PreparedRect {
+    struct Impl;
+    std::shared_ptr<Impl> impl;
+};
+PreparedRect exact_prepare(arb_srcptr const x[4], arb_srcptr const y[4]);
+GeoResult exact_decide_prepared(const PreparedRect &a, const PreparedRect &b, bool want_cert);
 
 }  // namespace dv
 #endif
