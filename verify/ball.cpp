@@ -299,6 +299,9 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         }
         arb_add(st.theta[k + 1].v, Th, X.v, prec);  // direct enclosure
         arb_set(st.tc[k].v, c.v);
+        // unusable until proven below: ball_corners then uses the direct enclosure only
+        arb_indeterminate(st.phic[k].v);
+        arb_indeterminate(st.dphi[k].v);
         if (mag_is_zero(arb_radref(dev.v))) {
             arb_set(st.phic[k].v, st.theta[k + 1].v);
             arb_one(st.dphi[k].v);
@@ -308,7 +311,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         auto Fc = [&](arb_t o, const arb_t x) { link_g(o, c.v, x, D2, prec); };
         auto dFc = [&](arb_t o, const arb_t Xb) { link_g_delta(o, c.v, Xb, prec); };
         Ball Xc, gd, mv, inter;
-        if (!interval_newton(Fc, dFc, ball_mid(X.v), 1e-12 + ball_hi(X.v) - ball_lo(X.v), Xc.v, prec, why)) continue;
+        if (!interval_newton(Fc, dFc, ball_mid(X.v), 1e-12 + 1e-3 * (ball_hi(X.v) - ball_lo(X.v)), Xc.v, prec, why)) continue;
         arb_add(st.phic[k].v, c.v, Xc.v, prec);
         link_g_th(gth.v, Th, X.v, prec);
         link_g_delta(gd.v, Th, X.v, prec);
@@ -413,7 +416,9 @@ void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4],
 {
     slong prec = m.prec;
     corners_from(m, k, st.x[k].v, st.y[k].v, st.x[k + 1].v, st.y[k + 1].v, false, cx, cy);
-    if (st.dphi.empty() || mag_is_zero(arb_radref(st.theta[k].v))) return;
+    if (st.dphi.empty() || mag_is_zero(arb_radref(st.theta[k].v)) || !arb_is_finite(st.dphi[k].v) ||
+        !arb_is_finite(st.phic[k].v))
+        return;
     // Mean-value form over the box theta_k in Theta: with F(theta) = P(theta),
     // B(theta) = P(phi(theta)), each corner is an affine function of (F, B), so
     // corner(theta) in corner(c) + corner'(Theta) (Theta - c), with

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cfloat>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -26,50 +27,50 @@ struct BoxEval {
 
 struct Aabb { double x0, x1, y0, y1; int k; };
 
+// Corner enclosures as double intervals, rounded outward from the Arb balls.
+struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
+
 // A pair is separated over the whole box if, along some direction n (a pair of
-// doubles, hence exact), the largest projection of one bench's corner balls is
-// below the smallest of the other's: the line n.x = c with c in between then
+// doubles, hence exact), the largest projection of one bench's corner intervals
+// is below the smallest of the other's: the line n.x = c with c in between then
 // separates the true corners, hence the true rectangles, for every angle of the
-// box. The bounds are Arb upper/lower bounds rounded outward to doubles, and the
-// comparison of doubles is exact. Directions tried: the edge normals of the two
-// benches' midpoint stand-ins, best first.
-bool ball_separated(const Ball *ax, const Ball *ay, const Ball *bx, const Ball *by, slong prec)
+// box. Projections are bounded in doubles with their rounding error:
+// |fl(fl(a x) + fl(b y)) - (a x + b y)| <= 3u (|a x| + |b y|) (u = 2^-53), so
+// adding/subtracting 2 eps (|a x| + |b y|) + DBL_MIN gives rigorous bounds, and
+// comparing doubles is exact. Directions tried: the edge normal of the two
+// benches' midpoint stand-ins with the largest separation.
+bool iv_separated(const CornerIv &A, const CornerIv &B)
 {
-    double A[4][2], B[4][2];
+    double P[4][2], S[4][2];
     for (int i = 0; i < 4; ++i) {
-        A[i][0] = ball_mid(ax[i].v); A[i][1] = ball_mid(ay[i].v);
-        B[i][0] = ball_mid(bx[i].v); B[i][1] = ball_mid(by[i].v);
+        P[i][0] = 0.5 * (A.x0[i] + A.x1[i]); P[i][1] = 0.5 * (A.y0[i] + A.y1[i]);
+        S[i][0] = 0.5 * (B.x0[i] + B.x1[i]); S[i][1] = 0.5 * (B.y0[i] + B.y1[i]);
     }
     double best = -INFINITY, bn[2] = {0, 0};
     for (int who = 0; who < 2; ++who)
         for (int e = 0; e < 4; ++e) {
-            const double(*P)[2] = who ? B : A, (*S)[2] = who ? A : B;
-            double nx = P[(e + 1) & 3][1] - P[e][1], ny = P[e][0] - P[(e + 1) & 3][0];
+            const double(*Q)[2] = who ? S : P, (*R)[2] = who ? P : S;
+            double nx = Q[(e + 1) & 3][1] - Q[e][1], ny = Q[e][0] - Q[(e + 1) & 3][0];
             double L = std::hypot(nx, ny);
             if (!(L > 0)) continue;
             nx /= L;
             ny /= L;
-            double mp = -INFINITY, ms = INFINITY;
+            double mq = -INFINITY, mr = INFINITY;
             for (int i = 0; i < 4; ++i) {
-                mp = std::max(mp, nx * P[i][0] + ny * P[i][1]);
-                ms = std::min(ms, nx * S[i][0] + ny * S[i][1]);
+                mq = std::max(mq, nx * Q[i][0] + ny * Q[i][1]);
+                mr = std::min(mr, nx * R[i][0] + ny * R[i][1]);
             }
-            // orient n from A toward B
-            double sep = ms - mp;
+            double sep = mr - mq;  // orient n from A toward B
             if (sep > best) { best = sep; bn[0] = who ? -nx : nx; bn[1] = who ? -ny : ny; }
         }
     if (!(best > 0)) return false;
-    Ball n0, n1, s, t;
-    arb_set_d(n0.v, bn[0]);
-    arb_set_d(n1.v, bn[1]);
+    const double nx = bn[0], ny = bn[1], E = 2 * DBL_EPSILON;
     double maxA = -INFINITY, minB = INFINITY;
     for (int i = 0; i < 4; ++i) {
-        arb_mul(s.v, n0.v, ax[i].v, prec);
-        arb_addmul(s.v, n1.v, ay[i].v, prec);
-        maxA = std::max(maxA, ball_hi(s.v));
-        arb_mul(t.v, n0.v, bx[i].v, prec);
-        arb_addmul(t.v, n1.v, by[i].v, prec);
-        minB = std::min(minB, ball_lo(t.v));
+        double ax = nx * (nx > 0 ? A.x1[i] : A.x0[i]), ay = ny * (ny > 0 ? A.y1[i] : A.y0[i]);
+        maxA = std::max(maxA, ax + ay + E * (std::fabs(ax) + std::fabs(ay)) + DBL_MIN);
+        double bx = nx * (nx > 0 ? B.x0[i] : B.x1[i]), by = ny * (ny > 0 ? B.y0[i] : B.y1[i]);
+        minB = std::min(minB, bx + by - E * (std::fabs(bx) + std::fabs(by)) - DBL_MIN);
     }
     return maxA < minB;
 }
@@ -98,6 +99,7 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
     int N = m.N;
     std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
     std::vector<Aabb> box(N);
+    std::vector<CornerIv> civ(N);
     std::vector<PreparedRect> prep(N);
     for (int k = 0; k < N; ++k) {
         arb_ptr px[4], py[4];
@@ -108,10 +110,14 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
         q.x0 = q.y0 = INFINITY;
         q.x1 = q.y1 = -INFINITY;
         for (int i = 0; i < 4; ++i) {
-            q.x0 = std::min(q.x0, ball_lo(px[i]));
-            q.x1 = std::max(q.x1, ball_hi(px[i]));
-            q.y0 = std::min(q.y0, ball_lo(py[i]));
-            q.y1 = std::max(q.y1, ball_hi(py[i]));
+            civ[k].x0[i] = ball_lo(px[i]);
+            civ[k].x1[i] = ball_hi(px[i]);
+            civ[k].y0[i] = ball_lo(py[i]);
+            civ[k].y1[i] = ball_hi(py[i]);
+            q.x0 = std::min(q.x0, civ[k].x0[i]);
+            q.x1 = std::max(q.x1, civ[k].x1[i]);
+            q.y0 = std::min(q.y0, civ[k].y0[i]);
+            q.y1 = std::max(q.y1, civ[k].y1[i]);
         }
         if (!std::isfinite(q.x0 + q.x1 + q.y0 + q.y1)) { out.detail = "corner enclosure not finite"; return out; }
     }
@@ -137,7 +143,7 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
             if (k == ex_k && mm == ex_m) continue;
             if (only_k >= 0 && !(k == only_k && mm == only_m)) continue;
             ++candidates;
-            if (ball_separated(&cx[4 * k], &cy[4 * k], &cx[4 * mm], &cy[4 * mm], prec)) { out.pairs++; continue; }
+            if (iv_separated(civ[k], civ[mm])) { out.pairs++; continue; }
             out.exact++;
             GeoResult g = exact_decide_prepared(prepared(k), prepared(mm), false);
             if (g.verdict == Geo::DISJOINT) { out.pairs++; continue; }
@@ -239,24 +245,43 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
     lo = std::nextafter(lo, -INFINITY);
     hi = std::nextafter(hi, INFINITY);
     if (threads < 1) threads = 1;
-    std::vector<SweepOut> parts(threads);
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; ++i) {
-        // equal shares of the range; the later (inner) part has the tighter margins,
-        // so it gets the smaller share
-        double f0 = threads == 1 ? 0 : (i == 0 ? 0.0 : 0.35), f1 = threads == 1 ? 1 : (i == 0 ? 0.35 : 1.0);
-        double a = lo + (hi - lo) * f0, b = i == threads - 1 ? hi : lo + (hi - lo) * f1;
-        if (i == 0) a = lo;
-        pool.emplace_back([&, i, a, b] { sweep_range(m, a, b, ex_k, ex_m, only_k, only_m, sh, parts[i]); });
+    // The range is cut into chunks that the threads take in turn (the late,
+    // tight part of the approach costs far more per radian than the early part).
+    // Chunk ends are shared doubles, so the chunks cover [lo, hi].
+    // 32 equal chunks, the first (late in the approach, where the margins are
+    // smallest and the boxes narrowest) cut further at 10^-2 .. 10^-6 of the range.
+    std::vector<double> cut;
+    if (threads == 1) cut = {lo, hi};
+    else {
+        cut.push_back(lo);
+        for (int k = 6; k >= 2; --k) cut.push_back(lo + (hi - lo) * std::pow(10.0, -k));
+        for (int i = 1; i <= 32; ++i) cut.push_back(i == 32 ? hi : lo + (hi - lo) * i / 32.0);
     }
+    const int n_chunks = (int)cut.size() - 1;
+    cut[0] = lo;
+    cut[n_chunks] = hi;
+    std::vector<SweepOut> parts(n_chunks);
+    std::atomic<int> next{0};
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&] {
+            for (int i; (i = next.fetch_add(1)) < n_chunks;) {
+                sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, sh, parts[i]);
+                if (parts[i].result != Sweep::SAFE) sh.stop.store(true);
+            }
+        });
     for (auto &t : pool) t.join();
     total.result = Sweep::SAFE;
-    for (auto &p : parts) {
+    bool all_done = true;
+    for (int i = 0; i < n_chunks; ++i) {
+        auto &p = parts[i];
         total.boxes += p.boxes;
         total.pairs += p.pairs;
         total.pruned += p.pruned;
         total.exact += p.exact;
         total.splits += p.splits;
+        // a chunk never started (stopped early) has result UNDECIDED with no reason
+        if (p.result != Sweep::SAFE) all_done = false;
     }
     for (auto &p : parts)
         if (p.result == Sweep::COLLISION) {
@@ -264,14 +289,16 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
             total.k = p.k; total.m = p.m; total.box_lo = p.box_lo; total.box_hi = p.box_hi;
             total.why = p.why; total.witness_json = p.witness_json;
         }
-    if (total.result != Sweep::COLLISION)
+    if (total.result != Sweep::COLLISION && !all_done) {
+        total.result = Sweep::UNDECIDED;
+        total.why = "the sweep did not finish";
         for (auto &p : parts)
-            if (p.result == Sweep::UNDECIDED && p.why.rfind("stopped", 0) != 0) {
-                total.result = Sweep::UNDECIDED;
+            if (p.result == Sweep::UNDECIDED && !p.why.empty() && p.why.rfind("stopped", 0) != 0) {
                 total.k = p.k; total.m = p.m; total.box_lo = p.box_lo; total.box_hi = p.box_hi;
                 total.why = p.why;
                 break;
             }
+    }
     total.seconds = std::chrono::duration<double>(Clock::now() - sh.start).count();
     return total;
 }

@@ -23,7 +23,7 @@ enum class Sweep { SAFE, COLLISION, UNDECIDED };
 struct SweepOut {
     Sweep result = Sweep::UNDECIDED;
     long boxes = 0;          ///< boxes certified
-    long pairs = 0;          ///< pair certificates (ball projections or exact lines)
+    long pairs = 0;          ///< pair certificates (interval projections or exact lines)
     long exact = 0;          ///< of which went to the exact CGAL test
     long pruned = 0;         ///< pairs separated by their bounding boxes
     long splits = 0;         ///< boxes that had to be split

@@ -304,7 +304,7 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k = -1, int ex_m = 
 std::string sweep_stats(const SweepOut &s)
 {
     std::ostringstream o;
-    o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by ball projections), "
+    o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by interval projections), "
       << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, " << fmt(s.seconds, 3) << " s";
     return o.str();
 }
@@ -874,6 +874,86 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
     }
     if (o.witness_json.empty()) o.witness_json = "null";
     o.seconds = X.elapsed();
+    return o;
+}
+
+namespace {
+// a decimal text of v rounded down (dir < 0) or up (dir > 0) at j decimals
+std::string round_decimal(double v, int j, int dir)
+{
+    double sc = std::pow(10.0, j);
+    double n = dir < 0 ? std::floor(v * sc) : std::ceil(v * sc);
+    char b[64];
+    snprintf(b, sizeof b, "%.*f", j, n / sc);
+    return b;
+}
+void set_number(dragon_number_t &n, const std::string &text)
+{
+    n.present = 1;
+    snprintf(n.text, sizeof n.text, "%s", text.c_str());
+    n.value = std::strtod(n.text, nullptr);
+}
+}  // namespace
+
+Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *interval)
+{
+    Outcome o;
+    dragon_case_t c = c0;  // shallow copy: handles are not used by these kinds
+    std::string lo, hi;
+    if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) {
+        dragon_collision_t hit;
+        double b = dragon_model_b(&c.model);
+        double to = 0.999 * dragon_spiral_arclength(b, dragon_model_theta_start(&c.model)) / c.model.head_speed;
+        if (dragon_collide_first(&c.model, 0, to, 1e-10, &hit) != DRAGON_OK) {
+            o.sentence = "the solver finds no collision to tighten around";
+            return o;
+        }
+        lo = round_decimal(hit.t_lo, 10, -1);
+        hi = round_decimal(hit.t_hi, 10, +1);
+        c.has_pair = 1;
+        c.pair[0] = hit.k;
+        c.pair[1] = hit.m;
+    } else if (c.kind == DRAGON_CLAIM_MIN_PITCH) {
+        dragon_pitch_result_t r;
+        if (dragon_pitch_min(&c.model, c.radius.value, 0.35, 0.55, 21, 1e-10, &r) != DRAGON_OK || r.lo_feasible) {
+            o.sentence = "the solver finds no minimum pitch in [0.35, 0.55] to tighten around";
+            return o;
+        }
+        lo = round_decimal(r.pitch_lo, 10, -1);
+        hi = round_decimal(r.pitch_hi, 10, +1);
+        c.range[0].present = 0;
+    } else {
+        o.sentence = "--tighten applies to first_collision and min_pitch cases";
+        return o;
+    }
+    // claim: the midpoint +- half the width, both exact decimals
+    std::string sum = decimal_add(lo.c_str(), hi.c_str(), +1), diff = decimal_add(hi.c_str(), lo.c_str(), -1);
+    Ball s2, d2;
+    // halves of decimals are decimals: multiply by 5 and shift one place
+    std::string mid = decimal_add(sum.c_str(), "0", +1), half = diff;
+    {
+        mpz_t m;
+        mpz_init(m);
+        long e;
+        parse_decimal(sum.c_str(), m, e);
+        mpz_mul_ui(m, m, 5);
+        char *t = mpz_get_str(nullptr, 10, m);
+        mid = std::string(t) + "e" + std::to_string(e - 1);
+        free(t);
+        parse_decimal(diff.c_str(), m, e);
+        mpz_mul_ui(m, m, 5);
+        t = mpz_get_str(nullptr, 10, m);
+        half = std::string(t) + "e" + std::to_string(e - 1);
+        free(t);
+        mpz_clear(m);
+        mid = decimal_add(mid.c_str(), "0", +1);
+        half = decimal_add(half.c_str(), "0", +1);
+    }
+    if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) set_number(c.time, mid);
+    else set_number(c.pitch, mid);
+    set_number(c.tolerance, half);
+    o = decide_case(c, opt);
+    if (o.verdict == Verdict::CERTIFIED && interval) *interval = "[" + lo + ", " + hi + "]";
     return o;
 }
 

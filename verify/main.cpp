@@ -15,11 +15,13 @@ namespace {
 void usage(FILE *f)
 {
     std::fprintf(f,
-                 "usage: dragon-verify [--json] [--certificates DIR] [--budget SECONDS] [--max-prec BITS] FILE...\n"
+                 "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS] FILE...\n"
                  "Certifies or refutes the claim in each case file (DESIGN.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
                  "witness), UNDECIDED (with the reason). Exit 0 when every verdict matches the case's\n"
-                 "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n");
+                 "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n"
+                 "--tighten: for first_collision and min_pitch cases, certify the tightest interval\n"
+                 "the solver's bracket suggests (10 decimals) and print the certified digits.\n");
 }
 
 bool write_atomic(const std::string &path, const std::string &text)
@@ -61,7 +63,7 @@ dv::Verdict expected_verdict(dragon_expect e)
 int main(int argc, char **argv)
 {
     dv::Options opt;
-    bool json = false;
+    bool json = false, tighten = false;
     std::string cert_dir;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -69,6 +71,7 @@ int main(int argc, char **argv)
         const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
         if (a == "--help" || a == "-h") { usage(stdout); return 0; }
         if (a == "--json") json = true;
+        else if (a == "--tighten") tighten = true;
         else if (a == "--certificates") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --certificates needs a folder\n"); return 2; }
             cert_dir = v;
@@ -111,8 +114,12 @@ int main(int argc, char **argv)
             bad = true;
             continue;
         }
-        dv::Outcome o = dv::decide_case(c, opt);
-        dv::Verdict want = expected_verdict(c.expect);
+        std::string interval;
+        dv::Outcome o = tighten ? dv::tighten_case(c, opt, &interval) : dv::decide_case(c, opt);
+        if (tighten && !interval.empty())
+            o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in " : "certified digits: minimum pitch in ") +
+                         interval + (c.kind == DRAGON_CLAIM_FIRST_COLLISION ? " s" : " m") + "; " + o.sentence;
+        dv::Verdict want = tighten ? dv::Verdict::CERTIFIED : expected_verdict(c.expect);
         bool ok = o.verdict == want;
         if (!ok) mismatch = true;
         if (json) {
