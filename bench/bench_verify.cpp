@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+#include "boxes.h"
 #include "claims.h"
 
 static double median(std::vector<double> v)
@@ -32,8 +33,33 @@ static double time_case(const char *path, int reps, const char **verdict)
     return median(v);
 }
 
+// Safety over [0, T] by head-angle boxes (both cores): boxes, pairs, seconds.
+static void sweep_bench(const char *label, const char *model_json, double T_or_R, bool to_radius, double goal)
+{
+    std::string t = std::string(R"({"id":"b","model":)") + model_json + R"(,"claim":{"kind":"safe_until","time":1}})";
+    dragon_case_t c;
+    dragon_error_t e;
+    if (dragon_case_load_string(t.data(), t.size(), "bench", &c, &e) != DRAGON_OK) std::exit(2);
+    dv::BallModel bm;
+    std::string why;
+    dv::ball_model_init(bm, c, 64, why);
+    double tt = T_or_R, th, thd;
+    if (to_radius) dragon_head_time_at_radius(&c.model, T_or_R, &tt);
+    dragon_head_theta(&c.model, tt, &th, &thd);
+    dv::SweepOut o = dv::sweep_head_angles(bm, th * (1 - 1e-12), dragon_model_theta_start(&c.model), 3600, 2);
+    std::printf("%s: %s, %ld boxes, %ld pair certificates, %.2f s (%.2f ms per box, 2 threads; goal %.0f s)\n", label,
+                o.result == dv::Sweep::SAFE ? "SAFE" : o.result == dv::Sweep::COLLISION ? "COLLISION" : "UNDECIDED", o.boxes,
+                o.pairs, o.seconds, 1e3 * o.seconds / (double)(o.boxes + o.splits), goal);
+    dragon_case_free(&c);
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 1 && std::string(argv[1]) == "--long") {
+        sweep_bench("safe over [0, 412.47383768] s (first_collision's lower end)", "{}", 412.47383768, false, 30);
+        sweep_bench("pitch 0.4504 feasible over the approach to 4.5 m", R"({"pitch":0.4504})", 4.5, true, 60);
+        return 0;
+    }
     int reps = argc > 1 ? std::atoi(argv[1]) : 9;
     if (reps < 1) reps = 9;
     const char *v;

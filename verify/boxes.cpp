@@ -1,6 +1,7 @@
 // boxes.cpp - the head-angle sweep (see boxes.h).
 #include "boxes.h"
 #include "exact.h"
+#include <flint/flint.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -269,6 +270,7 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
                 sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, sh, parts[i]);
                 if (parts[i].result != Sweep::SAFE) sh.stop.store(true);
             }
+            flint_cleanup();  // free this thread's FLINT/Arb caches (pi, ...)
         });
     for (auto &t : pool) t.join();
     total.result = Sweep::SAFE;

@@ -3,6 +3,7 @@
 #include "ball.h"
 #include "exact.h"
 #include "boxes.h"
+#include <flint/flint.h>
 #include <thread>
 #include <algorithm>
 #include <chrono>
@@ -691,8 +692,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
 
 // Cover [lo, hi] (balls) by pitch boxes proven infeasible: an adaptive sweep from
 // lo (widen after a success, halve after a failure); the last successful
-// configuration is tried again on narrower boxes before the solver is asked for
-// fresh ones. Consecutive boxes share their exact dyadic end points, so their
+// configuration is tried first, and after a failure fresh ones from the solver. Consecutive boxes share their exact dyadic end points, so their
 // union covers [lo, hi].
 bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
 {
@@ -703,8 +703,9 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
     arb_get_mid_arb(w.v, width.v);
     arb_mul_2exp_si(w.v, w.v, -3);
     arb_mul_2exp_si(wmin.v, w.v, -24);
-    std::vector<Cand> last;
+    std::vector<Cand> last;  // witnesses to try, the last successful one first
     int misses = 0;
+    const bool single = arb_is_zero(w.v);  // one pitch (lo == hi): one round of attempts
     while (!X.over_budget()) {
         arb_add(next.v, pos.v, w.v, P);
         arb_get_mid_arb(next.v, next.v);
@@ -713,17 +714,17 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
         arb_union(box.v, pos.v, next.v, P);
         PitchBoxProof pb;
         bool ok = false;
-        for (const Cand &cd : last)
-            if ((ok = try_candidate(X, box.v, cd, pb))) break;
-        if (!ok && (last.empty() || misses >= 2)) {
+        // after a failure, ask the solver for fresh configurations (deepest overlap
+        // first) before the old ones: an old witness that still works only for very
+        // narrow boxes would otherwise pin the sweep to tiny steps
+        if (misses > 0 || last.empty()) {
             std::vector<Cand> fresh = pitch_candidates(X, box.v, why);
-            for (size_t i = 0; i < fresh.size() && !ok; ++i)
-                if ((ok = try_candidate(X, box.v, fresh[i], pb))) {
-                    last.assign(1, fresh[i]);
-                    for (size_t j = 0; j < fresh.size(); ++j)
-                        if (j != i) last.push_back(fresh[j]);
-                }
+            for (const Cand &cd : last) fresh.push_back(cd);
+            if (fresh.size() > 8) fresh.resize(8);
+            last.swap(fresh);
         }
+        for (size_t i = 0; i < last.size() && !ok; ++i)
+            if ((ok = try_candidate(X, box.v, last[i], pb)) && i > 0) std::swap(last[0], last[i]);
         if (ok) {
             misses = 0;
             proofs.push_back(pb);
@@ -733,7 +734,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
         } else {
             ++misses;
             arb_mul_2exp_si(w.v, w.v, -1);
-            if (arb_lt(w.v, wmin.v)) {
+            if (single || arb_lt(w.v, wmin.v)) {
                 why = "no overlap could be proven for pitches just above " + fmt(ball_lo(pos.v), 12) +
                       (why.empty() ? "" : " (" + why + ")");
                 return false;
@@ -755,7 +756,10 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     std::vector<PitchBoxProof> p2;
     std::string why2;
     bool ok2 = false;
-    std::thread t([&] { ok2 = cover_range(X, mid.v, hi, p2, why2); });
+    std::thread t([&] {
+        ok2 = cover_range(X, mid.v, hi, p2, why2);
+        flint_cleanup();  // free this thread's FLINT/Arb caches
+    });
     bool ok1 = cover_range(X, lo, mid.v, proofs, why);
     t.join();
     proofs.insert(proofs.end(), p2.begin(), p2.end());

@@ -11,7 +11,7 @@ enum class Verdict { CERTIFIED, REFUTED, UNDECIDED };
 const char *verdict_name(Verdict v);
 
 struct Options {
-    double budget_seconds = 120;  ///< per case
+    double budget_seconds = 600;  ///< per case
     long max_prec = 1024;         ///< precision escalation stops here (bits)
 };
 
