@@ -488,7 +488,9 @@ Outcome decide_first_collision(Ctx &X)
     Ball lo, hi;
     plus_minus(c.time, c.tolerance, 128, lo.v, hi.v);
     dragon_collision_t hit;
-    dragon_status s = dragon_collide_first(&c.model, 0.0, ball_hi(hi.v) + 1.0, 1e-9, &hit);
+    // the solver's bracket must be finer than the claimed interval
+    double stol = std::max(1e-12, std::min(1e-9, c.tolerance.value / 8));
+    dragon_status s = dragon_collide_first(&c.model, 0.0, ball_hi(hi.v) + 1.0, stol, &hit);
     if (s == DRAGON_OK && hit.t_hi < ball_lo(lo.v)) {
         std::string tw;
         PairProof pp;
@@ -912,8 +914,8 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
             o.sentence = "the solver finds no collision to tighten around";
             return o;
         }
-        lo = round_decimal(hit.t_lo, 10, -1);
-        hi = round_decimal(hit.t_hi, 10, +1);
+        lo = round_decimal(hit.t_lo, 9, -1);  // 9 decimals: the sweep resolves margins ~1e-11 m
+        hi = round_decimal(hit.t_hi, 9, +1);
         c.has_pair = 1;
         c.pair[0] = hit.k;
         c.pair[1] = hit.m;

@@ -26,8 +26,8 @@ struct Outcome {
 Outcome decide_case(const dragon_case_t &c, const Options &opt);
 
 /// --tighten: for a first_collision or min_pitch case, replace the claim by the
-/// tightest one the solver's bracket suggests (its ends rounded outward to
-/// decimals), decide that, and report the certified interval. The case's model
+/// tightest one the solver's bracket suggests (its ends rounded outward at 9
+/// decimals for first_collision, 10 for min_pitch), decide that, and report the certified interval. The case's model
 /// is kept; its claimed numbers are not used. *interval receives "[a, b]" when
 /// certified.
 Outcome tighten_case(const dragon_case_t &c, const Options &opt, std::string *interval);

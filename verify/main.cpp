@@ -21,7 +21,7 @@ void usage(FILE *f)
                  "witness), UNDECIDED (with the reason). Exit 0 when every verdict matches the case's\n"
                  "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n"
                  "--tighten: for first_collision and min_pitch cases, certify the tightest interval\n"
-                 "the solver's bracket suggests (10 decimals) and print the certified digits.\n");
+                 "the solver's bracket suggests (9 or 10 decimals) and print the certified digits.\n");
 }
 
 bool write_atomic(const std::string &path, const std::string &text)
