@@ -5,15 +5,8 @@
 #include <memory>
 #include <random>
 #include <dragon.h>
+#include "state_guard.h"
 
-namespace {
-struct State {
-    dragon_state_t *s;
-    explicit State(int n) : s(dragon_state_alloc(n)) {}
-    ~State() { dragon_state_free(s); }
-    dragon_state_t *operator->() { return s; }
-};
-}
 
 BOOST_AUTO_TEST_CASE(chain_residual_and_first_root)
 {

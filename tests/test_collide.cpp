@@ -4,13 +4,9 @@
 #include <cmath>
 #include <random>
 #include <dragon.h>
+#include "state_guard.h"
 
 namespace {
-struct State {
-    dragon_state_t *s;
-    explicit State(int n) : s(dragon_state_alloc(n)) {}
-    ~State() { dragon_state_free(s); }
-};
 // every non-adjacent pair, no broad phase
 double brute_min_margin(const dragon_model_t &m, const dragon_state_t *st, int *bk, int *bm)
 {

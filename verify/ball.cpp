@@ -13,25 +13,22 @@ bool ball_from_decimal(arb_t out, const char *text, slong prec)
     return arb_set_str(out, text, prec) == 0;
 }
 
-double ball_lo(const arb_t x)
+namespace {
+// an end of a ball as a double rounded outward
+double ball_end(const arb_t x, bool upper)
 {
     arf_t t;
     arf_init(t);
-    arb_get_lbound_arf(t, x, 53);
-    double d = arf_get_d(t, ARF_RND_FLOOR);
+    if (upper) arb_get_ubound_arf(t, x, 53);
+    else arb_get_lbound_arf(t, x, 53);
+    double d = arf_get_d(t, upper ? ARF_RND_CEIL : ARF_RND_FLOOR);
     arf_clear(t);
     return d;
 }
+}  // namespace
 
-double ball_hi(const arb_t x)
-{
-    arf_t t;
-    arf_init(t);
-    arb_get_ubound_arf(t, x, 53);
-    double d = arf_get_d(t, ARF_RND_CEIL);
-    arf_clear(t);
-    return d;
-}
+double ball_lo(const arb_t x) { return ball_end(x, false); }
+double ball_hi(const arb_t x) { return ball_end(x, true); }
 
 double ball_mid(const arb_t x) { return arf_get_d(arb_midref(x), ARF_RND_NEAR); }
 
