@@ -11,4 +11,5 @@
 #include "dragon/pitch.h"
 #include "dragon/casefile.h"
 #include "dragon/xlsx.h"
+#include "dragon/uturn.h"
 #endif

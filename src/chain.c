@@ -13,8 +13,9 @@ dragon_state_t *dragon_state_alloc(int benches)
     dragon_state_t *s = calloc(1, sizeof *s);
     if (!s) return NULL;
     int n = benches + 1;
-    double *blk = calloc((size_t)n * 7, sizeof(double));
-    if (!blk) { free(s); return NULL; }
+    double *blk = calloc((size_t)n * 8, sizeof(double));
+    int *pc = calloc((size_t)n, sizeof(int));
+    if (!blk || !pc) { free(blk); free(pc); free(s); return NULL; }
     s->n_handles = n;
     s->theta = blk;
     s->thetadot = blk + n;
@@ -23,6 +24,8 @@ dragon_state_t *dragon_state_alloc(int benches)
     s->vx = blk + 4 * n;
     s->vy = blk + 5 * n;
     s->speed = blk + 6 * n;
+    s->local = blk + 7 * n;
+    s->piece = pc;
     return s;
 }
 
@@ -30,6 +33,7 @@ void dragon_state_free(dragon_state_t *s)
 {
     if (!s) return;
     free(s->theta);
+    free(s->piece);
     free(s);
 }
 

@@ -9,217 +9,73 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* ---- shared option handling --------------------------------------------------- */
-
-typedef struct opts {
-    const char *cmd;
-    dragon_model_t model;
-    int bad;                 /* set once an error was printed */
-} opts;
-
-static int bad_input(opts *o, const char *fmt, const char *a, const char *b)
-{
-    fprintf(stderr, "dragon %s: error: ", o->cmd);
-    fprintf(stderr, fmt, a, b);
-    fprintf(stderr, "\n");
-    o->bad = 1;
-    return 2;
-}
-
-static int parse_double(opts *o, const char *name, const char *s, double *out)
-{
-    if (!s) return bad_input(o, "%s needs a value%s", name, "");
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (end == s || *end || errno == ERANGE || !isfinite(v))
-        return bad_input(o, "%s: '%s' is not a finite number", name, s);
-    *out = v;
-    return 0;
-}
-
-static int parse_int(opts *o, const char *name, const char *s, int lo, int hi, int *out)
-{
-    if (!s) return bad_input(o, "%s needs a value%s", name, "");
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno == ERANGE || v < lo || v > hi) {
-        char rng[64];
-        snprintf(rng, sizeof rng, "a whole number from %d to %d", lo, hi);
-        fprintf(stderr, "dragon %s: error: %s: '%s' is not %s\n", o->cmd, name, s, rng);
-        o->bad = 1;
-        return 2;
-    }
-    *out = (int)v;
-    return 0;
-}
-
-/* --case FILE: read the model of a claim file (same loader as dragon-verify). */
-static int load_case_model(opts *o, const char *path)
-{
-    if (!path) return bad_input(o, "--case needs a file%s", "", "");
-    dragon_case_t c;
-    dragon_error_t e;
-    if (dragon_case_load_file(path, &c, &e) != DRAGON_OK) {
-        char buf[1024];
-        fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
-        o->bad = 1;
-        return 2;
-    }
-    o->model = c.model;
-    dragon_case_free(&c);
-    return 0;
-}
-
-/* Model options shared by every subcommand; returns 1 if argv[*i] was one. */
-static int model_option(opts *o, int argc, char **argv, int *i, int *rc)
-{
-    const char *a = argv[*i];
-    const char *v = *i + 1 < argc ? argv[*i + 1] : NULL;
-    *rc = 0;
-    if (!strcmp(a, "--pitch")) { *rc = parse_double(o, a, v, &o->model.pitch); ++*i; return 1; }
-    if (!strcmp(a, "--speed")) { *rc = parse_double(o, a, v, &o->model.head_speed); ++*i; return 1; }
-    if (!strcmp(a, "--benches")) { *rc = parse_int(o, a, v, 1, 100000, &o->model.benches); ++*i; return 1; }
-    if (!strcmp(a, "--start-turn")) { *rc = parse_int(o, a, v, 1, 10000, &o->model.start_turn); ++*i; return 1; }
-    if (!strcmp(a, "--case")) { ++*i; return 1; } /* handled first, in prescan */
-    return 0;
-}
-
-static int prescan_case(opts *o, int argc, char **argv)
-{
-    o->model = dragon_model_default();
-    for (int i = 1; i < argc; ++i)
-        if (!strcmp(argv[i], "--case")) return load_case_model(o, i + 1 < argc ? argv[i + 1] : NULL);
-    return 0;
-}
-
-static int check_model(opts *o)
-{
-    char field[64], why[256];
-    if (dragon_model_check(&o->model, field, sizeof field, why, sizeof why) != DRAGON_OK) {
-        fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, field, why);
-        o->bad = 1;
-        return 2;
-    }
-    return 0;
-}
-
-static int wants_help(int argc, char **argv)
-{
-    for (int i = 1; i < argc; ++i)
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return 1;
-    return 0;
-}
-
-static const char MODEL_HELP[] =
-    "  --pitch P        spiral pitch in m (default 0.55)\n"
-    "  --speed V        head speed in m/s (default 1)\n"
-    "  --benches N      number of benches (default 223)\n"
-    "  --start-turn K   the head starts on turn K, theta = 2 pi K (default 16)\n"
-    "  --case FILE      read the model from a claim file (options after it override)\n";
-
-static int failed(opts *o, const char *what, dragon_status s)
-{
-    fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, what, dragon_strerror(s));
-    return 1;
-}
-
-/* Output to FILE.tmp, renamed on success, so no half-written file is left. */
-typedef struct outfile {
-    FILE *f;
-    char *path, *tmp;
-} outfile;
-
-static int out_open(opts *o, outfile *of, const char *path)
-{
-    memset(of, 0, sizeof *of);
-    if (!path || !strcmp(path, "-")) { of->f = stdout; return 0; }
-    size_t n = strlen(path) + 8;
-    of->tmp = malloc(n);
-    if (!of->tmp) return 1;
-    snprintf(of->tmp, n, "%s.tmp", path);
-    of->path = strdup(path);
-    of->f = fopen(of->tmp, "w");
-    if (!of->f) {
-        fprintf(stderr, "dragon %s: error: %s: cannot write (%s)\n", o->cmd, path, strerror(errno));
-        free(of->tmp);
-        free(of->path);
-        o->bad = 1;
-        return 2;
-    }
-    return 0;
-}
-
-static int out_close(opts *o, outfile *of, int ok)
-{
-    if (of->f == stdout) { fflush(stdout); return 0; }
-    int err = fclose(of->f) != 0;
-    int rc = 0;
-    if (!ok || err || rename(of->tmp, of->path) != 0) {
-        remove(of->tmp);
-        if (ok) {
-            fprintf(stderr, "dragon %s: error: %s: cannot write\n", o->cmd, of->path);
-            rc = 1;
-        }
-    }
-    free(of->tmp);
-    free(of->path);
-    return rc;
-}
-
 /* ---- trace ---------------------------------------------------------------------- */
 
 int dragon_cli_trace(int argc, char **argv)
 {
-    opts o = {"trace", dragon_model_default(), 0};
-    if (wants_help(argc, argv)) {
-        printf("usage: dragon trace [--from T0] [--to T1] [--step DT] [--format csv|json] [-o FILE] [model options]\n"
+    opts o = {"trace", dragon_model_default(), 0, 0};
+    if (cli_wants_help(argc, argv)) {
+        printf("usage: dragon trace [--path spiral|uturn] [--from T0] [--to T1] [--step DT] [--format csv|json]\n"
+               "                    [-o FILE] [--radius R] [--ratio K] [model options]\n"
                "Positions and exact speeds (rigid-bench relation, no differences) of handles 0..N\n"
-               "at T0, T0+DT, ..., up to T1 (defaults 0, 300, 1). CSV header: t,handle,label,x,y,speed.\n%s",
-               MODEL_HELP);
+               "at T0, T0+DT, ..., up to T1 (defaults 0, 300, 1). CSV header: t,handle,label,x,y,speed.\n"
+               "--path uturn: the U-turn path (pitch 1.7 unless given, circle R = 4.5, arc ratio\n"
+               "K = 2); t = 0 when the head reaches the entry point; default window -100..100 s.\n%s",
+               CLI_MODEL_HELP);
         return 0;
     }
-    if (prescan_case(&o, argc, argv)) return 2;
-    double from = 0, to = 300, step = 1;
+    if (cli_prescan_case(&o, argc, argv)) return 2;
+    double from = NAN, to = NAN, step = 1, radius = 4.5, ratio = 2;
     const char *fmt = "csv", *out = NULL;
+    int uturn = 0;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
-        if (!strcmp(a, "--from")) { if (parse_double(&o, a, v, &from)) return 2; ++i; }
-        else if (!strcmp(a, "--to")) { if (parse_double(&o, a, v, &to)) return 2; ++i; }
-        else if (!strcmp(a, "--step")) { if (parse_double(&o, a, v, &step)) return 2; ++i; }
-        else if (!strcmp(a, "--format")) {
-            if (!v || (strcmp(v, "csv") && strcmp(v, "json"))) return bad_input(&o, "--format must be csv or json (got '%s')%s", v ? v : "", "");
+        if (cli_model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
+        else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
+        else if (!strcmp(a, "--step")) { if (cli_parse_double(&o, a, v, &step)) return 2; ++i; }
+        else if (!strcmp(a, "--radius")) { if (cli_parse_double(&o, a, v, &radius)) return 2; ++i; }
+        else if (!strcmp(a, "--ratio")) { if (cli_parse_double(&o, a, v, &ratio)) return 2; ++i; }
+        else if (!strcmp(a, "--path")) {
+            if (!v || (strcmp(v, "spiral") && strcmp(v, "uturn"))) return cli_bad_input(&o, "--path must be spiral or uturn (got '%s')%s", v ? v : "", "");
+            uturn = !strcmp(v, "uturn");
+            ++i;
+        } else if (!strcmp(a, "--format")) {
+            if (!v || (strcmp(v, "csv") && strcmp(v, "json"))) return cli_bad_input(&o, "--format must be csv or json (got '%s')%s", v ? v : "", "");
             fmt = v;
             ++i;
-        } else if (!strcmp(a, "-o")) { if (!v) return bad_input(&o, "-o needs a file%s%s", "", ""); out = v; ++i; }
-        else return bad_input(&o, "unknown option '%s'%s", a, "");
+        } else if (!strcmp(a, "-o")) { if (!v) return cli_bad_input(&o, "-o needs a file%s%s", "", ""); out = v; ++i; }
+        else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
-    if (check_model(&o)) return 2;
-    if (!(step > 0)) return bad_input(&o, "--step must be > 0%s%s", "", "");
-    if (!(to >= from)) return bad_input(&o, "--to must not be below --from%s%s", "", "");
+    if (uturn && !o.pitch_set) o.model.pitch = 1.7;
+    if (isnan(from)) from = uturn ? -100 : 0;
+    if (isnan(to)) to = uturn ? 100 : 300;
+    if (cli_check_model(&o)) return 2;
+    dragon_uturn_t path;
+    if (uturn && cli_uturn_path(&o, radius, ratio, &path)) return 2;
+    if (!(step > 0)) return cli_bad_input(&o, "--step must be > 0%s%s", "", "");
+    if (!(to >= from)) return cli_bad_input(&o, "--to must not be below --from%s%s", "", "");
     double n_inst = floor((to - from) / step + 1e-9) + 1;
-    if (n_inst > 1e6) return bad_input(&o, "too many instants (more than 1e6): raise --step%s%s", "", "");
+    if (n_inst > 1e6) return cli_bad_input(&o, "too many instants (more than 1e6): raise --step%s%s", "", "");
     dragon_state_t *st = dragon_state_alloc(o.model.benches);
-    if (!st) return failed(&o, "allocation", DRAGON_E_NOMEM);
+    if (!st) return cli_failed(&o, "allocation", DRAGON_E_NOMEM);
     outfile of;
-    int rc = out_open(&o, &of, out);
+    int rc = cli_out_open(&o, &of, out);
     if (rc) { dragon_state_free(st); return rc; }
     int json = !strcmp(fmt, "json");
-    if (json) fprintf(of.f, "{\"model\":{\"pitch\":%.17g,\"head_speed\":%.17g,\"benches\":%d},\"instants\":[",
-                      o.model.pitch, o.model.head_speed, o.model.benches);
+    if (json) fprintf(of.f, "{\"path\":\"%s\",\"model\":{\"pitch\":%.17g,\"head_speed\":%.17g,\"benches\":%d},\"instants\":[",
+                      uturn ? "uturn" : "spiral", o.model.pitch, o.model.head_speed, o.model.benches);
     else fprintf(of.f, "t,handle,label,x,y,speed\n");
     char label[32];
     dragon_status s = DRAGON_OK;
     for (long j = 0; j < (long)n_inst; ++j) {
         double t = from + (double)j * step;
-        s = dragon_state_at_time(&o.model, t, st);
+        s = uturn ? dragon_uturn_state_at_time(&o.model, &path, t, st) : dragon_state_at_time(&o.model, t, st);
         if (s != DRAGON_OK) {
             char tb[64];
             snprintf(tb, sizeof tb, "the troupe at t = %.9g s", t);
-            failed(&o, tb, s);
+            cli_failed(&o, tb, s);
             break;
         }
         if (json) fprintf(of.f, "%s{\"t\":%.17g,\"handles\":[", j ? "," : "", t);
@@ -235,7 +91,7 @@ int dragon_cli_trace(int argc, char **argv)
     }
     if (json) fprintf(of.f, "]}\n");
     dragon_state_free(st);
-    rc = out_close(&o, &of, s == DRAGON_OK);
+    rc = cli_out_close(&o, &of, s == DRAGON_OK);
     return s != DRAGON_OK ? 1 : rc;
 }
 
@@ -259,38 +115,38 @@ static void print_contact_json(FILE *f, int k, int mm, const dragon_contact_t *c
 
 int dragon_cli_collide(int argc, char **argv)
 {
-    opts o = {"collide", dragon_model_default(), 0};
-    if (wants_help(argc, argv)) {
+    opts o = {"collide", dragon_model_default(), 0, 0};
+    if (cli_wants_help(argc, argv)) {
         printf("usage: dragon collide [--from T0] [--to T1] [--tol DT] [--json] [model options]\n"
                "First instant in [T0, T1] (defaults 0 and the head's last instant on the spiral)\n"
                "at which two non-adjacent benches touch, as a bracket [t_lo, t_hi] of width <= DT\n"
                "(default 1e-9 s): the minimum margin is > 0 at t_lo and <= 0 at t_hi.\n"
                "The search steps adaptively in time and is a heuristic; dragon-verify proves it.\n%s",
-               MODEL_HELP);
+               CLI_MODEL_HELP);
         return 0;
     }
-    if (prescan_case(&o, argc, argv)) return 2;
+    if (cli_prescan_case(&o, argc, argv)) return 2;
     double from = 0, to = NAN, tol = 1e-9;
     int json = 0;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
-        if (!strcmp(a, "--from")) { if (parse_double(&o, a, v, &from)) return 2; ++i; }
-        else if (!strcmp(a, "--to")) { if (parse_double(&o, a, v, &to)) return 2; ++i; }
-        else if (!strcmp(a, "--tol")) { if (parse_double(&o, a, v, &tol)) return 2; ++i; }
+        if (cli_model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
+        else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
+        else if (!strcmp(a, "--tol")) { if (cli_parse_double(&o, a, v, &tol)) return 2; ++i; }
         else if (!strcmp(a, "--json")) json = 1;
-        else return bad_input(&o, "unknown option '%s'%s", a, "");
+        else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
-    if (check_model(&o)) return 2;
-    if (!(tol >= 1e-12 && tol <= 10)) return bad_input(&o, "--tol must be from 1e-12 to 10 s%s%s", "", "");
+    if (cli_check_model(&o)) return 2;
+    if (!(tol >= 1e-12 && tol <= 10)) return cli_bad_input(&o, "--tol must be from 1e-12 to 10 s%s%s", "", "");
     if (isnan(to)) {
         /* the head's last instant before the chain leaves the model's domain */
         double b = dragon_model_b(&o.model);
         double s0 = dragon_spiral_arclength(b, dragon_model_theta_start(&o.model));
         to = 0.999 * s0 / o.model.head_speed;
     }
-    if (!(to >= from)) return bad_input(&o, "--to must not be below --from%s%s", "", "");
+    if (!(to >= from)) return cli_bad_input(&o, "--to must not be below --from%s%s", "", "");
     dragon_collision_t c;
     dragon_status s = dragon_collide_first(&o.model, from, to, tol, &c);
     if (s == DRAGON_E_DOMAIN) {
@@ -303,7 +159,7 @@ int dragon_cli_collide(int argc, char **argv)
         else printf("no collision found in [%.9g, %.9g] s (smallest margin sampled %.6g m)\n", from, to, c.margin_lo);
         return 0;
     }
-    if (s != DRAGON_OK) return failed(&o, "collision search", s);
+    if (s != DRAGON_OK) return cli_failed(&o, "collision search", s);
     char a[32], b[32];
     double r = hypot(c.head_x, c.head_y);
     if (json) {
@@ -329,45 +185,45 @@ int dragon_cli_collide(int argc, char **argv)
 
 int dragon_cli_pitch(int argc, char **argv)
 {
-    opts o = {"pitch", dragon_model_default(), 0};
-    if (wants_help(argc, argv)) {
+    opts o = {"pitch", dragon_model_default(), 0, 0};
+    if (cli_wants_help(argc, argv)) {
         printf("usage: dragon pitch [--radius R] [--range LO HI] [--scan N] [--tol DP] [--json] [model options]\n"
                "Least pitch in [LO, HI] (default [0.35, 0.55]) for which the troupe, started as in\n"
                "the model, brings the head to radius R (default 4.5) with no collision on the way.\n"
                "The range is scanned with N samples (default 21) and every change of feasibility\n"
                "is reported; the lowest infeasible->feasible change is bisected to width DP\n"
                "(default 1e-8 m). Heuristic (the collision search samples time); dragon-verify proves.\n%s",
-               MODEL_HELP);
+               CLI_MODEL_HELP);
         return 0;
     }
-    if (prescan_case(&o, argc, argv)) return 2;
+    if (cli_prescan_case(&o, argc, argv)) return 2;
     double R = 4.5, lo = 0.35, hi = 0.55, tol = 1e-8;
     int n = 21, json = 0;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
-        if (!strcmp(a, "--radius")) { if (parse_double(&o, a, v, &R)) return 2; ++i; }
+        if (cli_model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--radius")) { if (cli_parse_double(&o, a, v, &R)) return 2; ++i; }
         else if (!strcmp(a, "--range")) {
-            if (parse_double(&o, a, v, &lo)) return 2;
-            if (parse_double(&o, a, i + 2 < argc ? argv[i + 2] : NULL, &hi)) return 2;
+            if (cli_parse_double(&o, a, v, &lo)) return 2;
+            if (cli_parse_double(&o, a, i + 2 < argc ? argv[i + 2] : NULL, &hi)) return 2;
             i += 2;
-        } else if (!strcmp(a, "--scan")) { if (parse_int(&o, a, v, 2, 4096, &n)) return 2; ++i; }
-        else if (!strcmp(a, "--tol")) { if (parse_double(&o, a, v, &tol)) return 2; ++i; }
+        } else if (!strcmp(a, "--scan")) { if (cli_parse_int(&o, a, v, 2, 4096, &n)) return 2; ++i; }
+        else if (!strcmp(a, "--tol")) { if (cli_parse_double(&o, a, v, &tol)) return 2; ++i; }
         else if (!strcmp(a, "--json")) json = 1;
-        else return bad_input(&o, "unknown option '%s'%s", a, "");
+        else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
-    if (check_model(&o)) return 2;
-    if (!(R > 0 && R <= 1000)) return bad_input(&o, "--radius must be > 0 and <= 1000 m%s%s", "", "");
-    if (!(lo < hi)) return bad_input(&o, "--range: LO must be below HI%s%s", "", "");
+    if (cli_check_model(&o)) return 2;
+    if (!(R > 0 && R <= 1000)) return cli_bad_input(&o, "--radius must be > 0 and <= 1000 m%s%s", "", "");
+    if (!(lo < hi)) return cli_bad_input(&o, "--range: LO must be below HI%s%s", "", "");
     if (!(lo > o.model.width)) {
         char w[32];
         snprintf(w, sizeof w, "%g", o.model.width);
-        return bad_input(&o, "--range: LO must exceed the bench width %s m (the benches cannot fit otherwise)%s", w, "");
+        return cli_bad_input(&o, "--range: LO must exceed the bench width %s m (the benches cannot fit otherwise)%s", w, "");
     }
-    if (!(hi <= 100)) return bad_input(&o, "--range: HI must be <= 100 m%s%s", "", "");
-    if (!(tol >= 1e-14 && tol <= 1)) return bad_input(&o, "--tol must be from 1e-14 to 1 m%s%s", "", "");
-    if (R >= hi * o.model.start_turn) return bad_input(&o, "--radius must be below the start radius%s%s", "", "");
+    if (!(hi <= 100)) return cli_bad_input(&o, "--range: HI must be <= 100 m%s%s", "", "");
+    if (!(tol >= 1e-14 && tol <= 1)) return cli_bad_input(&o, "--tol must be from 1e-14 to 1 m%s%s", "", "");
+    if (R >= hi * o.model.start_turn) return cli_bad_input(&o, "--radius must be below the start radius%s%s", "", "");
     dragon_pitch_result_t r;
     dragon_status s = dragon_pitch_min(&o.model, R, lo, hi, n, tol, &r);
     if (s == DRAGON_E_NOTFOUND) {
@@ -375,7 +231,7 @@ int dragon_cli_pitch(int argc, char **argv)
         else printf("no pitch in [%g, %g] is feasible for radius %g (scan of %d)\n", lo, hi, R, n);
         return 0;
     }
-    if (s != DRAGON_OK) return failed(&o, "pitch search", s);
+    if (s != DRAGON_OK) return cli_failed(&o, "pitch search", s);
     char a[32], b[32];
     if (json) {
         printf("{\"feasible_in_range\":true,\"pitch_lo\":%.17g,\"pitch_hi\":%.17g,\"width\":%.3g,\"radius\":%.17g,"
@@ -410,39 +266,42 @@ int dragon_cli_pitch(int argc, char **argv)
 
 int dragon_cli_solve(int argc, char **argv)
 {
-    opts o = {"solve", dragon_model_default(), 0};
-    if (wants_help(argc, argv)) {
+    opts o = {"solve", dragon_model_default(), 0, 0};
+    if (cli_wants_help(argc, argv)) {
         printf("usage: dragon solve [-o DIR] [model options]\n"
-               "Answers the competition's questions 1-3 and writes DIR/result1.xlsx (every handle\n"
-               "each second 0..300 s: sheets 位置 and 速度) and DIR/result2.xlsx (every handle at the\n"
-               "first collision instant). DIR defaults to the current folder.\n%s", MODEL_HELP);
+               "Answers the competition's five questions and writes DIR/result1.xlsx (every handle\n"
+               "each second 0..300 s: sheets 位置 and 速度), DIR/result2.xlsx (every handle at the\n"
+               "first collision instant) and DIR/result4.xlsx (the U-turn path, pitch 1.7 m, each\n"
+               "second -100..100 s). DIR defaults to the current folder. The model options apply to\n"
+               "questions 1-3; questions 4-5 use pitch 1.7 m and the model's other values.\n%s", CLI_MODEL_HELP);
         return 0;
     }
-    if (prescan_case(&o, argc, argv)) return 2;
+    if (cli_prescan_case(&o, argc, argv)) return 2;
     const char *dir = ".";
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
-        if (!strcmp(a, "-o")) { if (!v) return bad_input(&o, "-o needs a folder%s%s", "", ""); dir = v; ++i; }
-        else return bad_input(&o, "unknown option '%s'%s", a, "");
+        if (cli_model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "-o")) { if (!v) return cli_bad_input(&o, "-o needs a folder%s%s", "", ""); dir = v; ++i; }
+        else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
-    if (check_model(&o)) return 2;
+    if (cli_check_model(&o)) return 2;
     struct stat sb;
-    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode)) return bad_input(&o, "-o: '%s' is not a folder%s", dir, "");
+    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode)) return cli_bad_input(&o, "-o: '%s' is not a folder%s", dir, "");
     size_t dl = strlen(dir) + 32;
-    char *p1 = malloc(dl), *p2 = malloc(dl);
-    if (!p1 || !p2) { free(p1); free(p2); return failed(&o, "allocation", DRAGON_E_NOMEM); }
+    char *p1 = malloc(dl), *p2 = malloc(dl), *p4 = malloc(dl);
+    if (!p1 || !p2 || !p4) { free(p1); free(p2); free(p4); return cli_failed(&o, "allocation", DRAGON_E_NOMEM); }
     snprintf(p1, dl, "%s/result1.xlsx", dir);
     snprintf(p2, dl, "%s/result2.xlsx", dir);
+    snprintf(p4, dl, "%s/result4.xlsx", dir);
     double times[301];
     for (int j = 0; j <= 300; ++j) times[j] = j;
     int rc = 0;
     dragon_status s = dragon_xlsx_write_trace(p1, &o.model, times, 301);
-    if (s != DRAGON_OK) { rc = failed(&o, p1, s); goto out; }
+    if (s != DRAGON_OK) { rc = cli_failed(&o, p1, s); goto out; }
     printf("Q1: wrote %s (positions and speeds of %d handles, 0..300 s)\n", p1, o.model.benches + 1);
     dragon_state_t *st = dragon_state_alloc(o.model.benches);
-    if (!st) { rc = failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
+    if (!st) { rc = cli_failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
     static const int show[] = {0, 1, 51, 101, 151, 201, -1, -2};
     printf("    %-14s", "handle");
     for (int t = 0; t <= 300; t += 60) printf("  %22d s", t);
@@ -465,7 +324,7 @@ int dragon_cli_solve(int argc, char **argv)
     s = dragon_collide_first(&o.model, 0, to, 1e-9, &c);
     if (s == DRAGON_OK) {
         s = dragon_xlsx_write_snapshot(p2, &o.model, c.t_hi);
-        if (s != DRAGON_OK) { rc = failed(&o, p2, s); goto out; }
+        if (s != DRAGON_OK) { rc = cli_failed(&o, p2, s); goto out; }
         char a[32], bb[32];
         printf("Q2: first collision in [%.10f, %.10f] s: %s and %s; wrote %s (state at %.10f s)\n", c.t_lo, c.t_hi,
                dragon_bench_label(c.k, o.model.benches, a, sizeof a), dragon_bench_label(c.m, o.model.benches, bb, sizeof bb),
@@ -480,8 +339,32 @@ int dragon_cli_solve(int argc, char **argv)
                pr.pitch_lo, pr.pitch_hi, pr.n_flips, pr.nonmonotone ? ", NOT monotone" : "");
     else
         printf("Q3: no bracket in [0.35, 0.55] (%s)\n", dragon_strerror(s));
+    {
+        dragon_model_t m4 = o.model;
+        m4.pitch = 1.7;
+        dragon_uturn_t u;
+        s = dragon_uturn_init(m4.pitch, 4.5, 2, &u);
+        if (s != DRAGON_OK) { rc = cli_failed(&o, "U-turn path", s); goto out; }
+        double t4[201];
+        for (int j = 0; j <= 200; ++j) t4[j] = j - 100;
+        s = dragon_xlsx_write_trace_uturn(p4, &m4, &u, t4, 201);
+        if (s != DRAGON_OK) { rc = cli_failed(&o, p4, s); goto out; }
+        printf("Q4: U-turn S-curve length %.9f m (r1 = %.9f m, r2 = %.9f m); the same for every ratio\n"
+               "    (r1 + r2 and the swept angle are fixed by the entry point); wrote %s (-100..100 s)\n",
+               u.length, u.r1, u.r2, p4);
+        dragon_maxspeed_t ms;
+        char lab4[32];
+        s = dragon_uturn_max_ratio(&m4, &u, -100, 100, 0.1, 2, &ms);
+        if (s != DRAGON_OK) { rc = cli_failed(&o, "speed-ratio search", s); goto out; }
+        printf("Q5: largest head speed with every handle <= 2 m/s: in [%.9f, %.9f] m/s (peak ratio %.9f,\n"
+               "    %s on %s, t = %.6f s at 1 m/s)\n", ms.speed_lo, ms.speed_hi, ms.ratio_hi,
+               dragon_handle_label(ms.handle, m4.benches, lab4, sizeof lab4),
+               ms.piece == 1 ? "arc 1" : ms.piece == 2 ? "arc 2" : ms.piece == 0 ? "the spiral in" : "the spiral out",
+               0.5 * (ms.t_lo + ms.t_hi));
+    }
 out:
     free(p1);
     free(p2);
+    free(p4);
     return rc;
 }

@@ -1,8 +1,46 @@
-/* cli.h - the subcommands of the `dragon` command (exit 0 ok, 1 failed computation, 2 bad input). */
+/* cli.h - the subcommands of the `dragon` command (exit 0 ok, 1 failed computation,
+ * 2 bad input) and the option handling they share (cli_common.c). */
 #ifndef DRAGON_CLI_H
 #define DRAGON_CLI_H
+#include <stdio.h>
+#include <dragon.h>
+
 int dragon_cli_trace(int argc, char **argv);
 int dragon_cli_collide(int argc, char **argv);
 int dragon_cli_pitch(int argc, char **argv);
 int dragon_cli_solve(int argc, char **argv);
+int dragon_cli_uturn(int argc, char **argv);
+int dragon_cli_maxspeed(int argc, char **argv);
+
+/* ---- shared by the subcommands (cli_common.c) ---- */
+typedef struct opts {
+    const char *cmd;
+    dragon_model_t model;
+    int bad;       /* set once an error was printed */
+    int pitch_set; /* --pitch or --case gave the pitch */
+} opts;
+
+/* Print "dragon CMD: error: " + fmt(a, b); returns 2. */
+int cli_bad_input(opts *o, const char *fmt, const char *a, const char *b);
+int cli_parse_double(opts *o, const char *name, const char *s, double *out);
+int cli_parse_int(opts *o, const char *name, const char *s, int lo, int hi, int *out);
+/* Model options (--pitch, --speed, --benches, --start-turn, --case); 1 if argv[*i] was one. */
+int cli_model_option(opts *o, int argc, char **argv, int *i, int *rc);
+/* Default model, then the model of --case FILE if given. */
+int cli_prescan_case(opts *o, int argc, char **argv);
+int cli_check_model(opts *o);
+int cli_wants_help(int argc, char **argv);
+int cli_failed(opts *o, const char *what, dragon_status s);
+extern const char CLI_MODEL_HELP[];
+/* Build the U-turn path for the model's pitch, checking --radius / --ratio; 2 on bad input. */
+int cli_uturn_path(opts *o, double radius, double ratio, dragon_uturn_t *u);
+
+/* Output to FILE.tmp, renamed on success, so no half-written file is left. */
+typedef struct outfile {
+    FILE *f;
+    char *path, *tmp;
+} outfile;
+int cli_out_open(opts *o, outfile *of, const char *path);
+/* Close; rename if ok, else remove the temporary. Returns 1 on a write failure. */
+int cli_out_close(opts *o, outfile *of, int ok);
 #endif

@@ -10,6 +10,8 @@ static void usage(FILE *f)
             "  trace    positions and exact speeds of every handle over time (CSV or JSON)\n"
             "  collide  first collision instant between two benches, as a bracket\n"
             "  pitch    minimum pitch that lets the head reach the U-turn circle\n"
+            "  uturn    the U-turn path: arc radii, centres, joint and length\n"
+            "  maxspeed largest head speed on the U-turn with no handle above a limit\n"
             "  solve    write the competition's result files and print the answers\n"
             "Run 'dragon <command> --help' for the options of each command.\n"
             "Exit status: 0 ok, 1 failed computation, 2 bad input.\n");
@@ -24,6 +26,8 @@ int main(int argc, char **argv)
     if (!strcmp(c, "collide")) return dragon_cli_collide(argc - 1, argv + 1);
     if (!strcmp(c, "pitch")) return dragon_cli_pitch(argc - 1, argv + 1);
     if (!strcmp(c, "solve")) return dragon_cli_solve(argc - 1, argv + 1);
+    if (!strcmp(c, "uturn")) return dragon_cli_uturn(argc - 1, argv + 1);
+    if (!strcmp(c, "maxspeed")) return dragon_cli_maxspeed(argc - 1, argv + 1);
     fprintf(stderr, "dragon: error: unknown command '%s'\n", c);
     usage(stderr);
     return 2;

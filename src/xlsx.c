@@ -1,6 +1,7 @@
 /* xlsx.c - the competition's result workbooks, written atomically. */
 #include "dragon/xlsx.h"
 #include "dragon/chain.h"
+#include "dragon/uturn.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,7 +52,8 @@ static char *tmp_name(const char *path)
     return t;
 }
 
-dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m, const double *times, int n_times)
+static dragon_status write_trace(const char *path, const dragon_model_t *m, const dragon_uturn_t *u,
+                                 const double *times, int n_times)
 {
     if (!path || !m || !times || n_times < 1 || n_times > 16000) return DRAGON_E_INVAL;
     int N = m->benches;
@@ -61,7 +63,7 @@ dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m,
     if (!st || !val || !tmp) { dragon_state_free(st); free(val); free(tmp); return DRAGON_E_NOMEM; }
     dragon_status s = DRAGON_OK;
     for (int j = 0; j < n_times && s == DRAGON_OK; ++j) {
-        s = dragon_state_at_time(m, times[j], st);
+        s = u ? dragon_uturn_state_at_time(m, u, times[j], st) : dragon_state_at_time(m, times[j], st);
         for (int k = 0; k <= N && s == DRAGON_OK; ++k) {
             size_t base = ((size_t)j * (size_t)(N + 1) + (size_t)k) * 3;
             val[base] = st->x[k];
@@ -98,6 +100,18 @@ dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m,
     s = finish(wb, tmp, path);
     free(tmp);
     return s;
+}
+
+dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m, const double *times, int n_times)
+{
+    return write_trace(path, m, NULL, times, n_times);
+}
+
+dragon_status dragon_xlsx_write_trace_uturn(const char *path, const dragon_model_t *m, const dragon_uturn_t *u,
+                                            const double *times, int n_times)
+{
+    if (!u) return DRAGON_E_INVAL;
+    return write_trace(path, m, u, times, n_times);
 }
 
 dragon_status dragon_xlsx_write_snapshot(const char *path, const dragon_model_t *m, double t)

@@ -16,6 +16,8 @@ typedef struct dragon_state_t {
     double *x, *y;     /**< position (m) */
     double *vx, *vy;   /**< velocity (m/s) */
     double *speed;     /**< |velocity| (m/s) */
+    double *local;     /**< U-turn states only: parameter on the handle's piece (dragon/uturn.h) */
+    int *piece;        /**< U-turn states only: the handle's piece (dragon_piece) */
     int valid;         /**< non-zero once theta holds a solved chain (used as warm start) */
 } dragon_state_t;
 

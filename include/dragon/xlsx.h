@@ -20,6 +20,10 @@ const char *dragon_xlsx_row_label(int k, int benches, char axis, char *buf, size
 dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m,
                                       const double *times, int n_times);
 
+struct dragon_uturn_t;
+/** As dragon_xlsx_write_trace, for the troupe on the U-turn path @p u (result4 layout). */
+dragon_status dragon_xlsx_write_trace_uturn(const char *path, const dragon_model_t *m, const struct dragon_uturn_t *u,
+                                            const double *times, int n_times);
 /**
  * Write the contest's snapshot workbook (result2 layout): one sheet, rows 龙头,
  * 第1节龙身, ..., 龙尾（后）, columns 横坐标x (m), 纵坐标y (m), 速度 (m/s), for the

@@ -1,0 +1,159 @@
+/* cli_common.c - option parsing and atomic output shared by the `dragon` subcommands. */
+#define _POSIX_C_SOURCE 200809L
+#include "cli.h"
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- shared option handling --------------------------------------------------- */
+
+
+int cli_bad_input(opts *o, const char *fmt, const char *a, const char *b)
+{
+    fprintf(stderr, "dragon %s: error: ", o->cmd);
+    fprintf(stderr, fmt, a, b);
+    fprintf(stderr, "\n");
+    o->bad = 1;
+    return 2;
+}
+
+int cli_parse_double(opts *o, const char *name, const char *s, double *out)
+{
+    if (!s) return cli_bad_input(o, "%s needs a value%s", name, "");
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end || errno == ERANGE || !isfinite(v))
+        return cli_bad_input(o, "%s: '%s' is not a finite number", name, s);
+    *out = v;
+    return 0;
+}
+
+int cli_parse_int(opts *o, const char *name, const char *s, int lo, int hi, int *out)
+{
+    if (!s) return cli_bad_input(o, "%s needs a value%s", name, "");
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || errno == ERANGE || v < lo || v > hi) {
+        char rng[64];
+        snprintf(rng, sizeof rng, "a whole number from %d to %d", lo, hi);
+        fprintf(stderr, "dragon %s: error: %s: '%s' is not %s\n", o->cmd, name, s, rng);
+        o->bad = 1;
+        return 2;
+    }
+    *out = (int)v;
+    return 0;
+}
+
+/* --case FILE: read the model of a claim file (same loader as dragon-verify). */
+int cli_load_case_model(opts *o, const char *path)
+{
+    if (!path) return cli_bad_input(o, "--case needs a file%s", "", "");
+    dragon_case_t c;
+    dragon_error_t e;
+    if (dragon_case_load_file(path, &c, &e) != DRAGON_OK) {
+        char buf[1024];
+        fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
+        o->bad = 1;
+        return 2;
+    }
+    o->model = c.model;
+    o->pitch_set = 1;
+    dragon_case_free(&c);
+    return 0;
+}
+
+/* Model options shared by every subcommand; returns 1 if argv[*i] was one. */
+int cli_model_option(opts *o, int argc, char **argv, int *i, int *rc)
+{
+    const char *a = argv[*i];
+    const char *v = *i + 1 < argc ? argv[*i + 1] : NULL;
+    *rc = 0;
+    if (!strcmp(a, "--pitch")) { *rc = cli_parse_double(o, a, v, &o->model.pitch); o->pitch_set = 1; ++*i; return 1; }
+    if (!strcmp(a, "--speed")) { *rc = cli_parse_double(o, a, v, &o->model.head_speed); ++*i; return 1; }
+    if (!strcmp(a, "--benches")) { *rc = cli_parse_int(o, a, v, 1, 100000, &o->model.benches); ++*i; return 1; }
+    if (!strcmp(a, "--start-turn")) { *rc = cli_parse_int(o, a, v, 1, 10000, &o->model.start_turn); ++*i; return 1; }
+    if (!strcmp(a, "--case")) { ++*i; return 1; } /* handled first, in prescan */
+    return 0;
+}
+
+int cli_prescan_case(opts *o, int argc, char **argv)
+{
+    o->model = dragon_model_default();
+    for (int i = 1; i < argc; ++i)
+        if (!strcmp(argv[i], "--case")) return cli_load_case_model(o, i + 1 < argc ? argv[i + 1] : NULL);
+    return 0;
+}
+
+int cli_check_model(opts *o)
+{
+    char field[64], why[256];
+    if (dragon_model_check(&o->model, field, sizeof field, why, sizeof why) != DRAGON_OK) {
+        fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, field, why);
+        o->bad = 1;
+        return 2;
+    }
+    return 0;
+}
+
+int cli_wants_help(int argc, char **argv)
+{
+    for (int i = 1; i < argc; ++i)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) return 1;
+    return 0;
+}
+
+const char CLI_MODEL_HELP[] =
+    "  --pitch P        spiral pitch in m (default 0.55)\n"
+    "  --speed V        head speed in m/s (default 1)\n"
+    "  --benches N      number of benches (default 223)\n"
+    "  --start-turn K   the head starts on turn K, theta = 2 pi K (default 16)\n"
+    "  --case FILE      read the model from a claim file (options after it override)\n";
+
+int cli_failed(opts *o, const char *what, dragon_status s)
+{
+    fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, what, dragon_strerror(s));
+    return 1;
+}
+
+
+int cli_out_open(opts *o, outfile *of, const char *path)
+{
+    memset(of, 0, sizeof *of);
+    if (!path || !strcmp(path, "-")) { of->f = stdout; return 0; }
+    size_t n = strlen(path) + 8;
+    of->tmp = malloc(n);
+    if (!of->tmp) return 1;
+    snprintf(of->tmp, n, "%s.tmp", path);
+    of->path = strdup(path);
+    of->f = fopen(of->tmp, "w");
+    if (!of->f) {
+        fprintf(stderr, "dragon %s: error: %s: cannot write (%s)\n", o->cmd, path, strerror(errno));
+        free(of->tmp);
+        free(of->path);
+        o->bad = 1;
+        return 2;
+    }
+    return 0;
+}
+
+int cli_out_close(opts *o, outfile *of, int ok)
+{
+    if (of->f == stdout) { fflush(stdout); return 0; }
+    int err = fclose(of->f) != 0;
+    int rc = 0;
+    if (!ok || err || rename(of->tmp, of->path) != 0) {
+        remove(of->tmp);
+        if (ok) {
+            fprintf(stderr, "dragon %s: error: %s: cannot write\n", o->cmd, of->path);
+            rc = 1;
+        }
+    }
+    free(of->tmp);
+    free(of->path);
+    return rc;
+}
+

@@ -1,0 +1,432 @@
+/* uturn.c - the U-turn path, the chain on it and the head-speed limit (dragon/uturn.h). */
+#include "dragon/uturn.h"
+#include "dragon/spiral.h"
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double PI = 3.14159265358979323846;
+
+static int finite_in(double x, double lo, double hi) { return isfinite(x) && x >= lo && x <= hi; }
+
+/* largest |C + r e(psi)| for psi swept from a by sweep (signed) */
+static double arc_max_radius(const double C[2], double r, double a, double sweep)
+{
+    double e0 = hypot(C[0] + r * cos(a), C[1] + r * sin(a));
+    double e1 = hypot(C[0] + r * cos(a + sweep), C[1] + r * sin(a + sweep));
+    double best = fmax(e0, e1);
+    double psi = atan2(C[1], C[0]); /* the farthest point of the full circle */
+    double lo = sweep >= 0 ? a : a + sweep, w = fabs(sweep);
+    double rel = fmod(psi - lo, 2.0 * PI);
+    if (rel < 0) rel += 2.0 * PI;
+    if (rel <= w) best = fmax(best, hypot(C[0], C[1]) + r);
+    return best;
+}
+
+dragon_status dragon_uturn_init(double pitch, double radius, double ratio, dragon_uturn_t *u)
+{
+    if (!u || !finite_in(pitch, 1e-3, 1e6) || !finite_in(radius, 1e-3, 1e6) || !finite_in(ratio, 1e-3, 1e3))
+        return DRAGON_E_INVAL;
+    memset(u, 0, sizeof *u);
+    u->pitch = pitch;
+    u->radius = radius;
+    u->ratio = ratio;
+    u->b = pitch / (2.0 * PI);
+    double th = radius / u->b;
+    u->theta_a = th;
+    u->s_a = dragon_spiral_arclength(u->b, th);
+    dragon_spiral_point(u->b, th, u->entry);
+    u->exit[0] = -u->entry[0];
+    u->exit[1] = -u->entry[1];
+    double dp[2];
+    dragon_spiral_dpoint(u->b, th, dp);
+    double n = hypot(dp[0], dp[1]);
+    u->tangent[0] = -dp[0] / n; /* inward: theta decreasing */
+    u->tangent[1] = -dp[1] / n;
+    /* A x P'(theta) = b^2 theta^2 > 0, so A . rot90(T) > 0: the centre side is
+       to the right of T and arc 1 turns clockwise (as the spiral does). */
+    u->normal[0] = u->tangent[1];
+    u->normal[1] = -u->tangent[0];
+    double sum = radius * sqrt(1.0 + th * th) / th; /* r1 + r2 = -R^2 / (A . N) */
+    u->r2 = sum / (ratio + 1.0);
+    u->r1 = ratio * u->r2;
+    u->alpha = 2.0 * atan(th);
+    u->len1 = u->r1 * u->alpha;
+    u->len2 = u->r2 * u->alpha;
+    u->length = sum * u->alpha;
+    for (int i = 0; i < 2; ++i) {
+        u->c1[i] = u->entry[i] + u->r1 * u->normal[i];
+        u->c2[i] = u->exit[i] - u->r2 * u->normal[i];
+    }
+    u->phi1 = atan2(-u->normal[1], -u->normal[0]);
+    u->phi2 = atan2(u->normal[1], u->normal[0]) - u->alpha;
+    u->joint[0] = u->c1[0] + u->r1 * cos(u->phi1 - u->alpha);
+    u->joint[1] = u->c1[1] + u->r1 * sin(u->phi1 - u->alpha);
+    u->max_radius = fmax(arc_max_radius(u->c1, u->r1, u->phi1, -u->alpha),
+                         arc_max_radius(u->c2, u->r2, u->phi2, u->alpha));
+    return DRAGON_OK;
+}
+
+dragon_piece dragon_uturn_piece(const dragon_uturn_t *u, double s)
+{
+    if (s < 0) return DRAGON_PIECE_IN;
+    if (s < u->len1) return DRAGON_PIECE_ARC1;
+    if (s < u->length) return DRAGON_PIECE_ARC2;
+    return DRAGON_PIECE_OUT;
+}
+
+/* point and d/dq of piece p at local parameter q (theta on the spirals, arc length on arcs) */
+static void piece_point(const dragon_uturn_t *u, int p, double q, double xy[2], double dq[2])
+{
+    double sn, cs;
+    switch (p) {
+    case DRAGON_PIECE_IN:
+    case DRAGON_PIECE_OUT: {
+        sn = sin(q);
+        cs = cos(q);
+        double sg = p == DRAGON_PIECE_IN ? 1.0 : -1.0;
+        xy[0] = sg * u->b * q * cs;
+        xy[1] = sg * u->b * q * sn;
+        if (dq) {
+            dq[0] = sg * u->b * (cs - q * sn);
+            dq[1] = sg * u->b * (sn + q * cs);
+        }
+        return;
+    }
+    case DRAGON_PIECE_ARC1: {
+        double psi = u->phi1 - q / u->r1;
+        sn = sin(psi);
+        cs = cos(psi);
+        xy[0] = u->c1[0] + u->r1 * cs;
+        xy[1] = u->c1[1] + u->r1 * sn;
+        if (dq) { dq[0] = sn; dq[1] = -cs; }
+        return;
+    }
+    default: {
+        double psi = u->phi2 + q / u->r2;
+        sn = sin(psi);
+        cs = cos(psi);
+        xy[0] = u->c2[0] + u->r2 * cs;
+        xy[1] = u->c2[1] + u->r2 * sn;
+        if (dq) { dq[0] = -sn; dq[1] = cs; }
+        return;
+    }
+    }
+}
+
+/* unit direction of motion (increasing s) of piece p at q */
+static void piece_tangent(const dragon_uturn_t *u, int p, double q, double t[2])
+{
+    double xy[2], dq[2];
+    piece_point(u, p, q, xy, dq);
+    if (p == DRAGON_PIECE_IN) { dq[0] = -dq[0]; dq[1] = -dq[1]; } /* s decreases as theta grows */
+    double n = hypot(dq[0], dq[1]);
+    t[0] = dq[0] / n;
+    t[1] = dq[1] / n;
+}
+
+static double piece_s(const dragon_uturn_t *u, int p, double q)
+{
+    switch (p) {
+    case DRAGON_PIECE_IN: return u->s_a - dragon_spiral_arclength(u->b, q);
+    case DRAGON_PIECE_ARC1: return q;
+    case DRAGON_PIECE_ARC2: return u->len1 + q;
+    default: return u->length + dragon_spiral_arclength(u->b, q) - u->s_a;
+    }
+}
+
+/* local parameter of arc length s on its piece */
+static dragon_status piece_local(const dragon_uturn_t *u, double s, int *p, double *q)
+{
+    *p = dragon_uturn_piece(u, s);
+    switch (*p) {
+    case DRAGON_PIECE_IN: return dragon_spiral_theta_of_arclength(u->b, u->s_a - s, q, NULL);
+    case DRAGON_PIECE_ARC1: *q = s; return DRAGON_OK;
+    case DRAGON_PIECE_ARC2: *q = s - u->len1; return DRAGON_OK;
+    default: return dragon_spiral_theta_of_arclength(u->b, u->s_a + (s - u->length), q, NULL);
+    }
+}
+
+dragon_status dragon_uturn_eval(const dragon_uturn_t *u, double s, double xy[2], double tan[2], double *curvature)
+{
+    if (!u || !isfinite(s)) return DRAGON_E_INVAL;
+    int p;
+    double q, pt[2], tg[2];
+    dragon_status st = piece_local(u, s, &p, &q);
+    if (st != DRAGON_OK) return st;
+    piece_point(u, p, q, pt, NULL);
+    piece_tangent(u, p, q, tg);
+    if (xy) { xy[0] = pt[0]; xy[1] = pt[1]; }
+    if (tan) { tan[0] = tg[0]; tan[1] = tg[1]; }
+    if (curvature) {
+        double k;
+        if (p == DRAGON_PIECE_ARC1) k = -1.0 / u->r1;
+        else if (p == DRAGON_PIECE_ARC2) k = 1.0 / u->r2;
+        else {
+            double w = 1.0 + q * q;
+            k = (2.0 + q * q) / (u->b * w * sqrt(w));
+            if (p == DRAGON_PIECE_IN) k = -k; /* inward: clockwise */
+        }
+        *curvature = k;
+    }
+    return DRAGON_OK;
+}
+
+/* h(q) = |Q(q) - X|^2 - d^2 on piece p and dh/dq */
+static double link_h(const dragon_uturn_t *u, int p, double q, const double X[2], double d2, double *dh)
+{
+    double xy[2], dq[2];
+    piece_point(u, p, q, xy, dq);
+    double ex = xy[0] - X[0], ey = xy[1] - X[1];
+    if (dh) *dh = 2.0 * (ex * dq[0] + ey * dq[1]);
+    return ex * ex + ey * ey - d2;
+}
+
+/* root of h on piece p between qa (h(qa) < 0) and qb (h(qb) >= 0): Newton kept in
+   the bracket, bisection when it leaves; stops after a Newton step below 1e-10 of
+   the bracket's scale (the error is then ~1e-20 of it) or a bracket of 4 ulp. */
+static dragon_status solve_piece(const dragon_uturn_t *u, int p, const double X[2], double d2, double qa, double qb,
+                                 double hint, double *q)
+{
+    double lo = qa, hi = qb; /* h(lo) < 0 <= h(hi); lo may be above hi */
+    double scale = fmax(fabs(qa), fabs(qb)) + 1.0;
+    double x = (hint - qa) * (hint - qb) < 0 ? hint : 0.5 * (qa + qb);
+    for (int it = 0; it < 200; ++it) {
+        double dh, h = link_h(u, p, x, X, d2, &dh);
+        if (h == 0.0) { *q = x; return DRAGON_OK; }
+        if (h < 0) lo = x; else hi = x;
+        double nx = x - h / dh;
+        int newton = isfinite(nx) && (nx - lo) * (nx - hi) < 0;
+        if (!newton) nx = 0.5 * (lo + hi);
+        double step = fabs(nx - x);
+        x = nx;
+        if ((newton && step <= 1e-10 * scale) || fabs(hi - lo) <= 4.0 * DBL_EPSILON * scale) {
+            *q = x;
+            return DRAGON_OK;
+        }
+    }
+    *q = x;
+    return DRAGON_E_NOCONV;
+}
+
+/* Walk piece p from qa (h(qa) < 0) towards qend in steps dq (signed) until h >= 0.
+   On success [*lo, *hi] brackets the first sign change met: 1; 0 if none on the piece. */
+static int scan_piece(const dragon_uturn_t *u, int p, const double X[2], double d2, double qa, double qend, double dq,
+                      double *lo, double *hi)
+{
+    for (int i = 0; i < 100000; ++i) {
+        double qb = qa + dq;
+        int last = (dq > 0) ? qb >= qend : qb <= qend;
+        if (last) qb = qend;
+        if (link_h(u, p, qb, X, d2, NULL) >= 0) { *lo = qa; *hi = qb; return 1; }
+        if (last) return 0;
+        qa = qb;
+    }
+    return 0;
+}
+
+/* Handle behind (piece p, parameter q, at X) at distance d: the first point
+   behind on p, else on the pieces before it in turn. Off the in-spiral the
+   distance to X is scanned backwards in steps of d/8 of path from the nearest
+   possible place (the chord is at most the arc, so the root is at least d of
+   path behind), and the first sign change is solved: a second crossing inside
+   one step would need the path to come back within a step, which the verifier
+   rules out when it proves a state. */
+static dragon_status link_behind(const dragon_uturn_t *u, int p, double q, const double X[2], double d, double hint_q,
+                                 int hint_p, int *np, double *nq)
+{
+    double d2 = d * d, lo, hi;
+    if (p == DRAGON_PIECE_IN) {
+        double hint = hint_p == DRAGON_PIECE_IN ? hint_q - q : -1.0, delta;
+        dragon_status s = dragon_chain_link(u->b, q, d, hint, &delta);
+        if (s != DRAGON_OK) return s;
+        *np = DRAGON_PIECE_IN;
+        *nq = q + delta;
+        return DRAGON_OK;
+    }
+    if (p == DRAGON_PIECE_OUT) {
+        /* arc length over [theta - dl, theta] is at most b sqrt(1+theta^2) dl */
+        double dl = d / (u->b * sqrt(1.0 + q * q));
+        double qa = q - 0.999 * dl;
+        if (qa > u->theta_a && link_h(u, p, qa, X, d2, NULL) < 0 &&
+            scan_piece(u, p, X, d2, qa, u->theta_a, -dl / 8.0, &lo, &hi)) {
+            *np = p;
+            return solve_piece(u, p, X, d2, lo, hi, hint_p == p ? hint_q : -1.0, nq);
+        }
+        p = DRAGON_PIECE_ARC2;
+        q = 1e300; /* the whole arc is behind */
+    }
+    for (; p >= DRAGON_PIECE_ARC1; --p, q = 1e300) {
+        double r = p == DRAGON_PIECE_ARC1 ? u->r1 : u->r2;
+        double len = p == DRAGON_PIECE_ARC1 ? u->len1 : u->len2;
+        double qa = len;
+        if (q <= len) {
+            /* X on this arc at q: the chord 2 r sin(D / 2r) grows for D < pi r */
+            if (d < 2.0 * r) {
+                double D = 2.0 * r * asin(d / (2.0 * r));
+                if (D <= q) { *np = p; *nq = q - D; return DRAGON_OK; }
+            }
+            continue;
+        }
+        if (link_h(u, p, qa, X, d2, NULL) < 0 && scan_piece(u, p, X, d2, qa, 0.0, -d / 8.0, &lo, &hi)) {
+            *np = p;
+            return solve_piece(u, p, X, d2, lo, hi, hint_p == p ? hint_q : -1.0, nq);
+        }
+    }
+    /* on the in-spiral, theta > theta_a */
+    double dq = d / (8.0 * u->b * sqrt(1.0 + u->theta_a * u->theta_a));
+    if (!(link_h(u, DRAGON_PIECE_IN, u->theta_a, X, d2, NULL) < 0) ||
+        !scan_piece(u, DRAGON_PIECE_IN, X, d2, u->theta_a, 1e300, dq, &lo, &hi))
+        return DRAGON_E_DOMAIN;
+    *np = DRAGON_PIECE_IN;
+    return solve_piece(u, DRAGON_PIECE_IN, X, d2, lo, hi, hint_p == DRAGON_PIECE_IN ? hint_q : -1.0, nq);
+}
+
+dragon_status dragon_uturn_chain(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st)
+{
+    if (!m || !u || !st || st->n_handles != m->benches + 1 || !isfinite(s0)) return DRAGON_E_INVAL;
+    int n = st->n_handles, warm = st->valid;
+    st->valid = 0;
+    int p;
+    double q;
+    dragon_status s = piece_local(u, s0, &p, &q);
+    if (s != DRAGON_OK) return s;
+    st->piece[0] = p;
+    st->local[0] = q;
+    for (int k = 0;; ++k) {
+        double xy[2], tg[2];
+        piece_point(u, st->piece[k], st->local[k], xy, NULL);
+        piece_tangent(u, st->piece[k], st->local[k], tg);
+        st->x[k] = xy[0];
+        st->y[k] = xy[1];
+        st->vx[k] = tg[0]; /* unit tangent for now */
+        st->vy[k] = tg[1];
+        st->theta[k] = k == 0 ? s0 : piece_s(u, st->piece[k], st->local[k]);
+        if (k + 1 == n) break;
+        int hp = warm ? st->piece[k + 1] : -1;
+        double hq = warm ? st->local[k + 1] : 0.0;
+        s = link_behind(u, st->piece[k], st->local[k], xy, dragon_model_spacing(m, k), hq, hp, &st->piece[k + 1],
+                        &st->local[k + 1]);
+        if (s != DRAGON_OK) return s;
+    }
+    /* speeds: D . (v_{k+1} T_{k+1} - v_k T_k) = 0 for the rigid bench */
+    st->thetadot[0] = m->head_speed;
+    for (int k = 0; k + 1 < n; ++k) {
+        double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
+        double num = Dx * st->vx[k] + Dy * st->vy[k];
+        double den = Dx * st->vx[k + 1] + Dy * st->vy[k + 1];
+        if (!(den < 0.0)) return DRAGON_E_DOMAIN; /* the bench would not be trailing its front handle */
+        st->thetadot[k + 1] = st->thetadot[k] * num / den;
+    }
+    for (int k = 0; k < n; ++k) {
+        st->speed[k] = fabs(st->thetadot[k]);
+        st->vx[k] *= st->thetadot[k];
+        st->vy[k] *= st->thetadot[k];
+    }
+    st->valid = 1;
+    return DRAGON_OK;
+}
+
+dragon_status dragon_uturn_state_at_time(const dragon_model_t *m, const dragon_uturn_t *u, double t, dragon_state_t *st)
+{
+    if (!m || !isfinite(t)) return DRAGON_E_INVAL;
+    dragon_status s = dragon_uturn_chain(m, u, m->head_speed * t, st);
+    if (s == DRAGON_OK) st->t = t;
+    return s;
+}
+
+dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st,
+                                    double *ratio, int *handle)
+{
+    dragon_status s = dragon_uturn_chain(m, u, s0, st);
+    if (s != DRAGON_OK) return s;
+    double best = 0;
+    int bk = 0;
+    for (int k = 0; k < st->n_handles; ++k) {
+        double r = st->speed[k] / st->speed[0];
+        if (r > best) { best = r; bk = k; }
+    }
+    *ratio = best;
+    if (handle) *handle = bk;
+    return DRAGON_OK;
+}
+
+typedef struct { double t, g; } sample;
+
+static int by_g_desc(const void *a, const void *b)
+{
+    double ga = ((const sample *)a)->g, gb = ((const sample *)b)->g;
+    return (ga < gb) - (ga > gb);
+}
+
+dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
+                                     double step, double limit, dragon_maxspeed_t *out)
+{
+    if (!m || !u || !out || !isfinite(t0) || !isfinite(t1) || !(t1 > t0) || !(step > 0) || !(limit > 0) ||
+        !isfinite(limit) || (t1 - t0) / step > 1e7)
+        return DRAGON_E_INVAL;
+    memset(out, 0, sizeof *out);
+    dragon_state_t *st = dragon_state_alloc(m->benches);
+    if (!st) return DRAGON_E_NOMEM;
+    int ns = (int)ceil((t1 - t0) / step) + 1;
+    double *g = malloc(sizeof(double) * (size_t)ns);
+    sample *peaks = malloc(sizeof(sample) * (size_t)ns);
+    dragon_status s = (!g || !peaks) ? DRAGON_E_NOMEM : DRAGON_OK;
+    double v = m->head_speed;
+    int evals = 0;
+    for (int i = 0; i < ns && s == DRAGON_OK; ++i, ++evals) {
+        double t = i + 1 == ns ? t1 : t0 + i * step;
+        s = dragon_uturn_ratio_at(m, u, v * t, st, &g[i], NULL);
+    }
+    int np = 0;
+    for (int i = 0; i < ns && s == DRAGON_OK; ++i) {
+        int left = i == 0 || g[i] >= g[i - 1], right = i + 1 == ns || g[i] >= g[i + 1];
+        if (left && right) { peaks[np].t = i; peaks[np].g = g[i]; ++np; }
+    }
+    if (s == DRAGON_OK) qsort(peaks, (size_t)np, sizeof *peaks, by_g_desc);
+    double best = -1, bt = 0, blo = 0, bhi = 0, lip = 0;
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
+    for (int j = 0; j < np && j < 5 && s == DRAGON_OK; ++j) {
+        int i = (int)peaks[j].t;
+        double ta = i == 0 ? t0 : t0 + (i - 1) * step, tb = i + 1 >= ns ? t1 : fmin(t1, t0 + (i + 1) * step);
+        double a = ta, b = tb;
+        double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1, g2;
+        s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL);
+        if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL);
+        evals += 2;
+        while (s == DRAGON_OK && b - a > 1e-9) {
+            if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL); }
+            else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL); }
+            ++evals;
+        }
+        double gm = fmax(g1, g2), tm = g1 >= g2 ? x1 : x2;
+        if (s == DRAGON_OK && gm > best) {
+            best = gm;
+            bt = tm;
+            blo = a;
+            bhi = b;
+            double ga = i > 0 ? g[i - 1] : g[i], gb = i + 1 < ns ? g[i + 1] : g[i];
+            lip = fmax(fabs(gm - ga), fabs(gm - gb)) / step;
+        }
+    }
+    if (s == DRAGON_OK && best > 0) {
+        int k = 0;
+        double r;
+        s = dragon_uturn_ratio_at(m, u, v * bt, st, &r, &k);
+        ++evals;
+        out->ratio_lo = best;
+        out->ratio_hi = best + lip * (bhi - blo) + 4.0 * DBL_EPSILON * best;
+        out->speed_lo = limit / out->ratio_hi;
+        out->speed_hi = limit / out->ratio_lo;
+        out->t_lo = blo;
+        out->t_hi = bhi;
+        out->handle = k;
+        out->piece = st->piece[k];
+    }
+    out->samples = evals;
+    free(g);
+    free(peaks);
+    dragon_state_free(st);
+    return s;
+}
