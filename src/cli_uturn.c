@@ -130,16 +130,18 @@ int dragon_cli_maxspeed(int argc, char **argv)
     dragon_handle_label(r.handle, o.model.benches, lab, sizeof lab);
     if (json) {
         printf("{\"limit\":%.17g,\"speed_lo\":%.17g,\"speed_hi\":%.17g,\"ratio_lo\":%.17g,\"ratio_hi\":%.17g,"
-               "\"t_lo\":%.17g,\"t_hi\":%.17g,\"handle\":%d,\"label\":\"%s\",\"piece\":\"%s\",\"window\":[%.17g,%.17g],"
+               "\"t_lo\":%.17g,\"t_hi\":%.17g,\"handle\":%d,\"handle_last\":%d,\"label\":\"%s\",\"piece\":\"%s\",\"window\":[%.17g,%.17g],"
                "\"samples\":%d,\"method\":\"scan every %g s, golden-section refinement (heuristic; dragon-verify proves)\"}\n",
-               limit, r.speed_lo, r.speed_hi, r.ratio_lo, r.ratio_hi, r.t_lo, r.t_hi, r.handle, lab, piece_name(r.piece),
+               limit, r.speed_lo, r.speed_hi, r.ratio_lo, r.ratio_hi, r.t_lo, r.t_hi, r.handle, r.handle_last, lab, piece_name(r.piece),
                from, to, r.samples, step);
         return 0;
     }
     printf("head-speed limit: in [%.10f, %.10f] m/s (no handle above %g m/s on t in [%g, %g] s)\n", r.speed_lo,
            r.speed_hi, limit, from, to);
-    printf("peak speed ratio v_k / v_0 in [%.12f, %.12f], %s (handle %d) on %s\n", r.ratio_lo, r.ratio_hi, lab,
+    printf("peak speed ratio v_k / v_0 in [%.12f, %.12f], %s (handle %d) on %s", r.ratio_lo, r.ratio_hi, lab,
            r.handle, piece_name(r.piece));
+    if (r.handle_last > r.handle) printf(" (handles %d..%d share it: they move rigidly on one arc)", r.handle, r.handle_last);
+    printf("\n");
     printf("at t in [%.10f, %.10f] s (head speed %g m/s); %d chain solves\n", r.t_lo, r.t_hi, o.model.head_speed,
            r.samples);
     return 0;

@@ -342,13 +342,12 @@ dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_
     dragon_status s = dragon_uturn_chain(m, u, s0, st);
     if (s != DRAGON_OK) return s;
     double best = 0;
-    int bk = 0;
-    for (int k = 0; k < st->n_handles; ++k) {
-        double r = st->speed[k] / st->speed[0];
-        if (r > best) { best = r; bk = k; }
-    }
+    for (int k = 0; k < st->n_handles; ++k) best = fmax(best, st->speed[k] / st->speed[0]);
     *ratio = best;
-    if (handle) *handle = bk;
+    /* handles on one arc move rigidly with equal speeds: name the first of them */
+    if (handle)
+        for (int k = 0; k < st->n_handles; ++k)
+            if (st->speed[k] / st->speed[0] >= best * (1.0 - 1e-12)) { *handle = k; break; }
     return DRAGON_OK;
 }
 
@@ -422,6 +421,9 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
         out->t_lo = blo;
         out->t_hi = bhi;
         out->handle = k;
+        out->handle_last = k;
+        while (out->handle_last + 1 < st->n_handles && st->speed[out->handle_last + 1] >= st->speed[k] * (1.0 - 1e-12))
+            ++out->handle_last;
         out->piece = st->piece[k];
     }
     out->samples = evals;

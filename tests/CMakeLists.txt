@@ -16,6 +16,7 @@ dragon_test(test_chain SOURCES test_chain.cpp LIBS dragon::dragon LABELS "saniti
 dragon_test(test_geom SOURCES test_geom.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 dragon_test(test_collide SOURCES test_collide.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 dragon_test(test_casefile SOURCES test_casefile.cpp LIBS dragon::dragon LABELS "sanitize;solver")
+dragon_test(test_uturn SOURCES test_uturn.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 dragon_test(test_cli SOURCES test_cli.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 add_dependencies(test_cli dragon)
 

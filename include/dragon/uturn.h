@@ -89,7 +89,8 @@ typedef struct dragon_maxspeed_t {
     double ratio_lo, ratio_hi; /**< bracket of the largest v_k / v_0 (see below) */
     double speed_lo, speed_hi; /**< limit / ratio_hi, limit / ratio_lo */
     double t_lo, t_hi;         /**< bracket of the instant of the peak (at head speed v) */
-    int handle;                /**< the handle that attains it */
+    int handle;                /**< the first handle that attains it */
+    int handle_last;           /**< the last one (handles on one arc share a speed) */
     int piece;                 /**< the piece that handle is on at the peak */
     int samples;               /**< chain solves used */
 } dragon_maxspeed_t;
@@ -109,7 +110,7 @@ typedef struct dragon_maxspeed_t {
 dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                      double step, double limit, dragon_maxspeed_t *out);
 
-/** Largest ratio over k of v_k / v_0 at head position s0 (and which k, if non-NULL). */
+/** Largest ratio over k of v_k / v_0 at head position s0 (and the first k attaining it to 1e-12, if non-NULL). */
 dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st,
                                     double *ratio, int *handle);
 
