@@ -447,7 +447,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
     static const char *const a_first[] = {"kind", "time", "tolerance", "pair", NULL};
     static const char *const a_pitch[] = {"kind", "pitch", "tolerance", "radius", "range", NULL};
     static const char *const a_uturn[] = {"kind", "pitch", "radius", "ratio", "length", "tolerance", "r1", "r2", NULL};
-    static const char *const a_speed[] = {"kind", "speed", "tolerance", "limit", "window", NULL};
+    static const char *const a_speed[] = {"kind", "speed", "tolerance", "limit", "window", "pitch", "radius", "ratio", NULL};
     static const char *const *allowed[] = {a_state, a_coll, a_safe, a_first, a_pitch, a_uturn, a_speed};
     char what[64];
     snprintf(what, sizeof what, "a \"%s\" claim", kn);
@@ -521,13 +521,19 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         if ((s = read_num(X, cl, "claim", "r2", 0, NULL, &c->r2, kn))) return s;
         NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, "must exceed the bench width and be <= 100 m");
         NEED(c->radius.value > 0 && c->radius.value <= 1e3, "claim.radius", &c->radius, "must be > 0 and <= 1000 m");
-        NEED(c->ratio.value > 0 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be > 0 and <= 1000");
+        NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
         NEED(c->length.value > 0 && c->length.value <= 1e4, "claim.length", &c->length, "must be > 0 and <= 10000 m");
         NEED(c->r1.value > 0 && c->r1.value <= 1e3, "claim.r1", &c->r1, "must be > 0 and <= 1000 m");
         NEED(c->r2.value > 0 && c->r2.value <= 1e3, "claim.r2", &c->r2, "must be > 0 and <= 1000 m");
         return DRAGON_OK;
     case DRAGON_CLAIM_MAX_HEAD_SPEED:
         if ((s = read_num(X, cl, "claim", "speed", 1, NULL, &c->speed, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "pitch", 0, "1.7", &c->pitch, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
+        NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, "must exceed the bench width and be <= 100 m");
+        NEED(c->radius.value > 0 && c->radius.value < c->pitch.value * c->model.start_turn, "claim.radius", &c->radius, "must be > 0 and below the start radius");
+        NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
         if ((s = read_num(X, cl, "claim", "limit", 0, "2", &c->limit, kn))) return s;
         if ((s = read_pair_num(X, cl, "claim", "window", c->window, "-100", "100"))) return s;
         NEED(c->speed.value > 0 && c->speed.value <= 1e3, "claim.speed", &c->speed, "must be > 0 and <= 1000 m/s");
@@ -535,6 +541,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(c->limit.value > 0 && c->limit.value <= 1e3, "claim.limit", &c->limit, "must be > 0 and <= 1000 m/s");
         NEED(fabs(c->window[0].value) <= 1e5, "claim.window[0]", &c->window[0], "must be within +-100000 s");
         NEED(fabs(c->window[1].value) <= 1e5, "claim.window[1]", &c->window[1], "must be within +-100000 s");
+        NEED(c->window[1].value > c->window[0].value, "claim.window", &c->window[1], "must end after it starts");
         return DRAGON_OK;
     default:
         return DRAGON_OK;

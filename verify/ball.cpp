@@ -82,7 +82,7 @@ bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::stri
     return true;
 }
 
-namespace {
+namespace detail {
 
 // S(theta) = b/2 (theta sqrt(1+theta^2) + asinh theta)
 void arclength(arb_t out, const arb_t b, const arb_t th, slong prec)
@@ -222,7 +222,8 @@ void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec
     arb_mul(dy, dy, b, prec);
 }
 
-}  // namespace
+}  // namespace detail
+using namespace detail;
 
 bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, std::string &why)
 {

@@ -4,6 +4,7 @@
 #ifndef DRAGON_VERIFY_BALL_H
 #define DRAGON_VERIFY_BALL_H
 #include <arb.h>
+#include <functional>
 #include <string>
 #include <vector>
 #include <dragon.h>
@@ -73,6 +74,25 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
 /// Corners (FR, FL, RL, RR; counter-clockwise) of bench k: the intersection of
 /// the direct enclosure and the mean-value form corner(c) + corner'(Theta) (Theta - c).
 void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4]);
+
+/// Building blocks shared with the U-turn enclosures (uturn.cpp).
+namespace detail {
+/// S(theta) = b/2 (theta sqrt(1+theta^2) + asinh theta), for a ball theta.
+void arclength(arb_t out, const arb_t b, const arb_t th, slong prec);
+/// Interval Newton with epsilon-inflation from x0 +- h0: F(out, m) encloses F at
+/// the exact point m for every parameter in the boxes, dF(out, X) encloses F' over
+/// X. On success X holds an enclosure of the unique root of F in X (0 is not in
+/// F'(X), and N(X) subset of X proves existence).
+bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
+                     double x0, double h0, arb_t X, slong prec, std::string &why);
+/// The spiral link g(delta) = delta^2 + 4 th (th+delta) sin^2(delta/2) - D2 and its partials.
+void link_g(arb_t out, const arb_t th, const arb_t delta, const arb_t D2, slong prec);
+void link_g_th(arb_t out, const arb_t th, const arb_t delta, slong prec);
+void link_g_delta(arb_t out, const arb_t th, const arb_t delta, slong prec);
+/// P(theta) = b theta (cos, sin) and dP/dtheta.
+void spiral_point(arb_t x, arb_t y, const arb_t b, const arb_t th, slong prec);
+void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec);
+}  // namespace detail
 
 /// The troupe at time t (exact decimal text), with speeds.
 bool ball_state_at_time(const BallModel &m, const char *t_text, BallState &st, std::string &why);

@@ -1,0 +1,633 @@
+// uturn.cpp - U-turn enclosures (see uturn.h). Soundness notes next to each step.
+#include "uturn.h"
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+namespace dv {
+using namespace detail;
+
+namespace {
+void set2(Ball v[2], const arb_t x, const arb_t y)
+{
+    arb_set(v[0].v, x);
+    arb_set(v[1].v, y);
+}
+// hull into acc (first: set)
+void hull(arb_t acc, const arb_t x, bool first, slong prec)
+{
+    if (first) arb_set(acc, x);
+    else arb_union(acc, acc, x, prec);
+}
+}  // namespace
+
+bool ball_path_init(BallPath &p, const char *pitch, const char *radius, const char *ratio, slong prec, std::string &why)
+{
+    p.prec = prec;
+    Ball pitchb;
+    if (!ball_from_decimal(pitchb.v, pitch, prec) || !ball_from_decimal(p.R.v, radius, prec) ||
+        !ball_from_decimal(p.ratio.v, ratio, prec)) {
+        why = "the U-turn's pitch, radius or ratio is not a decimal number";
+        return false;
+    }
+    if (dragon_uturn_init(std::strtod(pitch, nullptr), std::strtod(radius, nullptr), std::strtod(ratio, nullptr), &p.dbl) !=
+        DRAGON_OK) {
+        why = "the U-turn cannot be built for these values";
+        return false;
+    }
+    arb_const_pi(p.pi.v, prec);
+    arb_div(p.b.v, pitchb.v, p.pi.v, prec);
+    arb_mul_2exp_si(p.b.v, p.b.v, -1);
+    arb_div(p.theta_a.v, p.R.v, p.b.v, prec);
+    arclength(p.s_a.v, p.b.v, p.theta_a.v, prec);
+    Ball x, y, dx, dy, n, q, sum;
+    spiral_point(x.v, y.v, p.b.v, p.theta_a.v, prec);
+    set2(p.A, x.v, y.v);
+    spiral_dpoint(dx.v, dy.v, p.b.v, p.theta_a.v, prec);
+    // |P'| = b sqrt(1 + theta^2); T = -P' / |P'| (inward), N = (T_y, -T_x) (right of T,
+    // the centre's side: A x P' = b^2 theta^2 > 0)
+    arb_sqr(q.v, p.theta_a.v, prec);
+    arb_add_ui(q.v, q.v, 1, prec);
+    arb_sqrt(q.v, q.v, prec);
+    arb_mul(n.v, q.v, p.b.v, prec);
+    arb_div(p.T[0].v, dx.v, n.v, prec);
+    arb_neg(p.T[0].v, p.T[0].v);
+    arb_div(p.T[1].v, dy.v, n.v, prec);
+    arb_neg(p.T[1].v, p.T[1].v);
+    arb_set(p.N[0].v, p.T[1].v);
+    arb_neg(p.N[1].v, p.T[0].v);
+    // r1 + r2 = R sqrt(1+theta^2) / theta; r2 = sum / (ratio + 1); alpha = 2 atan(theta)
+    arb_mul(sum.v, p.R.v, q.v, prec);
+    arb_div(sum.v, sum.v, p.theta_a.v, prec);
+    Ball k1;
+    arb_add_ui(k1.v, p.ratio.v, 1, prec);
+    arb_div(p.r2.v, sum.v, k1.v, prec);
+    arb_mul(p.r1.v, p.ratio.v, p.r2.v, prec);
+    arb_atan(p.alpha.v, p.theta_a.v, prec);
+    arb_mul_2exp_si(p.alpha.v, p.alpha.v, 1);
+    arb_mul(p.len1.v, p.r1.v, p.alpha.v, prec);
+    arb_mul(p.len2.v, p.r2.v, p.alpha.v, prec);
+    arb_mul(p.length.v, sum.v, p.alpha.v, prec);
+    for (int i = 0; i < 2; ++i) {
+        arb_mul(q.v, p.r1.v, p.N[i].v, prec);
+        arb_add(p.C1[i].v, p.A[i].v, q.v, prec);
+        arb_mul(q.v, p.r2.v, p.N[i].v, prec);
+        arb_neg(x.v, p.A[i].v);
+        arb_sub(p.C2[i].v, x.v, q.v, prec);  // C2 = B - r2 N, B = -A
+    }
+    arb_neg(x.v, p.N[0].v);
+    arb_neg(y.v, p.N[1].v);
+    arb_atan2(p.phi1.v, y.v, x.v, prec);
+    arb_atan2(p.phi2.v, p.N[1].v, p.N[0].v, prec);
+    arb_sub(p.phi2.v, p.phi2.v, p.alpha.v, prec);
+    if (!arb_is_finite(p.phi1.v) || !arb_is_finite(p.phi2.v)) {
+        why = "arc angles not finite";
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
+// theta with S(theta) = U (U a ball) by interval Newton on the increasing S
+bool spiral_theta(const BallPath &p, const arb_t U, arb_t th, std::string &why)
+{
+    slong prec = p.prec;
+    double um = ball_mid(U), hint;
+    if (dragon_spiral_theta_of_arclength(p.dbl.b, um, &hint, nullptr) != DRAGON_OK) {
+        why = "spiral angle: no double hint";
+        return false;
+    }
+    auto F = [&](arb_t o, const arb_t x) {
+        arclength(o, p.b.v, x, prec);
+        arb_sub(o, o, U, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t X) {
+        Ball q;
+        arb_sqr(q.v, X, prec);
+        arb_add_ui(q.v, q.v, 1, prec);
+        arb_sqrt(q.v, q.v, prec);
+        arb_mul(o, q.v, p.b.v, prec);
+    };
+    double w = ball_hi(U) - ball_lo(U);
+    double h0 = 1e-12 * (1 + hint) + 2.0 * w / (p.dbl.b * std::sqrt(1 + hint * hint));
+    return interval_newton(F, dF, hint, h0, th, prec, why);
+}
+
+// curvature magnitude of the spiral (2 + th^2) / (b (1 + th^2)^{3/2})
+void spiral_kappa(arb_t out, const arb_t b, const arb_t th, slong prec)
+{
+    Ball w, n, d;
+    arb_sqr(w.v, th, prec);
+    arb_add_ui(n.v, w.v, 2, prec);
+    arb_add_ui(w.v, w.v, 1, prec);
+    arb_sqrt(d.v, w.v, prec);
+    arb_mul(d.v, d.v, w.v, prec);
+    arb_mul(d.v, d.v, b, prec);
+    arb_div(out, n.v, d.v, prec);
+}
+
+// point set of a spiral piece from theta (sg = +1 in, -1 out)
+void spiral_pt(const BallPath &p, const arb_t th, int sg, PathPt &o)
+{
+    slong prec = p.prec;
+    Ball x, y, dx, dy, q, n;
+    spiral_point(x.v, y.v, p.b.v, th, prec);
+    spiral_dpoint(dx.v, dy.v, p.b.v, th, prec);
+    arb_sqr(q.v, th, prec);
+    arb_add_ui(q.v, q.v, 1, prec);
+    arb_sqrt(q.v, q.v, prec);
+    arb_mul(n.v, q.v, p.b.v, prec);
+    if (sg < 0) {
+        arb_neg(x.v, x.v);
+        arb_neg(y.v, y.v);
+    }
+    arb_set(o.x.v, x.v);
+    arb_set(o.y.v, y.v);
+    arb_div(o.tx.v, dx.v, n.v, prec);  // T = -P'/|P'| on both spiral pieces
+    arb_neg(o.tx.v, o.tx.v);
+    arb_div(o.ty.v, dy.v, n.v, prec);
+    arb_neg(o.ty.v, o.ty.v);
+    spiral_kappa(o.kap.v, p.b.v, th, prec);
+    if (sg > 0) arb_neg(o.kap.v, o.kap.v);  // inward: clockwise
+    arb_set(o.theta.v, th);
+}
+
+bool piece_eval(const BallPath &p, int piece, const arb_t s, PathPt &o, std::string &why)
+{
+    slong prec = p.prec;
+    Ball u, th, psi, sn, cs;
+    o.piece = piece;
+    switch (piece) {
+    case DRAGON_PIECE_IN:
+        arb_sub(u.v, p.s_a.v, s, prec);
+        if (!spiral_theta(p, u.v, th.v, why)) return false;
+        spiral_pt(p, th.v, 1, o);
+        return true;
+    case DRAGON_PIECE_OUT:
+        arb_sub(u.v, s, p.length.v, prec);
+        arb_add(u.v, u.v, p.s_a.v, prec);
+        if (!spiral_theta(p, u.v, th.v, why)) return false;
+        spiral_pt(p, th.v, -1, o);
+        return true;
+    case DRAGON_PIECE_ARC1:
+        arb_div(psi.v, s, p.r1.v, prec);
+        arb_sub(psi.v, p.phi1.v, psi.v, prec);
+        arb_sin_cos(sn.v, cs.v, psi.v, prec);
+        arb_mul(o.x.v, p.r1.v, cs.v, prec);
+        arb_add(o.x.v, o.x.v, p.C1[0].v, prec);
+        arb_mul(o.y.v, p.r1.v, sn.v, prec);
+        arb_add(o.y.v, o.y.v, p.C1[1].v, prec);
+        arb_set(o.tx.v, sn.v);
+        arb_neg(o.ty.v, cs.v);
+        arb_inv(o.kap.v, p.r1.v, prec);
+        arb_neg(o.kap.v, o.kap.v);
+        arb_indeterminate(o.theta.v);
+        return true;
+    default:
+        arb_sub(psi.v, s, p.len1.v, prec);
+        arb_div(psi.v, psi.v, p.r2.v, prec);
+        arb_add(psi.v, p.phi2.v, psi.v, prec);
+        arb_sin_cos(sn.v, cs.v, psi.v, prec);
+        arb_mul(o.x.v, p.r2.v, cs.v, prec);
+        arb_add(o.x.v, o.x.v, p.C2[0].v, prec);
+        arb_mul(o.y.v, p.r2.v, sn.v, prec);
+        arb_add(o.y.v, o.y.v, p.C2[1].v, prec);
+        arb_neg(o.tx.v, sn.v);
+        arb_set(o.ty.v, cs.v);
+        arb_inv(o.kap.v, p.r2.v, prec);
+        arb_indeterminate(o.theta.v);
+        return true;
+    }
+}
+
+}  // namespace
+
+// Each piece's formula is evaluated on the part of s that can lie in that piece
+// (its range widened by the joints' own radii); the hull of the results contains
+// the true point set because every s in the ball lies in one piece's true range.
+bool path_eval(const BallPath &p, const arb_t s, PathPt &out, std::string &why)
+{
+    slong prec = p.prec;
+    arf_t lo, hi, a, b, l2, h2;
+    arf_init(lo); arf_init(hi); arf_init(a); arf_init(b); arf_init(l2); arf_init(h2);
+    arb_get_lbound_arf(lo, s, prec);
+    arb_get_ubound_arf(hi, s, prec);
+    const arb_struct *ends[5] = {nullptr, nullptr, p.len1.v, p.length.v, nullptr};
+    Ball zero;
+    ends[1] = zero.v;
+    int used = 0;
+    bool ok = true;
+    for (int piece = 0; piece < 4 && ok; ++piece) {
+        // range [ends[piece], ends[piece+1]] (nullptr: unbounded)
+        if (ends[piece]) arb_get_lbound_arf(a, ends[piece], prec); else arf_neg_inf(a);
+        if (ends[piece + 1]) arb_get_ubound_arf(b, ends[piece + 1], prec); else arf_pos_inf(b);
+        if (arf_cmp(hi, a) < 0 || arf_cmp(lo, b) > 0) continue;
+        arf_max(l2, lo, a);
+        arf_min(h2, hi, b);
+        Ball sub;
+        arb_set_interval_arf(sub.v, l2, h2, prec);
+        PathPt q;
+        if (!piece_eval(p, piece, sub.v, q, why)) { ok = false; break; }
+        bool first = used == 0;
+        hull(out.x.v, q.x.v, first, prec);
+        hull(out.y.v, q.y.v, first, prec);
+        hull(out.tx.v, q.tx.v, first, prec);
+        hull(out.ty.v, q.ty.v, first, prec);
+        hull(out.kap.v, q.kap.v, first, prec);
+        if (first) {
+            arb_set(out.theta.v, q.theta.v);
+            out.piece = piece;
+        } else {
+            arb_indeterminate(out.theta.v);
+            out.piece = -1;
+        }
+        ++used;
+    }
+    arf_clear(lo); arf_clear(hi); arf_clear(a); arf_clear(b); arf_clear(l2); arf_clear(h2);
+    if (ok && !used) { why = "arc length not finite"; ok = false; }
+    return ok;
+}
+
+namespace {
+
+// (X(x) - X_k) . T(x) over a ball x, for all X_k in its ball
+void dist_slope(const PathPt &q, const PathPt &k, arb_t out, slong prec)
+{
+    Ball ex, ey, t;
+    arb_sub(ex.v, q.x.v, k.x.v, prec);
+    arb_sub(ey.v, q.y.v, k.y.v, prec);
+    arb_mul(out, ex.v, q.tx.v, prec);
+    arb_mul(t.v, ey.v, q.ty.v, prec);
+    arb_add(out, out, t.v, prec);
+}
+
+// F' < 0 on [lo, hi] (arc lengths) for every leader in its ball, by bisection into
+// at most 64 pieces: the distance to the leader strictly shrinks towards it there.
+bool slope_negative(const BallPath &p, const PathPt &lead, const arf_t lo, const arf_t hi, int depth, std::string &why)
+{
+    slong prec = p.prec;
+    Ball H, sl;
+    arb_set_interval_arf(H.v, lo, hi, prec);
+    PathPt q;
+    if (!path_eval(p, H.v, q, why)) return false;
+    dist_slope(q, lead, sl.v, prec);
+    if (arb_is_negative(sl.v)) return true;
+    if (depth >= 6) return false;
+    arf_t m;
+    arf_init(m);
+    arf_add(m, lo, hi, ARF_PREC_EXACT, ARF_RND_DOWN);
+    arf_mul_2exp_si(m, m, -1);
+    bool ok = slope_negative(p, lead, lo, m, depth + 1, why) && slope_negative(p, lead, m, hi, depth + 1, why);
+    arf_clear(m);
+    return ok;
+}
+
+// speed ratio of bench k and its derivative along s0, from the two handles'
+// point sets, their ratios R (= ds/ds0) and the derivative of R_k:
+//   rho = (D . T_k) / (D . T_{k+1}),  D = X_{k+1} - X_k,
+//   d/ds0: X' = T R, T' = kappa n R with n = (-T_y, T_x).
+// With the link at the box centre (cl) and dev = S0 - c, D, D . T_k and D . T_{k+1}
+// are also enclosed by their mean-value forms f(c) + f'(S0) dev and intersected
+// with the direct ones: the two handles move together, and the direct difference
+// X_{k+1} - X_k would lose that correlation.
+void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dRa, arb_t Rb, arb_t dRb,
+                const LinkData *cl, const arb_t dev, LinkData &lk, slong prec)
+{
+    Ball t, rho, Dpx, Dpy, nump, denp, rhop, dn, mv, in;
+    arb_sub(lk.Dx.v, b.x.v, a.x.v, prec);
+    arb_sub(lk.Dy.v, b.y.v, a.y.v, prec);
+    auto dots = [&]() {
+        arb_mul(lk.num.v, lk.Dx.v, a.tx.v, prec);
+        arb_addmul(lk.num.v, lk.Dy.v, a.ty.v, prec);
+        arb_mul(lk.den.v, lk.Dx.v, b.tx.v, prec);
+        arb_addmul(lk.den.v, lk.Dy.v, b.ty.v, prec);
+    };
+    auto tighten = [&](arb_t x, const arb_t xc, const arb_t dx) {
+        arb_mul(mv.v, dx, dev, prec);
+        arb_add(mv.v, mv.v, xc, prec);
+        if (arb_intersection(in.v, x, mv.v, prec)) arb_set(x, in.v);
+    };
+    // derivatives of D, num and den along s0 (R_b from the current enclosure)
+    auto derivs = [&]() {
+        arb_mul(Dpx.v, b.tx.v, Rb, prec);
+        arb_submul(Dpx.v, a.tx.v, Ra, prec);
+        arb_mul(Dpy.v, b.ty.v, Rb, prec);
+        arb_submul(Dpy.v, a.ty.v, Ra, prec);
+        arb_mul(nump.v, Dpx.v, a.tx.v, prec);
+        arb_addmul(nump.v, Dpy.v, a.ty.v, prec);
+        arb_mul(dn.v, lk.Dy.v, a.tx.v, prec);  // D . n_a = -Dx T_y + Dy T_x
+        arb_submul(dn.v, lk.Dx.v, a.ty.v, prec);
+        arb_mul(dn.v, dn.v, a.kap.v, prec);
+        arb_addmul(nump.v, dn.v, Ra, prec);
+        arb_mul(denp.v, Dpx.v, b.tx.v, prec);
+        arb_addmul(denp.v, Dpy.v, b.ty.v, prec);
+        arb_mul(dn.v, lk.Dy.v, b.tx.v, prec);
+        arb_submul(dn.v, lk.Dx.v, b.ty.v, prec);
+        arb_mul(dn.v, dn.v, b.kap.v, prec);
+        arb_addmul(denp.v, dn.v, Rb, prec);
+    };
+    auto rho_prime = [&]() {
+        arb_mul(rhop.v, nump.v, lk.den.v, prec);
+        arb_submul(rhop.v, lk.num.v, denp.v, prec);
+        arb_sqr(t.v, lk.den.v, prec);
+        arb_div(rhop.v, rhop.v, t.v, prec);
+    };
+    dots();
+    arb_div(rho.v, lk.num.v, lk.den.v, prec);
+    arb_mul(Rb, Ra, rho.v, prec);
+    for (int pass = 0; cl && pass < 2; ++pass) {
+        derivs();
+        tighten(lk.Dx.v, cl->Dx.v, Dpx.v);
+        tighten(lk.Dy.v, cl->Dy.v, Dpy.v);
+        Ball n0, d0;
+        arb_set(n0.v, lk.num.v);
+        arb_set(d0.v, lk.den.v);
+        dots();
+        if (arb_intersection(in.v, lk.num.v, n0.v, prec)) arb_set(lk.num.v, in.v);
+        if (arb_intersection(in.v, lk.den.v, d0.v, prec)) arb_set(lk.den.v, in.v);
+        tighten(lk.num.v, cl->num.v, nump.v);
+        tighten(lk.den.v, cl->den.v, denp.v);
+        arb_div(rho.v, lk.num.v, lk.den.v, prec);
+        // rho itself in its mean-value form: num and den vary together, their ratio barely
+        rho_prime();
+        tighten(rho.v, cl->rho.v, rhop.v);
+        arb_mul(Rb, Ra, rho.v, prec);
+    }
+    derivs();
+    rho_prime();
+    arb_set(lk.rho.v, rho.v);
+    // dR_b = dR_a rho + R_a rho'
+    arb_mul(dRb, dRa, rho.v, prec);
+    arb_addmul(dRb, Ra, rhop.v, prec);
+}
+
+// Spiral link on the in-spiral (both handles there): theta_{k+1} = theta_k + delta,
+// delta the unique root in (0, pi) of the spiral link function (ball.h), by the
+// parametric interval Newton in its centred form; first root as in ball_chain.
+bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why)
+{
+    slong prec = p.prec;
+    Ball c, dev, gc, gth, X;
+    arb_get_mid_arb(c.v, Th);
+    arb_sub(dev.v, Th, c.v, prec);
+    auto F = [&](arb_t o, const arb_t x) {
+        link_g(gc.v, c.v, x, D2, prec);
+        link_g_th(gth.v, Th, x, prec);
+        arb_mul(gth.v, gth.v, dev.v, prec);
+        arb_add(o, gc.v, gth.v, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t Xb) { link_g_delta(o, Th, Xb, prec); };
+    double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
+    if (!interval_newton(F, dF, hint, h0, X.v, prec, why)) return false;
+    if (!arb_is_positive(X.v) || !arb_lt(X.v, p.pi.v)) {
+        why = "spiral link root not certainly in (0, pi)";
+        return false;
+    }
+    arb_add(out, Th, X.v, prec);
+    return true;
+}
+
+// Generic link: s_{k+1} = the largest x < s_k with |X(x) - X(s_k)| = d, proven by
+// (1) interval Newton on F(x) = |X(x) - X_k|^2 - d^2 (parametric in X_k), and
+// (2) F' < 0 on H = [x_lo, s_k,hi - d]: F is strictly decreasing there, so the
+// root is its only zero in H and F < 0 between the root and s_k - d; on
+// (s_k - d, s_k) the chord is shorter than the arc, |X(x) - X_k| < d. So no
+// point between the two handles is at distance d: the root is the first behind.
+bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, double hint, arb_t out,
+               std::string &why)
+{
+    slong prec = p.prec;
+    Ball d2;
+    arb_sqr(d2.v, d, prec);
+    auto F = [&](arb_t o, const arb_t x) {
+        PathPt q;
+        if (!path_eval(p, x, q, why)) { arb_indeterminate(o); return; }
+        Ball ex, ey;
+        arb_sub(ex.v, q.x.v, lead.x.v, prec);
+        arb_sub(ey.v, q.y.v, lead.y.v, prec);
+        arb_sqr(o, ex.v, prec);
+        arb_addmul(o, ey.v, ey.v, prec);
+        arb_sub(o, o, d2.v, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t Xb) {
+        PathPt q;
+        if (!path_eval(p, Xb, q, why)) { arb_indeterminate(o); return; }
+        dist_slope(q, lead, o, prec);
+        arb_mul_2exp_si(o, o, 1);
+    };
+    double h0 = 1e-10 + 4.0 * (ball_hi(Sk) - ball_lo(Sk));
+    if (!interval_newton(F, dF, hint, h0, out, prec, why)) return false;
+    arf_t lo, hi, t;
+    arf_init(lo); arf_init(hi); arf_init(t);
+    Ball top;
+    arb_sub(top.v, Sk, d, prec);
+    arb_get_lbound_arf(lo, out, prec);
+    arb_get_ubound_arf(hi, top.v, prec);
+    arb_get_ubound_arf(t, out, prec);
+    if (arf_cmp(hi, t) < 0) arf_set(hi, t);
+    bool ok = slope_negative(p, lead, lo, hi, 0, why);
+    arf_clear(lo); arf_clear(hi); arf_clear(t);
+    if (!ok) why = "cannot prove the link root is the first behind (distance not shown monotone)";
+    return ok;
+}
+
+}  // namespace
+
+bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const PathChain *center, PathChain &out,
+                std::string &why)
+{
+    slong prec = p.prec;
+    int n = m.N + 1;
+    out.s.assign(n, Ball());
+    out.R.assign(n, Ball());
+    out.dR.assign(n, Ball());
+    out.ratio.assign(n, Ball());
+    out.pt.assign(n, PathPt());
+    out.link.assign(n - 1, LinkData());
+    // solver hints at the midpoint
+    dragon_model_t dm = m.dbl;
+    dm.pitch = p.dbl.pitch;
+    dm.head_speed = 1;
+    std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(dm.benches), dragon_state_free);
+    if (!st || dragon_uturn_chain(&dm, &p.dbl, ball_mid(S0), st.get()) != DRAGON_OK) {
+        why = "no double chain for hints";
+        return false;
+    }
+    Ball dev;
+    if (center) {
+        Ball c;
+        arb_get_mid_arb(c.v, S0);
+        arb_sub(dev.v, S0, c.v, prec);
+    }
+    arb_set(out.s[0].v, S0);
+    if (!path_eval(p, S0, out.pt[0], why)) return false;
+    arb_one(out.R[0].v);
+    arb_zero(out.dR[0].v);
+    arb_one(out.ratio[0].v);
+    Ball tmp, mv;
+    for (int k = 0; k + 1 < n; ++k) {
+        const arb_struct *d = m.d[k == 0 ? 0 : 1].v;
+        PathPt &a = out.pt[k], &b = out.pt[k + 1];
+        bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
+        if (in_in) {
+            // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
+            Ball th;
+            double hint = st->local[k + 1] - st->local[k];
+            if (st->piece[k + 1] != DRAGON_PIECE_IN || !(hint > 0)) hint = 0.1;
+            if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why)) {
+                why = "handle " + std::to_string(k + 1) + ": " + why;
+                return false;
+            }
+            arclength(tmp.v, p.b.v, th.v, prec);
+            arb_sub(out.s[k + 1].v, p.s_a.v, tmp.v, prec);
+            spiral_pt(p, th.v, 1, b);
+            b.piece = DRAGON_PIECE_IN;
+        } else {
+            if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why)) {
+                why = "handle " + std::to_string(k + 1) + ": " + why;
+                return false;
+            }
+            if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
+        }
+        ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec);
+        if (center) {
+            // s_{k+1}(S0) in s_{k+1}(c) + R_{k+1}(S0) (S0 - c): tighten, then redo the point set
+            arb_mul(mv.v, out.R[k + 1].v, dev.v, prec);
+            arb_add(mv.v, mv.v, center->s[k + 1].v, prec);
+            if (arb_intersection(tmp.v, out.s[k + 1].v, mv.v, prec) &&
+                mag_cmp(arb_radref(tmp.v), arb_radref(out.s[k + 1].v)) < 0) {
+                arb_set(out.s[k + 1].v, tmp.v);
+                if (b.piece == DRAGON_PIECE_IN && arb_is_finite(b.theta.v)) {
+                    // theta(s) is monotone: theta in theta(c) + theta'(Theta) (s - s(c)) with
+                    // theta' = -1 / (b sqrt(1 + theta^2)); intersect with the direct enclosure
+                    Ball q, th2;
+                    arb_sqr(q.v, b.theta.v, prec);
+                    arb_add_ui(q.v, q.v, 1, prec);
+                    arb_sqrt(q.v, q.v, prec);
+                    arb_mul(q.v, q.v, p.b.v, prec);
+                    arb_sub(th2.v, out.s[k + 1].v, center->s[k + 1].v, prec);
+                    arb_div(th2.v, th2.v, q.v, prec);
+                    arb_sub(th2.v, center->pt[k + 1].theta.v, th2.v, prec);
+                    Ball th3;
+                    if (arb_intersection(th3.v, th2.v, b.theta.v, prec)) {
+                        spiral_pt(p, th3.v, 1, b);
+                        b.piece = DRAGON_PIECE_IN;
+                    }
+                } else {
+                    PathPt q;
+                    if (path_eval(p, out.s[k + 1].v, q, why)) b = q;
+                }
+                ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec);
+            }
+            // R_{k+1}(S0) in R_{k+1}(c) + dR_{k+1}(S0) (S0 - c)
+            arb_mul(mv.v, out.dR[k + 1].v, dev.v, prec);
+            arb_add(mv.v, mv.v, center->R[k + 1].v, prec);
+            if (!arb_intersection(out.ratio[k + 1].v, out.R[k + 1].v, mv.v, prec)) arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
+            arb_set(out.R[k + 1].v, out.ratio[k + 1].v);  // both enclose R_{k+1}: carry the tighter on
+        } else {
+            arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
+        }
+        if (!arb_is_finite(out.ratio[k + 1].v) || !arb_is_positive(out.R[k + 1].v)) {
+            why = "handle " + std::to_string(k + 1) + ": speed ratio not enclosed";
+            return false;
+        }
+    }
+    return true;
+}
+
+bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why)
+{
+    Ball S;
+    arb_set_d(S.v, s0);
+    return path_chain(m, p, S.v, nullptr, out, why);
+}
+
+CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
+                     double budget_seconds)
+{
+    typedef std::chrono::steady_clock Clock;
+    auto t0 = Clock::now();
+    CoverOut o;
+    slong prec = p.prec;
+    struct Box { double a, b; };
+    std::vector<Box> stack;
+    double a = arf_get_d(lo, ARF_RND_FLOOR), b = arf_get_d(hi, ARF_RND_CEIL);
+    int n0 = (int)std::ceil((b - a) / 1.0);
+    if (n0 < 1) n0 = 1;
+    for (int i = n0 - 1; i >= 0; --i) {
+        double x0 = i == 0 ? a : a + (b - a) * i / n0, x1 = i + 1 == n0 ? b : a + (b - a) * (i + 1) / n0;
+        stack.push_back({x0, x1});
+    }
+    double best_upper = 0;
+    while (!stack.empty()) {
+        if (std::chrono::duration<double>(Clock::now() - t0).count() > budget_seconds) {
+            o.why = "budget exhausted with " + std::to_string(stack.size()) + " boxes left";
+            o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            return o;
+        }
+        Box bx = stack.back();
+        stack.pop_back();
+        double c = 0.5 * (bx.a + bx.b);
+        PathChain pc, box;
+        std::string why;
+        Ball S0;
+        arf_t ea, eb;
+        arf_init(ea);
+        arf_init(eb);
+        arf_set_d(ea, bx.a);
+        arf_set_d(eb, bx.b);
+        arb_set_interval_arf(S0.v, ea, eb, prec);
+        arf_clear(ea);
+        arf_clear(eb);
+        bool ok = path_chain_at(m, p, c, pc, why);
+        if (ok) {
+            // the exact midpoint of the dyadic box is c (rounding aside: use pc as centre
+            // only if it is the centre of S0)
+            Ball mid;
+            arb_get_mid_arb(mid.v, S0.v);
+            Ball cb;
+            arb_set_d(cb.v, c);
+            if (!arb_equal(mid.v, cb.v)) ok = path_chain(m, p, mid.v, nullptr, pc, why);
+        }
+        if (ok) ok = path_chain(m, p, S0.v, &pc, box, why);
+        bool proven = ok;
+        double up = 0;
+        if (ok)
+            for (size_t k = 0; k < box.ratio.size(); ++k) {
+                if (!arb_lt(box.ratio[k].v, tau)) { proven = false; break; }
+                up = std::fmax(up, ball_hi(box.ratio[k].v));
+            }
+        if (proven) {
+            ++o.boxes;
+            best_upper = std::fmax(best_upper, up);
+            continue;
+        }
+        // a proven excess at the centre?
+        if (!pc.ratio.empty())
+            for (size_t k = 0; k < pc.ratio.size(); ++k)
+                if (arb_gt(pc.ratio[k].v, tau)) {
+                    o.result = CoverOut::EXCEEDED;
+                    o.witness_s = c;
+                    o.witness_k = (int)k;
+                    o.witness_ratio = ball_str(pc.ratio[k].v, 15);
+                    o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+                    return o;
+                }
+        if (bx.b - bx.a < 1e-11 * (1 + std::fabs(c))) {
+            o.why = "box [" + std::to_string(bx.a) + ", " + std::to_string(bx.b) + "] of head positions stays undecided" +
+                    (ok ? " (a ratio equals the bound within rounding)" : ": " + why);
+            o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            return o;
+        }
+        ++o.splits;
+        stack.push_back({c, bx.b});
+        stack.push_back({bx.a, c});
+    }
+    o.result = CoverOut::PROVEN;
+    o.max_upper = best_upper;
+    o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return o;
+}
+
+}  // namespace dv

@@ -1,0 +1,77 @@
+// uturn.h - rigorous enclosures on the U-turn path: its geometry from the closed
+// forms (README "The U-turn"), the chain of handles on it as functions of the
+// head's arc length s0, and the speed ratios v_k / v_0 over boxes of s0 -- with
+// their derivatives, so a box's bound is second-order accurate near a peak.
+#ifndef DRAGON_VERIFY_UTURN_H
+#define DRAGON_VERIFY_UTURN_H
+#include <arb.h>
+#include <string>
+#include <vector>
+#include "ball.h"
+
+namespace dv {
+
+/// The path as balls: every quantity contains the true value for the exact
+/// decimal pitch, radius and ratio it was built from.
+struct BallPath {
+    slong prec = 128;
+    Ball b, R, ratio, theta_a, s_a, pi;
+    Ball A[2], T[2], N[2], C1[2], C2[2];
+    Ball r1, r2, alpha, len1, len2, length, phi1, phi2;
+    dragon_uturn_t dbl;  ///< the same path in doubles, for hints
+};
+
+bool ball_path_init(BallPath &p, const char *pitch, const char *radius, const char *ratio, slong prec, std::string &why);
+
+/// A point set of the path: position, unit tangent and signed curvature, each a
+/// ball containing the values at every arc length of the ball it came from; theta
+/// is the spiral angle when the whole ball lies on one spiral piece (else indeterminate).
+struct PathPt {
+    Ball x, y, tx, ty, kap, theta;
+    int piece = -1;  ///< the piece when there is just one, else -1
+};
+bool path_eval(const BallPath &p, const arb_t s, PathPt &out, std::string &why);
+
+/// Per bench: D = X_{k+1} - X_k, the dot products D . T_k, D . T_{k+1} and their ratio rho = R_{k+1} / R_k.
+struct LinkData {
+    Ball Dx, Dy, num, den, rho;
+};
+
+/// The chain with the head's arc length in a ball S0: per handle its arc length
+/// s_k, point set, the speed ratio R_k = v_k / v_0 = ds_k / ds0 and its derivative
+/// dR_k / ds0, each enclosing the values for every s0 in S0.
+struct PathChain {
+    std::vector<Ball> s, R, dR;
+    std::vector<PathPt> pt;
+    std::vector<LinkData> link;
+    std::vector<Ball> ratio;  ///< best enclosure of R_k over the box (direct and mean-value forms intersected)
+};
+
+/// m: the troupe (its pitch is not used; the path's is). If center is given (the
+/// chain at the exact midpoint of S0), the mean-value forms
+///   s_k(S0) in s_k(c) + R_k (S0 - c),   R_k(S0) in R_k(c) + dR_k (S0 - c)
+/// tighten the enclosures. Every handle is proven to be the first root behind the
+/// one before it. Returns false with why when an enclosure cannot be proven.
+bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const PathChain *center, PathChain &out,
+                std::string &why);
+
+/// Cover head positions [lo, hi] (arc lengths; exact dyadic ends) with boxes and
+/// prove every ratio v_k / v_0 < tau on each, splitting where needed.
+struct CoverOut {
+    enum { PROVEN, EXCEEDED, UNDECIDED } result = UNDECIDED;
+    long boxes = 0, splits = 0;
+    double seconds = 0;
+    double max_upper = 0;       ///< largest proven upper bound of the ratio met on a proven box
+    double witness_s = 0;       ///< EXCEEDED: head position (exact double) where some ratio is proven > tau
+    int witness_k = -1;
+    std::string witness_ratio;  ///< its enclosure
+    std::string why;
+};
+CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
+                     double budget_seconds);
+
+/// The chain at one exact head position s0 (a double, exact as a dyadic).
+bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why);
+
+}  // namespace dv
+#endif
