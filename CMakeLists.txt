@@ -33,14 +33,14 @@ find_library(M_LIB m)
 # ---- libdragon -----------------------------------------------------------
 add_library(dragon_lib
   src/status.c src/model.c src/spiral.c src/chain.c src/geom.c
-  src/collide.c src/pitch.c src/casefile.c src/xlsx.c src/uturn.c)
+  src/collide.c src/pitch.c src/casefile.c src/xlsx.c src/uturn.c src/draw.c)
 add_library(dragon::dragon ALIAS dragon_lib)
 set_target_properties(dragon_lib PROPERTIES OUTPUT_NAME dragon)
 target_include_directories(dragon_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(dragon_lib PRIVATE ${DRAGON_WARN_C})
 target_link_libraries(dragon_lib PUBLIC PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO ${M_LIB})
 
-add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c)
+add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c src/cli_draw.c)
 target_compile_options(dragon PRIVATE ${DRAGON_WARN_C})
 target_link_libraries(dragon PRIVATE dragon::dragon)
 

@@ -12,4 +12,5 @@
 #include "dragon/casefile.h"
 #include "dragon/xlsx.h"
 #include "dragon/uturn.h"
+#include "dragon/draw.h"
 #endif

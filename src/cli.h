@@ -11,6 +11,9 @@ int dragon_cli_pitch(int argc, char **argv);
 int dragon_cli_solve(int argc, char **argv);
 int dragon_cli_uturn(int argc, char **argv);
 int dragon_cli_maxspeed(int argc, char **argv);
+int dragon_cli_draw(int argc, char **argv);
+int dragon_cli_plot(int argc, char **argv);
+int dragon_cli_animate(int argc, char **argv);
 
 /* ---- shared by the subcommands (cli_common.c) ---- */
 typedef struct opts {

@@ -12,6 +12,9 @@ static void usage(FILE *f)
             "  pitch    minimum pitch that lets the head reach the U-turn circle\n"
             "  uturn    the U-turn path: arc radii, centres, joint and length\n"
             "  maxspeed largest head speed on the U-turn with no handle above a limit\n"
+            "  draw     picture of the troupe at an instant (PNG, SVG or PDF)\n"
+            "  plot     margin against time or radius; speeds along the chain; the U-turn speed peak\n"
+            "  animate  frames of the troupe and an HTML page that plays them\n"
             "  solve    write the competition's result files and print the answers\n"
             "Run 'dragon <command> --help' for the options of each command.\n"
             "Exit status: 0 ok, 1 failed computation, 2 bad input.\n");
@@ -27,6 +30,9 @@ int main(int argc, char **argv)
     if (!strcmp(c, "pitch")) return dragon_cli_pitch(argc - 1, argv + 1);
     if (!strcmp(c, "solve")) return dragon_cli_solve(argc - 1, argv + 1);
     if (!strcmp(c, "uturn")) return dragon_cli_uturn(argc - 1, argv + 1);
+    if (!strcmp(c, "draw")) return dragon_cli_draw(argc - 1, argv + 1);
+    if (!strcmp(c, "plot")) return dragon_cli_plot(argc - 1, argv + 1);
+    if (!strcmp(c, "animate")) return dragon_cli_animate(argc - 1, argv + 1);
     if (!strcmp(c, "maxspeed")) return dragon_cli_maxspeed(argc - 1, argv + 1);
     fprintf(stderr, "dragon: error: unknown command '%s'\n", c);
     usage(stderr);

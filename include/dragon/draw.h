@@ -1,0 +1,63 @@
+/* dragon/draw.h - pictures with cairo: the troupe at an instant, and line plots.
+ * The format follows the file's extension: .png, .svg or .pdf. Every file is
+ * written to "<path>.tmp" and renamed, so no partial file is left behind. */
+#ifndef DRAGON_DRAW_H
+#define DRAGON_DRAW_H
+#include "status.h"
+#include "model.h"
+#include "uturn.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** The warning colour of colliding benches (pure red, drawn opaque, used for nothing else). */
+#define DRAGON_DRAW_WARN_R 1.0
+#define DRAGON_DRAW_WARN_G 0.0
+#define DRAGON_DRAW_WARN_B 0.0
+
+typedef struct dragon_draw_opts_t {
+    int width, height;     /**< pixels (PNG) or points (SVG, PDF); default 1000 x 1000 */
+    int zoom;              /**< non-zero: frame the square centred at (zx, zy) of side zw metres */
+    double zx, zy, zw;
+    double circle;         /**< radius of the turning circle drawn (m); 0: none */
+    int inset;             /**< non-zero: an inset zoomed on the first colliding pair */
+    const char *caption;   /**< extra caption text, or NULL */
+} dragon_draw_opts_t;
+
+/** Defaults: 1000 x 1000, whole troupe, circle 4.5 m, inset on. */
+dragon_draw_opts_t dragon_draw_opts_default(void);
+
+/** 0 for .png, 1 for .svg, 2 for .pdf, -1 otherwise. */
+int dragon_draw_format(const char *path);
+
+/**
+ * Draw the troupe at time @p t on the spiral (u == NULL) or the U-turn path @p u:
+ * the path as a thin line, every bench as its true rectangle with its two
+ * handles, the head in orange, the circle, axes in metres with ticks, a scale bar
+ * and a caption (time, pitch, smallest margin). Every pair of non-adjacent
+ * benches that overlaps (signed margin <= 0, all pairs tested) is filled in the
+ * warning colour; *n_colliding (if non-NULL) receives how many pairs do.
+ * DRAGON_E_INVAL for an unknown extension, DRAGON_E_DOMAIN when the troupe does
+ * not exist at t, DRAGON_E_IO when the file cannot be written.
+ */
+dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const dragon_uturn_t *u, double t,
+                                const dragon_draw_opts_t *o, int *n_colliding);
+
+/** A line plot: n points (x[i], y[i]); optional vertical markers at mark[0..n_mark-1]. */
+typedef struct dragon_plot_t {
+    const char *title, *xlabel, *ylabel;
+    const double *x, *y;
+    int n;
+    const double *mark;
+    int n_mark;
+    int zero_line;   /**< draw y = 0 */
+    int points;      /**< draw markers at the points as well */
+} dragon_plot_t;
+
+/** Draw @p p into @p path (format by extension, 1000 x 600). */
+dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

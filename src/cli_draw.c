@@ -1,0 +1,306 @@
+/* cli_draw.c - `dragon draw`, `dragon plot margin|speed` and `dragon animate`. */
+#define _POSIX_C_SOURCE 200809L
+#include "cli.h"
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* the options every picture command shares; returns 1 if argv[*i] was one */
+typedef struct pic {
+    int uturn;
+    double radius, ratio;
+    const char *out;
+} pic;
+
+static int pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc)
+{
+    const char *a = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
+    *rc = 0;
+    if (!strcmp(a, "--path")) {
+        if (!v || (strcmp(v, "spiral") && strcmp(v, "uturn")))
+            *rc = cli_bad_input(o, "--path must be spiral or uturn (got '%s')%s", v ? v : "", "");
+        else p->uturn = !strcmp(v, "uturn");
+        ++*i;
+        return 1;
+    }
+    if (!strcmp(a, "--radius")) { *rc = cli_parse_double(o, a, v, &p->radius); ++*i; return 1; }
+    if (!strcmp(a, "--ratio")) { *rc = cli_parse_double(o, a, v, &p->ratio); ++*i; return 1; }
+    if (!strcmp(a, "-o")) {
+        if (!v) *rc = cli_bad_input(o, "-o needs a file%s%s", "", "");
+        p->out = v;
+        ++*i;
+        return 1;
+    }
+    return cli_model_option(o, argc, argv, i, rc);
+}
+
+/* after parsing: model check, U-turn path, output name */
+static int pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext)
+{
+    if (p->uturn && !o->pitch_set) o->model.pitch = 1.7;
+    if (cli_check_model(o)) return 2;
+    if (p->uturn && cli_uturn_path(o, p->radius, p->ratio, u)) return 2;
+    if (!p->out) return cli_bad_input(o, "-o FILE is required%s%s", "", "");
+    if (need_ext && dragon_draw_format(p->out) < 0)
+        return cli_bad_input(o, "-o %s: the name must end in .png, .svg or .pdf%s", p->out, "");
+    return 0;
+}
+
+static int draw_failed(opts *o, const char *path, dragon_status s, double t)
+{
+    if (s == DRAGON_E_IO) fprintf(stderr, "dragon %s: error: %s: cannot write\n", o->cmd, path);
+    else if (s == DRAGON_E_DOMAIN)
+        fprintf(stderr, "dragon %s: error: no troupe at t = %g s (the head would be past the centre of the spiral)\n", o->cmd, t);
+    else fprintf(stderr, "dragon %s: error: %s: %s\n", o->cmd, path, dragon_strerror(s));
+    return s == DRAGON_E_DOMAIN || s == DRAGON_E_INVAL ? 2 : 1;
+}
+
+static const char PIC_HELP[] =
+    "  --path spiral|uturn  the spiral in (default) or the U-turn path (pitch 1.7 unless given)\n"
+    "  --radius R, --ratio K  the U-turn's circle and arc ratio (4.5, 2)\n"
+    "  -o FILE          output; .png, .svg or .pdf by the extension (written atomically)\n";
+
+int dragon_cli_draw(int argc, char **argv)
+{
+    opts o = {"draw", dragon_model_default(), 0, 0};
+    if (cli_wants_help(argc, argv)) {
+        printf("usage: dragon draw --time T -o FILE [--path spiral|uturn] [--zoom X Y W] [--no-inset]\n"
+               "                   [--size W H] [model options]\n"
+               "The troupe at time T: the path, every bench as its true rectangle with its handles,\n"
+               "the head in orange, the 4.5 m circle, axes in metres, a scale bar and a caption.\n"
+               "Overlapping benches are filled red, with an inset zoomed on the first contact.\n"
+               "--zoom X Y W frames the square of side W metres centred at (X, Y).\n%s%s",
+               PIC_HELP, CLI_MODEL_HELP);
+        return 0;
+    }
+    if (cli_prescan_case(&o, argc, argv)) return 2;
+    pic p = {0, 4.5, 2, NULL};
+    dragon_draw_opts_t d = dragon_draw_opts_default();
+    double t = NAN;
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--time")) { if (cli_parse_double(&o, a, v, &t)) return 2; ++i; }
+        else if (!strcmp(a, "--no-inset")) d.inset = 0;
+        else if (!strcmp(a, "--zoom")) {
+            if (cli_parse_double(&o, a, v, &d.zx) || cli_parse_double(&o, a, i + 2 < argc ? argv[i + 2] : NULL, &d.zy) ||
+                cli_parse_double(&o, a, i + 3 < argc ? argv[i + 3] : NULL, &d.zw))
+                return 2;
+            if (!(d.zw > 0 && d.zw <= 1e4)) return cli_bad_input(&o, "--zoom: W must be > 0 and <= 10000 m%s%s", "", "");
+            d.zoom = 1;
+            i += 3;
+        } else if (!strcmp(a, "--size")) {
+            if (cli_parse_int(&o, a, v, 100, 8000, &d.width) ||
+                cli_parse_int(&o, a, i + 2 < argc ? argv[i + 2] : NULL, 100, 8000, &d.height))
+                return 2;
+            i += 2;
+        } else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    if (isnan(t)) return cli_bad_input(&o, "--time T is required%s%s", "", "");
+    dragon_uturn_t u;
+    if (pic_finish(&o, &p, &u, 1)) return 2;
+    if (p.uturn) d.circle = p.radius;
+    int ncol = 0;
+    dragon_status s = dragon_draw_state(p.out, &o.model, p.uturn ? &u : NULL, t, &d, &ncol);
+    if (s != DRAGON_OK) return draw_failed(&o, p.out, s, t);
+    printf("wrote %s (t = %g s, %d overlapping pair(s))\n", p.out, t, ncol);
+    return 0;
+}
+
+int dragon_cli_plot(int argc, char **argv)
+{
+    opts o = {"plot", dragon_model_default(), 0, 0};
+    if (argc < 2 || cli_wants_help(argc, argv)) {
+        printf("usage: dragon plot margin [--from T0] [--to T1] [--samples N] [--x time|radius] -o FILE [model options]\n"
+               "       dragon plot speed --time T [--path spiral|uturn] -o FILE [model options]\n"
+               "       dragon plot speed --peak [--from T0] [--to T1] [--samples N] -o FILE (the U-turn)\n"
+               "margin: the smallest bench-to-bench margin on the spiral in against time (default\n"
+               "0..420 s) or against the head's radius, with the first collision bracket marked.\n"
+               "speed: every handle's speed along the chain at T, or (--peak) the largest speed\n"
+               "ratio v_k / v_0 against time on the U-turn (default -100..100 s).\n%s%s",
+               PIC_HELP, CLI_MODEL_HELP);
+        return argc < 2 ? 2 : 0;
+    }
+    const char *what = argv[1];
+    int margin = !strcmp(what, "margin"), speed = !strcmp(what, "speed");
+    if (!margin && !speed) return cli_bad_input(&o, "plot: unknown figure '%s' (margin or speed)%s", what, "");
+    argc -= 1;
+    argv += 1;
+    if (cli_prescan_case(&o, argc, argv)) return 2;
+    pic p = {0, 4.5, 2, NULL};
+    double from = NAN, to = NAN, t = NAN;
+    int n = 0, peak = 0, by_radius = 0;
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
+        else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
+        else if (!strcmp(a, "--time")) { if (cli_parse_double(&o, a, v, &t)) return 2; ++i; }
+        else if (!strcmp(a, "--samples")) { if (cli_parse_int(&o, a, v, 2, 200000, &n)) return 2; ++i; }
+        else if (!strcmp(a, "--peak")) peak = 1;
+        else if (!strcmp(a, "--x")) {
+            if (!v || (strcmp(v, "time") && strcmp(v, "radius"))) return cli_bad_input(&o, "--x must be time or radius%s%s", "", "");
+            by_radius = !strcmp(v, "radius");
+            ++i;
+        } else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    if (peak) p.uturn = 1;
+    dragon_uturn_t u;
+    if (pic_finish(&o, &p, &u, 1)) return 2;
+    if (speed && !peak && isnan(t)) return cli_bad_input(&o, "plot speed needs --time T (or --peak)%s%s", "", "");
+    if (margin && p.uturn) return cli_bad_input(&o, "plot margin is for the spiral in (--path spiral)%s%s", "", "");
+    dragon_state_t *st = dragon_state_alloc(o.model.benches);
+    if (!st) return cli_failed(&o, "allocation", DRAGON_E_NOMEM);
+    double *xs = NULL, *ys = NULL, marks[2];
+    int nm = 0, np = 0, rc = 0;
+    char title[256];
+    dragon_plot_t pl;
+    memset(&pl, 0, sizeof pl);
+    if (speed && !peak) {
+        np = st->n_handles;
+        xs = malloc(sizeof(double) * (size_t)np);
+        ys = malloc(sizeof(double) * (size_t)np);
+        dragon_status s = p.uturn ? dragon_uturn_state_at_time(&o.model, &u, t, st) : dragon_state_at_time(&o.model, t, st);
+        if (s != DRAGON_OK) { rc = draw_failed(&o, p.out, s, t); goto out; }
+        for (int k = 0; k < np; ++k) { xs[k] = k; ys[k] = st->speed[k]; }
+        snprintf(title, sizeof title, "speed of every handle at t = %g s (%s, pitch %g m, head %g m/s)", t,
+                 p.uturn ? "U-turn" : "spiral in", o.model.pitch, o.model.head_speed);
+        pl.xlabel = "handle (0 = head)";
+        pl.ylabel = "speed (m/s)";
+        pl.points = 1;
+    } else {
+        if (isnan(from)) from = peak ? -100 : 0;
+        if (isnan(to)) to = peak ? 100 : 420;
+        if (!(to > from)) { rc = cli_bad_input(&o, "--to must be above --from%s%s", "", ""); goto out; }
+        np = n ? n : (peak ? 4001 : 2101);
+        xs = malloc(sizeof(double) * (size_t)np);
+        ys = malloc(sizeof(double) * (size_t)np);
+        if (!xs || !ys) { rc = cli_failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
+        for (int i = 0; i < np; ++i) {
+            double ti = from + (to - from) * i / (np - 1);
+            xs[i] = ti;
+            ys[i] = NAN;
+            if (peak) {
+                double r;
+                if (dragon_uturn_ratio_at(&o.model, &u, o.model.head_speed * ti, st, &r, NULL) == DRAGON_OK) ys[i] = r;
+            } else {
+                dragon_pair_margin_t pm;
+                if (dragon_state_at_time(&o.model, ti, st) == DRAGON_OK &&
+                    dragon_state_min_margin(&o.model, st, 0.5, &pm) == DRAGON_OK) {
+                    ys[i] = isfinite(pm.margin) ? pm.margin : 0.5;
+                    if (by_radius) xs[i] = hypot(st->x[0], st->y[0]);
+                }
+            }
+        }
+        if (peak) {
+            dragon_maxspeed_t ms;
+            if (dragon_uturn_max_ratio(&o.model, &u, from, to, 0.1, 2, &ms) == DRAGON_OK) marks[nm++] = 0.5 * (ms.t_lo + ms.t_hi);
+            snprintf(title, sizeof title, "largest speed ratio v_k / v_0 on the U-turn (pitch %g m, ratio %g); red: the peak",
+                     o.model.pitch, p.ratio);
+            pl.xlabel = "t (s) at head speed 1 m/s";
+            pl.ylabel = "max_k v_k / v_0";
+        } else {
+            dragon_collision_t c;
+            if (dragon_collide_first(&o.model, from, to, 1e-9, &c) == DRAGON_OK) {
+                if (by_radius) {
+                    if (dragon_state_at_time(&o.model, c.t_lo, st) == DRAGON_OK) marks[nm++] = hypot(st->x[0], st->y[0]);
+                } else {
+                    marks[nm++] = c.t_lo;
+                    marks[nm++] = c.t_hi;
+                }
+            }
+            snprintf(title, sizeof title, "smallest margin between non-adjacent benches (pitch %g m)%s", o.model.pitch,
+                     nm ? "; red: first collision" : "");
+            pl.xlabel = by_radius ? "head radius (m)" : "t (s)";
+            pl.ylabel = "margin (m), capped at 0.5";
+            pl.zero_line = 1;
+        }
+    }
+    pl.title = title;
+    pl.x = xs;
+    pl.y = ys;
+    pl.n = np;
+    pl.mark = marks;
+    pl.n_mark = nm;
+    {
+        dragon_status s = dragon_draw_plot(p.out, &pl);
+        if (s != DRAGON_OK) { rc = draw_failed(&o, p.out, s, 0); goto out; }
+    }
+    printf("wrote %s (%d points)\n", p.out, np);
+out:
+    free(xs);
+    free(ys);
+    dragon_state_free(st);
+    return rc;
+}
+
+int dragon_cli_animate(int argc, char **argv)
+{
+    opts o = {"animate", dragon_model_default(), 0, 0};
+    if (cli_wants_help(argc, argv)) {
+        printf("usage: dragon animate --from T0 --to T1 [--fps N] [--speedup S] -o DIR [--path spiral|uturn]\n"
+               "                      [model options]\n"
+               "Frames of the troupe from T0 to T1 as DIR/frame_00000.png ..., N frames per second of\n"
+               "film (default 10) showing S seconds of motion per second (default 10), and\n"
+               "DIR/index.html, which plays them in a browser.\n%s%s",
+               PIC_HELP, CLI_MODEL_HELP);
+        return 0;
+    }
+    if (cli_prescan_case(&o, argc, argv)) return 2;
+    pic p = {0, 4.5, 2, NULL};
+    double from = NAN, to = NAN, speedup = 10;
+    int fps = 10;
+    for (int i = 1; i < argc; ++i) {
+        int rc;
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
+        else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
+        else if (!strcmp(a, "--fps")) { if (cli_parse_int(&o, a, v, 1, 120, &fps)) return 2; ++i; }
+        else if (!strcmp(a, "--speedup")) { if (cli_parse_double(&o, a, v, &speedup)) return 2; ++i; }
+        else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
+    }
+    dragon_uturn_t u;
+    if (pic_finish(&o, &p, &u, 0)) return 2;
+    if (isnan(from) || isnan(to) || !(to > from)) return cli_bad_input(&o, "--from T0 --to T1 with T1 > T0 are required%s%s", "", "");
+    if (!(speedup > 0 && speedup <= 1e4)) return cli_bad_input(&o, "--speedup must be > 0 and <= 10000%s%s", "", "");
+    int nf = (int)ceil((to - from) / speedup * fps) + 1;
+    if (nf > 20000) return cli_bad_input(&o, "more than 20000 frames: raise --speedup or lower --fps%s%s", "", "");
+    if (mkdir(p.out, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "dragon animate: error: %s: cannot create the folder (%s)\n", p.out, strerror(errno));
+        return 1;
+    }
+    size_t L = strlen(p.out) + 64;
+    char *name = malloc(L);
+    if (!name) return cli_failed(&o, "allocation", DRAGON_E_NOMEM);
+    dragon_draw_opts_t d = dragon_draw_opts_default();
+    d.width = d.height = 700;
+    if (p.uturn) d.circle = p.radius;
+    for (int f = 0; f < nf; ++f) {
+        double t = f + 1 == nf ? to : from + f * speedup / fps;
+        snprintf(name, L, "%s/frame_%05d.png", p.out, f);
+        dragon_status s = dragon_draw_state(name, &o.model, p.uturn ? &u : NULL, t, &d, NULL);
+        if (s != DRAGON_OK) { int rc = draw_failed(&o, name, s, t); free(name); return rc; }
+    }
+    snprintf(name, L, "%s/index.html", p.out);
+    outfile of;
+    int rc = cli_out_open(&o, &of, name);
+    if (rc) { free(name); return rc; }
+    fprintf(of.f,
+            "<!doctype html><meta charset=\"utf-8\"><title>dragon %g..%g s</title>\n"
+            "<body style=\"font-family:sans-serif\"><p>dragon: t = %g .. %g s, %d frames at %d fps "
+            "(<span id=\"n\"></span>)</p><img id=\"f\" src=\"frame_00000.png\" width=\"700\">\n"
+            "<script>var n=%d,i=0;setInterval(function(){i=(i+1)%%n;var s=('0000'+i).slice(-5);"
+            "document.getElementById('f').src='frame_'+s+'.png';document.getElementById('n').textContent='frame '+i;},%d);"
+            "</script>\n",
+            from, to, from, to, nf, fps, nf, 1000 / fps);
+    rc = cli_out_close(&o, &of, 1);
+    printf("wrote %d frames and %s\n", nf, name);
+    free(name);
+    return rc;
+}
