@@ -17,6 +17,8 @@ dragon_test(test_geom SOURCES test_geom.cpp LIBS dragon::dragon LABELS "sanitize
 dragon_test(test_collide SOURCES test_collide.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 dragon_test(test_casefile SOURCES test_casefile.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 dragon_test(test_uturn SOURCES test_uturn.cpp LIBS dragon::dragon LABELS "sanitize;solver")
+dragon_test(test_draw SOURCES test_draw.cpp LIBS dragon::dragon PkgConfig::CAIRO LABELS "sanitize;solver")
+add_dependencies(test_draw dragon)
 dragon_test(test_cli SOURCES test_cli.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 add_dependencies(test_cli dragon)
 

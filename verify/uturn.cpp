@@ -1,6 +1,8 @@
 // uturn.cpp - U-turn enclosures (see uturn.h). Soundness notes next to each step.
 #include "uturn.h"
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <cmath>
 #include <memory>
 
@@ -308,30 +310,39 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
         arb_add(mv.v, mv.v, xc, prec);
         if (arb_intersection(in.v, x, mv.v, prec)) arb_set(x, in.v);
     };
-    // derivatives of D, num and den along s0 (R_b from the current enclosure)
+    // Derivatives along s0 with R_a factored out (R_b = R_a rho), so the width of
+    // R_a enters only as a relative factor, never through a difference:
+    //   Q = rho T_b - T_a,  D' = R_a Q,
+    //   num' = R_a (Q . T_a + kappa_a D . n_a) = R_a nq,
+    //   den' = R_a (Q . T_b + rho kappa_b D . n_b) = R_a dq,
+    //   rho' = R_a (nq - rho dq) / den.
+    Ball Qx, Qy, nq, dq;
     auto derivs = [&]() {
-        arb_mul(Dpx.v, b.tx.v, Rb, prec);
-        arb_submul(Dpx.v, a.tx.v, Ra, prec);
-        arb_mul(Dpy.v, b.ty.v, Rb, prec);
-        arb_submul(Dpy.v, a.ty.v, Ra, prec);
-        arb_mul(nump.v, Dpx.v, a.tx.v, prec);
-        arb_addmul(nump.v, Dpy.v, a.ty.v, prec);
+        arb_mul(Qx.v, b.tx.v, rho.v, prec);
+        arb_sub(Qx.v, Qx.v, a.tx.v, prec);
+        arb_mul(Qy.v, b.ty.v, rho.v, prec);
+        arb_sub(Qy.v, Qy.v, a.ty.v, prec);
+        arb_mul(Dpx.v, Qx.v, Ra, prec);
+        arb_mul(Dpy.v, Qy.v, Ra, prec);
+        arb_mul(nq.v, Qx.v, a.tx.v, prec);
+        arb_addmul(nq.v, Qy.v, a.ty.v, prec);
         arb_mul(dn.v, lk.Dy.v, a.tx.v, prec);  // D . n_a = -Dx T_y + Dy T_x
         arb_submul(dn.v, lk.Dx.v, a.ty.v, prec);
-        arb_mul(dn.v, dn.v, a.kap.v, prec);
-        arb_addmul(nump.v, dn.v, Ra, prec);
-        arb_mul(denp.v, Dpx.v, b.tx.v, prec);
-        arb_addmul(denp.v, Dpy.v, b.ty.v, prec);
+        arb_addmul(nq.v, dn.v, a.kap.v, prec);
+        arb_mul(dq.v, Qx.v, b.tx.v, prec);
+        arb_addmul(dq.v, Qy.v, b.ty.v, prec);
         arb_mul(dn.v, lk.Dy.v, b.tx.v, prec);
         arb_submul(dn.v, lk.Dx.v, b.ty.v, prec);
         arb_mul(dn.v, dn.v, b.kap.v, prec);
-        arb_addmul(denp.v, dn.v, Rb, prec);
+        arb_addmul(dq.v, dn.v, rho.v, prec);
+        arb_mul(nump.v, nq.v, Ra, prec);
+        arb_mul(denp.v, dq.v, Ra, prec);
     };
     auto rho_prime = [&]() {
-        arb_mul(rhop.v, nump.v, lk.den.v, prec);
-        arb_submul(rhop.v, lk.num.v, denp.v, prec);
-        arb_sqr(t.v, lk.den.v, prec);
-        arb_div(rhop.v, rhop.v, t.v, prec);
+        arb_mul(rhop.v, rho.v, dq.v, prec);
+        arb_sub(rhop.v, nq.v, rhop.v, prec);
+        arb_div(rhop.v, rhop.v, lk.den.v, prec);
+        arb_mul(rhop.v, rhop.v, Ra, prec);
     };
     dots();
     arb_div(rho.v, lk.num.v, lk.den.v, prec);
@@ -543,28 +554,34 @@ bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &
     return path_chain(m, p, S.v, nullptr, out, why);
 }
 
-CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
-                     double budget_seconds)
+namespace {
+typedef std::chrono::steady_clock Clock;
+
+struct CoverShared {
+    Clock::time_point start;
+    double budget;
+    std::atomic<bool> stop{false};
+};
+
+// one chunk [a, b] of head positions, boxes of about 0.1 m split where needed
+void cover_range(const BallModel &m, const BallPath &p, double a, double b, const arb_t tau, CoverShared &sh,
+                 CoverOut &o)
 {
-    typedef std::chrono::steady_clock Clock;
-    auto t0 = Clock::now();
-    CoverOut o;
     slong prec = p.prec;
     struct Box { double a, b; };
     std::vector<Box> stack;
-    double a = arf_get_d(lo, ARF_RND_FLOOR), b = arf_get_d(hi, ARF_RND_CEIL);
-    int n0 = (int)std::ceil((b - a) / 1.0);
+    int n0 = (int)std::ceil((b - a) / 0.125);  // boxes of about 0.1 m suit the enclosures
     if (n0 < 1) n0 = 1;
     for (int i = n0 - 1; i >= 0; --i) {
         double x0 = i == 0 ? a : a + (b - a) * i / n0, x1 = i + 1 == n0 ? b : a + (b - a) * (i + 1) / n0;
         stack.push_back({x0, x1});
     }
-    double best_upper = 0;
     while (!stack.empty()) {
-        if (std::chrono::duration<double>(Clock::now() - t0).count() > budget_seconds) {
-            o.why = "budget exhausted with " + std::to_string(stack.size()) + " boxes left";
-            o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-            return o;
+        if (sh.stop.load()) { o.why = "stopped"; return; }
+        if (std::chrono::duration<double>(Clock::now() - sh.start).count() > sh.budget) {
+            o.why = "budget exhausted with " + std::to_string(stack.size()) + " boxes left in [" + std::to_string(a) + ", " +
+                    std::to_string(b) + "]";
+            return;
         }
         Box bx = stack.back();
         stack.pop_back();
@@ -580,16 +597,10 @@ CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, cons
         arb_set_interval_arf(S0.v, ea, eb, prec);
         arf_clear(ea);
         arf_clear(eb);
-        bool ok = path_chain_at(m, p, c, pc, why);
-        if (ok) {
-            // the exact midpoint of the dyadic box is c (rounding aside: use pc as centre
-            // only if it is the centre of S0)
-            Ball mid;
-            arb_get_mid_arb(mid.v, S0.v);
-            Ball cb;
-            arb_set_d(cb.v, c);
-            if (!arb_equal(mid.v, cb.v)) ok = path_chain(m, p, mid.v, nullptr, pc, why);
-        }
+        // the centre chain at the exact midpoint of S0 (the mean-value forms need it)
+        Ball mid;
+        arb_get_mid_arb(mid.v, S0.v);
+        bool ok = path_chain(m, p, mid.v, nullptr, pc, why);
         if (ok) ok = path_chain(m, p, S0.v, &pc, box, why);
         bool proven = ok;
         double up = 0;
@@ -600,33 +611,76 @@ CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, cons
             }
         if (proven) {
             ++o.boxes;
-            best_upper = std::fmax(best_upper, up);
+            o.max_upper = std::fmax(o.max_upper, up);
             continue;
         }
         // a proven excess at the centre?
-        if (!pc.ratio.empty())
-            for (size_t k = 0; k < pc.ratio.size(); ++k)
-                if (arb_gt(pc.ratio[k].v, tau)) {
-                    o.result = CoverOut::EXCEEDED;
-                    o.witness_s = c;
-                    o.witness_k = (int)k;
-                    o.witness_ratio = ball_str(pc.ratio[k].v, 15);
-                    o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-                    return o;
-                }
+        for (size_t k = 0; k < pc.ratio.size(); ++k)
+            if (arb_gt(pc.ratio[k].v, tau)) {
+                o.result = CoverOut::EXCEEDED;
+                o.witness_s = ball_mid(mid.v);
+                o.witness_k = (int)k;
+                o.witness_ratio = ball_str(pc.ratio[k].v, 15);
+                return;
+            }
         if (bx.b - bx.a < 1e-11 * (1 + std::fabs(c))) {
             o.why = "box [" + std::to_string(bx.a) + ", " + std::to_string(bx.b) + "] of head positions stays undecided" +
                     (ok ? " (a ratio equals the bound within rounding)" : ": " + why);
-            o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-            return o;
+            return;
         }
         ++o.splits;
         stack.push_back({c, bx.b});
         stack.push_back({bx.a, c});
     }
     o.result = CoverOut::PROVEN;
-    o.max_upper = best_upper;
-    o.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
+                     double budget_seconds, int threads)
+{
+    CoverShared sh;
+    sh.start = Clock::now();
+    sh.budget = budget_seconds;
+    double a = arf_get_d(lo, ARF_RND_FLOOR), b = arf_get_d(hi, ARF_RND_CEIL);
+    // chunks taken in turn by the threads; shared doubles as ends, so they tile [a, b]
+    const int n_chunks = threads > 1 ? 64 : 1;
+    std::vector<double> cut(n_chunks + 1);
+    for (int i = 0; i <= n_chunks; ++i) cut[i] = i == 0 ? a : i == n_chunks ? b : a + (b - a) * i / n_chunks;
+    std::vector<CoverOut> parts(n_chunks);
+    std::atomic<int> next{0};
+    std::vector<std::thread> pool;
+    for (int t = 0; t < std::max(1, threads); ++t)
+        pool.emplace_back([&] {
+            for (int i; (i = next.fetch_add(1)) < n_chunks;) {
+                cover_range(m, p, cut[i], cut[i + 1], tau, sh, parts[i]);
+                if (parts[i].result != CoverOut::PROVEN) sh.stop.store(true);
+            }
+            flint_cleanup();  // this thread's FLINT/Arb caches
+        });
+    for (auto &t : pool) t.join();
+    CoverOut o;
+    o.result = CoverOut::PROVEN;
+    for (auto &q : parts) {
+        o.boxes += q.boxes;
+        o.splits += q.splits;
+        o.max_upper = std::fmax(o.max_upper, q.max_upper);
+        if (q.result != CoverOut::PROVEN && o.result == CoverOut::PROVEN) o.result = CoverOut::UNDECIDED;
+    }
+    for (auto &q : parts)
+        if (q.result == CoverOut::EXCEEDED) {
+            o.result = CoverOut::EXCEEDED;
+            o.witness_s = q.witness_s;
+            o.witness_k = q.witness_k;
+            o.witness_ratio = q.witness_ratio;
+            break;
+        }
+    if (o.result == CoverOut::UNDECIDED) {
+        o.why = "the cover did not finish";
+        for (auto &q : parts)
+            if (q.result == CoverOut::UNDECIDED && !q.why.empty() && q.why != "stopped") { o.why = q.why; break; }
+    }
+    o.seconds = std::chrono::duration<double>(Clock::now() - sh.start).count();
     return o;
 }
 

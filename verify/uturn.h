@@ -68,7 +68,7 @@ struct CoverOut {
     std::string why;
 };
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
-                     double budget_seconds);
+                     double budget_seconds, int threads = 2);
 
 /// The chain at one exact head position s0 (a double, exact as a dyadic).
 bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why);
