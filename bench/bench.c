@@ -1,6 +1,7 @@
 /* bench.c - solver benchmarks (not tests): median wall time of repeated runs.
  * Goals on the 2-core reference machine: trace 0..300 s (all 224 handles) <= 10 ms,
- * collide <= 50 ms, pitch (default scan 0.35..0.55, 21 samples, bisection to 1e-8) <= 1 s. */
+ * collide <= 50 ms, pitch (default scan 0.35..0.55, 21 samples, bisection to 1e-8) <= 1 s,
+ * trace on the U-turn -100..100 s (201 instants) <= 10 ms, maxspeed <= 200 ms. */
 #define _POSIX_C_SOURCE 200809L
 #include <dragon.h>
 #include <stdio.h>
@@ -59,6 +60,30 @@ int main(int argc, char **argv)
     }
     printf("pitch (bracket %.10f..%.10f m): median %.3f s over %d runs (goal 1 s)\n", p.pitch_lo, p.pitch_hi,
            median(v, preps), preps);
+    {
+        dragon_model_t mu = dragon_model_default();
+        mu.pitch = 1.7;
+        dragon_uturn_t u;
+        if (dragon_uturn_init(1.7, 4.5, 2, &u) != DRAGON_OK) return 1;
+        for (int r = 0; r < reps; ++r) {
+            double t0 = now();
+            for (int t = -100; t <= 100; ++t) {
+                if (dragon_uturn_state_at_time(&mu, &u, t, st) != DRAGON_OK) return 1;
+                sink += st->x[mu.benches];
+            }
+            v[r] = now() - t0;
+        }
+        printf("trace --path uturn -100..100 s, 201 instants x 224 handles: median %.3f ms over %d runs (goal 10 ms)\n",
+               1e3 * median(v, reps), reps);
+        dragon_maxspeed_t ms;
+        for (int r = 0; r < reps; ++r) {
+            double t0 = now();
+            if (dragon_uturn_max_ratio(&mu, &u, -100, 100, 0.1, 2, &ms) != DRAGON_OK) return 1;
+            v[r] = now() - t0;
+        }
+        printf("maxspeed (limit in [%.10f, %.10f] m/s, %d chain solves): median %.1f ms over %d runs (goal 200 ms)\n",
+               ms.speed_lo, ms.speed_hi, ms.samples, 1e3 * median(v, reps), reps);
+    }
     dragon_state_free(st);
     return sink == 12345.678 ? 2 : 0;
 }

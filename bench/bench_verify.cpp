@@ -58,6 +58,9 @@ int main(int argc, char **argv)
     if (argc > 1 && std::string(argv[1]) == "--long") {
         sweep_bench("safe over [0, 412.47383768] s (first_collision's lower end)", "{}", 412.47383768, false, 30);
         sweep_bench("pitch 0.4504 feasible over the approach to 4.5 m", R"({"pitch":0.4504})", 4.5, true, 60);
+        const char *v;
+        double t = time_case("cases/dragon-max-head-speed.json", 1, &v);
+        std::printf("max_head_speed claim 1.246266358 +- 1e-8 m/s over [-100, 100] s: %s, %.1f s (2 threads; goal 60 s)\n", v, t);
         return 0;
     }
     int reps = argc > 1 ? std::atoi(argv[1]) : 9;
@@ -69,5 +72,7 @@ int main(int argc, char **argv)
     double b = time_case("cases/collide-head-body8-at-412.47383768.json", reps, &v);
     std::printf("collision_at claim, head/body 8, 1.6 ns before contact: %s, median %.1f ms over %d runs (goal 50 ms)\n",
                 v, 1e3 * b, reps);
+    double c = time_case("cases/dragon-uturn.json", reps, &v);
+    std::printf("uturn claim (length, r1, r2 to 1e-10 m): %s, median %.2f ms over %d runs\n", v, 1e3 * c, reps);
     return 0;
 }

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <jansson.h>
 
 /* the options every picture command shares; returns 1 if argv[*i] was one */
 typedef struct pic {
@@ -63,16 +64,117 @@ static const char PIC_HELP[] =
     "  --radius R, --ratio K  the U-turn's circle and arc ratio (4.5, 2)\n"
     "  -o FILE          output; .png, .svg or .pdf by the extension (written atomically)\n";
 
+/* "p/q" or a decimal, as a double (for drawing only) */
+static int rational_d(json_t *j, double *out)
+{
+    if (json_is_number(j)) { *out = json_number_value(j); return 1; }
+    if (!json_is_string(j)) return 0;
+    const char *t = json_string_value(j);
+    char *end;
+    double p = strtod(t, &end), q = 1;
+    if (end == t) return 0;
+    if (*end == '/') {
+        const char *d = end + 1;
+        q = strtod(d, &end);
+        if (end == d || q == 0) return 0;
+    }
+    if (*end) return 0;
+    *out = p / q;
+    return isfinite(*out);
+}
+
+static int corners_d(json_t *rect, double c[4][2], double *radius)
+{
+    json_t *cs = json_object_get(rect, "corners");
+    if (!json_is_array(cs) || json_array_size(cs) != 4) return 0;
+    for (size_t i = 0; i < 4; ++i) {
+        json_t *pt = json_array_get(cs, i);
+        if (!json_is_array(pt) || json_array_size(pt) != 2 || !rational_d(json_array_get(pt, 0), &c[i][0]) ||
+            !rational_d(json_array_get(pt, 1), &c[i][1]))
+            return 0;
+    }
+    return rational_d(json_object_get(rect, "radius"), radius);
+}
+
+/* the first object holding "geometry" (with "time" and "pair" beside it) */
+static json_t *find_geometry(json_t *j)
+{
+    if (json_is_object(j)) {
+        if (json_object_get(j, "geometry") && json_object_get(j, "time") && json_object_get(j, "pair")) return j;
+        const char *k;
+        json_t *v;
+        json_object_foreach(j, k, v) {
+            json_t *r = find_geometry(v);
+            if (r) return r;
+        }
+    } else if (json_is_array(j)) {
+        for (size_t i = 0; i < json_array_size(j); ++i) {
+            json_t *r = find_geometry(json_array_get(j, i));
+            if (r) return r;
+        }
+    }
+    return NULL;
+}
+
+static int draw_certificate(opts *o, const char *file, const char *out)
+{
+    json_error_t e;
+    json_t *root = json_load_file(file, 0, &e);
+    if (!root) {
+        fprintf(stderr, "%s:%d:%d: error: %s\n", file, e.line, e.column, e.text);
+        return 2;
+    }
+    dragon_cert_t c;
+    memset(&c, 0, sizeof c);
+    json_t *w = find_geometry(json_object_get(root, "witness"));
+    int ok = w != NULL;
+    const char *id = json_string_value(json_object_get(root, "id")), *vd = json_string_value(json_object_get(root, "verdict"));
+    snprintf(c.id, sizeof c.id, "%s", id ? id : "?");
+    snprintf(c.verdict, sizeof c.verdict, "%s", vd ? vd : "?");
+    if (ok) {
+        json_t *g = json_object_get(w, "geometry"), *pr = json_object_get(w, "pair");
+        const char *kind = json_string_value(json_object_get(g, "kind"));
+        snprintf(c.kind, sizeof c.kind, "%s", kind ? kind : "");
+        ok = rational_d(json_object_get(w, "time"), &c.t) && json_is_array(pr) && json_array_size(pr) == 2 &&
+             corners_d(json_object_get(g, "A"), c.A, &c.ra) && corners_d(json_object_get(g, "B"), c.B, &c.rb);
+        if (ok) {
+            c.k = (int)json_integer_value(json_array_get(pr, 0));
+            c.m = (int)json_integer_value(json_array_get(pr, 1));
+        }
+        if (ok && !strcmp(c.kind, "interior_point")) {
+            json_t *pt = json_object_get(g, "point");
+            ok = json_is_array(pt) && rational_d(json_array_get(pt, 0), &c.px) && rational_d(json_array_get(pt, 1), &c.py);
+        } else if (ok && !strcmp(c.kind, "separating_line")) {
+            json_t *l = json_object_get(g, "line");
+            ok = rational_d(json_object_get(l, "a"), &c.la) && rational_d(json_object_get(l, "b"), &c.lb) &&
+                 rational_d(json_object_get(l, "c"), &c.lc);
+        } else ok = 0;
+    }
+    json_decref(root);
+    if (!ok) {
+        fprintf(stderr, "dragon draw: error: %s: no geometry witness (rectangles with an interior point or a separating\n"
+                        "line at one instant); certificates of collision_at and first_collision claims have one\n", file);
+        return 2;
+    }
+    dragon_status s = dragon_draw_certificate(out, &c, &o->model);
+    if (s != DRAGON_OK) return draw_failed(o, out, s, c.t);
+    printf("wrote %s (%s %s at t = %.13g s, benches %d and %d)\n", out, c.id, c.kind, c.t, c.k, c.m);
+    return 0;
+}
+
 int dragon_cli_draw(int argc, char **argv)
 {
     opts o = {"draw", dragon_model_default(), 0, 0};
     if (cli_wants_help(argc, argv)) {
         printf("usage: dragon draw --time T -o FILE [--path spiral|uturn] [--zoom X Y W] [--no-inset]\n"
                "                   [--size W H] [model options]\n"
+               "       dragon draw --certificate CERT.json -o FILE [model options]\n"
                "The troupe at time T: the path, every bench as its true rectangle with its handles,\n"
                "the head in orange, the 4.5 m circle, axes in metres, a scale bar and a caption.\n"
                "Overlapping benches are filled red, with an inset zoomed on the first contact.\n"
-               "--zoom X Y W frames the square of side W metres centred at (X, Y).\n%s%s",
+               "--zoom X Y W frames the square of side W metres centred at (X, Y).\n"
+               "--certificate: the witness a dragon-verify --certificates file proves (the two\n"
+               "rectangles, the interior point or separating line, the radii) at its instant.\n%s%s",
                PIC_HELP, CLI_MODEL_HELP);
         return 0;
     }
@@ -80,11 +182,17 @@ int dragon_cli_draw(int argc, char **argv)
     pic p = {0, 4.5, 2, NULL};
     dragon_draw_opts_t d = dragon_draw_opts_default();
     double t = NAN;
+    const char *cert = NULL;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
         if (!strcmp(a, "--time")) { if (cli_parse_double(&o, a, v, &t)) return 2; ++i; }
+        else if (!strcmp(a, "--certificate")) {
+            if (!v) return cli_bad_input(&o, "--certificate needs a file%s%s", "", "");
+            cert = v;
+            ++i;
+        }
         else if (!strcmp(a, "--no-inset")) d.inset = 0;
         else if (!strcmp(a, "--zoom")) {
             if (cli_parse_double(&o, a, v, &d.zx) || cli_parse_double(&o, a, i + 2 < argc ? argv[i + 2] : NULL, &d.zy) ||
@@ -100,9 +208,10 @@ int dragon_cli_draw(int argc, char **argv)
             i += 2;
         } else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
-    if (isnan(t)) return cli_bad_input(&o, "--time T is required%s%s", "", "");
+    if (isnan(t) && !cert) return cli_bad_input(&o, "--time T (or --certificate FILE) is required%s%s", "", "");
     dragon_uturn_t u;
     if (pic_finish(&o, &p, &u, 1)) return 2;
+    if (cert) return draw_certificate(&o, cert, p.out);
     if (p.uturn) d.circle = p.radius;
     int ncol = 0;
     dragon_status s = dragon_draw_state(p.out, &o.model, p.uturn ? &u : NULL, t, &d, &ncol);

@@ -458,3 +458,117 @@ dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p)
 #undef PY
     return canvas_close(&cv, 1);
 }
+
+dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, const dragon_model_t *m)
+{
+    if (!path || !c || dragon_draw_format(path) < 0) return DRAGON_E_INVAL;
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (int i = 0; i < 4; ++i) {
+        xmin = fmin(xmin, fmin(c->A[i][0], c->B[i][0]));
+        xmax = fmax(xmax, fmax(c->A[i][0], c->B[i][0]));
+        ymin = fmin(ymin, fmin(c->A[i][1], c->B[i][1]));
+        ymax = fmax(ymax, fmax(c->A[i][1], c->B[i][1]));
+    }
+    if (!isfinite(xmin) || !isfinite(ymax)) return DRAGON_E_INVAL;
+    double pad = 0.15 * fmax(xmax - xmin, ymax - ymin);
+    xmin -= pad; xmax += pad; ymin -= pad; ymax += pad;
+    canvas cv;
+    dragon_status s = canvas_open(&cv, path, 1000, 1000);
+    if (s != DRAGON_OK) return s;
+    cairo_t *cr = cv.cr;
+    view v;
+    double ml = 60, mt = 70, mr = 20, mb = 70;
+    fit(&v, xmin, xmax, ymin, ymax, ml, mt, 1000 - ml - mr, 1000 - mt - mb);
+    cairo_save(cr);
+    cairo_rectangle(cr, v.ox, v.oy, v.w, v.h);
+    cairo_clip(cr);
+    /* the solver's troupe around the pair, pale */
+    if (m) {
+        dragon_state_t *st = dragon_state_alloc(m->benches);
+        if (st && dragon_state_at_time(m, c->t, st) == DRAGON_OK) {
+            for (int k = 0; k < m->benches; ++k) {
+                dragon_rect_t r;
+                dragon_bench_rect(m, st, k, &r);
+                cairo_new_path(cr);
+                for (int i = 0; i < 4; ++i) {
+                    double dx, dy;
+                    to_dev(&v, r.c[i][0], r.c[i][1], &dx, &dy);
+                    if (i) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
+                }
+                cairo_close_path(cr);
+                cairo_set_source_rgb(cr, 0.9, 0.92, 0.96);
+                cairo_fill_preserve(cr);
+                cairo_set_source_rgb(cr, 0.7, 0.72, 0.8);
+                cairo_set_line_width(cr, 0.6);
+                cairo_stroke(cr);
+            }
+        }
+        dragon_state_free(st);
+    }
+    int overlap = !strcmp(c->kind, "interior_point");
+    const double (*R[2])[2] = {c->A, c->B};
+    for (int q = 0; q < 2; ++q) {
+        cairo_new_path(cr);
+        for (int i = 0; i < 4; ++i) {
+            double dx, dy;
+            to_dev(&v, R[q][i][0], R[q][i][1], &dx, &dy);
+            if (i) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
+        }
+        cairo_close_path(cr);
+        if (overlap) cairo_set_source_rgba(cr, DRAGON_DRAW_WARN_R, DRAGON_DRAW_WARN_G, DRAGON_DRAW_WARN_B, 0.45);
+        else if (q == 0) cairo_set_source_rgba(cr, 0.98, 0.62, 0.2, 0.6);
+        else cairo_set_source_rgba(cr, 0.4, 0.6, 0.95, 0.6);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, 0.1, 0.1, 0.3);
+        cairo_set_line_width(cr, 1.5);
+        cairo_stroke(cr);
+    }
+    if (overlap) {
+        double dx, dy;
+        to_dev(&v, c->px, c->py, &dx, &dy);
+        cairo_new_path(cr);
+        cairo_arc(cr, dx, dy, 5, 0, 2 * PI);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_fill(cr);
+    } else if (isfinite(c->la) && isfinite(c->lb) && (c->la != 0 || c->lb != 0)) {
+        /* la x + lb y + lc = 0 across the frame */
+        double x0, y0, x1, y1, dx, dy;
+        if (fabs(c->lb) > fabs(c->la)) {
+            x0 = xmin; x1 = xmax;
+            y0 = -(c->la * x0 + c->lc) / c->lb;
+            y1 = -(c->la * x1 + c->lc) / c->lb;
+        } else {
+            y0 = ymin; y1 = ymax;
+            x0 = -(c->lb * y0 + c->lc) / c->la;
+            x1 = -(c->lb * y1 + c->lc) / c->la;
+        }
+        cairo_set_source_rgb(cr, 0.0, 0.5, 0.1);
+        cairo_set_line_width(cr, 2);
+        double dash[] = {8, 5};
+        cairo_set_dash(cr, dash, 2, 0);
+        to_dev(&v, x0, y0, &dx, &dy);
+        cairo_move_to(cr, dx, dy);
+        to_dev(&v, x1, y1, &dx, &dy);
+        cairo_line_to(cr, dx, dy);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, NULL, 0, 0);
+    }
+    cairo_restore(cr);
+    axes(cr, &v);
+    char cap[512];
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 14);
+    snprintf(cap, sizeof cap, "%s: %s at t = %.13g s, benches %d and %d", c->id, c->verdict, c->t, c->k, c->m);
+    cairo_move_to(cr, ml, 24);
+    cairo_show_text(cr, cap);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 12);
+    snprintf(cap, sizeof cap, "%s; enclosure radii %.3g m, %.3g m",
+             overlap ? "black dot: a rational point proven inside both rectangles" :
+                       "green dashed: a rational line proven to separate the rectangles",
+             c->ra, c->rb);
+    cairo_move_to(cr, ml, 46);
+    cairo_show_text(cr, cap);
+    return canvas_close(&cv, 1);
+}

@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(bad_requests_fail_with_a_message_and_leave_no_file)
     BOOST_CHECK(r.err.find("must end in .png, .svg or .pdf") != std::string::npos);
     r = run_shell(bin + " draw -o " + out);
     BOOST_CHECK_EQUAL(r.status, 2);
-    BOOST_CHECK(r.err.find("--time T is required") != std::string::npos);
+    BOOST_CHECK(r.err.find("--time T (or --certificate FILE) is required") != std::string::npos);
     r = run_shell(bin + " draw --time 1 --zoom 0 0 -1 -o " + out);
     BOOST_CHECK_EQUAL(r.status, 2);
     BOOST_CHECK(!exists(out));
@@ -144,4 +144,36 @@ BOOST_AUTO_TEST_CASE(bad_requests_fail_with_a_message_and_leave_no_file)
     BOOST_CHECK(exists(dir + "/index.html"));
     BOOST_CHECK(head(dir + "/index.html", 400).find("frame_") != std::string::npos);
     run_shell("rm -rf " + dir);
+}
+
+BOOST_AUTO_TEST_CASE(a_certificate_is_drawn_and_a_bad_one_refused)
+{
+    std::string bin = DRAGON_BIN, cert = tmp("cert.json"), out = tmp("cert.png");
+    {
+        std::ofstream f(cert);
+        f << R"({"id":"t","verdict":"CERTIFIED","witness":{"time":"412","pair":[0,8],"geometry":{"kind":"separating_line",)"
+             R"("line":{"a":"1","b":"0","c":"-1/2"},"A":{"corners":[["0","0"],["1/4","0"],["1/4","1"],["0","1"]],"radius":"1/1000000"},)"
+             R"("B":{"corners":[["1","0"],["2","0"],["2","1"],["1","1"]],"radius":"0"}}}})";
+    }
+    Run r = run_shell(bin + " draw --certificate " + cert + " -o " + out);
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(r.out.find("separating_line at t = 412 s, benches 0 and 8") != std::string::npos);
+    BOOST_CHECK_EQUAL(head(out, 4), std::string("\x89PNG", 4));
+    std::remove(out.c_str());
+    {
+        std::ofstream f(cert);
+        f << R"({"id":"t","verdict":"CERTIFIED","witness":{"boxes":3}})";
+    }
+    r = run_shell(bin + " draw --certificate " + cert + " -o " + out);
+    BOOST_CHECK_EQUAL(r.status, 2);
+    BOOST_CHECK(r.err.find("no geometry witness") != std::string::npos);
+    BOOST_CHECK(!exists(out));
+    {
+        std::ofstream f(cert);
+        f << "{\"id\": ";
+    }
+    r = run_shell(bin + " draw --certificate " + cert + " -o " + out);
+    BOOST_CHECK_EQUAL(r.status, 2);
+    BOOST_CHECK(r.err.find(cert + ":1:") != std::string::npos);
+    std::remove(cert.c_str());
 }

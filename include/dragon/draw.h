@@ -57,6 +57,24 @@ typedef struct dragon_plot_t {
 /** Draw @p p into @p path (format by extension, 1000 x 600). */
 dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p);
 
+/** A dragon-verify geometry certificate, with its rationals rounded to doubles for drawing. */
+typedef struct dragon_cert_t {
+    char id[128], verdict[32], kind[32]; /* kind: "interior_point" or "separating_line" */
+    double t;                            /* the instant it proves */
+    int k, m;                            /* the pair (bench indices) */
+    double A[4][2], B[4][2];             /* the two rectangles' rational stand-ins */
+    double ra, rb;                       /* their enclosure radii (m) */
+    double px, py;                       /* interior point */
+    double la, lb, lc;                   /* separating line la x + lb y + lc = 0 */
+} dragon_cert_t;
+
+/**
+ * Draw the witness of @p c: the two rectangles, the interior point or the
+ * separating line, the radii (in the caption: far below a pixel), and, when @p m
+ * is non-NULL, the solver's troupe at c->t around them (spiral in), zoomed on the pair.
+ */
+dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, const dragon_model_t *m);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,150 @@
+// dragon-verify on the U-turn: the path balls contain the solver's doubles on
+// every piece and across joints, a box's enclosures contain every chain in it,
+// and the uturn / max_head_speed claims decide both ways.
+#define BOOST_TEST_MODULE verify_uturn
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include "ball.h"
+#include "claims.h"
+#include "uturn.h"
+#include "state_guard.h"
+
+using namespace dv;
+
+namespace {
+dragon_case_t load(const std::string &t)
+{
+    dragon_case_t c;
+    dragon_error_t e;
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(t.data(), t.size(), "x", &c, &e), DRAGON_OK);
+    return c;
+}
+struct Fixture {
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"max_head_speed","speed":1.2,"tolerance":0.1}})");
+    BallPath p;
+    BallModel m;
+    dragon_model_t dm = dragon_model_default();
+    Fixture()
+    {
+        std::string why;
+        BOOST_REQUIRE(ball_path_init(p, "1.7", "4.5", "2", 128, why));
+        BOOST_REQUIRE(ball_model_init(m, c, 128, why, "1.7", "1.7"));
+        dm.pitch = 1.7;
+    }
+    ~Fixture() { dragon_case_free(&c); }
+};
+// |double - ball| within the double's own rounding
+bool near(const arb_t b, double d, double tol = 1e-9)
+{
+    return std::fabs(ball_mid(b) - d) <= tol + mag_get_d(arb_radref(b));
+}
+}  // namespace
+
+BOOST_FIXTURE_TEST_CASE(path_balls_contain_the_solver_doubles, Fixture)
+{
+    dragon_uturn_t u;
+    BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.7, 4.5, 2, &u), DRAGON_OK);
+    BOOST_CHECK(near(p.length.v, u.length, 1e-12));
+    BOOST_CHECK(near(p.r1.v, u.r1, 1e-12));
+    BOOST_CHECK(near(p.C2[1].v, u.c2[1], 1e-12));
+    State st(dm.benches);
+    // on every piece, and with handles across every joint
+    for (double s0 : {-73.2, -0.4, 0.0, 3.1, 9.0811, 13.6, 14.48, 25.0, 88.8}) {
+        BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, s0, st.s), DRAGON_OK);
+        PathChain pc;
+        std::string why;
+        BOOST_REQUIRE_MESSAGE(path_chain_at(m, p, s0, pc, why), why);
+        for (int k = 0; k < st->n_handles; ++k) {
+            BOOST_TEST_INFO("s0 " << s0 << " handle " << k);
+            BOOST_CHECK(near(pc.s[k].v, st->theta[k]));
+            BOOST_CHECK(near(pc.pt[k].x.v, st->x[k]));
+            BOOST_CHECK(near(pc.pt[k].y.v, st->y[k]));
+            BOOST_CHECK(near(pc.ratio[k].v, st->speed[k] / st->speed[0]));
+            BOOST_CHECK_LT(mag_get_d(arb_radref(pc.ratio[k].v)), 1e-20);
+        }
+    }
+}
+
+BOOST_FIXTURE_TEST_CASE(a_box_encloses_every_chain_in_it, Fixture)
+{
+    dragon_uturn_t u;
+    BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.7, 4.5, 2, &u), DRAGON_OK);
+    State st(dm.benches);
+    for (double c : {-20.0, 9.08, 13.62, 14.48, 40.0}) {
+        // the widest box (from 0.1 m down) the enclosures prove; the cover splits the same way
+        double w = 0.2;
+        Ball S, mid;
+        PathChain pc, box;
+        std::string why;
+        bool ok = false;
+        for (int tries = 0; tries < 8 && !ok; ++tries) {
+            w /= 2;
+            arb_set_d(S.v, c);
+            mag_set_d(arb_radref(S.v), w / 2);
+            arb_get_mid_arb(mid.v, S.v);
+            BOOST_REQUIRE_MESSAGE(path_chain(m, p, mid.v, nullptr, pc, why), why);
+            ok = path_chain(m, p, S.v, &pc, box, why);
+        }
+        BOOST_REQUIRE_MESSAGE(ok, why);
+        BOOST_TEST_MESSAGE("box at " << c << ": width " << w);
+        for (int j = 0; j <= 10; ++j) {
+            double s0 = c - 0.999 * w / 2 + 0.999 * w * j / 10;
+            BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, s0, st.s), DRAGON_OK);
+            for (int k = 0; k < st->n_handles; k += 3) {
+                BOOST_TEST_INFO("box at " << c << ", s0 " << s0 << ", handle " << k);
+                BOOST_CHECK(near(box.s[k].v, st->theta[k]));
+                BOOST_CHECK(near(box.ratio[k].v, st->speed[k] / st->speed[0]));
+            }
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(uturn_claims_decide_both_ways)
+{
+    Options opt;
+    struct { const char *json; Verdict v; } table[] = {
+        {R"({"id":"a","claim":{"kind":"uturn","length":13.6212449068,"tolerance":1e-10}})", Verdict::CERTIFIED},
+        {R"({"id":"b","claim":{"kind":"uturn","length":13.6212449068,"r1":3.0054176678,"r2":1.5027088339,"tolerance":1e-10}})", Verdict::CERTIFIED},
+        {R"({"id":"c","claim":{"kind":"uturn","ratio":5,"length":13.6212449068,"tolerance":1e-10}})", Verdict::CERTIFIED},
+        {R"({"id":"d","claim":{"kind":"uturn","length":13.6212449,"tolerance":1e-9}})", Verdict::REFUTED},
+        {R"({"id":"e","claim":{"kind":"uturn","length":14.1371669,"r1":3,"r2":1.5,"tolerance":1e-6}})", Verdict::REFUTED},
+        {R"({"id":"f","claim":{"kind":"uturn","length":13.6212449068,"r1":3.0054,"tolerance":1e-10}})", Verdict::REFUTED},
+    };
+    for (auto &row : table) {
+        dragon_case_t c = load(row.json);
+        Outcome o = decide_case(c, opt);
+        BOOST_TEST_INFO(row.json << " -> " << o.sentence);
+        BOOST_CHECK(o.verdict == row.v);
+        dragon_case_free(&c);
+    }
+}
+
+// a short window around the peak (t in [10, 13] s at about 1.246 m/s: head positions
+// 12.5 .. 16.2 m, the peak at 14.48 m) keeps this fast; the whole window is a shipped case
+BOOST_AUTO_TEST_CASE(max_head_speed_decides_both_ways_on_a_window)
+{
+    Options opt;
+    opt.budget_seconds = 120;
+    struct { const char *json; Verdict v; const char *says; } table[] = {
+        {R"({"id":"a","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[10,13]}})",
+         Verdict::CERTIFIED, "largest head speed"},
+        {R"({"id":"b","claim":{"kind":"max_head_speed","speed":1.2462665,"tolerance":1e-7,"window":[10,13]}})",
+         Verdict::REFUTED, "already exceeds"},
+        {R"({"id":"c","claim":{"kind":"max_head_speed","speed":1.24626,"tolerance":1e-6,"window":[10,13]}})",
+         Verdict::REFUTED, "no handle exceeds"},
+        // a window that misses the peak: the limit there is higher
+        {R"({"id":"d","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[-5,5]}})",
+         Verdict::REFUTED, "no handle exceeds"},
+    };
+    for (auto &row : table) {
+        dragon_case_t c = load(row.json);
+        Outcome o = decide_case(c, opt);
+        BOOST_TEST_INFO(row.json << " -> " << o.sentence);
+        BOOST_CHECK(o.verdict == row.v);
+        BOOST_CHECK(o.sentence.find(row.says) != std::string::npos);
+        dragon_case_free(&c);
+    }
+}
