@@ -64,7 +64,7 @@ BOOST_AUTO_TEST_CASE(trace_json_and_file_output)
     Run r = run("trace --to 1 --format json -o " + d + "/t.json");
     BOOST_REQUIRE_EQUAL(r.status, 0);
     std::string s = slurp_cmd("cat " + d + "/t.json");
-    BOOST_CHECK_EQUAL(s.substr(0, 10), "{\"model\":{");
+    BOOST_CHECK_EQUAL(s.substr(0, 27), "{\"path\":\"spiral\",\"model\":{");
     BOOST_CHECK_NE(s.find("\"label\":\"tail (rear)\""), std::string::npos);
     BOOST_CHECK_EQUAL(slurp_cmd("ls " + d), "t.json\n");  // no temporary left
     std::system(("rm -rf " + d).c_str());
@@ -116,8 +116,61 @@ BOOST_AUTO_TEST_CASE(solve_writes_contest_workbooks)
     BOOST_CHECK_NE(r2.find("龙尾（后）"), std::string::npos);
     std::string r2s = slurp_cmd("unzip -p " + d + "/result2.xlsx xl/worksheets/sheet1.xml");
     BOOST_CHECK_NE(r2s.find("r=\"D225\""), std::string::npos);
-    BOOST_CHECK_EQUAL(slurp_cmd("ls " + d), "result1.xlsx\nresult2.xlsx\n");
+    // question 4: the U-turn table, -100..100 s (columns B..GT); question 5 printed
+    BOOST_CHECK_NE(r.out.find("Q4: U-turn S-curve length 13.62124"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("Q5: largest head speed with every handle <= 2 m/s: in [1.2462663"), std::string::npos);
+    std::string s4 = slurp_cmd("unzip -p " + d + "/result4.xlsx xl/sharedStrings.xml");
+    for (const char *lab : {"-100 s", "0 s", "100 s", "龙头x (m)", "龙尾（后） (m/s)"})
+        BOOST_CHECK_MESSAGE(s4.find(lab) != std::string::npos, "result4: missing label " << lab);
+    std::string p4 = slurp_cmd("unzip -p " + d + "/result4.xlsx xl/worksheets/sheet1.xml");
+    BOOST_CHECK_EQUAL(cell(p4, "CX2"), -2.711856);  // the head at the entry point at t = 0
+    BOOST_CHECK_EQUAL(cell(p4, "CX3"), -3.591078);
+    BOOST_CHECK_NE(p4.find("r=\"GT449\""), std::string::npos);
+    BOOST_CHECK_EQUAL(p4.find("r=\"GU"), std::string::npos);
+    BOOST_CHECK_EQUAL(slurp_cmd("ls " + d), "result1.xlsx\nresult2.xlsx\nresult4.xlsx\n");
     std::system(("rm -rf " + d).c_str());
+}
+
+BOOST_AUTO_TEST_CASE(uturn_commands)
+{
+    Run r = run("uturn --json");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    for (const char *k : {"\"length\":", "\"r1\":", "\"r2\":", "\"entry\":[", "\"exit\":[", "\"centers\":[[", "\"joint\":[",
+                          "\"alpha\":", "\"inside\":true"})
+        BOOST_CHECK_MESSAGE(r.out.find(k) != std::string::npos, "uturn --json lacks " << k);
+    BOOST_CHECK_NE(r.out.find("\"length\":13.62124490682"), std::string::npos);
+    r = run("maxspeed --json");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    for (const char *k : {"\"speed_lo\":1.24626635", "\"speed_hi\":1.24626635", "\"handle\":3", "\"piece\":\"arc 1\"", "\"t_lo\":14.47"})
+        BOOST_CHECK_MESSAGE(r.out.find(k) != std::string::npos, "maxspeed --json lacks " << k);
+    r = run("trace --path uturn --step 50");
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    std::istringstream in(r.out);
+    std::string line;
+    std::getline(in, line);
+    BOOST_CHECK_EQUAL(line, "t,handle,label,x,y,speed");
+    int rows = 0;
+    while (std::getline(in, line)) ++rows;
+    BOOST_CHECK_EQUAL(rows, 5 * 224);  // -100, -50, 0, 50, 100
+    BOOST_CHECK_NE(r.out.find("\n0,0,head,-2.711855863707,-3.591077522761,1.000000000000\n"), std::string::npos);
+    // the ratio changes the radii, not the length
+    Run a = run("uturn --ratio 3 --json");
+    BOOST_CHECK_NE(a.out.find("\"length\":13.62124490682"), std::string::npos);
+    BOOST_CHECK_NE(a.out.find("\"r2\":1.12703162"), std::string::npos);
+    struct Row { const char *args; const char *msg; } bad[] = {
+        {"uturn --ratio -1", "--ratio must be from 0.001 to 1000"},
+        {"uturn --radius 40", "--radius must be > 0 and below the start radius"},
+        {"uturn --radius nan", "'nan' is not a finite number"},
+        {"maxspeed --limit 0", "--limit must be > 0"},
+        {"maxspeed --from 5 --to 1", "--to must be above --from"},
+        {"trace --path loop", "--path must be spiral or uturn"},
+    };
+    for (auto &b : bad) {
+        Run e = run(b.args);
+        BOOST_TEST_INFO(b.args << " -> " << e.err);
+        BOOST_CHECK_EQUAL(e.status, 2);
+        BOOST_CHECK_NE(e.err.find(b.msg), std::string::npos);
+    }
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message)
