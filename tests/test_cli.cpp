@@ -64,7 +64,7 @@ BOOST_AUTO_TEST_CASE(trace_json_and_file_output)
     Run r = run("trace --to 1 --format json -o " + d + "/t.json");
     BOOST_REQUIRE_EQUAL(r.status, 0);
     std::string s = slurp_cmd("cat " + d + "/t.json");
-    BOOST_CHECK_EQUAL(s.substr(0, 27), "{\"path\":\"spiral\",\"model\":{");
+    BOOST_CHECK_EQUAL(s.substr(0, 26), "{\"path\":\"spiral\",\"model\":{");
     BOOST_CHECK_NE(s.find("\"label\":\"tail (rear)\""), std::string::npos);
     BOOST_CHECK_EQUAL(slurp_cmd("ls " + d), "t.json\n");  // no temporary left
     std::system(("rm -rf " + d).c_str());
