@@ -316,13 +316,12 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
     axes(cr, &v);
     /* caption */
     char cap[512];
-    snprintf(cap, sizeof cap, "t = %.9g s   %s   pitch %g m   head speed %g m/s   %d benches   smallest margin %.4g m%s%s",
-             t, u ? "U-turn path" : "spiral in", m->pitch, m->head_speed, nb, minm, ncol ? "   COLLISION" : "",
-             "");
+    snprintf(cap, sizeof cap, "t = %.13g s  |  %s  |  pitch %.10g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
+             t, u ? "U-turn" : "spiral in", m->pitch, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-    cairo_set_font_size(cr, 14);
-    cairo_move_to(cr, ml, 22);
+    cairo_set_font_size(cr, o.width >= 900 ? 13 : 11);
+    cairo_move_to(cr, 10, 22);
     cairo_show_text(cr, cap);
     if (o.caption) {
         cairo_set_font_size(cr, 12);
