@@ -80,7 +80,24 @@ def main():
             "source": "dragon trace at %d s, all 224 handles rounded to 6 decimals (the contest's result1 precision)" % t,
             "claim": {"kind": "state", "time": t, "tolerance": 5e-7, "handles": hs},
             "expect": "certified"})
-    sys.stdout.write("wrote %d cases\n" % (3 * len(TIMES)))
+    # the U-turn (question 4): every handle at -100, -50, 0, 50, 100 s, as in result4
+    UTIMES = [-100, -50, 0, 50, 100]
+    for t in UTIMES:
+        out = subprocess.run([dragon, "trace", "--path", "uturn", "--from", str(t), "--to", str(t)], check=True,
+                             capture_output=True, text=True).stdout.splitlines()[1:]
+        hs = []
+        for line in out:
+            _, k, _, x, y, v = line.split(",")
+            hs.append({"index": int(k), "x": float("%.6f" % float(x)), "y": float("%.6f" % float(y)),
+                       "speed": float("%.6f" % float(v))})
+        name = "dragon-uturn-state-t%s" % (("m%d" % -t) if t < 0 else "%d" % t)
+        write(name, {
+            "id": name,
+            "source": "dragon trace --path uturn at %d s, all 224 handles rounded to 6 decimals (the contest's result4 precision)" % t,
+            "model": {"pitch": 1.7},
+            "claim": {"kind": "state", "path": "uturn", "time": t, "tolerance": 5e-7, "handles": hs},
+            "expect": "certified"})
+    sys.stdout.write("wrote %d cases\n" % (3 * len(TIMES) + len(UTIMES)))
 
 
 if __name__ == "__main__":

@@ -441,7 +441,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
                     json_string_value(k));
     c->kind = (dragon_claim_kind)kind;
     const char *kn = KIND_NAMES[kind];
-    static const char *const a_state[] = {"kind", "time", "handles", "tolerance", NULL};
+    static const char *const a_state[] = {"kind", "time", "handles", "tolerance", "path", "radius", "ratio", NULL};
     static const char *const a_coll[] = {"kind", "time", "pair", "collides", NULL};
     static const char *const a_safe[] = {"kind", "time", NULL};
     static const char *const a_first[] = {"kind", "time", "tolerance", "pair", NULL};
@@ -463,8 +463,31 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(fabs(c->time.value) <= 1e5, "claim.time", &c->time, "must be within +-100000 s");
     NEED(c->tolerance.value > 0 && c->tolerance.value <= 1e3, "claim.tolerance", &c->tolerance, "must be > 0 and <= 1000");
     switch (kind) {
-    case DRAGON_CLAIM_STATE:
+    case DRAGON_CLAIM_STATE: {
+        json_t *pa = json_object_get(cl, "path");
+        if (pa) {
+            const char *v = json_is_string(pa) ? json_string_value(pa) : NULL;
+            if (!v || (strcmp(v, "spiral") && strcmp(v, "uturn")))
+                return errf(X, "claim.path", "must be \"spiral\" or \"uturn\"");
+            c->uturn_path = !strcmp(v, "uturn");
+        }
+        if (c->uturn_path) {
+            /* the U-turn's pitch is the model's, 1.7 m unless the model gives one */
+            if (!c->model_text.pitch.present) {
+                set_default(&c->model_text.pitch, "1.7");
+                c->model.pitch = 1.7;
+            }
+            if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
+            if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
+            NEED(c->radius.value > 0 && c->radius.value < c->model.pitch * c->model.start_turn, "claim.radius", &c->radius,
+                 "must be > 0 and below the start radius");
+            NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
+        } else if (json_object_get(cl, "radius") || json_object_get(cl, "ratio")) {
+            return errf(X, json_object_get(cl, "radius") ? "claim.radius" : "claim.ratio",
+                        "only with \"path\": \"uturn\"");
+        }
         return read_handles(X, cl, c);
+    }
     case DRAGON_CLAIM_COLLISION_AT:
     case DRAGON_CLAIM_FIRST_COLLISION: {
         json_t *pr = json_object_get(cl, "pair");

@@ -264,6 +264,27 @@ int dragon_cli_pitch(int argc, char **argv)
 
 /* ---- solve --------------------------------------------------------------------------- */
 
+/* The contest's table of selected handles: (x, y) speed at t0, t0 + dt, ..., t1. */
+static void print_table(const dragon_model_t *m, const dragon_uturn_t *u, int t0, int t1, int dt, dragon_state_t *st)
+{
+    static const int show[] = {0, 1, 51, 101, 151, 201, -1, -2};
+    printf("    %-14s", "handle");
+    for (int t = t0; t <= t1; t += dt) printf("  %22d s", t);
+    printf("\n");
+    char lab[32];
+    for (int q = 0; q < 8; ++q) {
+        int k = show[q] == -1 ? m->benches - 1 : show[q] == -2 ? m->benches : show[q];
+        if (k > m->benches) continue;
+        printf("    %-14s", dragon_handle_label(k, m->benches, lab, sizeof lab));
+        for (int t = t0; t <= t1; t += dt) {
+            dragon_status s = u ? dragon_uturn_state_at_time(m, u, t, st) : dragon_state_at_time(m, t, st);
+            if (s != DRAGON_OK) { printf("  %24s", "-"); continue; }
+            printf("  (%9.6f,%9.6f) %8.6f", st->x[k], st->y[k], st->speed[k]);
+        }
+        printf("\n");
+    }
+}
+
 int dragon_cli_solve(int argc, char **argv)
 {
     opts o = {"solve", dragon_model_default(), 0, 0};
@@ -302,21 +323,7 @@ int dragon_cli_solve(int argc, char **argv)
     printf("Q1: wrote %s (positions and speeds of %d handles, 0..300 s)\n", p1, o.model.benches + 1);
     dragon_state_t *st = dragon_state_alloc(o.model.benches);
     if (!st) { rc = cli_failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
-    static const int show[] = {0, 1, 51, 101, 151, 201, -1, -2};
-    printf("    %-14s", "handle");
-    for (int t = 0; t <= 300; t += 60) printf("  %22d s", t);
-    printf("\n");
-    char lab[32];
-    for (int q = 0; q < 8; ++q) {
-        int k = show[q] == -1 ? o.model.benches - 1 : show[q] == -2 ? o.model.benches : show[q];
-        if (k > o.model.benches) continue;
-        printf("    %-14s", dragon_handle_label(k, o.model.benches, lab, sizeof lab));
-        for (int t = 0; t <= 300; t += 60) {
-            if (dragon_state_at_time(&o.model, t, st) != DRAGON_OK) { printf("  %24s", "-"); continue; }
-            printf("  (%9.6f,%9.6f) %8.6f", st->x[k], st->y[k], st->speed[k]);
-        }
-        printf("\n");
-    }
+    print_table(&o.model, NULL, 0, 300, 60, st);
     dragon_state_free(st);
     double b = dragon_model_b(&o.model);
     double to = 0.999 * dragon_spiral_arclength(b, dragon_model_theta_start(&o.model)) / o.model.head_speed;
@@ -352,11 +359,15 @@ int dragon_cli_solve(int argc, char **argv)
         printf("Q4: U-turn S-curve length %.9f m (r1 = %.9f m, r2 = %.9f m); the same for every ratio\n"
                "    (r1 + r2 and the swept angle are fixed by the entry point); wrote %s (-100..100 s)\n",
                u.length, u.r1, u.r2, p4);
+        dragon_state_t *s4 = dragon_state_alloc(m4.benches);
+        if (!s4) { rc = cli_failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
+        print_table(&m4, &u, -100, 100, 50, s4);
+        dragon_state_free(s4);
         dragon_maxspeed_t ms;
         char lab4[32];
         s = dragon_uturn_max_ratio(&m4, &u, -100, 100, 0.1, 2, &ms);
         if (s != DRAGON_OK) { rc = cli_failed(&o, "speed-ratio search", s); goto out; }
-        printf("Q5: largest head speed with every handle <= 2 m/s: in [%.9f, %.9f] m/s (peak ratio %.9f,\n"
+        printf("Q5: largest head speed with every handle <= 2 m/s: in [%.10f, %.10f] m/s (peak ratio %.9f,\n"
                "    %s on %s, t = %.6f s at 1 m/s)\n", ms.speed_lo, ms.speed_hi, ms.ratio_hi,
                dragon_handle_label(ms.handle, m4.benches, lab4, sizeof lab4),
                ms.piece == 1 ? "arc 1" : ms.piece == 2 ? "arc 2" : ms.piece == 0 ? "the spiral in" : "the spiral out",

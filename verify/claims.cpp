@@ -341,9 +341,32 @@ Outcome decide_state(Ctx &X)
         BallModel bm;
         if (!ball_model_init(bm, c, prec, why)) { o.sentence = why; return o; }
         BallState st;
-        if (!ball_state_at_time(bm, c.time.text, st, why)) {
-            o.sentence = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
-            return o;
+        if (!c.uturn_path) {
+            if (!ball_state_at_time(bm, c.time.text, st, why)) {
+                o.sentence = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
+                return o;
+            }
+        } else {
+            // on the U-turn path: head at s0 = v t (exact decimals), the chain by path_chain
+            BallPath bp;
+            PathChain pc;
+            Ball t, s0;
+            if (!ball_path_init(bp, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why)) { o.sentence = why; return o; }
+            ball_from_decimal(t.v, c.time.text, prec);
+            arb_mul(s0.v, bm.v.v, t.v, prec);
+            if (!path_chain(bm, bp, s0.v, nullptr, pc, why)) {
+                o.sentence = "could not enclose the state on the U-turn at t = " + std::string(c.time.text) + " s: " + why;
+                return o;
+            }
+            int n = bm.N + 1;
+            st.x.assign(n, Ball());
+            st.y.assign(n, Ball());
+            st.speed.assign(n, Ball());
+            for (int k = 0; k < n; ++k) {
+                arb_set(st.x[k].v, pc.pt[k].x.v);
+                arb_set(st.y[k].v, pc.pt[k].y.v);
+                arb_mul(st.speed[k].v, pc.R[k].v, bm.v.v, prec);
+            }
         }
         Ball tol, claimed, diff, ad;
         ball_from_decimal(tol.v, c.tolerance.text, prec);
