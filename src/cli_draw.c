@@ -8,6 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <jansson.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 /* the options every picture command shares; returns 1 if argv[*i] was one */
 typedef struct pic {
@@ -410,6 +412,22 @@ int dragon_cli_animate(int argc, char **argv)
             from, to, from, to, nf, fps, nf, 1000 / fps);
     rc = cli_out_close(&o, &of, 1);
     printf("wrote %d frames and %s\n", nf, name);
+    /* a video, only if ffmpeg is installed (no shell: the folder name is passed as is) */
+    if (!rc && system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+        char rate[16], in[4096], mp4[4096];
+        snprintf(rate, sizeof rate, "%d", fps);
+        snprintf(in, sizeof in, "%s/frame_%%05d.png", p.out);
+        snprintf(mp4, sizeof mp4, "%s/dragon.mp4", p.out);
+        char *args[] = {"ffmpeg", "-loglevel", "error", "-y", "-framerate", rate, "-i", in, "-pix_fmt", "yuv420p",
+                        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", mp4, NULL};
+        pid_t pid;
+        int st = -1;
+        if (posix_spawnp(&pid, "ffmpeg", NULL, NULL, args, NULL) == 0 && waitpid(pid, &st, 0) == pid &&
+            WIFEXITED(st) && WEXITSTATUS(st) == 0)
+            printf("wrote %s (ffmpeg)\n", mp4);
+        else
+            fprintf(stderr, "dragon animate: warning: ffmpeg did not make %s; the frames and the HTML player are complete\n", mp4);
+    }
     free(name);
     return rc;
 }
