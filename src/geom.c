@@ -68,7 +68,7 @@ static double max_edge_sep(const dragon_rect_t *P, const dragon_rect_t *Q, int *
 
 double dragon_rect_margin(const dragon_rect_t *a, const dragon_rect_t *b, dragon_contact_t *contact)
 {
-    int ea, va, eb, vb;
+    int ea = 0, va = 0, eb = 0, vb = 0; /* set by max_edge_sep; initialised for NaN corners */
     double sa = max_edge_sep(a, b, &ea, &va); /* b's vertices against a's edges */
     double sb = max_edge_sep(b, a, &eb, &vb); /* a's vertices against b's edges */
     if (sa <= 0 && sb <= 0) {

@@ -6,6 +6,8 @@ function(dragon_test name)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     DRAGON_BIN="$<TARGET_FILE:dragon>" DRAGON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
+  # fontconfig's process-long font cache is not a leak of ours (tests/lsan.supp)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
   endif()

@@ -222,6 +222,33 @@ void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec
     arb_mul(dy, dy, b, prec);
 }
 
+// The spiral link's root delta for every theta in the ball Th: parametric interval
+// Newton on the centred form g(c; delta) + g_theta(Th, delta) (Th - c) (mean value
+// theorem in theta), then the first-root argument: g(.; theta) is strictly
+// increasing on [0, pi] (delta^2 strictly, 4 theta (theta+delta) sin^2(delta/2)
+// non-decreasing there), so a root proven inside (0, pi) is the only one in
+// (0, pi] and hence the first behind.
+bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hint, arb_t X, slong prec, std::string &why)
+{
+    Ball c, dev, gc, gth;
+    arb_get_mid_arb(c.v, Th);
+    arb_sub(dev.v, Th, c.v, prec);
+    auto F = [&](arb_t o, const arb_t x) {
+        link_g(gc.v, c.v, x, D2, prec);
+        link_g_th(gth.v, Th, x, prec);
+        arb_mul(gth.v, gth.v, dev.v, prec);
+        arb_add(o, gc.v, gth.v, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t Xb) { link_g_delta(o, Th, Xb, prec); };
+    double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
+    if (!interval_newton(F, dF, hint, h0, X, prec, why)) return false;
+    if (!arb_is_positive(X) || !arb_lt(X, pi)) {
+        why = "root not certainly in (0, pi): cannot prove it is the first root behind";
+        return false;
+    }
+    return true;
+}
+
 }  // namespace detail
 using namespace detail;
 
@@ -274,25 +301,8 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         const arb_struct *D2 = m.D2[k == 0 ? 0 : 1].v;
         arb_get_mid_arb(c.v, Th);
         arb_sub(dev.v, Th, c.v, prec);  // Theta - c, a ball around 0
-        // g(m; theta) for all theta in Theta, centred form (mean value theorem in theta)
-        auto F = [&](arb_t o, const arb_t x) {
-            link_g(gc.v, c.v, x, D2, prec);
-            link_g_th(gth.v, Th, x, prec);
-            arb_mul(gth.v, gth.v, dev.v, prec);
-            arb_add(o, gc.v, gth.v, prec);
-        };
-        auto dF = [&](arb_t o, const arb_t Xb) { link_g_delta(o, Th, Xb, prec); };
-        double hint = hints[k + 1] - hints[k];
-        double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
-        if (!interval_newton(F, dF, hint, h0, X.v, prec, why)) {
+        if (!spiral_link_delta(Th, D2, m.pi.v, hints[k + 1] - hints[k], X.v, prec, why)) {
             why = "handle " + std::to_string(k + 1) + ": " + why;
-            return false;
-        }
-        // First root behind: g(.; theta) is strictly increasing on [0, pi] (delta^2
-        // strictly, 4 theta (theta+delta) sin^2(delta/2) non-decreasing there), so a
-        // root proven inside (0, pi) is the only one in (0, pi] and hence the first.
-        if (!arb_is_positive(X.v) || !arb_lt(X.v, m.pi.v)) {
-            why = "handle " + std::to_string(k + 1) + ": root not certainly in (0, pi): cannot prove it is the first root behind";
             return false;
         }
         arb_add(st.theta[k + 1].v, Th, X.v, prec);  // direct enclosure

@@ -92,6 +92,9 @@ void link_g_delta(arb_t out, const arb_t th, const arb_t delta, slong prec);
 /// P(theta) = b theta (cos, sin) and dP/dtheta.
 void spiral_point(arb_t x, arb_t y, const arb_t b, const arb_t th, slong prec);
 void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec);
+/// delta = theta_{k+1} - theta_k for every theta_k in Th: proven the unique root in
+/// (0, pi) of g (hence the first behind); hint: the solver's delta.
+bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hint, arb_t X, slong prec, std::string &why);
 }  // namespace detail
 
 /// The troupe at time t (exact decimal text), with speeds.

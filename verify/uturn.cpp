@@ -155,10 +155,27 @@ void spiral_pt(const BallPath &p, const arb_t th, int sg, PathPt &o)
     arb_set(o.theta.v, th);
 }
 
+// point set of an arc: C + r (cos psi, sin psi), tangent sg (-sin psi, cos psi),
+// curvature sg / r (sg = +1 counter-clockwise, -1 clockwise)
+void arc_pt(const Ball C[2], const arb_t r, const arb_t psi, int sg, PathPt &o, slong prec)
+{
+    Ball sn, cs;
+    arb_sin_cos(sn.v, cs.v, psi, prec);
+    arb_mul(o.x.v, r, cs.v, prec);
+    arb_add(o.x.v, o.x.v, C[0].v, prec);
+    arb_mul(o.y.v, r, sn.v, prec);
+    arb_add(o.y.v, o.y.v, C[1].v, prec);
+    arb_mul_si(o.tx.v, sn.v, -sg, prec);
+    arb_mul_si(o.ty.v, cs.v, sg, prec);
+    arb_inv(o.kap.v, r, prec);
+    arb_mul_si(o.kap.v, o.kap.v, sg, prec);
+    arb_indeterminate(o.theta.v);
+}
+
 bool piece_eval(const BallPath &p, int piece, const arb_t s, PathPt &o, std::string &why)
 {
     slong prec = p.prec;
-    Ball u, th, psi, sn, cs;
+    Ball u, th, psi;
     o.piece = piece;
     switch (piece) {
     case DRAGON_PIECE_IN:
@@ -172,33 +189,16 @@ bool piece_eval(const BallPath &p, int piece, const arb_t s, PathPt &o, std::str
         if (!spiral_theta(p, u.v, th.v, why)) return false;
         spiral_pt(p, th.v, -1, o);
         return true;
-    case DRAGON_PIECE_ARC1:
+    case DRAGON_PIECE_ARC1:  // psi = phi1 - s / r1, clockwise
         arb_div(psi.v, s, p.r1.v, prec);
         arb_sub(psi.v, p.phi1.v, psi.v, prec);
-        arb_sin_cos(sn.v, cs.v, psi.v, prec);
-        arb_mul(o.x.v, p.r1.v, cs.v, prec);
-        arb_add(o.x.v, o.x.v, p.C1[0].v, prec);
-        arb_mul(o.y.v, p.r1.v, sn.v, prec);
-        arb_add(o.y.v, o.y.v, p.C1[1].v, prec);
-        arb_set(o.tx.v, sn.v);
-        arb_neg(o.ty.v, cs.v);
-        arb_inv(o.kap.v, p.r1.v, prec);
-        arb_neg(o.kap.v, o.kap.v);
-        arb_indeterminate(o.theta.v);
+        arc_pt(p.C1, p.r1.v, psi.v, -1, o, prec);
         return true;
-    default:
+    default:  // psi = phi2 + (s - len1) / r2, counter-clockwise
         arb_sub(psi.v, s, p.len1.v, prec);
         arb_div(psi.v, psi.v, p.r2.v, prec);
         arb_add(psi.v, p.phi2.v, psi.v, prec);
-        arb_sin_cos(sn.v, cs.v, psi.v, prec);
-        arb_mul(o.x.v, p.r2.v, cs.v, prec);
-        arb_add(o.x.v, o.x.v, p.C2[0].v, prec);
-        arb_mul(o.y.v, p.r2.v, sn.v, prec);
-        arb_add(o.y.v, o.y.v, p.C2[1].v, prec);
-        arb_neg(o.tx.v, sn.v);
-        arb_set(o.ty.v, cs.v);
-        arb_inv(o.kap.v, p.r2.v, prec);
-        arb_indeterminate(o.theta.v);
+        arc_pt(p.C2, p.r2.v, psi.v, 1, o, prec);
         return true;
     }
 }
@@ -373,29 +373,13 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
     arb_addmul(dRb, Ra, rhop.v, prec);
 }
 
-// Spiral link on the in-spiral (both handles there): theta_{k+1} = theta_k + delta,
-// delta the unique root in (0, pi) of the spiral link function (ball.h), by the
-// parametric interval Newton in its centred form; first root as in ball_chain.
+// Spiral link on the in-spiral (both handles there): theta_{k+1} = theta_k + delta
+// with delta proven by spiral_link_delta (ball.h), the first root behind.
 bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why)
 {
-    slong prec = p.prec;
-    Ball c, dev, gc, gth, X;
-    arb_get_mid_arb(c.v, Th);
-    arb_sub(dev.v, Th, c.v, prec);
-    auto F = [&](arb_t o, const arb_t x) {
-        link_g(gc.v, c.v, x, D2, prec);
-        link_g_th(gth.v, Th, x, prec);
-        arb_mul(gth.v, gth.v, dev.v, prec);
-        arb_add(o, gc.v, gth.v, prec);
-    };
-    auto dF = [&](arb_t o, const arb_t Xb) { link_g_delta(o, Th, Xb, prec); };
-    double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
-    if (!interval_newton(F, dF, hint, h0, X.v, prec, why)) return false;
-    if (!arb_is_positive(X.v) || !arb_lt(X.v, p.pi.v)) {
-        why = "spiral link root not certainly in (0, pi)";
-        return false;
-    }
-    arb_add(out, Th, X.v, prec);
+    Ball X;
+    if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, p.prec, why)) return false;
+    arb_add(out, Th, X.v, p.prec);
     return true;
 }
 
