@@ -49,6 +49,25 @@ BOOST_AUTO_TEST_CASE(defaults_per_kind)
     BOOST_CHECK_EQUAL(c.radius.present, 0);
     BOOST_CHECK_EQUAL(c.range[0].present, 0);
     dragon_case_free(&c);
+    // a state on the U-turn: the pitch is 1.7 unless the model gives one; radius, ratio default
+    std::string u = R"({"id":"u","claim":{"kind":"state","path":"uturn","time":0,"tolerance":1e-6,"handles":[{"index":0,"x":1}]}})";
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(u.data(), u.size(), "x", &c, &e), DRAGON_OK);
+    BOOST_CHECK_EQUAL(c.uturn_path, 1);
+    BOOST_CHECK_EQUAL(std::string(c.model_text.pitch.text), "1.7");
+    BOOST_CHECK_EQUAL(c.model.pitch, 1.7);
+    BOOST_CHECK_EQUAL(std::string(c.ratio.text), "2");
+    BOOST_CHECK_EQUAL(std::string(c.radius.text), "4.5");
+    dragon_case_free(&c);
+    std::string u2 = R"({"id":"u","model":{"pitch":0.9},"claim":{"kind":"state","path":"uturn","time":0,"tolerance":1e-6,"handles":[{"index":0,"x":1}]}})";
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(u2.data(), u2.size(), "x", &c, &e), DRAGON_OK);
+    BOOST_CHECK_EQUAL(std::string(c.model_text.pitch.text), "0.9");
+    dragon_case_free(&c);
+    std::string sp = R"({"id":"s","claim":{"kind":"max_head_speed","speed":1.2,"tolerance":1e-3}})";
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(sp.data(), sp.size(), "x", &c, &e), DRAGON_OK);
+    BOOST_CHECK_EQUAL(std::string(c.pitch.text), "1.7");
+    BOOST_CHECK_EQUAL(std::string(c.window[0].text), "-100");
+    BOOST_CHECK_EQUAL(std::string(c.limit.text), "2");
+    dragon_case_free(&c);
 }
 
 BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
@@ -68,6 +87,18 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
         {"{\"id\": \"a\"}", "case.json:1:1: error: claim: required but missing"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_untl\", \"time\": 1}}",
          "case.json:1:31: error: claim.kind: unknown kind \"safe_untl\" (one of state, collision_at, safe_until, first_collision, min_pitch, uturn, max_head_speed)"},
+        {R"({"id": "a", "claim": {"kind": "state", "time": 1, "tolerance": 1e-6, "path": "loop", "handles": [{"index": 0, "x": 1}]}})",
+         "case.json:1:78: error: claim.path: must be \"spiral\" or \"uturn\""},
+        {R"({"id": "a", "claim": {"kind": "state", "time": 1, "tolerance": 1e-6, "ratio": 3, "handles": [{"index": 0, "x": 1}]}})",
+         "case.json:1:79: error: claim.ratio: only with \"path\": \"uturn\""},
+        {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.2, "tolerance": 1e-3, "window": [5, -5]}})",
+         "case.json:1:92: error: claim.window: low end must be below high end (got [5, -5])"},
+        {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.2, "tolerance": 1e-3, "ratio": 0}})",
+         "case.json:1:91: error: claim.ratio: must be from 0.001 to 1000 (got 0)"},
+        {R"({"id": "a", "claim": {"kind": "uturn", "length": 13.6, "tolerance": 1e-3, "radius": -1}})",
+         "case.json:1:85: error: claim.radius: must be > 0 and <= 1000 m (got -1)"},
+        {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.2, "tolerance": 2}})",
+         "case.json:1:76: error: claim.tolerance: speed - tolerance must stay > 0 (got 2)"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\"}}",
          "case.json:1:22: error: claim.time: required for kind \"safe_until\" but missing"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": \"414\"}}",
