@@ -423,6 +423,36 @@ static dragon_status read_handles(ctx *X, json_t *cl, dragon_case_t *c)
     return DRAGON_OK;
 }
 
+/* "path" ("spiral" | "uturn") with the U-turn's radius and ratio (state, safe_until) */
+static dragon_status read_path(ctx *X, json_t *cl, dragon_case_t *c, const char *kn)
+{
+    dragon_status s;
+    json_t *pa = json_object_get(cl, "path");
+    if (pa) {
+        const char *v = json_is_string(pa) ? json_string_value(pa) : NULL;
+        if (!v || (strcmp(v, "spiral") && strcmp(v, "uturn")))
+            return errf(X, "claim.path", "must be \"spiral\" or \"uturn\"");
+        c->uturn_path = !strcmp(v, "uturn");
+    }
+    if (c->uturn_path) {
+        /* the U-turn's pitch is the model's, 1.7 m unless the model gives one */
+        if (!c->model_text.pitch.present) {
+            set_default(&c->model_text.pitch, "1.7");
+            c->model.pitch = 1.7;
+        }
+        if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
+        NEED(c->radius.value > 0 && c->radius.value < c->model.pitch * c->model.start_turn, "claim.radius", &c->radius,
+             "must be > 0 and below the start radius");
+        NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
+    } else {
+        const char *extra = json_object_get(cl, "radius") ? "claim.radius" : json_object_get(cl, "ratio") ? "claim.ratio" :
+                            json_object_get(cl, "from") ? "claim.from" : NULL;
+        if (extra) return errf(X, extra, "only with \"path\": \"uturn\"");
+    }
+    return DRAGON_OK;
+}
+
 static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
 {
     if (!cl) return errf(X, "claim", "required but missing");
@@ -443,7 +473,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
     const char *kn = KIND_NAMES[kind];
     static const char *const a_state[] = {"kind", "time", "handles", "tolerance", "path", "radius", "ratio", NULL};
     static const char *const a_coll[] = {"kind", "time", "pair", "collides", NULL};
-    static const char *const a_safe[] = {"kind", "time", NULL};
+    static const char *const a_safe[] = {"kind", "time", "path", "radius", "ratio", "from", NULL};
     static const char *const a_first[] = {"kind", "time", "tolerance", "pair", NULL};
     static const char *const a_pitch[] = {"kind", "pitch", "tolerance", "radius", "range", NULL};
     static const char *const a_uturn[] = {"kind", "pitch", "radius", "ratio", "length", "tolerance", "r1", "r2", NULL};
@@ -457,35 +487,24 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
     int needs_tol = kind == DRAGON_CLAIM_STATE || kind == DRAGON_CLAIM_FIRST_COLLISION || kind >= DRAGON_CLAIM_MIN_PITCH;
     if ((s = read_num(X, cl, "claim", "time", needs_time, NULL, &c->time, kn))) return s;
     if ((s = read_num(X, cl, "claim", "tolerance", needs_tol, NULL, &c->tolerance, kn))) return s;
-    if (kind == DRAGON_CLAIM_SAFE_UNTIL || kind == DRAGON_CLAIM_FIRST_COLLISION)
+    int uturn_safe = kind == DRAGON_CLAIM_SAFE_UNTIL && json_is_string(json_object_get(cl, "path")) &&
+                     !strcmp(json_string_value(json_object_get(cl, "path")), "uturn");
+    if ((kind == DRAGON_CLAIM_SAFE_UNTIL && !uturn_safe) || kind == DRAGON_CLAIM_FIRST_COLLISION)
         NEED(c->time.value >= 0 && c->time.value <= 1e5, "claim.time", &c->time, "must be >= 0 s and <= 100000 s");
     else
         NEED(fabs(c->time.value) <= 1e5, "claim.time", &c->time, "must be within +-100000 s");
     NEED(c->tolerance.value > 0 && c->tolerance.value <= 1e3, "claim.tolerance", &c->tolerance, "must be > 0 and <= 1000");
     switch (kind) {
-    case DRAGON_CLAIM_STATE: {
-        json_t *pa = json_object_get(cl, "path");
-        if (pa) {
-            const char *v = json_is_string(pa) ? json_string_value(pa) : NULL;
-            if (!v || (strcmp(v, "spiral") && strcmp(v, "uturn")))
-                return errf(X, "claim.path", "must be \"spiral\" or \"uturn\"");
-            c->uturn_path = !strcmp(v, "uturn");
-        }
+    case DRAGON_CLAIM_SAFE_UNTIL:
+        if ((s = read_path(X, cl, c, kn))) return s;
         if (c->uturn_path) {
-            /* the U-turn's pitch is the model's, 1.7 m unless the model gives one */
-            if (!c->model_text.pitch.present) {
-                set_default(&c->model_text.pitch, "1.7");
-                c->model.pitch = 1.7;
-            }
-            if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
-            if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
-            NEED(c->radius.value > 0 && c->radius.value < c->model.pitch * c->model.start_turn, "claim.radius", &c->radius,
-                 "must be > 0 and below the start radius");
-            NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
-        } else if (json_object_get(cl, "radius") || json_object_get(cl, "ratio")) {
-            return errf(X, json_object_get(cl, "radius") ? "claim.radius" : "claim.ratio",
-                        "only with \"path\": \"uturn\"");
+            if ((s = read_num(X, cl, "claim", "from", 0, "-100", &c->from, kn))) return s;
+            NEED(fabs(c->from.value) <= 1e5, "claim.from", &c->from, "must be within +-100000 s");
+            NEED(c->from.value < c->time.value, "claim.from", &c->from, "must be below claim.time");
         }
+        return DRAGON_OK;
+    case DRAGON_CLAIM_STATE: {
+        if ((s = read_path(X, cl, c, kn))) return s;
         return read_handles(X, cl, c);
     }
     case DRAGON_CLAIM_COLLISION_AT:

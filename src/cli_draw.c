@@ -152,13 +152,16 @@ static int draw_certificate(opts *o, const char *file, const char *out)
                  rational_d(json_object_get(l, "c"), &c.lc);
         } else ok = 0;
     }
+    /* a U-turn witness: no spiral troupe behind it */
+    json_t *wt = json_object_get(root, "witness");
+    int uturn = wt && json_is_string(json_object_get(wt, "path")) && !strcmp(json_string_value(json_object_get(wt, "path")), "uturn");
     json_decref(root);
     if (!ok) {
         fprintf(stderr, "dragon draw: error: %s: no geometry witness (rectangles with an interior point or a separating\n"
                         "line at one instant); certificates of collision_at and first_collision claims have one\n", file);
         return 2;
     }
-    dragon_status s = dragon_draw_certificate(out, &c, &o->model);
+    dragon_status s = dragon_draw_certificate(out, &c, uturn ? NULL : &o->model);
     if (s != DRAGON_OK) return draw_failed(o, out, s, c.t);
     printf("wrote %s (%s %s at t = %.13g s, benches %d and %d)\n", out, c.id, c.kind, c.t, c.k, c.m);
     return 0;

@@ -148,3 +148,24 @@ BOOST_AUTO_TEST_CASE(max_head_speed_decides_both_ways_on_a_window)
         dragon_case_free(&c);
     }
 }
+
+BOOST_AUTO_TEST_CASE(collisions_on_the_uturn_decide_both_ways)
+{
+    Options opt;
+    opt.budget_seconds = 120;
+    struct { const char *json; Verdict v; const char *says; } table[] = {
+        // around the closest approach (head vs body 16 at about 30.15 s, 0.279 m)
+        {R"({"id":"a","claim":{"kind":"safe_until","path":"uturn","from":28,"time":32}})", Verdict::CERTIFIED, "no two benches touch"},
+        // pitch 1.0: head and body 15 meet soon after the head leaves the S-curve
+        {R"({"id":"b","model":{"pitch":1.0},"claim":{"kind":"safe_until","path":"uturn","from":12,"time":16}})", Verdict::REFUTED,
+         "overlap on the U-turn"},
+    };
+    for (auto &row : table) {
+        dragon_case_t c = load(row.json);
+        Outcome o = decide_case(c, opt);
+        BOOST_TEST_INFO(row.json << " -> " << o.sentence);
+        BOOST_CHECK(o.verdict == row.v);
+        BOOST_CHECK(o.sentence.find(row.says) != std::string::npos);
+        dragon_case_free(&c);
+    }
+}

@@ -377,7 +377,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
     return true;
 }
 
-namespace {
+namespace detail {
 // Corners from the front and rear handle (F, B), or - with derivative inputs -
 // the derivatives of the corners from those of F and B (the map is linear in
 // (F, B) given u, and u = (B - F) / d is linear too).
@@ -418,7 +418,7 @@ void corners_from(const BallModel &m, int k, const arb_t Fx, const arb_t Fy, con
     arb_sub(cx[DRAGON_RR], bx.v, a.v, prec);
     arb_sub(cy[DRAGON_RR], by.v, w.v, prec);
 }
-}  // namespace
+}  // namespace detail
 
 void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4])
 {

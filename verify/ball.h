@@ -92,6 +92,11 @@ void link_g_delta(arb_t out, const arb_t th, const arb_t delta, slong prec);
 /// P(theta) = b theta (cos, sin) and dP/dtheta.
 void spiral_point(arb_t x, arb_t y, const arb_t b, const arb_t th, slong prec);
 void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec);
+/// Corners (FR, FL, RL, RR) of bench k from its front and rear handles F, B (true
+/// |B - F| = d_k, so u = (B - F)/d_k); the map is linear, so derivative inputs give
+/// the corners' derivatives.
+void corners_from(const BallModel &m, int k, const arb_t Fx, const arb_t Fy, const arb_t Bx, const arb_t By, bool deriv,
+                  arb_ptr cx[4], arb_ptr cy[4]);
 /// delta = theta_{k+1} - theta_k for every theta_k in Th: proven the unique root in
 /// (0, pi) of g (hence the first behind); hint: the solver's delta.
 bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hint, arb_t X, slong prec, std::string &why);

@@ -76,36 +76,18 @@ bool iv_separated(const CornerIv &A, const CornerIv &B)
     return maxA < minB;
 }
 
-// Decide one box of head angles [lo, hi] (exact doubles).
-BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m,
-                 dragon_state_t *ds)
+}  // namespace
+
+PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<Ball> &cy, int ex_k, int ex_m, int only_k,
+                         int only_m)
 {
-    BoxEval out;
-    slong prec = m.prec;
-    Ball a, b, th;
-    arb_set_d(a.v, lo);
-    arb_set_d(b.v, hi);
-    arb_union(th.v, a.v, b.v, prec);
-    // hints from the double chain at the box's middle angle
-    if (dragon_chain_solve(&m.dbl, 0.5 * (lo + hi), -1.0, ds) != DRAGON_OK) {
-        out.detail = "the solver's chain failed at this head angle";
-        return out;
-    }
-    BallState st;
-    std::string why;
-    if (!ball_chain(m, th.v, ds->theta, st, why)) {
-        out.detail = "chain enclosure failed: " + why;
-        return out;
-    }
-    int N = m.N;
-    std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
+    PairsResult out;
     std::vector<Aabb> box(N);
     std::vector<CornerIv> civ(N);
     std::vector<PreparedRect> prep(N);
     for (int k = 0; k < N; ++k) {
-        arb_ptr px[4], py[4];
+        arb_srcptr px[4], py[4];
         for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
-        ball_corners(m, st, k, px, py);
         Aabb &q = box[k];
         q.k = k;
         q.x0 = q.y0 = INFINITY;
@@ -152,7 +134,7 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
             out.k = k;
             out.m = mm;
             if (g.verdict == Geo::OVERLAP) {
-                out.r = BoxResult::COLLISION;
+                out.r = PairsResult::COLLISION;
                 out.detail = g.how;
                 out.cert = g.cert_json;
                 return out;
@@ -162,7 +144,49 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
         }
     }
     out.pruned = (only_k >= 0 ? 1 : total_pairs) - candidates;
-    out.r = BoxResult::SAFE;
+    out.r = PairsResult::SAFE;
+    return out;
+}
+
+namespace {
+
+// Decide one box of head angles [lo, hi] (exact doubles).
+BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m,
+                 dragon_state_t *ds)
+{
+    BoxEval out;
+    slong prec = m.prec;
+    Ball a, b, th;
+    arb_set_d(a.v, lo);
+    arb_set_d(b.v, hi);
+    arb_union(th.v, a.v, b.v, prec);
+    // hints from the double chain at the box's middle angle
+    if (dragon_chain_solve(&m.dbl, 0.5 * (lo + hi), -1.0, ds) != DRAGON_OK) {
+        out.detail = "the solver's chain failed at this head angle";
+        return out;
+    }
+    BallState st;
+    std::string why;
+    if (!ball_chain(m, th.v, ds->theta, st, why)) {
+        out.detail = "chain enclosure failed: " + why;
+        return out;
+    }
+    int N = m.N;
+    std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
+    for (int k = 0; k < N; ++k) {
+        arb_ptr px[4], py[4];
+        for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
+        ball_corners(m, st, k, px, py);
+    }
+    PairsResult pr = decide_pairs(N, cx, cy, ex_k, ex_m, only_k, only_m);
+    out.k = pr.k;
+    out.m = pr.m;
+    out.pairs = pr.pairs;
+    out.pruned = pr.pruned;
+    out.exact = pr.exact;
+    out.detail = pr.detail;
+    out.cert = pr.cert;
+    out.r = pr.r == PairsResult::SAFE ? BoxResult::SAFE : pr.r == PairsResult::COLLISION ? BoxResult::COLLISION : BoxResult::UNKNOWN;
     return out;
 }
 

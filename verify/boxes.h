@@ -14,6 +14,7 @@
 #define DRAGON_VERIFY_BOXES_H
 #include <arb.h>
 #include <string>
+#include <vector>
 #include "ball.h"
 
 namespace dv {
@@ -33,6 +34,19 @@ struct SweepOut {
     std::string why;
     std::string witness_json;
 };
+
+/// Every non-adjacent pair of N benches whose corners (cx, cy: 4 per bench, FR, FL,
+/// RL, RR) are balls: SAFE when each pair is proven apart (bounding boxes, interval
+/// projections, or the exact CGAL test), COLLISION with the first pair proven to
+/// overlap (exact test), UNKNOWN with the first pair neither proves.
+struct PairsResult {
+    enum R { SAFE, COLLISION, UNKNOWN } r = UNKNOWN;
+    int k = -1, m = -1;
+    long pairs = 0, pruned = 0, exact = 0;
+    std::string detail, cert;
+};
+PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<Ball> &cy, int ex_k = -1, int ex_m = -1,
+                         int only_k = -1, int only_m = -1);
 
 /// Cover head angles [lo, hi] (doubles; lo is rounded down and hi up to dyadics,
 /// so the true range must lie inside) for the model m (which may have a pitch box).

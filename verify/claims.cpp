@@ -462,9 +462,12 @@ Outcome decide_collision_at(Ctx &X)
 
 // ---- safe_until / first_collision (witness side) -----------------------------------------
 
+Outcome decide_safe_uturn(Ctx &X);
+
 Outcome decide_safe_until(Ctx &X)
 {
     const dragon_case_t &c = X.c;
+    if (c.uturn_path) return decide_safe_uturn(X);
     Outcome o;
     dragon_collision_t hit;
     dragon_status s = dragon_collide_first(&c.model, 0.0, c.time.value, 1e-9, &hit);
@@ -933,6 +936,62 @@ Outcome decide_uturn(Ctx &X)
     }
     o.sentence = "an enclosure straddles the claimed interval's end at " + std::to_string(X.opt.max_prec) +
                  " bits; raise --max-prec or change the tolerance";
+    return o;
+}
+
+// safe_until on the U-turn: no two non-adjacent benches touch for t in [from, time],
+// i.e. for head positions s0 in [v from, v time], by the collision cover of uturn.h.
+Outcome decide_safe_uturn(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    const slong prec = 128;
+    BallPath p;
+    BallModel m;
+    if (!ball_path_init(p, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why) ||
+        !ball_model_init(m, c, prec, why)) {
+        o.sentence = why;
+        return o;
+    }
+    Ball t0, t1, e;
+    ball_from_decimal(t0.v, c.from.text, prec);
+    ball_from_decimal(t1.v, c.time.text, prec);
+    arf_t lo, hi;
+    arf_init(lo);
+    arf_init(hi);
+    arb_mul(e.v, m.v.v, t0.v, prec);
+    arb_get_lbound_arf(lo, e.v, prec);
+    arb_mul(e.v, m.v.v, t1.v, prec);
+    arb_get_ubound_arf(hi, e.v, prec);
+    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed());
+    arf_clear(lo);
+    arf_clear(hi);
+    std::ostringstream w;
+    w << "{\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"pair_certificates\":" << cv.pair_certs
+      << ",\"seconds\":" << fmt(cv.seconds, 4);
+    std::string window = "[" + std::string(c.from.text) + ", " + c.time.text + "] s";
+    if (cv.result == CoverOut::PROVEN) {
+        o.verdict = Verdict::CERTIFIED;
+        o.sentence = "no two benches touch on the U-turn at any t in " + window + ": " + std::to_string(cv.boxes) +
+                     " boxes of head positions, " + std::to_string(cv.pair_certs) + " pair certificates, " +
+                     std::to_string(cv.splits) + " splits, " + fmt(cv.seconds, 3) + " s";
+    } else if (cv.result == CoverOut::EXCEEDED) {
+        o.verdict = Verdict::REFUTED;
+        std::string where = cv.witness_box[0] == cv.witness_box[1]
+                                ? "at head position s0 = " + fmt(cv.witness_box[0], 17) + " m (t = s0 / v)"
+                                : "for every head position in [" + fmt(cv.witness_box[0], 15) + ", " +
+                                      fmt(cv.witness_box[1], 15) + "] m";
+        o.sentence = label(cv.witness_k, c.model.benches) + " and " + label(cv.witness_m, c.model.benches) + " overlap on the U-turn " +
+                     where + ", inside " + window + " (" + cv.witness_ratio + ")";
+        w << ",\"path\":\"uturn\",\"pair\":[" << cv.witness_k << "," << cv.witness_m << "],\"head_positions\":["
+          << fmt(cv.witness_box[0], 17) << "," << fmt(cv.witness_box[1], 17) << "],\"time\":" << fmt(cv.witness_s / c.model.head_speed, 17);
+        if (!cv.cert.empty()) w << ",\"geometry\":" << cv.cert;
+    } else {
+        o.sentence = "not certified: " + cv.why + "; a larger --budget would decide it";
+    }
+    w << "}";
+    o.witness_json = w.str();
     return o;
 }
 

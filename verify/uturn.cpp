@@ -1,5 +1,6 @@
 // uturn.cpp - U-turn enclosures (see uturn.h). Soundness notes next to each step.
 #include "uturn.h"
+#include "boxes.h"
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -538,6 +539,35 @@ bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &
     return path_chain(m, p, S.v, nullptr, out, why);
 }
 
+void path_corners(const BallModel &m, const PathChain &box, const PathChain *center, const arb_t dev, int k,
+                  arb_ptr cx[4], arb_ptr cy[4])
+{
+    slong prec = m.prec;
+    const PathPt &F = box.pt[k], &B = box.pt[k + 1];
+    corners_from(m, k, F.x.v, F.y.v, B.x.v, B.y.v, false, cx, cy);
+    if (!center) return;
+    // mean-value form: corner(c) + corner'(box) (S0 - c), with F' = T_k R_k, B' = T_{k+1} R_{k+1}
+    Ball c0x[4], c0y[4], c1x[4], c1y[4], fx, fy, bx, by;
+    arb_ptr p0x[4], p0y[4], p1x[4], p1y[4];
+    for (int i = 0; i < 4; ++i) { p0x[i] = c0x[i].v; p0y[i] = c0y[i].v; p1x[i] = c1x[i].v; p1y[i] = c1y[i].v; }
+    const PathPt &Fc = center->pt[k], &Bc = center->pt[k + 1];
+    corners_from(m, k, Fc.x.v, Fc.y.v, Bc.x.v, Bc.y.v, false, p0x, p0y);
+    arb_mul(fx.v, F.tx.v, box.R[k].v, prec);
+    arb_mul(fy.v, F.ty.v, box.R[k].v, prec);
+    arb_mul(bx.v, B.tx.v, box.R[k + 1].v, prec);
+    arb_mul(by.v, B.ty.v, box.R[k + 1].v, prec);
+    corners_from(m, k, fx.v, fy.v, bx.v, by.v, true, p1x, p1y);
+    for (int i = 0; i < 4; ++i) {
+        Ball mx, my, ix, iy;
+        arb_mul(mx.v, c1x[i].v, dev, prec);
+        arb_add(mx.v, mx.v, c0x[i].v, prec);
+        arb_mul(my.v, c1y[i].v, dev, prec);
+        arb_add(my.v, my.v, c0y[i].v, prec);
+        if (arb_intersection(ix.v, cx[i], mx.v, prec)) arb_set(cx[i], ix.v);
+        if (arb_intersection(iy.v, cy[i], my.v, prec)) arb_set(cy[i], iy.v);
+    }
+}
+
 namespace {
 typedef std::chrono::steady_clock Clock;
 
@@ -547,8 +577,9 @@ struct CoverShared {
     std::atomic<bool> stop{false};
 };
 
-// one chunk [a, b] of head positions, boxes of about 0.1 m split where needed
-void cover_range(const BallModel &m, const BallPath &p, double a, double b, const arb_t tau, CoverShared &sh,
+// one chunk [a, b] of head positions, boxes of about 0.1 m split where needed; with
+// tau: every ratio < tau; without (nullptr): no two non-adjacent benches touch
+void cover_range(const BallModel &m, const BallPath &p, double a, double b, const arb_struct *tau, CoverShared &sh,
                  CoverOut &o)
 {
     slong prec = p.prec;
@@ -588,18 +619,75 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
         if (ok) ok = path_chain(m, p, S0.v, &pc, box, why);
         bool proven = ok;
         double up = 0;
-        if (ok)
+        if (ok && !tau) {
+            // collisions: corners over the box, every pair decided (boxes.h)
+            int N = m.N;
+            std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
+            Ball dev;
+            arb_sub(dev.v, S0.v, mid.v, prec);
+            for (int k = 0; k < N; ++k) {
+                arb_ptr px[4], py[4];
+                for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
+                path_corners(m, box, &pc, dev.v, k, px, py);
+            }
+            PairsResult pr = decide_pairs(N, cx, cy);
+            o.pair_certs += pr.pairs;
+            if (pr.r == PairsResult::SAFE) { ++o.boxes; continue; }
+            if (pr.r == PairsResult::COLLISION) {
+                o.result = CoverOut::EXCEEDED;
+                o.witness_s = ball_mid(mid.v);
+                o.witness_box[0] = bx.a;
+                o.witness_box[1] = bx.b;
+                o.witness_k = pr.k;
+                o.witness_m = pr.m;
+                o.witness_ratio = pr.detail;
+                o.cert = pr.cert;
+                return;
+            }
+            proven = false;
+            why = "benches " + std::to_string(pr.k) + " and " + std::to_string(pr.m) + ": " + pr.detail;
+            ok = false;
+            if (bx.b - bx.a < 1e-7 * (1 + std::fabs(c))) {
+                // a contact begins (or ends) inside this box: look for an exact head
+                // position just ahead where the pair is proven to overlap
+                for (int j = 0; j < 48; ++j) {
+                    double s1 = bx.b + 1e-7 * std::pow(1.4, j);
+                    if (s1 > b) break;
+                    PathChain q;
+                    std::string w2;
+                    if (!path_chain_at(m, p, s1, q, w2)) continue;
+                    std::vector<Ball> qx(4 * (size_t)N), qy(4 * (size_t)N);
+                    for (int k : {pr.k, pr.m}) {
+                        arb_ptr px[4], py[4];
+                        for (int i = 0; i < 4; ++i) { px[i] = qx[4 * k + i].v; py[i] = qy[4 * k + i].v; }
+                        path_corners(m, q, nullptr, nullptr, k, px, py);
+                    }
+                    PairsResult pw = decide_pairs(N, qx, qy, -1, -1, pr.k, pr.m);
+                    if (pw.r == PairsResult::COLLISION) {
+                        o.result = CoverOut::EXCEEDED;
+                        o.witness_s = s1;
+                        o.witness_box[0] = o.witness_box[1] = s1;
+                        o.witness_k = pr.k;
+                        o.witness_m = pr.m;
+                        o.witness_ratio = pw.detail;
+                        o.cert = pw.cert;
+                        return;
+                    }
+                }
+            }
+        } else if (ok) {
             for (size_t k = 0; k < box.ratio.size(); ++k) {
                 if (!arb_lt(box.ratio[k].v, tau)) { proven = false; break; }
                 up = std::fmax(up, ball_hi(box.ratio[k].v));
             }
+        }
         if (proven) {
             ++o.boxes;
             o.max_upper = std::fmax(o.max_upper, up);
             continue;
         }
         // a proven excess at the centre?
-        for (size_t k = 0; k < pc.ratio.size(); ++k)
+        for (size_t k = 0; tau && k < pc.ratio.size(); ++k)
             if (arb_gt(pc.ratio[k].v, tau)) {
                 o.result = CoverOut::EXCEEDED;
                 o.witness_s = ball_mid(mid.v);
@@ -622,6 +710,18 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
 
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
                      double budget_seconds, int threads)
+{
+    return cover_path(m, p, lo, hi, tau, budget_seconds, threads);
+}
+
+CoverOut cover_collisions(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, double budget_seconds,
+                          int threads)
+{
+    return cover_path(m, p, lo, hi, nullptr, budget_seconds, threads);
+}
+
+CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_struct *tau,
+                    double budget_seconds, int threads)
 {
     CoverShared sh;
     sh.start = Clock::now();
@@ -648,6 +748,7 @@ CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, cons
     for (auto &q : parts) {
         o.boxes += q.boxes;
         o.splits += q.splits;
+        o.pair_certs += q.pair_certs;
         o.max_upper = std::fmax(o.max_upper, q.max_upper);
         if (q.result != CoverOut::PROVEN && o.result == CoverOut::PROVEN) o.result = CoverOut::UNDECIDED;
     }
@@ -657,6 +758,10 @@ CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, cons
             o.witness_s = q.witness_s;
             o.witness_k = q.witness_k;
             o.witness_ratio = q.witness_ratio;
+            o.witness_m = q.witness_m;
+            o.witness_box[0] = q.witness_box[0];
+            o.witness_box[1] = q.witness_box[1];
+            o.cert = q.cert;
             break;
         }
     if (o.result == CoverOut::UNDECIDED) {

@@ -64,11 +64,27 @@ struct CoverOut {
     double max_upper = 0;       ///< largest proven upper bound of the ratio met on a proven box
     double witness_s = 0;       ///< EXCEEDED: head position (exact double) where some ratio is proven > tau
     int witness_k = -1;
-    std::string witness_ratio;  ///< its enclosure
+    std::string witness_ratio;  ///< its enclosure (collisions: how the overlap was proven)
+    int witness_m = -1;         ///< collisions: the other bench
+    double witness_box[2] = {0, 0};  ///< collisions: head positions over which the pair overlaps
+    std::string cert;           ///< collisions: the exact certificate (JSON)
+    long pair_certs = 0;        ///< collisions: pairs proven apart
     std::string why;
 };
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
                      double budget_seconds, int threads = 2);
+
+/// Cover head positions [lo, hi] and prove that no two non-adjacent benches touch on
+/// any box (corners by their mean-value forms, pairs by boxes.h's decide_pairs);
+/// EXCEEDED here means a pair proven to overlap over a whole box.
+CoverOut cover_collisions(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, double budget_seconds,
+                          int threads = 2);
+/// Both covers: tau = nullptr for collisions.
+CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_struct *tau,
+                    double budget_seconds, int threads);
+/// Corners of bench k over a box (mean-value form around the centre chain if given).
+void path_corners(const BallModel &m, const PathChain &box, const PathChain *center, const arb_t dev, int k,
+                  arb_ptr cx[4], arb_ptr cy[4]);
 
 /// The chain at one exact head position s0 (a double, exact as a dyadic).
 bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why);

@@ -67,7 +67,8 @@ typedef struct dragon_case_t {
     dragon_number_t range[2], window[2];
     int has_pair, pair[2];
     int has_collides, collides;
-    int uturn_path;                /* state claims: 1 for "path": "uturn" (radius, ratio then set) */
+    int uturn_path;                /* state, safe_until: 1 for "path": "uturn" (radius, ratio then set) */
+    dragon_number_t from;          /* safe_until on the U-turn: start of the window (default -100 s) */
     int n_handles;
     dragon_handle_claim_t *handles;
     dragon_expect expect;
