@@ -939,6 +939,12 @@ Outcome decide_uturn(Ctx &X)
     return o;
 }
 
+// The U-turn path and the troupe on it for a case, in 128-bit balls (pitch: the path's).
+bool path_setup(const dragon_case_t &c, const char *pitch, BallPath &p, BallModel &m, std::string &why)
+{
+    return ball_path_init(p, pitch, c.radius.text, c.ratio.text, 128, why) && ball_model_init(m, c, 128, why, pitch, pitch);
+}
+
 // safe_until on the U-turn: no two non-adjacent benches touch for t in [from, time],
 // i.e. for head positions s0 in [v from, v time], by the collision cover of uturn.h.
 Outcome decide_safe_uturn(Ctx &X)
@@ -949,8 +955,7 @@ Outcome decide_safe_uturn(Ctx &X)
     const slong prec = 128;
     BallPath p;
     BallModel m;
-    if (!ball_path_init(p, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why) ||
-        !ball_model_init(m, c, prec, why)) {
+    if (!path_setup(c, c.model_text.pitch.text, p, m, why)) {
         o.sentence = why;
         return o;
     }
@@ -1006,8 +1011,7 @@ Outcome decide_max_head_speed(Ctx &X)
     const slong prec = 128;
     BallPath p;
     BallModel m;
-    if (!ball_path_init(p, c.pitch.text, c.radius.text, c.ratio.text, prec, why) ||
-        !ball_model_init(m, c, prec, why, c.pitch.text, c.pitch.text)) {
+    if (!path_setup(c, c.pitch.text, p, m, why)) {
         o.sentence = why;
         return o;
     }
