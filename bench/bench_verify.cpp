@@ -61,6 +61,8 @@ int main(int argc, char **argv)
         const char *v;
         double t = time_case("cases/dragon-max-head-speed.json", 1, &v);
         std::printf("max_head_speed claim 1.246266358 +- 1e-8 m/s over [-100, 100] s: %s, %.1f s (2 threads; goal 60 s)\n", v, t);
+        t = time_case("cases/dragon-uturn-safe.json", 1, &v);
+        std::printf("safe_until on the U-turn over [-100, 100] s: %s, %.1f s (2 threads)\n", v, t);
         return 0;
     }
     int reps = argc > 1 ? std::atoi(argv[1]) : 9;
