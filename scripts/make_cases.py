@@ -48,6 +48,17 @@ def write(name, obj):
     os.replace(path + ".tmp", path)
 
 
+def traced_handles(dragon, args):
+    """Every handle of a one-instant `dragon trace`, rounded to 6 decimals."""
+    out = subprocess.run([dragon, "trace"] + args, check=True, capture_output=True, text=True).stdout.splitlines()[1:]
+    hs = []
+    for line in out:
+        _, k, _, x, y, v = line.split(",")
+        hs.append({"index": int(k), "x": float("%.6f" % float(x)), "y": float("%.6f" % float(y)),
+                   "speed": float("%.6f" % float(v))})
+    return hs
+
+
 def main():
     for j, t in enumerate(TIMES):
         handles = {}
@@ -68,13 +79,7 @@ def main():
     # the solver's own answers at the same instants, every handle, 6 decimals
     dragon = os.path.join(ROOT, "build", "dragon")
     for t in TIMES:
-        out = subprocess.run([dragon, "trace", "--from", str(t), "--to", str(t)], check=True,
-                             capture_output=True, text=True).stdout.splitlines()[1:]
-        hs = []
-        for line in out:
-            _, k, _, x, y, v = line.split(",")
-            hs.append({"index": int(k), "x": float("%.6f" % float(x)), "y": float("%.6f" % float(y)),
-                       "speed": float("%.6f" % float(v))})
+        hs = traced_handles(dragon, ["--from", str(t), "--to", str(t)])
         write("dragon-state-t%d" % t, {
             "id": "dragon-state-t%d" % t,
             "source": "dragon trace at %d s, all 224 handles rounded to 6 decimals (the contest's result1 precision)" % t,
@@ -83,13 +88,7 @@ def main():
     # the U-turn (question 4): every handle at -100, -50, 0, 50, 100 s, as in result4
     UTIMES = [-100, -50, 0, 50, 100]
     for t in UTIMES:
-        out = subprocess.run([dragon, "trace", "--path", "uturn", "--from", str(t), "--to", str(t)], check=True,
-                             capture_output=True, text=True).stdout.splitlines()[1:]
-        hs = []
-        for line in out:
-            _, k, _, x, y, v = line.split(",")
-            hs.append({"index": int(k), "x": float("%.6f" % float(x)), "y": float("%.6f" % float(y)),
-                       "speed": float("%.6f" % float(v))})
+        hs = traced_handles(dragon, ["--path", "uturn", "--from", str(t), "--to", str(t)])
         name = "dragon-uturn-state-t%s" % (("m%d" % -t) if t < 0 else "%d" % t)
         write(name, {
             "id": name,

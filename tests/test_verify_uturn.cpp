@@ -36,6 +36,17 @@ struct Fixture {
     }
     ~Fixture() { dragon_case_free(&c); }
 };
+// one claim of a table: its verdict, and a phrase of the sentence that decided it
+struct Row { const char *json; Verdict v; const char *says; };
+void decide_row(const Row &row, const Options &opt)
+{
+    dragon_case_t c = load(row.json);
+    Outcome o = decide_case(c, opt);
+    BOOST_TEST_INFO(row.json << " -> " << o.sentence);
+    BOOST_CHECK(o.verdict == row.v);
+    BOOST_CHECK(o.sentence.find(row.says) != std::string::npos);
+    dragon_case_free(&c);
+}
 // |double - ball| within the double's own rounding
 bool near(const arb_t b, double d, double tol = 1e-9)
 {
@@ -128,7 +139,7 @@ BOOST_AUTO_TEST_CASE(max_head_speed_decides_both_ways_on_a_window)
 {
     Options opt;
     opt.budget_seconds = 120;
-    struct { const char *json; Verdict v; const char *says; } table[] = {
+    Row table[] = {
         {R"({"id":"a","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[10,13]}})",
          Verdict::CERTIFIED, "largest head speed"},
         {R"({"id":"b","claim":{"kind":"max_head_speed","speed":1.2462665,"tolerance":1e-7,"window":[10,13]}})",
@@ -139,33 +150,19 @@ BOOST_AUTO_TEST_CASE(max_head_speed_decides_both_ways_on_a_window)
         {R"({"id":"d","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[-5,5]}})",
          Verdict::REFUTED, "no handle exceeds"},
     };
-    for (auto &row : table) {
-        dragon_case_t c = load(row.json);
-        Outcome o = decide_case(c, opt);
-        BOOST_TEST_INFO(row.json << " -> " << o.sentence);
-        BOOST_CHECK(o.verdict == row.v);
-        BOOST_CHECK(o.sentence.find(row.says) != std::string::npos);
-        dragon_case_free(&c);
-    }
+    for (auto &row : table) decide_row(row, opt);
 }
 
 BOOST_AUTO_TEST_CASE(collisions_on_the_uturn_decide_both_ways)
 {
     Options opt;
     opt.budget_seconds = 120;
-    struct { const char *json; Verdict v; const char *says; } table[] = {
+    Row table[] = {
         // around the closest approach (head vs body 16 at about 30.15 s, 0.279 m)
         {R"({"id":"a","claim":{"kind":"safe_until","path":"uturn","from":28,"time":32}})", Verdict::CERTIFIED, "no two benches touch"},
         // pitch 1.0: head and body 15 meet soon after the head leaves the S-curve
         {R"({"id":"b","model":{"pitch":1.0},"claim":{"kind":"safe_until","path":"uturn","from":12,"time":16}})", Verdict::REFUTED,
          "overlap on the U-turn"},
     };
-    for (auto &row : table) {
-        dragon_case_t c = load(row.json);
-        Outcome o = decide_case(c, opt);
-        BOOST_TEST_INFO(row.json << " -> " << o.sentence);
-        BOOST_CHECK(o.verdict == row.v);
-        BOOST_CHECK(o.sentence.find(row.says) != std::string::npos);
-        dragon_case_free(&c);
-    }
+    for (auto &row : table) decide_row(row, opt);
 }

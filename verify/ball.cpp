@@ -249,6 +249,24 @@ bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hi
     return true;
 }
 
+// theta with S(theta) = U for every U in the ball, by interval Newton on the
+// strictly increasing S (S' = b sqrt(1 + theta^2) > 0), from hint +- h0.
+bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why)
+{
+    auto F = [&](arb_t o, const arb_t x) {
+        arclength(o, b, x, prec);
+        arb_sub(o, o, U, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t X) {
+        Ball q;
+        arb_sqr(q.v, X, prec);
+        arb_add_ui(q.v, q.v, 1, prec);
+        arb_sqrt(q.v, q.v, prec);
+        arb_mul(o, q.v, b, prec);
+    };
+    return interval_newton(F, dF, hint, h0, out, prec, why);
+}
+
 }  // namespace detail
 using namespace detail;
 
@@ -263,19 +281,8 @@ bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, 
         why = "the head is not certainly on the spiral at this time (past the centre)";
         return false;
     }
-    auto F = [&](arb_t o, const arb_t x) {
-        arclength(o, m.b.v, x, prec);
-        arb_sub(o, o, target.v, prec);
-    };
-    auto dF = [&](arb_t o, const arb_t X) {
-        Ball q;
-        arb_sqr(q.v, X, prec);
-        arb_add_ui(q.v, q.v, 1, prec);
-        arb_sqrt(q.v, q.v, prec);
-        arb_mul(o, q.v, m.b.v, prec);
-    };
     double h0 = 1e-9 * (1.0 + std::fabs(hint)) + 2.0 * (ball_hi(t) - ball_lo(t)) / std::fmax(1e-3, ball_mid(m.b.v) * std::fabs(hint));
-    if (!interval_newton(F, dF, hint, h0, out, prec, why)) {
+    if (!theta_of_arclength(m.b.v, target.v, hint, h0, out, prec, why)) {
         why = "head angle: " + why;
         return false;
     }

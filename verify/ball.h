@@ -85,6 +85,8 @@ void arclength(arb_t out, const arb_t b, const arb_t th, slong prec);
 /// F'(X), and N(X) subset of X proves existence).
 bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
                      double x0, double h0, arb_t X, slong prec, std::string &why);
+/// theta with S(theta) = U for every U in the ball (interval Newton from hint +- h0).
+bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why);
 /// The spiral link g(delta) = delta^2 + 4 th (th+delta) sin^2(delta/2) - D2 and its partials.
 void link_g(arb_t out, const arb_t th, const arb_t delta, const arb_t D2, slong prec);
 void link_g_th(arb_t out, const arb_t th, const arb_t delta, slong prec);

@@ -101,20 +101,9 @@ bool spiral_theta(const BallPath &p, const arb_t U, arb_t th, std::string &why)
         why = "spiral angle: no double hint";
         return false;
     }
-    auto F = [&](arb_t o, const arb_t x) {
-        arclength(o, p.b.v, x, prec);
-        arb_sub(o, o, U, prec);
-    };
-    auto dF = [&](arb_t o, const arb_t X) {
-        Ball q;
-        arb_sqr(q.v, X, prec);
-        arb_add_ui(q.v, q.v, 1, prec);
-        arb_sqrt(q.v, q.v, prec);
-        arb_mul(o, q.v, p.b.v, prec);
-    };
     double w = ball_hi(U) - ball_lo(U);
     double h0 = 1e-12 * (1 + hint) + 2.0 * w / (p.dbl.b * std::sqrt(1 + hint * hint));
-    return interval_newton(F, dF, hint, h0, th, prec, why);
+    return theta_of_arclength(p.b.v, U, hint, h0, th, prec, why);
 }
 
 // curvature magnitude of the spiral (2 + th^2) / (b (1 + th^2)^{3/2})
