@@ -6,13 +6,6 @@
 
 namespace dv {
 
-bool ball_from_decimal(arb_t out, const char *text, slong prec)
-{
-    if (!text || !*text) return false;
-    // arb_set_str rounds the decimal into a ball that contains it.
-    return arb_set_str(out, text, prec) == 0;
-}
-
 namespace {
 // an end of a ball as a double rounded outward
 double ball_end(const arb_t x, bool upper)

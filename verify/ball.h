@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 #include <dragon.h>
+#include "decimal.h"
 
 namespace dv {
 
@@ -19,10 +20,6 @@ struct Ball {
     Ball &operator=(const Ball &o) { if (this != &o) arb_set(v, o.v); return *this; }
     ~Ball() { arb_clear(v); }
 };
-
-/// An exact decimal (as written in a case file) enclosed in a ball at prec bits;
-/// false if the text is not a number.
-bool ball_from_decimal(arb_t out, const char *text, slong prec);
 
 /// Lower/upper end of a ball as a double rounded outward (for messages and hints only).
 double ball_lo(const arb_t x);

@@ -1,0 +1,154 @@
+// claims_collision.cpp - claims over [0, T] on the spiral: safe_until and first_collision.
+#include "claims_common.h"
+#include "decimal.h"
+#include <flint/flint.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+namespace dv {
+namespace cl {
+
+// ---- safe_until / first_collision (witness side) -----------------------------------------
+
+Outcome decide_safe_uturn(Ctx &X);
+
+Outcome decide_safe_until(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    if (c.uturn_path) return decide_safe_uturn(X);
+    Outcome o;
+    dragon_collision_t hit;
+    dragon_status s = dragon_collide_first(&c.model, 0.0, c.time.value, 1e-9, &hit);
+    if (s == DRAGON_OK) {
+        Ball T;
+        need_decimal(T.v, c.time, "claim.time", 128);
+        std::string tw;
+        PairProof pp;
+        if (witness_collision(X, hit.t_hi, -1.0, T, tw, pp)) {
+            o.verdict = Verdict::REFUTED;
+            o.prec_used = pp.prec;
+            o.sentence = "a collision before " + std::string(c.time.text) + " s is proven: " + overlap_sentence(c, tw, pp) +
+                         "; the solver's first collision is at " + fmt(hit.t_lo, 13) + " s";
+            o.witness_json = pair_witness_json(tw, pp);
+            return o;
+        }
+        o.sentence = "the solver finds a collision at " + fmt(hit.t_hi, 13) + " s <= " + c.time.text +
+                     " s but no overlap could be proven at a decimal instant after it (within the budget)";
+        return o;
+    }
+    if (s == DRAGON_E_NOTFOUND) {
+        SweepOut sw = sweep_until_time(X, c.time.text);
+        o.witness_json = sweep_json(sw);
+        if (sw.result == Sweep::SAFE) {
+            o.verdict = Verdict::CERTIFIED;
+            o.sentence = "no two benches touch at any t in [0, " + std::string(c.time.text) + "] s: " + sweep_stats(sw);
+        } else if (sw.result == Sweep::COLLISION) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) +
+                         " overlap for every head angle in [" + fmt(sw.box_lo, 15) + ", " + fmt(sw.box_hi, 15) +
+                         "] rad, reached before " + c.time.text + " s (" + sw.why + ")";
+        } else {
+            o.sentence = "not certified: " + sweep_undecided(c, sw);
+        }
+        return o;
+    }
+    o.sentence = std::string("the solver could not search: ") + dragon_strerror(s);
+    return o;
+}
+
+Outcome decide_first_collision(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    Ball lo, hi;
+    plus_minus(c.time, "claim.time", c.tolerance, 128, lo.v, hi.v);
+    dragon_collision_t hit;
+    // the solver's bracket must be finer than the claimed interval
+    double stol = std::max(1e-12, std::min(1e-9, c.tolerance.value / 8));
+    dragon_status s = dragon_collide_first(&c.model, 0.0, ball_hi(hi.v) + 1.0, stol, &hit);
+    if (s == DRAGON_OK && hit.t_hi < ball_lo(lo.v)) {
+        std::string tw;
+        PairProof pp;
+        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp)) {
+            o.verdict = Verdict::REFUTED;
+            o.prec_used = pp.prec;
+            o.sentence = "the first collision is earlier than " + std::string(c.time.text) + " - " + c.tolerance.text +
+                         " s: " + overlap_sentence(c, tw, pp) + "; the solver's bracket is [" + fmt(hit.t_lo, 13) + ", " +
+                         fmt(hit.t_hi, 13) + "] s";
+            o.witness_json = pair_witness_json(tw, pp);
+            return o;
+        }
+        o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s lies before the claimed interval, but no overlap could be proven";
+        return o;
+    }
+    if (s == DRAGON_OK && hit.t_hi <= ball_lo(hi.v)) {
+        // certify: a proven collision by the upper end, and no collision before the lower end
+        std::string tw;
+        PairProof pp;
+        if (!witness_collision(X, hit.t_hi, -1.0, hi, tw, pp)) {
+            o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s could not be proven by the upper end";
+            return o;
+        }
+        std::string lo_text = decimal_add(c.time.text, c.tolerance.text, -1);  // exact
+        if (lo_text.empty()) { o.sentence = "time or tolerance is not a plain decimal"; return o; }
+        SweepOut sw = sweep_until_time(X, lo_text.c_str());
+        std::string wit = "{\"collision\":" + pair_witness_json(tw, pp) + ",\"safe_before\":" + sweep_json(sw) + "}";
+        o.witness_json = wit;
+        if (sw.result == Sweep::COLLISION) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
+                         label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) + " overlap for head angles in [" +
+                         fmt(sw.box_lo, 15) + ", " + fmt(sw.box_hi, 15) + "] rad";
+            return o;
+        }
+        if (sw.result != Sweep::SAFE) {
+            o.sentence = overlap_sentence(c, tw, pp) + ", but safety before the lower end is not certified: " + sweep_undecided(c, sw);
+            return o;
+        }
+        std::string both = "no collision for t in [0, " + lo_text + "] s (" + sweep_stats(sw) + ") and " + overlap_sentence(c, tw, pp);
+        if (c.has_pair) {
+            int k = std::min(c.pair[0], c.pair[1]), m = std::max(c.pair[0], c.pair[1]);
+            if (k != pp.k || m != pp.m) {
+                // the claimed pair must not touch before the witness instant
+                SweepOut sp = sweep_until_time(X, tw.c_str(), -1, -1, k, m);
+                if (sp.result == Sweep::SAFE) {
+                    o.verdict = Verdict::REFUTED;
+                    o.sentence = "the first collision is in the claimed interval but not between " + label(k, c.model.benches) +
+                                 " and " + label(m, c.model.benches) + ": they stay apart up to " + tw + " s, while " + both;
+                } else {
+                    o.sentence = both + "; which pair touches first is not decided (" + sweep_undecided(c, sp) + ")";
+                }
+                return o;
+            }
+            // no other pair may touch in [lo, t_w] (before lo none touches at all)
+            SweepOut so = sweep_until_time(X, tw.c_str(), k, m, -1, -1, lo_text.c_str());
+            if (so.result != Sweep::SAFE) {
+                o.sentence = both + "; that no other pair touches first is not certified (" + sweep_undecided(c, so) + ")";
+                return o;
+            }
+            both += "; no other pair touches up to " + tw + " s";
+        }
+        o.verdict = Verdict::CERTIFIED;
+        o.sentence = "the first collision is in [" + lo_text + ", " + tw + "] s: " + both;
+        return o;
+    }
+    // the solver sees no collision by the upper end: refute by certifying safety there
+    std::string hi_text = decimal_add(c.time.text, c.tolerance.text, +1);
+    if (hi_text.empty()) { o.sentence = "time or tolerance is not a plain decimal"; return o; }
+    SweepOut sw = sweep_until_time(X, hi_text.c_str());
+    o.witness_json = sweep_json(sw);
+    if (sw.result == Sweep::SAFE) {
+        o.verdict = Verdict::REFUTED;
+        o.sentence = "no collision happens by " + std::string(c.time.text) + " + " + c.tolerance.text + " s: " + sweep_stats(sw);
+    } else {
+        o.sentence = "the solver finds no collision by the upper end, but that is not certified: " + sweep_undecided(c, sw);
+    }
+    return o;
+}
+
+}  // namespace cl
+}  // namespace dv

@@ -1,0 +1,220 @@
+// claims_common.cpp - what the per-family deciders share (claims_common.h).
+#include "claims_common.h"
+#include "decimal.h"
+#include <flint/flint.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+namespace dv {
+namespace cl {
+
+std::string label(int k, int N)
+{
+    char b[32];
+    return dragon_bench_label(k, N, b, sizeof b);
+}
+std::string hlabel(int k, int N)
+{
+    char b[32];
+    return dragon_handle_label(k, N, b, sizeof b);
+}
+std::string fmt(double x, int prec)
+{
+    std::ostringstream o;
+    o.precision(prec);
+    o << x;
+    return o.str();
+}
+
+// A short decimal >= t with j decimals.
+std::string ceil_decimal(double t, int j)
+{
+    double s = std::pow(10.0, j);
+    double n = std::ceil(t * s - 1e-9);
+    char b[64];
+    snprintf(b, sizeof b, "%.*f", j, n / s);
+    return b;
+}
+
+// Exact decision for benches k and m of an enclosed state.
+GeoResult decide_benches(const BallModel &bm, const BallState &st, int k, int m)
+{
+    Ball ax[4], ay[4], bx[4], by[4];
+    arb_ptr pax[4], pay[4], pbx[4], pby[4];
+    for (int i = 0; i < 4; ++i) { pax[i] = ax[i].v; pay[i] = ay[i].v; pbx[i] = bx[i].v; pby[i] = by[i].v; }
+    ball_corners(bm, st, k, pax, pay);
+    ball_corners(bm, st, m, pbx, pby);
+    arb_srcptr sax[4] = {pax[0], pax[1], pax[2], pax[3]}, say[4] = {pay[0], pay[1], pay[2], pay[3]};
+    arb_srcptr sbx[4] = {pbx[0], pbx[1], pbx[2], pbx[3]}, sby[4] = {pby[0], pby[1], pby[2], pby[3]};
+    return exact_decide(sax, say, sbx, sby);
+}
+
+// value - tol and value + tol as balls (from the claim's exact decimals)
+void plus_minus(const dragon_number_t &value, const char *value_field, const dragon_number_t &tol, slong prec, arb_t lo,
+                arb_t hi)
+{
+    Ball v, t;
+    need_decimal(v.v, value, value_field, prec);
+    need_decimal(t.v, tol, "claim.tolerance", prec);
+    arb_sub(lo, v.v, t.v, prec);
+    arb_add(hi, v.v, t.v, prec);
+}
+
+// ---- a proven overlap of two benches at one instant ------------------------------
+
+// Decide benches (k, m) at time t_text, escalating precision.
+bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int m, long max_prec, PairProof &out)
+{
+    for (long prec = 128; prec <= max_prec; prec *= 2) {
+        BallModel bm;
+        if (!ball_model_init(bm, c, prec, out.why)) return false;
+        BallState st;
+        if (!ball_state_at_time(bm, t_text, st, out.why)) return false;
+        out.g = decide_benches(bm, st, k, m);
+        out.k = k;
+        out.m = m;
+        out.prec = prec;
+        if (out.g.verdict != Geo::UNKNOWN) return true;
+    }
+    out.why = "at " + std::to_string(max_prec) + " bits " + out.g.how;
+    return true;
+}
+
+// Pairs the double solver sees overlapping at t, deepest first (hints only).
+std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, double t)
+{
+    std::vector<std::pair<int, int>> r;
+    dragon_state_t *st = dragon_state_alloc(m.benches);
+    if (!st) return r;
+    if (dragon_state_at_time(&m, t, st) == DRAGON_OK) {
+        std::vector<dragon_rect_t> rc(m.benches);
+        for (int k = 0; k < m.benches; ++k) dragon_bench_rect(&m, st, k, &rc[k]);
+        std::vector<std::pair<double, std::pair<int, int>>> v;
+        for (int i = 0; i < m.benches; ++i) {
+            for (int j = i + 2; j < m.benches; ++j) {
+                double dx = rc[i].c[0][0] - rc[j].c[0][0], dy = rc[i].c[0][1] - rc[j].c[0][1];
+                if (dx * dx + dy * dy > 49.0) continue;  // hint only: corners > 7 m apart cannot overlap
+                double g = dragon_rect_margin(&rc[i], &rc[j], nullptr);
+                if (g < 0) v.push_back({g, {i, j}});
+            }
+        }
+        std::sort(v.begin(), v.end());
+        for (auto &e : v) r.push_back(e.second);
+    }
+    dragon_state_free(st);
+    return r;
+}
+
+// A proven collision at some decimal instant in (after, upto]; candidates are the
+// shortest decimals above the solver's collision instant.
+bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp)
+{
+    std::vector<std::string> cands;
+    for (int j = 0; j <= 12; ++j) cands.push_back(ceil_decimal(solver_t_hi, j));
+    for (const std::string &ts : cands) {
+        if (X.over_budget()) return false;
+        Ball tb;
+        need_decimal(tb.v, ts, "a candidate instant", 128);
+        if (!arb_le(tb.v, upto.v)) continue;  // must be proven <= the bound
+        double t = std::strtod(ts.c_str(), nullptr);
+        if (!(t > after)) continue;
+        auto pairs = overlapping_pairs(X.c.model, t);
+        int tried = 0;
+        for (auto &pr : pairs) {
+            if (tried++ >= 3) break;
+            PairProof p;
+            if (!decide_pair_at_time(X.c, ts.c_str(), pr.first, pr.second, X.opt.max_prec, p)) continue;
+            if (p.g.verdict == Geo::OVERLAP) { t_w = ts; pp = p; return true; }
+        }
+    }
+    return false;
+}
+
+std::string overlap_sentence(const dragon_case_t &c, const std::string &t, const PairProof &p)
+{
+    return label(p.k, c.model.benches) + " and " + label(p.m, c.model.benches) + " overlap at t = " + t + " s (" +
+           p.g.how + ", " + std::to_string(p.prec) + "-bit enclosures)";
+}
+
+std::string pair_witness_json(const std::string &t, const PairProof &p)
+{
+    std::ostringstream o;
+    o << "{\"time\":\"" << t << "\",\"pair\":[" << p.k << "," << p.m << "],\"precision_bits\":" << p.prec
+      << ",\"geometry\":" << (p.g.cert_json.empty() ? "null" : p.g.cert_json) << "}";
+    return o.str();
+}
+
+// ---- sweeps over the approach ---------------------------------------------------------
+
+int sweep_threads()
+{
+    unsigned n = std::thread::hardware_concurrency();
+    return n >= 2 ? 2 : 1;
+}
+
+// No pair collides for any t in [0, T] (T a decimal text): the head angles
+// [theta0(T), theta_start] are covered by certified boxes.
+bool head_angle_ball(Ctx &X, const BallModel &bm, const char *T_text, arb_t th, std::string &why)
+{
+    Ball T;
+    double h, hd;
+    if (!ball_from_decimal(T.v, T_text, 128) ||
+        dragon_head_theta(&X.c.model, std::strtod(T_text, nullptr), &h, &hd) != DRAGON_OK ||
+        !ball_head_theta(bm, T.v, h, th, why)) {
+        why = "cannot enclose the head angle at " + std::string(T_text) + " s: " + why;
+        return false;
+    }
+    return true;
+}
+
+// ... and for t in [T0, T] when T0_text is given.
+SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int only_k, int only_m, const char *T0_text)
+{
+    SweepOut o;
+    std::string why;
+    BallModel bm;
+    if (!ball_model_init(bm, X.c, SWEEP_PREC, why)) { o.why = why; return o; }
+    Ball th, th0;
+    if (!head_angle_ball(X, bm, T_text, th.v, why)) { o.why = why; return o; }
+    double top = ball_hi(bm.theta0.v);
+    if (T0_text) {
+        if (!head_angle_ball(X, bm, T0_text, th0.v, why)) { o.why = why; return o; }
+        top = ball_hi(th0.v);
+    }
+    double budget = X.opt.budget_seconds - X.elapsed();
+    return sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m);
+}
+
+std::string sweep_stats(const SweepOut &s)
+{
+    std::ostringstream o;
+    o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by interval projections), "
+      << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, " << fmt(s.seconds, 3) << " s";
+    return o.str();
+}
+
+std::string sweep_json(const SweepOut &s)
+{
+    std::ostringstream o;
+    o << "{\"boxes\":" << s.boxes << ",\"pair_certificates\":" << s.pairs << ",\"exact_certificates\":" << s.exact
+      << ",\"pruned_pairs\":" << s.pruned << ",\"splits\":" << s.splits << ",\"seconds\":" << s.seconds;
+    if (s.result == Sweep::COLLISION) o << ",\"collision\":" << s.witness_json;
+    o << "}";
+    return o.str();
+}
+
+std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s)
+{
+    std::string r = s.why;
+    if (s.k >= 0)
+        r += " [benches " + label(s.k, c.model.benches) + " and " + label(s.m, c.model.benches) + ", head angle in [" +
+             fmt(s.box_lo, 15) + ", " + fmt(s.box_hi, 15) + "] rad]";
+    return r + "; a larger --budget or a claim farther from contact would decide it";
+}
+
+}  // namespace cl
+}  // namespace dv

@@ -1,0 +1,91 @@
+// claims_common.h - what the per-family deciders (claims_state.cpp,
+// claims_collision.cpp, claims_pitch.cpp, claims_uturn.cpp) share: the claim's
+// context and budget, labels and number formatting for sentences, a proven
+// overlap of two benches at one instant, and the sweeps over the approach.
+// Internal to verify/: claims.h is the interface.
+#ifndef DRAGON_VERIFY_CLAIMS_COMMON_H
+#define DRAGON_VERIFY_CLAIMS_COMMON_H
+#include <chrono>
+#include <string>
+#include <utility>
+#include <vector>
+#include "ball.h"
+#include "boxes.h"
+#include "claims.h"
+#include "decimal.h"
+#include "exact.h"
+
+namespace dv {
+namespace cl {
+
+typedef std::chrono::steady_clock Clock;
+
+/// One claim being decided: the case, the options, the clock of its budget.
+struct Ctx {
+    const dragon_case_t &c;
+    const Options &opt;
+    Clock::time_point start;
+    double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+    bool over_budget() const { return elapsed() > opt.budget_seconds; }
+};
+
+std::string label(int k, int N);   ///< bench label ("head", "body 8", "tail")
+std::string hlabel(int k, int N);  ///< handle label
+std::string fmt(double x, int prec = 10);
+/// A short decimal >= t with j decimals (a candidate instant; a hint, proven later).
+std::string ceil_decimal(double t, int j);
+
+/// Exact decision for benches k and m of an enclosed state.
+GeoResult decide_benches(const BallModel &bm, const BallState &st, int k, int m);
+
+/// value - tol and value + tol as balls, from the claim's exact decimals (field
+/// names for the message if one cannot be read: DecimalError).
+void plus_minus(const dragon_number_t &value, const char *value_field, const dragon_number_t &tol, slong prec, arb_t lo,
+                arb_t hi);
+
+/// A proven overlap (or separation) of two benches at one instant.
+struct PairProof {
+    int k = -1, m = -1;
+    GeoResult g;
+    long prec = 0;
+    std::string why;
+};
+
+/// Decide benches (k, m) at time t_text (exact decimal), escalating precision.
+bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int m, long max_prec, PairProof &out);
+/// Pairs the double solver sees overlapping at t, deepest first (hints only).
+std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, double t);
+/// A proven collision at some decimal instant t_w with after < t_w and t_w proven
+/// <= upto; candidates are the shortest decimals above the solver's instant.
+bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp);
+std::string overlap_sentence(const dragon_case_t &c, const std::string &t, const PairProof &p);
+std::string pair_witness_json(const std::string &t, const PairProof &p);
+
+/// Sweep boxes are far wider than 2^-64 relative: 64-bit balls lose nothing there
+/// and cost half as much as 128-bit ones.
+const slong SWEEP_PREC = 64;
+int sweep_threads();
+/// The head angle at T_text s, as a ball (interval Newton on the arc length).
+bool head_angle_ball(Ctx &X, const BallModel &bm, const char *T_text, arb_t th, std::string &why);
+/// No pair collides for any t in [0, T] (or [T0, T] when T0_text is given): the
+/// head angles [theta0(T), theta0(T0)] are covered by certified boxes. A
+/// COLLISION box is reported only when it meets the exact range.
+SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k = -1, int ex_m = -1, int only_k = -1, int only_m = -1,
+                          const char *T0_text = nullptr);
+std::string sweep_stats(const SweepOut &s);
+std::string sweep_json(const SweepOut &s);
+std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s);
+
+/// The deciders, one per kind (claims_*.cpp).
+Outcome decide_state(Ctx &X);
+Outcome decide_collision_at(Ctx &X);
+Outcome decide_safe_until(Ctx &X);
+Outcome decide_first_collision(Ctx &X);
+Outcome decide_min_pitch(Ctx &X);
+Outcome decide_uturn(Ctx &X);
+Outcome decide_safe_uturn(Ctx &X);
+Outcome decide_max_head_speed(Ctx &X);
+
+}  // namespace cl
+}  // namespace dv
+#endif

@@ -1,0 +1,307 @@
+// claims_pitch.cpp - min_pitch: feasibility by sweeps, infeasibility by pitch boxes.
+#include "claims_common.h"
+#include "decimal.h"
+#include <flint/flint.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+namespace dv {
+namespace cl {
+
+// ---- min_pitch (witness side) ---------------------------------------------------------------
+
+struct PitchBoxProof {
+    std::string lo, hi, theta;
+    PairProof p;
+};
+
+void set_pitch(BallModel &bm, const arb_t pitch)
+{
+    slong prec = bm.prec;
+    arb_set(bm.pitch.v, pitch);
+    arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
+    arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
+    for (int i = 0; i < 2; ++i) {
+        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
+        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
+    }
+    bm.dbl.pitch = ball_mid(pitch);
+}
+
+// Feasibility of every pitch in the ball: no collision for any head angle in
+// [R / b, theta_start], i.e. on the whole approach up to and including the
+// moment the head reaches radius R.
+SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
+{
+    SweepOut o;
+    std::string why;
+    BallModel bm;
+    if (!ball_model_init(bm, X.c, SWEEP_PREC, why)) { o.why = why; return o; }
+    set_pitch(bm, pitch);
+    Ball R, thR;
+    need_decimal(R.v, X.c.radius, "claim.radius", 128);
+    arb_div(thR.v, R.v, bm.b.v, 128);
+    if (!arb_lt(thR.v, bm.theta0.v)) { o.why = "the head starts inside the circle"; return o; }
+    return sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads());
+}
+
+// A configuration to try: head at angle theta (decimal), benches k and m.
+struct Cand { double margin, theta; int k, m; };
+
+// Candidates from the solver at the box's middle pitch: the deepest overlaps (any
+// pair) it sees between the first contact and the head's arrival at R.
+std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
+{
+    const dragon_case_t &c = X.c;
+    std::vector<Cand> cands;
+    dragon_model_t md = c.model;
+    md.pitch = ball_mid(box);
+    if (dragon_model_check(&md, nullptr, 0, nullptr, 0) != DRAGON_OK) { why = "pitch outside the model"; return cands; }
+    dragon_feasibility_t f;
+    if (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) != DRAGON_OK || f.feasible) {
+        why = "the solver finds pitch " + fmt(md.pitch, 12) + " feasible";
+        return cands;
+    }
+    double thR = 2 * M_PI * c.radius.value / ball_lo(box);  // hint; proven later
+    dragon_state_t *st = dragon_state_alloc(md.benches);
+    double t1 = f.t_reach;
+    for (int i = 0; i <= 160; ++i) {
+        double t = f.hit.t_hi + (t1 - f.hit.t_hi) * (i < 40 ? i * i / 1600.0 * 0.05 : (i - 40) / 120.0);
+        if (t > t1) break;
+        if (dragon_state_at_time(&md, t, st) != DRAGON_OK) break;
+        if (st->theta[0] < thR * (1 + 1e-9)) break;
+        dragon_pair_margin_t pm;
+        if (dragon_state_min_margin(&md, st, 0.0, &pm) != DRAGON_OK || !(pm.margin < 0)) continue;
+        cands.push_back({pm.margin, st->theta[0], pm.k, pm.m});
+    }
+    dragon_state_free(st);
+    std::sort(cands.begin(), cands.end(), [](const Cand &x, const Cand &y) { return x.margin < y.margin; });
+    if (cands.size() > 4) cands.resize(4);
+    if (cands.empty()) why = "the solver sees no overlap before the head reaches R";
+    return cands;
+}
+
+// Proves that every pitch in the ball box collides before the head reaches R:
+// for all such pitches the configuration with the head at the decimal angle
+// theta* has a proven overlapping pair, and b theta* > R (head still outside the
+// circle) with theta* <= 2 pi start_turn, so that configuration occurs on the way
+// in (theta decreases continuously from the start to R / b).
+bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
+{
+    const dragon_case_t &c = X.c;
+    std::string why;
+    char th[64];
+    snprintf(th, sizeof th, "%.12g", cd.theta);
+    dragon_model_t md = c.model;
+    md.pitch = ball_mid(box);
+    for (long prec = 128; prec <= 256; prec *= 2) {
+        BallModel bm;
+        if (!ball_model_init(bm, c, prec, why)) return false;
+        set_pitch(bm, box);
+        Ball T, R, lhs;
+        need_decimal(T.v, std::string(th), "a candidate head angle", prec);
+        need_decimal(R.v, c.radius, "claim.radius", prec);
+        arb_mul(lhs.v, bm.b.v, T.v, prec);
+        if (!arb_gt(lhs.v, R.v) || !arb_le(T.v, bm.theta0.v)) return false;
+        dragon_state_t *hs = dragon_state_alloc(md.benches);
+        if (!hs || dragon_chain_solve(&md, std::strtod(th, nullptr), -1.0, hs) != DRAGON_OK) {
+            dragon_state_free(hs);
+            return false;
+        }
+        BallState bs;
+        bool ok = ball_chain(bm, T.v, hs->theta, bs, why);
+        dragon_state_free(hs);
+        if (!ok) return false;
+        GeoResult g = decide_benches(bm, bs, cd.k, cd.m);
+        if (g.verdict == Geo::OVERLAP) {
+            out.lo = fmt(ball_lo(box), 15);
+            out.hi = fmt(ball_hi(box), 15);
+            out.theta = th;
+            out.p.k = cd.k;
+            out.p.m = cd.m;
+            out.p.g = g;
+            out.p.prec = prec;
+            return true;
+        }
+        if (g.verdict == Geo::DISJOINT) return false;
+        // radii dominated by the box width do not shrink with precision
+        if (mag_cmp_2exp_si(arb_radref(bs.x[cd.k].v), -60) > 0) return false;
+    }
+    return false;
+}
+
+// Cover [lo, hi] (balls) by pitch boxes proven infeasible: an adaptive sweep from
+// lo (widen after a success, halve after a failure); the last successful
+// configuration is tried first, and after a failure fresh ones from the solver. Consecutive boxes share their exact dyadic end points, so their
+// union covers [lo, hi].
+bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
+{
+    const slong P = 256;
+    Ball pos, next, box, w, width, wmin;
+    arb_set(pos.v, lo);
+    arb_sub(width.v, hi, lo, P);
+    arb_get_mid_arb(w.v, width.v);
+    arb_mul_2exp_si(w.v, w.v, -3);
+    arb_mul_2exp_si(wmin.v, w.v, -24);
+    std::vector<Cand> last;  // witnesses to try, the last successful one first
+    int misses = 0;
+    const bool single = arb_is_zero(w.v);  // one pitch (lo == hi): one round of attempts
+    while (!X.over_budget()) {
+        arb_add(next.v, pos.v, w.v, P);
+        arb_get_mid_arb(next.v, next.v);
+        bool final = !arb_lt(next.v, hi);
+        if (final) arb_set(next.v, hi);
+        arb_union(box.v, pos.v, next.v, P);
+        PitchBoxProof pb;
+        bool ok = false;
+        // after a failure, ask the solver for fresh configurations (deepest overlap
+        // first) before the old ones: an old witness that still works only for very
+        // narrow boxes would otherwise pin the sweep to tiny steps
+        if (misses > 0 || last.empty()) {
+            std::vector<Cand> fresh = pitch_candidates(X, box.v, why);
+            for (const Cand &cd : last) fresh.push_back(cd);
+            if (fresh.size() > 8) fresh.resize(8);
+            last.swap(fresh);
+        }
+        for (size_t i = 0; i < last.size() && !ok; ++i)
+            if ((ok = try_candidate(X, box.v, last[i], pb)) && i > 0) std::swap(last[0], last[i]);
+        if (ok) {
+            misses = 0;
+            proofs.push_back(pb);
+            if (final) return true;
+            arb_set(pos.v, next.v);
+            arb_mul_2exp_si(w.v, w.v, 1);  // try a box twice as wide next
+        } else {
+            ++misses;
+            arb_mul_2exp_si(w.v, w.v, -1);
+            if (single || arb_lt(w.v, wmin.v)) {
+                why = "no overlap could be proven for pitches just above " + fmt(ball_lo(pos.v), 12) +
+                      (why.empty() ? "" : " (" + why + ")");
+                return false;
+            }
+        }
+    }
+    why = "the time budget ran out after " + std::to_string(proofs.size()) + " pitch boxes, at pitch " + fmt(ball_lo(pos.v), 12);
+    return false;
+}
+
+// The same on both cores: the two halves of [lo, hi] (split at a dyadic point).
+bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
+{
+    if (sweep_threads() < 2 || arb_equal(lo, hi)) return cover_range(X, lo, hi, proofs, why);
+    Ball mid;
+    arb_add(mid.v, lo, hi, 256);
+    arb_mul_2exp_si(mid.v, mid.v, -1);
+    arb_get_mid_arb(mid.v, mid.v);
+    std::vector<PitchBoxProof> p2;
+    std::string why2;
+    bool ok2 = false;
+    std::thread t([&] {
+        ok2 = cover_range(X, mid.v, hi, p2, why2);
+        flint_cleanup();  // free this thread's FLINT/Arb caches
+    });
+    bool ok1 = cover_range(X, lo, mid.v, proofs, why);
+    t.join();
+    proofs.insert(proofs.end(), p2.begin(), p2.end());
+    if (ok1 && !ok2) why = why2;
+    return ok1 && ok2;
+}
+
+std::string boxes_json(const std::vector<PitchBoxProof> &ps)
+{
+    std::ostringstream o;
+    o << "[";
+    for (size_t i = 0; i < ps.size(); ++i)
+        o << (i ? "," : "") << "{\"pitch_lo\":\"" << ps[i].lo << "\",\"pitch_hi\":\"" << ps[i].hi << "\",\"head_theta\":\""
+          << ps[i].theta << "\",\"pair\":[" << ps[i].p.k << "," << ps[i].p.m << "],\"precision_bits\":" << ps[i].p.prec
+          << ",\"geometry\":" << ps[i].p.g.cert_json << "}";
+    o << "]";
+    return o.str();
+}
+
+Outcome decide_min_pitch(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    const slong P = 256;
+    Ball lo, hi;
+    plus_minus(c.pitch, "claim.pitch", c.tolerance, P, lo.v, hi.v);
+    // does the solver see the minimum above the whole claimed interval?
+    dragon_model_t md = c.model;
+    md.pitch = ball_hi(hi.v);
+    dragon_feasibility_t f;
+    std::string why;
+    if (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) == DRAGON_OK && !f.feasible) {
+        std::vector<PitchBoxProof> proofs;
+        if (cover_infeasible(X, lo.v, hi.v, proofs, why)) {
+            o.verdict = Verdict::REFUTED;
+            o.prec_used = proofs.empty() ? 0 : proofs[0].p.prec;
+            const PitchBoxProof &b0 = proofs.front();
+            o.sentence = "every pitch in [" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text +
+                         " + " + c.tolerance.text + "] is proven infeasible by " + std::to_string(proofs.size()) +
+                         " pitch box(es): e.g. for pitches in [" + b0.lo + ", " + b0.hi + "], with the head at theta = " +
+                         b0.theta + " rad (still outside " + c.radius.text + " m), " + label(b0.p.k, c.model.benches) +
+                         " and " + label(b0.p.m, c.model.benches) + " overlap (" + b0.p.g.how + ")";
+            o.witness_json = "{\"infeasible_boxes\":" + boxes_json(proofs) + "}";
+            return o;
+        }
+        o.sentence = "the solver finds the whole interval infeasible but the proof did not close: " + why;
+        return o;
+    }
+    // p + tol feasible?
+    SweepOut sf = sweep_pitch(X, hi.v);
+    std::string stats_json = "\"feasible_above\":" + sweep_json(sf);
+    if (sf.result == Sweep::UNDECIDED) {
+        o.sentence = "feasibility of pitch + tolerance is not certified: " + sweep_undecided(c, sf);
+        o.witness_json = "{" + stats_json + "}";
+        return o;
+    }
+    if (sf.result == Sweep::COLLISION) {
+        o.sentence = "pitch + tolerance is proven infeasible (" + label(sf.k, c.model.benches) + " and " +
+                     label(sf.m, c.model.benches) + " overlap for head angles in [" + fmt(sf.box_lo, 15) + ", " +
+                     fmt(sf.box_hi, 15) + "] rad), so the minimum is not below it; the solver saw it feasible";
+        o.witness_json = "{" + stats_json + "}";
+        return o;
+    }
+    // p - tol infeasible?
+    std::vector<PitchBoxProof> proofs;
+    if (!cover_infeasible(X, lo.v, lo.v, proofs, why)) {
+        SweepOut sl = sweep_pitch(X, lo.v);
+        if (sl.result == Sweep::SAFE) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "pitch - tolerance is itself feasible (" + sweep_stats(sl) + "): the minimum lies lower";
+            o.witness_json = "{" + stats_json + ",\"feasible_below\":" + sweep_json(sl) + "}";
+            return o;
+        }
+        o.sentence = "pitch + tolerance is proven feasible (" + sweep_stats(sf) + ") but pitch - tolerance is neither proven "
+                     "infeasible (" + why + ") nor feasible (" + sweep_undecided(c, sl) + ")";
+        o.witness_json = "{" + stats_json + "}";
+        return o;
+    }
+    std::string below = "pitch - tolerance is proven infeasible (head at theta = " + proofs[0].theta + " rad: " +
+                        label(proofs[0].p.k, c.model.benches) + " and " + label(proofs[0].p.m, c.model.benches) + " overlap)";
+    if (c.range[0].present) {
+        Ball r0;
+        need_decimal(r0.v, c.range[0], "claim.range[0]", P);
+        std::vector<PitchBoxProof> rp;
+        if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
+            o.sentence = "pitch + tolerance is feasible and " + below + ", but the range below is not proven infeasible: " + why;
+            return o;
+        }
+        below += "; every pitch in [" + std::string(c.range[0].text) + ", pitch - tolerance] is proven infeasible by " +
+                 std::to_string(rp.size()) + " pitch boxes";
+        proofs.insert(proofs.end(), rp.begin(), rp.end());
+    }
+    o.verdict = Verdict::CERTIFIED;
+    o.sentence = "the minimum pitch is in [" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text +
+                 " + " + c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
+    o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(proofs) + "}";
+    return o;
+}
+
+}  // namespace cl
+}  // namespace dv

@@ -1,0 +1,148 @@
+// claims_state.cpp - claims about one instant: state (positions and speeds) and collision_at.
+#include "claims_common.h"
+#include "decimal.h"
+#include <flint/flint.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <thread>
+#include <vector>
+#include "uturn.h"
+
+namespace dv {
+namespace cl {
+
+// ---- state ------------------------------------------------------------------------
+
+Outcome decide_state(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    for (long prec = 128; prec <= X.opt.max_prec; prec *= 2) {
+        BallModel bm;
+        if (!ball_model_init(bm, c, prec, why)) { o.sentence = why; return o; }
+        BallState st;
+        if (!c.uturn_path) {
+            if (!ball_state_at_time(bm, c.time.text, st, why)) {
+                o.sentence = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
+                return o;
+            }
+        } else {
+            // on the U-turn path: head at s0 = v t (exact decimals), the chain by path_chain
+            BallPath bp;
+            PathChain pc;
+            Ball t, s0;
+            if (!ball_path_init(bp, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why)) { o.sentence = why; return o; }
+            need_decimal(t.v, c.time, "claim.time", prec);
+            arb_mul(s0.v, bm.v.v, t.v, prec);
+            if (!path_chain(bm, bp, s0.v, nullptr, pc, why)) {
+                o.sentence = "could not enclose the state on the U-turn at t = " + std::string(c.time.text) + " s: " + why;
+                return o;
+            }
+            int n = bm.N + 1;
+            st.x.assign(n, Ball());
+            st.y.assign(n, Ball());
+            st.speed.assign(n, Ball());
+            for (int k = 0; k < n; ++k) {
+                arb_set(st.x[k].v, pc.pt[k].x.v);
+                arb_set(st.y[k].v, pc.pt[k].y.v);
+                arb_mul(st.speed[k].v, pc.R[k].v, bm.v.v, prec);
+            }
+        }
+        Ball tol, claimed, diff, ad;
+        need_decimal(tol.v, c.tolerance, "claim.tolerance", prec);
+        int within = 0, far = 0, unknown = 0, total = 0;
+        std::ostringstream wit;
+        std::string first_far, first_unknown;
+        double worst_far = -1;
+        wit << "{\"time\":\"" << c.time.text << "\",\"tolerance\":\"" << c.tolerance.text << "\",\"precision_bits\":" << prec
+            << ",\"values\":[";
+        for (int i = 0; i < c.n_handles; ++i) {
+            const dragon_handle_claim_t &h = c.handles[i];
+            struct { const char *name; const dragon_number_t *n; const arb_struct *v; } q[3] = {
+                {"x", &h.x, st.x[h.index].v}, {"y", &h.y, st.y[h.index].v}, {"speed", &h.speed, st.speed[h.index].v}};
+            for (auto &e : q) {
+                if (!e.n->present) continue;
+                ++total;
+                std::string field = "claim.handles[" + std::to_string(i) + "]." + e.name;
+                need_decimal(claimed.v, *e.n, field.c_str(), prec);
+                arb_sub(diff.v, e.v, claimed.v, prec);
+                arb_abs(ad.v, diff.v);
+                const char *res;
+                if (arb_le(ad.v, tol.v)) { ++within; res = "within"; }
+                else if (arb_gt(ad.v, tol.v)) {
+                    ++far;
+                    res = "outside";
+                    double dev = ball_lo(ad.v);
+                    if (dev > worst_far) {
+                        worst_far = dev;
+                        first_far = hlabel(h.index, c.model.benches) + " " + e.name + " is " + ball_str(e.v, 12) +
+                                    ", at least " + fmt(dev, 4) + " from the claimed " + e.n->text;
+                    }
+                } else {
+                    ++unknown;
+                    res = "undecided";
+                    if (first_unknown.empty())
+                        first_unknown = hlabel(h.index, c.model.benches) + " " + e.name + " " + ball_str(e.v, 20) +
+                                        " vs claimed " + e.n->text + " +- " + c.tolerance.text;
+                }
+                char *s = arb_get_str(e.v, 25, 0);
+                wit << (total > 1 ? "," : "") << "{\"handle\":" << h.index << ",\"quantity\":\"" << e.name
+                    << "\",\"enclosure\":\"" << s << "\",\"claimed\":\"" << e.n->text << "\",\"result\":\"" << res << "\"}";
+                flint_free(s);
+            }
+        }
+        wit << "]}";
+        o.prec_used = prec;
+        o.witness_json = wit.str();
+        if (far > 0) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = std::to_string(far) + " of " + std::to_string(total) + " values are proven outside the tolerance " +
+                         c.tolerance.text + " at t = " + c.time.text + " s; the worst: " + first_far;
+            return o;
+        }
+        if (unknown == 0) {
+            o.verdict = Verdict::CERTIFIED;
+            o.sentence = "all " + std::to_string(total) + " values at t = " + std::string(c.time.text) +
+                         " s are proven within " + c.tolerance.text + " of the claim (" + std::to_string(prec) + "-bit enclosures)";
+            return o;
+        }
+        if (prec * 2 > X.opt.max_prec) {
+            o.sentence = std::to_string(unknown) + " values sit on the tolerance boundary even at " + std::to_string(prec) +
+                         " bits (e.g. " + first_unknown + "); a different tolerance would decide it";
+            return o;
+        }
+    }
+    return o;
+}
+
+// ---- collision_at ---------------------------------------------------------------------
+
+Outcome decide_collision_at(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    PairProof p;
+    if (!decide_pair_at_time(c, c.time.text, c.pair[0], c.pair[1], X.opt.max_prec, p)) {
+        o.sentence = "could not enclose the state: " + p.why;
+        return o;
+    }
+    o.prec_used = p.prec;
+    std::string a = label(p.k, c.model.benches), b = label(p.m, c.model.benches);
+    if (p.g.verdict == Geo::UNKNOWN) {
+        o.sentence = a + " and " + b + " are too close to touching at t = " + c.time.text + " s to decide: " + p.why +
+                     "; a claim at a nearby instant, or exact touching (not decidable with balls), explains it";
+        return o;
+    }
+    bool overlap = p.g.verdict == Geo::OVERLAP;
+    o.witness_json = pair_witness_json(c.time.text, p);
+    o.verdict = overlap == (bool)c.collides ? Verdict::CERTIFIED : Verdict::REFUTED;
+    o.sentence = a + " and " + b + (overlap ? " overlap" : " are disjoint") + " at t = " + c.time.text + " s: " + p.g.how +
+                 " (" + std::to_string(p.prec) + "-bit enclosures)";
+    return o;
+}
+
+}  // namespace cl
+}  // namespace dv

@@ -1,0 +1,255 @@
+// claims_uturn.cpp - claims on the U-turn path: uturn (its geometry), safe_until on the path, max_head_speed.
+#include "claims_common.h"
+#include "decimal.h"
+#include <flint/flint.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <thread>
+#include <vector>
+#include "uturn.h"
+
+namespace dv {
+namespace cl {
+
+// ---- the U-turn ---------------------------------------------------------------
+
+// r1 + r2 = R sqrt(1 + theta^2) / theta, alpha = 2 atan(theta), length = (r1 + r2)
+// alpha (README "The U-turn": tangency at A, the joint and B fixes them), in Arb.
+Outcome decide_uturn(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    for (long prec = 128; prec <= X.opt.max_prec; prec *= 2) {
+        BallPath p;
+        if (!ball_path_init(p, c.pitch.text, c.radius.text, c.ratio.text, prec, why)) { o.sentence = why; return o; }
+        struct Q { const char *name, *field; const dragon_number_t *n; const arb_struct *v; } qs[] = {
+            {"length", "claim.length", &c.length, p.length.v}, {"r1", "claim.r1", &c.r1, p.r1.v}, {"r2", "claim.r2", &c.r2, p.r2.v}};
+        bool all_in = true, undecided = false;
+        std::string refuted, enc;
+        for (const Q &q : qs) {
+            if (!q.n->present) continue;
+            Ball lo, hi;
+            plus_minus(*q.n, q.field, c.tolerance, prec, lo.v, hi.v);
+            enc += std::string(enc.empty() ? "" : ", ") + q.name + " in " + ball_str(q.v, 15);
+            if (arb_le(lo.v, q.v) && arb_le(q.v, hi.v)) continue;
+            all_in = false;
+            if (arb_lt(q.v, lo.v) || arb_gt(q.v, hi.v)) {
+                if (refuted.empty()) refuted = std::string(q.name) + " = " + ball_str(q.v, 15) + " m is outside " + q.n->text + " +- " + c.tolerance.text;
+            } else undecided = true;
+        }
+        o.prec_used = prec;
+        std::ostringstream w;
+        w << "{\"precision_bits\":" << prec << ",\"length\":\"" << ball_str(p.length.v, 20) << "\",\"r1\":\""
+          << ball_str(p.r1.v, 20) << "\",\"r2\":\"" << ball_str(p.r2.v, 20) << "\",\"alpha\":\"" << ball_str(p.alpha.v, 20)
+          << "\",\"theta_entry\":\"" << ball_str(p.theta_a.v, 20) << "\"}";
+        if (!refuted.empty()) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = refuted + " (closed form in " + std::to_string(prec) + "-bit balls)";
+            o.witness_json = w.str();
+            return o;
+        }
+        if (all_in) {
+            o.verdict = Verdict::CERTIFIED;
+            o.sentence = "proven: " + enc + " m (" + std::to_string(prec) + "-bit balls), each within the tolerance " + c.tolerance.text;
+            o.witness_json = w.str();
+            return o;
+        }
+        (void)undecided;
+    }
+    o.sentence = "an enclosure straddles the claimed interval's end at " + std::to_string(X.opt.max_prec) +
+                 " bits; raise --max-prec or change the tolerance";
+    return o;
+}
+
+// The U-turn path and the troupe on it for a case, in 128-bit balls (pitch: the path's).
+bool path_setup(const dragon_case_t &c, const char *pitch, BallPath &p, BallModel &m, std::string &why)
+{
+    return ball_path_init(p, pitch, c.radius.text, c.ratio.text, 128, why) && ball_model_init(m, c, 128, why, pitch, pitch);
+}
+
+// safe_until on the U-turn: no two non-adjacent benches touch for t in [from, time],
+// i.e. for head positions s0 in [v from, v time], by the collision cover of uturn.h.
+Outcome decide_safe_uturn(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    const slong prec = 128;
+    BallPath p;
+    BallModel m;
+    if (!path_setup(c, c.model_text.pitch.text, p, m, why)) {
+        o.sentence = why;
+        return o;
+    }
+    Ball t0, t1, e;
+    need_decimal(t0.v, c.from, "claim.from", prec);
+    need_decimal(t1.v, c.time, "claim.time", prec);
+    arf_t lo, hi;
+    arf_init(lo);
+    arf_init(hi);
+    arb_mul(e.v, m.v.v, t0.v, prec);
+    arb_get_lbound_arf(lo, e.v, prec);
+    arb_mul(e.v, m.v.v, t1.v, prec);
+    arb_get_ubound_arf(hi, e.v, prec);
+    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed());
+    arf_clear(lo);
+    arf_clear(hi);
+    std::ostringstream w;
+    w << "{\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"pair_certificates\":" << cv.pair_certs
+      << ",\"seconds\":" << fmt(cv.seconds, 4);
+    std::string window = "[" + std::string(c.from.text) + ", " + c.time.text + "] s";
+    if (cv.result == CoverOut::PROVEN) {
+        o.verdict = Verdict::CERTIFIED;
+        o.sentence = "no two benches touch on the U-turn at any t in " + window + ": " + std::to_string(cv.boxes) +
+                     " boxes of head positions, " + std::to_string(cv.pair_certs) + " pair certificates, " +
+                     std::to_string(cv.splits) + " splits, " + fmt(cv.seconds, 3) + " s";
+    } else if (cv.result == CoverOut::EXCEEDED) {
+        o.verdict = Verdict::REFUTED;
+        std::string where = cv.witness_box[0] == cv.witness_box[1]
+                                ? "at head position s0 = " + fmt(cv.witness_box[0], 17) + " m (t = s0 / v)"
+                                : "for every head position in [" + fmt(cv.witness_box[0], 15) + ", " +
+                                      fmt(cv.witness_box[1], 15) + "] m";
+        o.sentence = label(cv.witness_k, c.model.benches) + " and " + label(cv.witness_m, c.model.benches) + " overlap on the U-turn " +
+                     where + ", inside " + window + " (" + cv.witness_ratio + ")";
+        w << ",\"path\":\"uturn\",\"pair\":[" << cv.witness_k << "," << cv.witness_m << "],\"head_positions\":["
+          << fmt(cv.witness_box[0], 17) << "," << fmt(cv.witness_box[1], 17) << "],\"time\":" << fmt(cv.witness_s / c.model.head_speed, 17);
+        if (!cv.cert.empty()) w << ",\"geometry\":" << cv.cert;
+    } else {
+        o.sentence = "not certified: " + cv.why + "; a larger --budget would decide it";
+    }
+    w << "}";
+    o.witness_json = w.str();
+    return o;
+}
+
+// max_head_speed: (1) at speed v - tol every ratio v_k / v_0 < limit / (v - tol) for
+// every head position of the window (cover_ratio), and (2) at v + tol some handle
+// exceeds the limit inside its window (a proven point). Head at s = speed * t.
+Outcome decide_max_head_speed(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    const slong prec = 128;
+    BallPath p;
+    BallModel m;
+    if (!path_setup(c, c.pitch.text, p, m, why)) {
+        o.sentence = why;
+        return o;
+    }
+    Ball vlo, vhi, L, w0, w1, tau1, tau2, e;
+    plus_minus(c.speed, "claim.speed", c.tolerance, prec, vlo.v, vhi.v);
+    need_decimal(L.v, c.limit, "claim.limit", prec);
+    need_decimal(w0.v, c.window[0], "claim.window[0]", prec);
+    need_decimal(w1.v, c.window[1], "claim.window[1]", prec);
+    arb_div(tau1.v, L.v, vlo.v, prec);
+    arb_div(tau2.v, L.v, vhi.v, prec);
+    // windows of head positions: [v w0, v w1]; outer ends for the cover, inner for the witness
+    arf_t c_lo, c_hi, i_lo, i_hi;
+    arf_init(c_lo); arf_init(c_hi); arf_init(i_lo); arf_init(i_hi);
+    arb_mul(e.v, vlo.v, w0.v, prec);
+    arb_get_lbound_arf(c_lo, e.v, prec);
+    arb_mul(e.v, vlo.v, w1.v, prec);
+    arb_get_ubound_arf(c_hi, e.v, prec);
+    arb_mul(e.v, vhi.v, w0.v, prec);
+    arb_get_ubound_arf(i_lo, e.v, prec);
+    arb_mul(e.v, vhi.v, w1.v, prec);
+    arb_get_lbound_arf(i_hi, e.v, prec);
+    auto done = [&]() { arf_clear(c_lo); arf_clear(c_hi); arf_clear(i_lo); arf_clear(i_hi); };
+    // the solver's peak as the witness candidate
+    dragon_model_t dm = c.model;
+    dm.pitch = c.pitch.value;
+    dm.head_speed = 1;
+    dragon_maxspeed_t pk;
+    double s_from = std::fmin(c.window[0].value * (c.speed.value - c.tolerance.value), c.window[0].value * (c.speed.value + c.tolerance.value));
+    double s_to = std::fmax(c.window[1].value * (c.speed.value - c.tolerance.value), c.window[1].value * (c.speed.value + c.tolerance.value));
+    if (dragon_uturn_max_ratio(&dm, &p.dbl, s_from, s_to, 0.05, c.limit.value, &pk) != DRAGON_OK) {
+        o.sentence = "the solver found no speed peak to test";
+        done();
+        return o;
+    }
+    double s_star = 0.5 * (pk.t_lo + pk.t_hi);
+    PathChain at;
+    if (!path_chain_at(m, p, s_star, at, why)) {
+        o.sentence = "the chain at the solver's peak cannot be enclosed: " + why;
+        done();
+        return o;
+    }
+    int kb = 0;
+    for (size_t k = 1; k < at.ratio.size(); ++k)
+        if (ball_lo(at.ratio[k].v) > ball_lo(at.ratio[kb].v)) kb = (int)k;
+    const arb_struct *W = at.ratio[kb].v;
+    arf_t sf;
+    arf_init(sf);
+    arf_set_d(sf, s_star);
+    bool in_inner = arf_cmp(sf, i_lo) >= 0 && arf_cmp(sf, i_hi) <= 0;
+    bool in_cover = arf_cmp(sf, c_lo) >= 0 && arf_cmp(sf, c_hi) <= 0;
+    arf_clear(sf);
+    std::ostringstream peak;
+    peak << "\"peak\":{\"s0\":" << fmt(s_star, 17) << ",\"handle\":" << kb << ",\"ratio\":\"" << ball_str(W, 15) << "\"}";
+    std::string hl = hlabel(kb, c.model.benches);
+    if (in_cover && arb_gt(W, tau1.v)) {
+        o.verdict = Verdict::REFUTED;
+        o.sentence = "at speed " + std::string(c.speed.text) + " - " + c.tolerance.text + " m/s " + hl + " already exceeds " +
+                     c.limit.text + " m/s: its speed ratio at head position s0 = " + fmt(s_star, 12) + " m is " + ball_str(W, 12) +
+                     " > limit / (speed - tolerance)";
+        o.witness_json = "{" + peak.str() + "}";
+        done();
+        return o;
+    }
+    bool part2 = in_inner && arb_gt(W, tau2.v);
+    if (!part2) {
+        // maybe even v + tol is safe: prove it over its whole window
+        arf_t o_lo, o_hi;
+        arf_init(o_lo); arf_init(o_hi);
+        arb_mul(e.v, vhi.v, w0.v, prec);
+        arb_get_lbound_arf(o_lo, e.v, prec);
+        arb_mul(e.v, vhi.v, w1.v, prec);
+        arb_get_ubound_arf(o_hi, e.v, prec);
+        CoverOut cv = cover_ratio(m, p, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed());
+        arf_clear(o_lo); arf_clear(o_hi);
+        done();
+        if (cv.result == CoverOut::PROVEN) {
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "even at speed " + std::string(c.speed.text) + " + " + c.tolerance.text + " m/s no handle exceeds " + c.limit.text +
+                         " m/s (every speed ratio proven below limit / (speed + tolerance) on " + std::to_string(cv.boxes) +
+                         " boxes of head positions; largest bound " + fmt(cv.max_upper, 12) + "): the speed is not the largest";
+            o.witness_json = "{" + peak.str() + ",\"boxes\":" + std::to_string(cv.boxes) + "}";
+            return o;
+        }
+        o.sentence = "the peak ratio " + ball_str(W, 12) + " is not proven above limit / (speed + tolerance), and the cover of the "
+                     "window at speed + tolerance did not finish (" + cv.why + "); a larger tolerance or --budget would decide it";
+        return o;
+    }
+    CoverOut cv = cover_ratio(m, p, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed());
+    done();
+    std::ostringstream w;
+    w << "{" << peak.str() << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
+      << ",\"largest_upper_bound\":" << fmt(cv.max_upper, 15) << "}";
+    o.witness_json = w.str();
+    if (cv.result == CoverOut::EXCEEDED) {
+        o.verdict = Verdict::REFUTED;
+        o.sentence = "at speed " + std::string(c.speed.text) + " - " + c.tolerance.text + " m/s " + hlabel(cv.witness_k, c.model.benches) +
+                     " exceeds " + c.limit.text + " m/s: speed ratio " + cv.witness_ratio + " at head position s0 = " +
+                     fmt(cv.witness_s, 12) + " m";
+        return o;
+    }
+    if (cv.result == CoverOut::UNDECIDED) {
+        o.sentence = "at speed + tolerance " + hl + " is proven above the limit, but the cover at speed - tolerance did not finish: " +
+                     cv.why + "; a larger tolerance or --budget would decide it";
+        return o;
+    }
+    o.verdict = Verdict::CERTIFIED;
+    o.prec_used = prec;
+    o.sentence = "the largest head speed is in [" + std::string(c.speed.text) + " - " + c.tolerance.text + ", " + c.speed.text + " + " +
+                 c.tolerance.text + "] m/s: every speed ratio is proven below limit / (speed - tolerance) over the window (" +
+                 std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s), and " +
+                 hl + " reaches ratio " + ball_str(W, 12) + " > limit / (speed + tolerance) at head position s0 = " + fmt(s_star, 12) + " m";
+    return o;
+}
+
+}  // namespace cl
+}  // namespace dv

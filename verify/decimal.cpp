@@ -1,0 +1,128 @@
+// decimal.cpp - exact decimal texts (decimal.h).
+#include "decimal.h"
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+
+namespace dv {
+
+bool ball_from_decimal(arb_t out, const char *text, slong prec)
+{
+    if (!text || !*text) return false;
+    mpz_t m;
+    long e;
+    mpz_init(m);
+    bool ok = parse_decimal(text, m, e);
+    if (ok) {
+        // arb_set_str rounds the decimal into a ball that contains it
+        ok = arb_set_str(out, text, prec) == 0 && arb_is_finite(out);
+    }
+    mpz_clear(m);
+    return ok;
+}
+
+bool parse_decimal(const char *s, mpz_t m, long &e)
+{
+    std::string digits;
+    bool neg = false, dot = false, any = false;
+    long frac = 0, ex = 0;
+    const char *p = s;
+    if (*p == '-' || *p == '+') neg = *p++ == '-';
+    for (; *p && *p != 'e' && *p != 'E'; ++p) {
+        if (*p == '.') { if (dot) return false; dot = true; continue; }
+        if (*p < '0' || *p > '9') return false;
+        digits += *p;
+        any = true;
+        if (dot) ++frac;
+    }
+    if (!any) return false;
+    if (*p) {
+        char *end;
+        errno = 0;
+        ex = std::strtol(p + 1, &end, 10);
+        if (*end || end == p + 1 || errno || ex > 100000 || ex < -100000) return false;
+    }
+    mpz_set_str(m, digits.c_str(), 10);
+    if (neg) mpz_neg(m, m);
+    e = ex - frac;
+    return true;
+}
+
+// Claims are decimals, so their sums and differences are decimals too.
+std::string decimal_add(const char *a, const char *b, int sign)
+{
+    mpz_t ma, mb;
+    mpz_init(ma);
+    mpz_init(mb);
+    long ea, eb;
+    std::string out;
+    if (parse_decimal(a, ma, ea) && parse_decimal(b, mb, eb)) {
+        long e = std::min(ea, eb);
+        mpz_t t;
+        mpz_init(t);
+        mpz_ui_pow_ui(t, 10, (unsigned long)(ea - e));
+        mpz_mul(ma, ma, t);
+        mpz_ui_pow_ui(t, 10, (unsigned long)(eb - e));
+        mpz_mul(mb, mb, t);
+        if (sign < 0) mpz_sub(ma, ma, mb); else mpz_add(ma, ma, mb);
+        bool neg = mpz_sgn(ma) < 0;
+        mpz_abs(ma, ma);
+        char *d = mpz_get_str(nullptr, 10, ma);
+        std::string digits(d);
+        free(d);
+        mpz_clear(t);
+        if (e >= 0) {
+            out = digits + std::string((size_t)e, '0');
+        } else {
+            size_t f = (size_t)(-e);
+            if (digits.size() <= f) digits = std::string(f - digits.size() + 1, '0') + digits;
+            out = digits.substr(0, digits.size() - f) + "." + digits.substr(digits.size() - f);
+            while (!out.empty() && out.back() == '0') out.pop_back();
+            if (!out.empty() && out.back() == '.') out.pop_back();
+        }
+        if (neg && out != "0") out = "-" + out;
+    }
+    mpz_clear(ma);
+    mpz_clear(mb);
+    return out;
+}
+
+namespace {
+// 5 * x / 10 exactly: halves of decimals are decimals
+std::string decimal_half(const std::string &x)
+{
+    if (x.empty()) return "";
+    mpz_t m;
+    mpz_init(m);
+    long e;
+    std::string out;
+    if (parse_decimal(x.c_str(), m, e)) {
+        mpz_mul_ui(m, m, 5);
+        char *t = mpz_get_str(nullptr, 10, m);
+        out = decimal_add((std::string(t) + "e" + std::to_string(e - 1)).c_str(), "0", +1);
+        free(t);
+    }
+    mpz_clear(m);
+    return out;
+}
+}  // namespace
+
+std::string decimal_midpoint(const char *a, const char *b) { return decimal_half(decimal_add(a, b, +1)); }
+std::string decimal_halfwidth(const char *a, const char *b) { return decimal_half(decimal_add(b, a, -1)); }
+
+void need_decimal(arb_t out, const dragon_number_t &n, const char *field, slong prec)
+{
+    if (!n.text[0])
+        throw DecimalError(field, std::string(field) + " has no exact decimal text (the loader did not find where it is written)");
+    if (!ball_from_decimal(out, n.text, prec))
+        throw DecimalError(field, std::string(field) + " = '" + n.text + "' is not a decimal number the verifier can read exactly");
+}
+
+void need_decimal(arb_t out, const std::string &text, const char *what, slong prec)
+{
+    if (!ball_from_decimal(out, text.c_str(), prec))
+        throw DecimalError(what, std::string(what) + " = '" + text + "' is not a decimal number the verifier can read exactly");
+}
+
+}  // namespace dv
