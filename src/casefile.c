@@ -59,20 +59,76 @@ static void record(locator *L, const char *path, int line, int col, const char *
     e->raw[rawlen] = 0;
 }
 
-/* Reads a string token, leaving its undecoded body (escapes kept) in buf. */
+static int hexval(char c)
+{
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+/* Four hex digits after "\u" at L->i (the 'u'); -1 if malformed. Advances past them. */
+static long scan_u4(locator *L)
+{
+    long v = 0;
+    adv(L); /* 'u' */
+    for (int j = 0; j < 4; ++j) {
+        int h = L->i < L->n ? hexval(L->s[L->i]) : -1;
+        if (h < 0) return -1;
+        v = v * 16 + h;
+        adv(L);
+    }
+    return v;
+}
+
+static void put_utf8(char *buf, size_t len, size_t *k, unsigned long cp)
+{
+    unsigned char o[4];
+    size_t n;
+    if (cp < 0x80) { o[0] = (unsigned char)cp; n = 1; }
+    else if (cp < 0x800) { o[0] = (unsigned char)(0xC0 | (cp >> 6)); o[1] = (unsigned char)(0x80 | (cp & 0x3F)); n = 2; }
+    else if (cp < 0x10000) {
+        o[0] = (unsigned char)(0xE0 | (cp >> 12)); o[1] = (unsigned char)(0x80 | ((cp >> 6) & 0x3F));
+        o[2] = (unsigned char)(0x80 | (cp & 0x3F)); n = 3;
+    } else {
+        o[0] = (unsigned char)(0xF0 | (cp >> 18)); o[1] = (unsigned char)(0x80 | ((cp >> 12) & 0x3F));
+        o[2] = (unsigned char)(0x80 | ((cp >> 6) & 0x3F)); o[3] = (unsigned char)(0x80 | (cp & 0x3F)); n = 4;
+    }
+    for (size_t j = 0; j < n; ++j)
+        if (*k + 1 < len) buf[(*k)++] = (char)o[j];
+}
+
+/* Reads a string token and leaves its decoded body in buf (UTF-8, escapes
+ * resolved as jansson resolves them), so that the paths recorded here are the
+ * keys jansson reports: "\u0074olerance" is the key "tolerance" in both. jansson
+ * has already accepted the text, so every escape is well formed; a body too
+ * long for buf is cut (such a key is unknown anyway, and named from jansson's side). */
 static void scan_string(locator *L, char *buf, size_t len)
 {
     size_t k = 0;
     adv(L); /* opening quote */
     while (L->i < L->n && L->s[L->i] != '"') {
-        if (L->s[L->i] == '\\') {
+        if (L->s[L->i] != '\\') {
             if (k + 1 < len) buf[k++] = L->s[L->i];
             adv(L);
+            continue;
         }
-        if (L->i < L->n) {
-            if (k + 1 < len) buf[k++] = L->s[L->i];
-            adv(L);
+        adv(L); /* backslash */
+        if (L->i >= L->n) break;
+        char e = L->s[L->i];
+        if (e == 'u') {
+            long cp = scan_u4(L);
+            if (cp >= 0xD800 && cp < 0xDC00 && L->i + 1 < L->n && L->s[L->i] == '\\' && L->s[L->i + 1] == 'u') {
+                adv(L);
+                long lo = scan_u4(L);
+                if (lo >= 0xDC00 && lo < 0xE000) cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
+            }
+            if (cp >= 0) put_utf8(buf, len, &k, (unsigned long)cp);
+            continue;
         }
+        char d = e == 'b' ? '\b' : e == 'f' ? '\f' : e == 'n' ? '\n' : e == 'r' ? '\r' : e == 't' ? '\t' : e;
+        if (k + 1 < len) buf[k++] = d;
+        adv(L);
     }
     adv(L);
     if (len) buf[k < len ? k : len - 1] = 0;
@@ -282,11 +338,26 @@ static dragon_status read_num(ctx *X, json_t *obj, const char *objpath, const ch
     const loc_entry *le = loc_find(&X->L, p);
     out->present = 1;
     out->value = json_number_value(v);
-    snprintf(out->text, sizeof out->text, "%s", le ? le->raw : "");
-    out->line = le ? le->line : 0;
-    out->column = le ? le->col : 0;
+    /* The exact text is what the verifier proves with, the double only a hint:
+     * a number whose text cannot be found, or whose text does not read back as
+     * jansson's value, is refused here rather than passed on as a zero. */
+    if (!le || !le->raw[0])
+        return errf(X, p, "the exact text of this number could not be located in the file (please report this)");
+    if (strlen(le->raw) >= sizeof out->text - 1) return errf(X, p, "has too many digits (at most 60)");
+    snprintf(out->text, sizeof out->text, "%s", le->raw);
+    out->line = le->line;
+    out->column = le->col;
     if (!isfinite(out->value)) return errf(X, p, "must be a finite number (got %s)", out->text);
-    if (le && strlen(le->raw) >= sizeof out->text - 1) return errf(X, p, "has too many digits (at most 60)");
+    const char *ex = strpbrk(out->text, "eE");
+    if (ex) {
+        const char *d = ex + 1 + (ex[1] == '+' || ex[1] == '-');
+        while (*d == '0') ++d;
+        if (strlen(d) > 5) return errf(X, p, "exponent out of range (got %s; at most 5 digits)", out->text);
+    }
+    char *end;
+    double back = strtod(out->text, &end);
+    if (*end || !(back == out->value))
+        return errf(X, p, "the text %s does not read back as the parsed value (please report this)", out->text);
     return DRAGON_OK;
 }
 
@@ -584,6 +655,12 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(fabs(c->window[0].value) <= 1e5, "claim.window[0]", &c->window[0], "must be within +-100000 s");
         NEED(fabs(c->window[1].value) <= 1e5, "claim.window[1]", &c->window[1], "must be within +-100000 s");
         NEED(c->window[1].value > c->window[0].value, "claim.window", &c->window[1], "must end after it starts");
+        /* "the largest head speed is v" is a statement about nested windows of head
+         * positions [v w0, v w1]: they grow with v only when the window holds t = 0 */
+        if (!(c->window[0].value <= 0 && c->window[1].value >= 0))
+            return errf(X, "claim.window", "must contain 0 s, the instant the head enters the turn (got [%s, %s]): "
+                        "over a window without it a higher head speed can be safe again, so no largest speed is defined",
+                        c->window[0].text, c->window[1].text);
         return DRAGON_OK;
     default:
         return DRAGON_OK;

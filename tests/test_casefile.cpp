@@ -2,6 +2,7 @@
 // "file:line:col: error: field: what" naming the right place.
 #define BOOST_TEST_MODULE casefile
 #include <boost/test/unit_test.hpp>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <dragon.h>
@@ -97,6 +98,11 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
          "case.json:1:82: error: claim.from: must be below claim.time (got 20)"},
         {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.2, "tolerance": 1e-3, "window": [5, -5]}})",
          "case.json:1:92: error: claim.window: low end must be below high end (got [5, -5])"},
+        // the window must hold t = 0 (issue #10: [11.6, 12.5] "certified" 1.246 and 1.31 m/s alike)
+        {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.31, "tolerance": 0.01, "window": [11.6, 12.5]}})",
+         "case.json:1:93: error: claim.window: must contain 0 s, the instant the head enters the turn (got [11.6, 12.5]): over a window without it a higher head speed can be safe again, so no largest speed is defined"},
+        {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.31, "tolerance": 0.01, "window": [-12.5, -11.6]}})",
+         "case.json:1:93: error: claim.window: must contain 0 s, the instant the head enters the turn (got [-12.5, -11.6]): over a window without it a higher head speed can be safe again, so no largest speed is defined"},
         {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.2, "tolerance": 1e-3, "ratio": 0}})",
          "case.json:1:91: error: claim.ratio: must be from 0.001 to 1000 (got 0)"},
         {R"({"id": "a", "claim": {"kind": "uturn", "length": 13.6, "tolerance": 1e-3, "radius": -1}})",
@@ -192,4 +198,132 @@ BOOST_AUTO_TEST_CASE(fuzz_corpus_and_crashers_replay)
         closedir(d);
     }
     BOOST_CHECK_GT(n, 10);
+}
+
+// ---- escaped keys (issue #10): JSON lets a key be written with escapes; the
+// loader must read "\u0074olerance" as "tolerance", with its exact text, and
+// never pass on a number it cannot locate. Every shipped case, with its keys
+// escaped three ways, loads to exactly the same case as the plain file.
+namespace {
+std::string read_file(const std::string &p)
+{
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+// Rewrites every object key: mode 0 escapes its first character as \u00XX,
+// mode 1 every character, mode 2 the first as \u00XX and a '/' added nowhere
+// (keys have none) but the rest as plain text after a "\u0000"-free escape of
+// the last character in upper-case hex.
+std::string escape_keys(const std::string &t, int mode)
+{
+    std::string o;
+    size_t i = 0;
+    while (i < t.size()) {
+        if (t[i] != '"') { o += t[i++]; continue; }
+        size_t j = i + 1;
+        while (j < t.size() && t[j] != '"') j += t[j] == '\\' ? 2 : 1;
+        std::string body = t.substr(i + 1, j - i - 1);
+        size_t k = j + 1;
+        while (k < t.size() && (t[k] == ' ' || t[k] == '\n' || t[k] == '\t' || t[k] == '\r')) ++k;
+        bool is_key = k < t.size() && t[k] == ':' && body.find('\\') == std::string::npos && !body.empty();
+        if (is_key) {
+            std::string e;
+            char b[8];
+            for (size_t q = 0; q < body.size(); ++q) {
+                bool esc = mode == 1 || q == 0 || (mode == 2 && q + 1 == body.size());
+                if (esc) { snprintf(b, sizeof b, mode == 2 ? "\\u%04X" : "\\u%04x", (unsigned char)body[q]); e += b; }
+                else e += body[q];
+            }
+            body = e;
+        }
+        o += '"' + body + '"';
+        i = j + 1;
+    }
+    return o;
+}
+void same_number(const dragon_number_t &a, const dragon_number_t &b, const std::string &what)
+{
+    BOOST_TEST_INFO(what);
+    BOOST_CHECK_EQUAL(a.present, b.present);
+    BOOST_CHECK_EQUAL(std::string(a.text), std::string(b.text));
+    BOOST_CHECK(a.value == b.value || (std::isnan(a.value) && std::isnan(b.value)));
+}
+void same_case(const dragon_case_t &a, const dragon_case_t &b)
+{
+    BOOST_CHECK_EQUAL(a.kind, b.kind);
+    BOOST_CHECK_EQUAL(a.expect, b.expect);
+    BOOST_CHECK_EQUAL(std::string(a.id), std::string(b.id));
+    BOOST_CHECK(std::memcmp(&a.model, &b.model, sizeof a.model) == 0);
+    const dragon_number_t *na[] = {&a.model_text.pitch, &a.model_text.head_speed, &a.model_text.head_length,
+                                   &a.model_text.body_length, &a.model_text.width, &a.model_text.handle_inset,
+                                   &a.time, &a.tolerance, &a.pitch, &a.radius, &a.ratio, &a.length, &a.speed, &a.limit,
+                                   &a.r1, &a.r2, &a.range[0], &a.range[1], &a.window[0], &a.window[1], &a.from};
+    const dragon_number_t *nb[] = {&b.model_text.pitch, &b.model_text.head_speed, &b.model_text.head_length,
+                                   &b.model_text.body_length, &b.model_text.width, &b.model_text.handle_inset,
+                                   &b.time, &b.tolerance, &b.pitch, &b.radius, &b.ratio, &b.length, &b.speed, &b.limit,
+                                   &b.r1, &b.r2, &b.range[0], &b.range[1], &b.window[0], &b.window[1], &b.from};
+    for (size_t i = 0; i < sizeof na / sizeof na[0]; ++i) same_number(*na[i], *nb[i], "number #" + std::to_string(i));
+    BOOST_CHECK_EQUAL(a.has_pair, b.has_pair);
+    BOOST_CHECK_EQUAL(a.pair[0], b.pair[0]);
+    BOOST_CHECK_EQUAL(a.pair[1], b.pair[1]);
+    BOOST_CHECK_EQUAL(a.collides, b.collides);
+    BOOST_CHECK_EQUAL(a.uturn_path, b.uturn_path);
+    BOOST_REQUIRE_EQUAL(a.n_handles, b.n_handles);
+    for (int h = 0; h < a.n_handles; ++h) {
+        BOOST_CHECK_EQUAL(a.handles[h].index, b.handles[h].index);
+        same_number(a.handles[h].x, b.handles[h].x, "x of handle entry " + std::to_string(h));
+        same_number(a.handles[h].y, b.handles[h].y, "y of handle entry " + std::to_string(h));
+        same_number(a.handles[h].speed, b.handles[h].speed, "speed of handle entry " + std::to_string(h));
+    }
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(escaped_keys_load_exactly_as_plain_keys)
+{
+    int n = 0;
+    for (const char *sub : {"/cases", "/cases/long", "/cases/regress"}) {
+        std::string dir = std::string(DRAGON_SOURCE_DIR) + sub;
+        DIR *d = opendir(dir.c_str());
+        if (!d) continue;
+        while (dirent *e = readdir(d)) {
+            std::string name = e->d_name;
+            if (name.size() < 5 || name.substr(name.size() - 5) != ".json") continue;
+            std::string text = read_file(dir + "/" + name);
+            dragon_case_t plain;
+            dragon_error_t er;
+            BOOST_TEST_INFO(name);
+            BOOST_REQUIRE_EQUAL(dragon_case_load_string(text.data(), text.size(), name.c_str(), &plain, &er), DRAGON_OK);
+            for (int mode = 0; mode < 3; ++mode) {
+                std::string esc = escape_keys(text, mode);
+                BOOST_REQUIRE(esc != text);
+                dragon_case_t c;
+                BOOST_TEST_INFO(name << " escaped (mode " << mode << ")");
+                BOOST_REQUIRE_EQUAL(dragon_case_load_string(esc.data(), esc.size(), name.c_str(), &c, &er), DRAGON_OK);
+                same_case(plain, c);
+                dragon_case_free(&c);
+            }
+            dragon_case_free(&plain);
+            ++n;
+        }
+        closedir(d);
+    }
+    BOOST_CHECK_GT(n, 50);
+}
+
+BOOST_AUTO_TEST_CASE(escaped_keys_still_name_their_place_and_unknown_fields)
+{
+    // an escaped unknown key is reported under its decoded name, at the key
+    BOOST_CHECK_EQUAL(load_error("{\"id\":\"x\",\"claim\":{\"kind\":\"safe_until\",\"time\":1,\n \"\\u0074olerancee\":1}}"),
+                      "case.json:2:2: error: claim.tolerancee: unknown field in a \"safe_until\" claim (allowed: kind, time, path, radius, ratio, from)");
+    // an escaped value error points at the number
+    BOOST_CHECK_EQUAL(load_error("{\"id\":\"x\",\"claim\":{\"kind\":\"first_collision\",\"time\":413,\n \"\\u0074olerance\": -1}}"),
+                      "case.json:2:20: error: claim.tolerance: must be > 0 and <= 1000 (got -1)");
+    // a surrogate pair and a non-ASCII key decode like jansson's (unknown, but located)
+    BOOST_CHECK_EQUAL(load_error("{\"id\":\"x\",\"claim\":{\"kind\":\"safe_until\",\"time\":1,\n \"\\ud83d\\udc09\":1}}"),
+                      "case.json:2:2: error: claim.\xF0\x9F\x90\x89: unknown field in a \"safe_until\" claim (allowed: kind, time, path, radius, ratio, from)");
+    // an exponent beyond what any claim needs is refused, not rounded
+    BOOST_CHECK_EQUAL(load_error("{\"id\":\"x\",\"claim\":{\"kind\":\"safe_until\",\"time\":1e-999999}}"),
+                      "case.json:1:47: error: claim.time: exponent out of range (got 1e-999999; at most 5 digits)");
 }

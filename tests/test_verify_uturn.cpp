@@ -133,18 +133,19 @@ BOOST_AUTO_TEST_CASE(uturn_claims_decide_both_ways)
     }
 }
 
-// a short window around the peak (t in [10, 13] s at about 1.246 m/s: head positions
-// 12.5 .. 16.2 m, the peak at 14.48 m) keeps this fast; the whole window is a shipped case
+// a short window up to the peak (t in [0, 13] s at about 1.246 m/s: head positions
+// 0 .. 16.2 m, the peak at 14.48 m) keeps this fast; the whole window is a shipped case.
+// A window must hold t = 0 (the loader refuses others: issue #10).
 BOOST_AUTO_TEST_CASE(max_head_speed_decides_both_ways_on_a_window)
 {
     Options opt;
     opt.budget_seconds = 120;
     Row table[] = {
-        {R"({"id":"a","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[10,13]}})",
+        {R"({"id":"a","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[0,13]}})",
          Verdict::CERTIFIED, "largest head speed"},
-        {R"({"id":"b","claim":{"kind":"max_head_speed","speed":1.2462665,"tolerance":1e-7,"window":[10,13]}})",
+        {R"({"id":"b","claim":{"kind":"max_head_speed","speed":1.2462665,"tolerance":1e-7,"window":[0,13]}})",
          Verdict::REFUTED, "already exceeds"},
-        {R"({"id":"c","claim":{"kind":"max_head_speed","speed":1.24626,"tolerance":1e-6,"window":[10,13]}})",
+        {R"({"id":"c","claim":{"kind":"max_head_speed","speed":1.24626,"tolerance":1e-6,"window":[0,13]}})",
          Verdict::REFUTED, "no handle exceeds"},
         // a window that misses the peak: the limit there is higher
         {R"({"id":"d","claim":{"kind":"max_head_speed","speed":1.246266358,"tolerance":1e-7,"window":[-5,5]}})",

@@ -320,6 +320,9 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         auto dFc = [&](arb_t o, const arb_t Xb) { link_g_delta(o, c.v, Xb, prec); };
         Ball Xc, gd, mv, inter;
         if (!interval_newton(Fc, dFc, ball_mid(X.v), 1e-12 + 1e-3 * (ball_hi(X.v) - ball_lo(X.v)), Xc.v, prec, why)) continue;
+        // phi(c) must be the same branch as X: the root in (0, pi) (the only one
+        // there, g being increasing), inside the box's enclosure X
+        if (!arb_is_positive(Xc.v) || !arb_lt(Xc.v, m.pi.v) || !arb_contains(X.v, Xc.v)) continue;
         arb_add(st.phic[k].v, c.v, Xc.v, prec);
         link_g_th(gth.v, Th, X.v, prec);
         link_g_delta(gd.v, Th, X.v, prec);

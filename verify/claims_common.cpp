@@ -186,7 +186,27 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
         top = ball_hi(th0.v);
     }
     double budget = X.opt.budget_seconds - X.elapsed();
-    return sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m);
+    o = sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m);
+    // the sweep covers the range rounded outward; a collision box must meet the exact range
+    witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
+    return o;
+}
+
+bool box_meets(double a, double b, const arb_t lo, const arb_t hi)
+{
+    Ball A, B;
+    arb_set_d(A.v, a);  // exact: a double is a dyadic
+    arb_set_d(B.v, b);
+    return arb_le(A.v, B.v) && arb_le(lo, B.v) && arb_le(A.v, hi);
+}
+
+void witness_in_range(SweepOut &o, const arb_t lo, const arb_t hi)
+{
+    if (o.result != Sweep::COLLISION || box_meets(o.box_lo, o.box_hi, lo, hi)) return;
+    o.result = Sweep::UNDECIDED;
+    o.why = "the only overlap found (head angles [" + fmt(o.box_lo, 17) + ", " + fmt(o.box_hi, 17) +
+            "] rad) lies in the rounding margin outside the claimed range, so it witnesses nothing";
+    o.witness_json.clear();
 }
 
 std::string sweep_stats(const SweepOut &s)

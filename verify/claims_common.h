@@ -72,6 +72,12 @@ bool head_angle_ball(Ctx &X, const BallModel &bm, const char *T_text, arb_t th, 
 /// COLLISION box is reported only when it meets the exact range.
 SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k = -1, int ex_m = -1, int only_k = -1, int only_m = -1,
                           const char *T0_text = nullptr);
+/// The box [a, b] of a parameter (exact dyadic ends) meets the exact range whose
+/// ends lie in the balls lo and hi: b >= lo and a <= hi are proven. A witness found
+/// by a sweep over an outward-rounded range counts only when this holds.
+bool box_meets(double a, double b, const arb_t lo, const arb_t hi);
+/// A COLLISION sweep whose box does not meet [lo, hi] becomes UNDECIDED (with why).
+void witness_in_range(SweepOut &o, const arb_t lo, const arb_t hi);
 std::string sweep_stats(const SweepOut &s);
 std::string sweep_json(const SweepOut &s);
 std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s);

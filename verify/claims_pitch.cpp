@@ -46,7 +46,9 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
     need_decimal(R.v, X.c.radius, "claim.radius", 128);
     arb_div(thR.v, R.v, bm.b.v, 128);
     if (!arb_lt(thR.v, bm.theta0.v)) { o.why = "the head starts inside the circle"; return o; }
-    return sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads());
+    o = sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads());
+    witness_in_range(o, thR.v, bm.theta0.v);
+    return o;
 }
 
 // A configuration to try: head at angle theta (decimal), benches k and m.
@@ -94,6 +96,9 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
 {
     const dragon_case_t &c = X.c;
     std::string why;
+    // only benches at least two apart can collide (adjacent ones share a hinge):
+    // checked here, not left to the solver's pair filter
+    if (cd.k < 0 || cd.m < 0 || cd.k >= c.model.benches || cd.m >= c.model.benches || std::abs(cd.k - cd.m) < 2) return false;
     char th[64];
     snprintf(th, sizeof th, "%.12g", cd.theta);
     dragon_model_t md = c.model;
@@ -102,6 +107,9 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
         BallModel bm;
         if (!ball_model_init(bm, c, prec, why)) return false;
         set_pitch(bm, box);
+        // benches behind the later of the two do not move them: the chain is solved
+        // from the head backwards, so the first max(k, m) + 1 benches suffice
+        bm.N = std::max(cd.k, cd.m) + 1;
         Ball T, R, lhs;
         need_decimal(T.v, std::string(th), "a candidate head angle", prec);
         need_decimal(R.v, c.radius, "claim.radius", prec);
@@ -134,6 +142,43 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
     return false;
 }
 
+// The same pair's deepest overlap at pitch md.pitch, near the head angle of cd
+// (golden-section search on the solver's margin; a hint only, proven by
+// try_candidate). Far cheaper than a fresh pitch_candidates scan, and the contact
+// drifts only slowly with the pitch.
+bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out)
+{
+    dragon_model_t m = md;
+    m.benches = std::max(cd.k, cd.m) + 1;  // the benches behind do not move these two
+    dragon_state_t *st = dragon_state_alloc(m.benches);
+    if (!st) return false;
+    double th_lo = 2 * M_PI * radius / m.pitch * (1 + 1e-9), th_hi = dragon_model_theta_start(&m);
+    auto margin = [&](double th) {
+        if (dragon_chain_solve(&m, th, -1.0, st) != DRAGON_OK) return (double)INFINITY;
+        dragon_rect_t a, b;
+        dragon_bench_rect(&m, st, cd.k, &a);
+        dragon_bench_rect(&m, st, cd.m, &b);
+        return dragon_rect_margin(&a, &b, nullptr);
+    };
+    double a = std::max(th_lo, cd.theta - 0.3), b = std::min(th_hi, cd.theta + 0.3);
+    bool ok = false;
+    if (a < b) {
+        const double g = 0.6180339887498949;
+        double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = margin(x1), f2 = margin(x2);
+        for (int i = 0; i < 48; ++i) {
+            if (f1 < f2) { b = x2; x2 = x1; f2 = f1; x1 = b - g * (b - a); f1 = margin(x1); }
+            else { a = x1; x1 = x2; f1 = f2; x2 = a + g * (b - a); f2 = margin(x2); }
+        }
+        double th = 0.5 * (a + b), f = margin(th);
+        if (f < 0) {
+            out = {f, th, cd.k, cd.m};
+            ok = true;
+        }
+    }
+    dragon_state_free(st);
+    return ok;
+}
+
 // Cover [lo, hi] (balls) by pitch boxes proven infeasible: an adaptive sweep from
 // lo (widen after a success, halve after a failure); the last successful
 // configuration is tried first, and after a failure fresh ones from the solver. Consecutive boxes share their exact dyadic end points, so their
@@ -161,7 +206,17 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
         // after a failure, ask the solver for fresh configurations (deepest overlap
         // first) before the old ones: an old witness that still works only for very
         // narrow boxes would otherwise pin the sweep to tiny steps
-        if (misses > 0 || last.empty()) {
+        if (misses > 0 && !last.empty()) {
+            // first the same contacts, moved to this box's middle pitch
+            dragon_model_t md = X.c.model;
+            md.pitch = ball_mid(box.v);
+            for (size_t i = 0; i < last.size() && i < 2 && !ok; ++i) {
+                Cand r;
+                if (refine_candidate(md, X.c.radius.value, last[i], r) && (ok = try_candidate(X, box.v, r, pb)))
+                    last.insert(last.begin(), r);
+            }
+        }
+        if (!ok && (misses > 1 || last.empty())) {
             std::vector<Cand> fresh = pitch_candidates(X, box.v, why);
             for (const Cand &cd : last) fresh.push_back(cd);
             if (fresh.size() > 8) fresh.resize(8);
@@ -169,6 +224,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
         }
         for (size_t i = 0; i < last.size() && !ok; ++i)
             if ((ok = try_candidate(X, box.v, last[i], pb)) && i > 0) std::swap(last[0], last[i]);
+        if (last.size() > 8) last.resize(8);
         if (ok) {
             misses = 0;
             proofs.push_back(pb);
@@ -284,21 +340,29 @@ Outcome decide_min_pitch(Ctx &X)
     }
     std::string below = "pitch - tolerance is proven infeasible (head at theta = " + proofs[0].theta + " rad: " +
                         label(proofs[0].p.k, c.model.benches) + " and " + label(proofs[0].p.m, c.model.benches) + " overlap)";
-    if (c.range[0].present) {
-        Ball r0;
-        need_decimal(r0.v, c.range[0], "claim.range[0]", P);
-        std::vector<PitchBoxProof> rp;
-        if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
-            o.sentence = "pitch + tolerance is feasible and " + below + ", but the range below is not proven infeasible: " + why;
-            return o;
-        }
-        below += "; every pitch in [" + std::string(c.range[0].text) + ", pitch - tolerance] is proven infeasible by " +
-                 std::to_string(rp.size()) + " pitch boxes";
-        proofs.insert(proofs.end(), rp.begin(), rp.end());
+    // Feasibility need not be monotone in the pitch: "the minimum is above pitch -
+    // tolerance" needs every lower pitch of the range proven infeasible, from
+    // range[0] or, by default, from the bench width (no smaller pitch lets the
+    // benches fit side by side).
+    const bool given = c.range[0].present;
+    std::string r0_text = given ? c.range[0].text : c.model_text.width.text;
+    Ball r0;
+    need_decimal(r0.v, given ? c.range[0] : c.model_text.width, given ? "claim.range[0]" : "model.width", P);
+    std::vector<PitchBoxProof> rp;
+    if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
+        o.sentence = "pitch + tolerance is feasible and " + below + ", but not every pitch in [" + r0_text +
+                     ", pitch - tolerance] is proven infeasible" + (given ? "" : " (the default range starts at the bench width)") +
+                     ": " + why + "; a narrower range or a larger --budget would decide it";
+        o.witness_json = "{" + stats_json + "}";
+        return o;
     }
+    below += "; every pitch in [" + r0_text + ", pitch - tolerance] is proven infeasible by " + std::to_string(rp.size()) +
+             " pitch boxes";
+    proofs.insert(proofs.end(), rp.begin(), rp.end());
     o.verdict = Verdict::CERTIFIED;
-    o.sentence = "the minimum pitch is in [" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text +
-                 " + " + c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
+    std::string what = given ? "the least feasible pitch from " + r0_text + " m up" : "the minimum pitch";
+    o.sentence = what + " is in (" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text + " + " +
+                 c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
     o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(proofs) + "}";
     return o;
 }

@@ -84,19 +84,25 @@ Outcome decide_safe_uturn(Ctx &X)
         o.sentence = why;
         return o;
     }
-    Ball t0, t1, e;
+    Ball t0, t1, s_from, s_to;
     need_decimal(t0.v, c.from, "claim.from", prec);
     need_decimal(t1.v, c.time, "claim.time", prec);
     arf_t lo, hi;
     arf_init(lo);
     arf_init(hi);
-    arb_mul(e.v, m.v.v, t0.v, prec);
-    arb_get_lbound_arf(lo, e.v, prec);
-    arb_mul(e.v, m.v.v, t1.v, prec);
-    arb_get_ubound_arf(hi, e.v, prec);
+    arb_mul(s_from.v, m.v.v, t0.v, prec);  // the exact window of head positions [v from, v time]
+    arb_get_lbound_arf(lo, s_from.v, prec);
+    arb_mul(s_to.v, m.v.v, t1.v, prec);
+    arb_get_ubound_arf(hi, s_to.v, prec);
     CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed());
     arf_clear(lo);
     arf_clear(hi);
+    // the cover ran over the window rounded outward: the overlap must meet the exact one
+    if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_box[0], cv.witness_box[1], s_from.v, s_to.v)) {
+        cv.result = CoverOut::UNDECIDED;
+        cv.why = "the only overlap found (head positions [" + fmt(cv.witness_box[0], 17) + ", " + fmt(cv.witness_box[1], 17) +
+                 "] m) lies in the rounding margin outside the claimed window, so it witnesses nothing";
+    }
     std::ostringstream w;
     w << "{\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"pair_certificates\":" << cv.pair_certs
       << ",\"seconds\":" << fmt(cv.seconds, 4);
@@ -140,13 +146,16 @@ Outcome decide_max_head_speed(Ctx &X)
         o.sentence = why;
         return o;
     }
-    Ball vlo, vhi, L, w0, w1, tau1, tau2, e;
+    Ball vlo, vhi, L, w0, w1, tau1, tau2, e, x_lo, x_hi;
     plus_minus(c.speed, "claim.speed", c.tolerance, prec, vlo.v, vhi.v);
     need_decimal(L.v, c.limit, "claim.limit", prec);
     need_decimal(w0.v, c.window[0], "claim.window[0]", prec);
     need_decimal(w1.v, c.window[1], "claim.window[1]", prec);
     arb_div(tau1.v, L.v, vlo.v, prec);
     arb_div(tau2.v, L.v, vhi.v, prec);
+    // the exact window of head positions at speed - tolerance (where excess refutes)
+    arb_mul(x_lo.v, vlo.v, w0.v, prec);
+    arb_mul(x_hi.v, vlo.v, w1.v, prec);
     // windows of head positions: [v w0, v w1]; outer ends for the cover, inner for the witness
     arf_t c_lo, c_hi, i_lo, i_hi;
     arf_init(c_lo); arf_init(c_hi); arf_init(i_lo); arf_init(i_hi);
@@ -186,7 +195,7 @@ Outcome decide_max_head_speed(Ctx &X)
     arf_init(sf);
     arf_set_d(sf, s_star);
     bool in_inner = arf_cmp(sf, i_lo) >= 0 && arf_cmp(sf, i_hi) <= 0;
-    bool in_cover = arf_cmp(sf, c_lo) >= 0 && arf_cmp(sf, c_hi) <= 0;
+    bool in_cover = box_meets(s_star, s_star, x_lo.v, x_hi.v);  // exact window, not the outer one
     arf_clear(sf);
     std::ostringstream peak;
     peak << "\"peak\":{\"s0\":" << fmt(s_star, 17) << ",\"handle\":" << kb << ",\"ratio\":\"" << ball_str(W, 15) << "\"}";
@@ -230,6 +239,11 @@ Outcome decide_max_head_speed(Ctx &X)
     w << "{" << peak.str() << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
       << ",\"largest_upper_bound\":" << fmt(cv.max_upper, 15) << "}";
     o.witness_json = w.str();
+    if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_s, cv.witness_s, x_lo.v, x_hi.v)) {
+        cv.result = CoverOut::UNDECIDED;
+        cv.why = "the only excess found (head position " + fmt(cv.witness_s, 17) +
+                 " m) lies in the rounding margin outside the claimed window, so it witnesses nothing";
+    }
     if (cv.result == CoverOut::EXCEEDED) {
         o.verdict = Verdict::REFUTED;
         o.sentence = "at speed " + std::string(c.speed.text) + " - " + c.tolerance.text + " m/s " + hlabel(cv.witness_k, c.model.benches) +

@@ -403,6 +403,11 @@ bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_
     };
     double h0 = 1e-10 + 4.0 * (ball_hi(Sk) - ball_lo(Sk));
     if (!interval_newton(F, dF, hint, h0, out, prec, why)) return false;
+    // behind the leader: a hint pointing ahead must not yield a root there
+    if (!arb_lt(out, Sk)) {
+        why = "the link root is not proven behind its leader";
+        return false;
+    }
     arf_t lo, hi, t;
     arf_init(lo); arf_init(hi); arf_init(t);
     Ball top;
