@@ -29,6 +29,7 @@ if(DRAGON_VERIFY)
   dragon_test(test_verify_cli SOURCES test_verify_cli.cpp LIBS dragon::dragon LABELS "verify")
   dragon_test(test_sweep SOURCES test_sweep.cpp LIBS dragon_verify_core LABELS "verify")
   dragon_test(test_verify_uturn SOURCES test_verify_uturn.cpp LIBS dragon_verify_core LABELS "verify")
+  dragon_test(test_verify_soundness SOURCES test_verify_soundness.cpp LIBS dragon_verify_core LABELS "verify")
   # the long certifications: every shipped case, and the near-tangent sweeps
   file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json ${PROJECT_SOURCE_DIR}/cases/long/*.json)
   add_test(NAME all_cases COMMAND dragon-verify --budget 900 ${DRAGON_CASES})

@@ -34,6 +34,27 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
     Ctx X{c, opt, Clock::now()};
     Outcome o;
     try {
+        // every number the case gives (or defaults) must have its exact text: the
+        // deciders read texts, and one without would be no number at all
+        const struct { const dragon_number_t *n; const char *field; } nums[] = {
+            {&c.model_text.pitch, "model.pitch"}, {&c.model_text.head_speed, "model.head_speed"},
+            {&c.model_text.head_length, "model.head_length"}, {&c.model_text.body_length, "model.body_length"},
+            {&c.model_text.width, "model.width"}, {&c.model_text.handle_inset, "model.handle_inset"},
+            {&c.time, "claim.time"}, {&c.tolerance, "claim.tolerance"}, {&c.pitch, "claim.pitch"},
+            {&c.radius, "claim.radius"}, {&c.ratio, "claim.ratio"}, {&c.length, "claim.length"}, {&c.speed, "claim.speed"},
+            {&c.limit, "claim.limit"}, {&c.r1, "claim.r1"}, {&c.r2, "claim.r2"}, {&c.range[0], "claim.range[0]"},
+            {&c.range[1], "claim.range[1]"}, {&c.window[0], "claim.window[0]"}, {&c.window[1], "claim.window[1]"},
+            {&c.from, "claim.from"}};
+        Ball probe;
+        for (const auto &q : nums)
+            if (q.n->present) need_decimal(probe.v, *q.n, q.field, 64);
+        for (int i = 0; i < c.n_handles; ++i) {
+            const dragon_handle_claim_t &h = c.handles[i];
+            const std::string at = "claim.handles[" + std::to_string(i) + "].";
+            if (h.x.present) need_decimal(probe.v, h.x, (at + "x").c_str(), 64);
+            if (h.y.present) need_decimal(probe.v, h.y, (at + "y").c_str(), 64);
+            if (h.speed.present) need_decimal(probe.v, h.speed, (at + "speed").c_str(), 64);
+        }
         switch (c.kind) {
         case DRAGON_CLAIM_STATE: o = decide_state(X); break;
         case DRAGON_CLAIM_COLLISION_AT: o = decide_collision_at(X); break;

@@ -1,0 +1,177 @@
+// The soundness review's findings (issue #10), each as a test that failed before
+// its fix: escaped keys, numbers the verifier cannot read, the min_pitch range,
+// witnesses in the rounding margin of a range.
+#define BOOST_TEST_MODULE verify_soundness
+#include <boost/test/unit_test.hpp>
+#include <jansson.h>
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+#include "claims.h"
+#include "claims_common.h"
+
+using namespace dv;
+
+namespace {
+dragon_case_t load(const std::string &t)
+{
+    dragon_case_t c;
+    dragon_error_t e;
+    char buf[1024];
+    BOOST_REQUIRE_MESSAGE(dragon_case_load_string(t.data(), t.size(), "x", &c, &e) == DRAGON_OK,
+                          dragon_error_format(&e, buf, sizeof buf));
+    return c;
+}
+// every key's first letter as \u00XX
+std::string escape_keys(const std::string &t)
+{
+    std::string o;
+    for (size_t i = 0; i < t.size(); ++i) {
+        o += t[i];
+        if (t[i] != '"') continue;
+        size_t j = t.find('"', i + 1);
+        size_t k = t.find_first_not_of(" ", j + 1);
+        if (j == std::string::npos || k == std::string::npos || t[k] != ':' || j == i + 1) continue;
+        char b[8];
+        snprintf(b, sizeof b, "\\u%04x", (unsigned char)t[i + 1]);
+        o += b;
+        o += t.substr(i + 2, j - i - 2) + '"';
+        i = j;
+    }
+    return o;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(escaped_keys_decide_exactly_as_plain_keys)
+{
+    Options opt;
+    opt.budget_seconds = 60;
+    const char *cases[] = {
+        R"({"id":"a","claim":{"kind":"state","time":60,"tolerance":1e-6,"handles":[{"index":0,"x":5.799209,"y":-5.771092,"speed":1}]}})",
+        R"({"id":"b","claim":{"kind":"state","time":60,"tolerance":1e-9,"handles":[{"index":0,"x":5.799209}]}})",
+        R"({"id":"c","claim":{"kind":"collision_at","time":413,"pair":[0,8],"collides":true}})",
+        R"({"id":"d","claim":{"kind":"uturn","pitch":1.7,"radius":4.5,"ratio":3,"length":13.6212449068,"tolerance":1e-10}})",
+        R"({"id":"e","claim":{"kind":"state","path":"uturn","radius":4.5,"ratio":2,"time":10,"tolerance":1e-3,"handles":[{"index":0,"x":1}]}})",
+        R"({"id":"f","model":{"pitch":0.55,"head_speed":1},"claim":{"kind":"max_head_speed","speed":1.3,"tolerance":0.01,"window":[-1,1]}})",
+        R"({"id":"g","claim":{"kind":"safe_until","path":"uturn","from":-1,"time":1}})",
+        R"({"id":"h","model":{"benches":12},"claim":{"kind":"first_collision","time":413,"tolerance":1}})",
+    };
+    for (const char *text : cases) {
+        std::string esc = escape_keys(text);
+        BOOST_REQUIRE(esc != text);
+        dragon_case_t a = load(text), b = load(esc);
+        Outcome oa = decide_case(a, opt), ob = decide_case(b, opt);
+        BOOST_TEST_INFO(text << "\n  escaped: " << esc << "\n  plain: " << oa.sentence << "\n  escaped: " << ob.sentence);
+        BOOST_CHECK(oa.verdict == ob.verdict);
+        // same numbers decide them: the sentences differ at most in the timings
+        BOOST_CHECK_EQUAL(oa.sentence.substr(0, 60), ob.sentence.substr(0, 60));
+        dragon_case_free(&a);
+        dragon_case_free(&b);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(a_number_without_its_exact_text_is_undecided_never_zero)
+{
+    Options opt;
+    // each row blanks one exact text the proof needs; the double stays right
+    struct { const char *json; const char *field; } rows[] = {
+        {R"({"id":"a","claim":{"kind":"state","time":60,"tolerance":1e-6,"handles":[{"index":0,"x":5.799209}]}})", "tolerance"},
+        {R"({"id":"b","claim":{"kind":"state","time":60,"tolerance":1e-6,"handles":[{"index":0,"x":5.799209}]}})", "handles[0].x"},
+        {R"({"id":"c","claim":{"kind":"state","time":60,"tolerance":1e-6,"handles":[{"index":0,"x":5.799209}]}})", "time"},
+        {R"({"id":"d","claim":{"kind":"uturn","length":13.6212449068,"tolerance":1e-10}})", "length"},
+        {R"({"id":"e","claim":{"kind":"max_head_speed","speed":1.3,"tolerance":0.01,"window":[-1,1]}})", "limit"},
+        {R"({"id":"f","claim":{"kind":"max_head_speed","speed":1.3,"tolerance":0.01,"window":[-1,1]}})", "window[0]"},
+        {R"({"id":"g","claim":{"kind":"first_collision","time":413,"tolerance":1}})", "tolerance"},
+        {R"({"id":"h","claim":{"kind":"safe_until","path":"uturn","from":-1,"time":1}})", "from"},
+    };
+    for (auto &r : rows) {
+        dragon_case_t c = load(r.json);
+        std::string f = r.field;
+        dragon_number_t *n = f == "tolerance" ? &c.tolerance : f == "time" ? &c.time : f == "length" ? &c.length
+                           : f == "limit" ? &c.limit : f == "window[0]" ? &c.window[0] : f == "from" ? &c.from
+                           : &c.handles[0].x;
+        n->text[0] = 0;
+        Outcome o = decide_case(c, opt);
+        BOOST_TEST_INFO(r.json << " without the text of " << r.field << ": " << o.sentence);
+        BOOST_CHECK(o.verdict == Verdict::UNDECIDED);
+        BOOST_CHECK(o.sentence.find("claim." + f) != std::string::npos);
+        dragon_case_free(&c);
+    }
+}
+
+// Feasibility need not be monotone: CERTIFIED must mean every pitch from the
+// bench width up to pitch - tolerance is infeasible, and the witness must show it.
+// (40 benches keep it fast: the critical contact is head against body 19.)
+BOOST_AUTO_TEST_CASE(min_pitch_certifies_the_whole_range_below)
+{
+    Options opt;
+    opt.budget_seconds = 300;
+    dragon_case_t c = load(R"({"id":"a","model":{"benches":40},"claim":{"kind":"min_pitch","pitch":0.46,"tolerance":0.011}})");
+    Outcome o = decide_case(c, opt);
+    BOOST_TEST_INFO(o.sentence);
+    BOOST_REQUIRE(o.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(o.sentence.rfind("the minimum pitch is in", 0) == 0);
+    BOOST_CHECK(o.sentence.find("every pitch in [0.30, pitch - tolerance] is proven infeasible") != std::string::npos);
+    // the boxes tile [0.30, 0.449] (their printed ends: 15 digits)
+    json_error_t je;
+    json_t *w = json_loads(o.witness_json.c_str(), 0, &je);
+    BOOST_REQUIRE(w);
+    json_t *boxes = json_object_get(w, "infeasible_boxes");
+    BOOST_REQUIRE(json_is_array(boxes));
+    std::vector<std::pair<double, double>> iv;
+    for (size_t i = 0; i < json_array_size(boxes); ++i) {
+        json_t *b = json_array_get(boxes, i);
+        iv.push_back({std::stod(json_string_value(json_object_get(b, "pitch_lo"))),
+                      std::stod(json_string_value(json_object_get(b, "pitch_hi")))});
+    }
+    json_decref(w);
+    std::sort(iv.begin(), iv.end());
+    BOOST_REQUIRE(!iv.empty());
+    BOOST_CHECK_LE(iv.front().first, 0.30);
+    double reach = iv.front().second;
+    for (auto &b : iv) {
+        BOOST_CHECK_LE(b.first, reach * (1 + 1e-14));
+        reach = std::max(reach, b.second);
+    }
+    BOOST_CHECK_GE(reach, 0.449 * (1 - 1e-14));
+    dragon_case_free(&c);
+    // with a range, the sentence says what it proves: the least feasible pitch of that range
+    dragon_case_t r = load(R"({"id":"b","model":{"benches":40},"claim":{"kind":"min_pitch","pitch":0.46,"tolerance":0.011,"range":[0.44,0.5]}})");
+    o = decide_case(r, opt);
+    BOOST_CHECK(o.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(o.sentence.rfind("the least feasible pitch from 0.44 m up is in", 0) == 0);
+    dragon_case_free(&r);
+}
+
+// A witness found in the outward rounding of a range must not refute.
+BOOST_AUTO_TEST_CASE(witnesses_must_meet_the_exact_range)
+{
+    Ball lo, hi;
+    arb_set_str(lo.v, "1", 128);
+    arb_set_str(hi.v, "2", 128);
+    double one_below = std::nextafter(1.0, 0.0), one_above = std::nextafter(2.0, 3.0);
+    BOOST_CHECK(cl::box_meets(0.5, 1.0, lo.v, hi.v));       // touches the lower end
+    BOOST_CHECK(cl::box_meets(2.0, 2.5, lo.v, hi.v));       // touches the upper end
+    BOOST_CHECK(cl::box_meets(1.5, 1.5, lo.v, hi.v));       // a point inside
+    BOOST_CHECK(!cl::box_meets(0.5, one_below, lo.v, hi.v));  // one ulp short
+    BOOST_CHECK(!cl::box_meets(one_above, 2.5, lo.v, hi.v));  // one ulp past
+    BOOST_CHECK(!cl::box_meets(1.5, 1.4, lo.v, hi.v));      // not a box
+    // an end known only as a ball: the box must meet every value it may have
+    Ball fuzzy;
+    arb_set_str(fuzzy.v, "1 +/- 1e-10", 128);
+    BOOST_CHECK(!cl::box_meets(0.5, 1.0, fuzzy.v, hi.v));
+    BOOST_CHECK(cl::box_meets(0.5, 1.0 + 1e-9, fuzzy.v, hi.v));
+    // a COLLISION sweep whose box lies in the margin becomes UNDECIDED
+    SweepOut s;
+    s.result = Sweep::COLLISION;
+    s.box_lo = 0.5;
+    s.box_hi = one_below;
+    cl::witness_in_range(s, lo.v, hi.v);
+    BOOST_CHECK(s.result == Sweep::UNDECIDED);
+    BOOST_CHECK(s.why.find("rounding margin") != std::string::npos);
+    s.result = Sweep::COLLISION;
+    s.box_hi = 1.0;
+    cl::witness_in_range(s, lo.v, hi.v);
+    BOOST_CHECK(s.result == Sweep::COLLISION);
+}
