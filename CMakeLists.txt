@@ -33,8 +33,9 @@ find_library(M_LIB m)
 # ---- libdragon -----------------------------------------------------------
 add_library(dragon_lib
   src/status.c src/model.c src/spiral.c src/chain.c src/geom.c
-  src/collide.c src/pitch.c src/casefile.c src/xlsx.c src/uturn.c src/draw.c)
+  src/collide.c src/pitch.c src/casefile.c src/xlsx.c src/uturn.c src/draw.c src/output.c)
 add_library(dragon::dragon ALIAS dragon_lib)
+add_compile_definitions(DRAGON_VERSION="${PROJECT_VERSION}")
 set_target_properties(dragon_lib PROPERTIES OUTPUT_NAME dragon)
 target_include_directories(dragon_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(dragon_lib PRIVATE ${DRAGON_WARN_C})

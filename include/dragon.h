@@ -13,4 +13,5 @@
 #include "dragon/xlsx.h"
 #include "dragon/uturn.h"
 #include "dragon/draw.h"
+#include "dragon/output.h"
 #endif

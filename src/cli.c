@@ -307,8 +307,7 @@ int dragon_cli_solve(int argc, char **argv)
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
     if (cli_check_model(&o)) return 2;
-    struct stat sb;
-    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode)) return cli_bad_input(&o, "-o: '%s' is not a folder%s", dir, "");
+    if (cli_out_dir(&o, dir)) return 2;
     size_t dl = strlen(dir) + 32;
     char *p1 = malloc(dl), *p2 = malloc(dl), *p4 = malloc(dl);
     if (!p1 || !p2 || !p4) { free(p1); free(p2); free(p4); return cli_failed(&o, "allocation", DRAGON_E_NOMEM); }

@@ -38,12 +38,16 @@ extern const char CLI_MODEL_HELP[];
 /* Build the U-turn path for the model's pitch, checking --radius / --ratio; 2 on bad input. */
 int cli_uturn_path(opts *o, double radius, double ratio, dragon_uturn_t *u);
 
-/* Output to FILE.tmp, renamed on success, so no half-written file is left. */
+/* A stream output by dragon/output.h's rules ("-" or no path: standard output). */
 typedef struct outfile {
     FILE *f;
-    char *path, *tmp;
+    dragon_output_t out;
 } outfile;
 int cli_out_open(opts *o, outfile *of, const char *path);
-/* Close; rename if ok, else remove the temporary. Returns 1 on a write failure. */
+/* Close; commit if ok, else remove the temporary. Returns 1 on a write failure (said). */
 int cli_out_close(opts *o, outfile *of, int ok);
+/* Before long work: can @p path be written (dragon/output.h's rules)? 2 with a message if not. */
+int cli_out_check(opts *o, const char *path);
+/* An output folder: created (as mkdir -p, and said on stderr) when missing; 2 if it cannot be. */
+int cli_out_dir(opts *o, const char *dir);
 #endif

@@ -1,6 +1,8 @@
 /* cli_common.c - option parsing and atomic output shared by the `dragon` subcommands. */
 #define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700
 #include "cli.h"
+#include <sys/stat.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -124,17 +126,12 @@ int cli_out_open(opts *o, outfile *of, const char *path)
 {
     memset(of, 0, sizeof *of);
     if (!path || !strcmp(path, "-")) { of->f = stdout; return 0; }
-    size_t n = strlen(path) + 8;
-    of->tmp = malloc(n);
-    if (!of->tmp) return 1;
-    snprintf(of->tmp, n, "%s.tmp", path);
-    of->path = strdup(path);
-    of->f = fopen(of->tmp, "w");
-    if (!of->f) {
-        fprintf(stderr, "dragon %s: error: %s: cannot write (%s)\n", o->cmd, path, strerror(errno));
-        free(of->tmp);
-        free(of->path);
+    char why[512];
+    if (dragon_output_open(&of->out, path, why, sizeof why) != DRAGON_OK || !(of->f = dragon_output_stream(&of->out))) {
+        dragon_output_abort(&of->out);
+        fprintf(stderr, "dragon %s: error: %s\n", o->cmd, why[0] ? why : "cannot write");
         o->bad = 1;
+        of->f = NULL;
         return 2;
     }
     return 0;
@@ -142,18 +139,55 @@ int cli_out_open(opts *o, outfile *of, const char *path)
 
 int cli_out_close(opts *o, outfile *of, int ok)
 {
-    if (of->f == stdout) { fflush(stdout); return 0; }
-    int err = fclose(of->f) != 0;
-    int rc = 0;
-    if (!ok || err || rename(of->tmp, of->path) != 0) {
-        remove(of->tmp);
-        if (ok) {
-            fprintf(stderr, "dragon %s: error: %s: cannot write\n", o->cmd, of->path);
-            rc = 1;
+    if (of->f == stdout) { return fflush(stdout) != 0; }
+    if (!ok) { dragon_output_abort(&of->out); return 0; }
+    char why[512];
+    if (dragon_output_commit(&of->out, why, sizeof why) != DRAGON_OK) {
+        fprintf(stderr, "dragon %s: error: %s\n", o->cmd, why);
+        return 1;
+    }
+    return 0;
+}
+
+int cli_out_check(opts *o, const char *path)
+{
+    dragon_output_t t;
+    char why[512];
+    if (dragon_output_open(&t, path, why, sizeof why) != DRAGON_OK) {
+        fprintf(stderr, "dragon %s: error: %s\n", o->cmd, why);
+        o->bad = 1;
+        return 2;
+    }
+    dragon_output_abort(&t);
+    return 0;
+}
+
+int cli_out_dir(opts *o, const char *dir)
+{
+    struct stat sb;
+    if (stat(dir, &sb) == 0) {
+        if (S_ISDIR(sb.st_mode)) return 0;
+        fprintf(stderr, "dragon %s: error: %s: exists and is not a folder\n", o->cmd, dir);
+        o->bad = 1;
+        return 2;
+    }
+    /* as mkdir -p: every missing folder on the way */
+    char buf[4096];
+    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf) return cli_bad_input(o, "%s: name too long", dir, NULL);
+    for (char *p = buf + 1;; ++p) {
+        if (*p == '/' || !*p) {
+            char c = *p;
+            *p = 0;
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+                fprintf(stderr, "dragon %s: error: %s: cannot create the folder (%s)\n", o->cmd, buf, strerror(errno));
+                o->bad = 1;
+                return 2;
+            }
+            *p = c;
+            if (!c) break;
         }
     }
-    free(of->tmp);
-    free(of->path);
-    return rc;
+    fprintf(stderr, "dragon %s: created the folder %s\n", o->cmd, dir);
+    return 0;
 }
 

@@ -49,6 +49,7 @@ static int pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext)
     if (!p->out) return cli_bad_input(o, "-o FILE is required%s%s", "", "");
     if (need_ext && dragon_draw_format(p->out) < 0)
         return cli_bad_input(o, "-o %s: the name must end in .png, .svg or .pdf%s", p->out, "");
+    if (need_ext && cli_out_check(o, p->out)) return 2;
     return 0;
 }
 
@@ -385,10 +386,7 @@ int dragon_cli_animate(int argc, char **argv)
     if (!(speedup > 0 && speedup <= 1e4)) return cli_bad_input(&o, "--speedup must be > 0 and <= 10000%s%s", "", "");
     int nf = (int)ceil((to - from) / speedup * fps) + 1;
     if (nf > 20000) return cli_bad_input(&o, "more than 20000 frames: raise --speedup or lower --fps%s%s", "", "");
-    if (mkdir(p.out, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "dragon animate: error: %s: cannot create the folder (%s)\n", p.out, strerror(errno));
-        return 1;
-    }
+    if (cli_out_dir(&o, p.out)) return 2;
     size_t L = strlen(p.out) + 64;
     char *name = malloc(L);
     if (!name) return cli_failed(&o, "allocation", DRAGON_E_NOMEM);

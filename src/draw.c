@@ -1,6 +1,7 @@
 /* draw.c - cairo pictures of the troupe and line plots (dragon/draw.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "dragon/draw.h"
+#include "dragon/output.h"
 #include "dragon/chain.h"
 #include "dragon/geom.h"
 #include "dragon/spiral.h"
@@ -40,8 +41,7 @@ typedef struct canvas {
     cairo_surface_t *sf;
     cairo_t *cr;
     int fmt;
-    char *tmp;
-    const char *path;
+    dragon_output_t out;
 } canvas;
 
 static dragon_status canvas_open(canvas *c, const char *path, int w, int h)
@@ -49,18 +49,13 @@ static dragon_status canvas_open(canvas *c, const char *path, int w, int h)
     memset(c, 0, sizeof *c);
     c->fmt = dragon_draw_format(path);
     if (c->fmt < 0 || w < 16 || h < 16 || w > 20000 || h > 20000) return DRAGON_E_INVAL;
-    size_t n = strlen(path) + 8;
-    c->tmp = malloc(n);
-    if (!c->tmp) return DRAGON_E_NOMEM;
-    snprintf(c->tmp, n, "%s.tmp", path);
-    c->path = path;
+    if (dragon_output_open(&c->out, path, NULL, 0) != DRAGON_OK) return DRAGON_E_IO;
     if (c->fmt == 0) c->sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-    else if (c->fmt == 1) c->sf = cairo_svg_surface_create(c->tmp, w, h);
-    else c->sf = cairo_pdf_surface_create(c->tmp, w, h);
+    else if (c->fmt == 1) c->sf = cairo_svg_surface_create(c->out.tmp, w, h);
+    else c->sf = cairo_pdf_surface_create(c->out.tmp, w, h);
     if (cairo_surface_status(c->sf) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(c->sf);
-        remove(c->tmp);
-        free(c->tmp);
+        dragon_output_abort(&c->out);
         return DRAGON_E_IO;
     }
     c->cr = cairo_create(c->sf);
@@ -74,14 +69,13 @@ static dragon_status canvas_close(canvas *c, int ok)
     dragon_status s = DRAGON_OK;
     if (cairo_status(c->cr) != CAIRO_STATUS_SUCCESS) s = DRAGON_E_IO;
     cairo_destroy(c->cr);
-    if (ok && s == DRAGON_OK && c->fmt == 0 && cairo_surface_write_to_png(c->sf, c->tmp) != CAIRO_STATUS_SUCCESS)
+    if (ok && s == DRAGON_OK && c->fmt == 0 && cairo_surface_write_to_png(c->sf, c->out.tmp) != CAIRO_STATUS_SUCCESS)
         s = DRAGON_E_IO;
     cairo_surface_finish(c->sf);
     if (cairo_surface_status(c->sf) != CAIRO_STATUS_SUCCESS) s = DRAGON_E_IO;
     cairo_surface_destroy(c->sf);
-    if (ok && s == DRAGON_OK && rename(c->tmp, c->path) != 0) s = DRAGON_E_IO;
-    if (!ok || s != DRAGON_OK) remove(c->tmp);
-    free(c->tmp);
+    if (ok && s == DRAGON_OK) s = dragon_output_commit(&c->out, NULL, 0);
+    else dragon_output_abort(&c->out);
     return ok ? s : DRAGON_OK;
 }
 

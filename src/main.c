@@ -17,7 +17,9 @@ static void usage(FILE *f)
             "  animate  frames of the troupe and an HTML page that plays them\n"
             "  solve    write the competition's result files and print the answers\n"
             "Run 'dragon <command> --help' for the options of each command.\n"
-            "Exit status: 0 ok, 1 failed computation, 2 bad input.\n");
+            "Exit status: 0 ok, 1 failed computation, 2 bad input. 'dragon --version' prints the version.\n"
+            "Output files (-o): a regular or new file is replaced atomically; a device, FIFO or '-'\n"
+            "(standard output) is written into; a symbolic link is followed. See dragon(1).\n");
 }
 
 int main(int argc, char **argv)
@@ -25,6 +27,11 @@ int main(int argc, char **argv)
     if (argc < 2) { usage(stderr); return 2; }
     const char *c = argv[1];
     if (!strcmp(c, "--help") || !strcmp(c, "-h") || !strcmp(c, "help")) { usage(stdout); return 0; }
+    if (!strcmp(c, "--version")) {
+        printf("dragon %s\n", DRAGON_VERSION);
+        return 0;
+    }
+    dragon_output_cleanup_on_signals();  /* SIGINT/SIGTERM remove half-written temporaries */
     if (!strcmp(c, "trace")) return dragon_cli_trace(argc - 1, argv + 1);
     if (!strcmp(c, "collide")) return dragon_cli_collide(argc - 1, argv + 1);
     if (!strcmp(c, "pitch")) return dragon_cli_pitch(argc - 1, argv + 1);

@@ -1,5 +1,6 @@
 /* xlsx.c - the competition's result workbooks, written atomically. */
 #include "dragon/xlsx.h"
+#include "dragon/output.h"
 #include "dragon/chain.h"
 #include "dragon/uturn.h"
 #include <math.h>
@@ -36,20 +37,12 @@ static double round6(double v)
     return r == 0.0 ? 0.0 : r; /* no "-0.000000" */
 }
 
-static dragon_status finish(lxw_workbook *wb, const char *tmp, const char *path)
+/* workbooks are written to the output's temporary and committed (dragon/output.h) */
+static dragon_status finish(lxw_workbook *wb, dragon_output_t *out)
 {
     lxw_error e = workbook_close(wb);
-    if (e != LXW_NO_ERROR) { remove(tmp); return DRAGON_E_IO; }
-    if (rename(tmp, path) != 0) { remove(tmp); return DRAGON_E_IO; }
-    return DRAGON_OK;
-}
-
-static char *tmp_name(const char *path)
-{
-    size_t n = strlen(path) + 8;
-    char *t = malloc(n);
-    if (t) snprintf(t, n, "%s.tmp", path);
-    return t;
+    if (e != LXW_NO_ERROR) { dragon_output_abort(out); return DRAGON_E_IO; }
+    return dragon_output_commit(out, NULL, 0);
 }
 
 static dragon_status write_trace(const char *path, const dragon_model_t *m, const dragon_uturn_t *u,
@@ -59,8 +52,7 @@ static dragon_status write_trace(const char *path, const dragon_model_t *m, cons
     int N = m->benches;
     dragon_state_t *st = dragon_state_alloc(N);
     double *val = malloc(sizeof(double) * (size_t)(N + 1) * 3 * (size_t)n_times);
-    char *tmp = tmp_name(path);
-    if (!st || !val || !tmp) { dragon_state_free(st); free(val); free(tmp); return DRAGON_E_NOMEM; }
+    if (!st || !val) { dragon_state_free(st); free(val); return DRAGON_E_NOMEM; }
     dragon_status s = DRAGON_OK;
     for (int j = 0; j < n_times && s == DRAGON_OK; ++j) {
         s = u ? dragon_uturn_state_at_time(m, u, times[j], st) : dragon_state_at_time(m, times[j], st);
@@ -72,9 +64,11 @@ static dragon_status write_trace(const char *path, const dragon_model_t *m, cons
         }
     }
     dragon_state_free(st);
-    if (s != DRAGON_OK) { free(val); free(tmp); return s; }
-    lxw_workbook *wb = workbook_new(tmp);
-    if (!wb) { free(val); free(tmp); return DRAGON_E_IO; }
+    if (s != DRAGON_OK) { free(val); return s; }
+    dragon_output_t out;
+    if (dragon_output_open(&out, path, NULL, 0) != DRAGON_OK) { free(val); return DRAGON_E_IO; }
+    lxw_workbook *wb = workbook_new(out.tmp);
+    if (!wb) { free(val); dragon_output_abort(&out); return DRAGON_E_IO; }
     lxw_format *num = workbook_add_format(wb);
     format_set_num_format(num, "0.000000");
     lxw_worksheet *pos = workbook_add_worksheet(wb, "位置");
@@ -97,9 +91,7 @@ static dragon_status write_trace(const char *path, const dragon_model_t *m, cons
         }
     }
     free(val);
-    s = finish(wb, tmp, path);
-    free(tmp);
-    return s;
+    return finish(wb, &out);
 }
 
 dragon_status dragon_xlsx_write_trace(const char *path, const dragon_model_t *m, const double *times, int n_times)
@@ -119,12 +111,13 @@ dragon_status dragon_xlsx_write_snapshot(const char *path, const dragon_model_t 
     if (!path || !m || !isfinite(t)) return DRAGON_E_INVAL;
     int N = m->benches;
     dragon_state_t *st = dragon_state_alloc(N);
-    char *tmp = tmp_name(path);
-    if (!st || !tmp) { dragon_state_free(st); free(tmp); return DRAGON_E_NOMEM; }
+    if (!st) return DRAGON_E_NOMEM;
     dragon_status s = dragon_state_at_time(m, t, st);
-    if (s != DRAGON_OK) { dragon_state_free(st); free(tmp); return s; }
-    lxw_workbook *wb = workbook_new(tmp);
-    if (!wb) { dragon_state_free(st); free(tmp); return DRAGON_E_IO; }
+    if (s != DRAGON_OK) { dragon_state_free(st); return s; }
+    dragon_output_t out;
+    if (dragon_output_open(&out, path, NULL, 0) != DRAGON_OK) { dragon_state_free(st); return DRAGON_E_IO; }
+    lxw_workbook *wb = workbook_new(out.tmp);
+    if (!wb) { dragon_state_free(st); dragon_output_abort(&out); return DRAGON_E_IO; }
     lxw_format *num = workbook_add_format(wb);
     format_set_num_format(num, "0.000000");
     lxw_worksheet *ws = workbook_add_worksheet(wb, NULL);
@@ -139,7 +132,5 @@ dragon_status dragon_xlsx_write_snapshot(const char *path, const dragon_model_t 
         worksheet_write_number(ws, (lxw_row_t)(k + 1), 3, round6(st->speed[k]), num);
     }
     dragon_state_free(st);
-    s = finish(wb, tmp, path);
-    free(tmp);
-    return s;
+    return finish(wb, &out);
 }

@@ -23,6 +23,8 @@ dragon_test(test_draw SOURCES test_draw.cpp LIBS dragon::dragon PkgConfig::CAIRO
 add_dependencies(test_draw dragon)
 dragon_test(test_cli SOURCES test_cli.cpp LIBS dragon::dragon LABELS "sanitize;solver")
 add_dependencies(test_cli dragon)
+dragon_test(test_output SOURCES test_output.cpp LIBS dragon::dragon LABELS "sanitize;solver")
+add_dependencies(test_output dragon)
 
 if(DRAGON_VERIFY)
   dragon_test(test_verify SOURCES test_verify.cpp LIBS dragon_verify_core LABELS "verify")

@@ -187,12 +187,12 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message)
         {"trace --to", "dragon trace: error: --to needs a value"},
         {"trace --benches 0", "dragon trace: error: --benches: '0' is not a whole number from 1 to 100000"},
         {"trace --wat", "dragon trace: error: unknown option '--wat'"},
-        {"trace -o /nonexistent/dir/x.csv", "dragon trace: error: /nonexistent/dir/x.csv: cannot write"},
+        {"trace -o /nonexistent/dir/x.csv", "dragon trace: error: /nonexistent/dir/x.csv: no such folder: /nonexistent/dir"},
         {"collide --tol 0", "dragon collide: error: --tol must be from 1e-12 to 10 s"},
         {"pitch --range 0.2 0.5", "dragon pitch: error: --range: LO must exceed the bench width 0.3 m"},
         {"pitch --range 0.5 0.4", "dragon pitch: error: --range: LO must be below HI"},
         {"pitch --radius -3", "dragon pitch: error: --radius must be > 0 and <= 1000 m"},
-        {"solve -o /nonexistent", "dragon solve: error: -o: '/nonexistent' is not a folder"},
+        {"solve -o /etc/hostname/x", "dragon solve: error: /etc/hostname/x: cannot create the folder (Not a directory)"},
         {"trace --case /nonexistent.json", "/nonexistent.json:0:0: error: cannot open the file"},
     };
     for (auto &r : rows) {

@@ -116,10 +116,10 @@ BOOST_AUTO_TEST_CASE(bad_requests_fail_with_a_message_and_leave_no_file)
     BOOST_CHECK_EQUAL(r.status, 2);
     BOOST_CHECK(r.err.find("no troupe at t = 100000") != std::string::npos);
     BOOST_CHECK(!exists(out) && !exists(out + ".tmp"));
-    // unwritable path
+    // unwritable path: bad input, said before any drawing (dragon/output.h)
     r = run_shell(bin + " draw --time 10 -o /nonexistent/dir/x.png");
-    BOOST_CHECK_EQUAL(r.status, 1);
-    BOOST_CHECK(r.err.find("/nonexistent/dir/x.png: cannot write") != std::string::npos);
+    BOOST_CHECK_EQUAL(r.status, 2);
+    BOOST_CHECK(r.err.find("/nonexistent/dir/x.png: no such folder: /nonexistent/dir") != std::string::npos);
     // unknown extension, missing time, bad zoom
     r = run_shell(bin + " draw --time 10 -o " + tmp("x.bmp"));
     BOOST_CHECK_EQUAL(r.status, 2);

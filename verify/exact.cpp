@@ -271,3 +271,19 @@ GeoResult exact_decide(arb_srcptr const ax[4], arb_srcptr const ay[4], arb_srcpt
 }
 
 }  // namespace dv
+
+#include <CGAL/version.h>
+#include <arb.h>
+#include <mpfr.h>
+namespace dv {
+std::string exact_library_versions()
+{
+    std::ostringstream o;
+    // compile-time versions, and at run time the libraries actually loaded
+    o << "CGAL " << CGAL_VERSION_STR << "\nGMP " << gmp_version << " (built with " << __GNU_MP_VERSION << "."
+      << __GNU_MP_VERSION_MINOR << "." << __GNU_MP_VERSION_PATCHLEVEL << ")\nMPFR " << mpfr_get_version() << " (built with "
+      << MPFR_VERSION_STRING << ")\nFLINT " << flint_version << " (built with " << FLINT_VERSION << ")\nArb " << arb_version
+      << " (built with " << __ARB_VERSION << "." << __ARB_VERSION_MINOR << "." << __ARB_VERSION_PATCHLEVEL << ")";
+    return o.str();
+}
+}  // namespace dv

@@ -44,5 +44,9 @@ struct PreparedRect {
 PreparedRect exact_prepare(arb_srcptr const x[4], arb_srcptr const y[4]);
 GeoResult exact_decide_prepared(const PreparedRect &a, const PreparedRect &b, bool want_cert);
 
+/// The versions of the exact and ball arithmetic this verifier was built with
+/// (CGAL, GMP, MPFR, FLINT, Arb), one per line: a verdict is reproducible with the same stack.
+std::string exact_library_versions();
+
 }  // namespace dv
 #endif

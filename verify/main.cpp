@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <vector>
 #include "claims.h"
+#include "exact.h"
 
 namespace {
 
@@ -24,18 +25,9 @@ void usage(FILE *f)
                  "the solver's bracket suggests (9 or 10 decimals) and print the certified digits.\n");
 }
 
-bool write_atomic(const std::string &path, const std::string &text)
+void print_version()
 {
-    std::string tmp = path + ".tmp";
-    FILE *f = std::fopen(tmp.c_str(), "w");
-    if (!f) return false;
-    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    std::printf("dragon-verify %s\n%s\n", DRAGON_VERSION, dv::exact_library_versions().c_str());
 }
 
 bool parse_num(const char *s, double lo, double hi, double &out)
@@ -70,6 +62,7 @@ int main(int argc, char **argv)
         std::string a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
         if (a == "--help" || a == "-h") { usage(stdout); return 0; }
+        if (a == "--version") { print_version(); return 0; }
         if (a == "--json") json = true;
         else if (a == "--tighten") tighten = true;
         else if (a == "--certificates") {
@@ -102,6 +95,7 @@ int main(int argc, char **argv)
         } else files.push_back(a);
     }
     if (files.empty()) { usage(stderr); return 2; }
+    dragon_output_cleanup_on_signals();
     bool bad = false, mismatch = false;
     std::string report = "[";
     int n_json = 0;
@@ -141,8 +135,9 @@ int main(int argc, char **argv)
                                dv::verdict_name(o.verdict) + "\",\"reason\":\"" + dv::json_escape(o.sentence) +
                                "\",\"witness\":" + o.witness_json + "}\n";
             std::string path = cert_dir + "/" + c.id + ".json";
-            if (!write_atomic(path, body)) {
-                std::fprintf(stderr, "dragon-verify: error: cannot write %s\n", path.c_str());
+            char why[512];
+            if (dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) != DRAGON_OK) {
+                std::fprintf(stderr, "dragon-verify: error: %s\n", why);
                 bad = true;
             }
         }
