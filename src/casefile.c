@@ -318,6 +318,37 @@ static void set_default(dragon_number_t *n, const char *text)
     n->line = n->column = 0;
 }
 
+/* A number value at path p: its double from jansson and its exact text from the
+ * locator. The exact text is what the verifier proves with, the double only a
+ * hint: a number whose text cannot be found, is too long to keep whole, or does
+ * not read back as jansson's value is refused here rather than passed on. */
+static dragon_status take_num(ctx *X, json_t *v, const char *p, dragon_number_t *out)
+{
+    if (!json_is_number(v)) return errf(X, p, "must be a number, not %s", type_name(v));
+    const loc_entry *le = loc_find(&X->L, p);
+    out->present = 1;
+    out->value = json_number_value(v);
+    if (!le || !le->raw[0])
+        return errf(X, p, "the exact text of this number could not be located in the file (please report this)");
+    /* the locator keeps 63 characters: a longer text was cut, and must not be read as its prefix */
+    if (strlen(le->raw) > 60) return errf(X, p, "has too many digits (at most 60)");
+    snprintf(out->text, sizeof out->text, "%s", le->raw);
+    out->line = le->line;
+    out->column = le->col;
+    if (!isfinite(out->value)) return errf(X, p, "must be a finite number (got %s)", out->text);
+    const char *ex = strpbrk(out->text, "eE");
+    if (ex) {
+        const char *d = ex + 1 + (ex[1] == '+' || ex[1] == '-');
+        while (*d == '0') ++d;
+        if (strlen(d) > 5) return errf(X, p, "exponent out of range (got %s; at most 5 digits)", out->text);
+    }
+    char *end;
+    double back = strtod(out->text, &end);
+    if (*end || !(back == out->value))
+        return errf(X, p, "the text %s does not read back as the parsed value (please report this)", out->text);
+    return DRAGON_OK;
+}
+
 /* Reads a number field; absent -> default text (or "required" error if def == NULL and req). */
 static dragon_status read_num(ctx *X, json_t *obj, const char *objpath, const char *key, int required,
                               const char *def, dragon_number_t *out, const char *kindname)
@@ -334,31 +365,7 @@ static dragon_status read_num(ctx *X, json_t *obj, const char *objpath, const ch
         else memset(out, 0, sizeof *out);
         return DRAGON_OK;
     }
-    if (!json_is_number(v)) return errf(X, p, "must be a number, not %s", type_name(v));
-    const loc_entry *le = loc_find(&X->L, p);
-    out->present = 1;
-    out->value = json_number_value(v);
-    /* The exact text is what the verifier proves with, the double only a hint:
-     * a number whose text cannot be found, or whose text does not read back as
-     * jansson's value, is refused here rather than passed on as a zero. */
-    if (!le || !le->raw[0])
-        return errf(X, p, "the exact text of this number could not be located in the file (please report this)");
-    if (strlen(le->raw) >= sizeof out->text - 1) return errf(X, p, "has too many digits (at most 60)");
-    snprintf(out->text, sizeof out->text, "%s", le->raw);
-    out->line = le->line;
-    out->column = le->col;
-    if (!isfinite(out->value)) return errf(X, p, "must be a finite number (got %s)", out->text);
-    const char *ex = strpbrk(out->text, "eE");
-    if (ex) {
-        const char *d = ex + 1 + (ex[1] == '+' || ex[1] == '-');
-        while (*d == '0') ++d;
-        if (strlen(d) > 5) return errf(X, p, "exponent out of range (got %s; at most 5 digits)", out->text);
-    }
-    char *end;
-    double back = strtod(out->text, &end);
-    if (*end || !(back == out->value))
-        return errf(X, p, "the text %s does not read back as the parsed value (please report this)", out->text);
-    return DRAGON_OK;
+    return take_num(X, v, p, out);
 }
 
 static dragon_status range_err(ctx *X, const char *path, const dragon_number_t *n, const char *what)
@@ -400,16 +407,9 @@ static dragon_status read_pair_num(ctx *X, json_t *obj, const char *objpath, con
     }
     if (!json_is_array(v) || json_array_size(v) != 2) return errf(X, p, "must be an array of two numbers [low, high]");
     for (int i = 0; i < 2; ++i) {
-        json_t *x = json_array_get(v, (size_t)i);
         snprintf(q, sizeof q, "%s[%d]", p, i);
-        if (!json_is_number(x)) return errf(X, q, "must be a number, not %s", type_name(x));
-        const loc_entry *le = loc_find(&X->L, q);
-        out[i].present = 1;
-        out[i].value = json_number_value(x);
-        snprintf(out[i].text, sizeof out[i].text, "%s", le ? le->raw : "");
-        out[i].line = le ? le->line : 0;
-        out[i].column = le ? le->col : 0;
-        if (!isfinite(out[i].value)) return errf(X, q, "must be a finite number");
+        dragon_status st = take_num(X, json_array_get(v, (size_t)i), q, &out[i]);
+        if (st) return st;
     }
     if (!(out[0].value < out[1].value)) return errf(X, p, "low end must be below high end (got [%s, %s])", out[0].text, out[1].text);
     return DRAGON_OK;
@@ -623,6 +623,8 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(c->range[1].value <= 100, "claim.range[1]", &c->range[1], "must be <= 100 m");
         if (c->range[0].present && !(c->range[0].value <= c->pitch.value - c->tolerance.value))
             return errf(X, "claim.range", "range must start at or below pitch - tolerance");
+        if (c->range[1].present && !(c->range[1].value >= c->pitch.value + c->tolerance.value))
+            return errf(X, "claim.range", "range must end at or above pitch + tolerance");
         return DRAGON_OK;
     }
     case DRAGON_CLAIM_UTURN:

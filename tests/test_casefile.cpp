@@ -98,6 +98,11 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
          "case.json:1:82: error: claim.from: must be below claim.time (got 20)"},
         {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.2, "tolerance": 1e-3, "window": [5, -5]}})",
          "case.json:1:92: error: claim.window: low end must be below high end (got [5, -5])"},
+        // a text longer than the locator keeps is refused, not read as its prefix (a pair, too)
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"max_head_speed\", \"speed\": 1.2, \"tolerance\": 1e-3, \"window\": [-100, 1.0000000000000000000000000000000000000000000000000000000000000e2]}}",
+         "case.json:1:99: error: claim.window[1]: has too many digits (at most 60)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"min_pitch\", \"pitch\": 0.5, \"tolerance\": 0.04, \"range\": [0.4, 0.5]}}",
+         "case.json:1:86: error: claim.range: range must end at or above pitch + tolerance"},
         // the window must hold t = 0 (issue #10: [11.6, 12.5] "certified" 1.246 and 1.31 m/s alike)
         {R"({"id": "a", "claim": {"kind": "max_head_speed", "speed": 1.31, "tolerance": 0.01, "window": [11.6, 12.5]}})",
          "case.json:1:93: error: claim.window: must contain 0 s, the instant the head enters the turn (got [11.6, 12.5]): over a window without it a higher head speed can be safe again, so no largest speed is defined"},

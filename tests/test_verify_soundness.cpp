@@ -175,3 +175,74 @@ BOOST_AUTO_TEST_CASE(witnesses_must_meet_the_exact_range)
     cl::witness_in_range(s, lo.v, hi.v);
     BOOST_CHECK(s.result == Sweep::COLLISION);
 }
+
+// Reviewer's findings on the first fix: cut texts in pairs, hypotheses in doubles only.
+BOOST_AUTO_TEST_CASE(range_and_window_hypotheses_hold_exactly)
+{
+    Options opt;
+    // range[0] above pitch - tol by 1e-20: equal in doubles, not exactly
+    dragon_case_t a = load(R"({"id":"a","claim":{"kind":"min_pitch","pitch":0.5,"tolerance":0.04,"range":[0.46000000000000000001,1]}})");
+    Outcome o = decide_case(a, opt);
+    BOOST_TEST_INFO(o.sentence);
+    BOOST_CHECK(o.verdict == Verdict::UNDECIDED);
+    BOOST_CHECK(o.sentence.find("does not fit its range") != std::string::npos);
+    dragon_case_free(&a);
+    // pitch + tol past range[1] by 1e-20
+    dragon_case_t b = load(R"({"id":"b","claim":{"kind":"min_pitch","pitch":0.5,"tolerance":0.04,"range":[0.4,0.53999999999999999999]}})");
+    o = decide_case(b, opt);
+    BOOST_CHECK(o.verdict == Verdict::UNDECIDED);
+    BOOST_CHECK(o.sentence.find("range[1]") != std::string::npos);
+    dragon_case_free(&b);
+    // a window starting at 1e-400 s: 0 in doubles, after t = 0 exactly
+    dragon_case_t w = load(R"({"id":"w","claim":{"kind":"max_head_speed","speed":1.3,"tolerance":0.01,"window":[1e-400,10]}})");
+    o = decide_case(w, opt);
+    BOOST_CHECK(o.verdict == Verdict::UNDECIDED);
+    BOOST_CHECK(o.sentence.find("not proven to contain 0 s") != std::string::npos);
+    dragon_case_free(&w);
+}
+
+// The shortcuts of the pitch-box proofs: the truncated chain decides exactly as
+// the whole chain, and a candidate from refine_candidate (or anywhere) is only a
+// hint: a wrong one is not proven.
+BOOST_AUTO_TEST_CASE(pitch_box_shortcuts_never_change_a_proof)
+{
+    Options opt;
+    dragon_case_t c = load(R"({"id":"p","claim":{"kind":"min_pitch","pitch":0.45034,"tolerance":1e-5}})");
+    cl::Ctx X{c, opt, cl::Clock::now()};
+    struct Row { const char *lo, *hi; double theta; int k, m; };
+    Row rows[] = {
+        {"0.3436", "0.3437", 84.77, 0, 19},     // boxes like the cover's (its witnesses)
+        {"0.4084", "0.40845", 70.7, 0, 19},
+        {"0.447", "0.447003", 64.29, 0, 19},
+        {"0.4472", "0.447203", 64.5, 0, 19},    // a rough angle, refined first
+        {"0.44", "0.45", 63.8, 0, 19},          // a box too wide to prove
+        {"0.42", "0.4201", 70.0, 0, 20},        // refined to wherever that pair is deepest
+        {"0.45032", "0.45033", 63.8, 0, 1},     // adjacent: never a collision
+        {"0.45032", "0.45033", 80.0, 0, 100},   // far apart
+    };
+    int proven = 0;
+    for (const Row &r : rows) {
+        Ball a, b, box;
+        arb_set_str(a.v, r.lo, 256);
+        arb_set_str(b.v, r.hi, 256);
+        arb_union(box.v, a.v, b.v, 256);
+        dragon_model_t md = c.model;
+        md.pitch = 0.5 * (std::stod(r.lo) + std::stod(r.hi));
+        cl::Cand cd{0, r.theta, r.k, r.m}, ref;
+        if (cl::refine_candidate(md, 4.5, cd, ref)) cd = ref;
+        cl::PitchBoxProof p1, p2;
+        bool t1 = cl::try_candidate(X, box.v, cd, p1, false), t2 = cl::try_candidate(X, box.v, cd, p2, true);
+        BOOST_TEST_INFO("pitch box [" << r.lo << ", " << r.hi << "], benches " << r.k << ", " << r.m << ", theta " << cd.theta);
+        BOOST_CHECK_EQUAL(t1, t2);
+        if (t1 && t2) BOOST_CHECK_EQUAL(p1.p.g.how, p2.p.g.how);
+        proven += t1;
+        if (std::abs(r.k - r.m) < 2) BOOST_CHECK(!t1);
+    }
+    BOOST_CHECK_GE(proven, 4);  // the table exercises proofs, not only refusals
+    // a bogus candidate (a deep "margin" at an angle where the pair is apart) is refused
+    Ball box;
+    arb_set_str(box.v, "0.45 +/- 1e-9", 256);
+    cl::PitchBoxProof p;
+    BOOST_CHECK(!cl::try_candidate(X, box.v, cl::Cand{-1.0, 90.0, 0, 19}, p));
+    dragon_case_free(&c);
+}

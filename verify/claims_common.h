@@ -82,6 +82,22 @@ std::string sweep_stats(const SweepOut &s);
 std::string sweep_json(const SweepOut &s);
 std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s);
 
+/// min_pitch's pitch boxes (claims_pitch.cpp), declared here for the tests.
+struct PitchBoxProof {
+    std::string lo, hi, theta;
+    PairProof p;
+};
+/// A configuration to try: head at angle theta (a hint), benches k and m, the solver's margin.
+struct Cand { double margin, theta; int k, m; };
+/// Proves that every pitch in the ball box collides before the head reaches the
+/// radius: with the head at the decimal angle cd.theta (b theta > R and theta <=
+/// the start angle proven for all pitches of the box), benches cd.k and cd.m
+/// (|k - m| >= 2, checked) proven to overlap. Only the chain up to max(k, m) + 1
+/// is solved (the benches behind do not move these two) unless whole_chain.
+bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain = false);
+/// The same pair's deepest overlap near cd.theta at md.pitch (a hint, by the solver).
+bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out);
+
 /// The deciders, one per kind (claims_*.cpp).
 Outcome decide_state(Ctx &X);
 Outcome decide_collision_at(Ctx &X);

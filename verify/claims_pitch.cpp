@@ -14,10 +14,6 @@ namespace cl {
 
 // ---- min_pitch (witness side) ---------------------------------------------------------------
 
-struct PitchBoxProof {
-    std::string lo, hi, theta;
-    PairProof p;
-};
 
 void set_pitch(BallModel &bm, const arb_t pitch)
 {
@@ -52,7 +48,6 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
 }
 
 // A configuration to try: head at angle theta (decimal), benches k and m.
-struct Cand { double margin, theta; int k, m; };
 
 // Candidates from the solver at the box's middle pitch: the deepest overlaps (any
 // pair) it sees between the first contact and the head's arrival at R.
@@ -92,7 +87,7 @@ std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
 // theta* has a proven overlapping pair, and b theta* > R (head still outside the
 // circle) with theta* <= 2 pi start_turn, so that configuration occurs on the way
 // in (theta decreases continuously from the start to R / b).
-bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
+bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain)
 {
     const dragon_case_t &c = X.c;
     std::string why;
@@ -109,7 +104,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out)
         set_pitch(bm, box);
         // benches behind the later of the two do not move them: the chain is solved
         // from the head backwards, so the first max(k, m) + 1 benches suffice
-        bm.N = std::max(cd.k, cd.m) + 1;
+        if (!whole_chain) bm.N = std::max(cd.k, cd.m) + 1;
         Ball T, R, lhs;
         need_decimal(T.v, std::string(th), "a candidate head angle", prec);
         need_decimal(R.v, c.radius, "claim.radius", prec);
@@ -257,7 +252,12 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     std::string why2;
     bool ok2 = false;
     std::thread t([&] {
-        ok2 = cover_range(X, mid.v, hi, p2, why2);
+        try {
+            ok2 = cover_range(X, mid.v, hi, p2, why2);
+        } catch (const DecimalError &e) {  // never let it escape the thread (std::terminate)
+            ok2 = false;
+            why2 = e.what();
+        }
         flint_cleanup();  // free this thread's FLINT/Arb caches
     });
     bool ok1 = cover_range(X, lo, mid.v, proofs, why);
@@ -286,6 +286,27 @@ Outcome decide_min_pitch(Ctx &X)
     const slong P = 256;
     Ball lo, hi;
     plus_minus(c.pitch, "claim.pitch", c.tolerance, P, lo.v, hi.v);
+    // The claim's hypotheses, exactly (the loader compared doubles): the range
+    // starts at or below pitch - tolerance (from the bench width by default) and,
+    // when it has an end, pitch + tolerance lies inside it.
+    const bool given = c.range[0].present;
+    std::string r0_text = given ? c.range[0].text : c.model_text.width.text;
+    Ball r0;
+    need_decimal(r0.v, given ? c.range[0] : c.model_text.width, given ? "claim.range[0]" : "model.width", P);
+    if (!arb_le(r0.v, lo.v)) {
+        o.sentence = std::string("the claim does not fit its range: ") + (given ? "range[0] = " : "the bench width ") + r0_text +
+                     " is not proven at or below pitch - tolerance (exact decimals); lower range[0] or the tolerance";
+        return o;
+    }
+    if (c.range[1].present) {
+        Ball r1;
+        need_decimal(r1.v, c.range[1], "claim.range[1]", P);
+        if (!arb_le(hi.v, r1.v)) {
+            o.sentence = "the claim does not fit its range: pitch + tolerance is not proven at or below range[1] = " +
+                         std::string(c.range[1].text) + " (exact decimals)";
+            return o;
+        }
+    }
     // does the solver see the minimum above the whole claimed interval?
     dragon_model_t md = c.model;
     md.pitch = ball_hi(hi.v);
@@ -340,14 +361,11 @@ Outcome decide_min_pitch(Ctx &X)
     }
     std::string below = "pitch - tolerance is proven infeasible (head at theta = " + proofs[0].theta + " rad: " +
                         label(proofs[0].p.k, c.model.benches) + " and " + label(proofs[0].p.m, c.model.benches) + " overlap)";
-    // Feasibility need not be monotone in the pitch: "the minimum is above pitch -
-    // tolerance" needs every lower pitch of the range proven infeasible, from
-    // range[0] or, by default, from the bench width (no smaller pitch lets the
-    // benches fit side by side).
-    const bool given = c.range[0].present;
-    std::string r0_text = given ? c.range[0].text : c.model_text.width.text;
-    Ball r0;
-    need_decimal(r0.v, given ? c.range[0] : c.model_text.width, given ? "claim.range[0]" : "model.width", P);
+    // Feasibility need not be monotone in the pitch: "the least feasible pitch is
+    // above pitch - tolerance" needs every lower pitch of the range proven
+    // infeasible, from range[0] or, by default, from the bench width (the model
+    // takes pitches above the width only: below it the benches of neighbouring
+    // turns cannot lie side by side).
     std::vector<PitchBoxProof> rp;
     if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
         o.sentence = "pitch + tolerance is feasible and " + below + ", but not every pitch in [" + r0_text +
@@ -360,7 +378,8 @@ Outcome decide_min_pitch(Ctx &X)
              " pitch boxes";
     proofs.insert(proofs.end(), rp.begin(), rp.end());
     o.verdict = Verdict::CERTIFIED;
-    std::string what = given ? "the least feasible pitch from " + r0_text + " m up" : "the minimum pitch";
+    std::string what = given ? "the least feasible pitch from " + r0_text + " m up"
+                             : "the minimum pitch (the least feasible pitch from the bench width " + r0_text + " m up)";
     o.sentence = what + " is in (" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text + " + " +
                  c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
     o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(proofs) + "}";

@@ -151,6 +151,13 @@ Outcome decide_max_head_speed(Ctx &X)
     need_decimal(L.v, c.limit, "claim.limit", prec);
     need_decimal(w0.v, c.window[0], "claim.window[0]", prec);
     need_decimal(w1.v, c.window[1], "claim.window[1]", prec);
+    // the window must hold t = 0 exactly (the loader compared doubles): only then do
+    // the windows of head positions grow with the speed
+    if (!arb_is_nonpositive(w0.v) || !arb_is_nonnegative(w1.v)) {
+        o.sentence = "the window [" + std::string(c.window[0].text) + ", " + c.window[1].text +
+                     "] is not proven to contain 0 s (exact decimals); no largest head speed is defined over it";
+        return o;
+    }
     arb_div(tau1.v, L.v, vlo.v, prec);
     arb_div(tau2.v, L.v, vhi.v, prec);
     // the exact window of head positions at speed - tolerance (where excess refutes)
