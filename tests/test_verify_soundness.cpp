@@ -111,7 +111,7 @@ BOOST_AUTO_TEST_CASE(min_pitch_certifies_the_whole_range_below)
     Outcome o = decide_case(c, opt);
     BOOST_TEST_INFO(o.sentence);
     BOOST_REQUIRE(o.verdict == Verdict::CERTIFIED);
-    BOOST_CHECK(o.sentence.rfind("the minimum pitch is in", 0) == 0);
+    BOOST_CHECK(o.sentence.rfind("the minimum pitch (the least feasible pitch from the bench width 0.30 m up) is in (0.46 - 0.011, 0.46 + 0.011] m", 0) == 0);
     BOOST_CHECK(o.sentence.find("every pitch in [0.30, pitch - tolerance] is proven infeasible") != std::string::npos);
     // the boxes tile [0.30, 0.449] (their printed ends: 15 digits)
     json_error_t je;
