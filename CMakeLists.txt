@@ -31,15 +31,41 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(M_LIB m)
 
 # ---- libdragon -----------------------------------------------------------
-add_library(dragon_lib
-  src/status.c src/model.c src/spiral.c src/chain.c src/geom.c
-  src/collide.c src/pitch.c src/casefile.c src/xlsx.c src/uturn.c src/draw.c src/output.c)
-add_library(dragon::dragon ALIAS dragon_lib)
+# The kinematics core (C11 and libm only) and the I/O modules (case files,
+# workbooks, pictures, output files: jansson, libxlsxwriter, cairo) are
+# compiled apart, so the core links without the I/O libraries (dragon_core,
+# checked by tests/core_only.c). libdragon is both: static for the commands
+# and the tests, shared (and static) when installed.
+include(GNUInstallDirs)
 add_compile_definitions(DRAGON_VERSION="${PROJECT_VERSION}")
+set(DRAGON_CORE_SOURCES src/status.c src/model.c src/spiral.c src/chain.c src/geom.c src/collide.c src/pitch.c src/uturn.c)
+set(DRAGON_IO_SOURCES src/casefile.c src/xlsx.c src/draw.c src/output.c)
+set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
+add_library(dragon_io_obj OBJECT ${DRAGON_IO_SOURCES})
+foreach(t dragon_core_obj dragon_io_obj)
+  set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${t} PUBLIC ${DRAGON_INCLUDE})
+  target_compile_options(${t} PRIVATE ${DRAGON_WARN_C})
+endforeach()
+target_link_libraries(dragon_io_obj PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO)
+
+add_library(dragon_core STATIC $<TARGET_OBJECTS:dragon_core_obj>)
+target_include_directories(dragon_core PUBLIC ${DRAGON_INCLUDE})
+target_link_libraries(dragon_core PUBLIC ${M_LIB})
+
+add_library(dragon_lib STATIC $<TARGET_OBJECTS:dragon_core_obj> $<TARGET_OBJECTS:dragon_io_obj>)
+add_library(dragon::dragon ALIAS dragon_lib)
 set_target_properties(dragon_lib PROPERTIES OUTPUT_NAME dragon)
-target_include_directories(dragon_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_options(dragon_lib PRIVATE ${DRAGON_WARN_C})
+target_include_directories(dragon_lib PUBLIC ${DRAGON_INCLUDE})
 target_link_libraries(dragon_lib PUBLIC PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO ${M_LIB})
+
+add_library(dragon_shared SHARED $<TARGET_OBJECTS:dragon_core_obj> $<TARGET_OBJECTS:dragon_io_obj>)
+set_target_properties(dragon_shared PROPERTIES OUTPUT_NAME dragon EXPORT_NAME dragon
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(dragon_shared PUBLIC ${DRAGON_INCLUDE})
+# the headers use none of the I/O libraries' types: they stay private to the .so
+target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC ${M_LIB})
 
 add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c src/cli_draw.c)
 target_compile_options(dragon PRIVATE ${DRAGON_WARN_C})
@@ -82,3 +108,53 @@ if(DRAGON_VERIFY)
   add_executable(dragon-verify-bench bench/bench_verify.cpp)
   target_link_libraries(dragon-verify-bench PRIVATE dragon_verify_core)
 endif()
+
+# ---- install, pkg-config, CMake package, man pages, completion, Debian package ----
+include(CMakePackageConfigHelpers)
+install(TARGETS dragon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(DRAGON_VERIFY)
+  install(TARGETS dragon-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(TARGETS dragon_shared EXPORT dragonTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS dragon_lib ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/dragon.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/dragon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+file(RELATIVE_PATH DRAGON_PC_TO_PREFIX "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
+configure_file(scripts/dragon.pc.in ${CMAKE_CURRENT_BINARY_DIR}/dragon.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dragon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(EXPORT dragonTargets NAMESPACE dragon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon)
+configure_package_config_file(scripts/dragonConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/dragonConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/dragonConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dragonConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/dragonConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon)
+# man pages, written in docs/man, installed compressed (gzip -n: reproducible)
+find_program(GZIP gzip REQUIRED)
+foreach(page dragon.1 dragon-verify.1)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz
+    COMMAND ${GZIP} -9 -n -c ${CMAKE_CURRENT_SOURCE_DIR}/docs/man/${page} > ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz
+    DEPENDS docs/man/${page} VERBATIM)
+  list(APPEND DRAGON_MAN ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz)
+endforeach()
+add_custom_target(dragon_man ALL DEPENDS ${DRAGON_MAN})
+install(FILES ${DRAGON_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon)
+install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon-verify)
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dragon/cases FILES_MATCHING PATTERN "*.json")
+install(FILES README.md docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_PACKAGE_NAME dragon)
+set(CPACK_PACKAGE_VENDOR "the dragon developers")
+set(CPACK_PACKAGE_CONTACT "dragon developers <dragon@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "bench-dragon kinematics solver and rigorous verifier")
+set(CPACK_PACKAGE_DESCRIPTION "dragon solves the kinematics of a bench-dragon troupe (positions, exact speeds, first collision, minimum pitch, U-turn, head-speed limit); dragon-verify certifies or refutes claims about it with Arb ball arithmetic and CGAL exact predicates.")
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# Depends: from the shared libraries the binaries and libdragon.so link (dpkg-shlibdeps)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)  # libdragon.so: shlibs and the ldconfig trigger
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+include(CPack)

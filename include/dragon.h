@@ -1,5 +1,5 @@
 /* dragon.h - umbrella header of libdragon, the double-precision kinematics of
- * a bench-dragon troupe coiling along an Archimedean spiral (DESIGN.md §1). */
+ * a bench-dragon troupe coiling along an Archimedean spiral (docs/design.md §1). */
 #ifndef DRAGON_H
 #define DRAGON_H
 #include "dragon/status.h"

@@ -17,7 +17,7 @@ void usage(FILE *f)
 {
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS] FILE...\n"
-                 "Certifies or refutes the claim in each case file (DESIGN.md §3) with Arb ball\n"
+                 "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
                  "witness), UNDECIDED (with the reason). Exit 0 when every verdict matches the case's\n"
                  "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n"

@@ -1,4 +1,4 @@
-/* dragon/casefile.h - strict loading of claim files (DESIGN.md §3), with the
+/* dragon/casefile.h - strict loading of claim files (docs/design.md §3), with the
  * file, line, column and field of the first error. Shared by `dragon --case`
  * and `dragon-verify`, so both read the same model. */
 #ifndef DRAGON_CASEFILE_H

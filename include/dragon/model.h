@@ -1,4 +1,4 @@
-/* dragon/model.h - the troupe and spiral parameters (DESIGN.md §1) and their checks. */
+/* dragon/model.h - the troupe and spiral parameters (docs/design.md §1) and their checks. */
 #ifndef DRAGON_MODEL_H
 #define DRAGON_MODEL_H
 #include <stddef.h>

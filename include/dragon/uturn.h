@@ -1,4 +1,4 @@
-/* dragon/uturn.h - the U-turn path (DESIGN.md §1): pitch-p spiral in, an S-curve
+/* dragon/uturn.h - the U-turn path (docs/design.md §1): pitch-p spiral in, an S-curve
  * of two tangent circular arcs inside the circle of radius R, and the in-spiral
  * reflected through the centre, travelled outward. One C^1 curve parametrised
  * by arc length s, with s = 0 at the entry point; the chain of handles on it,

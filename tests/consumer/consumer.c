@@ -1,0 +1,14 @@
+/* consumer.c - a program that uses an installed libdragon (pkg-config or
+ * find_package): the head at t = 300 s and the first collision bracket. */
+#include <dragon.h>
+#include <stdio.h>
+
+int main(void)
+{
+    dragon_model_t m = dragon_model_default();
+    dragon_state_t *st = dragon_state_alloc(m.benches);
+    if (!st || dragon_state_at_time(&m, 300.0, st) != DRAGON_OK) return 1;
+    printf("head at 300 s: (%.6f, %.6f)\n", st->x[0], st->y[0]);
+    dragon_state_free(st);
+    return 0;
+}
