@@ -84,7 +84,7 @@ if(DRAGON_VERIFY)
   # The verifier core is a library so that the tests can reach it; only
   # verify/exact.cpp includes CGAL headers (each CGAL TU costs ~30 s).
   add_library(dragon_verify_core STATIC
-    verify/decimal.cpp verify/ball.cpp verify/exact.cpp verify/boxes.cpp verify/uturn.cpp
+    verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/exact.cpp verify/boxes.cpp verify/uturn.cpp
     verify/claims.cpp verify/claims_common.cpp verify/claims_state.cpp verify/claims_collision.cpp
     verify/claims_pitch.cpp verify/claims_uturn.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})

@@ -87,3 +87,26 @@ BOOST_AUTO_TEST_CASE(json_report_and_certificates)
     BOOST_CHECK(c2.good());
     std::system(("rm -rf " + dir).c_str());
 }
+
+// A live progress line on stderr with --progress (the default on a terminal);
+// nothing without a terminal; the verdict on stdout is the same either way.
+BOOST_AUTO_TEST_CASE(progress_line_on_request_and_quiet_otherwise)
+{
+    std::string f = write_tmp(R"({"id":"p","claim":{"kind":"safe_until","time":60}})");
+    Run quiet = run(f);
+    Run shown = run("--progress " + f);
+    BOOST_CHECK_EQUAL(quiet.status, 0);
+    BOOST_CHECK_EQUAL(shown.status, 0);
+    BOOST_CHECK_EQUAL(quiet.err, "");
+    BOOST_CHECK_EQUAL(quiet.out.substr(0, 40), shown.out.substr(0, 40));
+    // at least the final erase; a line with the share covered when the claim takes longer than half a second
+    BOOST_CHECK(shown.err.find("\r\033[K") != std::string::npos);
+    Run longer = run("--progress " + std::string("cases/dragon-safe-until-300.json"));
+    BOOST_CHECK(longer.err.find("p: ") == std::string::npos);
+    BOOST_CHECK(longer.err.find("dragon-safe-until-300: safety up to 300 s") != std::string::npos);
+    BOOST_CHECK(longer.err.find("% ") != std::string::npos || longer.err.find("%,") != std::string::npos);
+    BOOST_CHECK(longer.err.find("left in this phase") != std::string::npos);
+    Run json = run("--json --no-progress " + f);
+    BOOST_CHECK_EQUAL(json.err, "");
+    std::remove(f.c_str());
+}

@@ -1,5 +1,6 @@
 // boxes.cpp - the head-angle sweep (see boxes.h).
 #include "boxes.h"
+#include "progress.h"
 #include "exact.h"
 #include <flint/flint.h>
 #include <algorithm>
@@ -195,6 +196,8 @@ struct Shared {
     std::atomic<bool> stop{false};
     Clock::time_point start;
     double budget;
+    Progress *pg = nullptr;  // told how much of the range is proven (never asked anything)
+    double total = 1;        // the range's width, for the shares
 };
 
 // Sweep [lo, hi] from hi (early in the approach) down to lo with adaptive widths.
@@ -219,6 +222,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
         double a = std::max(lo, pos - w);
         BoxEval e = eval_box(m, a, pos, ex_k, ex_m, only_k, only_m, ds);
         if (e.r == BoxResult::SAFE) {
+            if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
             out.boxes++;
             out.pairs += e.pairs;
             out.pruned += e.pruned;
@@ -261,12 +265,14 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
 }  // namespace
 
 SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budget, int threads, int ex_k, int ex_m,
-                           int only_k, int only_m)
+                           int only_k, int only_m, Progress *progress)
 {
     SweepOut total;
     Shared sh;
     sh.start = Clock::now();
     sh.budget = budget;
+    sh.pg = progress;
+    sh.total = hi > lo ? hi - lo : 1;
     lo = std::nextafter(lo, -INFINITY);
     hi = std::nextafter(hi, INFINITY);
     if (threads < 1) threads = 1;

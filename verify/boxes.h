@@ -51,8 +51,10 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
 /// Cover head angles [lo, hi] (doubles; lo is rounded down and hi up to dyadics,
 /// so the true range must lie inside) for the model m (which may have a pitch box).
 /// exclude_k/m: one pair to leave out (-1 for none); only_k/m: decide only that pair.
+struct Progress;
 SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budget_seconds, int threads,
-                           int exclude_k = -1, int exclude_m = -1, int only_k = -1, int only_m = -1);
+                           int exclude_k = -1, int exclude_m = -1, int only_k = -1, int only_m = -1,
+                           Progress *progress = nullptr);
 
 }  // namespace dv
 #endif

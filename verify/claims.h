@@ -10,9 +10,11 @@ namespace dv {
 enum class Verdict { CERTIFIED, REFUTED, UNDECIDED };
 const char *verdict_name(Verdict v);
 
+struct Progress;
 struct Options {
     double budget_seconds = 600;  ///< per case
     long max_prec = 1024;         ///< precision escalation stops here (bits)
+    Progress *progress = nullptr; ///< where the sweeps report how far they got (progress.h); none if null
 };
 
 struct Outcome {

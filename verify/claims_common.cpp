@@ -1,5 +1,6 @@
 // claims_common.cpp - what the per-family deciders share (claims_common.h).
 #include "claims_common.h"
+#include "progress.h"
 #include "decimal.h"
 #include <flint/flint.h>
 #include <algorithm>
@@ -186,7 +187,11 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
         top = ball_hi(th0.v);
     }
     double budget = X.opt.budget_seconds - X.elapsed();
-    o = sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m);
+    if (X.opt.progress) {
+        std::string what = only_k >= 0 ? "the pair's safety up to " : "safety up to ";
+        X.opt.progress->begin_phase(what + T_text + " s");
+    }
+    o = sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m, X.opt.progress);
     // the sweep covers the range rounded outward; a collision box must meet the exact range
     witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
     return o;

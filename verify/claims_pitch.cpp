@@ -1,5 +1,6 @@
 // claims_pitch.cpp - min_pitch: feasibility by sweeps, infeasibility by pitch boxes.
 #include "claims_common.h"
+#include "progress.h"
 #include "decimal.h"
 #include <flint/flint.h>
 #include <algorithm>
@@ -42,7 +43,9 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
     need_decimal(R.v, X.c.radius, "claim.radius", 128);
     arb_div(thR.v, R.v, bm.b.v, 128);
     if (!arb_lt(thR.v, bm.theta0.v)) { o.why = "the head starts inside the circle"; return o; }
-    o = sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads());
+    if (X.opt.progress) X.opt.progress->begin_phase("feasibility of pitch " + ball_str(pitch, 10));
+    o = sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads(), -1, -1,
+                          -1, -1, X.opt.progress);
     witness_in_range(o, thR.v, bm.theta0.v);
     return o;
 }
@@ -178,7 +181,8 @@ bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, C
 // lo (widen after a success, halve after a failure); the last successful
 // configuration is tried first, and after a failure fresh ones from the solver. Consecutive boxes share their exact dyadic end points, so their
 // union covers [lo, hi].
-bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
+bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why,
+                 double share = 1.0)
 {
     const slong P = 256;
     Ball pos, next, box, w, width, wmin;
@@ -223,6 +227,11 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
         if (ok) {
             misses = 0;
             proofs.push_back(pb);
+            if (X.opt.progress) {
+                Ball bw;
+                arb_sub(bw.v, next.v, pos.v, P);
+                X.opt.progress->add(single ? 1.0 : share * ball_mid(bw.v) / ball_mid(width.v), 1, 1);
+            }
             if (final) return true;
             arb_set(pos.v, next.v);
             arb_mul_2exp_si(w.v, w.v, 1);  // try a box twice as wide next
@@ -243,6 +252,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
 // The same on both cores: the two halves of [lo, hi] (split at a dyadic point).
 bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
 {
+    if (X.opt.progress) X.opt.progress->begin_phase("pitch boxes over [" + ball_str(lo, 8) + ", " + ball_str(hi, 8) + "]");
     if (sweep_threads() < 2 || arb_equal(lo, hi)) return cover_range(X, lo, hi, proofs, why);
     Ball mid;
     arb_add(mid.v, lo, hi, 256);
@@ -253,14 +263,14 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     bool ok2 = false;
     std::thread t([&] {
         try {
-            ok2 = cover_range(X, mid.v, hi, p2, why2);
+            ok2 = cover_range(X, mid.v, hi, p2, why2, 0.5);
         } catch (const DecimalError &e) {  // never let it escape the thread (std::terminate)
             ok2 = false;
             why2 = e.what();
         }
         flint_cleanup();  // free this thread's FLINT/Arb caches
     });
-    bool ok1 = cover_range(X, lo, mid.v, proofs, why);
+    bool ok1 = cover_range(X, lo, mid.v, proofs, why, 0.5);
     t.join();
     proofs.insert(proofs.end(), p2.begin(), p2.end());
     if (ok1 && !ok2) why = why2;

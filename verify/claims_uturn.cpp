@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 #include "uturn.h"
+#include "progress.h"
 
 namespace dv {
 namespace cl {
@@ -94,7 +95,8 @@ Outcome decide_safe_uturn(Ctx &X)
     arb_get_lbound_arf(lo, s_from.v, prec);
     arb_mul(s_to.v, m.v.v, t1.v, prec);
     arb_get_ubound_arf(hi, s_to.v, prec);
-    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed());
+    if (X.opt.progress) X.opt.progress->begin_phase("safety on the U-turn");
+    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
     arf_clear(lo);
     arf_clear(hi);
     // the cover ran over the window rounded outward: the overlap must meet the exact one
@@ -225,7 +227,8 @@ Outcome decide_max_head_speed(Ctx &X)
         arb_get_lbound_arf(o_lo, e.v, prec);
         arb_mul(e.v, vhi.v, w1.v, prec);
         arb_get_ubound_arf(o_hi, e.v, prec);
-        CoverOut cv = cover_ratio(m, p, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed());
+        if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed + tolerance");
+        CoverOut cv = cover_ratio(m, p, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
         arf_clear(o_lo); arf_clear(o_hi);
         done();
         if (cv.result == CoverOut::PROVEN) {
@@ -240,7 +243,8 @@ Outcome decide_max_head_speed(Ctx &X)
                      "window at speed + tolerance did not finish (" + cv.why + "); a larger tolerance or --budget would decide it";
         return o;
     }
-    CoverOut cv = cover_ratio(m, p, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed());
+    if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed - tolerance");
+    CoverOut cv = cover_ratio(m, p, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
     done();
     std::ostringstream w;
     w << "{" << peak.str() << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)

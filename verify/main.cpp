@@ -10,19 +10,25 @@
 #include <vector>
 #include "claims.h"
 #include "exact.h"
+#include "progress.h"
+#include <unistd.h>
 
 namespace {
 
 void usage(FILE *f)
 {
     std::fprintf(f,
-                 "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS] FILE...\n"
+                 "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
+                 "                     [--progress | --no-progress] FILE...\n"
+                 "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
                  "witness), UNDECIDED (with the reason). Exit 0 when every verdict matches the case's\n"
                  "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n"
                  "--tighten: for first_collision and min_pitch cases, certify the tightest interval\n"
-                 "the solver's bracket suggests (9 or 10 decimals) and print the certified digits.\n");
+                 "the solver's bracket suggests (9 or 10 decimals) and print the certified digits.\n"
+                 "--progress: one live line on stderr per running claim (share of the range proven,\n"
+                 "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n");
 }
 
 void print_version()
@@ -56,6 +62,7 @@ int main(int argc, char **argv)
 {
     dv::Options opt;
     bool json = false, tighten = false;
+    int progress_flag = -1;  // -1: on a terminal unless --json
     std::string cert_dir;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -64,6 +71,8 @@ int main(int argc, char **argv)
         if (a == "--help" || a == "-h") { usage(stdout); return 0; }
         if (a == "--version") { print_version(); return 0; }
         if (a == "--json") json = true;
+        else if (a == "--progress") progress_flag = 1;
+        else if (a == "--no-progress") progress_flag = 0;
         else if (a == "--tighten") tighten = true;
         else if (a == "--certificates") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --certificates needs a folder\n"); return 2; }
@@ -96,6 +105,7 @@ int main(int argc, char **argv)
     }
     if (files.empty()) { usage(stderr); return 2; }
     dragon_output_cleanup_on_signals();
+    const bool show_progress = progress_flag == 1 || (progress_flag < 0 && !json && isatty(STDERR_FILENO));
     bool bad = false, mismatch = false;
     std::string report = "[";
     int n_json = 0;
@@ -109,7 +119,15 @@ int main(int argc, char **argv)
             continue;
         }
         std::string interval;
-        dv::Outcome o = tighten ? dv::tighten_case(c, opt, &interval) : dv::decide_case(c, opt);
+        dv::Progress pg;
+        pg.label = c.id;
+        dv::Options copt = opt;
+        if (show_progress) copt.progress = &pg;
+        dv::Outcome o;
+        {
+            dv::ProgressLine line(copt.progress, stderr);  // erased before the verdict is printed
+            o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);
+        }
         if (tighten && !interval.empty())
             o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in " : "certified digits: minimum pitch in ") +
                          interval + (c.kind == DRAGON_CLAIM_FIRST_COLLISION ? " s" : " m") + "; " + o.sentence;

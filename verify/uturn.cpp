@@ -1,5 +1,6 @@
 // uturn.cpp - U-turn enclosures (see uturn.h). Soundness notes next to each step.
 #include "uturn.h"
+#include "progress.h"
 #include "boxes.h"
 #include <atomic>
 #include <chrono>
@@ -569,6 +570,8 @@ struct CoverShared {
     Clock::time_point start;
     double budget;
     std::atomic<bool> stop{false};
+    Progress *pg = nullptr;  // told how much is proven (never asked anything)
+    double total = 1;
 };
 
 // one chunk [a, b] of head positions, boxes of about 0.1 m split where needed; with
@@ -626,7 +629,11 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             }
             PairsResult pr = decide_pairs(N, cx, cy);
             o.pair_certs += pr.pairs;
-            if (pr.r == PairsResult::SAFE) { ++o.boxes; continue; }
+            if (pr.r == PairsResult::SAFE) {
+                ++o.boxes;
+                if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, pr.pairs);
+                continue;
+            }
             if (pr.r == PairsResult::COLLISION) {
                 o.result = CoverOut::EXCEEDED;
                 o.witness_s = ball_mid(mid.v);
@@ -676,6 +683,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             }
         }
         if (proven) {
+            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
             ++o.boxes;
             o.max_upper = std::fmax(o.max_upper, up);
             continue;
@@ -703,24 +711,26 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
 }  // namespace
 
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
-                     double budget_seconds, int threads)
+                     double budget_seconds, int threads, Progress *progress)
 {
-    return cover_path(m, p, lo, hi, tau, budget_seconds, threads);
+    return cover_path(m, p, lo, hi, tau, budget_seconds, threads, progress);
 }
 
 CoverOut cover_collisions(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, double budget_seconds,
-                          int threads)
+                          int threads, Progress *progress)
 {
-    return cover_path(m, p, lo, hi, nullptr, budget_seconds, threads);
+    return cover_path(m, p, lo, hi, nullptr, budget_seconds, threads, progress);
 }
 
 CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_struct *tau,
-                    double budget_seconds, int threads)
+                    double budget_seconds, int threads, Progress *progress)
 {
     CoverShared sh;
     sh.start = Clock::now();
     sh.budget = budget_seconds;
     double a = arf_get_d(lo, ARF_RND_FLOOR), b = arf_get_d(hi, ARF_RND_CEIL);
+    sh.pg = progress;
+    sh.total = b > a ? b - a : 1;
     // chunks taken in turn by the threads; shared doubles as ends, so they tile [a, b]
     const int n_chunks = threads > 1 ? 64 : 1;
     std::vector<double> cut(n_chunks + 1);

@@ -11,6 +11,8 @@
 
 namespace dv {
 
+struct Progress;
+
 /// The path as balls: every quantity contains the true value for the exact
 /// decimal pitch, radius and ratio it was built from.
 struct BallPath {
@@ -72,16 +74,16 @@ struct CoverOut {
     std::string why;
 };
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
-                     double budget_seconds, int threads = 2);
+                     double budget_seconds, int threads = 2, Progress *progress = nullptr);
 
 /// Cover head positions [lo, hi] and prove that no two non-adjacent benches touch on
 /// any box (corners by their mean-value forms, pairs by boxes.h's decide_pairs);
 /// EXCEEDED here means a pair proven to overlap over a whole box.
 CoverOut cover_collisions(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, double budget_seconds,
-                          int threads = 2);
+                          int threads = 2, Progress *progress = nullptr);
 /// Both covers: tau = nullptr for collisions.
 CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_struct *tau,
-                    double budget_seconds, int threads);
+                    double budget_seconds, int threads, Progress *progress = nullptr);
 /// Corners of bench k over a box (mean-value form around the centre chain if given).
 void path_corners(const BallModel &m, const PathChain &box, const PathChain *center, const arb_t dev, int k,
                   arb_ptr cx[4], arb_ptr cy[4]);
