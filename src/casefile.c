@@ -621,9 +621,12 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(c->radius.value > 0 && c->radius.value <= 1e3, "claim.radius", &c->radius, "must be > 0 and <= 1000 m");
         NEED(c->range[0].value > c->model.width, "claim.range[0]", &c->range[0], why);
         NEED(c->range[1].value <= 100, "claim.range[1]", &c->range[1], "must be <= 100 m");
-        if (c->range[0].present && !(c->range[0].value <= c->pitch.value - c->tolerance.value))
+        /* in doubles, with a little slack so that exactly valid claims (0.66 = 0.7 - 0.04)
+         * are not refused by rounding: dragon-verify checks both on the exact decimals */
+        double slack = 1e-12 * (1 + fabs(c->pitch.value));
+        if (c->range[0].present && !(c->range[0].value <= c->pitch.value - c->tolerance.value + slack))
             return errf(X, "claim.range", "range must start at or below pitch - tolerance");
-        if (c->range[1].present && !(c->range[1].value >= c->pitch.value + c->tolerance.value))
+        if (c->range[1].present && !(c->range[1].value >= c->pitch.value + c->tolerance.value - slack))
             return errf(X, "claim.range", "range must end at or above pitch + tolerance");
         return DRAGON_OK;
     }

@@ -332,3 +332,11 @@ BOOST_AUTO_TEST_CASE(escaped_keys_still_name_their_place_and_unknown_fields)
     BOOST_CHECK_EQUAL(load_error("{\"id\":\"x\",\"claim\":{\"kind\":\"safe_until\",\"time\":1e-999999}}"),
                       "case.json:1:47: error: claim.time: exponent out of range (got 1e-999999; at most 5 digits)");
 }
+
+// Exactly valid ranges are not refused by double rounding (0.7 - 0.04 = 0.66 exactly,
+// not in doubles); dragon-verify checks them on the exact decimals.
+BOOST_AUTO_TEST_CASE(exactly_valid_ranges_load)
+{
+    BOOST_CHECK_EQUAL(load_error(R"({"id":"a","claim":{"kind":"min_pitch","pitch":0.7,"tolerance":0.04,"range":[0.66,0.74]}})"), "OK");
+    BOOST_CHECK_EQUAL(load_error(R"({"id":"b","claim":{"kind":"min_pitch","pitch":0.45034,"tolerance":1e-5,"range":[0.44,0.45035]}})"), "OK");
+}

@@ -1,6 +1,7 @@
 // claims_pitch.cpp - min_pitch: feasibility by sweeps, infeasibility by pitch boxes.
 #include "claims_common.h"
 #include "progress.h"
+#include <exception>
 #include "decimal.h"
 #include <flint/flint.h>
 #include <algorithm>
@@ -261,17 +262,27 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     std::vector<PitchBoxProof> p2;
     std::string why2;
     bool ok2 = false;
+    // no exception may escape the worker (std::terminate) or skip the join: each
+    // half's is caught, the worker joined, then the first one rethrown
+    std::exception_ptr e1, e2;
     std::thread t([&] {
         try {
             ok2 = cover_range(X, mid.v, hi, p2, why2, 0.5);
-        } catch (const DecimalError &e) {  // never let it escape the thread (std::terminate)
+        } catch (...) {
             ok2 = false;
-            why2 = e.what();
+            e2 = std::current_exception();
         }
         flint_cleanup();  // free this thread's FLINT/Arb caches
     });
-    bool ok1 = cover_range(X, lo, mid.v, proofs, why, 0.5);
+    bool ok1 = false;
+    try {
+        ok1 = cover_range(X, lo, mid.v, proofs, why, 0.5);
+    } catch (...) {
+        e1 = std::current_exception();
+    }
     t.join();
+    if (e1) std::rethrow_exception(e1);
+    if (e2) std::rethrow_exception(e2);
     proofs.insert(proofs.end(), p2.begin(), p2.end());
     if (ok1 && !ok2) why = why2;
     return ok1 && ok2;
@@ -350,7 +361,7 @@ Outcome decide_min_pitch(Ctx &X)
     if (sf.result == Sweep::COLLISION) {
         o.sentence = "pitch + tolerance is proven infeasible (" + label(sf.k, c.model.benches) + " and " +
                      label(sf.m, c.model.benches) + " overlap for head angles in [" + fmt(sf.box_lo, 15) + ", " +
-                     fmt(sf.box_hi, 15) + "] rad), so the minimum is not below it; the solver saw it feasible";
+                     fmt(sf.box_hi, 15) + "] rad), although the solver saw it feasible; the claim's upper end needs a feasible pitch";
         o.witness_json = "{" + stats_json + "}";
         return o;
     }

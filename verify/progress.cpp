@@ -14,7 +14,7 @@ void Progress::begin_phase(const std::string &name)
 
 void Progress::add(double fraction, long boxes, long pairs)
 {
-    if (fraction > 0 && std::isfinite(fraction)) done_.fetch_add((unsigned long long)(fraction * 1e12));
+    if (fraction > 0 && std::isfinite(fraction)) done_.fetch_add((unsigned long long)(std::fmin(fraction, 1.0) * 1e12));
     boxes_.fetch_add(boxes);
     pairs_.fetch_add(pairs);
 }
