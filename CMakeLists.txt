@@ -39,7 +39,12 @@ find_library(M_LIB m)
 include(GNUInstallDirs)
 add_compile_definitions(DRAGON_VERSION="${PROJECT_VERSION}")
 set(DRAGON_CORE_SOURCES src/status.c src/model.c src/spiral.c src/chain.c src/geom.c src/collide.c src/pitch.c src/uturn.c)
-set(DRAGON_IO_SOURCES src/casefile.c src/xlsx.c src/draw.c src/output.c)
+# the viewer's page, embedded as a C string at build time
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/view.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/view_html.c
+          -DNAME=dragon_view_html -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
+  DEPENDS src/view.html scripts/embed.cmake VERBATIM)
+set(DRAGON_IO_SOURCES src/casefile.c src/xlsx.c src/draw.c src/output.c src/view.c ${CMAKE_CURRENT_BINARY_DIR}/view_html.c)
 set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
 add_library(dragon_io_obj OBJECT ${DRAGON_IO_SOURCES})
@@ -67,7 +72,7 @@ target_include_directories(dragon_shared PUBLIC ${DRAGON_INCLUDE})
 # the headers use none of the I/O libraries' types: they stay private to the .so
 target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC ${M_LIB})
 
-add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c src/cli_draw.c)
+add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c src/cli_draw.c src/cli_view.c)
 target_compile_options(dragon PRIVATE ${DRAGON_WARN_C})
 target_link_libraries(dragon PRIVATE dragon::dragon)
 

@@ -13,5 +13,6 @@
 #include "dragon/xlsx.h"
 #include "dragon/uturn.h"
 #include "dragon/draw.h"
+#include "dragon/view.h"
 #include "dragon/output.h"
 #endif

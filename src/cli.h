@@ -15,6 +15,8 @@ int dragon_cli_draw(int argc, char **argv);
 int dragon_cli_plot(int argc, char **argv);
 int dragon_cli_animate(int argc, char **argv);
 
+int dragon_cli_view(int argc, char **argv);
+
 /* ---- shared by the subcommands (cli_common.c) ---- */
 typedef struct opts {
     const char *cmd;
@@ -50,4 +52,17 @@ int cli_out_close(opts *o, outfile *of, int ok);
 int cli_out_check(opts *o, const char *path);
 /* An output folder: created (as mkdir -p, and said on stderr) when missing; 2 if it cannot be. */
 int cli_out_dir(opts *o, const char *dir);
+
+/* ---- the picture commands' shared options (cli_draw.c) ---- */
+typedef struct pic {
+    int uturn;
+    double radius, ratio;
+    const char *out;
+} pic;
+/* --path, --radius, --ratio, -o and the model options; 1 if argv[*i] was one. */
+int cli_pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc);
+/* After parsing: model check, U-turn path, output name (need_ext: .png/.svg/.pdf). */
+int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext);
+/* A dragon-verify --certificates file's geometry witness: 0 ok, 1 none in it, 2 unreadable (said). */
+int cli_read_certificate(const char *file, dragon_cert_t *c, int *uturn);
 #endif

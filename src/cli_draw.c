@@ -11,14 +11,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-/* the options every picture command shares; returns 1 if argv[*i] was one */
-typedef struct pic {
-    int uturn;
-    double radius, ratio;
-    const char *out;
-} pic;
-
-static int pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc)
+int cli_pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc)
 {
     const char *a = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
     *rc = 0;
@@ -40,8 +33,7 @@ static int pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc)
     return cli_model_option(o, argc, argv, i, rc);
 }
 
-/* after parsing: model check, U-turn path, output name */
-static int pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext)
+int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext)
 {
     if (p->uturn && !o->pitch_set) o->model.pitch = 1.7;
     if (cli_check_model(o)) return 2;
@@ -119,7 +111,7 @@ static json_t *find_geometry(json_t *j)
     return NULL;
 }
 
-static int draw_certificate(opts *o, const char *file, const char *out)
+int cli_read_certificate(const char *file, dragon_cert_t *c, int *uturn)
 {
     json_error_t e;
     json_t *root = json_load_file(file, 0, &e);
@@ -127,37 +119,44 @@ static int draw_certificate(opts *o, const char *file, const char *out)
         fprintf(stderr, "%s:%d:%d: error: %s\n", file, e.line, e.column, e.text);
         return 2;
     }
-    dragon_cert_t c;
-    memset(&c, 0, sizeof c);
+    memset(c, 0, sizeof *c);
     json_t *w = find_geometry(json_object_get(root, "witness"));
     int ok = w != NULL;
     const char *id = json_string_value(json_object_get(root, "id")), *vd = json_string_value(json_object_get(root, "verdict"));
-    snprintf(c.id, sizeof c.id, "%s", id ? id : "?");
-    snprintf(c.verdict, sizeof c.verdict, "%s", vd ? vd : "?");
+    snprintf(c->id, sizeof c->id, "%s", id ? id : "?");
+    snprintf(c->verdict, sizeof c->verdict, "%s", vd ? vd : "?");
     if (ok) {
         json_t *g = json_object_get(w, "geometry"), *pr = json_object_get(w, "pair");
         const char *kind = json_string_value(json_object_get(g, "kind"));
-        snprintf(c.kind, sizeof c.kind, "%s", kind ? kind : "");
-        ok = rational_d(json_object_get(w, "time"), &c.t) && json_is_array(pr) && json_array_size(pr) == 2 &&
-             corners_d(json_object_get(g, "A"), c.A, &c.ra) && corners_d(json_object_get(g, "B"), c.B, &c.rb);
+        snprintf(c->kind, sizeof c->kind, "%s", kind ? kind : "");
+        ok = rational_d(json_object_get(w, "time"), &c->t) && json_is_array(pr) && json_array_size(pr) == 2 &&
+             corners_d(json_object_get(g, "A"), c->A, &c->ra) && corners_d(json_object_get(g, "B"), c->B, &c->rb);
         if (ok) {
-            c.k = (int)json_integer_value(json_array_get(pr, 0));
-            c.m = (int)json_integer_value(json_array_get(pr, 1));
+            c->k = (int)json_integer_value(json_array_get(pr, 0));
+            c->m = (int)json_integer_value(json_array_get(pr, 1));
         }
-        if (ok && !strcmp(c.kind, "interior_point")) {
+        if (ok && !strcmp(c->kind, "interior_point")) {
             json_t *pt = json_object_get(g, "point");
-            ok = json_is_array(pt) && rational_d(json_array_get(pt, 0), &c.px) && rational_d(json_array_get(pt, 1), &c.py);
-        } else if (ok && !strcmp(c.kind, "separating_line")) {
+            ok = json_is_array(pt) && rational_d(json_array_get(pt, 0), &c->px) && rational_d(json_array_get(pt, 1), &c->py);
+        } else if (ok && !strcmp(c->kind, "separating_line")) {
             json_t *l = json_object_get(g, "line");
-            ok = rational_d(json_object_get(l, "a"), &c.la) && rational_d(json_object_get(l, "b"), &c.lb) &&
-                 rational_d(json_object_get(l, "c"), &c.lc);
+            ok = rational_d(json_object_get(l, "a"), &c->la) && rational_d(json_object_get(l, "b"), &c->lb) &&
+                 rational_d(json_object_get(l, "c"), &c->lc);
         } else ok = 0;
     }
     /* a U-turn witness: no spiral troupe behind it */
     json_t *wt = json_object_get(root, "witness");
-    int uturn = wt && json_is_string(json_object_get(wt, "path")) && !strcmp(json_string_value(json_object_get(wt, "path")), "uturn");
+    *uturn = wt && json_is_string(json_object_get(wt, "path")) && !strcmp(json_string_value(json_object_get(wt, "path")), "uturn");
     json_decref(root);
-    if (!ok) {
+    return ok ? 0 : 1;
+}
+
+static int draw_certificate(opts *o, const char *file, const char *out)
+{
+    dragon_cert_t c;
+    int uturn = 0, r = cli_read_certificate(file, &c, &uturn);
+    if (r == 2) return 2;
+    if (r) {
         fprintf(stderr, "dragon draw: error: %s: no geometry witness (rectangles with an interior point or a separating\n"
                         "line at one instant); certificates of collision_at and first_collision claims have one\n", file);
         return 2;
@@ -192,7 +191,7 @@ int dragon_cli_draw(int argc, char **argv)
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (cli_pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
         if (!strcmp(a, "--time")) { if (cli_parse_double(&o, a, v, &t)) return 2; ++i; }
         else if (!strcmp(a, "--certificate")) {
             if (!v) return cli_bad_input(&o, "--certificate needs a file%s%s", "", "");
@@ -216,7 +215,7 @@ int dragon_cli_draw(int argc, char **argv)
     }
     if (isnan(t) && !cert) return cli_bad_input(&o, "--time T (or --certificate FILE) is required%s%s", "", "");
     dragon_uturn_t u;
-    if (pic_finish(&o, &p, &u, 1)) return 2;
+    if (cli_pic_finish(&o, &p, &u, 1)) return 2;
     if (cert) return draw_certificate(&o, cert, p.out);
     if (p.uturn) d.circle = p.radius;
     int ncol = 0;
@@ -252,7 +251,7 @@ int dragon_cli_plot(int argc, char **argv)
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (cli_pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
         if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
         else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
         else if (!strcmp(a, "--time")) { if (cli_parse_double(&o, a, v, &t)) return 2; ++i; }
@@ -266,7 +265,7 @@ int dragon_cli_plot(int argc, char **argv)
     }
     if (peak) p.uturn = 1;
     dragon_uturn_t u;
-    if (pic_finish(&o, &p, &u, 1)) return 2;
+    if (cli_pic_finish(&o, &p, &u, 1)) return 2;
     if (speed && !peak && isnan(t)) return cli_bad_input(&o, "plot speed needs --time T (or --peak)%s%s", "", "");
     if (margin && p.uturn) return cli_bad_input(&o, "plot margin is for the spiral in (--path spiral)%s%s", "", "");
     dragon_state_t *st = dragon_state_alloc(o.model.benches);
@@ -373,7 +372,7 @@ int dragon_cli_animate(int argc, char **argv)
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
+        if (cli_pic_option(&o, &p, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
         if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
         else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
         else if (!strcmp(a, "--fps")) { if (cli_parse_int(&o, a, v, 1, 120, &fps)) return 2; ++i; }
@@ -381,7 +380,7 @@ int dragon_cli_animate(int argc, char **argv)
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
     dragon_uturn_t u;
-    if (pic_finish(&o, &p, &u, 0)) return 2;
+    if (cli_pic_finish(&o, &p, &u, 0)) return 2;
     if (isnan(from) || isnan(to) || !(to > from)) return cli_bad_input(&o, "--from T0 --to T1 with T1 > T0 are required%s%s", "", "");
     if (!(speedup > 0 && speedup <= 1e4)) return cli_bad_input(&o, "--speedup must be > 0 and <= 10000%s%s", "", "");
     int nf = (int)ceil((to - from) / speedup * fps) + 1;

@@ -15,6 +15,7 @@ static void usage(FILE *f)
             "  draw     picture of the troupe at an instant (PNG, SVG or PDF)\n"
             "  plot     margin against time or radius; speeds along the chain; the U-turn speed peak\n"
             "  animate  frames of the troupe and an HTML page that plays them\n"
+            "  view     one self-contained HTML page to explore the motion in a browser\n"
             "  solve    write the competition's result files and print the answers\n"
             "Run 'dragon <command> --help' for the options of each command.\n"
             "Exit status: 0 ok, 1 failed computation, 2 bad input. 'dragon --version' prints the version.\n"
@@ -41,6 +42,7 @@ int main(int argc, char **argv)
     if (!strcmp(c, "plot")) return dragon_cli_plot(argc - 1, argv + 1);
     if (!strcmp(c, "animate")) return dragon_cli_animate(argc - 1, argv + 1);
     if (!strcmp(c, "maxspeed")) return dragon_cli_maxspeed(argc - 1, argv + 1);
+    if (!strcmp(c, "view")) return dragon_cli_view(argc - 1, argv + 1);
     fprintf(stderr, "dragon: error: unknown command '%s'\n", c);
     usage(stderr);
     return 2;

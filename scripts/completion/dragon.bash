@@ -6,12 +6,12 @@ _dragon()
     cur=${COMP_WORDS[COMP_CWORD]}
     prev=${COMP_WORDS[COMP_CWORD-1]}
     if [ "$COMP_CWORD" -eq 1 ]; then
-        COMPREPLY=($(compgen -W "trace collide pitch uturn maxspeed draw plot animate solve --help --version" -- "$cur"))
+        COMPREPLY=($(compgen -W "trace collide pitch uturn maxspeed draw plot animate view solve --help --version" -- "$cur"))
         return
     fi
     cmd=${COMP_WORDS[1]}
     case $prev in
-        -o|--case|--certificate) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+        -o|--case|--certificate|--certificates) COMPREPLY=($(compgen -f -- "$cur")); return ;;
         --path) COMPREPLY=($(compgen -W "spiral uturn" -- "$cur")); return ;;
         --format) COMPREPLY=($(compgen -W "csv json" -- "$cur")); return ;;
         --x) COMPREPLY=($(compgen -W "time radius" -- "$cur")); return ;;
@@ -28,6 +28,7 @@ _dragon()
         plot) if [ "$COMP_CWORD" -eq 2 ]; then COMPREPLY=($(compgen -W "margin speed" -- "$cur")); return; fi
               o="--from --to --samples --x --time --peak --path -o --radius --ratio" ;;
         animate) o="--from --to --fps --speedup -o --path --radius --ratio" ;;
+        view) o="-o --path --from --to --fps --certificates --radius --ratio" ;;
         solve) o="-o" ;;
     esac
     COMPREPLY=($(compgen -W "$o $_dragon_model_opts" -- "$cur"))
