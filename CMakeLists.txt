@@ -86,15 +86,18 @@ if(DRAGON_VERIFY)
   find_library(GMP_LIB gmp REQUIRED)
   find_library(GMPXX_LIB gmpxx REQUIRED)
   find_package(Threads REQUIRED)
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+  pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
   # The verifier core is a library so that the tests can reach it; only
   # verify/exact.cpp includes CGAL headers (each CGAL TU costs ~30 s).
   add_library(dragon_verify_core STATIC
     verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/exact.cpp verify/boxes.cpp verify/uturn.cpp
     verify/claims.cpp verify/claims_common.cpp verify/claims_state.cpp verify/claims_collision.cpp
-    verify/claims_pitch.cpp verify/claims_uturn.cpp)
+    verify/claims_pitch.cpp verify/claims_uturn.cpp verify/workbook.cpp verify/workbook_check.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})
   target_compile_options(dragon_verify_core PRIVATE ${DRAGON_WARN_CXX})
-  target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB} Threads::Threads)
+  target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB} Threads::Threads
+    PkgConfig::LIBZIP PkgConfig::LIBXML2)
   add_executable(dragon-verify verify/main.cpp)
   target_compile_options(dragon-verify PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon-verify PRIVATE dragon_verify_core)

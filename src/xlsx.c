@@ -22,8 +22,10 @@ const char *dragon_xlsx_row_label(int k, int benches, char axis, char *buf, size
 {
     char name[64];
     handle_name(k, benches, name, sizeof name);
+    /* exactly as the contest's templates: speed rows of the body sections and the
+     * tail have two spaces before the unit, the head and the tail (rear) one */
     if (axis) snprintf(buf, len, "%s%c (m)", name, axis);
-    else snprintf(buf, len, "%s (m/s)", name);
+    else snprintf(buf, len, "%s%s(m/s)", name, (k == 0 || k == benches) ? " " : "  ");
     return buf;
 }
 

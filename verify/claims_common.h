@@ -98,6 +98,23 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
 /// The same pair's deepest overlap near cd.theta at md.pitch (a hint, by the solver).
 bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out);
 
+/// Every handle of a state claim enclosed at prec bits (spiral, or the U-turn path
+/// when c.uturn_path): positions and speeds.
+bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::string &why);
+
+/// One claimed value of a state claim, decided on its own.
+struct ValueCheck {
+    enum R { UNDECIDED, WITHIN, OUTSIDE } result = UNDECIDED;
+    int entry = 0, handle = 0;  ///< index in c.handles, and the handle
+    char quantity = 'x';        ///< 'x', 'y' or 's' (speed)
+    std::string enclosure;      ///< the proven value (an Arb ball, 17 digits)
+    double distance = 0;        ///< a lower bound of |true - claimed| (rounded down)
+    long prec = 0;
+};
+/// Every value of the state claim c against its tolerance, escalating precision
+/// for the ones on the boundary up to max_prec; why says what stayed open.
+std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec, std::string &why);
+
 /// The deciders, one per kind (claims_*.cpp).
 Outcome decide_state(Ctx &X);
 Outcome decide_collision_at(Ctx &X);

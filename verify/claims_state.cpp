@@ -15,42 +15,91 @@ namespace cl {
 
 // ---- state ------------------------------------------------------------------------
 
+bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::string &why)
+{
+    BallModel bm;
+    if (!ball_model_init(bm, c, prec, why)) return false;
+    if (!c.uturn_path) {
+        if (!ball_state_at_time(bm, c.time.text, st, why)) {
+            why = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
+            return false;
+        }
+        return true;
+    }
+    // on the U-turn path: head at s0 = v t (exact decimals), the chain by path_chain
+    BallPath bp;
+    PathChain pc;
+    Ball t, s0;
+    if (!ball_path_init(bp, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why)) return false;
+    need_decimal(t.v, c.time, "claim.time", prec);
+    arb_mul(s0.v, bm.v.v, t.v, prec);
+    if (!path_chain(bm, bp, s0.v, nullptr, pc, why)) {
+        why = "could not enclose the state on the U-turn at t = " + std::string(c.time.text) + " s: " + why;
+        return false;
+    }
+    int n = bm.N + 1;
+    st.x.assign(n, Ball());
+    st.y.assign(n, Ball());
+    st.speed.assign(n, Ball());
+    for (int k = 0; k < n; ++k) {
+        arb_set(st.x[k].v, pc.pt[k].x.v);
+        arb_set(st.y[k].v, pc.pt[k].y.v);
+        arb_mul(st.speed[k].v, pc.R[k].v, bm.v.v, prec);
+    }
+    return true;
+}
+
+std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec, std::string &why)
+{
+    std::vector<ValueCheck> out;
+    for (int i = 0; i < c.n_handles; ++i) {
+        const dragon_handle_claim_t &h = c.handles[i];
+        const dragon_number_t *q[3] = {&h.x, &h.y, &h.speed};
+        for (int j = 0; j < 3; ++j)
+            if (q[j]->present) {
+                ValueCheck v;
+                v.entry = i;
+                v.handle = h.index;
+                v.quantity = "xys"[j];
+                out.push_back(v);
+            }
+    }
+    size_t open = out.size();
+    for (long prec = 128; prec <= max_prec && open > 0; prec *= 2) {
+        BallState st;
+        if (!enclose_state(c, prec, st, why)) return out;  // the undecided ones say so
+        Ball tol, claimed, diff, ad;
+        need_decimal(tol.v, c.tolerance, "claim.tolerance", prec);
+        open = 0;
+        for (ValueCheck &v : out) {
+            if (v.result != ValueCheck::UNDECIDED) continue;
+            const dragon_handle_claim_t &h = c.handles[v.entry];
+            const dragon_number_t &n = v.quantity == 'x' ? h.x : v.quantity == 'y' ? h.y : h.speed;
+            const arb_struct *val = (v.quantity == 'x' ? st.x : v.quantity == 'y' ? st.y : st.speed)[h.index].v;
+            std::string field = "claim.handles[" + std::to_string(v.entry) + "]." + (v.quantity == 's' ? "speed" : std::string(1, v.quantity));
+            need_decimal(claimed.v, n, field.c_str(), prec);
+            arb_sub(diff.v, val, claimed.v, prec);
+            arb_abs(ad.v, diff.v);
+            v.enclosure = ball_str(val, 17);
+            v.distance = ball_lo(ad.v);
+            v.prec = prec;
+            if (arb_le(ad.v, tol.v)) v.result = ValueCheck::WITHIN;
+            else if (arb_gt(ad.v, tol.v)) v.result = ValueCheck::OUTSIDE;
+            else ++open;
+        }
+    }
+    if (open) why = std::to_string(open) + " values sit on the tolerance boundary even at " + std::to_string(max_prec) + " bits";
+    return out;
+}
+
 Outcome decide_state(Ctx &X)
 {
     const dragon_case_t &c = X.c;
     Outcome o;
     std::string why;
     for (long prec = 128; prec <= X.opt.max_prec; prec *= 2) {
-        BallModel bm;
-        if (!ball_model_init(bm, c, prec, why)) { o.sentence = why; return o; }
         BallState st;
-        if (!c.uturn_path) {
-            if (!ball_state_at_time(bm, c.time.text, st, why)) {
-                o.sentence = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
-                return o;
-            }
-        } else {
-            // on the U-turn path: head at s0 = v t (exact decimals), the chain by path_chain
-            BallPath bp;
-            PathChain pc;
-            Ball t, s0;
-            if (!ball_path_init(bp, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why)) { o.sentence = why; return o; }
-            need_decimal(t.v, c.time, "claim.time", prec);
-            arb_mul(s0.v, bm.v.v, t.v, prec);
-            if (!path_chain(bm, bp, s0.v, nullptr, pc, why)) {
-                o.sentence = "could not enclose the state on the U-turn at t = " + std::string(c.time.text) + " s: " + why;
-                return o;
-            }
-            int n = bm.N + 1;
-            st.x.assign(n, Ball());
-            st.y.assign(n, Ball());
-            st.speed.assign(n, Ball());
-            for (int k = 0; k < n; ++k) {
-                arb_set(st.x[k].v, pc.pt[k].x.v);
-                arb_set(st.y[k].v, pc.pt[k].y.v);
-                arb_mul(st.speed[k].v, pc.R[k].v, bm.v.v, prec);
-            }
-        }
+        if (!enclose_state(c, prec, st, why)) { o.sentence = why; return o; }
         Ball tol, claimed, diff, ad;
         need_decimal(tol.v, c.tolerance, "claim.tolerance", prec);
         int within = 0, far = 0, unknown = 0, total = 0;

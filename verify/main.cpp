@@ -11,6 +11,8 @@
 #include "claims.h"
 #include "exact.h"
 #include "progress.h"
+#include "workbook.h"
+#include "workbook_check.h"
 #include <unistd.h>
 
 namespace {
@@ -20,6 +22,7 @@ void usage(FILE *f)
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
                  "                     [--progress | --no-progress] FILE...\n"
+                 "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] FILE.xlsx...\n"
                  "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
@@ -28,7 +31,10 @@ void usage(FILE *f)
                  "--tighten: for first_collision and min_pitch cases, certify the tightest interval\n"
                  "the solver's bracket suggests (9 or 10 decimals) and print the certified digits.\n"
                  "--progress: one live line on stderr per running claim (share of the range proven,\n"
-                 "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n");
+                 "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n"
+                 "--workbook: check contest workbooks (result1, result4; result2 with --time T) cell by cell:\n"
+                 "every value proven within --tolerance (default 1e-6) of the true one, or refuted with the\n"
+                 "proven enclosure, or missing. Exit 0 all certified, 1 any refuted or missing, 2 unreadable.\n");
 }
 
 void print_version()
@@ -47,6 +53,44 @@ bool parse_num(const char *s, double lo, double hi, double &out)
     return true;
 }
 
+// --workbook: every cell of each workbook; exit 0 all certified, 1 any refuted,
+// missing or undecided, 2 any workbook unreadable
+int check_workbooks(const std::vector<std::string> &files, const dv::WorkbookOptions &opt, bool json, bool jsonl,
+                    const std::string &report_dir)
+{
+    if (!report_dir.empty()) {
+        struct stat sb;
+        if (stat(report_dir.c_str(), &sb) != 0 && mkdir(report_dir.c_str(), 0777) != 0) {
+            std::fprintf(stderr, "dragon-verify: error: --report: cannot create the folder %s\n", report_dir.c_str());
+            return 2;
+        }
+        if (stat(report_dir.c_str(), &sb) != 0 || !S_ISDIR(sb.st_mode)) {
+            std::fprintf(stderr, "dragon-verify: error: --report: '%s' is not a folder\n", report_dir.c_str());
+            return 2;
+        }
+    }
+    bool bad = false, wrong = false;
+    if (json) std::printf("[");
+    for (size_t i = 0; i < files.size(); ++i) {
+        dv::WorkbookReport r = dv::check_workbook(files[i], opt);
+        if (r.bad_input) {
+            bad = true;
+            std::fprintf(stderr, "%s\n", r.error.c_str());
+        } else if (r.total(dv::CellResult::CERTIFIED) != (long)r.cells.size()) wrong = true;
+        if (jsonl) std::printf("%s\n", dv::workbook_json(r).c_str());
+        else if (json) std::printf("%s\n%s", i ? "," : "", dv::workbook_json(r).c_str());
+        else if (!r.bad_input) std::printf("%s", dv::workbook_text(r).c_str());
+        std::fflush(stdout);
+        std::string why;
+        if (!report_dir.empty() && !r.bad_input && !dv::workbook_report_files(r, report_dir, why)) {
+            std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str());
+            bad = true;
+        }
+    }
+    if (json) std::printf("\n]\n");
+    return bad ? 2 : wrong ? 1 : 0;
+}
+
 dv::Verdict expected_verdict(dragon_expect e)
 {
     switch (e) {
@@ -63,6 +107,10 @@ int main(int argc, char **argv)
     dv::Options opt;
     bool json = false, tighten = false;
     int progress_flag = -1;  // -1: on a terminal unless --json
+    bool workbook = false, jsonl = false;
+    dv::WorkbookOptions wopt;
+    wopt.model = dragon_model_default();
+    std::string report_dir;
     std::string cert_dir;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -72,6 +120,22 @@ int main(int argc, char **argv)
         if (a == "--version") { print_version(); return 0; }
         if (a == "--json") json = true;
         else if (a == "--progress") progress_flag = 1;
+        else if (a == "--workbook") workbook = true;
+        else if (a == "--jsonl") jsonl = true;
+        else if (a == "--time" || a == "--tolerance") {
+            double d;
+            if (!parse_num(v, -1e5, 1e5, d) || dv::xlsx::as_decimal(v).empty() || (a == "--tolerance" && !(d > 0))) {
+                std::fprintf(stderr, "dragon-verify: error: %s needs a plain decimal number%s (got '%s')\n", a.c_str(),
+                             a == "--tolerance" ? " > 0" : "", v ? v : "");
+                return 2;
+            }
+            (a == "--time" ? wopt.time : wopt.tolerance) = dv::xlsx::as_decimal(v);
+            ++i;
+        } else if (a == "--report") {
+            if (!v) { std::fprintf(stderr, "dragon-verify: error: --report needs a folder\n"); return 2; }
+            report_dir = v;
+            ++i;
+        }
         else if (a == "--no-progress") progress_flag = 0;
         else if (a == "--tighten") tighten = true;
         else if (a == "--certificates") {
@@ -104,6 +168,11 @@ int main(int argc, char **argv)
         } else files.push_back(a);
     }
     if (files.empty()) { usage(stderr); return 2; }
+    if (workbook) return check_workbooks(files, wopt, json, jsonl, report_dir);
+    if (jsonl || !report_dir.empty()) {
+        std::fprintf(stderr, "dragon-verify: error: --jsonl, --time and --report go with --workbook\n");
+        return 2;
+    }
     dragon_output_cleanup_on_signals();
     const bool show_progress = progress_flag == 1 || (progress_flag < 0 && !json && isatty(STDERR_FILENO));
     bool bad = false, mismatch = false;

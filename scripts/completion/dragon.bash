@@ -40,12 +40,13 @@ _dragon_verify()
     prev=${COMP_WORDS[COMP_CWORD-1]}
     case $prev in
         --certificates) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-        --budget|--max-prec) return ;;
+        --budget|--max-prec|--time|--tolerance) return ;;
+        --report) COMPREPLY=($(compgen -d -- "$cur")); return ;;
     esac
     if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W "--json --tighten --certificates --budget --max-prec --help --version" -- "$cur"))
+        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --workbook --time --tolerance --report --help --version" -- "$cur"))
     else
-        COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur"))
+        COMPREPLY=($(compgen -f -X '!*.@(json|xlsx)' -- "$cur") $(compgen -d -- "$cur"))
     fi
 }
 complete -F _dragon dragon

@@ -1,0 +1,54 @@
+// workbook.h - reading .xlsx workbooks (libzip for the container, libxml2 for the
+// XML; no hand-written parser of either) into sheets of cells, each with its text
+// exactly as stored, and recognising the contest's result layouts.
+//
+// Contract: a cell's text is what the file holds (a number's <v> text, a shared or
+// inline string's characters), never a value re-printed from a double, so the
+// verifier can read it as the exact decimal written. read_book fails (false, with
+// the file, the part or sheet, and what is wrong) on anything that is not a
+// readable workbook: not a zip, a missing part, malformed XML, a cell reference
+// that cannot be parsed. Layout problems (missing labels, wrong shape) are the
+// caller's to report, with sheet and cell.
+#ifndef DRAGON_VERIFY_WORKBOOK_H
+#define DRAGON_VERIFY_WORKBOOK_H
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dv {
+namespace xlsx {
+
+struct Cell {
+    std::string text;     ///< as stored (trimmed of surrounding white space)
+    bool numeric = false; ///< stored as a number (else a string, a boolean, an error)
+};
+
+struct Sheet {
+    std::string name;
+    std::map<std::pair<int, int>, Cell> cells;  ///< (row, column), both from 1
+    int rows = 0, cols = 0;                     ///< the largest row and column holding a cell
+    const Cell *at(int r, int c) const;         ///< nullptr when absent
+};
+
+struct Book {
+    std::string file;
+    std::vector<Sheet> sheets;
+};
+
+bool read_book(const std::string &path, Book &out, std::string &err);
+
+/// "B2" for (2, 2); "KP449" for (449, 302).
+std::string cell_ref(int row, int col);
+
+/// A label folded for comparison: white space removed, full-width brackets,
+/// letters and digits made ASCII ("龙尾（后） (m/s)" -> "龙尾(后)(m/s)").
+std::string fold(const std::string &s);
+
+/// A text that is a plain decimal number (JSON's grammar, after trimming), as the
+/// text to prove with; "" when it is not one.
+std::string as_decimal(const std::string &s);
+
+}  // namespace xlsx
+}  // namespace dv
+#endif
