@@ -315,14 +315,25 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
             arb_one(st.dphi[k].v);
             continue;
         }
-        // the root at the exact centre c, then the mean-value form
-        auto Fc = [&](arb_t o, const arb_t x) { link_g(o, c.v, x, D2, prec); };
-        auto dFc = [&](arb_t o, const arb_t Xb) { link_g_delta(o, c.v, Xb, prec); };
-        Ball Xc, gd, mv, inter;
-        if (!interval_newton(Fc, dFc, ball_mid(X.v), 1e-12 + 1e-3 * (ball_hi(X.v) - ball_lo(X.v)), Xc.v, prec, why)) continue;
-        // phi(c) must be the same branch as X: the root in (0, pi) (the only one
-        // there, g being increasing), inside the box's enclosure X
-        if (!arb_is_positive(Xc.v) || !arb_lt(Xc.v, m.pi.v) || !arb_contains(X.v, Xc.v)) continue;
+        // The root at the exact centre c: c lies in Th, so X (which holds delta(t)
+        // for every t in Th) holds delta(c). Two interval Newton steps from X,
+        // N(Y) = y - g(c, y) / g_delta(c, Y) with y = mid(Y), keep it: delta(c) =
+        // y - g(c, y) / g_delta(c, xi) for some xi in Y (mean value theorem), so
+        // delta(c) lies in N(Y) ∩ Y. No existence proof is needed -- delta(c) is
+        // already known to be in X -- and the result lies inside X, in (0, pi).
+        Ball Xc, gd, mv, inter, y, gy, step;
+        arb_set(Xc.v, X.v);
+        bool ok_c = true;
+        for (int it = 0; it < 2 && ok_c; ++it) {
+            arb_get_mid_arb(y.v, Xc.v);
+            link_g(gy.v, c.v, y.v, D2, prec);
+            link_g_delta(gd.v, c.v, Xc.v, prec);
+            if (arb_contains_zero(gd.v)) { ok_c = false; break; }
+            arb_div(step.v, gy.v, gd.v, prec);
+            arb_sub(step.v, y.v, step.v, prec);
+            ok_c = arb_intersection(Xc.v, Xc.v, step.v, prec) != 0;
+        }
+        if (!ok_c || !arb_is_finite(Xc.v)) continue;  // then the direct enclosure only
         arb_add(st.phic[k].v, c.v, Xc.v, prec);
         link_g_th(gth.v, Th, X.v, prec);
         link_g_delta(gd.v, Th, X.v, prec);
