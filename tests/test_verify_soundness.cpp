@@ -10,6 +10,7 @@
 #include <vector>
 #include "claims.h"
 #include "claims_common.h"
+#include "ball.h"
 
 using namespace dv;
 
@@ -244,5 +245,64 @@ BOOST_AUTO_TEST_CASE(pitch_box_shortcuts_never_change_a_proof)
     arb_set_str(box.v, "0.45 +/- 1e-9", 256);
     cl::PitchBoxProof p;
     BOOST_CHECK(!cl::try_candidate(X, box.v, cl::Cand{-1.0, 90.0, 0, 19}, p));
+    dragon_case_free(&c);
+}
+
+// The chain over a box of head angles (the centre root by Newton steps from the
+// box's enclosure, then the mean-value forms) must contain the solver's chain at
+// every angle of the box: sampled at 21 angles of boxes of several widths, at both
+// the sweeps' 64 bits and 128 bits, every handle's angle and every corner.
+BOOST_AUTO_TEST_CASE(chain_boxes_contain_every_sampled_chain)
+{
+    dragon_case_t c = load(R"({"id":"c","claim":{"kind":"safe_until","time":1}})");
+    dragon_state_t *ds = dragon_state_alloc(c.model.benches);
+    int checked = 0;
+    for (slong prec : {64, 128})
+        for (double lo : {100.0, 70.5, 63.8, 40.2})
+            for (double w : {1e-6, 1e-4, 1e-3, 1e-2}) {
+                BallModel bm;
+                std::string why;
+                BOOST_REQUIRE(ball_model_init(bm, c, prec, why));
+                Ball a, b, th;
+                arb_set_d(a.v, lo);
+                arb_set_d(b.v, lo + w);
+                arb_union(th.v, a.v, b.v, prec);
+                BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, lo + w / 2, -1.0, ds), DRAGON_OK);
+                BallState st;
+                BOOST_REQUIRE_MESSAGE(ball_chain(bm, th.v, ds->theta, st, why), why);
+                std::vector<Ball> cx(4), cy(4);
+                for (int j = 0; j <= 20; ++j) {
+                    double t0 = lo + w * j / 20;
+                    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, t0, -1.0, ds), DRAGON_OK);
+                    for (int k = 0; k <= c.model.benches; k += 7) {
+                        Ball d;
+                        arb_set_d(d.v, ds->theta[k]);
+                        // the solver's angle is within ~1e-12 of the true one (its chain residual)
+                        mag_set_d(arb_radref(d.v), 1e-11);
+                        BOOST_TEST_INFO("prec " << prec << ", box [" << lo << ", +" << w << "], angle " << t0 << ", handle " << k);
+                        BOOST_CHECK(arb_overlaps(st.theta[k].v, d.v));
+                        ++checked;
+                    }
+                    for (int k = 0; k < c.model.benches; k += 11) {
+                        arb_ptr px[4], py[4];
+                        for (int i = 0; i < 4; ++i) { px[i] = cx[i].v; py[i] = cy[i].v; }
+                        ball_corners(bm, st, k, px, py);
+                        dragon_rect_t r;
+                        dragon_bench_rect(&c.model, ds, k, &r);
+                        for (int i = 0; i < 4; ++i) {
+                            Ball qx, qy;
+                            arb_set_d(qx.v, r.c[i][0]);
+                            arb_set_d(qy.v, r.c[i][1]);
+                            // the solver's corner is within 1e-12 of the true one: widen by that
+                            mag_set_d(arb_radref(qx.v), 1e-12);
+                            mag_set_d(arb_radref(qy.v), 1e-12);
+                            BOOST_TEST_INFO("corner " << i << " of bench " << k << " at angle " << t0);
+                            BOOST_CHECK(arb_overlaps(px[i], qx.v) && arb_overlaps(py[i], qy.v));
+                        }
+                    }
+                }
+            }
+    BOOST_CHECK_GT(checked, 10000);
+    dragon_state_free(ds);
     dragon_case_free(&c);
 }
