@@ -187,3 +187,43 @@ BOOST_AUTO_TEST_CASE(malformed_workbooks_are_bad_input_with_the_place)
     BOOST_CHECK_EQUAL(r.status, 2);
     BOOST_CHECK(r.err.find("sheet 位置: no row labelled with a handle") != std::string::npos);
 }
+
+// The review's cases: absent instants are missing cells, a duplicated row label is
+// bad input, a Unicode minus still reads as result4, an impossible value (a negative
+// speed) is that cell's problem alone.
+BOOST_AUTO_TEST_CASE(layout_completeness_duplicates_and_impossible_values)
+{
+    std::string d = dir();
+    auto rewrite = [&](const std::string &in, const std::string &out, const std::string &py) {
+        Run a = run_shell("python3 - " + in + " " + out + " <<'EOF'\nimport re, sys, zipfile\n"
+                          "zin = zipfile.ZipFile(sys.argv[1]); z = zipfile.ZipFile(sys.argv[2], 'w')\n"
+                          "for it in zin.infolist():\n    d = zin.read(it.filename)\n" + py + "\n    z.writestr(it, d)\nz.close()\nEOF\n");
+        BOOST_REQUIRE_EQUAL(a.status, 0);
+    };
+    // the column of 150 s relabelled "150 minutes" in both sheets: its 672 cells are missing
+    rewrite(d + q1, d + "/nocol.xlsx", "    if it.filename == 'xl/sharedStrings.xml': d = d.replace(b'>150 s<', b'>150 minutes<')");
+    Run r = run_shell(V + " --workbook --json " + d + "/nocol.xlsx");
+    BOOST_CHECK_EQUAL(r.status, 1);
+    BOOST_CHECK(r.out.find("\"missing\":672,") != std::string::npos);
+    BOOST_CHECK(r.out.find("no column is labelled 150 s") != std::string::npos);
+    // a second row labelled 龙头x (m) (the label of row 2 copied onto row 4)
+    rewrite(d + q1, d + "/duprow.xlsx",
+            "    if it.filename == 'xl/worksheets/sheet1.xml':\n"
+            "        m = re.search(rb'<c r=\"A2\"[^>]*><v>([0-9]+)</v>', d)\n"
+            "        d = re.sub(rb'(<c r=\"A4\"[^>]*><v>)[0-9]+(</v>)', lambda x: x.group(1) + m.group(1) + x.group(2), d)");
+    r = run_shell(V + " --workbook " + d + "/duprow.xlsx");
+    BOOST_CHECK_EQUAL(r.status, 2);
+    BOOST_CHECK(r.err.find("sheet 位置, cell A4: the row label 龙头x (m) labels row 2 too") != std::string::npos);
+    // result4 with U+2212 minus signs in its column labels
+    rewrite(d + q4, d + "/minus.xlsx", "    if it.filename == 'xl/sharedStrings.xml': d = re.sub(rb'>-([0-9]+ s)<', lambda x: b'>\\xe2\\x88\\x92' + x.group(1) + b'<', d)");
+    r = run_shell(V + " --workbook " + d + "/minus.xlsx");
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(r.out.find("(result4): 135072 cells read, 135072 certified") != std::string::npos);
+    // a negative speed: that cell is missing (not a possible value), every other cell decided
+    Run a = run_shell("python3 " + SRC + "/tests/fixtures/alter.py " + d + q1 + " " + d + "/negative.xlsx xl/worksheets/sheet2.xml -3 B3");
+    BOOST_REQUIRE_EQUAL(a.status, 0);
+    r = run_shell(V + " --workbook " + d + "/negative.xlsx");
+    BOOST_CHECK_EQUAL(r.status, 1);
+    BOOST_CHECK(r.out.find("202271 cells read, 202271 certified, 0 refuted, 1 missing") != std::string::npos);
+    BOOST_CHECK(r.out.find("missing 速度!B3 (第1节龙身  (m/s), 0 s): not a possible value") != std::string::npos);
+}

@@ -320,7 +320,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         // N(Y) = y - g(c, y) / g_delta(c, Y) with y = mid(Y), keep it: delta(c) =
         // y - g(c, y) / g_delta(c, xi) for some xi in Y (mean value theorem), so
         // delta(c) lies in N(Y) ∩ Y. No existence proof is needed -- delta(c) is
-        // already known to be in X -- and the result lies inside X, in (0, pi).
+        // already known to be in X -- and the result lies in X (up to outward rounding).
         Ball Xc, gd, mv, inter, y, gy, step;
         arb_set(Xc.v, X.v);
         bool ok_c = true;

@@ -81,14 +81,15 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             arb_sub(diff.v, val, claimed.v, prec);
             arb_abs(ad.v, diff.v);
             v.enclosure = ball_str(val, 17);
-            v.distance = ball_lo(ad.v);
+            v.distance = std::fmax(0.0, ball_lo(ad.v));
             v.prec = prec;
             if (arb_le(ad.v, tol.v)) v.result = ValueCheck::WITHIN;
             else if (arb_gt(ad.v, tol.v)) v.result = ValueCheck::OUTSIDE;
             else ++open;
         }
     }
-    if (open) why = std::to_string(open) + " values sit on the tolerance boundary even at " + std::to_string(max_prec) + " bits";
+    if (open) why = std::to_string(open) + " values sit on the tolerance boundary at every precision tried (up to " +
+                    std::to_string(max_prec) + " bits)";
     return out;
 }
 

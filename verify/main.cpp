@@ -168,6 +168,7 @@ int main(int argc, char **argv)
         } else files.push_back(a);
     }
     if (files.empty()) { usage(stderr); return 2; }
+    wopt.max_prec = opt.max_prec;
     if (workbook) return check_workbooks(files, wopt, json, jsonl, report_dir);
     if (jsonl || !report_dir.empty()) {
         std::fprintf(stderr, "dragon-verify: error: --jsonl, --time and --report go with --workbook\n");

@@ -61,7 +61,7 @@ struct Doc {
 bool parse_xml(const std::string &text, const std::string &what, Doc &doc, std::string &err)
 {
     doc.d = xmlReadMemory(text.data(), (int)text.size(), what.c_str(), nullptr,
-                          XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_NOENT * 0);
+                          XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
     if (!doc.d || !xmlDocGetRootElement(doc.d)) {
         const xmlError *e = xmlGetLastError();
         err = what + ": malformed XML" + (e && e->message ? std::string(" (") + trim(e->message) + ", line " + std::to_string(e->line) + ")" : "");
@@ -288,6 +288,10 @@ bool read_book(const std::string &path, Book &out, std::string &err)
                 }
                 cell.text = trim(cell.text);
                 if (cell.text.empty()) continue;  // an empty cell is an absent one
+                if (sh.cells.count({rw, cl})) {
+                    err = path + ": sheet " + sh.name + ": the cell " + cell_ref(rw, cl) + " appears twice";
+                    return false;
+                }
                 sh.cells[{rw, cl}] = cell;
                 sh.rows = std::max(sh.rows, rw);
                 sh.cols = std::max(sh.cols, cl);

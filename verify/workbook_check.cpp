@@ -52,11 +52,16 @@ bool parse_row_label(const std::string &label, int N, int &handle, char &what)
     return true;
 }
 
-// a folded column label "12s" / "-100s" / "12" -> the instant's exact decimal text
+// a folded column label "12 s" / "-100 s" (also "12S", "12秒", U+2212 for the minus)
+// -> the instant's exact decimal text; "" unless it carries the unit
 std::string parse_time_label(const std::string &label)
 {
     std::string f = fold(label);
-    if (!f.empty() && f.back() == 's') f.pop_back();
+    const std::string minus = "\xE2\x88\x92", sec = "秒";
+    if (f.compare(0, minus.size(), minus) == 0) f = "-" + f.substr(minus.size());
+    if (f.size() > sec.size() && f.compare(f.size() - sec.size(), sec.size(), sec) == 0) f.resize(f.size() - sec.size());
+    else if (!f.empty() && (f.back() == 's' || f.back() == 'S')) f.pop_back();
+    else return "";
     return xlsx::as_decimal(f);
 }
 
@@ -96,6 +101,7 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
     }
     std::vector<Want> want;
     bool uturn = false;
+    // the instants each layout calls for: result1 0, 1, ..., 300 s; result4 -100, ..., 100 s
     auto bad = [&](const std::string &why) {
         rep.bad_input = true;
         rep.error = path + ": " + why;
@@ -103,7 +109,26 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
     };
     if (pos >= 0 && spd >= 0) {
         // result1 / result4: rows labelled by handle, columns by instant (row 1, or the
-        // first of the first five rows that holds instants)
+        // first of the first five rows that holds instants). Which layout: result4 when
+        // the instants go below 0 s and none above 100 s, else result1.
+        {
+            int neg = 0, above = 0;
+            for (int s : {pos, spd}) {
+                const xlsx::Sheet &sh = book.sheets[(size_t)s];
+                for (int r = 1; r <= std::min(5, sh.rows); ++r)
+                    for (int c = 2; c <= sh.cols; ++c)
+                        if (const xlsx::Cell *x = sh.at(r, c)) {
+                            std::string t = parse_time_label(x->text);
+                            if (t.empty()) continue;
+                            double v = std::strtod(t.c_str(), nullptr);
+                            neg += v < 0;
+                            above += v > 100;
+                        }
+            }
+            uturn = neg > 0 && above == 0;
+        }
+        std::vector<std::string> instants;
+        for (int t = uturn ? -100 : 0; t <= (uturn ? 100 : 300); ++t) instants.push_back(std::to_string(t));
         for (int s : {pos, spd}) {
             const xlsx::Sheet &sh = book.sheets[(size_t)s];
             int hdr = 0;
@@ -125,8 +150,13 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                     return bad("sheet " + sh.name + ", cell " + xlsx::cell_ref(hdr, c) + ": the instant " + t + " s labels column " +
                                xlsx::cell_ref(hdr, seen[t]) + " too");
                 seen[t] = c;
-                cols.push_back({c, t});
-                if (t[0] == '-') uturn = true;
+            }
+            // every instant of the layout: a column that is absent or mislabelled leaves its cells missing
+            for (const std::string &t : instants) {
+                auto it = std::find_if(seen.begin(), seen.end(), [&](const std::pair<const std::string, int> &p) {
+                    return std::strtod(p.first.c_str(), nullptr) == std::strtod(t.c_str(), nullptr);
+                });
+                cols.push_back({it == seen.end() ? 0 : it->second, it == seen.end() ? t : it->first});
             }
             // the handles' rows
             std::map<std::pair<int, char>, int> rows;
@@ -136,6 +166,9 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                 char what;
                 if (!x || !parse_row_label(x->text, N, k, what)) continue;  // an extra row
                 if ((s == pos) != (what == 'x' || what == 'y')) continue;
+                if (rows.count({k, what}))
+                    return bad("sheet " + sh.name + ", cell " + xlsx::cell_ref(r, 1) + ": the row label " + x->text +
+                               " labels row " + std::to_string(rows[{k, what}]) + " too");
                 rows[{k, what}] = r;
             }
             if (rows.empty()) return bad("sheet " + sh.name + ": no row labelled with a handle (like \"" +
@@ -143,7 +176,8 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
             for (int k = 0; k <= N; ++k)
                 for (char what : s == pos ? std::string("xy") : std::string("s")) {
                     auto it = rows.find({k, what});
-                    for (auto &ct : cols) want.push_back({s, it == rows.end() ? 0 : it->second, ct.first, k, what, ct.second});
+                    for (auto &ct : cols)
+                        want.push_back({s, it == rows.end() || !ct.first ? 0 : it->second, ct.first ? ct.first : -1, k, what, ct.second});
                 }
         }
         rep.layout = uturn ? "result4" : "result1";
@@ -168,7 +202,11 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                 const xlsx::Cell *x = sh.at(r, 1);
                 int k;
                 char what;
-                if (x && parse_row_label(x->text, N, k, what) && what == 0) rows[k] = r;
+                if (!(x && parse_row_label(x->text, N, k, what) && what == 0)) continue;
+                if (rows.count(k))
+                    return bad("sheet " + sh.name + ", cell " + xlsx::cell_ref(r, 1) + ": the row label " + x->text + " labels row " +
+                               std::to_string(rows[k]) + " too");
+                rows[k] = r;
             }
             if (rows.empty()) return bad("sheet " + sh.name + ": no row labelled with a handle (like \"龙头\") in column A");
             for (int k = 0; k <= N; ++k) {
@@ -193,9 +231,10 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
         c.sheet = sh.name;
         c.row = w.row;
         c.col = w.col;
-        c.ref = w.row ? xlsx::cell_ref(w.row, w.col) : "(no row)";
-        c.row_label = rep.layout == "result2" ? handle_row_label(w.handle, N, w.what) : handle_row_label(w.handle, N, w.what);
+        c.row_label = handle_row_label(w.handle, N, w.what);
         c.col_label = w.time + " s";
+        if (w.col < 0) { c.ref = "(no column)"; c.why = "no column is labelled " + c.col_label; continue; }
+        c.ref = w.row ? xlsx::cell_ref(w.row, w.col) : "(no row)";
         const xlsx::Cell *x = w.row ? sh.at(w.row, w.col) : nullptr;
         if (!w.row) { c.why = "the row " + c.row_label + " is missing"; continue; }
         if (!x) { c.why = "empty"; continue; }
@@ -209,8 +248,9 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
     std::atomic<size_t> next{0};
     auto work = [&] {
         for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
-            const std::string &t = jobs[j].first;
-            const std::vector<size_t> &idx = jobs[j].second;
+            const std::string t = jobs[j].first;
+            std::vector<size_t> idx = jobs[j].second;
+          retry:  // at most once: without the cells that no claim can hold
             // one state claim: the cells of this instant, exact texts as written
             std::map<int, std::map<char, size_t>> per;
             for (size_t i : idx) per[want[i].handle][want[i].what] = i;
@@ -230,10 +270,35 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
             dragon_error_t e;
             std::string why;
             if (dragon_case_load_string(text.data(), text.size(), "workbook", &c, &e) != DRAGON_OK) {
-                char b[1024];
-                why = std::string("cannot form the claim: ") + dragon_error_format(&e, b, sizeof b);
-                for (size_t i : idx) { rep.cells[i].result = CellResult::UNDECIDED; rep.cells[i].why = why; }
-                continue;
+                // some cell's value is out of any claim's range (a negative speed, 1e400):
+                // find which, by one claim per cell, so that it alone is marked and the
+                // rest of the instant is still decided
+                std::vector<size_t> good;
+                for (size_t i : idx) {
+                    const Want &w = want[i];
+                    std::ostringstream one;
+                    one << "{\"id\":\"wb\",\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
+                        << (uturn ? ",\"path\":\"uturn\"" : "") << ",\"handles\":[{\"index\":" << w.handle << ",\""
+                        << (w.what == 's' ? "speed" : std::string(1, w.what)) << "\":" << rep.cells[i].claimed << "}]}}";
+                    std::string ot = one.str();
+                    dragon_case_t oc;
+                    if (dragon_case_load_string(ot.data(), ot.size(), "cell", &oc, &e) != DRAGON_OK) {
+                        char b[1024];
+                        rep.cells[i].why = std::string("not a possible value: ") + e.text;
+                        (void)b;
+                        continue;  // MISSING: never a verdict from it
+                    }
+                    dragon_case_free(&oc);
+                    good.push_back(i);
+                }
+                if (good.size() == idx.size()) {  // the claim as a whole fails for another reason
+                    char b[1024];
+                    why = std::string("cannot form the claim: ") + dragon_error_format(&e, b, sizeof b);
+                    for (size_t i : idx) { rep.cells[i].result = CellResult::UNDECIDED; rep.cells[i].why = why; }
+                    continue;
+                }
+                idx = good;  // decided again without the impossible cells
+                goto retry;
             }
             std::vector<cl::ValueCheck> vs;
             try {
@@ -242,7 +307,7 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                 why = ex.what();
             }
             for (const cl::ValueCheck &v : vs) {
-                size_t i = per[v.handle][v.quantity];
+                size_t i = per.at(v.handle).at(v.quantity);
                 CellResult &r = rep.cells[i];
                 r.proven = v.enclosure;
                 r.result = v.result == cl::ValueCheck::WITHIN ? CellResult::CERTIFIED
