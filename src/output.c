@@ -1,10 +1,10 @@
 /* output.c - safe output files (dragon/output.h). */
 #define _XOPEN_SOURCE 700
 #include "dragon/output.h"
+#include "why.h"
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -52,15 +52,6 @@ void dragon_output_cleanup_on_signals(void)
 }
 
 /* ---- helpers ---- */
-static void say(char *why, size_t len, const char *fmt, ...)
-{
-    if (!why || !len) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(why, len, fmt, ap);
-    va_end(ap);
-}
-
 static void dir_of(const char *path, char *dir, size_t len)
 {
     const char *s = strrchr(path, '/');
@@ -98,18 +89,18 @@ static int resolve(const char *path, char *out, size_t len, int *via_proc, char 
         }
         if (starts_with(cur, "/proc/") || starts_with(cur, "/dev/fd/")) *via_proc = 1;
     }
-    say(why, wlen, "%s: cannot follow its symbolic links (a loop, or a name too long)", path);
+    dragon_why(why, wlen, "%s: cannot follow its symbolic links (a loop, or a name too long)", path);
     return -1;
 }
 
 static int make_temp(dragon_output_t *o, const char *dir, const char *base, char *why, size_t len)
 {
     int n = snprintf(o->tmp, sizeof o->tmp, "%s/.%s.XXXXXX", dir, base);
-    if (n < 0 || (size_t)n >= sizeof o->tmp) { say(why, len, "%s: name too long", base); return -1; }
+    if (n < 0 || (size_t)n >= sizeof o->tmp) { dragon_why(why, len, "%s: name too long", base); return -1; }
     int fd = mkstemp(o->tmp);
     if (fd < 0) {
         int e = errno;
-        say(why, len, "%s: cannot create a file in %s (%s)", o->target[0] ? o->target : base, dir, strerror(e));
+        dragon_why(why, len, "%s: cannot create a file in %s (%s)", o->target[0] ? o->target : base, dir, strerror(e));
         o->tmp[0] = 0;
         return -1;
     }
@@ -130,7 +121,7 @@ dragon_status dragon_output_open(dragon_output_t *o, const char *path, char *why
     memset(o, 0, sizeof *o);
     o->slot = -1;
     if (why && len) why[0] = 0;
-    if (!path || !*path) { say(why, len, "no output file named"); return DRAGON_E_INVAL; }
+    if (!path || !*path) { dragon_why(why, len, "no output file named"); return DRAGON_E_INVAL; }
     char dir[DRAGON_OUTPUT_PATH_MAX];
     const char *tmpdir = getenv("TMPDIR");
     if (!tmpdir || !*tmpdir) tmpdir = "/tmp";
@@ -139,19 +130,19 @@ dragon_status dragon_output_open(dragon_output_t *o, const char *path, char *why
         snprintf(o->target, sizeof o->target, "-");
         return make_temp(o, tmpdir, "dragon-stdout", why, len) ? DRAGON_E_IO : DRAGON_OK;
     }
-    if (strlen(path) >= sizeof o->target) { say(why, len, "%.80s...: name too long", path); return DRAGON_E_IO; }
+    if (strlen(path) >= sizeof o->target) { dragon_why(why, len, "%.80s...: name too long", path); return DRAGON_E_IO; }
     int via_proc = 0;
     char final[DRAGON_OUTPUT_PATH_MAX];
     if (resolve(path, final, sizeof final, &via_proc, why, len)) return DRAGON_E_IO;
     struct stat sb;
     int exists = stat(final, &sb) == 0;
-    if (exists && S_ISDIR(sb.st_mode)) { say(why, len, "%s: is a folder, not a file", path); return DRAGON_E_IO; }
-    if (exists && S_ISSOCK(sb.st_mode)) { say(why, len, "%s: is a socket, not a file", path); return DRAGON_E_IO; }
+    if (exists && S_ISDIR(sb.st_mode)) { dragon_why(why, len, "%s: is a folder, not a file", path); return DRAGON_E_IO; }
+    if (exists && S_ISSOCK(sb.st_mode)) { dragon_why(why, len, "%s: is a socket, not a file", path); return DRAGON_E_IO; }
     if (exists && !S_ISREG(sb.st_mode)) {
         /* a device, a FIFO, a terminal: write into it, never replace it */
         o->direct = 1;
         snprintf(o->target, sizeof o->target, "%s", path);
-        if (access(path, W_OK) != 0) { say(why, len, "%s: cannot write (%s)", path, strerror(errno)); return DRAGON_E_IO; }
+        if (access(path, W_OK) != 0) { dragon_why(why, len, "%s: cannot write (%s)", path, strerror(errno)); return DRAGON_E_IO; }
         return make_temp(o, tmpdir, "dragon-out", why, len) ? DRAGON_E_IO : DRAGON_OK;
     }
     if (via_proc) {
@@ -165,17 +156,17 @@ dragon_status dragon_output_open(dragon_output_t *o, const char *path, char *why
     dir_of(final, dir, sizeof dir);
     struct stat db;
     if (stat(dir, &db) != 0) {
-        say(why, len, "%s: no such folder: %s", path, dir);
+        dragon_why(why, len, "%s: no such folder: %s", path, dir);
         o->target[0] = 0;
         return DRAGON_E_IO;
     }
     if (!S_ISDIR(db.st_mode)) {
-        say(why, len, "%s: %s is not a folder", path, dir);
+        dragon_why(why, len, "%s: %s is not a folder", path, dir);
         o->target[0] = 0;
         return DRAGON_E_IO;
     }
     if (exists) {
-        if (access(final, W_OK) != 0) { say(why, len, "%s: cannot write (%s)", path, strerror(errno)); return DRAGON_E_IO; }
+        if (access(final, W_OK) != 0) { dragon_why(why, len, "%s: cannot write (%s)", path, strerror(errno)); return DRAGON_E_IO; }
         o->had_target = 1;
         o->mode = (unsigned)(sb.st_mode & 07777);
         o->uid = (long)sb.st_uid;
@@ -222,7 +213,7 @@ static int copy_into(const char *from, int to_fd)
 
 dragon_status dragon_output_commit(dragon_output_t *o, char *why, size_t len)
 {
-    if (!o || !o->tmp[0]) { say(why, len, "nothing to commit"); return DRAGON_E_INVAL; }
+    if (!o || !o->tmp[0]) { dragon_why(why, len, "nothing to commit"); return DRAGON_E_INVAL; }
     const char *name = o->to_stdout ? "standard output" : o->target;
     int fail = 0, e = 0;
     if (o->f) {
@@ -253,7 +244,7 @@ dragon_status dragon_output_commit(dragon_output_t *o, char *why, size_t len)
             return DRAGON_OK;
         }
     }
-    if (fail) say(why, len, "%s: cannot write (%s)", name, strerror(e ? e : EIO));
+    if (fail) dragon_why(why, len, "%s: cannot write (%s)", name, strerror(e ? e : EIO));
     unlink(o->tmp);
     reg_drop(o->slot);
     o->slot = -1;
@@ -278,7 +269,7 @@ dragon_status dragon_output_write_all(const char *path, const void *data, size_t
     if (s) return s;
     FILE *f = dragon_output_stream(&o);
     if (!f || fwrite(data, 1, n, f) != n) {
-        say(why, len, "%s: cannot write (%s)", path, strerror(errno ? errno : EIO));
+        dragon_why(why, len, "%s: cannot write (%s)", path, strerror(errno ? errno : EIO));
         dragon_output_abort(&o);
         return DRAGON_E_IO;
     }

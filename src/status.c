@@ -15,3 +15,16 @@ const char *dragon_strerror(dragon_status s)
     }
     return "unknown status";
 }
+
+#include "why.h"
+#include <stdarg.h>
+#include <stdio.h>
+
+void dragon_why(char *why, size_t len, const char *fmt, ...)
+{
+    if (!why || !len) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, len, fmt, ap);
+    va_end(ap);
+}

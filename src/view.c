@@ -1,6 +1,7 @@
 /* view.c - the browser viewer (dragon/view.h): frames computed here, the page
  * itself is src/view.html, embedded at build time (view_html.c). */
 #include "dragon/view.h"
+#include "why.h"
 #include "dragon/chain.h"
 #include "dragon/collide.h"
 #include "dragon/geom.h"
@@ -8,22 +9,12 @@
 #include "dragon/pitch.h"
 #include "dragon/spiral.h"
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 extern const char dragon_view_html[];  /* view_html.c, generated from src/view.html */
-
-static void say(char *why, size_t len, const char *fmt, ...)
-{
-    if (!why || !len) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(why, len, fmt, ap);
-    va_end(ap);
-}
 
 static void put_base64(FILE *f, const unsigned char *p, size_t n)
 {
@@ -69,12 +60,12 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
 {
     if (!path || !m || !o) return DRAGON_E_INVAL;
     if (!(isfinite(o->t0) && isfinite(o->t1) && o->t1 > o->t0) || !(o->fps > 0 && o->fps <= 1000)) {
-        say(why, len, "--from/--to must be finite with --to above --from, and --fps in (0, 1000]");
+        dragon_why(why, len, "--from/--to must be finite with --to above --from, and --fps in (0, 1000]");
         return DRAGON_E_INVAL;
     }
     double nfd = floor((o->t1 - o->t0) * o->fps + 1e-9) + 1;
     if (nfd > 20000) {
-        say(why, len, "%.0f frames: at most 20000 (lower --fps or shorten --from/--to)", nfd);
+        dragon_why(why, len, "%.0f frames: at most 20000 (lower --fps or shorten --from/--to)", nfd);
         return DRAGON_E_INVAL;
     }
     int nf = (int)nfd, N = m->benches, H = N + 1;
@@ -127,7 +118,7 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
         made = f + 1;
     }
     if (made < 1) {
-        say(why, len, "no troupe at t = %g s (the head is past the centre)", o->t0);
+        dragon_why(why, len, "no troupe at t = %g s (the head is past the centre)", o->t0);
         s = DRAGON_E_INVAL;
         goto out;
     }
