@@ -133,6 +133,16 @@ BOOST_AUTO_TEST_CASE(a_workbook_from_another_tool_reads_the_same)
     BOOST_CHECK(r.out.find(" refuted, 0 missing") != std::string::npos && r.out.find(" 0 refuted") == std::string::npos);
 }
 
+// A workbook saved by LibreOffice Calc (dragon solve's result2 at the solver's T*,
+// opened and saved again with soffice --convert-to xlsx; committed under tests/fixtures)
+BOOST_AUTO_TEST_CASE(a_workbook_saved_by_libreoffice_reads_the_same)
+{
+    Run r = run_shell(V + " --workbook --time 412.4738376822711 " + SRC + "/tests/fixtures/libreoffice-result2-t412.4738376822711.xlsx");
+    BOOST_TEST_INFO(r.out << r.err);
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(r.out.find("(result2): 672 cells read, 672 certified, 0 refuted, 0 missing") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(missing_cells_are_missing_never_zero)
 {
     // result1 with two cells and one whole row emptied

@@ -191,6 +191,10 @@ std::string as_decimal(const std::string &s0)
     return i == n ? s : "";
 }
 
+namespace {
+bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err);
+}
+
 bool read_book(const std::string &path, Book &out, std::string &err)
 {
     out = Book();
@@ -205,6 +209,33 @@ bool read_book(const std::string &path, Book &out, std::string &err)
         zip_error_fini(&e);
         return false;
     }
+    return read_zip(z, path, out, err);
+}
+
+bool read_book_memory(const void *data, size_t size, const std::string &name, Book &out, std::string &err)
+{
+    out = Book();
+    out.file = name;
+    zip_error_t e;
+    zip_error_init(&e);
+    zip_source_t *src = zip_source_buffer_create(data, size, 0, &e);
+    Zip z;
+    if (src) {
+        z.z = zip_open_from_source(src, ZIP_RDONLY, &e);
+        if (!z.z) zip_source_free(src);
+    }
+    if (!z.z) {
+        err = name + ": not a readable .xlsx (zip) file: " + zip_error_strerror(&e);
+        zip_error_fini(&e);
+        return false;
+    }
+    zip_error_fini(&e);
+    return read_zip(z, name, out, err);
+}
+
+namespace {
+bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
+{
     std::string wbx, rels, sst;
     if (!part(z.z, "xl/workbook.xml", wbx)) { err = path + ": no xl/workbook.xml in the package: not an .xlsx workbook"; return false; }
     if (!part(z.z, "xl/_rels/workbook.xml.rels", rels)) { err = path + ": no xl/_rels/workbook.xml.rels in the package"; return false; }
@@ -270,10 +301,11 @@ bool read_book(const std::string &path, Book &out, std::string &err)
                 }
                 if (t == "s") {
                     if (!v) continue;
+                    const std::string vs = content(v);  // kept alive: end points into it
                     char *end;
-                    long i = std::strtol(content(v).c_str(), &end, 10);
-                    if (*end || i < 0 || (size_t)i >= strings.size()) {
-                        err = path + ": sheet " + sh.name + ", cell " + cell_ref(rw, cl) + ": shared string " + content(v) + " does not exist";
+                    long i = std::strtol(vs.c_str(), &end, 10);
+                    if (vs.empty() || *end || i < 0 || (size_t)i >= strings.size()) {
+                        err = path + ": sheet " + sh.name + ", cell " + cell_ref(rw, cl) + ": shared string " + vs + " does not exist";
                         return false;
                     }
                     cell.text = strings[(size_t)i];
@@ -302,6 +334,7 @@ bool read_book(const std::string &path, Book &out, std::string &err)
     if (out.sheets.empty()) { err = path + ": the workbook has no sheets"; return false; }
     return true;
 }
+}  // namespace
 
 }  // namespace xlsx
 }  // namespace dv

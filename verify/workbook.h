@@ -37,6 +37,8 @@ struct Book {
 };
 
 bool read_book(const std::string &path, Book &out, std::string &err);
+/// The same from bytes in memory (the fuzzer's entry); name is used in messages.
+bool read_book_memory(const void *data, size_t size, const std::string &name, Book &out, std::string &err);
 
 /// "B2" for (2, 2); "KP449" for (449, 302).
 std::string cell_ref(int row, int col);
