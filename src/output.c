@@ -97,14 +97,24 @@ static int make_temp(dragon_output_t *o, const char *dir, const char *base, char
 {
     int n = snprintf(o->tmp, sizeof o->tmp, "%s/.%s.XXXXXX", dir, base);
     if (n < 0 || (size_t)n >= sizeof o->tmp) { dragon_why(why, len, "%s: name too long", base); return -1; }
+    /* the temporary is created and registered with the signals blocked, so that a
+     * SIGINT or SIGTERM arriving in between cannot leave it unregistered behind */
+    sigset_t block, old;
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    sigaddset(&block, SIGHUP);
+    sigprocmask(SIG_BLOCK, &block, &old);
     int fd = mkstemp(o->tmp);
     if (fd < 0) {
         int e = errno;
+        sigprocmask(SIG_SETMASK, &old, NULL);
         dragon_why(why, len, "%s: cannot create a file in %s (%s)", o->target[0] ? o->target : base, dir, strerror(e));
         o->tmp[0] = 0;
         return -1;
     }
     o->slot = reg_add(o->tmp);
+    sigprocmask(SIG_SETMASK, &old, NULL);
     /* mkstemp makes 0600; a new file gets 0666 less the umask, an old one its mode */
     mode_t um = umask(0);
     umask(um);
