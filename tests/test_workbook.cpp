@@ -237,3 +237,17 @@ BOOST_AUTO_TEST_CASE(layout_completeness_duplicates_and_impossible_values)
     BOOST_CHECK(r.out.find("202271 cells read, 202271 certified, 0 refuted, 1 missing") != std::string::npos);
     BOOST_CHECK(r.out.find("missing 速度!B3 (第1节龙身  (m/s), 0 s): not a possible value") != std::string::npos);
 }
+
+// The model options: a team that solved for another pitch is checked against that model.
+BOOST_AUTO_TEST_CASE(model_options_choose_the_model_checked)
+{
+    std::string d = dir() + "/p06";
+    BOOST_REQUIRE_EQUAL(run_shell(D + " solve --pitch 0.6 -o " + d).status, 0);
+    Run r = run_shell(V + " --workbook --pitch 0.6 " + d + q1);
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(r.out.find("202272 certified, 0 refuted") != std::string::npos);
+    r = run_shell(V + " --workbook " + d + q1);  // against the contest's 0.55 m: wrong
+    BOOST_CHECK_EQUAL(r.status, 1);
+    r = run_shell(V + " --pitch 0.6 " + SRC + "/cases/dragon-state-t0.json");  // model options are --workbook's
+    BOOST_CHECK_EQUAL(r.status, 2);
+}

@@ -22,7 +22,8 @@ void usage(FILE *f)
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
                  "                     [--progress | --no-progress] FILE...\n"
-                 "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] FILE.xlsx...\n"
+                 "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR]\n"
+                 "                     [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
                  "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
@@ -107,7 +108,7 @@ int main(int argc, char **argv)
     dv::Options opt;
     bool json = false, tighten = false;
     int progress_flag = -1;  // -1: on a terminal unless --json
-    bool workbook = false, jsonl = false;
+    bool workbook = false, jsonl = false, model_opts = false;
     dv::WorkbookOptions wopt;
     wopt.model = dragon_model_default();
     std::string report_dir;
@@ -130,6 +131,23 @@ int main(int argc, char **argv)
                 return 2;
             }
             (a == "--time" ? wopt.time : wopt.tolerance) = dv::xlsx::as_decimal(v);
+            ++i;
+        } else if (a == "--pitch" || a == "--speed" || a == "--benches" || a == "--start-turn" || a == "--radius" ||
+                   a == "--ratio") {
+            // the model of --workbook, as exact decimals (checked by the loader with the claims)
+            std::string d = v ? dv::xlsx::as_decimal(v) : "";
+            bool whole = a == "--benches" || a == "--start-turn";
+            if (d.empty() || (whole && d.find_first_not_of("0123456789") != std::string::npos)) {
+                std::fprintf(stderr, "dragon-verify: error: %s needs %s (got '%s')\n", a.c_str(),
+                             whole ? "a whole number" : "a plain decimal number", v ? v : "");
+                return 2;
+            }
+            const char *field = a == "--pitch" ? "pitch" : a == "--speed" ? "head_speed" : a == "--benches" ? "benches"
+                              : a == "--start-turn" ? "start_turn" : a == "--radius" ? "radius" : "ratio";
+            std::string &js = (a == "--radius" || a == "--ratio") ? wopt.path_json : wopt.model_json;
+            js += (js.empty() ? "" : ",") + std::string("\"") + field + "\":" + d;
+            if (a == "--benches") wopt.model.benches = std::atoi(d.c_str());
+            model_opts = true;
             ++i;
         } else if (a == "--report") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --report needs a folder\n"); return 2; }
@@ -170,8 +188,8 @@ int main(int argc, char **argv)
     if (files.empty()) { usage(stderr); return 2; }
     wopt.max_prec = opt.max_prec;
     if (workbook) return check_workbooks(files, wopt, json, jsonl, report_dir);
-    if (jsonl || !report_dir.empty()) {
-        std::fprintf(stderr, "dragon-verify: error: --jsonl, --time and --report go with --workbook\n");
+    if (jsonl || !report_dir.empty() || model_opts || !wopt.time.empty()) {
+        std::fprintf(stderr, "dragon-verify: error: --jsonl, --time, --report and the model options go with --workbook\n");
         return 2;
     }
     dragon_output_cleanup_on_signals();

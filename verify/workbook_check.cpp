@@ -255,8 +255,9 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
             std::map<int, std::map<char, size_t>> per;
             for (size_t i : idx) per[want[i].handle][want[i].what] = i;
             std::ostringstream js;
-            js << "{\"id\":\"wb\",\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
-               << (uturn ? ",\"path\":\"uturn\"" : "") << ",\"handles\":[";
+            js << "{\"id\":\"wb\"," << (opt.model_json.empty() ? "" : "\"model\":{" + opt.model_json + "},")
+               << "\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
+               << (uturn ? ",\"path\":\"uturn\"" + (opt.path_json.empty() ? "" : "," + opt.path_json) : std::string()) << ",\"handles\":[";
             bool first = true;
             for (auto &h : per) {
                 js << (first ? "" : ",") << "{\"index\":" << h.first;
@@ -277,8 +278,10 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                 for (size_t i : idx) {
                     const Want &w = want[i];
                     std::ostringstream one;
-                    one << "{\"id\":\"wb\",\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
-                        << (uturn ? ",\"path\":\"uturn\"" : "") << ",\"handles\":[{\"index\":" << w.handle << ",\""
+                    one << "{\"id\":\"wb\"," << (opt.model_json.empty() ? "" : "\"model\":{" + opt.model_json + "},")
+                        << "\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
+                        << (uturn ? ",\"path\":\"uturn\"" + (opt.path_json.empty() ? "" : "," + opt.path_json) : std::string())
+                        << ",\"handles\":[{\"index\":" << w.handle << ",\""
                         << (w.what == 's' ? "speed" : std::string(1, w.what)) << "\":" << rep.cells[i].claimed << "}]}}";
                     std::string ot = one.str();
                     dragon_case_t oc;

@@ -21,7 +21,9 @@ namespace dv {
 struct WorkbookOptions {
     std::string tolerance = "1e-6";  ///< exact decimal
     std::string time;                ///< result2's instant (exact decimal; required for that layout)
-    dragon_model_t model;            ///< the troupe (defaults: the contest's)
+    dragon_model_t model;            ///< the troupe (defaults: the contest's); benches used for the labels
+    std::string model_json;          ///< model fields as written (e.g. "\"pitch\":0.5"): exact decimals, "" for defaults
+    std::string path_json;           ///< the U-turn's fields (e.g. "\"radius\":4.5,\"ratio\":3"), "" for defaults
     long max_prec = 1024;
 };
 
