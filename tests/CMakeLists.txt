@@ -31,6 +31,7 @@ if(DRAGON_VERIFY)
   dragon_test(test_verify_cli SOURCES test_verify_cli.cpp LIBS dragon::dragon LABELS "verify;sanitize")
   dragon_test(test_sweep SOURCES test_sweep.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_verify_uturn SOURCES test_verify_uturn.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
+  dragon_test(test_shortcuts SOURCES test_shortcuts.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_verify_soundness SOURCES test_verify_soundness.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   # the long certifications: every shipped case, and the near-tangent sweeps
   file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json ${PROJECT_SOURCE_DIR}/cases/long/*.json)

@@ -85,13 +85,13 @@ BOOST_FIXTURE_TEST_CASE(a_box_encloses_every_chain_in_it, Fixture)
     BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.7, 4.5, 2, &u), DRAGON_OK);
     State st(dm.benches);
     for (double c : {-20.0, 9.08, 13.62, 14.48, 40.0}) {
-        // the widest box (from 0.1 m down) the enclosures prove; the cover splits the same way
-        double w = 0.2;
+        // the widest box (from 0.8 m down) the enclosures prove; the cover splits the same way
+        double w = 1.6;
         Ball S, mid;
         PathChain pc, box;
         std::string why;
         bool ok = false;
-        for (int tries = 0; tries < 8 && !ok; ++tries) {
+        for (int tries = 0; tries < 11 && !ok; ++tries) {
             w /= 2;
             arb_set_d(S.v, c);
             mag_set_d(arb_radref(S.v), w / 2);

@@ -1,5 +1,6 @@
 // ball.cpp - Arb enclosures (see ball.h). Soundness notes are next to each step.
 #include "ball.h"
+#include "boxes.h"
 #include <cmath>
 #include <functional>
 #include <cstring>
@@ -284,10 +285,10 @@ bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, 
 }
 
 bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, BallState &st, std::string &why,
-                const arb_t thetadot0)
+                const arb_t thetadot0, int upto)
 {
     slong prec = m.prec;
-    int n = m.N + 1;
+    int n = (upto >= 0 && upto < m.N ? upto : m.N) + 1;
     st.theta.assign(n, Ball());
     st.x.assign(n, Ball());
     st.y.assign(n, Ball());
@@ -434,8 +435,9 @@ void corners_from(const BallModel &m, int k, const arb_t Fx, const arb_t Fy, con
 }
 }  // namespace detail
 
-void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4])
+void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4], CornerMV *form)
 {
+    if (form) form->ok = false;
     slong prec = m.prec;
     corners_from(m, k, st.x[k].v, st.y[k].v, st.x[k + 1].v, st.y[k + 1].v, false, cx, cy);
     if (st.dphi.empty() || mag_is_zero(arb_radref(st.theta[k].v)) || !arb_is_finite(st.dphi[k].v) ||
@@ -462,6 +464,11 @@ void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4],
     // (F', B') without the constant part: corners_from(F', B') - corners_from(0, 0)
     // = corners_from(F', B') since corners_from(0,0) = 0.
     corners_from(m, k, dfx.v, dfy.v, dbx.v, dby.v, true, p1x, p1y);
+    if (form) {
+        arb_srcptr a[4], b[4], c[4], d[4];
+        for (int i = 0; i < 4; ++i) { a[i] = p0x[i]; b[i] = p0y[i]; c[i] = p1x[i]; d[i] = p1y[i]; }
+        corner_mv_set(*form, a, b, c, d, dev.v);
+    }
     for (int i = 0; i < 4; ++i) {
         Ball mx, my, ix, iy;
         arb_mul(mx.v, c1x[i].v, dev.v, prec);

@@ -65,12 +65,16 @@ bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, 
 /// (implicit function theorem), which keeps the correlation between theta_k and
 /// delta_k, so radii grow only like the chain's true sensitivity dtheta_k/dtheta_0.
 /// hints: the solver's angles (size N+1). Speeds need thetadot0.
+/// upto (optional): solve only benches 0 .. upto-1 (handles 0 .. upto); the chain
+/// is solved from the head backwards, so these are exactly the full chain's.
 bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, BallState &st, std::string &why,
-                const arb_t thetadot0 = nullptr);
+                const arb_t thetadot0 = nullptr, int upto = -1);
 
 /// Corners (FR, FL, RL, RR; counter-clockwise) of bench k: the intersection of
 /// the direct enclosure and the mean-value form corner(c) + corner'(Theta) (Theta - c).
-void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4]);
+/// form (optional): that mean-value form itself, in theta_k (boxes.h).
+struct CornerMV;
+void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4], CornerMV *form = nullptr);
 
 /// Building blocks shared with the U-turn enclosures (uturn.cpp).
 namespace detail {

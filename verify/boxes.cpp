@@ -32,23 +32,13 @@ struct Aabb { double x0, x1, y0, y1; int k; };
 // Corner enclosures as double intervals, rounded outward from the Arb balls.
 struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
 
-// A pair is separated over the whole box if, along some direction n (a pair of
-// doubles, hence exact), the largest projection of one bench's corner intervals
-// is below the smallest of the other's: the line n.x = c with c in between then
-// separates the true corners, hence the true rectangles, for every angle of the
-// box. Projections are bounded in doubles with their rounding error:
-// |fl(fl(a x) + fl(b y)) - (a x + b y)| <= 3u (|a x| + |b y|) (u = 2^-53), so
-// adding/subtracting 2 eps (|a x| + |b y|) + DBL_MIN gives rigorous bounds, and
-// comparing doubles is exact. Directions tried: the edge normal of the two
-// benches' midpoint stand-ins with the largest separation.
-bool iv_separated(const CornerIv &A, const CornerIv &B)
+// Stand-ins P, S (4 points each, doubles): the edge normal of either with the
+// largest separation, oriented from P toward S. Any direction is sound for the
+// tests below (they bound every projection rigorously); this one is just good.
+bool best_direction(const double P[4][2], const double S[4][2], double bn[2])
 {
-    double P[4][2], S[4][2];
-    for (int i = 0; i < 4; ++i) {
-        P[i][0] = 0.5 * (A.x0[i] + A.x1[i]); P[i][1] = 0.5 * (A.y0[i] + A.y1[i]);
-        S[i][0] = 0.5 * (B.x0[i] + B.x1[i]); S[i][1] = 0.5 * (B.y0[i] + B.y1[i]);
-    }
-    double best = -INFINITY, bn[2] = {0, 0};
+    double best = -INFINITY;
+    bn[0] = bn[1] = 0;
     for (int who = 0; who < 2; ++who)
         for (int e = 0; e < 4; ++e) {
             const double(*Q)[2] = who ? S : P, (*R)[2] = who ? P : S;
@@ -65,7 +55,42 @@ bool iv_separated(const CornerIv &A, const CornerIv &B)
             double sep = mr - mq;  // orient n from A toward B
             if (sep > best) { best = sep; bn[0] = who ? -nx : nx; bn[1] = who ? -ny : ny; }
         }
-    if (!(best > 0)) return false;
+    return best > 0;
+}
+
+// Rigorous bounds of n . (x, y) for x in [x0, x1], y in [y0, y1], n exact
+// doubles: each product and sum is rounded to nearest, then moved one ulp
+// outward, which contains the exact result of that operation (the rounding
+// error is at most half an ulp). Infinite or NaN inputs give useless (never
+// wrong) bounds: comparisons with NaN are false.
+inline double up(double v) { return std::nextafter(v, INFINITY); }
+inline double dn(double v) { return std::nextafter(v, -INFINITY); }
+inline double proj_hi(double nx, double ny, double x0, double x1, double y0, double y1)
+{
+    return up(up(nx * (nx > 0 ? x1 : x0)) + up(ny * (ny > 0 ? y1 : y0)));
+}
+inline double proj_lo(double nx, double ny, double x0, double x1, double y0, double y1)
+{
+    return dn(dn(nx * (nx > 0 ? x0 : x1)) + dn(ny * (ny > 0 ? y0 : y1)));
+}
+
+// A pair is separated over the whole box if, along some direction n (a pair of
+// doubles, hence exact), the largest projection of one bench's corner intervals
+// is below the smallest of the other's: the line n.x = c with c in between then
+// separates the true corners, hence the true rectangles, for every angle of the
+// box. Projections are bounded in doubles with their rounding error:
+// |fl(fl(a x) + fl(b y)) - (a x + b y)| <= 3u (|a x| + |b y|) (u = 2^-53), so
+// adding/subtracting 2 eps (|a x| + |b y|) + DBL_MIN gives rigorous bounds, and
+// comparing doubles is exact. Directions tried: the edge normal of the two
+// benches' midpoint stand-ins with the largest separation.
+bool iv_separated(const CornerIv &A, const CornerIv &B)
+{
+    double P[4][2], S[4][2], bn[2];
+    for (int i = 0; i < 4; ++i) {
+        P[i][0] = 0.5 * (A.x0[i] + A.x1[i]); P[i][1] = 0.5 * (A.y0[i] + A.y1[i]);
+        S[i][0] = 0.5 * (B.x0[i] + B.x1[i]); S[i][1] = 0.5 * (B.y0[i] + B.y1[i]);
+    }
+    if (!best_direction(P, S, bn)) return false;
     const double nx = bn[0], ny = bn[1], E = 2 * DBL_EPSILON;
     double maxA = -INFINITY, minB = INFINITY;
     for (int i = 0; i < 4; ++i) {
@@ -79,14 +104,85 @@ bool iv_separated(const CornerIv &A, const CornerIv &B)
 
 }  // namespace
 
+void corner_mv_set(CornerMV &f, arb_srcptr c0x[4], arb_srcptr c0y[4], arb_srcptr c1x[4], arb_srcptr c1y[4], const arb_t dev)
+{
+    f.ok = false;
+    double r = std::max(-ball_lo(dev), ball_hi(dev));  // |t| <= r, rounded up
+    if (!std::isfinite(r)) return;
+    f.r = r;
+    for (int i = 0; i < 4; ++i) {
+        f.x0[i] = ball_lo(c0x[i]); f.x1[i] = ball_hi(c0x[i]);
+        f.y0[i] = ball_lo(c0y[i]); f.y1[i] = ball_hi(c0y[i]);
+        f.dx0[i] = ball_lo(c1x[i]); f.dx1[i] = ball_hi(c1x[i]);
+        f.dy0[i] = ball_lo(c1y[i]); f.dy1[i] = ball_hi(c1y[i]);
+        if (!std::isfinite(f.x0[i] + f.x1[i] + f.y0[i] + f.y1[i] + f.dx0[i] + f.dx1[i] + f.dy0[i] + f.dy1[i])) return;
+    }
+    f.ok = true;
+}
+
+// corner_i = C_i + D_i t with |t| <= r, so for a direction n
+//   n . corner_i <= max(n . C) + max|n . D| r   and   >= min(n . C) - max|n . D| r;
+// each bench has its own t (its own parameter), which is fine: the bounds hold
+// for every t, so they hold for the pair's true configuration.
+bool mv_separated(const CornerMV &A, const CornerMV &B)
+{
+    if (!A.ok || !B.ok) return false;
+    double P[4][2], S[4][2];
+    for (int i = 0; i < 4; ++i) {
+        P[i][0] = 0.5 * (A.x0[i] + A.x1[i]); P[i][1] = 0.5 * (A.y0[i] + A.y1[i]);
+        S[i][0] = 0.5 * (B.x0[i] + B.x1[i]); S[i][1] = 0.5 * (B.y0[i] + B.y1[i]);
+    }
+    // Every edge normal of the stand-ins that separates them is tried: the one
+    // with the widest gap at the centre may be the one the benches move along
+    // (two benches end to end on one turn), where the spread is largest.
+    for (int who = 0; who < 2; ++who)
+        for (int e = 0; e < 4; ++e) {
+            const double(*Q)[2] = who ? S : P, (*R)[2] = who ? P : S;
+            double nx = Q[(e + 1) & 3][1] - Q[e][1], ny = Q[e][0] - Q[(e + 1) & 3][0];
+            double L = std::hypot(nx, ny);
+            if (!(L > 0)) continue;
+            nx /= L;
+            ny /= L;
+            double mq = -INFINITY, mr = INFINITY;
+            for (int i = 0; i < 4; ++i) {
+                mq = std::max(mq, nx * Q[i][0] + ny * Q[i][1]);
+                mr = std::min(mr, nx * R[i][0] + ny * R[i][1]);
+            }
+            if (!(mr > mq)) continue;
+            if (who) { nx = -nx; ny = -ny; }  // orient n from A toward B
+            auto spread = [&](const CornerMV &F, int i) {  // >= max |n . D_i| r
+                double q = std::max(std::fabs(proj_lo(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])),
+                                    std::fabs(proj_hi(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])));
+                return up(q * F.r);
+            };
+            double maxA = -INFINITY, minB = INFINITY;
+            bool finite = true;  // std::max drops a NaN: every bound is checked instead
+            for (int i = 0; i < 4; ++i) {
+                double ua = up(proj_hi(nx, ny, A.x0[i], A.x1[i], A.y0[i], A.y1[i]) + spread(A, i));
+                double lb = dn(proj_lo(nx, ny, B.x0[i], B.x1[i], B.y0[i], B.y1[i]) - spread(B, i));
+                finite = finite && std::isfinite(ua) && std::isfinite(lb);
+                maxA = std::max(maxA, ua);
+                minB = std::min(minB, lb);
+            }
+            if (finite && maxA < minB) return true;
+        }
+    return false;
+}
+
+
 PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<Ball> &cy, int ex_k, int ex_m, int only_k,
-                         int only_m)
+                         int only_m, const std::vector<CornerMV> *mv, const std::vector<PairKM> *subset,
+                         std::vector<PairKM> *failed, double exact_width)
 {
     PairsResult out;
     std::vector<Aabb> box(N);
     std::vector<CornerIv> civ(N);
     std::vector<PreparedRect> prep(N);
-    for (int k = 0; k < N; ++k) {
+    std::vector<char> have(N, 0);
+    // the rigorous bounding box and corner intervals of bench k (outward-rounded doubles)
+    auto fill = [&](int k) {
+        if (have[k]) return std::isfinite(box[k].x0 + box[k].x1 + box[k].y0 + box[k].y1);
+        have[k] = 1;
         arb_srcptr px[4], py[4];
         for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
         Aabb &q = box[k];
@@ -103,8 +199,8 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
             q.y0 = std::min(q.y0, civ[k].y0[i]);
             q.y1 = std::max(q.y1, civ[k].y1[i]);
         }
-        if (!std::isfinite(q.x0 + q.x1 + q.y0 + q.y1)) { out.detail = "corner enclosure not finite"; return out; }
-    }
+        return std::isfinite(q.x0 + q.x1 + q.y0 + q.y1);
+    };
     auto prepared = [&](int k) -> const PreparedRect & {
         if (!prep[k].impl) {
             arb_srcptr px[4], py[4];
@@ -113,6 +209,66 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
         }
         return prep[k];
     };
+    auto width = [&](int k) {
+        double w = 0;
+        for (int i = 0; i < 4; ++i) w = std::max(w, std::max(civ[k].x1[i] - civ[k].x0[i], civ[k].y1[i] - civ[k].y0[i]));
+        return w;
+    };
+    // One candidate pair (k < mm, both filled): 0 separated, 1 overlap (out
+    // filled, stop), 2 undecided (out.k/m/detail filled).
+    auto test = [&](int k, int mm) -> int {
+        if (iv_separated(civ[k], civ[mm])) { out.pairs++; return 0; }
+        if (mv && mv_separated((*mv)[k], (*mv)[mm])) { out.pairs++; out.by_mv++; return 0; }
+        if (exact_width < INFINITY && (width(k) > exact_width || width(mm) > exact_width)) {
+            // wide enclosures: the exact test would not decide either (it needs the
+            // corners' radii to clear); leave the pair undecided, to be split
+            if (out.k < 0) { out.k = k; out.m = mm; out.detail = "the enclosures are too wide to separate the pair"; }
+            if (failed) failed->push_back({k, mm});
+            return 2;
+        }
+        out.exact++;
+        GeoResult g = exact_decide_prepared(prepared(k), prepared(mm), false);
+        if (g.verdict == Geo::DISJOINT) { out.pairs++; return 0; }
+        if (g.verdict == Geo::OVERLAP) g = exact_decide_prepared(prepared(k), prepared(mm), true);
+        if (g.verdict == Geo::OVERLAP) {
+            out.k = k;
+            out.m = mm;
+            out.r = PairsResult::COLLISION;
+            out.detail = g.how;
+            out.cert = g.cert_json;
+            return 1;
+        }
+        if (out.k < 0) { out.k = k; out.m = mm; out.detail = g.how; }  // the first undecided pair names the box
+        if (failed) failed->push_back({k, mm});
+        return 2;
+    };
+    bool undecided = false;
+    if (subset) {
+        // only the listed pairs (the rest of the box is proven already)
+        for (const PairKM &q : *subset) {
+            int k = std::min(q.k, q.m), mm = std::max(q.k, q.m);
+            if (mm - k < 2 || mm >= N || k < 0) continue;
+            if (!fill(k) || !fill(mm)) {
+                out.k = k; out.m = mm;
+                out.detail = "corner enclosure not finite";
+                if (failed) failed->push_back({k, mm});
+                undecided = true;
+                if (!failed) return out;
+                continue;
+            }
+            if (box[k].x1 < box[mm].x0 || box[mm].x1 < box[k].x0 || box[k].y1 < box[mm].y0 || box[mm].y1 < box[k].y0) {
+                out.pruned++;
+                continue;
+            }
+            int t = test(k, mm);
+            if (t == 1) return out;
+            if (t == 2) { undecided = true; if (!failed) return out; }
+        }
+        if (!undecided) out.r = PairsResult::SAFE;
+        return out;
+    }
+    for (int k = 0; k < N; ++k)
+        if (!fill(k)) { out.detail = "corner enclosure not finite"; return out; }
     // Sweep on x: pairs whose rigorous bounding boxes are apart cannot touch (the
     // bounds are rounded outward, and comparing doubles is exact).
     std::vector<Aabb> sorted(box);
@@ -127,33 +283,23 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
             if (k == ex_k && mm == ex_m) continue;
             if (only_k >= 0 && !(k == only_k && mm == only_m)) continue;
             ++candidates;
-            if (iv_separated(civ[k], civ[mm])) { out.pairs++; continue; }
-            out.exact++;
-            GeoResult g = exact_decide_prepared(prepared(k), prepared(mm), false);
-            if (g.verdict == Geo::DISJOINT) { out.pairs++; continue; }
-            if (g.verdict == Geo::OVERLAP) g = exact_decide_prepared(prepared(k), prepared(mm), true);
-            out.k = k;
-            out.m = mm;
-            if (g.verdict == Geo::OVERLAP) {
-                out.r = PairsResult::COLLISION;
-                out.detail = g.how;
-                out.cert = g.cert_json;
-                return out;
-            }
-            out.detail = g.how;
-            return out;  // UNKNOWN: split the box
+            int t = test(k, mm);
+            if (t == 1) return out;
+            if (t == 2) { undecided = true; if (!failed) return out; }
         }
     }
     out.pruned = (only_k >= 0 ? 1 : total_pairs) - candidates;
-    out.r = PairsResult::SAFE;
+    if (!undecided) out.r = PairsResult::SAFE;
     return out;
 }
 
 namespace {
 
-// Decide one box of head angles [lo, hi] (exact doubles).
+// Decide one box of head angles [lo, hi] (exact doubles): every pair, or only
+// the pairs of subset (then the chain is solved only as far back as they reach).
+// failed: as in decide_pairs.
 BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m,
-                 dragon_state_t *ds)
+                 dragon_state_t *ds, const std::vector<PairKM> *subset = nullptr, std::vector<PairKM> *failed = nullptr)
 {
     BoxEval out;
     slong prec = m.prec;
@@ -166,20 +312,32 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
         out.detail = "the solver's chain failed at this head angle";
         return out;
     }
+    int N = m.N, upto = -1;
+    std::vector<char> need;
+    if (subset) {
+        need.assign(N, 0);
+        for (const PairKM &q : *subset) {
+            if (q.k < 0 || q.m < 0 || q.k >= N || q.m >= N) continue;
+            need[q.k] = need[q.m] = 1;
+            upto = std::max(upto, std::max(q.k, q.m) + 1);
+        }
+        if (upto < 0) { out.r = BoxResult::SAFE; return out; }
+    }
     BallState st;
     std::string why;
-    if (!ball_chain(m, th.v, ds->theta, st, why)) {
+    if (!ball_chain(m, th.v, ds->theta, st, why, nullptr, upto)) {
         out.detail = "chain enclosure failed: " + why;
         return out;
     }
-    int N = m.N;
     std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
+    std::vector<CornerMV> mv(N);
     for (int k = 0; k < N; ++k) {
+        if (subset && !need[k]) continue;
         arb_ptr px[4], py[4];
         for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
-        ball_corners(m, st, k, px, py);
+        ball_corners(m, st, k, px, py, &mv[k]);
     }
-    PairsResult pr = decide_pairs(N, cx, cy, ex_k, ex_m, only_k, only_m);
+    PairsResult pr = decide_pairs(N, cx, cy, ex_k, ex_m, only_k, only_m, &mv, subset, failed, SWEEP_EXACT_WIDTH);
     out.k = pr.k;
     out.m = pr.m;
     out.pairs = pr.pairs;
@@ -200,6 +358,92 @@ struct Shared {
     double total = 1;        // the range's width, for the shares
 };
 
+// The few pairs a box leaves undecided are refined on their own: the box's
+// halves are decided for just those pairs (every other pair is proven over the
+// whole box already, hence over each half), recursively, with the chain solved
+// only as far back as those pairs reach. A tangency of the head with the turn
+// inside it (benches 0 and 19 at the critical pitch) then costs a chain of 20
+// benches per sub-box, not 223. The sub-boxes tile the box (shared double
+// midpoints), so the box is proven when every leaf is.
+struct Refine {
+    const BallModel &m;
+    int ex_k, ex_m, only_k, only_m;
+    double wmin;
+    Shared &sh;
+    SweepOut &out;
+    dragon_state_t *ds;
+    // 0 proven, 1 collision (out filled), 2 undecided (out filled)
+    int run(double a, double b, const std::vector<PairKM> &pairs)
+    {
+        if (sh.stop.load()) { out.why = "stopped: the other half decided first"; return 2; }
+        if (std::chrono::duration<double>(Clock::now() - sh.start).count() > sh.budget) {
+            out.why = "the time budget ran out refining head angles [" + std::to_string(a) + ", " + std::to_string(b) + "] rad";
+            out.box_lo = a;
+            out.box_hi = b;
+            return 2;
+        }
+        std::vector<PairKM> failed;
+        BoxEval e = eval_box(m, a, b, ex_k, ex_m, only_k, only_m, ds, &pairs, &failed);
+        out.pairs += e.pairs;
+        out.exact += e.exact;
+        out.refined++;
+        if (e.r == BoxResult::SAFE) return 0;
+        if (e.r == BoxResult::COLLISION) {
+            collision(out, a, b, e);
+            sh.stop.store(true);
+            return 1;
+        }
+        if (failed.empty()) failed = pairs;  // the chain itself failed: all of them again
+        return split(a, b, failed, e);
+    }
+    // decide the halves of [a, b] for these pairs (e: why [a, b] did not decide)
+    int split(double a, double b, const std::vector<PairKM> &pairs, const BoxEval &e)
+    {
+        double c = 0.5 * (a + b);
+        if (b - a < wmin || !(c > a && c < b)) {
+            undecided(out, a, b, e, wmin);
+            return 2;
+        }
+        out.splits++;
+        int r = run(c, b, pairs);  // later angles first: the sweep runs from the start inward
+        if (r) return r;
+        return run(a, c, pairs);
+    }
+    static void collision(SweepOut &out, double a, double b, const BoxEval &e)
+    {
+        out.result = Sweep::COLLISION;
+        out.k = e.k;
+        out.m = e.m;
+        out.box_lo = a;
+        out.box_hi = b;
+        out.why = e.detail;
+        std::ostringstream o;
+        o.precision(17);
+        o << "{\"head_theta\":[" << a << "," << b << "],\"pair\":[" << e.k << "," << e.m << "],\"geometry\":" << e.cert << "}";
+        out.witness_json = o.str();
+    }
+    static void undecided(SweepOut &out, double a, double b, const BoxEval &e, double wmin)
+    {
+        out.result = Sweep::UNDECIDED;
+        out.k = e.k;
+        out.m = e.m;
+        out.box_lo = a;
+        out.box_hi = b;
+        out.why = "boxes of head angle below " + std::to_string(wmin) + " rad still do not decide " +
+                  (e.k >= 0 ? "benches " + std::to_string(e.k) + " and " + std::to_string(e.m) + " (" + e.detail + ")" : e.detail);
+    }
+};
+
+// Refinement pays when the undecided pairs are few and near the head (their
+// chain is short); otherwise the whole box is retried at half the width.
+bool worth_refining(const std::vector<PairKM> &failed, int N)
+{
+    if (failed.empty() || failed.size() > 16) return false;
+    int top = 0;
+    for (const PairKM &q : failed) top = std::max(top, std::max(q.k, q.m));
+    return top + 1 <= std::max(8, N / 3);
+}
+
 // Sweep [lo, hi] from hi (early in the approach) down to lo with adaptive widths.
 void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m, Shared &sh,
                  SweepOut &out)
@@ -210,6 +454,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
     double w = std::max(1e-4, 1e-4 * hi);
     const double wmin = 1e-14 * std::max(1.0, hi);
     out.result = Sweep::SAFE;
+    Refine ref{m, ex_k, ex_m, only_k, only_m, wmin, sh, out, ds};
     while (pos > lo) {
         if (sh.stop.load()) { out.result = Sweep::UNDECIDED; out.why = "stopped: the other half decided first"; break; }
         if (std::chrono::duration<double>(Clock::now() - sh.start).count() > sh.budget) {
@@ -220,42 +465,39 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
             break;
         }
         double a = std::max(lo, pos - w);
-        BoxEval e = eval_box(m, a, pos, ex_k, ex_m, only_k, only_m, ds);
+        std::vector<PairKM> failed;
+        BoxEval e = eval_box(m, a, pos, ex_k, ex_m, only_k, only_m, ds, nullptr, &failed);
+        out.pairs += e.pairs;
+        out.pruned += e.pruned;
+        out.exact += e.exact;
         if (e.r == BoxResult::SAFE) {
             if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
             out.boxes++;
-            out.pairs += e.pairs;
-            out.pruned += e.pruned;
-            out.exact += e.exact;
             pos = a;
             w *= 1.5;
             continue;
         }
         if (e.r == BoxResult::COLLISION) {
-            out.result = Sweep::COLLISION;
-            out.k = e.k;
-            out.m = e.m;
-            out.box_lo = a;
-            out.box_hi = pos;
-            out.why = e.detail;
-            std::ostringstream o;
-            o.precision(17);
-            o << "{\"head_theta\":[" << a << "," << pos << "],\"pair\":[" << e.k << "," << e.m << "],\"geometry\":" << e.cert << "}";
-            out.witness_json = o.str();
+            Refine::collision(out, a, pos, e);
             sh.stop.store(true);
+            break;
+        }
+        if (worth_refining(failed, m.N)) {
+            long before = out.refined;
+            int r = ref.split(a, pos, failed, e);
+            if (r == 0) {
+                if (sh.pg) sh.pg->add((pos - a) / sh.total, 1 + out.refined - before, e.pairs);
+                out.boxes++;
+                pos = a;
+                continue;  // the bulk decided this width: keep it
+            }
+            if (r == 2) out.result = Sweep::UNDECIDED;  // run() said why
             break;
         }
         out.splits++;
         w *= 0.5;
         if (w < wmin) {
-            out.result = Sweep::UNDECIDED;
-            out.k = e.k;
-            out.m = e.m;
-            out.box_lo = a;
-            out.box_hi = pos;
-            out.why = "boxes of head angle below " + std::to_string(wmin) + " rad still do not decide " +
-                      (e.k >= 0 ? "benches " + std::to_string(e.k) + " and " + std::to_string(e.m) + " (" + e.detail + ")"
-                                : e.detail);
+            Refine::undecided(out, a, pos, e, wmin);
             break;
         }
     }
@@ -312,6 +554,7 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
         total.pruned += p.pruned;
         total.exact += p.exact;
         total.splits += p.splits;
+        total.refined += p.refined;
         // a chunk never started (stopped early) has result UNDECIDED with no reason
         if (p.result != Sweep::SAFE) all_done = false;
     }

@@ -13,6 +13,7 @@
 #ifndef DRAGON_VERIFY_BOXES_H
 #define DRAGON_VERIFY_BOXES_H
 #include <arb.h>
+#include <cmath>
 #include <string>
 #include <vector>
 #include "ball.h"
@@ -28,12 +29,38 @@ struct SweepOut {
     long exact = 0;          ///< of which went to the exact CGAL test
     long pruned = 0;         ///< pairs separated by their bounding boxes
     long splits = 0;         ///< boxes that had to be split
+    long refined = 0;        ///< sub-boxes decided for a box's few undecided pairs alone
     double seconds = 0;
     int k = -1, m = -1;      ///< the deciding pair (collision) or the offending pair (undecided)
     double box_lo = 0, box_hi = 0;  ///< the deciding / offending box of head angles
     std::string why;
     std::string witness_json;
 };
+
+/// A bench's corners as a mean-value form in one parameter u (its own head angle
+/// theta_k on the spiral, the head's arc length on the U-turn): for every
+/// configuration of the box, corner_i = C_i + D_i t for some C_i in the centre
+/// enclosure, D_i in the derivative enclosure and |t| <= r. All bounds are doubles
+/// rounded outward from the Arb balls; ok is false when the form is unavailable.
+///
+/// Why it exists: over a box a bench moves along the spiral by |D| r -- metres
+/// for a wide box -- but its projection on a separating direction n (nearly the
+/// spiral's normal for the close pairs, which sit on adjacent turns) moves only
+/// by |n . D| r, so a pair can be proven apart over boxes many times wider than
+/// the axis-aligned enclosures allow.
+struct CornerMV {
+    bool ok = false;
+    double r = 0;
+    double x0[4], x1[4], y0[4], y1[4];      ///< centre enclosures C_i
+    double dx0[4], dx1[4], dy0[4], dy1[4];  ///< derivative enclosures D_i
+};
+/// Fill from balls (c0: the corners at the centre, c1: their derivatives over the
+/// box, dev: the parameter's deviation from the centre, a ball around 0).
+void corner_mv_set(CornerMV &f, arb_srcptr c0x[4], arb_srcptr c0y[4], arb_srcptr c1x[4], arb_srcptr c1y[4], const arb_t dev);
+/// The separating-line test on the forms: true only if a line n . x = c (n a
+/// pair of doubles) is proven to have every corner of A on one side and every
+/// corner of B on the other, for every configuration of the box.
+bool mv_separated(const CornerMV &A, const CornerMV &B);
 
 /// Every non-adjacent pair of N benches whose corners (cx, cy: 4 per bench, FR, FL,
 /// RL, RR) are balls: SAFE when each pair is proven apart (bounding boxes, interval
@@ -43,10 +70,26 @@ struct PairsResult {
     enum R { SAFE, COLLISION, UNKNOWN } r = UNKNOWN;
     int k = -1, m = -1;
     long pairs = 0, pruned = 0, exact = 0;
+    long by_mv = 0;  ///< of the pairs, those proven by the mean-value forms
     std::string detail, cert;
 };
+/// mv (optional, one per bench): mean-value forms, tried when the enclosures'
+/// own projections do not separate a pair.
+/// subset (optional): decide only these pairs (only their benches' corners are
+/// read), nothing else. failed (optional): collect every undecided pair instead
+/// of stopping at the first (a proven overlap still stops at once); the result is
+/// UNKNOWN when any is undecided, and k, m, detail name the first.
+struct PairKM { int k, m; };
 PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<Ball> &cy, int ex_k = -1, int ex_m = -1,
-                         int only_k = -1, int only_m = -1);
+                         int only_k = -1, int only_m = -1, const std::vector<CornerMV> *mv = nullptr,
+                         const std::vector<PairKM> *subset = nullptr, std::vector<PairKM> *failed = nullptr,
+                         double exact_width = INFINITY);
+/// exact_width: the exact CGAL test is tried only on pairs whose corner
+/// intervals are all at most this wide (m); wider pairs stay undecided (never
+/// a wrong verdict: the box is split). The sweeps use SWEEP_EXACT_WIDTH: over
+/// wide boxes the exact test, rational arithmetic, costs much and decides nothing
+/// the projections did not.
+const double SWEEP_EXACT_WIDTH = 1e-6;
 
 /// Cover head angles [lo, hi] (doubles; lo is rounded down and hi up to dyadics,
 /// so the true range must lie inside) for the model m (which may have a pitch box).

@@ -285,7 +285,7 @@ bool slope_negative(const BallPath &p, const PathPt &lead, const arf_t lo, const
 // with the direct ones: the two handles move together, and the direct difference
 // X_{k+1} - X_k would lose that correlation.
 void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dRa, arb_t Rb, arb_t dRb,
-                const LinkData *cl, const arb_t dev, LinkData &lk, slong prec)
+                const LinkData *cl, const arb_t dev, LinkData &lk, slong prec, const arb_struct *rho_alt = nullptr)
 {
     Ball t, rho, Dpx, Dpy, nump, denp, rhop, dn, mv, in;
     arb_sub(lk.Dx.v, b.x.v, a.x.v, prec);
@@ -335,8 +335,13 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
         arb_div(rhop.v, rhop.v, lk.den.v, prec);
         arb_mul(rhop.v, rhop.v, Ra, prec);
     };
+    // another enclosure of the same rho (both handles on the in-spiral), if given
+    auto alt = [&]() {
+        if (rho_alt && arb_intersection(in.v, rho.v, rho_alt, prec)) arb_set(rho.v, in.v);
+    };
     dots();
     arb_div(rho.v, lk.num.v, lk.den.v, prec);
+    alt();
     arb_mul(Rb, Ra, rho.v, prec);
     for (int pass = 0; cl && pass < 2; ++pass) {
         derivs();
@@ -351,6 +356,7 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
         tighten(lk.num.v, cl->num.v, nump.v);
         tighten(lk.den.v, cl->den.v, denp.v);
         arb_div(rho.v, lk.num.v, lk.den.v, prec);
+        alt();
         // rho itself in its mean-value form: num and den vary together, their ratio barely
         rho_prime();
         tighten(rho.v, cl->rho.v, rhop.v);
@@ -366,11 +372,38 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
 
 // Spiral link on the in-spiral (both handles there): theta_{k+1} = theta_k + delta
 // with delta proven by spiral_link_delta (ball.h), the first root behind.
-bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why)
+// rho (optional) gets the link's speed ratio ds_{k+1}/ds_k over the box from the
+// implicit function theorem instead of the bench relation: with s = s_A - S(theta)
+// on the in-spiral, S' = b sqrt(1 + theta^2), and theta_{k+1} = phi(theta_k),
+//   rho = S'(theta_{k+1}) phi'(theta_k) / S'(theta_k)
+//       = phi'(Theta_k) sqrt(1 + Theta_{k+1}^2) / sqrt(1 + Theta_k^2),
+// phi' = 1 - g_theta / g_delta over (Theta_k, X) as in ball_chain. Each factor is
+// enclosed over the whole box, so rho is; it does not go through the difference
+// of the two handles' positions, whose enclosures move apart over wide boxes.
+bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
+             arb_ptr rho = nullptr)
 {
     Ball X;
-    if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, p.prec, why)) return false;
-    arb_add(out, Th, X.v, p.prec);
+    slong prec = p.prec;
+    if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, prec, why)) return false;
+    arb_add(out, Th, X.v, prec);
+    if (rho) {
+        Ball gth, gd, q, r;
+        link_g_th(gth.v, Th, X.v, prec);
+        link_g_delta(gd.v, Th, X.v, prec);
+        arb_div(q.v, gth.v, gd.v, prec);
+        arb_sub_ui(q.v, q.v, 1, prec);
+        arb_neg(q.v, q.v);  // phi'
+        Ball w;
+        arb_sqr(r.v, out, prec);
+        arb_add_ui(r.v, r.v, 1, prec);
+        arb_sqr(w.v, Th, prec);
+        arb_add_ui(w.v, w.v, 1, prec);
+        arb_div(r.v, r.v, w.v, prec);
+        arb_sqrt(r.v, r.v, prec);  // sqrt((1 + Theta_{k+1}^2) / (1 + Theta_k^2))
+        arb_mul(rho, q.v, r.v, prec);
+        if (!arb_is_positive(rho)) arb_indeterminate(rho);  // a ratio is positive: else unusable
+    }
     return true;
 }
 
@@ -461,12 +494,14 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
         const arb_struct *d = m.d[k == 0 ? 0 : 1].v;
         PathPt &a = out.pt[k], &b = out.pt[k + 1];
         bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
+        Ball rho_in;  // the implicit-function ratio of an in-spiral link (indeterminate: none)
+        arb_indeterminate(rho_in.v);
         if (in_in) {
             // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
             Ball th;
             double hint = st->local[k + 1] - st->local[k];
             if (st->piece[k + 1] != DRAGON_PIECE_IN || !(hint > 0)) hint = 0.1;
-            if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why)) {
+            if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why, rho_in.v)) {
                 why = "handle " + std::to_string(k + 1) + ": " + why;
                 return false;
             }
@@ -481,7 +516,7 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
             }
             if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
         }
-        ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec);
+        ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec, arb_is_finite(rho_in.v) ? rho_in.v : nullptr);
         if (center) {
             // s_{k+1}(S0) in s_{k+1}(c) + R_{k+1}(S0) (S0 - c): tighten, then redo the point set
             arb_mul(mv.v, out.R[k + 1].v, dev.v, prec);
@@ -509,7 +544,7 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
                     PathPt q;
                     if (path_eval(p, out.s[k + 1].v, q, why)) b = q;
                 }
-                ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec);
+                ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec, arb_is_finite(rho_in.v) ? rho_in.v : nullptr);
             }
             // R_{k+1}(S0) in R_{k+1}(c) + dR_{k+1}(S0) (S0 - c)
             arb_mul(mv.v, out.dR[k + 1].v, dev.v, prec);
@@ -535,8 +570,9 @@ bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &
 }
 
 void path_corners(const BallModel &m, const PathChain &box, const PathChain *center, const arb_t dev, int k,
-                  arb_ptr cx[4], arb_ptr cy[4])
+                  arb_ptr cx[4], arb_ptr cy[4], CornerMV *form)
 {
+    if (form) form->ok = false;
     slong prec = m.prec;
     const PathPt &F = box.pt[k], &B = box.pt[k + 1];
     corners_from(m, k, F.x.v, F.y.v, B.x.v, B.y.v, false, cx, cy);
@@ -552,6 +588,11 @@ void path_corners(const BallModel &m, const PathChain &box, const PathChain *cen
     arb_mul(bx.v, B.tx.v, box.R[k + 1].v, prec);
     arb_mul(by.v, B.ty.v, box.R[k + 1].v, prec);
     corners_from(m, k, fx.v, fy.v, bx.v, by.v, true, p1x, p1y);
+    if (form) {
+        arb_srcptr a[4], b[4], c[4], d[4];
+        for (int i = 0; i < 4; ++i) { a[i] = p0x[i]; b[i] = p0y[i]; c[i] = p1x[i]; d[i] = p1y[i]; }
+        corner_mv_set(*form, a, b, c, d, dev);
+    }
     for (int i = 0; i < 4; ++i) {
         Ball mx, my, ix, iy;
         arb_mul(mx.v, c1x[i].v, dev, prec);
@@ -580,15 +621,20 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
                  CoverOut &o)
 {
     slong prec = p.prec;
-    struct Box { double a, b; };
+    struct Box { double a, b; bool fresh; };
+    // A walk from a to b with adaptive widths: a fresh box of width w starts where
+    // the last ended (shared double ends, so the boxes tile [a, b]); w grows by 1.5
+    // after a fresh box is proven whole and becomes half of one that had to be
+    // split. Split halves wait on the stack and are taken before the next fresh box.
     std::vector<Box> stack;
-    int n0 = (int)std::ceil((b - a) / 0.125);  // boxes of about 0.1 m suit the enclosures
-    if (n0 < 1) n0 = 1;
-    for (int i = n0 - 1; i >= 0; --i) {
-        double x0 = i == 0 ? a : a + (b - a) * i / n0, x1 = i + 1 == n0 ? b : a + (b - a) * (i + 1) / n0;
-        stack.push_back({x0, x1});
-    }
-    while (!stack.empty()) {
+    double pos = a, w = 0.125;
+    while (pos < b || !stack.empty()) {
+        if (stack.empty()) {
+            double e = pos + w;
+            if (!(e < b) || b - e < 0.25 * w) e = b;
+            stack.push_back({pos, e, true});
+            pos = e;
+        }
         if (sh.stop.load()) { o.why = "stopped"; return; }
         if (std::chrono::duration<double>(Clock::now() - sh.start).count() > sh.budget) {
             o.why = "budget exhausted with " + std::to_string(stack.size()) + " boxes left in [" + std::to_string(a) + ", " +
@@ -620,17 +666,19 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             // collisions: corners over the box, every pair decided (boxes.h)
             int N = m.N;
             std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
+            std::vector<CornerMV> mv(N);
             Ball dev;
             arb_sub(dev.v, S0.v, mid.v, prec);
             for (int k = 0; k < N; ++k) {
                 arb_ptr px[4], py[4];
                 for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
-                path_corners(m, box, &pc, dev.v, k, px, py);
+                path_corners(m, box, &pc, dev.v, k, px, py, &mv[k]);
             }
-            PairsResult pr = decide_pairs(N, cx, cy);
+            PairsResult pr = decide_pairs(N, cx, cy, -1, -1, -1, -1, &mv);
             o.pair_certs += pr.pairs;
             if (pr.r == PairsResult::SAFE) {
                 ++o.boxes;
+                if (bx.fresh) w *= 1.5;
                 if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, pr.pairs);
                 continue;
             }
@@ -683,6 +731,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             }
         }
         if (proven) {
+            if (bx.fresh) w *= 1.5;
             if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
             ++o.boxes;
             o.max_upper = std::fmax(o.max_upper, up);
@@ -703,8 +752,9 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             return;
         }
         ++o.splits;
-        stack.push_back({c, bx.b});
-        stack.push_back({bx.a, c});
+        if (bx.fresh) w = 0.5 * (bx.b - bx.a);
+        stack.push_back({c, bx.b, false});
+        stack.push_back({bx.a, c, false});
     }
     o.result = CoverOut::PROVEN;
 }

@@ -84,9 +84,10 @@ CoverOut cover_collisions(const BallModel &m, const BallPath &p, const arf_t lo,
 /// Both covers: tau = nullptr for collisions.
 CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_struct *tau,
                     double budget_seconds, int threads, Progress *progress = nullptr);
-/// Corners of bench k over a box (mean-value form around the centre chain if given).
+/// Corners of bench k over a box (mean-value form around the centre chain if given;
+/// form, optional: that form itself, in the head's arc length, see boxes.h).
 void path_corners(const BallModel &m, const PathChain &box, const PathChain *center, const arb_t dev, int k,
-                  arb_ptr cx[4], arb_ptr cy[4]);
+                  arb_ptr cx[4], arb_ptr cy[4], CornerMV *form = nullptr);
 
 /// The chain at one exact head position s0 (a double, exact as a dyadic).
 bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why);

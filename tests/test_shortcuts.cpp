@@ -1,0 +1,317 @@
+// The sweeps' shortcuts (verify/boxes.*, ball.*, uturn.*), each against what it
+// would get wrong if it were wrong: the mean-value separation test must never
+// separate benches that touch, a chain solved part way must be the full chain's
+// prefix, a box's undecided pairs refined alone must still find every contact,
+// and pairs too wide for the exact test stay undecided rather than safe.
+#define BOOST_TEST_MODULE shortcuts
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <random>
+#include <string>
+#include "ball.h"
+#include "boxes.h"
+#include "exact.h"
+
+using namespace dv;
+
+namespace {
+dragon_case_t load(const std::string &t)
+{
+    dragon_case_t c;
+    dragon_error_t e;
+    BOOST_REQUIRE_EQUAL(dragon_case_load_string(t.data(), t.size(), "x", &c, &e), DRAGON_OK);
+    return c;
+}
+double head_theta_at(const dragon_model_t &m, double t)
+{
+    double th, thd;
+    BOOST_REQUIRE_EQUAL(dragon_head_theta(&m, t, &th, &thd), DRAGON_OK);
+    return th;
+}
+// a form with thin centre corners (x[i], y[i]), one derivative D for every
+// corner, and parameter radius r
+CornerMV form(const double x[4], const double y[4], double dx, double dy, double r)
+{
+    CornerMV f;
+    f.ok = true;
+    f.r = r;
+    for (int i = 0; i < 4; ++i) {
+        f.x0[i] = f.x1[i] = x[i];
+        f.y0[i] = f.y1[i] = y[i];
+        f.dx0[i] = f.dx1[i] = dx;
+        f.dy0[i] = f.dy1[i] = dy;
+    }
+    return f;
+}
+}  // namespace
+
+// Two unit squares 0.1 apart along x. B moving toward A at speed 1 closes the gap
+// once its parameter may reach 0.1; moving along the gap (y) it never does.
+BOOST_AUTO_TEST_CASE(mean_value_separation_counts_the_motion_along_the_normal)
+{
+    const double ax[4] = {1, 1, 0, 0}, ay[4] = {0, 1, 1, 0};
+    const double bx[4] = {2.1, 2.1, 1.1, 1.1}, by[4] = {0, 1, 1, 0};
+    CornerMV A = form(ax, ay, 0, 0, 0.2);
+    BOOST_CHECK(mv_separated(A, form(bx, by, -1, 0, 0.05)));
+    BOOST_CHECK(!mv_separated(A, form(bx, by, -1, 0, 0.1)));   // touches at t = 0.1
+    BOOST_CHECK(!mv_separated(A, form(bx, by, -1, 0, 0.2)));   // overlaps
+    BOOST_CHECK(!mv_separated(A, form(bx, by, +1, 0, 0.2)));   // t runs both ways
+    BOOST_CHECK(mv_separated(A, form(bx, by, 0, 25, 0.2)));    // along the gap: no closing
+    BOOST_CHECK(!mv_separated(A, form(bx, by, -0.6, 0.8, 0.2)));
+    CornerMV bad = form(bx, by, 0, 0, 0.01);
+    bad.ok = false;
+    BOOST_CHECK(!mv_separated(A, bad));
+    bad = form(bx, by, NAN, 0, 0.01);
+    BOOST_CHECK(!mv_separated(A, bad));
+}
+
+namespace {
+// Separating-axis gap of two convex quadrilaterals (long double; a test oracle,
+// not a proof): > 0 apart by that much along some edge normal, < 0 overlapping.
+long double sat_gap(const long double A[4][2], const long double B[4][2])
+{
+    long double best = -INFINITY;
+    for (int who = 0; who < 2; ++who)
+        for (int e = 0; e < 4; ++e) {
+            const long double(*P)[2] = who ? B : A, (*Q)[2] = who ? A : B;
+            long double nx = P[(e + 1) & 3][1] - P[e][1], ny = P[e][0] - P[(e + 1) & 3][0];
+            long double L = std::sqrt(nx * nx + ny * ny);
+            nx /= L;
+            ny /= L;
+            long double pmin = INFINITY, pmax = -INFINITY, qmin = INFINITY, qmax = -INFINITY;
+            for (int i = 0; i < 4; ++i) {
+                long double p = nx * P[i][0] + ny * P[i][1], q = nx * Q[i][0] + ny * Q[i][1];
+                pmin = std::min(pmin, p); pmax = std::max(pmax, p);
+                qmin = std::min(qmin, q); qmax = std::max(qmax, q);
+            }
+            best = std::max(best, std::max(qmin - pmax, pmin - qmax));
+        }
+    return best;
+}
+}  // namespace
+
+// Rectangles translating at constant velocities, each with its own parameter
+// |t| <= r: the mean-value forms are then exact, so every pair they separate must
+// be apart for every (t_A, t_B) of the square; near-touching placements are drawn
+// on purpose. (A form that understated the motion, e.g. half the spread, fails here.)
+BOOST_AUTO_TEST_CASE(mean_value_separation_holds_for_every_parameter_of_the_box)
+{
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> U(-1, 1);
+    long separated = 0, violations = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        double x[2][4], y[2][4], v[2][2], r[2];
+        for (int q = 0; q < 2; ++q) {
+            double cx = q ? 1.5 * U(rng) : 0, cy = q ? 0.8 * U(rng) : 0, phi = 3.2 * U(rng);
+            double L = 1.1 + 0.2 * U(rng), W = 0.15 + 0.05 * U(rng);
+            const double lx[4] = {L, L, -L, -L}, ly[4] = {-W, W, W, -W};
+            for (int i = 0; i < 4; ++i) {
+                x[q][i] = cx + std::cos(phi) * lx[i] - std::sin(phi) * ly[i];
+                y[q][i] = cy + std::sin(phi) * lx[i] + std::cos(phi) * ly[i];
+            }
+            v[q][0] = 2 * U(rng);
+            v[q][1] = 2 * U(rng);
+            r[q] = 0.1 * std::fabs(U(rng));
+        }
+        CornerMV F[2];
+        for (int q = 0; q < 2; ++q) F[q] = form(x[q], y[q], v[q][0], v[q][1], r[q]);
+        if (!mv_separated(F[0], F[1])) continue;
+        ++separated;
+        for (int a = -4; a <= 4; ++a)
+            for (int b = -4; b <= 4; ++b) {
+                long double P[2][4][2];
+                const int tt[2] = {a, b};
+                for (int q = 0; q < 2; ++q)
+                    for (int i = 0; i < 4; ++i) {
+                        long double t = (long double)r[q] * tt[q] / 4;
+                        P[q][i][0] = x[q][i] + v[q][0] * t;
+                        P[q][i][1] = y[q][i] + v[q][1] * t;
+                    }
+                if (sat_gap(P[0], P[1]) < 1e-12L) ++violations;
+            }
+    }
+    BOOST_TEST_MESSAGE(separated << " of 20000 placements separated by the forms");
+    BOOST_CHECK_GT(separated, 2000);
+    BOOST_CHECK_EQUAL(violations, 0);
+}
+
+// Over real boxes of the approach (wide ones included), every pair the mean-value
+// forms separate is disjoint at every sampled angle of the box, by the exact test
+// on 128-bit point enclosures; and the forms do separate pairs the plain
+// enclosures cannot (else the shortcut would be untested).
+BOOST_AUTO_TEST_CASE(mean_value_separation_never_separates_touching_benches)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm, pm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 64, why));
+    BOOST_REQUIRE(ball_model_init(pm, c, 128, why));
+    const int N = bm.N;
+    dragon_state_t *ds = dragon_state_alloc(N);
+    std::mt19937_64 rng(5);
+    long by_mv = 0, checked = 0;
+    // boxes along the approach, and boxes around the first contact (head and body 8
+    // at 412.47383768 s) whose centre is still before it but whose end is past it:
+    // there a form that understated the motion would separate an overlapping pair
+    struct Bx { double t_hi, t_lo; };
+    std::vector<Bx> boxes;
+    for (double t0 : {0.0, 200.0, 380.0, 412.3})
+        for (double width : {0.02, 0.1, 0.3}) {
+            double hi = head_theta_at(c.model, t0);
+            boxes.push_back({t0, -(hi - width)});  // t_lo < 0: an angle, not a time
+        }
+    const double T = 412.47383768;
+    for (double before : {0.02, 0.05, 0.2, 0.5})
+        for (double after : {0.2, 0.4, 0.8}) boxes.push_back({T - before, T + after * before});
+    for (const Bx &bx : boxes) {
+        {
+            double hi = head_theta_at(c.model, bx.t_hi), lo = bx.t_lo < 0 ? -bx.t_lo : head_theta_at(c.model, bx.t_lo);
+            double t0 = bx.t_hi, width = hi - lo;
+            Ball a, b, th;
+            arb_set_d(a.v, lo);
+            arb_set_d(b.v, hi);
+            arb_union(th.v, a.v, b.v, 64);
+            BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, 0.5 * (lo + hi), -1, ds), DRAGON_OK);
+            BallState st;
+            if (!ball_chain(bm, th.v, ds->theta, st, why)) continue;
+            std::vector<Ball> cx(4 * N), cy(4 * N);
+            std::vector<CornerMV> mv(N);
+            for (int k = 0; k < N; ++k) {
+                arb_ptr px[4], py[4];
+                for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
+                ball_corners(bm, st, k, px, py, &mv[k]);
+            }
+            // the pairs the forms separate
+            std::vector<std::pair<int, int>> sep;
+            for (int k = 0; k < N; ++k)
+                for (int m = k + 2; m < N; ++m)
+                    if (mv_separated(mv[k], mv[m])) sep.push_back({k, m});
+            by_mv += (long)sep.size();
+            // sample angles; check a random subset of those pairs exactly at each
+            std::uniform_real_distribution<double> u(lo, hi);
+            for (int s = 0; s < 6; ++s) {
+                double h = s == 0 ? lo : s == 1 ? hi : u(rng);
+                BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, h, -1, ds), DRAGON_OK);
+                Ball hb;
+                arb_set_d(hb.v, h);
+                BallState ps;
+                BOOST_REQUIRE_MESSAGE(ball_chain(pm, hb.v, ds->theta, ps, why), why);
+                std::vector<Ball> qx(4 * N), qy(4 * N);
+                for (int k = 0; k < N; ++k) {
+                    arb_ptr px[4], py[4];
+                    for (int i = 0; i < 4; ++i) { px[i] = qx[4 * k + i].v; py[i] = qy[4 * k + i].v; }
+                    ball_corners(pm, ps, k, px, py);
+                }
+                // the point corners lie in the box's forms, and the pairs are apart
+                for (size_t q = 0; q < sep.size(); q += 1 + sep.size() / 400) {
+                    int k = sep[q].first, m = sep[q].second;
+                    std::vector<PairKM> one{{k, m}};
+                    PairsResult pr = decide_pairs(N, qx, qy, -1, -1, -1, -1, nullptr, &one);
+                    BOOST_TEST_INFO("t0 " << t0 << " width " << width << " angle " << h << " pair " << k << "," << m);
+                    BOOST_CHECK(pr.r == PairsResult::SAFE);
+                    ++checked;
+                }
+            }
+        }
+    }
+    dragon_state_free(ds);
+    dragon_case_free(&c);
+    BOOST_TEST_MESSAGE(by_mv << " pairs separated by the forms, " << checked << " checked at points");
+    BOOST_CHECK_GT(by_mv, 1000);
+    BOOST_CHECK_GT(checked, 1000);
+}
+
+// A chain solved for its first benches only is exactly the full chain's prefix
+// (the chain runs from the head backwards); the refinement relies on it.
+BOOST_AUTO_TEST_CASE(a_chain_solved_part_way_is_the_full_chains_prefix)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 64, why));
+    dragon_state_t *ds = dragon_state_alloc(bm.N);
+    double hi = head_theta_at(c.model, 400), lo = hi - 0.05;
+    Ball a, b, th;
+    arb_set_d(a.v, lo);
+    arb_set_d(b.v, hi);
+    arb_union(th.v, a.v, b.v, 64);
+    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, 0.5 * (lo + hi), -1, ds), DRAGON_OK);
+    BallState full, part;
+    BOOST_REQUIRE(ball_chain(bm, th.v, ds->theta, full, why));
+    for (int upto : {1, 9, 20, 222}) {
+        BOOST_REQUIRE(ball_chain(bm, th.v, ds->theta, part, why, nullptr, upto));
+        BOOST_REQUIRE_EQUAL((int)part.theta.size(), upto + 1);
+        for (int k = 0; k <= upto; ++k) {
+            BOOST_CHECK(arb_equal(part.theta[k].v, full.theta[k].v));
+            BOOST_CHECK(arb_equal(part.x[k].v, full.x[k].v));
+            BOOST_CHECK(arb_equal(part.y[k].v, full.y[k].v));
+        }
+    }
+    dragon_state_free(ds);
+    dragon_case_free(&c);
+}
+
+// A range holding the first contact (head and body 8 at about 412.4738376821 s),
+// wide enough that the sweep's boxes there are refined for their few undecided
+// pairs: never safe, and the pair it stops at is the contact's.
+BOOST_AUTO_TEST_CASE(refining_a_boxs_undecided_pairs_keeps_every_contact)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 64, why));
+    for (double past : {1e-6, 1e-3, 0.5}) {
+        double lo = head_theta_at(c.model, 412.4738376821 + past), hi = head_theta_at(c.model, 405);
+        SweepOut o = sweep_head_angles(bm, lo, hi, 600, 1);  // one thread: the earliest contact is found
+        BOOST_TEST_INFO("past the contact by " << past << " s: " << o.why);
+        // a sweep proves safety only (contacts are witnessed at instants): at the
+        // contact it must stop undecided on that pair, never go past it
+        BOOST_CHECK(o.result != Sweep::SAFE);
+        BOOST_CHECK(o.k == 0);
+        BOOST_CHECK(o.m == 8);
+        BOOST_CHECK_GT(o.refined, 0);  // the shortcut took part
+    }
+    // and a range ending before it is safe
+    SweepOut s = sweep_head_angles(bm, head_theta_at(c.model, 412.47), head_theta_at(c.model, 405), 600, 2);
+    BOOST_CHECK(s.result == Sweep::SAFE);
+    dragon_case_free(&c);
+}
+
+// decide_pairs on a subset reads only the listed pairs; with exact_width, pairs
+// whose enclosures are wider stay undecided, never safe.
+BOOST_AUTO_TEST_CASE(subsets_and_the_exact_width_never_make_a_pair_safe)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+    const int N = bm.N;
+    dragon_state_t *ds = dragon_state_alloc(N);
+    // the troupe just after the first contact: head and body 8 overlap
+    double h = head_theta_at(c.model, 412.475);
+    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, h, -1, ds), DRAGON_OK);
+    for (double width : {0.0, 1e-3}) {
+        Ball th;
+        arb_set_d(th.v, h);
+        mag_set_d(arb_radref(th.v), width);
+        BallState st;
+        BOOST_REQUIRE(ball_chain(bm, th.v, ds->theta, st, why));
+        std::vector<Ball> cx(4 * N), cy(4 * N);
+        for (int k = 0; k < N; ++k) {
+            arb_ptr px[4], py[4];
+            for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
+            ball_corners(bm, st, k, px, py);
+        }
+        std::vector<PairKM> contact{{0, 8}}, other{{0, 30}}, failed;
+        PairsResult all = decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, nullptr, &failed, SWEEP_EXACT_WIDTH);
+        BOOST_CHECK(all.r != PairsResult::SAFE);
+        PairsResult one = decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, &contact, nullptr, SWEEP_EXACT_WIDTH);
+        BOOST_CHECK(one.r != PairsResult::SAFE);
+        if (width == 0) BOOST_CHECK(one.r == PairsResult::COLLISION);
+        else BOOST_CHECK(one.r == PairsResult::UNKNOWN);  // too wide for the exact test
+        PairsResult far = decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, &other, nullptr, SWEEP_EXACT_WIDTH);
+        BOOST_CHECK(far.r == PairsResult::SAFE);
+    }
+    dragon_state_free(ds);
+    dragon_case_free(&c);
+}
