@@ -11,6 +11,7 @@
 #include "ball.h"
 #include "boxes.h"
 #include "exact.h"
+#include "pitch_jet.h"
 
 using namespace dv;
 
@@ -312,6 +313,128 @@ BOOST_AUTO_TEST_CASE(subsets_and_the_exact_width_never_make_a_pair_safe)
         PairsResult far = decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, &other, nullptr, SWEEP_EXACT_WIDTH);
         BOOST_CHECK(far.r == PairsResult::SAFE);
     }
+    dragon_state_free(ds);
+    dragon_case_free(&c);
+}
+
+// The pitch forms (pitch_jet.h): at sampled pitches of a box, every corner of
+// the chain solved at that pitch lies in the box's mean-value form; and a pitch
+// box is proven overlapping only where the pair overlaps at every pitch of it.
+BOOST_AUTO_TEST_CASE(pitch_forms_contain_the_corners_at_every_pitch_of_the_box)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"min_pitch","pitch":0.45,"tolerance":0.01,"radius":4.5}})");
+    std::string why;
+    const int benches[4] = {0, 5, 19, 40};
+    long checked = 0;
+    for (double p0 : {0.35, 0.44, 0.4503})
+        for (double w : {1e-5, 1e-4, 1e-3, 1e-2}) {
+            char lo[40], hi[40];
+            snprintf(lo, sizeof lo, "%.10f", p0 - w / 2);
+            snprintf(hi, sizeof hi, "%.10f", p0 + w / 2);
+            BallModel bm;
+            BOOST_REQUIRE(ball_model_init(bm, c, 64, why, lo, hi));
+            const double th0 = 2 * M_PI * 4.5 / p0 * 1.02;
+            Ball T;
+            arb_set_d(T.v, th0);
+            dragon_model_t md = c.model;
+            md.pitch = p0;
+            dragon_state_t *ds = dragon_state_alloc(md.benches);
+            BOOST_REQUIRE_EQUAL(dragon_chain_solve(&md, th0, -1, ds), DRAGON_OK);
+            PitchForm F[4];
+            BOOST_REQUIRE_MESSAGE(pitch_forms(bm, bm.pitch.v, T.v, ds->theta, 4, benches, F, why), why);
+            for (int s = 0; s <= 8; ++s) {
+                char pt[40];
+                snprintf(pt, sizeof pt, "%.12f", p0 - w / 2 + w * s / 8);
+                BallModel pm;
+                BOOST_REQUIRE(ball_model_init(pm, c, 128, why, pt, pt));
+                md.pitch = std::strtod(pt, nullptr);
+                BOOST_REQUIRE_EQUAL(dragon_chain_solve(&md, th0, -1, ds), DRAGON_OK);
+                BallState st;
+                BOOST_REQUIRE_MESSAGE(ball_chain(pm, T.v, ds->theta, st, why), why);
+                Ball P, d, mv;
+                BOOST_REQUIRE(ball_from_decimal(P.v, pt, 128));
+                arb_sub(d.v, P.v, F[0].pc.v, 128);
+                for (int q = 0; q < 4; ++q) {
+                    Ball cx[4], cy[4];
+                    arb_ptr px[4], py[4];
+                    for (int i = 0; i < 4; ++i) { px[i] = cx[i].v; py[i] = cy[i].v; }
+                    ball_corners(pm, st, benches[q], px, py);
+                    for (int i = 0; i < 4; ++i) {
+                        BOOST_TEST_INFO("pitch " << pt << " in a box of " << w << " at " << p0 << ", bench " << benches[q]);
+                        arb_mul(mv.v, F[q].c1x[i].v, d.v, 128);
+                        arb_add(mv.v, mv.v, F[q].c0x[i].v, 128);
+                        BOOST_CHECK(arb_overlaps(mv.v, cx[i].v));
+                        arb_mul(mv.v, F[q].c1y[i].v, d.v, 128);
+                        arb_add(mv.v, mv.v, F[q].c0y[i].v, 128);
+                        BOOST_CHECK(arb_overlaps(mv.v, cy[i].v));
+                        ++checked;
+                    }
+                }
+            }
+            dragon_state_free(ds);
+        }
+    BOOST_CHECK_GT(checked, 1000);
+    dragon_case_free(&c);
+}
+
+BOOST_AUTO_TEST_CASE(a_pitch_box_overlaps_only_if_the_pair_overlaps_throughout)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"min_pitch","pitch":0.45,"tolerance":0.01,"radius":4.5}})");
+    std::string why;
+    // head at 63.7984545973 rad: head and body 19 overlap for pitches below about
+    // 0.4503374 m and are apart above it
+    const double th0 = 63.7984545973;
+    Ball T;
+    BOOST_REQUIRE(ball_from_decimal(T.v, "63.7984545973", 128));
+    dragon_model_t md = c.model;
+    dragon_state_t *ds = dragon_state_alloc(md.benches);
+    auto decide = [&](const char *lo, const char *hi) {
+        BallModel bm;
+        BOOST_REQUIRE(ball_model_init(bm, c, 64, why, lo, hi));
+        md.pitch = 0.5 * (std::strtod(lo, nullptr) + std::strtod(hi, nullptr));
+        BOOST_REQUIRE_EQUAL(dragon_chain_solve(&md, th0, -1, ds), DRAGON_OK);
+        return overlap_over_pitch_box(bm, bm.pitch.v, T.v, ds->theta, 0, 19, why);
+    };
+    // straddling the pitch where the overlap ends, or beyond it: never proven
+    const char *apart[][2] = {{"0.45030", "0.45036"}, {"0.450336", "0.450340"}, {"0.4503373", "0.4503376"},
+                              {"0.4503", "0.4504"}, {"0.4504", "0.4505"}};
+    for (auto &r : apart) {
+        GeoResult g = decide(r[0], r[1]);
+        BOOST_TEST_INFO("[" << r[0] << ", " << r[1] << "]: " << g.how);
+        BOOST_CHECK(g.verdict != Geo::OVERLAP);
+    }
+    // below it, some box is proven (the shortcut works), and at every sampled
+    // pitch of that box the pair does overlap (exact test at a point)
+    int proven = 0;
+    for (double w = 1e-4; w > 1e-10 && !proven; w /= 2) {
+        for (double p0 : {0.4502, 0.45032, 0.450335}) {
+            char lo[40], hi[40];
+            snprintf(lo, sizeof lo, "%.15f", p0 - w / 2);
+            snprintf(hi, sizeof hi, "%.15f", p0 + w / 2);
+            if (decide(lo, hi).verdict != Geo::OVERLAP) continue;
+            ++proven;
+            for (int s = 0; s <= 4; ++s) {
+                char pt[40];
+                snprintf(pt, sizeof pt, "%.15f", p0 - w / 2 + w * s / 4);
+                BallModel pm;
+                BOOST_REQUIRE(ball_model_init(pm, c, 128, why, pt, pt));
+                md.pitch = std::strtod(pt, nullptr);
+                BOOST_REQUIRE_EQUAL(dragon_chain_solve(&md, th0, -1, ds), DRAGON_OK);
+                BallState st;
+                BOOST_REQUIRE(ball_chain(pm, T.v, ds->theta, st, why));
+                std::vector<Ball> qx(4 * pm.N), qy(4 * pm.N);
+                for (int k : {0, 19}) {
+                    arb_ptr px[4], py[4];
+                    for (int i = 0; i < 4; ++i) { px[i] = qx[4 * k + i].v; py[i] = qy[4 * k + i].v; }
+                    ball_corners(pm, st, k, px, py);
+                }
+                std::vector<PairKM> one{{0, 19}};
+                BOOST_TEST_INFO("pitch " << pt << " of a box proven overlapping");
+                BOOST_CHECK(decide_pairs(pm.N, qx, qy, -1, -1, -1, -1, nullptr, &one).r == PairsResult::COLLISION);
+            }
+        }
+    }
+    BOOST_CHECK_GT(proven, 0);
     dragon_state_free(ds);
     dragon_case_free(&c);
 }

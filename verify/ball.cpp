@@ -295,6 +295,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
     st.tc.assign(n - 1, Ball());
     st.phic.assign(n - 1, Ball());
     st.dphi.assign(n - 1, Ball());
+    st.delta.assign(n - 1, Ball());
     arb_set(st.theta[0].v, theta0);
     Ball c, dev, X, gc, gth, tmp;
     for (int k = 0; k + 1 < n; ++k) {
@@ -307,6 +308,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
             return false;
         }
         arb_add(st.theta[k + 1].v, Th, X.v, prec);  // direct enclosure
+        arb_set(st.delta[k].v, X.v);
         arb_set(st.tc[k].v, c.v);
         // unusable until proven below: ball_corners then uses the direct enclosure only
         arb_indeterminate(st.phic[k].v);

@@ -50,6 +50,9 @@ struct BallState {
     /// c_k of theta_k, an enclosure of phi(c_k) (= theta_{k+1} when theta_k = c_k),
     /// and of the derivative dtheta_{k+1}/dtheta_k over the box.
     std::vector<Ball> tc, phic, dphi;
+    /// Per link k: delta_k = theta_{k+1} - theta_k for every parameter of the box
+    /// (the proven root enclosure itself, tighter than the difference of the two).
+    std::vector<Ball> delta;
 };
 
 /// Head angle at time t (t may be a ball: then every t in it). Proven by interval

@@ -1,5 +1,6 @@
 // claims_pitch.cpp - min_pitch: feasibility by sweeps, infeasibility by pitch boxes.
 #include "claims_common.h"
+#include "pitch_jet.h"
 #include "progress.h"
 #include <exception>
 #include "decimal.h"
@@ -102,7 +103,9 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
     snprintf(th, sizeof th, "%.12g", cd.theta);
     dragon_model_t md = c.model;
     md.pitch = ball_mid(box);
-    for (long prec = 128; prec <= 256; prec *= 2) {
+    // a box of pitches is decided by its width, not the precision: 64-bit balls
+    // first there (one limb); a single pitch starts at 128 bits and escalates
+    for (long prec = arb_is_exact(box) ? 128 : 64; prec <= 256; prec *= 2) {
         BallModel bm;
         if (!ball_model_init(bm, c, prec, why)) return false;
         set_pitch(bm, box);
@@ -119,11 +122,23 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
             dragon_state_free(hs);
             return false;
         }
-        BallState bs;
-        bool ok = ball_chain(bm, T.v, hs->theta, bs, why);
+        GeoResult g;
+        if (!arb_is_exact(box)) {
+            // in coordinates moving with the pitch (pitch_jet.h): the two benches
+            // move together, so far wider pitch boxes are proven this way than by
+            // the plain enclosures, which are never tighter
+            g = overlap_over_pitch_box(bm, box, T.v, hs->theta, cd.k, cd.m, why);
+        }
+        if (arb_is_exact(box)) {
+            BallState bs;
+            bool ok = ball_chain(bm, T.v, hs->theta, bs, why);
+            if (!ok) {
+                dragon_state_free(hs);
+                return false;
+            }
+            g = decide_benches(bm, bs, cd.k, cd.m);
+        }
         dragon_state_free(hs);
-        if (!ok) return false;
-        GeoResult g = decide_benches(bm, bs, cd.k, cd.m);
         if (g.verdict == Geo::OVERLAP) {
             out.lo = fmt(ball_lo(box), 15);
             out.hi = fmt(ball_hi(box), 15);
@@ -136,7 +151,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
         }
         if (g.verdict == Geo::DISJOINT) return false;
         // radii dominated by the box width do not shrink with precision
-        if (mag_cmp_2exp_si(arb_radref(bs.x[cd.k].v), -60) > 0) return false;
+        if (mag_cmp_2exp_si(arb_radref(box), -70) > 0) return false;
     }
     return false;
 }
@@ -235,7 +250,11 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
             }
             if (final) return true;
             arb_set(pos.v, next.v);
-            arb_mul_2exp_si(w.v, w.v, 1);  // try a box twice as wide next
+            // a box 1.25 times as wide next: in the approach to the critical pitch
+            // the provable width shrinks with the distance to it, and doubling
+            // would fail every other box
+            arb_mul_2exp_si(w.v, w.v, -2);
+            arb_mul_ui(w.v, w.v, 5, P);
         } else {
             ++misses;
             arb_mul_2exp_si(w.v, w.v, -1);

@@ -204,6 +204,11 @@ GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
     std::sort(order.begin(), order.end(), [](const std::pair<double, int> &x, const std::pair<double, int> &y) { return x.first > y.first; });
     for (auto &oe : order) {
         int who = oe.second / 4, e = oe.second % 4;
+        // The estimate is within ~1e-15 m of the stand-ins' exact separation along
+        // that normal; below -1e-9 m the exact test cannot succeed on it (nor on
+        // any later one: sorted), so the rational arithmetic is skipped. Skipping
+        // can only lose a DISJOINT, never make one.
+        if (!(oe.first >= -1e-9)) break;
         {
             bool ok = who == 0 ? try_separate(A, B, e, line, clear) : try_separate(B, A, e, line, clear);
             if (!ok) continue;

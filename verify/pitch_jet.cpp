@@ -1,0 +1,160 @@
+// pitch_jet.cpp - overlap over a pitch box in coordinates moving with the benches
+// (the lemma and the certificate are in pitch_jet.h).
+#include "pitch_jet.h"
+#include <algorithm>
+#include <sstream>
+
+namespace dv {
+
+namespace {
+// the model with its pitch replaced by the ball p (b, D2 follow)
+void with_pitch(BallModel &bm, const arb_t p)
+{
+    slong prec = bm.prec;
+    arb_set(bm.pitch.v, p);
+    arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
+    arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
+    for (int i = 0; i < 2; ++i) {
+        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
+        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
+    }
+    bm.dbl.pitch = ball_mid(p);
+}
+}  // namespace
+
+bool pitch_forms(const BallModel &base, const arb_t pitch, const arb_t theta0, const double *hints, int n_benches,
+                 const int *benches, PitchForm *out, std::string &why)
+{
+    using namespace detail;
+    const slong prec = base.prec;
+    int K = 0;  // benches 0 .. K-1 move the ones asked for (the chain runs from the head)
+    for (int i = 0; i < n_benches; ++i) {
+        if (benches[i] < 0 || benches[i] >= base.N) { why = "no such bench"; return false; }
+        K = std::max(K, benches[i] + 1);
+    }
+    Ball pc, dev;
+    arb_get_mid_arb(pc.v, pitch);
+    arb_sub(dev.v, pitch, pc.v, prec);
+    BallModel mc = base, mb = base;
+    with_pitch(mc, pc.v);
+    with_pitch(mb, pitch);
+    mc.N = mb.N = K;
+    BallState sc, sb;
+    if (!ball_chain(mc, theta0, hints, sc, why) || !ball_chain(mb, theta0, hints, sb, why)) return false;
+    // theta_j' over the box (pitch_jet.h): theta_0' = 0,
+    // theta_{j+1}' = theta_j' (1 - g_theta / g_delta) + D2' / g_delta, D2' = -2 D2 / p
+    std::vector<Ball> dth(K + 1);
+    arb_zero(dth[0].v);
+    Ball gth, gd, t, dD2;
+    for (int j = 0; j < K; ++j) {
+        const arb_struct *D2 = mb.D2[j == 0 ? 0 : 1].v;
+        link_g_th(gth.v, sb.theta[j].v, sb.delta[j].v, prec);
+        link_g_delta(gd.v, sb.theta[j].v, sb.delta[j].v, prec);
+        if (!arb_is_positive(gd.v)) { why = "g_delta not proven positive over the pitch box"; return false; }
+        arb_div(t.v, gth.v, gd.v, prec);
+        arb_sub_ui(t.v, t.v, 1, prec);
+        arb_neg(t.v, t.v);
+        arb_mul(dth[j + 1].v, dth[j].v, t.v, prec);
+        arb_mul_2exp_si(dD2.v, D2, 1);
+        arb_neg(dD2.v, dD2.v);
+        arb_div(dD2.v, dD2.v, pitch, prec);
+        arb_div(dD2.v, dD2.v, gd.v, prec);
+        arb_add(dth[j + 1].v, dth[j + 1].v, dD2.v, prec);
+    }
+    // P_j' = theta_j (cos, sin) / (2 pi) + P'(Theta_j) theta_j'
+    Ball inv2pi;
+    arb_mul_2exp_si(inv2pi.v, mb.pi.v, 1);
+    arb_inv(inv2pi.v, inv2pi.v, prec);
+    std::vector<Ball> dx(K + 1), dy(K + 1);
+    for (int j = 0; j <= K; ++j) {
+        Ball ax, ay, bx, by;
+        spiral_point(ax.v, ay.v, inv2pi.v, sb.theta[j].v, prec);
+        spiral_dpoint(bx.v, by.v, mb.b.v, sb.theta[j].v, prec);
+        arb_mul(bx.v, bx.v, dth[j].v, prec);
+        arb_mul(by.v, by.v, dth[j].v, prec);
+        arb_add(dx[j].v, ax.v, bx.v, prec);
+        arb_add(dy[j].v, ay.v, by.v, prec);
+    }
+    // corners at the centre pitch and their derivatives over the box
+    for (int q = 0; q < n_benches; ++q) {
+        int b = benches[q];
+        PitchForm &f = out[q];
+        arb_set(f.pc.v, pc.v);
+        arb_set(f.dev.v, dev.v);
+        arb_ptr p0x[4], p0y[4], p1x[4], p1y[4];
+        for (int i = 0; i < 4; ++i) { p0x[i] = f.c0x[i].v; p0y[i] = f.c0y[i].v; p1x[i] = f.c1x[i].v; p1y[i] = f.c1y[i].v; }
+        corners_from(mc, b, sc.x[b].v, sc.y[b].v, sc.x[b + 1].v, sc.y[b + 1].v, false, p0x, p0y);
+        corners_from(mb, b, dx[b].v, dy[b].v, dx[b + 1].v, dy[b + 1].v, true, p1x, p1y);
+    }
+    return true;
+}
+
+GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const arb_t theta0, const double *hints, int k,
+                                 int m, std::string &why)
+{
+    GeoResult none;
+    if (k < 0 || m < 0 || std::abs(k - m) < 2 || std::max(k, m) >= base.N) { why = "not a pair of benches two apart"; return none; }
+    const slong prec = base.prec;
+    const int bench[2] = {k, m};
+    PitchForm F[2];
+    if (!pitch_forms(base, pitch, theta0, hints, 2, bench, F, why)) return none;
+    Ball c0x[2][4], c0y[2][4], c1x[2][4], c1y[2][4], dev, pc, t;
+    arb_set(dev.v, F[0].dev.v);
+    arb_set(pc.v, F[0].pc.v);
+    for (int q = 0; q < 2; ++q)
+        for (int i = 0; i < 4; ++i) {
+            arb_set(c0x[q][i].v, F[q].c0x[i].v);
+            arb_set(c0y[q][i].v, F[q].c0y[i].v);
+            arb_set(c1x[q][i].v, F[q].c1x[i].v);
+            arb_set(c1y[q][i].v, F[q].c1y[i].v);
+        }
+    // the moving origin q(p) = q_c + v (p - p_c): both exact doubles (any choice is
+    // sound; this one follows the two benches)
+    double qc[2] = {0, 0}, v[2] = {0, 0};
+    for (int q = 0; q < 2; ++q)
+        for (int i = 0; i < 4; ++i) {
+            qc[0] += ball_mid(c0x[q][i].v) / 8;
+            qc[1] += ball_mid(c0y[q][i].v) / 8;
+            v[0] += ball_mid(c1x[q][i].v) / 8;
+            v[1] += ball_mid(c1y[q][i].v) / 8;
+        }
+    Ball rx[2][4], ry[2][4], tq;
+    for (int q = 0; q < 2; ++q)
+        for (int i = 0; i < 4; ++i) {
+            // (C(p_c) - q_c) + (C'(P) - v) (P - p_c)
+            arb_set_d(tq.v, v[0]);
+            arb_sub(t.v, c1x[q][i].v, tq.v, prec);
+            arb_mul(t.v, t.v, dev.v, prec);
+            arb_set_d(tq.v, qc[0]);
+            arb_sub(rx[q][i].v, c0x[q][i].v, tq.v, prec);
+            arb_add(rx[q][i].v, rx[q][i].v, t.v, prec);
+            arb_set_d(tq.v, v[1]);
+            arb_sub(t.v, c1y[q][i].v, tq.v, prec);
+            arb_mul(t.v, t.v, dev.v, prec);
+            arb_set_d(tq.v, qc[1]);
+            arb_sub(ry[q][i].v, c0y[q][i].v, tq.v, prec);
+            arb_add(ry[q][i].v, ry[q][i].v, t.v, prec);
+        }
+    arb_srcptr ax[4], ay[4], bx[4], by[4];
+    for (int i = 0; i < 4; ++i) { ax[i] = rx[0][i].v; ay[i] = ry[0][i].v; bx[i] = rx[1][i].v; by[i] = ry[1][i].v; }
+    GeoResult g = exact_decide(ax, ay, bx, by);
+    if (g.verdict != Geo::OVERLAP) {
+        why = "in coordinates moving with the pitch: " + g.how;
+        g.verdict = Geo::UNKNOWN;  // a separating line here proves nothing about the benches
+        return g;
+    }
+    std::ostringstream h, j;
+    h.precision(17);
+    h << g.how << ", in coordinates whose origin moves with the pitch as (" << qc[0] << ", " << qc[1] << ") + (" << v[0]
+      << ", " << v[1] << ") (p - " << ball_mid(pc.v) << ")";
+    g.how = h.str();
+    char *pcs = arb_get_str(pc.v, 40, ARB_STR_NO_RADIUS);
+    j.precision(17);
+    j << "{\"kind\":\"interior_point_moving_with_the_pitch\",\"origin\":[" << qc[0] << "," << qc[1] << "],\"velocity\":["
+      << v[0] << "," << v[1] << "],\"pitch_centre\":\"" << pcs << "\",\"relative\":" << g.cert_json << "}";
+    flint_free(pcs);
+    g.cert_json = j.str();
+    return g;
+}
+
+}  // namespace dv
