@@ -65,10 +65,12 @@ Outcome decide_uturn(Ctx &X)
     return o;
 }
 
-// The U-turn path and the troupe on it for a case, in 128-bit balls (pitch: the path's).
-bool path_setup(const dragon_case_t &c, const char *pitch, BallPath &p, BallModel &m, std::string &why)
+// The U-turn path and the troupe on it for a case, in balls of prec bits (pitch:
+// the path's): 128 at instants; the covers use SWEEP_PREC, their boxes are far
+// wider than 2^-64 relative.
+bool path_setup(const dragon_case_t &c, const char *pitch, BallPath &p, BallModel &m, std::string &why, slong prec = 128)
 {
-    return ball_path_init(p, pitch, c.radius.text, c.ratio.text, 128, why) && ball_model_init(m, c, 128, why, pitch, pitch);
+    return ball_path_init(p, pitch, c.radius.text, c.ratio.text, prec, why) && ball_model_init(m, c, prec, why, pitch, pitch);
 }
 
 // safe_until on the U-turn: no two non-adjacent benches touch for t in [from, time],
@@ -81,7 +83,7 @@ Outcome decide_safe_uturn(Ctx &X)
     const slong prec = 128;
     BallPath p;
     BallModel m;
-    if (!path_setup(c, c.model_text.pitch.text, p, m, why)) {
+    if (!path_setup(c, c.model_text.pitch.text, p, m, why, SWEEP_PREC)) {
         o.sentence = why;
         return o;
     }
@@ -96,7 +98,7 @@ Outcome decide_safe_uturn(Ctx &X)
     arb_mul(s_to.v, m.v.v, t1.v, prec);
     arb_get_ubound_arf(hi, s_to.v, prec);
     if (X.opt.progress) X.opt.progress->begin_phase("safety on the U-turn");
-    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);  // 64-bit balls
     arf_clear(lo);
     arf_clear(hi);
     // the cover ran over the window rounded outward: the overlap must meet the exact one
@@ -144,7 +146,9 @@ Outcome decide_max_head_speed(Ctx &X)
     const slong prec = 128;
     BallPath p;
     BallModel m;
-    if (!path_setup(c, c.pitch.text, p, m, why)) {
+    BallPath p64;
+    BallModel m64;
+    if (!path_setup(c, c.pitch.text, p, m, why) || !path_setup(c, c.pitch.text, p64, m64, why, SWEEP_PREC)) {
         o.sentence = why;
         return o;
     }
@@ -228,7 +232,7 @@ Outcome decide_max_head_speed(Ctx &X)
         arb_mul(e.v, vhi.v, w1.v, prec);
         arb_get_ubound_arf(o_hi, e.v, prec);
         if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed + tolerance");
-        CoverOut cv = cover_ratio(m, p, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+        CoverOut cv = cover_ratio(m64, p64, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
         arf_clear(o_lo); arf_clear(o_hi);
         done();
         if (cv.result == CoverOut::PROVEN) {
@@ -244,7 +248,7 @@ Outcome decide_max_head_speed(Ctx &X)
         return o;
     }
     if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed - tolerance");
-    CoverOut cv = cover_ratio(m, p, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+    CoverOut cv = cover_ratio(m64, p64, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
     done();
     std::ostringstream w;
     w << "{" << peak.str() << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)

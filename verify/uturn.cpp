@@ -336,8 +336,12 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
         arb_mul(rhop.v, rhop.v, Ra, prec);
     };
     // another enclosure of the same rho (both handles on the in-spiral), if given
+    // (two true enclosures of one number always meet: disjoint ones mean a bug, and
+    // rho becomes indeterminate, so the chain fails rather than proving anything)
     auto alt = [&]() {
-        if (rho_alt && arb_intersection(in.v, rho.v, rho_alt, prec)) arb_set(rho.v, in.v);
+        if (!rho_alt) return;
+        if (arb_intersection(in.v, rho.v, rho_alt, prec)) arb_set(rho.v, in.v);
+        else arb_indeterminate(rho.v);
     };
     dots();
     arb_div(rho.v, lk.num.v, lk.den.v, prec);
@@ -380,6 +384,35 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
 // phi' = 1 - g_theta / g_delta over (Theta_k, X) as in ball_chain. Each factor is
 // enclosed over the whole box, so rho is; it does not go through the difference
 // of the two handles' positions, whose enclosures move apart over wide boxes.
+// On the out-spiral (the in-spiral turned by pi, s = length - s_A + S(theta)) a
+// follower lies inside its leader: theta_k = phi(theta_{k+1}) with phi as above at
+// the follower's angle, so d theta_{k+1} / d theta_k = 1 / phi'(theta_{k+1}) and
+//   rho = sqrt(1 + Theta_{k+1}^2) / (sqrt(1 + Theta_k^2) phi'(Theta_{k+1})),
+// phi' over (Theta_{k+1}, Theta_k - Theta_{k+1}) (which holds delta). Indeterminate
+// unless both handles are proven on the out-spiral and phi' is proven positive.
+void out_link_rho(const PathPt &a, const PathPt &b, arb_t rho, slong prec)
+{
+    arb_indeterminate(rho);
+    if (a.piece != DRAGON_PIECE_OUT || b.piece != DRAGON_PIECE_OUT || !arb_is_finite(a.theta.v) || !arb_is_finite(b.theta.v))
+        return;
+    Ball dl, gth, gd, q, r, w;
+    arb_sub(dl.v, a.theta.v, b.theta.v, prec);
+    link_g_th(gth.v, b.theta.v, dl.v, prec);
+    link_g_delta(gd.v, b.theta.v, dl.v, prec);
+    arb_div(q.v, gth.v, gd.v, prec);
+    arb_sub_ui(q.v, q.v, 1, prec);
+    arb_neg(q.v, q.v);  // phi'(theta_{k+1})
+    if (!arb_is_positive(q.v) || !arb_is_positive(gd.v)) return;
+    arb_sqr(r.v, b.theta.v, prec);
+    arb_add_ui(r.v, r.v, 1, prec);
+    arb_sqr(w.v, a.theta.v, prec);
+    arb_add_ui(w.v, w.v, 1, prec);
+    arb_div(r.v, r.v, w.v, prec);
+    arb_sqrt(r.v, r.v, prec);
+    arb_div(rho, r.v, q.v, prec);
+    if (!arb_is_positive(rho)) arb_indeterminate(rho);
+}
+
 bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
              arb_ptr rho = nullptr)
 {
@@ -413,16 +446,43 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
 // root is its only zero in H and F < 0 between the root and s_k - d; on
 // (s_k - d, s_k) the chord is shorter than the arc, |X(x) - X_k| < d. So no
 // point between the two handles is at distance d: the root is the first behind.
+//
+// With the leader at the box centre given (lead_c at arc length s_c, a point of
+// the box, so s_c lies in Sk), F at a point x is the centred form in the
+// leader's arc length s (mean value theorem in s, xi between s and s_c in Sk):
+//   F(x; s) = F(x; s_c) + F_s(x; xi) (s - s_c),  F_s(x; s) = -2 (X(x) - X(s)) . T(s),
+// with X(xi), T(xi) in the leader's point set over Sk. Its width follows the
+// follower's true sensitivity to the leader, not the leader's whole box in x and y.
 bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, double hint, arb_t out,
-               std::string &why)
+               std::string &why, const PathPt *lead_c = nullptr, const arb_struct *s_c = nullptr)
 {
     slong prec = p.prec;
-    Ball d2;
+    Ball d2, dev;
     arb_sqr(d2.v, d, prec);
+    if (lead_c && s_c) arb_sub(dev.v, Sk, s_c, prec);
     auto F = [&](arb_t o, const arb_t x) {
         PathPt q;
         if (!path_eval(p, x, q, why)) { arb_indeterminate(o); return; }
         Ball ex, ey;
+        if (lead_c && s_c) {
+            Ball fs, t;
+            arb_sub(ex.v, q.x.v, lead_c->x.v, prec);
+            arb_sub(ey.v, q.y.v, lead_c->y.v, prec);
+            arb_sqr(o, ex.v, prec);
+            arb_addmul(o, ey.v, ey.v, prec);
+            arb_sub(o, o, d2.v, prec);
+            // + F_s(x; Sk) (Sk - s_c)
+            arb_sub(ex.v, q.x.v, lead.x.v, prec);
+            arb_sub(ey.v, q.y.v, lead.y.v, prec);
+            arb_mul(fs.v, ex.v, lead.tx.v, prec);
+            arb_mul(t.v, ey.v, lead.ty.v, prec);
+            arb_add(fs.v, fs.v, t.v, prec);
+            arb_mul_2exp_si(fs.v, fs.v, 1);
+            arb_neg(fs.v, fs.v);
+            arb_mul(fs.v, fs.v, dev.v, prec);
+            arb_add(o, o, fs.v, prec);
+            return;
+        }
         arb_sub(ex.v, q.x.v, lead.x.v, prec);
         arb_sub(ey.v, q.y.v, lead.y.v, prec);
         arb_sqr(o, ex.v, prec);
@@ -494,7 +554,7 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
         const arb_struct *d = m.d[k == 0 ? 0 : 1].v;
         PathPt &a = out.pt[k], &b = out.pt[k + 1];
         bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
-        Ball rho_in;  // the implicit-function ratio of an in-spiral link (indeterminate: none)
+        Ball rho_in;  // the implicit-function ratio of a link on one spiral (indeterminate: none)
         arb_indeterminate(rho_in.v);
         if (in_in) {
             // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
@@ -510,11 +570,13 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
             spiral_pt(p, th.v, 1, b);
             b.piece = DRAGON_PIECE_IN;
         } else {
-            if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why)) {
+            if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why, center ? &center->pt[k] : nullptr,
+                           center ? center->s[k].v : nullptr)) {
                 why = "handle " + std::to_string(k + 1) + ": " + why;
                 return false;
             }
             if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
+            out_link_rho(a, b, rho_in.v, prec);
         }
         ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec, arb_is_finite(rho_in.v) ? rho_in.v : nullptr);
         if (center) {
