@@ -1,5 +1,7 @@
 // bench_verify.cpp - verifier benchmarks (not tests): median time to decide a
 // state claim (all 224 handles, x, y, speed) and a collision_at claim; goal 50 ms each.
+// --claims: the continuum claims against their goals, and the first collision's
+// proof-to-answer ratio; --long: the raw sweeps.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -55,14 +57,41 @@ static void sweep_bench(const char *label, const char *model_json, double T_or_R
 
 int main(int argc, char **argv)
 {
-    if (argc > 1 && std::string(argv[1]) == "--long") {
-        sweep_bench("safe over [0, 412.47383768] s (first_collision's lower end)", "{}", 412.47383768, false, 30);
-        sweep_bench("pitch 0.4504 feasible over the approach to 4.5 m", R"({"pitch":0.4504})", 4.5, true, 60);
+    if (argc > 1 && std::string(argv[1]) == "--claims") {
+        // the per-claim goals of issue #12, each claim decided once (both cores)
+        struct Goal { const char *file, *what; double goal; };
+        const Goal goals[] = {
+            {"cases/dragon-safe-until-tstar.json", "safe_until [0, T*]", 3},
+            {"cases/dragon-first-collision.json", "first_collision T* +- 1e-10 s", 5},
+            {"cases/dragon-min-pitch.json", "min_pitch 0.45034 +- 1e-5 m (both ends, range from 0.30 m)", 10},
+            {"cases/near-miss-min-pitch-high.json", "min_pitch near miss above (0.45036 +- 1e-5 m)", 10},
+            {"cases/dragon-max-head-speed.json", "max_head_speed over -100..100 s", 5},
+            {"cases/dragon-uturn-safe.json", "safe_until on the U-turn, -100..100 s", 3},
+        };
+        for (const Goal &g : goals) {
+            const char *v;
+            double t = time_case(g.file, 1, &v);
+            std::printf("%-62s %-10s %6.2f s  (goal %g s)%s\n", g.what, v, t, g.goal, t <= g.goal ? "" : "  MISSED");
+        }
+        // proof against answer for the first collision, side by side in this run
+        dragon_model_t md = dragon_model_default();
+        std::vector<double> ans;
+        for (int r = 0; r < 5; ++r) {
+            dragon_collision_t hit;
+            auto t0 = std::chrono::steady_clock::now();
+            dragon_collide_first(&md, 0.0, 413.0 + 1.0, 1.25e-11, &hit);
+            ans.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
         const char *v;
-        double t = time_case("cases/dragon-max-head-speed.json", 1, &v);
-        std::printf("max_head_speed claim 1.246266358 +- 1e-8 m/s over [-100, 100] s: %s, %.1f s (2 threads; goal 60 s)\n", v, t);
-        t = time_case("cases/dragon-uturn-safe.json", 1, &v);
-        std::printf("safe_until on the U-turn over [-100, 100] s: %s, %.1f s (2 threads)\n", v, t);
+        double proof = time_case("cases/dragon-first-collision.json", 3, &v);
+        double a = median(ans);
+        std::printf("first collision: answer (dragon_collide_first) %.1f ms, proof %.2f s: ratio %.0f (goal 100)\n", 1e3 * a,
+                    proof, proof / a);
+        return 0;
+    }
+    if (argc > 1 && std::string(argv[1]) == "--long") {
+        sweep_bench("safe over [0, 412.47383768] s (first_collision's lower end)", "{}", 412.47383768, false, 3);
+        sweep_bench("pitch 0.4504 feasible over the approach to 4.5 m", R"({"pitch":0.4504})", 4.5, true, 10);
         return 0;
     }
     int reps = argc > 1 ? std::atoi(argv[1]) : 9;

@@ -34,9 +34,14 @@ if(DRAGON_VERIFY)
   dragon_test(test_shortcuts SOURCES test_shortcuts.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_verify_soundness SOURCES test_verify_soundness.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   # the long certifications: every shipped case, and the near-tangent sweeps
-  file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json ${PROJECT_SOURCE_DIR}/cases/long/*.json)
-  add_test(NAME all_cases COMMAND dragon-verify --budget 900 ${DRAGON_CASES})
-  set_tests_properties(all_cases PROPERTIES LABELS "long")
+  # every shipped case, in the default run (and so in CI): each verdict must match
+  # its expect (about 90 s on 2 cores); cases/long/ stays behind the long label
+  file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json)
+  add_test(NAME all_cases COMMAND dragon-verify --no-progress ${DRAGON_CASES})
+  set_tests_properties(all_cases PROPERTIES LABELS "verify;cases")
+  file(GLOB DRAGON_LONG_CASES ${PROJECT_SOURCE_DIR}/cases/long/*.json)
+  add_test(NAME long_cases COMMAND dragon-verify --no-progress --budget 900 ${DRAGON_LONG_CASES})
+  set_tests_properties(long_cases PROPERTIES LABELS "long")
   add_test(NAME tighten_first_collision COMMAND dragon-verify --tighten ${PROJECT_SOURCE_DIR}/cases/dragon-first-collision.json)
   set_tests_properties(tighten_first_collision PROPERTIES LABELS "long" PASS_REGULAR_EXPRESSION "CERTIFIED .*certified digits: T\\* in \\[412\\.47383768")
   add_test(NAME test_sweep_long COMMAND test_sweep --run_test=near_tangent_pitches)
