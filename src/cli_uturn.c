@@ -92,9 +92,10 @@ int dragon_cli_maxspeed(int argc, char **argv)
     if (cli_wants_help(argc, argv)) {
         printf("usage: dragon maxspeed [--limit L] [--from T0] [--to T1] [--step DT] [--json] [--radius R]\n"
                "                       [--ratio K] [model options]\n"
-               "Largest head speed such that no handle exceeds L m/s (default 2) while the head\n"
-               "travels the U-turn path for t in [T0, T1] (default -100..100 s, times at the\n"
-               "model's head speed). Speeds scale with the head speed, so this is L / max v_k / v_0;\n"
+               "Largest head speed v such that no handle exceeds L m/s (default 2) while the head\n"
+               "travels the U-turn path for t in [T0, T1] at that speed v (default -100..100 s; with\n"
+               "T0 <= 0 <= T1 the answer solves v max v_k / v_0 = L over the window's positions v t;\n"
+               "otherwise the times are at the model's head speed). Speeds scale with the head speed;\n"
                "the maximum is found by a scan every DT s (default 0.1) refined by golden-section\n"
                "search of the continuous function max_k v_k / v_0 to 1e-9 s, and printed as a\n"
                "bracket. A heuristic: dragon-verify's max_head_speed claim proves the digits.\n%s%s",
@@ -124,7 +125,8 @@ int dragon_cli_maxspeed(int argc, char **argv)
     if (!(step >= 1e-6 && step <= 10)) return cli_bad_input(&o, "--step must be from 1e-6 to 10 s%s%s", "", "");
     if ((to - from) / step > 1e7) return cli_bad_input(&o, "too many samples (more than 1e7): raise --step%s%s", "", "");
     dragon_maxspeed_t r;
-    dragon_status s = dragon_uturn_max_ratio(&o.model, &u, from, to, step, limit, &r);
+    dragon_status s = from <= 0 && to >= 0 ? dragon_uturn_speed_limit(&o.model, &u, from, to, step, limit, &r)
+                                         : dragon_uturn_max_ratio(&o.model, &u, from, to, step, limit, &r);
     if (s != DRAGON_OK) return cli_failed(&o, "speed-ratio search", s);
     char lab[32];
     dragon_handle_label(r.handle, o.model.benches, lab, sizeof lab);
@@ -142,7 +144,7 @@ int dragon_cli_maxspeed(int argc, char **argv)
            r.handle, piece_name(r.piece));
     if (r.handle_last > r.handle) printf(" (handles %d..%d share it: they move rigidly on one arc)", r.handle, r.handle_last);
     printf("\n");
-    printf("at t in [%.10f, %.10f] s (head speed %g m/s); %d chain solves\n", r.t_lo, r.t_hi, o.model.head_speed,
-           r.samples);
+    printf("at t in [%.10f, %.10f] s (head speed %g m/s); %d chain solves\n", r.t_lo, r.t_hi,
+           from <= 0 && to >= 0 ? 0.5 * (r.speed_lo + r.speed_hi) : o.model.head_speed, r.samples);
     return 0;
 }

@@ -386,10 +386,28 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
     if (s == DRAGON_OK) qsort(peaks, (size_t)np, sizeof *peaks, by_g_desc);
     double best = -1, bt = 0, blo = 0, bhi = 0, lip = 0;
     const double gr = 0.5 * (sqrt(5.0) - 1.0);
-    for (int j = 0; j < np && j < 5 && s == DRAGON_OK; ++j) {
+    for (int j = 0; j < np && j < 20 && s == DRAGON_OK; ++j) {
         int i = (int)peaks[j].t;
         double ta = i == 0 ? t0 : t0 + (i - 1) * step, tb = i + 1 >= ns ? t1 : fmin(t1, t0 + (i + 1) * step);
         double a = ta, b = tb;
+        /* zoom before the golden section: 16 samples of [a, b], keep the best one's
+           neighbours, three times (to step / 2048): a spike narrower than the scan
+           step (a bench nearly across the path on a tight arc) is not smooth enough
+           for the golden section to find from the scan's samples alone */
+        for (int z = 0; z < 3 && s == DRAGON_OK; ++z) {
+            double h = (b - a) / 16, bg = -1;
+            int bi = 0;
+            for (int q = 0; q <= 16 && s == DRAGON_OK; ++q) {
+                double gq;
+                s = dragon_uturn_ratio_at(m, u, v * (a + q * h), st, &gq, NULL);
+                ++evals;
+                if (gq > bg) { bg = gq; bi = q; }
+            }
+            double na = a + (bi > 0 ? bi - 1 : 0) * h, nb = a + (bi < 16 ? bi + 1 : 16) * h;
+            a = na;
+            b = nb;
+        }
+        if (s != DRAGON_OK) break;
         double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1, g2;
         s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL);
         if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL);
@@ -431,4 +449,63 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
     free(peaks);
     dragon_state_free(st);
     return s;
+}
+
+/* v M(v) - limit at head speed v, both ways round: lo with ratio_lo, hi with ratio_hi */
+static dragon_status limit_gap(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1, double step,
+                               double limit, double v, double *lo, double *hi, dragon_maxspeed_t *r)
+{
+    dragon_model_t mv = *m;
+    mv.head_speed = v;
+    dragon_status s = dragon_uturn_max_ratio(&mv, u, t0, t1, step, limit, r);
+    if (s != DRAGON_OK) return s;
+    *lo = v * r->ratio_lo - limit;
+    *hi = v * r->ratio_hi - limit;
+    return DRAGON_OK;
+}
+
+dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
+                                       double step, double limit, dragon_maxspeed_t *out)
+{
+    if (!m || !u || !out || !(t0 <= 0) || !(t1 >= 0) || !(t1 > t0) || !(m->head_speed > 0)) return DRAGON_E_INVAL;
+    dragon_maxspeed_t r;
+    double lo, hi;
+    int samples = 0;
+    /* the fixed point v = limit / M(v): exact as soon as the peak stays inside the
+       window (M constant near the answer), which is the usual case */
+    double v = m->head_speed;
+    for (int it = 0; it < 6; ++it) {
+        dragon_status s = limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r);
+        samples += r.samples;
+        if (s != DRAGON_OK) return s;
+        if (lo <= 0 && hi >= 0) {  /* v is inside its own bracket: self-consistent */
+            *out = r;
+            out->samples = samples;
+            return DRAGON_OK;
+        }
+        v = 0.5 * (r.speed_lo + r.speed_hi);
+    }
+    /* a peak at the window's edge moves with v: bisect v M(v) - limit (increasing
+       in v: the window of positions v [t0, t1] grows with v since t0 <= 0 <= t1) */
+    double a = v, b = v;
+    limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r);
+    samples += r.samples;
+    if (hi < 0)
+        for (int i = 0; i < 60 && hi < 0; ++i) { a = b; b *= 2; if (limit_gap(m, u, t0, t1, step, limit, b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND; samples += r.samples; }
+    else
+        for (int i = 0; i < 60 && lo > 0; ++i) { b = a; a *= 0.5; if (limit_gap(m, u, t0, t1, step, limit, a, &lo, &hi, &r)) return DRAGON_E_NOTFOUND; samples += r.samples; }
+    for (int i = 0; i < 80 && b - a > 1e-13 * b; ++i) {
+        double c = 0.5 * (a + b);
+        dragon_status s = limit_gap(m, u, t0, t1, step, limit, c, &lo, &hi, &r);
+        samples += r.samples;
+        if (s != DRAGON_OK) return s;
+        if (hi < 0) a = c;
+        else if (lo > 0) b = c;
+        else { a = fmin(c, r.speed_lo); b = fmax(c, r.speed_hi); break; }
+    }
+    *out = r;
+    out->speed_lo = fmin(a, out->speed_lo);
+    out->speed_hi = fmax(b, out->speed_hi);
+    out->samples = samples;
+    return DRAGON_OK;
 }

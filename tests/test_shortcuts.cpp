@@ -438,3 +438,36 @@ BOOST_AUTO_TEST_CASE(a_pitch_box_overlaps_only_if_the_pair_overlaps_throughout)
     dragon_state_free(ds);
     dragon_case_free(&c);
 }
+
+// Non-finite enclosures decide nothing: a NaN corner bound must not vanish in a
+// min/max (the bounding box, the projections), and the exact test must not read
+// an indeterminate ball as the rational 0.
+BOOST_AUTO_TEST_CASE(non_finite_enclosures_never_separate_or_overlap)
+{
+    const int N = 4;
+    std::vector<Ball> cx(4 * N), cy(4 * N);
+    for (int k = 0; k < N; ++k)
+        for (int i = 0; i < 4; ++i) {
+            arb_set_d(cx[4 * k + i].v, 3.0 * k + (i == 0 || i == 1 ? 1 : 0));
+            arb_set_d(cy[4 * k + i].v, i == 1 || i == 2 ? 1 : 0);
+        }
+    BOOST_CHECK(decide_pairs(N, cx, cy).r == PairsResult::SAFE);  // unit squares 2 apart
+    // bench 3 sits on bench 0, but one of its corners is indeterminate
+    for (int i = 0; i < 4; ++i) {
+        arb_set(cx[12 + i].v, cx[i].v);
+        arb_set(cy[12 + i].v, cy[i].v);
+    }
+    arb_indeterminate(cx[13].v);
+    PairsResult r = decide_pairs(N, cx, cy);
+    BOOST_CHECK(r.r != PairsResult::SAFE);
+    std::vector<PairKM> one{{0, 3}};
+    BOOST_CHECK(decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, &one).r == PairsResult::UNKNOWN);
+    arb_srcptr ax[4], ay[4], bx[4], by[4];
+    for (int i = 0; i < 4; ++i) { ax[i] = cx[i].v; ay[i] = cy[i].v; bx[i] = cx[12 + i].v; by[i] = cy[12 + i].v; }
+    BOOST_CHECK(exact_decide(ax, ay, bx, by).verdict == Geo::UNKNOWN);
+    // moved far away, still indeterminate: not proven apart either
+    for (int i = 0; i < 4; ++i) arb_add_ui(cy[12 + i].v, cy[12 + i].v, 50, 64);
+    arb_indeterminate(cx[13].v);
+    BOOST_CHECK(exact_decide(ax, ay, bx, by).verdict == Geo::UNKNOWN);
+    BOOST_CHECK(decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, &one).r == PairsResult::UNKNOWN);
+}

@@ -110,3 +110,34 @@ BOOST_AUTO_TEST_CASE(progress_line_on_request_and_quiet_otherwise)
     BOOST_CHECK_EQUAL(json.err, "");
     std::remove(f.c_str());
 }
+
+// --audit: a small seeded run decides every claim it draws and ends with the
+// summary line; the same seed draws the same claims; bad options exit 2.
+BOOST_AUTO_TEST_CASE(audit_runs_seeded_and_refuses_bad_options)
+{
+    Run a = run("--audit 24 --seed 5 --kinds state,collision_at,uturn_state --no-progress");
+    BOOST_TEST_INFO(a.out << a.err);
+    BOOST_CHECK_EQUAL(a.status, 0);
+    BOOST_CHECK(a.out.find("audit: 24 claims, ") != std::string::npos);
+    BOOST_CHECK(a.out.find(" 0 refuted, ") != std::string::npos);
+    BOOST_CHECK(a.out.find("(seed 5)") != std::string::npos);
+    Run j1 = run("--audit 6 --seed 9 --kinds state,uturn_state --json --no-progress");
+    Run j2 = run("--audit 6 --seed 9 --kinds state,uturn_state --json --no-progress");
+    BOOST_CHECK_EQUAL(j1.status, 0);
+    // the claims (not the timings) are the same for the same seed
+    auto claims = [](const std::string &s) {
+        std::string o;
+        for (size_t p = 0; (p = s.find("\"claim\":{\"id\"", p)) != std::string::npos; ++p) o += s.substr(p, s.find("\"verdict\"", p) - p);
+        return o;
+    };
+    BOOST_CHECK(!claims(j1.out).empty());
+    BOOST_CHECK_EQUAL(claims(j1.out), claims(j2.out));
+    BOOST_CHECK(j1.err.find("audit: 6 claims") != std::string::npos);  // with --json the summary goes to stderr
+    for (const char *bad : {"--audit 0", "--audit x", "--audit 5 --kinds nope", "--audit 5 cases/dragon-state-t0.json",
+                            "--audit 5 --seed -1", "--audit 5 --kinds"}) {
+        Run r = run(bad);
+        BOOST_TEST_INFO(bad << ": " << r.err);
+        BOOST_CHECK_EQUAL(r.status, 2);
+        BOOST_CHECK(r.err.find("dragon-verify: error:") != std::string::npos);
+    }
+}

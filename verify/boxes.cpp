@@ -91,6 +91,8 @@ bool iv_separated(const CornerIv &A, const CornerIv &B)
         S[i][0] = 0.5 * (B.x0[i] + B.x1[i]); S[i][1] = 0.5 * (B.y0[i] + B.y1[i]);
     }
     if (!best_direction(P, S, bn)) return false;
+    for (int i = 0; i < 4; ++i)  // the bounds below use std::max, which drops a NaN
+        if (!std::isfinite(A.x0[i] + A.x1[i] + A.y0[i] + A.y1[i] + B.x0[i] + B.x1[i] + B.y0[i] + B.y1[i])) return false;
     const double nx = bn[0], ny = bn[1], E = 2 * DBL_EPSILON;
     double maxA = -INFINITY, minB = INFINITY;
     for (int i = 0; i < 4; ++i) {
@@ -199,7 +201,13 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
             q.y0 = std::min(q.y0, civ[k].y0[i]);
             q.y1 = std::max(q.y1, civ[k].y1[i]);
         }
-        return std::isfinite(q.x0 + q.x1 + q.y0 + q.y1);
+        // every bound, not just the box's (std::min and std::max drop a NaN argument)
+        bool finite = true;
+        for (int i = 0; i < 4; ++i)
+            finite = finite && std::isfinite(civ[k].x0[i]) && std::isfinite(civ[k].x1[i]) && std::isfinite(civ[k].y0[i]) &&
+                     std::isfinite(civ[k].y1[i]);
+        if (!finite) q.x0 = NAN;  // remembered for a second call
+        return finite && std::isfinite(q.x0 + q.x1 + q.y0 + q.y1);
     };
     auto prepared = [&](int k) -> const PreparedRect & {
         if (!prep[k].impl) {

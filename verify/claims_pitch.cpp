@@ -127,7 +127,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
             // in coordinates moving with the pitch (pitch_jet.h): the two benches
             // move together, so far wider pitch boxes are proven this way than by
             // the plain enclosures, which are never tighter
-            g = overlap_over_pitch_box(bm, box, T.v, hs->theta, cd.k, cd.m, why);
+            g = overlap_over_pitch_box(bm, box, T.v, hs->theta, cd.k, cd.m, why, whole_chain);
         }
         if (arb_is_exact(box)) {
             BallState bs;
@@ -206,7 +206,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
     arb_sub(width.v, hi, lo, P);
     arb_get_mid_arb(w.v, width.v);
     arb_mul_2exp_si(w.v, w.v, -3);
-    arb_mul_2exp_si(wmin.v, w.v, -24);
+    arb_mul_2exp_si(wmin.v, w.v, -44);  // the approach to the critical pitch needs boxes ~1e-3 of the distance to it
     std::vector<Cand> last;  // witnesses to try, the last successful one first
     int misses = 0;
     const bool single = arb_is_zero(w.v);  // one pitch (lo == hi): one round of attempts

@@ -66,6 +66,7 @@ struct Rect {
     P2 c[4];
     Q r;  // every true corner is within r of its stand-in (r = rad x + rad y >= euclidean)
     double d[4][2];
+    bool finite = true;  // false: some ball is not finite (its rational stand-in would be 0): decide nothing
 };
 
 Rect make_rect(arb_srcptr const x[4], arb_srcptr const y[4])
@@ -73,6 +74,7 @@ Rect make_rect(arb_srcptr const x[4], arb_srcptr const y[4])
     Rect R;
     R.r = Q(0);
     for (int i = 0; i < 4; ++i) {
+        if (!arb_is_finite(x[i]) || !arb_is_finite(y[i])) R.finite = false;
         R.c[i] = P2(arf_to_q(arb_midref(x[i])), arf_to_q(arb_midref(y[i])));
         Q ri = mag_to_q(arb_radref(x[i])) + mag_to_q(arb_radref(y[i]));
         if (ri > R.r) R.r = ri;
@@ -183,6 +185,12 @@ bool candidate_point(const Rect &A, const Rect &B, double out[2])
 GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
 {
     GeoResult g;
+    if (!A.finite || !B.finite) {
+        // arf_get_fmpz_2exp gives 0 for NaN and infinity: such a stand-in would be a
+        // point at the origin with no error budget
+        g.how = "a corner enclosure is not finite";
+        return g;
+    }
     L2 line;
     double clear;
     // try the edge normals in the order of their separation in doubles (a guess:

@@ -13,7 +13,10 @@
 #include "progress.h"
 #include "workbook.h"
 #include "workbook_check.h"
+#include "audit.h"
 #include <unistd.h>
+#include <cmath>
+#include <sstream>
 
 namespace {
 
@@ -24,6 +27,7 @@ void usage(FILE *f)
                  "                     [--progress | --no-progress] FILE...\n"
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR]\n"
                  "                     [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
+                 "       dragon-verify --audit N [--seed S] [--kinds K,...] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
                  "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
@@ -35,7 +39,11 @@ void usage(FILE *f)
                  "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n"
                  "--workbook: check contest workbooks (result1, result4; result2 with --time T) cell by cell:\n"
                  "every value proven within --tolerance (default 1e-6) of the true one, or refuted with the\n"
-                 "proven enclosure, or missing. Exit 0 all certified, 1 any refuted or missing, 2 unreadable.\n");
+                 "proven enclosure, or missing. Exit 0 all certified, 1 any refuted or missing, 2 unreadable.\n"
+                 "--audit N: draw N models and questions (seeded), ask libdragon, claim its answers at its documented\n"
+                 "precision and decide them; kinds: state, collision_at, first_collision, min_pitch, uturn_state,\n"
+                 "max_head_speed (taken in turn). A refuted claim is written to --out (default audit-refuted) and\n"
+                 "the run exits 1. Ends with 'audit: N claims, C certified, R refuted, U undecided in T s (seed S)'.\n");
 }
 
 void print_version()
@@ -114,12 +122,37 @@ int main(int argc, char **argv)
     std::string report_dir;
     std::string cert_dir;
     std::vector<std::string> files;
+    bool audit = false;
+    dv::AuditOptions aopt;
+    bool aopt_budget_default = true;  // --audit's budget per claim: 60 s unless --budget says
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
         if (a == "--help" || a == "-h") { usage(stdout); return 0; }
         if (a == "--version") { print_version(); return 0; }
         if (a == "--json") json = true;
+        else if (a == "--audit" || a == "--seed") {
+            double d;
+            if (!v || !parse_num(v, a == "--audit" ? 1 : 0, 1e15, d) || d != std::floor(d)) {
+                std::fprintf(stderr, "dragon-verify: error: %s needs a whole number%s (got '%s')\n", a.c_str(),
+                             a == "--audit" ? " >= 1" : " >= 0", v ? v : "");
+                return 2;
+            }
+            if (a == "--audit") { audit = true; aopt.n = (long)d; }
+            else aopt.seed = (std::uint64_t)d;
+            ++i;
+        } else if (a == "--kinds") {
+            if (!v) { std::fprintf(stderr, "dragon-verify: error: --kinds needs a list such as state,min_pitch\n"); return 2; }
+            std::string list = v, item;
+            std::stringstream ss(list);
+            while (std::getline(ss, item, ','))
+                if (!item.empty()) aopt.kinds.push_back(item);
+            ++i;
+        } else if (a == "--out") {
+            if (!v) { std::fprintf(stderr, "dragon-verify: error: --out needs a folder\n"); return 2; }
+            aopt.out_dir = v;
+            ++i;
+        }
         else if (a == "--progress") progress_flag = 1;
         else if (a == "--workbook") workbook = true;
         else if (a == "--jsonl") jsonl = true;
@@ -166,6 +199,7 @@ int main(int argc, char **argv)
                 return 2;
             }
         } else if (a == "--budget") {
+            aopt_budget_default = false;
             if (!parse_num(v, 0.01, 1e6, opt.budget_seconds)) {
                 std::fprintf(stderr, "dragon-verify: error: --budget needs seconds from 0.01 to 1e6 (got '%s')\n", v ? v : "");
                 return 2;
@@ -184,6 +218,16 @@ int main(int argc, char **argv)
             usage(stderr);
             return 2;
         } else files.push_back(a);
+    }
+    if (audit) {
+        if (!files.empty() || workbook || tighten) {
+            std::fprintf(stderr, "dragon-verify: error: --audit takes no files, --workbook or --tighten\n");
+            return 2;
+        }
+        aopt.budget_seconds = std::min(opt.budget_seconds, aopt_budget_default ? 60.0 : opt.budget_seconds);
+        aopt.json = json;
+        aopt.progress = progress_flag == 1 || (progress_flag < 0 && !json && isatty(STDERR_FILENO));
+        return dv::run_audit(aopt, stdout);
     }
     if (files.empty()) { usage(stderr); return 2; }
     wopt.max_prec = opt.max_prec;

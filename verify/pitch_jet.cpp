@@ -2,6 +2,7 @@
 // (the lemma and the certificate are in pitch_jet.h).
 #include "pitch_jet.h"
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace dv {
@@ -90,14 +91,16 @@ bool pitch_forms(const BallModel &base, const arb_t pitch, const arb_t theta0, c
 }
 
 GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const arb_t theta0, const double *hints, int k,
-                                 int m, std::string &why)
+                                 int m, std::string &why, bool whole_chain)
 {
     GeoResult none;
     if (k < 0 || m < 0 || std::abs(k - m) < 2 || std::max(k, m) >= base.N) { why = "not a pair of benches two apart"; return none; }
     const slong prec = base.prec;
-    const int bench[2] = {k, m};
-    PitchForm F[2];
-    if (!pitch_forms(base, pitch, theta0, hints, 2, bench, F, why)) return none;
+    // whole_chain: solve every bench (the same numbers for k and m: the chain runs
+    // from the head; a cross-check of that shortcut)
+    const int bench[3] = {k, m, base.N - 1};
+    PitchForm F[3];
+    if (!pitch_forms(base, pitch, theta0, hints, whole_chain ? 3 : 2, bench, F, why)) return none;
     Ball c0x[2][4], c0y[2][4], c1x[2][4], c1y[2][4], dev, pc, t;
     arb_set(dev.v, F[0].dev.v);
     arb_set(pc.v, F[0].pc.v);
@@ -137,6 +140,10 @@ GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const
         }
     arb_srcptr ax[4], ay[4], bx[4], by[4];
     for (int i = 0; i < 4; ++i) { ax[i] = rx[0][i].v; ay[i] = ry[0][i].v; bx[i] = rx[1][i].v; by[i] = ry[1][i].v; }
+    bool finite = std::isfinite(qc[0] + qc[1] + v[0] + v[1]);
+    for (int q = 0; q < 2; ++q)
+        for (int i = 0; i < 4; ++i) finite = finite && arb_is_finite(rx[q][i].v) && arb_is_finite(ry[q][i].v);
+    if (!finite) { why = "an enclosure in the moving coordinates is not finite"; return none; }
     GeoResult g = exact_decide(ax, ay, bx, by);
     if (g.verdict != Geo::OVERLAP) {
         why = "in coordinates moving with the pitch: " + g.how;

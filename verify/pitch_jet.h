@@ -51,7 +51,7 @@ bool pitch_forms(const BallModel &bm, const arb_t pitch, const arb_t theta0, con
 /// the box (the sentence names the moving point); anything else proves nothing.
 /// hints: the solver's angles at the box's middle pitch (at least max(k, m) + 2).
 GeoResult overlap_over_pitch_box(const BallModel &bm, const arb_t pitch, const arb_t theta0, const double *hints, int k,
-                                 int m, std::string &why);
+                                 int m, std::string &why, bool whole_chain = false);
 
 }  // namespace dv
 #endif

@@ -99,16 +99,32 @@ typedef struct dragon_maxspeed_t {
  * The largest speed ratio max_{t in [t0, t1], k} v_k(t) / v_0 along the U-turn
  * path and the head-speed limit @p limit / that ratio. The window is in time at
  * the model's head speed v (head at s = v t); the ratios depend on the head's
- * position only. Method: a scan every @p step seconds, then golden-section
- * maximisation of g(t) = max_k v_k / v_0 (a continuous function) around each of
- * the five best local maxima of the scan to |t_hi - t_lo| <= 1e-9 s; ratio_lo is
- * a value of g attained at a point of [t_lo, t_hi], ratio_hi adds
- * |g'| (t_hi - t_lo) with |g'| estimated from the bracket's ends. A heuristic:
- * a narrower peak than the scan step could be missed; dragon-verify's
- * max_head_speed claim proves the digits.
+ * position only. Method: a scan every @p step seconds; around each of the twenty
+ * best local maxima of the scan a zoom (three rounds of 16 samples, to step/2048,
+ * for spikes narrower than the step: a bench nearly across the path on a tight
+ * arc), then golden-section maximisation of g(t) = max_k v_k / v_0 (a continuous
+ * function) to |t_hi - t_lo| <= 1e-9 s; ratio_lo is a value of g attained at a
+ * point of [t_lo, t_hi], ratio_hi adds |g'| (t_hi - t_lo) with |g'| estimated
+ * from the scan. A heuristic: a peak narrower than step/2048, or a twenty-first
+ * local maximum, could be missed (the audit's max_head_speed claims measure how
+ * often); dragon-verify's max_head_speed claim proves the digits.
  */
 dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                      double step, double limit, dragon_maxspeed_t *out);
+
+/**
+ * The head-speed limit the contest asks for: the largest head speed v such that no
+ * handle exceeds @p limit while t runs over [@p t0, @p t1] at that speed (head at
+ * s = v t), i.e. v M(v) = limit with M(v) the largest ratio over s in v [t0, t1]
+ * (t0 <= 0 <= t1, so the window of positions, and v M(v), grow with v: the answer
+ * is unique). dragon_uturn_max_ratio answers at the model's head speed instead;
+ * the two agree when the peak lies inside both windows. Method: the fixed point
+ * v <- limit / M(v) from the model's head speed (exact once the peak stays inside
+ * the window), else bisection of v M(v) - limit. M is dragon_uturn_max_ratio's
+ * heuristic scan; the bracket speed_lo..speed_hi is at the answer's speed.
+ */
+dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
+                                       double step, double limit, dragon_maxspeed_t *out);
 
 /** Largest ratio over k of v_k / v_0 at head position s0 (and the first k attaining it to 1e-12, if non-NULL). */
 dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st,

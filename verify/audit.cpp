@@ -1,0 +1,346 @@
+// audit.cpp - dragon-verify --audit (see audit.h for the contract and ranges).
+#include "audit.h"
+#include "claims.h"
+#include <dragon.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace dv {
+
+const std::vector<std::string> &audit_kinds()
+{
+    static const std::vector<std::string> k = {"state", "collision_at", "first_collision", "min_pitch", "uturn_state",
+                                               "max_head_speed"};
+    return k;
+}
+
+namespace {
+
+typedef std::chrono::steady_clock Clock;
+
+std::string num(double x)
+{
+    char b[40];
+    snprintf(b, sizeof b, "%.17g", x);
+    return b;
+}
+std::string fixed(double x, int digits)
+{
+    char b[40];
+    snprintf(b, sizeof b, "%.*f", digits, x);
+    return b;
+}
+
+struct StateBox {
+    dragon_state_t *s;
+    explicit StateBox(int n) : s(dragon_state_alloc(n)) {}
+    ~StateBox() { dragon_state_free(s); }
+};
+
+// One draw: a model and its JSON (exact short decimals, so the model the solver
+// answered for is the one the verifier reads).
+struct Draw {
+    dragon_model_t m = dragon_model_default();
+    std::string model_json;
+    double radius = 4.5, ratio = 2;  // U-turn
+    std::string claim_json, source;
+};
+
+struct Gen {
+    std::mt19937_64 rng;
+    explicit Gen(std::uint64_t seed) : rng(seed) {}
+    double u(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+    int ui(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
+    bool chance(double p) { return u(0, 1) < p; }
+
+    // benches log-uniform in [lo, 400]
+    int benches(int lo = 1) { return std::min(400, (int)std::floor(std::exp(u(std::log((double)lo), std::log(401.0))))); }
+
+    bool model(Draw &d, int min_benches, double pitch_lo = 0.31, double pitch_hi = 1.5)
+    {
+        double p = std::round(u(pitch_lo, pitch_hi) * 1e4) / 1e4, v = std::round(u(0.1, 3.0) * 1e3) / 1e3;
+        int n = benches(min_benches), st = ui(4, 40);
+        d.m = dragon_model_default();
+        d.m.pitch = p;
+        d.m.head_speed = v;
+        d.m.benches = n;
+        d.m.start_turn = st;
+        d.model_json = "{\"pitch\":" + fixed(p, 4) + ",\"head_speed\":" + fixed(v, 3) + ",\"benches\":" + std::to_string(n) +
+                       ",\"start_turn\":" + std::to_string(st) + "}";
+        return dragon_model_check(&d.m, nullptr, 0, nullptr, 0) == DRAGON_OK;
+    }
+
+    // the last instant the solver still solves the spiral chain (the head near the
+    // centre, link angles near pi): bisection on success, from the centre time
+    double domain_end(const dragon_model_t &m)
+    {
+        StateBox st(m.benches);
+        double th0 = dragon_model_theta_start(&m), S0;
+        double b = m.pitch / (2 * M_PI);
+        S0 = 0.5 * b * (th0 * std::sqrt(1 + th0 * th0) + std::asinh(th0));
+        double lo = 0, hi = S0 / m.head_speed;
+        if (dragon_state_at_time(&m, hi, st.s) == DRAGON_OK) return hi;
+        for (int i = 0; i < 60 && hi - lo > 1e-9 * hi; ++i) {
+            double mid = 0.5 * (lo + hi);
+            st.s->valid = 0;
+            if (dragon_state_at_time(&m, mid, st.s) == DRAGON_OK) lo = mid;
+            else hi = mid;
+        }
+        return lo;
+    }
+
+    // an instant to ask about: uniform, before the start, at the domain limit, or
+    // at the solver's collision bracket (its ends and one ulp around them)
+    double instant(const dragon_model_t &m, double t_end, std::string &why)
+    {
+        double r = u(0, 1);
+        if (r < 0.45) { why = "uniform"; return u(0, t_end); }
+        if (r < 0.6) { why = "before the start (t < 0)"; return -u(0, 50); }
+        if (r < 0.75) { why = "next to the domain limit"; return t_end * (1 - std::pow(10.0, -u(2, 9))); }
+        dragon_collision_t hit;
+        if (m.benches >= 3 && dragon_collide_first(&m, 0, t_end, 1e-9, &hit) == DRAGON_OK) {
+            double t = chance(0.5) ? hit.t_lo : hit.t_hi;
+            int k = ui(-1, 1);
+            why = std::string("at the solver's collision bracket") + (k ? " +- 1 ulp" : "");
+            return k < 0 ? std::nextafter(t, -INFINITY) : k > 0 ? std::nextafter(t, INFINITY) : t;
+        }
+        why = "uniform";
+        return u(0, t_end);
+    }
+
+    std::vector<int> handles(int n_handles)
+    {
+        std::vector<int> h;
+        if (n_handles <= 40) {
+            for (int i = 0; i < n_handles; ++i) h.push_back(i);
+            return h;
+        }
+        h = {0, n_handles - 1};
+        while ((int)h.size() < 40) h.push_back(ui(1, n_handles - 2));
+        std::sort(h.begin(), h.end());
+        h.erase(std::unique(h.begin(), h.end()), h.end());
+        return h;
+    }
+    static std::string state_handles(const dragon_state_t *s, const std::vector<int> &h)
+    {
+        std::string o = "[";
+        for (size_t i = 0; i < h.size(); ++i)
+            o += (i ? "," : "") + std::string("{\"index\":") + std::to_string(h[i]) + ",\"x\":" + num(s->x[h[i]]) +
+                 ",\"y\":" + num(s->y[h[i]]) + ",\"speed\":" + num(s->speed[h[i]]) + "}";
+        return o + "]";
+    }
+
+    bool uturn_model(Draw &d)
+    {
+        if (!model(d, 1, 1.0, 2.0)) return false;
+        d.radius = std::round(u(2, 8) * 100) / 100;
+        d.ratio = std::round(u(0.5, 4) * 100) / 100;
+        dragon_uturn_t ut;
+        // the circle must lie inside the start of the spiral (the loader's rule)
+        if (!(d.radius < 0.999 * d.m.pitch * d.m.start_turn)) return false;
+        return dragon_uturn_init(d.m.pitch, d.radius, d.ratio, &ut) == DRAGON_OK;
+    }
+
+    // ---- the kinds: false = the solver declined (draw again) ----
+    bool state(Draw &d)
+    {
+        if (!model(d, 1)) return false;
+        double t_end = domain_end(d.m);
+        std::string why;
+        double t = instant(d.m, t_end, why);
+        StateBox st(d.m.benches);
+        if (dragon_state_at_time(&d.m, t, st.s) != DRAGON_OK) return false;
+        d.claim_json = "{\"kind\":\"state\",\"time\":" + num(t) + ",\"tolerance\":1e-9,\"handles\":" +
+                       state_handles(st.s, handles(st.s->n_handles)) + "}";
+        d.source = "state at an instant " + why;
+        return true;
+    }
+    bool collision_at(Draw &d)
+    {
+        if (!model(d, 3)) return false;
+        double t_end = domain_end(d.m);
+        std::string why;
+        double t = instant(d.m, t_end, why);
+        StateBox st(d.m.benches);
+        dragon_pair_margin_t pm;
+        if (dragon_state_at_time(&d.m, t, st.s) != DRAGON_OK || dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK ||
+            pm.k < 0)
+            return false;
+        d.claim_json = "{\"kind\":\"collision_at\",\"time\":" + num(t) + ",\"pair\":[" + std::to_string(pm.k) + "," +
+                       std::to_string(pm.m) + "],\"collides\":" + (pm.margin < 0 ? "true" : "false") + "}";
+        d.source = "the closest pair's margin sign (" + num(pm.margin) + " m) at an instant " + why;
+        return true;
+    }
+    bool first_collision(Draw &d)
+    {
+        if (!model(d, 3)) return false;
+        double t_end = domain_end(d.m);
+        dragon_collision_t hit;
+        if (dragon_collide_first(&d.m, 0, t_end, 1e-9, &hit) != DRAGON_OK || !(hit.t_hi > 0)) return false;
+        // the bracket to the tolerance asked for: each end moved out by it (the lower
+        // end may lie within 1e-13 m of the contact, closer than a proof of safety
+        // up to it can resolve)
+        double lo = hit.t_lo - 1e-9, hi = hit.t_hi + 1e-9;
+        d.claim_json = "{\"kind\":\"first_collision\",\"time\":" + num(0.5 * (lo + hi)) + ",\"tolerance\":" +
+                       num(0.5 * (hi - lo)) + ",\"pair\":[" + std::to_string(hit.k) + "," + std::to_string(hit.m) + "]}";
+        d.source = "the solver's first collision bracket [" + num(hit.t_lo) + ", " + num(hit.t_hi) + "] s";
+        return true;
+    }
+    bool min_pitch(Draw &d)
+    {
+        if (!model(d, 12)) return false;
+        double R = std::round(u(2, 8) * 100) / 100;
+        dragon_pitch_result_t pr;
+        if (dragon_pitch_min(&d.m, R, 0.31, 1.5, 24, 1e-5, &pr) != DRAGON_OK || pr.lo_feasible) return false;
+        double lo = std::max(0.31, std::floor((pr.pitch_lo - 0.02) * 1e4) / 1e4);
+        double hi = std::min(1.5, std::ceil((pr.pitch_hi + 0.02) * 1e4) / 1e4);
+        // to the tolerance asked for (1e-5 m), each end moved out by it: pitch_hi is
+        // feasible by a clearance that vanishes at the critical pitch (a tangency)
+        double a = pr.pitch_lo - 1e-5, b = pr.pitch_hi + 1e-5;
+        d.claim_json = "{\"kind\":\"min_pitch\",\"pitch\":" + num(0.5 * (a + b)) + ",\"tolerance\":" + num(0.5 * (b - a)) +
+                       ",\"radius\":" + fixed(R, 2) + ",\"range\":[" + fixed(lo, 4) + "," + fixed(hi, 4) + "]}";
+        d.source = "the solver's minimum-pitch bracket [" + num(pr.pitch_lo) + ", " + num(pr.pitch_hi) + "] m for radius " +
+                   fixed(R, 2) + " m (scan of [0.31, 1.5], " + std::to_string(pr.n_flips) + " feasibility change(s))";
+        return true;
+    }
+    bool uturn_state(Draw &d)
+    {
+        if (!uturn_model(d)) return false;
+        dragon_uturn_t ut;
+        dragon_uturn_init(d.m.pitch, d.radius, d.ratio, &ut);
+        double t = chance(0.2) ? std::round(u(-100, 100)) : u(-100, 100);  // whole seconds too, as the contest asks
+        StateBox st(d.m.benches);
+        if (dragon_uturn_state_at_time(&d.m, &ut, t, st.s) != DRAGON_OK) return false;
+        d.claim_json = "{\"kind\":\"state\",\"path\":\"uturn\",\"radius\":" + fixed(d.radius, 2) + ",\"ratio\":" +
+                       fixed(d.ratio, 2) + ",\"time\":" + num(t) + ",\"tolerance\":1e-7,\"handles\":" +
+                       state_handles(st.s, handles(st.s->n_handles)) + "}";
+        d.source = "U-turn state";
+        return true;
+    }
+    bool max_head_speed(Draw &d)
+    {
+        if (!uturn_model(d)) return false;
+        dragon_uturn_t ut;
+        dragon_uturn_init(d.m.pitch, d.radius, d.ratio, &ut);
+        double w0 = std::round(u(5, 100)), w1 = std::round(u(5, 100));
+        dragon_maxspeed_t ms;
+        dragon_model_t m = d.m;
+        if (dragon_uturn_speed_limit(&m, &ut, -w0, w1, 0.05, 2.0, &ms) != DRAGON_OK || !(ms.speed_hi > ms.speed_lo)) return false;
+        // the bracket widened by 1e-9 relative: its upper end is limit / (a ratio the
+        // solver attained), which a proof cannot separate from the true limit when the
+        // peak is exactly that sample; 1e-9 is far above the verifier's radii there
+        double a = ms.speed_lo * (1 - 1e-9), b = ms.speed_hi * (1 + 1e-9);
+        d.claim_json = "{\"kind\":\"max_head_speed\",\"speed\":" + num(0.5 * (a + b)) + ",\"tolerance\":" + num(0.5 * (b - a)) +
+                       ",\"limit\":2,\"window\":[" + fixed(-w0, 0) + "," + fixed(w1, 0) + "],\"pitch\":" + fixed(d.m.pitch, 4) +
+                       ",\"radius\":" + fixed(d.radius, 2) +
+                       ",\"ratio\":" + fixed(d.ratio, 2) + "}";
+        d.source = "the solver's head-speed limit bracket [" + num(ms.speed_lo) + ", " + num(ms.speed_hi) + "] m/s";
+        return true;
+    }
+    bool draw(const std::string &kind, Draw &d)
+    {
+        if (kind == "state") return state(d);
+        if (kind == "collision_at") return collision_at(d);
+        if (kind == "first_collision") return first_collision(d);
+        if (kind == "min_pitch") return min_pitch(d);
+        if (kind == "uturn_state") return uturn_state(d);
+        return max_head_speed(d);
+    }
+};
+
+std::string jstr(const std::string &s)
+{
+    std::string o = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') { o += '\\'; o += c; }
+        else if ((unsigned char)c < 0x20) { char b[8]; snprintf(b, sizeof b, "\\u%04x", c); o += b; }
+        else o += c;
+    }
+    return o + "\"";
+}
+
+}  // namespace
+
+int run_audit(const AuditOptions &o, FILE *out)
+{
+    std::vector<std::string> kinds = o.kinds.empty() ? audit_kinds() : o.kinds;
+    for (const std::string &k : kinds)
+        if (std::find(audit_kinds().begin(), audit_kinds().end(), k) == audit_kinds().end()) {
+            std::fprintf(stderr, "dragon-verify: error: --kinds: unknown kind '%s'\n", k.c_str());
+            return 2;
+        }
+    Gen g(o.seed);
+    Options opt;
+    opt.budget_seconds = o.budget_seconds;
+    long cert = 0, ref = 0, und = 0, declined = 0;
+    auto t0 = Clock::now();
+    std::string js = "[";
+    bool made_dir = false;
+    for (long i = 0; i < o.n; ++i) {
+        const std::string &kind = kinds[i % kinds.size()];
+        Draw d;
+        bool ok = false;
+        for (int tries = 0; tries < 50 && !(ok = g.draw(kind, d)); ++tries) ++declined;
+        if (!ok) {
+            ++und;
+            std::fprintf(out, "UNDECIDED  audit %ld (%s): the solver declined 50 draws in a row\n", i, kind.c_str());
+            continue;
+        }
+        std::string id = "audit-" + std::to_string(o.seed) + "-" + std::to_string(i) + "-" + kind;
+        std::string text = "{\"id\":" + jstr(id) + ",\"source\":" + jstr("dragon-verify --audit, seed " + std::to_string(o.seed) +
+                           ", claim " + std::to_string(i) + ": " + d.source) + ",\"model\":" + d.model_json +
+                           ",\"claim\":" + d.claim_json + "}";
+        dragon_case_t c;
+        dragon_error_t e;
+        if (dragon_case_load_string(text.data(), text.size(), id.c_str(), &c, &e) != DRAGON_OK) {
+            // the generator wrote something the loader refuses: a bug of the audit itself
+            ++und;
+            char buf[800];
+            std::fprintf(out, "UNDECIDED  %s: the loader refused the drawn claim: %s\n", id.c_str(), dragon_error_format(&e, buf, sizeof buf));
+            continue;
+        }
+        Outcome oc = decide_case(c, opt);
+        dragon_case_free(&c);
+        if (o.progress)
+            std::fprintf(stderr, "\r\033[Kaudit: %ld/%ld claims, %ld refuted, %ld undecided, %.0f s", i + 1, o.n, ref, und,
+                         std::chrono::duration<double>(Clock::now() - t0).count());
+        if (oc.verdict == Verdict::CERTIFIED) ++cert;
+        else if (oc.verdict == Verdict::UNDECIDED) {
+            ++und;
+            if (o.progress) std::fprintf(stderr, "\r\033[K");
+            std::fprintf(out, "UNDECIDED  %s: %s\n", id.c_str(), oc.sentence.c_str());
+        } else {
+            ++ref;
+            if (!made_dir) {
+                mkdir(o.out_dir.c_str(), 0777);  // an existing folder is fine; a failure shows at the write
+                made_dir = true;
+            }
+            std::string path = o.out_dir + "/" + id + ".json";
+            std::string body = text.substr(0, text.size() - 1) + ",\"expect\":\"certified\"}\n";
+            char why[256] = "";
+            bool wrote = dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) == DRAGON_OK;
+            if (o.progress) std::fprintf(stderr, "\r\033[K");
+            std::fprintf(out, "REFUTED    %s: %s [%s]\n", id.c_str(), oc.sentence.c_str(),
+                         wrote ? path.c_str() : (std::string("not written: ") + why).c_str());
+        }
+        if (o.json) {
+            js += std::string(i ? "," : "") + "\n{\"claim\":" + text + ",\"verdict\":\"" + verdict_name(oc.verdict) +
+                  "\",\"reason\":" + jstr(oc.sentence) + ",\"seconds\":" + fixed(oc.seconds, 3) + "}";
+        }
+    }
+    if (o.progress) std::fprintf(stderr, "\r\033[K");
+    double T = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (o.json) std::fprintf(out, "%s\n]\n", js.c_str());
+    std::fprintf(o.json ? stderr : out, "audit: %ld claims, %ld certified, %ld refuted, %ld undecided in %.1f s (seed %llu)\n",
+                 o.n, cert, ref, und, T, (unsigned long long)o.seed);
+    if (declined) std::fprintf(stderr, "audit: %ld draws the solver declined were drawn again\n", declined);
+    return ref ? 1 : 0;
+}
+
+}  // namespace dv
