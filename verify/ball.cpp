@@ -76,6 +76,19 @@ bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::stri
     return true;
 }
 
+void ball_model_set_pitch(BallModel &bm, const arb_t p)
+{
+    slong prec = bm.prec;
+    arb_set(bm.pitch.v, p);
+    arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
+    arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
+    for (int i = 0; i < 2; ++i) {
+        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
+        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
+    }
+    bm.dbl.pitch = ball_mid(p);
+}
+
 namespace detail {
 
 // S(theta) = b/2 (theta sqrt(1+theta^2) + asinh theta)

@@ -42,6 +42,10 @@ struct BallModel {
 bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::string &why,
                      const char *pitch_lo = nullptr, const char *pitch_hi = nullptr);
 
+/// Replace the model's pitch by the ball p (b and the (d/b)^2 follow; the double
+/// model's pitch, for hints, becomes p's midpoint).
+void ball_model_set_pitch(BallModel &m, const arb_t p);
+
 /// Handle angles, positions and (optionally) speeds, each a ball that contains the
 /// true value for every parameter in the boxes the model and head were given.
 struct BallState {

@@ -32,13 +32,12 @@ struct Aabb { double x0, x1, y0, y1; int k; };
 // Corner enclosures as double intervals, rounded outward from the Arb balls.
 struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
 
-// Stand-ins P, S (4 points each, doubles): the edge normal of either with the
-// largest separation, oriented from P toward S. Any direction is sound for the
-// tests below (they bound every projection rigorously); this one is just good.
-bool best_direction(const double P[4][2], const double S[4][2], double bn[2])
+// Every edge normal of the stand-ins P, S (4 points each, doubles) that separates
+// them, oriented from P toward S, with its separation: f(nx, ny, sep) is called for
+// each, and stops the walk by returning true. Any direction is sound for the tests
+// below (they bound every projection rigorously); these are just good ones.
+template <class F> bool for_separating_normals(const double P[4][2], const double S[4][2], F f)
 {
-    double best = -INFINITY;
-    bn[0] = bn[1] = 0;
     for (int who = 0; who < 2; ++who)
         for (int e = 0; e < 4; ++e) {
             const double(*Q)[2] = who ? S : P, (*R)[2] = who ? P : S;
@@ -52,9 +51,20 @@ bool best_direction(const double P[4][2], const double S[4][2], double bn[2])
                 mq = std::max(mq, nx * Q[i][0] + ny * Q[i][1]);
                 mr = std::min(mr, nx * R[i][0] + ny * R[i][1]);
             }
-            double sep = mr - mq;  // orient n from A toward B
-            if (sep > best) { best = sep; bn[0] = who ? -nx : nx; bn[1] = who ? -ny : ny; }
+            if (!(mr > mq)) continue;
+            if (who ? f(-nx, -ny, mr - mq) : f(nx, ny, mr - mq)) return true;
         }
+    return false;
+}
+
+// the one with the largest separation
+bool best_direction(const double P[4][2], const double S[4][2], double bn[2])
+{
+    double best = -INFINITY;
+    for_separating_normals(P, S, [&](double nx, double ny, double sep) {
+        if (sep > best) { best = sep; bn[0] = nx; bn[1] = ny; }
+        return false;
+    });
     return best > 0;
 }
 
@@ -137,38 +147,23 @@ bool mv_separated(const CornerMV &A, const CornerMV &B)
     // Every edge normal of the stand-ins that separates them is tried: the one
     // with the widest gap at the centre may be the one the benches move along
     // (two benches end to end on one turn), where the spread is largest.
-    for (int who = 0; who < 2; ++who)
-        for (int e = 0; e < 4; ++e) {
-            const double(*Q)[2] = who ? S : P, (*R)[2] = who ? P : S;
-            double nx = Q[(e + 1) & 3][1] - Q[e][1], ny = Q[e][0] - Q[(e + 1) & 3][0];
-            double L = std::hypot(nx, ny);
-            if (!(L > 0)) continue;
-            nx /= L;
-            ny /= L;
-            double mq = -INFINITY, mr = INFINITY;
-            for (int i = 0; i < 4; ++i) {
-                mq = std::max(mq, nx * Q[i][0] + ny * Q[i][1]);
-                mr = std::min(mr, nx * R[i][0] + ny * R[i][1]);
-            }
-            if (!(mr > mq)) continue;
-            if (who) { nx = -nx; ny = -ny; }  // orient n from A toward B
-            auto spread = [&](const CornerMV &F, int i) {  // >= max |n . D_i| r
-                double q = std::max(std::fabs(proj_lo(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])),
-                                    std::fabs(proj_hi(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])));
-                return up(q * F.r);
-            };
-            double maxA = -INFINITY, minB = INFINITY;
-            bool finite = true;  // std::max drops a NaN: every bound is checked instead
-            for (int i = 0; i < 4; ++i) {
-                double ua = up(proj_hi(nx, ny, A.x0[i], A.x1[i], A.y0[i], A.y1[i]) + spread(A, i));
-                double lb = dn(proj_lo(nx, ny, B.x0[i], B.x1[i], B.y0[i], B.y1[i]) - spread(B, i));
-                finite = finite && std::isfinite(ua) && std::isfinite(lb);
-                maxA = std::max(maxA, ua);
-                minB = std::min(minB, lb);
-            }
-            if (finite && maxA < minB) return true;
+    return for_separating_normals(P, S, [&](double nx, double ny, double) {
+        auto spread = [&](const CornerMV &F, int i) {  // >= max |n . D_i| r
+            double q = std::max(std::fabs(proj_lo(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])),
+                                std::fabs(proj_hi(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])));
+            return up(q * F.r);
+        };
+        double maxA = -INFINITY, minB = INFINITY;
+        bool finite = true;  // std::max drops a NaN: every bound is checked instead
+        for (int i = 0; i < 4; ++i) {
+            double ua = up(proj_hi(nx, ny, A.x0[i], A.x1[i], A.y0[i], A.y1[i]) + spread(A, i));
+            double lb = dn(proj_lo(nx, ny, B.x0[i], B.x1[i], B.y0[i], B.y1[i]) - spread(B, i));
+            finite = finite && std::isfinite(ua) && std::isfinite(lb);
+            maxA = std::max(maxA, ua);
+            minB = std::min(minB, lb);
         }
-    return false;
+        return finite && maxA < minB;
+    });
 }
 
 

@@ -17,20 +17,6 @@ namespace cl {
 
 // ---- min_pitch (witness side) ---------------------------------------------------------------
 
-
-void set_pitch(BallModel &bm, const arb_t pitch)
-{
-    slong prec = bm.prec;
-    arb_set(bm.pitch.v, pitch);
-    arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
-    arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
-    for (int i = 0; i < 2; ++i) {
-        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
-        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
-    }
-    bm.dbl.pitch = ball_mid(pitch);
-}
-
 // Feasibility of every pitch in the ball: no collision for any head angle in
 // [R / b, theta_start], i.e. on the whole approach up to and including the
 // moment the head reaches radius R.
@@ -40,7 +26,7 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
     std::string why;
     BallModel bm;
     if (!ball_model_init(bm, X.c, SWEEP_PREC, why)) { o.why = why; return o; }
-    set_pitch(bm, pitch);
+    ball_model_set_pitch(bm, pitch);
     Ball R, thR;
     need_decimal(R.v, X.c.radius, "claim.radius", 128);
     arb_div(thR.v, R.v, bm.b.v, 128);
@@ -108,7 +94,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
     for (long prec = arb_is_exact(box) ? 128 : 64; prec <= 256; prec *= 2) {
         BallModel bm;
         if (!ball_model_init(bm, c, prec, why)) return false;
-        set_pitch(bm, box);
+        ball_model_set_pitch(bm, box);
         // benches behind the later of the two do not move them: the chain is solved
         // from the head backwards, so the first max(k, m) + 1 benches suffice
         if (!whole_chain) bm.N = std::max(cd.k, cd.m) + 1;

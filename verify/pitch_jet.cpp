@@ -7,21 +7,6 @@
 
 namespace dv {
 
-namespace {
-// the model with its pitch replaced by the ball p (b, D2 follow)
-void with_pitch(BallModel &bm, const arb_t p)
-{
-    slong prec = bm.prec;
-    arb_set(bm.pitch.v, p);
-    arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
-    arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
-    for (int i = 0; i < 2; ++i) {
-        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
-        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
-    }
-    bm.dbl.pitch = ball_mid(p);
-}
-}  // namespace
 
 bool pitch_forms(const BallModel &base, const arb_t pitch, const arb_t theta0, const double *hints, int n_benches,
                  const int *benches, PitchForm *out, std::string &why)
@@ -37,8 +22,8 @@ bool pitch_forms(const BallModel &base, const arb_t pitch, const arb_t theta0, c
     arb_get_mid_arb(pc.v, pitch);
     arb_sub(dev.v, pitch, pc.v, prec);
     BallModel mc = base, mb = base;
-    with_pitch(mc, pc.v);
-    with_pitch(mb, pitch);
+    ball_model_set_pitch(mc, pc.v);
+    ball_model_set_pitch(mb, pitch);
     mc.N = mb.N = K;
     BallState sc, sb;
     if (!ball_chain(mc, theta0, hints, sc, why) || !ball_chain(mb, theta0, hints, sb, why)) return false;

@@ -41,10 +41,12 @@ _dragon_verify()
     case $prev in
         --certificates) COMPREPLY=($(compgen -d -- "$cur")); return ;;
         --budget|--max-prec|--time|--tolerance) return ;;
-        --report) COMPREPLY=($(compgen -d -- "$cur")); return ;;
+        --report|--out) COMPREPLY=($(compgen -d -- "$cur")); return ;;
+        --kinds) COMPREPLY=($(compgen -W "state collision_at first_collision min_pitch uturn_state max_head_speed" -- "$cur")); return ;;
+        --audit|--seed|--pitch|--speed|--benches|--start-turn|--radius|--ratio) return ;;
     esac
     if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --workbook --time --tolerance --report --help --version" -- "$cur"))
+        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --workbook --time --tolerance --report --pitch --speed --benches --start-turn --radius --ratio --audit --seed --kinds --out --help --version" -- "$cur"))
     else
         COMPREPLY=($(compgen -f -X '!*.@(json|xlsx)' -- "$cur") $(compgen -d -- "$cur"))
     fi
