@@ -144,7 +144,7 @@ int dragon_cli_maxspeed(int argc, char **argv)
            r.handle, piece_name(r.piece));
     if (r.handle_last > r.handle) printf(" (handles %d..%d share it: they move rigidly on one arc)", r.handle, r.handle_last);
     printf("\n");
-    printf("at t in [%.10f, %.10f] s (head speed %g m/s); %d chain solves\n", r.t_lo, r.t_hi,
-           from <= 0 && to >= 0 ? 0.5 * (r.speed_lo + r.speed_hi) : o.model.head_speed, r.samples);
+    printf("at t in [%.10f, %.10f] s (head speed %g m/s); %d chain solves\n", r.t_lo, r.t_hi, o.model.head_speed,
+           r.samples);
     return 0;
 }

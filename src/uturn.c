@@ -481,22 +481,33 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
         if (lo <= 0 && hi >= 0) {  /* v is inside its own bracket: self-consistent */
             *out = r;
             out->samples = samples;
+            /* the peak's instant at the model's head speed, as dragon_maxspeed_t says */
+            out->t_lo *= v / m->head_speed;
+            out->t_hi *= v / m->head_speed;
             return DRAGON_OK;
         }
         v = 0.5 * (r.speed_lo + r.speed_hi);
     }
     /* a peak at the window's edge moves with v: bisect v M(v) - limit (increasing
        in v: the window of positions v [t0, t1] grows with v since t0 <= 0 <= t1) */
-    double a = v, b = v;
-    limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r);
+    double a = v, b = v, vr = v;  /* vr: the speed r was last evaluated at */
+    if (limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
     samples += r.samples;
-    if (hi < 0)
-        for (int i = 0; i < 60 && hi < 0; ++i) { a = b; b *= 2; if (limit_gap(m, u, t0, t1, step, limit, b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND; samples += r.samples; }
-    else
-        for (int i = 0; i < 60 && lo > 0; ++i) { b = a; a *= 0.5; if (limit_gap(m, u, t0, t1, step, limit, a, &lo, &hi, &r)) return DRAGON_E_NOTFOUND; samples += r.samples; }
+    for (int i = 0; i < 60 && hi < 0; ++i) {
+        a = b;
+        b *= 2;
+        if (limit_gap(m, u, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+        samples += r.samples;
+    }
+    for (int i = 0; i < 60 && lo > 0; ++i) {
+        b = a;
+        a *= 0.5;
+        if (limit_gap(m, u, t0, t1, step, limit, vr = a, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+        samples += r.samples;
+    }
     for (int i = 0; i < 80 && b - a > 1e-13 * b; ++i) {
         double c = 0.5 * (a + b);
-        dragon_status s = limit_gap(m, u, t0, t1, step, limit, c, &lo, &hi, &r);
+        dragon_status s = limit_gap(m, u, t0, t1, step, limit, vr = c, &lo, &hi, &r);
         samples += r.samples;
         if (s != DRAGON_OK) return s;
         if (hi < 0) a = c;
@@ -507,5 +518,7 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
     out->speed_lo = fmin(a, out->speed_lo);
     out->speed_hi = fmax(b, out->speed_hi);
     out->samples = samples;
+    out->t_lo *= vr / m->head_speed;  /* the peak's instant at the model's head speed */
+    out->t_hi *= vr / m->head_speed;
     return DRAGON_OK;
 }

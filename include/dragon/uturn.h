@@ -121,7 +121,9 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
  * the two agree when the peak lies inside both windows. Method: the fixed point
  * v <- limit / M(v) from the model's head speed (exact once the peak stays inside
  * the window), else bisection of v M(v) - limit. M is dragon_uturn_max_ratio's
- * heuristic scan; the bracket speed_lo..speed_hi is at the answer's speed.
+ * heuristic scan. t_lo, t_hi: the peak's instant at the model's head speed, as
+ * in dragon_maxspeed_t (the head's position there is that at the answer's speed
+ * times the answer's instant).
  */
 dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                        double step, double limit, dragon_maxspeed_t *out);
