@@ -12,23 +12,11 @@
 #include "boxes.h"
 #include "exact.h"
 #include "pitch_jet.h"
+#include "case_util.h"
 
 using namespace dv;
 
 namespace {
-dragon_case_t load(const std::string &t)
-{
-    dragon_case_t c;
-    dragon_error_t e;
-    BOOST_REQUIRE_EQUAL(dragon_case_load_string(t.data(), t.size(), "x", &c, &e), DRAGON_OK);
-    return c;
-}
-double head_theta_at(const dragon_model_t &m, double t)
-{
-    double th, thd;
-    BOOST_REQUIRE_EQUAL(dragon_head_theta(&m, t, &th, &thd), DRAGON_OK);
-    return th;
-}
 // a form with thin centre corners (x[i], y[i]), one derivative D for every
 // corner, and parameter radius r
 CornerMV form(const double x[4], const double y[4], double dx, double dy, double r)

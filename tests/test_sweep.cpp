@@ -8,24 +8,9 @@
 #include "ball.h"
 #include "boxes.h"
 #include "claims.h"
+#include "case_util.h"
 
 using namespace dv;
-
-namespace {
-dragon_case_t load(const std::string &t)
-{
-    dragon_case_t c;
-    dragon_error_t e;
-    BOOST_REQUIRE_EQUAL(dragon_case_load_string(t.data(), t.size(), "x", &c, &e), DRAGON_OK);
-    return c;
-}
-double head_theta_at(const dragon_model_t &m, double t)
-{
-    double th, thd;
-    BOOST_REQUIRE_EQUAL(dragon_head_theta(&m, t, &th, &thd), DRAGON_OK);
-    return th;
-}
-}
 
 BOOST_AUTO_TEST_CASE(box_enclosure_contains_sampled_states)
 {

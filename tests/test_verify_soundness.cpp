@@ -11,19 +11,11 @@
 #include "claims.h"
 #include "claims_common.h"
 #include "ball.h"
+#include "case_util.h"
 
 using namespace dv;
 
 namespace {
-dragon_case_t load(const std::string &t)
-{
-    dragon_case_t c;
-    dragon_error_t e;
-    char buf[1024];
-    BOOST_REQUIRE_MESSAGE(dragon_case_load_string(t.data(), t.size(), "x", &c, &e) == DRAGON_OK,
-                          dragon_error_format(&e, buf, sizeof buf));
-    return c;
-}
 // every key's first letter as \u00XX
 std::string escape_keys(const std::string &t)
 {

@@ -11,17 +11,11 @@
 #include "claims.h"
 #include "uturn.h"
 #include "state_guard.h"
+#include "case_util.h"
 
 using namespace dv;
 
 namespace {
-dragon_case_t load(const std::string &t)
-{
-    dragon_case_t c;
-    dragon_error_t e;
-    BOOST_REQUIRE_EQUAL(dragon_case_load_string(t.data(), t.size(), "x", &c, &e), DRAGON_OK);
-    return c;
-}
 struct Fixture {
     dragon_case_t c = load(R"({"id":"x","claim":{"kind":"max_head_speed","speed":1.2,"tolerance":0.1}})");
     BallPath p;
