@@ -156,6 +156,210 @@ typedef struct tracker {
     int count;
 } tracker;
 
+/* How fast a pair's margin can shrink. Any point p of bench k moves at
+   v_k + omega_k x (p - x_k), with |p - x_k| <= reach_k (the rear corners, at
+   the spacing plus the inset along the axis and half the width across). Two
+   points p on bench i and q on bench j therefore approach at most at
+   L_ij = |v_i - v_j| + |omega_i| reach_i + |omega_j| reach_j, and the distance
+   between the benches shrinks no faster than that while the speeds hold. */
+typedef struct bench_motion {
+    double vx, vy;   /* front handle's velocity */
+    double cvx, cvy; /* the centre's velocity (the mean of the handles') */
+    double omega;    /* the bench's turn rate (rad/s) */
+    double w;        /* |omega| x reach */
+    double speed;    /* |v| of the front handle */
+} bench_motion;
+
+static void fill_motion(const dragon_model_t *m, const dragon_state_t *st, bench_motion *bm)
+{
+    for (int k = 0; k < m->benches; ++k) {
+        double d = dragon_model_spacing(m, k);
+        double ux = (st->x[k + 1] - st->x[k]) / d, uy = (st->y[k + 1] - st->y[k]) / d;
+        bm[k].vx = st->vx[k];
+        bm[k].vy = st->vy[k];
+        bm[k].cvx = 0.5 * (st->vx[k] + st->vx[k + 1]);
+        bm[k].cvy = 0.5 * (st->vy[k] + st->vy[k + 1]);
+        bm[k].omega = (ux * (st->vy[k + 1] - st->vy[k]) - uy * (st->vx[k + 1] - st->vx[k])) / d;
+        bm[k].w = fabs(bm[k].omega) * hypot(d + m->handle_inset, 0.5 * m->width);
+        bm[k].speed = st->speed[k];
+    }
+}
+
+/* The separating-axis bound of obb_lower_bound (a lower bound on the
+   distance, exact along the best axis) with its time derivative along that
+   axis. On an axis a of bench P (a turns with P: a' = omega_P a_perp), with
+   D = c_Q - c_P and sigma = sign(D.a), the separation is
+     f = sigma D.a - r_P(a) - hl_Q |u_Q.a| - hw_Q |u_Q_perp.a|,
+   r_P(a) constant (a is P's own axis), u_Q' = omega_Q u_Q_perp and
+   u_Q_perp' = -omega_Q u_Q. */
+static double sat_rate(const bench_info *bi, const bench_motion *bm, int i, int j, double *rate)
+{
+    double best = -INFINITY, brate = 0.0;
+    for (int side = 0; side < 2; ++side) {
+        int P = side ? j : i, Q = side ? i : j;
+        const bench_info *p = &bi[P], *q = &bi[Q];
+        double Dx = q->cx - p->cx, Dy = q->cy - p->cy;
+        double Dvx = bm[Q].cvx - bm[P].cvx, Dvy = bm[Q].cvy - bm[P].cvy;
+        double wp = bm[P].omega, wq = bm[Q].omega;
+        for (int ax = 0; ax < 2; ++ax) {
+            /* a = u_P (ax 0) or its perpendicular (-uy, ux) (ax 1) */
+            double axx = ax ? -p->uy : p->ux, axy = ax ? p->ux : p->uy;
+            double apx = -axy, apy = axx; /* a_perp: a' = wp a_perp */
+            double rp = ax ? p->hw : p->hl;
+            double Da = Dx * axx + Dy * axy;
+            double sg = Da < 0 ? -1.0 : 1.0;
+            double ua = q->ux * axx + q->uy * axy;        /* u_Q.a */
+            double upa = -q->uy * axx + q->ux * axy;      /* u_Q_perp.a */
+            double f = sg * Da - rp - q->hl * fabs(ua) - q->hw * fabs(upa);
+            if (f > best) {
+                double dDa = Dvx * axx + Dvy * axy + wp * (Dx * apx + Dy * apy);
+                /* (u_Q.a)' = wq u_Q_perp.a + wp u_Q.a_perp; (u_Q_perp.a)' = -wq u_Q.a + wp u_Q_perp.a_perp */
+                double ua_p = q->ux * apx + q->uy * apy, upa_p = -q->uy * apx + q->ux * apy;
+                double dua = wq * upa + wp * ua_p, dupa = -wq * ua + wp * upa_p;
+                best = f;
+                brate = sg * dDa - q->hl * (ua < 0 ? -dua : dua) - q->hw * (upa < 0 ? -dupa : dupa);
+            }
+        }
+    }
+    *rate = brate;
+    return best;
+}
+
+/* The step controller's memory: per-bench data and, for each pair looked
+   at, when it was last looked at, its separation's rate then, and the time up
+   to which its own step bound held (pairs are remembered for troupes of up to
+   STEP_MEMORY_MAX benches: N^2 entries of 20 bytes). */
+#define STEP_MEMORY_MAX 1000
+/* A rate older than this (s) is not used to estimate how fast it changes. */
+#define STEP_MEMORY_AGE 10.0
+/* One pair's memory, packed (one cache line serves four pairs); times in
+   float, rounded so that they err to the short side. */
+struct pair_memory {
+    float seen;  /* when last looked at (-INFINITY: never) */
+    float until; /* the end of the step its bound allowed then */
+    float rate;  /* its separation's rate then */
+};
+typedef struct stepper {
+    int n;
+    bench_info *bi;
+    bench_motion *bm;
+    int *order;     /* benches sorted by centre x, kept from step to step */
+    struct pair_memory *mem; /* n x n, NULL for larger troupes */
+} stepper;
+
+static int stepper_init(stepper *sp, int n)
+{
+    memset(sp, 0, sizeof *sp);
+    sp->n = n;
+    sp->bi = malloc(sizeof *sp->bi * (size_t)n);
+    sp->bm = malloc(sizeof *sp->bm * (size_t)n);
+    sp->order = malloc(sizeof *sp->order * (size_t)n);
+    if (!sp->bi || !sp->bm || !sp->order) return 0;
+    for (int k = 0; k < n; ++k) sp->order[k] = k;
+    if (n <= STEP_MEMORY_MAX) {
+        size_t nn = (size_t)n * (size_t)n;
+        sp->mem = malloc(sizeof *sp->mem * nn);
+        if (sp->mem)
+            for (size_t q = 0; q < nn; ++q) sp->mem[q] = (struct pair_memory){-INFINITY, -INFINITY, 0.0f};
+    }
+    return 1;
+}
+
+static void stepper_free(stepper *sp)
+{
+    free(sp->bi);
+    free(sp->bm);
+    free(sp->order);
+    free(sp->mem);
+}
+
+/* The step over which no non-adjacent pair is predicted to lose more than
+   half its margin, up to @p hmax, from the state at time @p t. For a pair with
+   separation g (the bound above), its rate g' and closing speed L, the step is
+   the larger of
+     g / (2 L)                       (it cannot close faster than L), and
+     the root of g + g' h - A h^2 / 2 = g / 2,
+   A standing for |g''|: (|omega_i| + |omega_j|) (L + |v_i| + |v_j|) (how fast
+   the relative velocity can turn and change) for a pair not seen lately; for
+   a pair also looked at within STEP_MEMORY_AGE, 4 x the change of its rate
+   since, per second, but not below 1/16 of the first (on the contest's spiral
+   the first is ~30 x the true |g''|; on tight fast coils ~1.6 x; a kink where
+   the closest features switch shows as a large change and shortens the step).
+   A pair whose last step bound still covers [t, t + h] is not looked at again.
+   A heuristic (the speeds change over a step); dragon-verify proves or refutes
+   what the search finds.
+   Broad phase: sweep along x. A pair is looked at only if its centres are
+   within R_i + R_j + 2 h (s_i + s_max) in x, and then only if the distance
+   of its centres less the circumradii is below 2 h L: every other pair's
+   margin exceeds 2 h L and its own step is at least h.
+   Returns 0 if some pair looked at has separation <= 0 (the benches touch or
+   overlap: the separating-axis bound is exact in its sign for two
+   rectangles). *gmin: the smallest separation of the pairs looked at. */
+static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepper *sp, double t,
+                        double hmax, double *gmin)
+{
+    int N = m->benches;
+    bench_info *bi = sp->bi;
+    bench_motion *bm = sp->bm;
+    int *order = sp->order;
+    *gmin = INFINITY;
+    for (int k = 0; k < N; ++k) fill_bench(m, st, k, &bi[k]);
+    fill_motion(m, st, bm);
+    double smax = 0.0, Rmax = 0.0;
+    for (int k = 0; k < N; ++k) {
+        smax = fmax(smax, bm[k].speed + bm[k].w);
+        Rmax = fmax(Rmax, bi[k].R);
+    }
+    for (int a = 1; a < N; ++a) { /* insertion sort by centre x */
+        int k = order[a], b = a - 1;
+        while (b >= 0 && bi[order[b]].cx > bi[k].cx) { order[b + 1] = order[b]; --b; }
+        order[b + 1] = k;
+    }
+    if (!isfinite(smax)) return 0.0;
+    double h = hmax;
+    for (int a = 0; a < N; ++a) {
+        int i = order[a];
+        double si = bm[i].speed + bm[i].w;
+        for (int b = a + 1; b < N; ++b) {
+            int j = order[b];
+            double dx = bi[j].cx - bi[i].cx;
+            if (dx > bi[i].R + Rmax + 2 * h * (si + smax)) break;
+            if (abs(i - j) < 2) continue;
+            double dy = bi[j].cy - bi[i].cy;
+            double reach = bi[i].R + bi[j].R + 2 * h * (si + smax);
+            if (dx * dx + dy * dy > reach * reach) continue;
+            size_t q = i < j ? (size_t)i * (size_t)N + (size_t)j : (size_t)j * (size_t)N + (size_t)i;
+            if (sp->mem && sp->mem[q].until >= t + h) continue;
+            double ux = bm[i].vx - bm[j].vx, uy = bm[i].vy - bm[j].vy;
+            double L = sqrt(ux * ux + uy * uy) + bm[i].w + bm[j].w;
+            double lb = sqrt(dx * dx + dy * dy) - bi[i].R - bi[j].R;
+            if (lb >= 2 * h * L) continue;
+            double rate, g = sat_rate(bi, bm, i, j, &rate);
+            if (!(g > 0)) return 0.0;
+            if (g < *gmin) *gmin = g;
+            double hp = L > 0 ? g / (2 * L) : INFINITY;
+            double A = (fabs(bm[i].omega) + fabs(bm[j].omega)) * (L + bm[i].speed + bm[j].speed);
+            struct pair_memory *pm = sp->mem ? &sp->mem[q] : NULL;
+            if (pm) {
+                double dt = t - pm->seen;
+                if (dt > 0 && dt <= STEP_MEMORY_AGE)
+                    A = fmax(4.0 * fabs(rate - (double)pm->rate) / dt, A / 16.0);
+                pm->rate = (float)rate;
+                pm->seen = (float)t;
+            }
+            double hq = A > 0 ? (rate + sqrt(rate * rate + A * g)) / A
+                              : rate < 0 ? 0.5 * g / -rate : INFINITY;
+            if (hq > hp) hp = hq;
+            if (pm) {
+                float u = (float)(t + hp);
+                pm->until = (double)u > t + hp ? nextafterf(u, -INFINITY) : u;
+            }
+            if (hp < h) h = hp;
+        }
+    }
+    return h;
+}
+
 static dragon_status eval_at(tracker *tr, double t)
 {
     dragon_status s = dragon_state_at_time(tr->m, t, tr->st);
@@ -175,28 +379,45 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
     memset(out, 0, sizeof *out);
     tracker tr = {m, dragon_state_alloc(m->benches), {INFINITY, -1, -1, {0, 0, 0}, 0}, 0};
     if (!tr.st) return DRAGON_E_NOMEM;
+    stepper sp;
+    memset(&sp, 0, sizeof sp);
     dragon_status s = eval_at(&tr, t_from);
     double lo = t_from, hi = t_from;
     double glo = tr.last.margin, smallest = glo;
     if (s != DRAGON_OK) goto done;
     if (glo > 0) {
-        /* Event location on g(t) = min margin: the step is the smallest of
-           STEP_MAX, twice the last step, and half the time to reach zero at the
-           rate g fell over the last step (at least STEP_MIN). */
-        double h = STEP_MIN * 16, rate = 0.0;
+        /* Step control (safe_step): every close pair's separation, its rate
+           and a bound on how fast it can change give a step over which none is
+           predicted to lose half its margin; floored at STEP_MIN, capped at
+           STEP_MAX. (Extrapolating the rate at which the smallest margin fell,
+           as this search once did, steps over a second pair that closes in
+           while the closest one opens: audit seed 31 claim 22, cases/regress/.) */
+        if (!stepper_init(&sp, m->benches)) { s = DRAGON_E_NOMEM; goto done; }
+        double gmin, gseen = INFINITY, prev = lo;
+        double h = safe_step(m, tr.st, &sp, lo, STEP_MAX, &gmin);
         for (;;) {
-            double hn = fmin(STEP_MAX, 2.0 * h);
-            if (rate < 0) hn = fmin(hn, 0.5 * glo / -rate);
-            h = fmax(hn, STEP_MIN);
+            if (!(h >= STEP_MIN)) h = STEP_MIN;
             double tn = fmin(lo + h, t_to);
-            s = eval_at(&tr, tn);
+            /* the chain alone: the separations in the step bound decide whether
+               the benches touch at tn; exact margins only at a new smallest
+               separation (for the report) and for the bracket below */
+            s = dragon_state_at_time(m, tn, tr.st);
             if (s != DRAGON_OK) goto done;
-            double g = tr.last.margin;
-            if (g < smallest) smallest = g;
-            if (g <= 0) { hi = tn; break; }
-            rate = (g - glo) / (tn - lo);
+            tr.count++;
+            /* at most twice the last step: steps grow gradually, and the
+               pairs the step bound must look at stay few */
+            double hn = safe_step(m, tr.st, &sp, tn, fmin(STEP_MAX, 2 * h), &gmin);
+            if (hn == 0.0 || gmin < gseen) {
+                s = evaluate(m, tr.st, INFINITY, tr.last.k, tr.last.m, &tr.last);
+                if (s != DRAGON_OK) goto done;
+                if (tr.last.margin <= 0) { hi = tn; break; }
+                if (tr.last.margin < smallest) smallest = tr.last.margin;
+                if (gmin < gseen) gseen = gmin;
+                if (hn == 0.0) hn = STEP_MIN; /* the bound at its limit; the margin decides */
+            }
+            prev = lo;
             lo = tn;
-            glo = g;
+            h = hn;
             if (tn >= t_to) {
                 out->t_lo = t_to;
                 out->margin_lo = smallest;
@@ -204,6 +425,18 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
                 s = DRAGON_E_NOTFOUND;
                 goto done;
             }
+        }
+        /* the exact margin at lo (the stepping decided its sign by the
+           separation bounds; if rounding makes them disagree, lo moves back) */
+        s = eval_at(&tr, lo);
+        if (s != DRAGON_OK) goto done;
+        glo = tr.last.margin;
+        if (!(glo > 0)) {
+            hi = lo;
+            lo = prev;
+            s = eval_at(&tr, lo);
+            if (s != DRAGON_OK) goto done;
+            glo = tr.last.margin;
         }
         while (hi - lo > tol) { /* bisection on the sign of g */
             double mid = 0.5 * (lo + hi);
@@ -228,6 +461,7 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
     out->head_theta = tr.st->theta[0];
     out->evaluations = tr.count;
 done:
+    stepper_free(&sp);
     dragon_state_free(tr.st);
     return s;
 }

@@ -109,3 +109,71 @@ BOOST_AUTO_TEST_CASE(pitch_range_already_feasible_or_never)
     BOOST_CHECK_EQUAL(dragon_pitch_min(&m, 4.5, 0.31, 0.33, 3, 1e-8, &r), DRAGON_E_NOTFOUND);
     BOOST_CHECK_EQUAL(dragon_pitch_min(&m, 4.5, 0.5, 0.4, 3, 1e-8, &r), DRAGON_E_INVAL);
 }
+
+// The step control once extrapolated the rate at which the smallest margin fell:
+// after head and body 19 pass within 4e-5 m and separate (201.6 s), it stepped a
+// whole second and missed head and body 21 touching from 202.5 s (audit seed 31,
+// claim 22; cases/regress/audit-31-22-min_pitch.json).
+BOOST_AUTO_TEST_CASE(a_second_pair_closing_while_the_closest_opens_is_not_stepped_over)
+{
+    dragon_model_t m = dragon_model_default();
+    m.pitch = 0.4361141;
+    m.benches = 30;
+    m.start_turn = 23;
+    m.head_speed = 2.647;
+    dragon_collision_t c;
+    BOOST_REQUIRE_EQUAL(dragon_collide_first(&m, 0, 260, 1e-9, &c), DRAGON_OK);
+    BOOST_CHECK_GT(margin_at(m, c.t_lo), 0.0);
+    BOOST_CHECK_LE(margin_at(m, c.t_hi), 0.0);
+    // contact at 202.8 s is seen by sampling (margin -4e-4 m there); the bracket is before it
+    BOOST_REQUIRE_LT(margin_at(m, 202.8), 0.0);
+    BOOST_CHECK_LT(c.t_hi, 202.8);
+    BOOST_CHECK_EQUAL(c.k, 0);
+    BOOST_CHECK_EQUAL(c.m, 21);
+}
+
+// Property: no sample of a fine time grid before the reported bracket collides
+// (the search stepped over no contact the grid sees), over models drawn from the
+// audit's ranges: small pitches, fast heads, few and many benches.
+BOOST_AUTO_TEST_CASE(no_grid_sample_before_the_bracket_collides)
+{
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> pp(0.32, 0.6), vv(0.3, 3.0);
+    std::uniform_int_distribution<int> nn(5, 120), kk(8, 30);
+    int collided = 0;
+    for (int i = 0; i < 12; ++i) {
+        dragon_model_t m = dragon_model_default();
+        m.pitch = pp(rng);
+        m.head_speed = vv(rng);
+        m.benches = nn(rng);
+        m.start_turn = kk(rng);
+        if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
+        double t_end = 0.0;
+        if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        dragon_collision_t c;
+        dragon_status s = dragon_collide_first(&m, 0, t_end, 1e-9, &c);
+        BOOST_REQUIRE(s == DRAGON_OK || s == DRAGON_E_NOTFOUND);
+        if (s == DRAGON_OK && c.t_hi == 0.0) continue; // colliding from the start: nothing before
+        double upto = s == DRAGON_OK ? c.t_lo : t_end;
+        if (s == DRAGON_OK) ++collided;
+        State st(m.benches);
+        double dt = 0.02 / m.head_speed; // 2 cm of head travel
+        int n = (int)std::ceil(upto / dt);
+        int bad = 0;
+        double first_bad = -1;
+        for (int q = 0; q <= n; ++q) {
+            double t = std::min(upto, q * dt);
+            if (dragon_state_at_time(&m, t, st.s) != DRAGON_OK) continue;
+            dragon_pair_margin_t pm;
+            BOOST_REQUIRE_EQUAL(dragon_state_min_margin(&m, st.s, 0.0, &pm), DRAGON_OK);
+            if (pm.margin <= 0) {
+                if (!bad) first_bad = t;
+                ++bad;
+            }
+        }
+        BOOST_TEST_INFO("pitch " << m.pitch << " speed " << m.head_speed << " benches " << m.benches
+                                 << " start turn " << m.start_turn << " first colliding sample " << first_bad);
+        BOOST_CHECK_EQUAL(bad, 0);
+    }
+    BOOST_CHECK_GT(collided, 3); // the draw reaches collisions
+}

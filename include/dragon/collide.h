@@ -41,14 +41,20 @@ typedef struct dragon_collision_t {
 /**
  * Earliest sign change of the minimum margin on [t_from, t_to], bracketed to
  * width <= @p tol (>= 1e-12).
- * Method: conservative advancement. At a safe instant with pair margins m_ij,
- * the next instant is t + min_ij m_ij / L_ij, where L_ij bounds how fast pair
- * (i,j) can close (relative speed of their front handles plus |omega| times the
- * reach of each bench, times a safety factor 1.5 for the change of these
- * speeds over the step); the step is floored at 1e-4 s. Heuristic limit,
- * stated plainly: a contact that begins and ends within one floored step and
- * penetrates less than ~L * 1e-4 m can be missed; `dragon-verify` proves or
- * refutes the answer. Then bisection on the sign of the minimum margin.
+ * Method: step control on every close pair. At a safe instant each pair of
+ * non-adjacent benches within reach gets a step over which it is predicted to
+ * keep half its margin: the larger of g / 2L (L bounds how fast the pair can
+ * close: the relative speed of their front handles plus |omega| times the
+ * reach of each bench) and the root of g + g' h - A h^2 / 2 = g / 2 (g' the
+ * rate of its separating-axis bound, A a bound on g'': from the turn rates
+ * and speeds for a pair first seen, from the change of its rate since it was
+ * last seen otherwise). The step is the least of these, at most twice the
+ * last and 1 s, floored at 1e-4 s. Heuristic limit, stated plainly: the
+ * speeds and the estimate of g'' change over a step, so a contact much
+ * shorter than the steps around it can be missed; `dragon-verify` proves or
+ * refutes the answer, and `dragon-verify --audit` measures how often this
+ * fails (README "The audit"). Then bisection on the sign of the minimum
+ * margin.
  * If the troupe already collides at t_from, t_lo = t_hi = t_from.
  * Returns DRAGON_E_NOTFOUND if no collision is found on [t_from, t_to]; then
  * out->t_lo = t_to and out->margin_lo is the smallest margin seen at a sample.
