@@ -359,6 +359,96 @@ static int by_g_desc(const void *a, const void *b)
     return (ga < gb) - (ga > gb);
 }
 
+/* The smallest |cos| of the angle between a bench and the path's tangent at
+   its rear handle, over the chain in @p st: the rear speed is the front's
+   times cos(front angle) / cos(rear angle), so where this comes near zero
+   (a bench lying almost across the path on a tight arc) the speed ratio of
+   every handle behind spikes. */
+static double min_rear_cos(const dragon_state_t *st)
+{
+    double c = INFINITY;
+    for (int k = 0; k + 1 < st->n_handles; ++k) {
+        double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
+        double dn = hypot(Dx, Dy) * st->speed[k + 1];
+        if (!(dn > 0)) continue;
+        c = fmin(c, fabs(Dx * st->vx[k + 1] + Dy * st->vy[k + 1]) / dn);
+    }
+    return c;
+}
+
+/* The largest ratio over [a, b] (head times at speed v): 16 samples of [a, b],
+   keeping the best one's neighbours, three times (to (b - a) / 2048; a spike
+   narrower than the scan step is not smooth enough for the golden section to
+   find from the scan's samples alone), then golden section to 1e-9 s. */
+static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
+                               double b, double *gm, double *tm, double *ra, double *rb, int *evals)
+{
+    const double gr = 0.5 * (sqrt(5.0) - 1.0), v = m->head_speed;
+    dragon_status s = DRAGON_OK;
+    double zbest = -1, ztm = a;
+    for (int z = 0; z < 3 && s == DRAGON_OK; ++z) {
+        double h = (b - a) / 16, bg = -1;
+        int bi = 0;
+        for (int q = 0; q <= 16 && s == DRAGON_OK; ++q) {
+            double gq, tq = q == 16 ? b : a + q * h;
+            s = dragon_uturn_ratio_at(m, u, v * tq, st, &gq, NULL);
+            ++*evals;
+            if (gq > bg) { bg = gq; bi = q; }
+            if (gq > zbest) { zbest = gq; ztm = tq; }
+        }
+        double na = a + (bi > 0 ? bi - 1 : 0) * h, nb = a + (bi < 16 ? bi + 1 : 16) * h;
+        a = na;
+        b = nb;
+    }
+    if (s != DRAGON_OK) return s;
+    double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1, g2;
+    s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL);
+    if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL);
+    *evals += 2;
+    while (s == DRAGON_OK && b - a > 1e-9) {
+        if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL); }
+        else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL); }
+        ++*evals;
+    }
+    *gm = fmax(g1, g2);
+    *tm = g1 >= g2 ? x1 : x2;
+    *ra = a;
+    *rb = b;
+    /* the golden section assumes one peak; where the chain jumps (a link's
+       first root behind changes piece: the ratio steps from ~1 to a spike) it
+       can walk off the step into the flat side: the best zoom sample stands */
+    if (s == DRAGON_OK && zbest > *gm) {
+        *gm = zbest;
+        *tm = ztm;
+        *ra = *rb = ztm;
+    }
+    return s;
+}
+
+/* The instant in [a, b] where min_rear_cos is least (golden section: it is
+   smooth near its minimum, unlike the spike it causes), and that value. */
+static dragon_status least_cos(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
+                               double b, double *tc, double *cmin, int *evals)
+{
+    const double gr = 0.5 * (sqrt(5.0) - 1.0), v = m->head_speed;
+    double x1 = b - gr * (b - a), x2 = a + gr * (b - a), c1, c2, r;
+    dragon_status s = dragon_uturn_ratio_at(m, u, v * x1, st, &r, NULL);
+    c1 = min_rear_cos(st);
+    if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &r, NULL);
+    c2 = min_rear_cos(st);
+    *evals += 2;
+    while (s == DRAGON_OK && b - a > 1e-12 * fmax(1.0, fabs(a))) {
+        if (c1 <= c2) { b = x2; x2 = x1; c2 = c1; x1 = b - gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x1, st, &r, NULL); c1 = min_rear_cos(st); }
+        else { a = x1; x1 = x2; c1 = c2; x2 = a + gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x2, st, &r, NULL); c2 = min_rear_cos(st); }
+        ++*evals;
+    }
+    *tc = c1 <= c2 ? x1 : x2;
+    *cmin = fmin(c1, c2);
+    return s;
+}
+
+#define PEAK_CANDIDATES 20
+
 dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                      double step, double limit, dragon_maxspeed_t *out)
 {
@@ -370,54 +460,56 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
     if (!st) return DRAGON_E_NOMEM;
     int ns = (int)ceil((t1 - t0) / step) + 1;
     double *g = malloc(sizeof(double) * (size_t)ns);
+    double *c = malloc(sizeof(double) * (size_t)ns);
     sample *peaks = malloc(sizeof(sample) * (size_t)ns);
-    dragon_status s = (!g || !peaks) ? DRAGON_E_NOMEM : DRAGON_OK;
+    sample *dips = malloc(sizeof(sample) * (size_t)ns);
+    dragon_status s = (!g || !c || !peaks || !dips) ? DRAGON_E_NOMEM : DRAGON_OK;
     double v = m->head_speed;
     int evals = 0;
     for (int i = 0; i < ns && s == DRAGON_OK; ++i, ++evals) {
         double t = i + 1 == ns ? t1 : t0 + i * step;
         s = dragon_uturn_ratio_at(m, u, v * t, st, &g[i], NULL);
+        if (s == DRAGON_OK) c[i] = min_rear_cos(st);
     }
-    int np = 0;
+    /* candidates: the scan's local maxima of the ratio, and its local minima of
+       min_rear_cos (a spike narrower than the scan step shows there first) */
+    int np = 0, nd = 0;
     for (int i = 0; i < ns && s == DRAGON_OK; ++i) {
         int left = i == 0 || g[i] >= g[i - 1], right = i + 1 == ns || g[i] >= g[i + 1];
         if (left && right) { peaks[np].t = i; peaks[np].g = g[i]; ++np; }
+        int cl = i == 0 || c[i] <= c[i - 1], cr = i + 1 == ns || c[i] <= c[i + 1];
+        if (cl && cr) { dips[nd].t = i; dips[nd].g = -c[i]; ++nd; }
     }
-    if (s == DRAGON_OK) qsort(peaks, (size_t)np, sizeof *peaks, by_g_desc);
+    if (s == DRAGON_OK) {
+        qsort(peaks, (size_t)np, sizeof *peaks, by_g_desc);
+        qsort(dips, (size_t)nd, sizeof *dips, by_g_desc); /* the smallest cosines first */
+    }
     double best = -1, bt = 0, blo = 0, bhi = 0, lip = 0;
-    const double gr = 0.5 * (sqrt(5.0) - 1.0);
-    for (int j = 0; j < np && j < 20 && s == DRAGON_OK; ++j) {
-        int i = (int)peaks[j].t;
+    for (int j = 0; j < 2 * PEAK_CANDIDATES && s == DRAGON_OK; ++j) {
+        int dip = j >= PEAK_CANDIDATES, jj = dip ? j - PEAK_CANDIDATES : j;
+        if (jj >= (dip ? nd : np)) continue;
+        int i = (int)(dip ? dips[jj].t : peaks[jj].t);
         double ta = i == 0 ? t0 : t0 + (i - 1) * step, tb = i + 1 >= ns ? t1 : fmin(t1, t0 + (i + 1) * step);
-        double a = ta, b = tb;
-        /* zoom before the golden section: 16 samples of [a, b], keep the best one's
-           neighbours, three times (to step / 2048): a spike narrower than the scan
-           step (a bench nearly across the path on a tight arc) is not smooth enough
-           for the golden section to find from the scan's samples alone */
-        for (int z = 0; z < 3 && s == DRAGON_OK; ++z) {
-            double h = (b - a) / 16, bg = -1;
-            int bi = 0;
-            for (int q = 0; q <= 16 && s == DRAGON_OK; ++q) {
-                double gq;
-                s = dragon_uturn_ratio_at(m, u, v * (a + q * h), st, &gq, NULL);
+        if (dip) {
+            /* the spike sits where the cosine is least; its width is about where
+               the cosine has doubled: cos ~ c0 + c2 (t - tc)^2 / 2 */
+            double tc, c0, e = 0, r;
+            s = least_cos(m, u, st, ta, tb, &tc, &c0, &evals);
+            if (s != DRAGON_OK) break;
+            double w = 1e-6 * step;
+            for (int z = 0; z < 40 && s == DRAGON_OK; ++z, w *= 2) {
+                if (tc - w < ta && tc + w > tb) break;
+                s = dragon_uturn_ratio_at(m, u, v * fmin(tb, tc + w), st, &r, NULL);
                 ++evals;
-                if (gq > bg) { bg = gq; bi = q; }
+                e = min_rear_cos(st);
+                if (e > 2 * c0 + 1e-12) break;
             }
-            double na = a + (bi > 0 ? bi - 1 : 0) * h, nb = a + (bi < 16 ? bi + 1 : 16) * h;
-            a = na;
-            b = nb;
+            if (s != DRAGON_OK) break;
+            ta = fmax(ta, tc - 2 * w);
+            tb = fmin(tb, tc + 2 * w);
         }
-        if (s != DRAGON_OK) break;
-        double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1, g2;
-        s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL);
-        if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL);
-        evals += 2;
-        while (s == DRAGON_OK && b - a > 1e-9) {
-            if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL); }
-            else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL); }
-            ++evals;
-        }
-        double gm = fmax(g1, g2), tm = g1 >= g2 ? x1 : x2;
+        double gm, tm, a, b;
+        s = zoom_peak(m, u, st, ta, tb, &gm, &tm, &a, &b, &evals);
         if (s == DRAGON_OK && gm > best) {
             best = gm;
             bt = tm;
@@ -446,7 +538,9 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
     }
     out->samples = evals;
     free(g);
+    free(c);
     free(peaks);
+    free(dips);
     dragon_state_free(st);
     return s;
 }
@@ -493,13 +587,17 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
     double a = v, b = v, vr = v;  /* vr: the speed r was last evaluated at */
     if (limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
     samples += r.samples;
+    /* widen one way only: after widening up, b's evaluation has lo > 0 and must
+       not send the bracket down again (audit seed 1, claim 5 of min_pitch and
+       max_head_speed: [a, b] ended below the feasible a) */
+    int up = hi < 0;
     for (int i = 0; i < 60 && hi < 0; ++i) {
         a = b;
         b *= 2;
         if (limit_gap(m, u, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
         samples += r.samples;
     }
-    for (int i = 0; i < 60 && lo > 0; ++i) {
+    for (int i = 0; i < 60 && !up && lo > 0; ++i) {
         b = a;
         a *= 0.5;
         if (limit_gap(m, u, t0, t1, step, limit, vr = a, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
@@ -512,11 +610,24 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
         if (s != DRAGON_OK) return s;
         if (hi < 0) a = c;
         else if (lo > 0) b = c;
-        else { a = fmin(c, r.speed_lo); b = fmax(c, r.speed_hi); break; }
+        else { /* c inside its own bracket: that bracket, within [a, b] */
+            double na = fmax(a, fmin(c, r.speed_lo)), nb = fmin(b, fmax(c, r.speed_hi));
+            a = na;
+            b = nb;
+            break;
+        }
+    }
+    /* [a, b]: a's ratio bound keeps every handle under the limit, b's does not.
+       (The bracket of the last evaluation alone is not the answer's: with the
+       peak at the window's edge M changes with v. Audit seed 1, claim 2 took the
+       union of the two and claimed [0.347, 1.888] m/s.) */
+    if (!(r.speed_lo <= b && b <= r.speed_hi) && vr != b) { /* report the peak as seen at b */
+        if (limit_gap(m, u, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+        samples += r.samples;
     }
     *out = r;
-    out->speed_lo = fmin(a, out->speed_lo);
-    out->speed_hi = fmax(b, out->speed_hi);
+    out->speed_lo = a;
+    out->speed_hi = b;
     out->samples = samples;
     out->t_lo *= vr / m->head_speed;  /* the peak's instant at the model's head speed */
     out->t_hi *= vr / m->head_speed;

@@ -235,3 +235,75 @@ BOOST_AUTO_TEST_CASE(invalid_geometry_is_rejected)
     BOOST_CHECK_EQUAL(dragon_uturn_max_ratio(&m, &u, 10, -10, 0.1, 2, &r), DRAGON_E_INVAL);
     BOOST_CHECK_EQUAL(dragon_uturn_max_ratio(&m, &u, -10, 10, 0.1, -2, &r), DRAGON_E_INVAL);
 }
+
+namespace {
+struct TightTurn {
+    double pitch, speed;
+    int benches;
+    double radius, ratio, t0, t1;
+};
+// the U-turns on which the audit found the peak search wrong (cases/regress/)
+const TightTurn tight_turns[] = {
+    {1.9614, 2.017, 25, 5.43, 2.91, -73, 49},  // seed 1 claim 2: a jump where handle 1's root changes arc
+    {1.4105, 1.58, 2, 3.51, 3.76, -8, 62},     // seed 31 claim 17: a spike to 11.3 on the small arc
+    {1.9239, 0.171, 97, 6.58, 3.95, -59, 51},  // seed 1 claim 5: a spike to 7.0 outside the window at the answer
+};
+double dense_max_ratio(const dragon_model_t &m, const dragon_uturn_t &u, double t0, double t1, double dt)
+{
+    State st(m.benches);
+    double best = 0, g;
+    int n = (int)std::ceil((t1 - t0) / dt);
+    for (int i = 0; i <= n; ++i) {
+        double t = i == n ? t1 : t0 + i * dt;
+        if (dragon_uturn_ratio_at(&m, &u, m.head_speed * t, st.s, &g, nullptr) == DRAGON_OK) best = std::fmax(best, g);
+    }
+    return best;
+}
+}  // namespace
+
+// The peak search's answer is at least every sample of a grid 20 times finer
+// than its scan (both window ends included): the zoom's best sample stands where
+// the golden section walks off a jump of the ratio (seed 1 claim 2 reported 1.06
+// against 8.58 before).
+BOOST_AUTO_TEST_CASE(the_peak_search_is_not_below_a_finer_grid_on_tight_turns)
+{
+    for (const TightTurn &c : tight_turns) {
+        dragon_model_t m = dragon_model_default();
+        m.pitch = c.pitch;
+        m.benches = c.benches;
+        for (double v : {c.speed, 0.34727281547898725, 0.41}) {
+            m.head_speed = v;
+            dragon_uturn_t u = path(c.pitch, c.radius, c.ratio);
+            dragon_maxspeed_t r;
+            BOOST_REQUIRE_EQUAL(dragon_uturn_max_ratio(&m, &u, c.t0, c.t1, 0.05, 2, &r), DRAGON_OK);
+            double fine = dense_max_ratio(m, u, c.t0, c.t1, 0.0025);
+            BOOST_TEST_INFO("pitch " << c.pitch << " radius " << c.radius << " ratio " << c.ratio << " speed " << v);
+            BOOST_CHECK_GE(r.ratio_lo, fine * (1 - 1e-9));
+        }
+    }
+}
+
+// The head-speed limit v: at v (1 - 1e-7) a grid 20 times finer than the scan
+// finds every handle under the limit over the window's positions, and at
+// v (1 + 1e-7) some handle above it. Seed 1 claim 5 answered 0.2843 m/s where the
+// limit is 0.4106 m/s: after widening its bracket upwards it widened it down again.
+BOOST_AUTO_TEST_CASE(the_head_speed_limit_is_feasible_below_and_not_above_on_tight_turns)
+{
+    for (const TightTurn &c : tight_turns) {
+        dragon_model_t m = dragon_model_default();
+        m.pitch = c.pitch;
+        m.benches = c.benches;
+        m.head_speed = c.speed;
+        dragon_uturn_t u = path(c.pitch, c.radius, c.ratio);
+        dragon_maxspeed_t r;
+        BOOST_REQUIRE_EQUAL(dragon_uturn_speed_limit(&m, &u, c.t0, c.t1, 0.05, 2, &r), DRAGON_OK);
+        BOOST_TEST_INFO("pitch " << c.pitch << " radius " << c.radius << " ratio " << c.ratio << ": limit ["
+                                 << r.speed_lo << ", " << r.speed_hi << "]");
+        BOOST_CHECK_LE(r.speed_hi - r.speed_lo, 1e-9 * r.speed_hi);
+        dragon_model_t lo = m, hi = m;
+        lo.head_speed = r.speed_lo * (1 - 1e-7);
+        hi.head_speed = r.speed_hi * (1 + 1e-7);
+        BOOST_CHECK_LE(lo.head_speed * dense_max_ratio(lo, u, c.t0, c.t1, 0.0025), 2.0);
+        BOOST_CHECK_GT(hi.head_speed * dense_max_ratio(hi, u, c.t0, c.t1, 0.0025), 2.0);
+    }
+}
