@@ -44,7 +44,8 @@ bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::strin
     for (int k = 0; k < n; ++k) {
         arb_set(st.x[k].v, pc.pt[k].x.v);
         arb_set(st.y[k].v, pc.pt[k].y.v);
-        arb_mul(st.speed[k].v, pc.R[k].v, bm.v.v, prec);
+        arb_abs(st.speed[k].v, pc.R[k].v);  // a speed is |R_k| v_0 (R_k may be negative)
+        arb_mul(st.speed[k].v, st.speed[k].v, bm.v.v, prec);
     }
     return true;
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <thread>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 namespace dv {
@@ -255,27 +256,6 @@ void dist_slope(const PathPt &q, const PathPt &k, arb_t out, slong prec)
     arb_add(out, out, t.v, prec);
 }
 
-// F' < 0 on [lo, hi] (arc lengths) for every leader in its ball, by bisection into
-// at most 64 pieces: the distance to the leader strictly shrinks towards it there.
-bool slope_negative(const BallPath &p, const PathPt &lead, const arf_t lo, const arf_t hi, int depth, std::string &why)
-{
-    slong prec = p.prec;
-    Ball H, sl;
-    arb_set_interval_arf(H.v, lo, hi, prec);
-    PathPt q;
-    if (!path_eval(p, H.v, q, why)) return false;
-    dist_slope(q, lead, sl.v, prec);
-    if (arb_is_negative(sl.v)) return true;
-    if (depth >= 6) return false;
-    arf_t m;
-    arf_init(m);
-    arf_add(m, lo, hi, ARF_PREC_EXACT, ARF_RND_DOWN);
-    arf_mul_2exp_si(m, m, -1);
-    bool ok = slope_negative(p, lead, lo, m, depth + 1, why) && slope_negative(p, lead, m, hi, depth + 1, why);
-    arf_clear(m);
-    return ok;
-}
-
 // speed ratio of bench k and its derivative along s0, from the two handles'
 // point sets, their ratios R (= ds/ds0) and the derivative of R_k:
 //   rho = (D . T_k) / (D . T_{k+1}),  D = X_{k+1} - X_k,
@@ -442,10 +422,16 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
 
 // Generic link: s_{k+1} = the largest x < s_k with |X(x) - X(s_k)| = d, proven by
 // (1) interval Newton on F(x) = |X(x) - X_k|^2 - d^2 (parametric in X_k), and
-// (2) F' < 0 on H = [x_lo, s_k,hi - d]: F is strictly decreasing there, so the
-// root is its only zero in H and F < 0 between the root and s_k - d; on
+// (2) F < 0 on (root, s_k,hi - d], walked from the root forwards over pieces J
+// of H = [x_lo, s_k,hi - d] (bisected, left piece first): the first piece holds
+// the whole root enclosure and has F' < 0 on it (F is strictly decreasing there,
+// so the root is its only zero and F < 0 after it); each later piece [a, b] has
+// F' < 0 on it (F(a) < 0 is already proven by the piece before, so F < 0 on
+// it), or an upper bound of F over J and every leader below 0. On
 // (s_k - d, s_k) the chord is shorter than the arc, |X(x) - X_k| < d. So no
 // point between the two handles is at distance d: the root is the first behind.
+// (F' < 0 on all of H, the earlier test, fails where the path curls back so the
+// distance is not monotone although it stays below d: tight U-turn arcs.)
 //
 // With the leader at the box centre given (lead_c at arc length s_c, a point of
 // the box, so s_c lies in Sk), F at a point x is the centred form in the
@@ -453,6 +439,10 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
 //   F(x; s) = F(x; s_c) + F_s(x; xi) (s - s_c),  F_s(x; s) = -2 (X(x) - X(s)) . T(s),
 // with X(xi), T(xi) in the leader's point set over Sk. Its width follows the
 // follower's true sensitivity to the leader, not the leader's whole box in x and y.
+// The walk's limits: pieces down to 2^-LINK_WALK_DEPTH of H, LINK_WALK_PIECES tests.
+constexpr int LINK_WALK_DEPTH = 30;
+constexpr int LINK_WALK_PIECES = 400;
+
 bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, double hint, arb_t out,
                std::string &why, const PathPt *lead_c = nullptr, const arb_struct *s_c = nullptr)
 {
@@ -510,9 +500,34 @@ bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_
     arb_get_ubound_arf(hi, top.v, prec);
     arb_get_ubound_arf(t, out, prec);
     if (arf_cmp(hi, t) < 0) arf_set(hi, t);
-    bool ok = slope_negative(p, lead, lo, hi, 0, why);
+    // the walk of (2): a piece is [a, b]; `first` holds the root enclosure
+    // [lo, t]; at most LINK_WALK_PIECES evaluations of F or F'
+    int evals = 0;
+    std::function<bool(const arf_t, const arf_t, int, bool)> walk = [&](const arf_t a, const arf_t b, int depth,
+                                                                      bool first) -> bool {
+        if (++evals > LINK_WALK_PIECES) return false;
+        Ball J, v;
+        arb_set_interval_arf(J.v, a, b, prec);
+        dF(v.v, J.v);
+        if (arb_is_negative(v.v)) return true;
+        if (!first) {
+            F(v.v, J.v);
+            if (arb_is_negative(v.v)) return true;
+        }
+        if (depth >= LINK_WALK_DEPTH) return false;
+        arf_t m;
+        arf_init(m);
+        arf_add(m, a, b, ARF_PREC_EXACT, ARF_RND_DOWN);
+        arf_mul_2exp_si(m, m, -1);
+        if (first && arf_cmp(m, t) < 0) arf_set(m, t);  // the first piece keeps the whole root
+        bool ok = arf_cmp(m, b) < 0 && walk(a, m, depth + 1, first) && walk(m, b, depth + 1, false);
+        arf_clear(m);
+        return ok;
+    };
+    bool ok = walk(lo, hi, 0, true);
     arf_clear(lo); arf_clear(hi); arf_clear(t);
-    if (!ok) why = "cannot prove the link root is the first behind (distance not shown monotone)";
+    if (!ok) why = "cannot prove the link root is the first behind (the distance to the leader is neither shown "
+                   "monotone nor below d on every piece between them)";
     return ok;
 }
 
@@ -616,7 +631,9 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
         } else {
             arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
         }
-        if (!arb_is_finite(out.ratio[k + 1].v) || !arb_is_positive(out.R[k + 1].v)) {
+        // R_{k+1} = ds_{k+1} / ds0 may be of either sign (a rear handle moves back along
+        // the path when its bench's front handle moves towards it); its speed is |R|
+        if (!arb_is_finite(out.ratio[k + 1].v) || !arb_is_finite(out.R[k + 1].v)) {
             why = "handle " + std::to_string(k + 1) + ": speed ratio not enclosed";
             return false;
         }
@@ -788,8 +805,10 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             }
         } else if (ok) {
             for (size_t k = 0; k < box.ratio.size(); ++k) {
-                if (!arb_lt(box.ratio[k].v, tau)) { proven = false; break; }
-                up = std::fmax(up, ball_hi(box.ratio[k].v));
+                Ball a;  // the speed ratio is |R_k|
+                arb_abs(a.v, box.ratio[k].v);
+                if (!arb_lt(a.v, tau)) { proven = false; break; }
+                up = std::fmax(up, ball_hi(a.v));
             }
         }
         if (proven) {
@@ -801,7 +820,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
         }
         // a proven excess at the centre?
         for (size_t k = 0; tau && k < pc.ratio.size(); ++k)
-            if (arb_gt(pc.ratio[k].v, tau)) {
+            if (arb_gt(pc.ratio[k].v, tau)) {  // (a proven excess of R itself: R > tau > 0)
                 o.result = CoverOut::EXCEEDED;
                 o.witness_s = ball_mid(mid.v);
                 o.witness_k = (int)k;

@@ -40,7 +40,8 @@ struct LinkData {
 };
 
 /// The chain with the head's arc length in a ball S0: per handle its arc length
-/// s_k, point set, the speed ratio R_k = v_k / v_0 = ds_k / ds0 and its derivative
+/// s_k, point set, the signed ratio R_k = ds_k / ds0 (the speed ratio v_k / v_0 is |R_k|:
+/// a rear handle moves back along the path when its front handle moves towards it) and its derivative
 /// dR_k / ds0, each enclosing the values for every s0 in S0.
 struct PathChain {
     std::vector<Ball> s, R, dR;
