@@ -1,7 +1,10 @@
 /* bench.c - solver benchmarks (not tests): median wall time of repeated runs.
  * Goals on the 2-core reference machine: trace 0..300 s (all 224 handles) <= 10 ms,
- * collide <= 50 ms, pitch (default scan 0.35..0.55, 21 samples, bisection to 1e-8) <= 1 s,
- * trace on the U-turn -100..100 s (201 instants) <= 10 ms, maxspeed <= 200 ms. */
+ * collide <= 200 ms, pitch (default scan 0.35..0.55, 21 samples, bisection to 1e-8) <= 5 s,
+ * trace on the U-turn -100..100 s (201 instants) <= 10 ms, maxspeed <= 200 ms.
+ * (collide and pitch were 50 ms and 1 s until the audit proved the step control that
+ * met them wrong: it stepped over short contacts; the step control that replaced it
+ * looks at every close pair of benches at every step, README "The audit".) */
 #define _POSIX_C_SOURCE 200809L
 #include <dragon.h>
 #include <stdio.h>
@@ -49,7 +52,7 @@ int main(int argc, char **argv)
         if (dragon_collide_first(&m, 0, 440, 1e-9, &c) != DRAGON_OK) return 1;
         v[r] = now() - t0;
     }
-    printf("collide (bracket %.10f..%.10f s, %d evaluations): median %.3f ms over %d runs (goal 50 ms)\n", c.t_lo, c.t_hi,
+    printf("collide (bracket %.10f..%.10f s, %d evaluations): median %.3f ms over %d runs (goal 200 ms)\n", c.t_lo, c.t_hi,
            c.evaluations, 1e3 * median(v, reps), reps);
     int preps = reps < 5 ? reps : 5;
     dragon_pitch_result_t p;
@@ -58,7 +61,7 @@ int main(int argc, char **argv)
         if (dragon_pitch_min(&m, 4.5, 0.35, 0.55, 21, 1e-8, &p) != DRAGON_OK) return 1;
         v[r] = now() - t0;
     }
-    printf("pitch (bracket %.10f..%.10f m): median %.3f s over %d runs (goal 1 s)\n", p.pitch_lo, p.pitch_hi,
+    printf("pitch (bracket %.10f..%.10f m): median %.3f s over %d runs (goal 5 s)\n", p.pitch_lo, p.pitch_hi,
            median(v, preps), preps);
     {
         dragon_model_t mu = dragon_model_default();

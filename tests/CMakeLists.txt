@@ -43,16 +43,18 @@ if(DRAGON_VERIFY)
   # 2 minutes on 2 cores), the long one behind the long label; 0 refuted or red
   add_test(NAME audit_bounded COMMAND dragon-verify --audit 600 --seed 1 --kinds state,collision_at,uturn_state
            --no-progress --budget 30 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  # min_pitch and max_head_speed are audited by hand for now: the audit finds the
-  # solver wrong there (README "The audit"), and a red default run would hide the rest
   add_test(NAME audit_bounded_continuum COMMAND dragon-verify --audit 12 --seed 1 --kinds first_collision
            --no-progress --budget 20 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  set_tests_properties(audit_bounded audit_bounded_continuum PROPERTIES LABELS "verify;audit")
+  add_test(NAME audit_bounded_pitch_speed COMMAND dragon-verify --audit 4 --seed 5 --kinds min_pitch,max_head_speed
+           --no-progress --budget 10 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
+  set_tests_properties(audit_bounded audit_bounded_continuum audit_bounded_pitch_speed PROPERTIES LABELS "verify;audit")
   add_test(NAME audit_long COMMAND dragon-verify --audit 10000 --seed 2 --kinds state,collision_at,uturn_state
            --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
   add_test(NAME audit_long_continuum COMMAND dragon-verify --audit 200 --seed 3 --kinds first_collision
            --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  set_tests_properties(audit_long audit_long_continuum PROPERTIES LABELS "long")
+  add_test(NAME audit_long_pitch_speed COMMAND dragon-verify --audit 40 --seed 4 --kinds min_pitch,max_head_speed
+           --no-progress --budget 30 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
+  set_tests_properties(audit_long audit_long_continuum audit_long_pitch_speed PROPERTIES LABELS "long")
   # wrong answers of the solver the audit found and the verifier must keep refuting
   file(GLOB DRAGON_BUG_CASES ${PROJECT_SOURCE_DIR}/cases/solver-bugs/*.json)
   add_test(NAME solver_bug_cases COMMAND dragon-verify --no-progress ${DRAGON_BUG_CASES})

@@ -161,3 +161,43 @@ BOOST_AUTO_TEST_CASE(collisions_on_the_uturn_decide_both_ways)
     };
     for (auto &row : table) decide_row(row, opt);
 }
+
+// The walk that proves a link root the first behind (path_link) must refuse a root
+// that is not: on a tight turn (pitch 1.9614 m, radius 5.43 m, ratio 2.91) the
+// head's follower jumps from arc 1 to arc 2 near head position 17.0164 m, where a
+// nearer root appears; just after it, the old root (still a zero of the distance)
+// lies behind the new one, and the path between them comes back to distance d.
+BOOST_AUTO_TEST_CASE(the_link_walk_refuses_a_root_that_is_not_the_first_behind)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"max_head_speed","speed":1.2,"tolerance":0.1}})");
+    BallPath p;
+    BallModel m;
+    std::string why;
+    BOOST_REQUIRE(ball_path_init(p, "1.9614", "5.43", "2.91", 128, why));
+    BOOST_REQUIRE(ball_model_init(m, c, 128, why, "1.9614", "1.9614"));
+    dragon_model_t dm = dragon_model_default();
+    dm.pitch = 1.9614;
+    dm.benches = 25;
+    dragon_uturn_t u;
+    BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.9614, 5.43, 2.91, &u), DRAGON_OK);
+    State before(dm.benches), after(dm.benches);
+    BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, 17.006, before.s), DRAGON_OK);
+    BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, 17.026, after.s), DRAGON_OK);
+    BOOST_REQUIRE_EQUAL(before->piece[1], DRAGON_PIECE_ARC1);
+    BOOST_REQUIRE_EQUAL(after->piece[1], DRAGON_PIECE_ARC2);  // the jump is between them
+    Ball out;
+    // the new root is proven the first behind, and holds the solver's
+    BOOST_REQUIRE_MESSAGE(link_first_behind(p, 17.026, m.d[0].v, after->theta[1], out.v, why), why);
+    BOOST_CHECK(near(out.v, after->theta[1]));
+    // the old one, followed from before the jump (it moves at ratio 0.27), is refused
+    double old_hint = before->theta[1] + 0.27 * 0.02;
+    why.clear();
+    BOOST_CHECK(!link_first_behind(p, 17.026, m.d[0].v, old_hint, out.v, why));
+    BOOST_TEST_MESSAGE("old root: " << why);
+    BOOST_CHECK(why.find("first behind") != std::string::npos);
+    // before the jump the old root is the first behind, though the distance is not monotone
+    why.clear();
+    BOOST_CHECK_MESSAGE(link_first_behind(p, 17.006, m.d[0].v, before->theta[1], out.v, why), why);
+    BOOST_CHECK(near(out.v, before->theta[1]));
+    dragon_case_free(&c);
+}

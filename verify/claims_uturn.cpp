@@ -200,10 +200,13 @@ Outcome decide_max_head_speed(Ctx &X)
         done();
         return o;
     }
+    // the speed ratio is |R_k| (R_k = ds_k / ds0 may be negative): the peak handle by it
+    std::vector<Ball> absr(at.ratio.size());
+    for (size_t k = 0; k < at.ratio.size(); ++k) arb_abs(absr[k].v, at.ratio[k].v);
     int kb = 0;
-    for (size_t k = 1; k < at.ratio.size(); ++k)
-        if (ball_lo(at.ratio[k].v) > ball_lo(at.ratio[kb].v)) kb = (int)k;
-    const arb_struct *W = at.ratio[kb].v;
+    for (size_t k = 1; k < absr.size(); ++k)
+        if (ball_lo(absr[k].v) > ball_lo(absr[kb].v)) kb = (int)k;
+    const arb_struct *W = absr[kb].v;
     arf_t sf;
     arf_init(sf);
     arf_set_d(sf, s_star);

@@ -415,7 +415,7 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
         arb_div(r.v, r.v, w.v, prec);
         arb_sqrt(r.v, r.v, prec);  // sqrt((1 + Theta_{k+1}^2) / (1 + Theta_k^2))
         arb_mul(rho, q.v, r.v, prec);
-        if (!arb_is_positive(rho)) arb_indeterminate(rho);  // a ratio is positive: else unusable
+        if (!arb_is_positive(rho)) arb_indeterminate(rho);  // used only where proven positive (as on one spiral)
     }
     return true;
 }
@@ -426,8 +426,8 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
 // of H = [x_lo, s_k,hi - d] (bisected, left piece first): the first piece holds
 // the whole root enclosure and has F' < 0 on it (F is strictly decreasing there,
 // so the root is its only zero and F < 0 after it); each later piece [a, b] has
-// F' < 0 on it (F(a) < 0 is already proven by the piece before, so F < 0 on
-// it), or an upper bound of F over J and every leader below 0. On
+// F' < 0 on it (F(a) <= 0 is already proven by the piece before, so F < 0 on
+// (a, b]), or an upper bound of F over J and every leader below 0. On
 // (s_k - d, s_k) the chord is shorter than the arc, |X(x) - X_k| < d. So no
 // point between the two handles is at distance d: the root is the first behind.
 // (F' < 0 on all of H, the earlier test, fails where the path curls back so the
@@ -533,6 +533,15 @@ bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_
 
 }  // namespace
 
+bool link_first_behind(const BallPath &p, double s_lead, const arb_t d, double hint, arb_t out, std::string &why)
+{
+    Ball S;
+    arb_set_d(S.v, s_lead);
+    PathPt lead;
+    if (!path_eval(p, S.v, lead, why)) return false;
+    return path_link(p, lead, S.v, d, hint, out, why);
+}
+
 bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const PathChain *center, PathChain &out,
                 std::string &why)
 {
@@ -626,7 +635,8 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
             // R_{k+1}(S0) in R_{k+1}(c) + dR_{k+1}(S0) (S0 - c)
             arb_mul(mv.v, out.dR[k + 1].v, dev.v, prec);
             arb_add(mv.v, mv.v, center->R[k + 1].v, prec);
-            if (!arb_intersection(out.ratio[k + 1].v, out.R[k + 1].v, mv.v, prec)) arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
+            // two enclosures of one value cannot be disjoint; if they are, trust neither
+            if (!arb_intersection(out.ratio[k + 1].v, out.R[k + 1].v, mv.v, prec)) arb_indeterminate(out.ratio[k + 1].v);
             arb_set(out.R[k + 1].v, out.ratio[k + 1].v);  // both enclose R_{k+1}: carry the tighter on
         } else {
             arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
@@ -819,14 +829,17 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             continue;
         }
         // a proven excess at the centre?
-        for (size_t k = 0; tau && k < pc.ratio.size(); ++k)
-            if (arb_gt(pc.ratio[k].v, tau)) {  // (a proven excess of R itself: R > tau > 0)
+        for (size_t k = 0; tau && k < pc.ratio.size(); ++k) {
+            Ball a;  // the speed ratio |R_k|
+            arb_abs(a.v, pc.ratio[k].v);
+            if (arb_gt(a.v, tau)) {
                 o.result = CoverOut::EXCEEDED;
                 o.witness_s = ball_mid(mid.v);
                 o.witness_k = (int)k;
-                o.witness_ratio = ball_str(pc.ratio[k].v, 15);
+                o.witness_ratio = ball_str(a.v, 15);
                 return;
             }
+        }
         if (bx.b - bx.a < 1e-11 * (1 + std::fabs(c))) {
             o.why = "box [" + std::to_string(bx.a) + ", " + std::to_string(bx.b) + "] of head positions stays undecided" +
                     (ok ? " (a ratio equals the bound within rounding)" : ": " + why);

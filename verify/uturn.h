@@ -93,5 +93,10 @@ void path_corners(const BallModel &m, const PathChain &box, const PathChain *cen
 /// The chain at one exact head position s0 (a double, exact as a dyadic).
 bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why);
 
+/// One link alone (for tests): the follower of a leader at head arc length @p s_lead
+/// (exact double) at distance @p d, found by interval Newton from @p hint and proven
+/// the first point behind (the walk of path_link); false, with the reason, otherwise.
+bool link_first_behind(const BallPath &p, double s_lead, const arb_t d, double hint, arb_t out, std::string &why);
+
 }  // namespace dv
 #endif
