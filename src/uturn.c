@@ -226,6 +226,36 @@ static int scan_piece(const dragon_uturn_t *u, int p, const double X[2], double 
     return 0;
 }
 
+/* On arc p (an earlier piece than the leader's), the largest q in [0, len] at
+   distance d from X, in closed form: with E = C - X (e = |E|, angle alpha) the
+   point at polar angle psi is at squared distance e^2 + r^2 + 2 r e cos(psi - alpha),
+   so the roots are psi = alpha +- acos((d^2 - e^2 - r^2) / (2 r e)). Returns 0 if
+   the arc has none. (A backward scan in steps of d/8, as before, missed two
+   crossings within one step where a tight arc curls back towards the leader:
+   audit seed 1, claims 2 and 5 of min_pitch,max_head_speed.) */
+static int arc_last_root(const dragon_uturn_t *u, int p, const double X[2], double d, double *q)
+{
+    const double *C = p == DRAGON_PIECE_ARC1 ? u->c1 : u->c2;
+    double r = p == DRAGON_PIECE_ARC1 ? u->r1 : u->r2, len = p == DRAGON_PIECE_ARC1 ? u->len1 : u->len2;
+    double ex = C[0] - X[0], ey = C[1] - X[1], e = hypot(ex, ey);
+    if (!(e > 0)) return 0;
+    double c = (d * d - e * e - r * r) / (2.0 * r * e);
+    if (!(c >= -1.0 && c <= 1.0)) return 0;
+    /* P(psi) - X = E + r (cos psi, sin psi): |P - X|^2 = e^2 + r^2 + 2 r e cos(psi - alpha) */
+    double alpha = atan2(ey, ex), beta = acos(c), per = 2.0 * PI * r;
+    int found = 0;
+    double best = -1.0;
+    for (int sgn = -1; sgn <= 1; sgn += 2) {
+        double psi = alpha + sgn * beta;
+        double q0 = p == DRAGON_PIECE_ARC1 ? r * (u->phi1 - psi) : r * (psi - u->phi2);
+        double qb = q0 + per * floor((len - q0) / per);
+        if (qb > len) qb -= per;
+        if (qb >= 0 && qb > best) { best = qb; found = 1; }
+    }
+    if (found) *q = best;
+    return found;
+}
+
 /* Handle behind (piece p, parameter q, at X) at distance d: the first point
    behind on p, else on the pieces before it in turn. Off the in-spiral the
    distance to X is scanned backwards in steps of d/8 of path from the nearest
@@ -269,9 +299,16 @@ static dragon_status link_behind(const dragon_uturn_t *u, int p, double q, const
             }
             continue;
         }
-        if (link_h(u, p, qa, X, d2, NULL) < 0 && scan_piece(u, p, X, d2, qa, 0.0, -d / 8.0, &lo, &hi)) {
+        double qr;
+        if (link_h(u, p, qa, X, d2, NULL) < 0 && arc_last_root(u, p, X, d, &qr)) {
             *np = p;
-            return solve_piece(u, p, X, d2, lo, hi, hint_p == p ? hint_q : -1.0, nq);
+            /* polish the closed form by Newton inside a small bracket, when it has one */
+            double del = 1e-9 * (1.0 + r);
+            double qlo = fmin(len, qr + del), qhi = fmax(0.0, qr - del);
+            if (link_h(u, p, qlo, X, d2, NULL) < 0 && link_h(u, p, qhi, X, d2, NULL) >= 0)
+                return solve_piece(u, p, X, d2, qlo, qhi, qr, nq);
+            *nq = qr;
+            return DRAGON_OK;
         }
     }
     /* on the in-spiral, theta > theta_a */

@@ -226,6 +226,8 @@ Outcome decide_max_head_speed(Ctx &X)
         return o;
     }
     bool part2 = in_inner && arb_gt(W, tau2.v);
+    std::string up_ratio = ball_str(W, 12), up_why;  // the upper end's witness: the peak, or the cover's excess
+    double up_s = s_star;
     if (!part2) {
         // maybe even v + tol is safe: prove it over its whole window
         arf_t o_lo, o_hi;
@@ -238,6 +240,9 @@ Outcome decide_max_head_speed(Ctx &X)
         CoverOut cv = cover_ratio(m64, p64, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
         arf_clear(o_lo); arf_clear(o_hi);
         done();
+        up_why = cv.result == CoverOut::EXCEEDED ? "its only excess, at head position " + fmt(cv.witness_s, 17) +
+                                                      " m, is in the rounding margin outside that window"
+                                                : cv.why;
         if (cv.result == CoverOut::PROVEN) {
             o.verdict = Verdict::REFUTED;
             o.sentence = "even at speed " + std::string(c.speed.text) + " + " + c.tolerance.text + " m/s no handle exceeds " + c.limit.text +
@@ -246,8 +251,25 @@ Outcome decide_max_head_speed(Ctx &X)
             o.witness_json = "{" + peak.str() + ",\"boxes\":" + std::to_string(cv.boxes) + "}";
             return o;
         }
+        if (cv.result == CoverOut::EXCEEDED) {
+            // an excess the cover found elsewhere than the solver's peak witnesses the upper end
+            // too, if it lies in the exact window at speed + tolerance (the cover ran over
+            // its outward-rounded hull)
+            Ball ws, a0, a1;
+            arb_set_d(ws.v, cv.witness_s);
+            arb_mul(a0.v, vhi.v, w0.v, prec);
+            arb_mul(a1.v, vhi.v, w1.v, prec);
+            if (arb_ge(ws.v, a0.v) && arb_le(ws.v, a1.v)) {
+                part2 = true;
+                hl = hlabel(cv.witness_k, c.model.benches);
+                up_ratio = cv.witness_ratio;
+                up_s = cv.witness_s;
+            }
+        }
+    }
+    if (!part2) {
         o.sentence = "the peak ratio " + ball_str(W, 12) + " is not proven above limit / (speed + tolerance), and the cover of the "
-                     "window at speed + tolerance did not finish (" + cv.why + "); a larger tolerance or --budget would decide it";
+                     "window at speed + tolerance did not finish (" + up_why + "); a larger tolerance or --budget would decide it";
         return o;
     }
     if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed - tolerance");
@@ -279,7 +301,7 @@ Outcome decide_max_head_speed(Ctx &X)
     o.sentence = "the largest head speed is in [" + std::string(c.speed.text) + " - " + c.tolerance.text + ", " + c.speed.text + " + " +
                  c.tolerance.text + "] m/s: every speed ratio is proven below limit / (speed - tolerance) over the window (" +
                  std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s), and " +
-                 hl + " reaches ratio " + ball_str(W, 12) + " > limit / (speed + tolerance) at head position s0 = " + fmt(s_star, 12) + " m";
+                 hl + " reaches ratio " + up_ratio + " > limit / (speed + tolerance) at head position s0 = " + fmt(up_s, 12) + " m";
     return o;
 }
 

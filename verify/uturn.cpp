@@ -511,7 +511,18 @@ bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_
         dF(v.v, J.v);
         if (arb_is_negative(v.v)) return true;
         if (!first) {
-            F(v.v, J.v);
+            // F over J by its centred form F(mid) + F'(J) (J - mid) (mean value theorem,
+            // F'(J) enclosing F' over J for every leader), intersected with the direct
+            // enclosure: near the distance's local maximum F' is small and the centred
+            // form is what shows F < 0 there
+            Ball direct, mid, fm, dev;
+            F(direct.v, J.v);
+            arb_get_mid_arb(mid.v, J.v);
+            F(fm.v, mid.v);
+            arb_sub(dev.v, J.v, mid.v, prec);
+            arb_mul(dev.v, dev.v, v.v, prec);
+            arb_add(fm.v, fm.v, dev.v, prec);
+            if (!arb_intersection(v.v, direct.v, fm.v, prec)) return false;  // cannot be: trust neither
             if (arb_is_negative(v.v)) return true;
         }
         if (depth >= LINK_WALK_DEPTH) return false;
