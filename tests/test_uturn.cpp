@@ -307,3 +307,34 @@ BOOST_AUTO_TEST_CASE(the_head_speed_limit_is_feasible_below_and_not_above_on_tig
         BOOST_CHECK_GT(hi.head_speed * dense_max_ratio(hi, u, c.t0, c.t1, 0.0025), 2.0);
     }
 }
+
+// On a tight turn the path can curl back so that the distance to the leader comes
+// back to d between it and the root the old backward scan (steps of d/8) found:
+// for head positions in [17.0099, 17.0164] m (pitch 1.9614 m, radius 5.43 m, ratio
+// 2.91) handle 1 must already be on arc 2. Sampled at 1 mm of path: every point
+// between each handle and its leader is nearer than d.
+BOOST_AUTO_TEST_CASE(the_first_root_behind_on_a_curling_arc)
+{
+    dragon_model_t m = dragon_model_default();
+    m.pitch = 1.9614;
+    m.benches = 25;
+    dragon_uturn_t u = path(1.9614, 5.43, 2.91);
+    State st(m.benches);
+    int on_arc2 = 0;
+    for (double s0 = 16.99; s0 <= 17.03; s0 += 0.0007) {
+        BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&m, &u, s0, st.s), DRAGON_OK);
+        if (s0 > 17.0105 && s0 < 17.0160) on_arc2 += st->piece[1] == DRAGON_PIECE_ARC2;
+        for (int k = 0; k + 1 < 4; ++k) {
+            double d = dragon_model_spacing(&m, k), p[2];
+            int n = (int)((st->theta[k] - st->theta[k + 1]) / 1e-3);
+            int bad = 0;
+            for (int j = 1; j < n; ++j) {
+                at(u, st->theta[k + 1] + (st->theta[k] - st->theta[k + 1]) * j / n, p);
+                bad += std::hypot(p[0] - st->x[k], p[1] - st->y[k]) >= d;
+            }
+            BOOST_TEST_INFO("s0 " << s0 << " handle " << k + 1);
+            BOOST_CHECK_EQUAL(bad, 0);
+        }
+    }
+    BOOST_CHECK_GT(on_arc2, 5);
+}
