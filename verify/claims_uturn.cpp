@@ -226,7 +226,7 @@ Outcome decide_max_head_speed(Ctx &X)
         return o;
     }
     bool part2 = in_inner && arb_gt(W, tau2.v);
-    std::string up_ratio = ball_str(W, 12), up_why;  // the upper end's witness: the peak, or the cover's excess
+    std::string up_ratio = ball_str(W, 12), up_why, up_json;  // the upper end's witness: the peak, or the cover's excess
     double up_s = s_star;
     if (!part2) {
         // maybe even v + tol is safe: prove it over its whole window
@@ -239,11 +239,11 @@ Outcome decide_max_head_speed(Ctx &X)
         if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed + tolerance");
         CoverOut cv = cover_ratio(m64, p64, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
         arf_clear(o_lo); arf_clear(o_hi);
-        done();
-        up_why = cv.result == CoverOut::EXCEEDED ? "its only excess, at head position " + fmt(cv.witness_s, 17) +
+        up_why = cv.result == CoverOut::EXCEEDED ? "the excess it found, at head position " + fmt(cv.witness_s, 17) +
                                                       " m, is in the rounding margin outside that window"
                                                 : cv.why;
         if (cv.result == CoverOut::PROVEN) {
+            done();
             o.verdict = Verdict::REFUTED;
             o.sentence = "even at speed " + std::string(c.speed.text) + " + " + c.tolerance.text + " m/s no handle exceeds " + c.limit.text +
                          " m/s (every speed ratio proven below limit / (speed + tolerance) on " + std::to_string(cv.boxes) +
@@ -264,10 +264,13 @@ Outcome decide_max_head_speed(Ctx &X)
                 hl = hlabel(cv.witness_k, c.model.benches);
                 up_ratio = cv.witness_ratio;
                 up_s = cv.witness_s;
+                up_json = ",\"upper_witness\":{\"s0\":" + fmt(up_s, 17) + ",\"handle\":" + std::to_string(cv.witness_k) +
+                          ",\"ratio\":\"" + up_ratio + "\"}";
             }
         }
     }
     if (!part2) {
+        done();
         o.sentence = "the peak ratio " + ball_str(W, 12) + " is not proven above limit / (speed + tolerance), and the cover of the "
                      "window at speed + tolerance did not finish (" + up_why + "); a larger tolerance or --budget would decide it";
         return o;
@@ -276,7 +279,7 @@ Outcome decide_max_head_speed(Ctx &X)
     CoverOut cv = cover_ratio(m64, p64, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
     done();
     std::ostringstream w;
-    w << "{" << peak.str() << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
+    w << "{" << peak.str() << up_json << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
       << ",\"largest_upper_bound\":" << fmt(cv.max_upper, 15) << "}";
     o.witness_json = w.str();
     if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_s, cv.witness_s, x_lo.v, x_hi.v)) {

@@ -839,17 +839,23 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             o.max_upper = std::fmax(o.max_upper, up);
             continue;
         }
-        // a proven excess at the centre?
+        // a proven excess at the centre? The centre need not be a double: the witness is
+        // the double nearest it, and the excess is proven again at exactly that double
         for (size_t k = 0; tau && k < pc.ratio.size(); ++k) {
             Ball a;  // the speed ratio |R_k|
             arb_abs(a.v, pc.ratio[k].v);
-            if (arb_gt(a.v, tau)) {
-                o.result = CoverOut::EXCEEDED;
-                o.witness_s = ball_mid(mid.v);
-                o.witness_k = (int)k;
-                o.witness_ratio = ball_str(a.v, 15);
-                return;
-            }
+            if (!arb_gt(a.v, tau)) continue;
+            double ws = ball_mid(mid.v);
+            PathChain at;
+            std::string w2;
+            if (!path_chain_at(m, p, ws, at, w2) || k >= at.ratio.size()) continue;
+            arb_abs(a.v, at.ratio[k].v);
+            if (!arb_gt(a.v, tau)) continue;
+            o.result = CoverOut::EXCEEDED;
+            o.witness_s = ws;
+            o.witness_k = (int)k;
+            o.witness_ratio = ball_str(a.v, 15);
+            return;
         }
         if (bx.b - bx.a < 1e-11 * (1 + std::fabs(c))) {
             o.why = "box [" + std::to_string(bx.a) + ", " + std::to_string(bx.b) + "] of head positions stays undecided" +

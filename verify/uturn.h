@@ -65,7 +65,7 @@ struct CoverOut {
     long boxes = 0, splits = 0;
     double seconds = 0;
     double max_upper = 0;       ///< largest proven upper bound of the ratio met on a proven box
-    double witness_s = 0;       ///< EXCEEDED: head position (exact double) where some ratio is proven > tau
+    double witness_s = 0;       ///< EXCEEDED: head position (a double, taken exactly) where some |ratio| is proven > tau
     int witness_k = -1;
     std::string witness_ratio;  ///< its enclosure (collisions: how the overlap was proven)
     int witness_m = -1;         ///< collisions: the other bench
