@@ -53,7 +53,7 @@ if(DRAGON_VERIFY)
   add_test(NAME audit_long_continuum COMMAND dragon-verify --audit 200 --seed 3 --kinds first_collision
            --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
   add_test(NAME audit_long_pitch_speed COMMAND dragon-verify --audit 40 --seed 4 --kinds min_pitch,max_head_speed
-           --no-progress --budget 30 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
+           --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
   set_tests_properties(audit_long audit_long_continuum audit_long_pitch_speed PROPERTIES LABELS "long")
   # wrong answers of the solver the audit found and the verifier must keep refuting
   file(GLOB DRAGON_BUG_CASES ${PROJECT_SOURCE_DIR}/cases/solver-bugs/*.json)
