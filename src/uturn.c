@@ -485,6 +485,12 @@ static dragon_status least_cos(const dragon_model_t *m, const dragon_uturn_t *u,
 }
 
 #define PEAK_CANDIDATES 20
+/* A dip of the smallest cosine is refined only below this: a bench at 75 degrees or
+   more to the path's tangent at its rear handle, where the ratio's spike (it grows
+   like 1 / cos) becomes narrower than the scan can follow; above it the ratio is as
+   smooth as the scan's own peaks (the contest's U-turn stays above it: its
+   smallest cosine over -100..100 s is 0.31). */
+#define DIP_COS 0.25
 
 dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                      double step, double limit, dragon_maxspeed_t *out)
@@ -515,7 +521,7 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
         int left = i == 0 || g[i] >= g[i - 1], right = i + 1 == ns || g[i] >= g[i + 1];
         if (left && right) { peaks[np].t = i; peaks[np].g = g[i]; ++np; }
         int cl = i == 0 || c[i] <= c[i - 1], cr = i + 1 == ns || c[i] <= c[i + 1];
-        if (cl && cr) { dips[nd].t = i; dips[nd].g = -c[i]; ++nd; }
+        if (cl && cr && c[i] < DIP_COS) { dips[nd].t = i; dips[nd].g = -c[i]; ++nd; }
     }
     if (s == DRAGON_OK) {
         qsort(peaks, (size_t)np, sizeof *peaks, by_g_desc);
