@@ -41,20 +41,17 @@ if(DRAGON_VERIFY)
   set_tests_properties(all_cases PROPERTIES LABELS "verify;cases")
   # the audit (dragon-verify --audit): a bounded run by default (fixed seeds, under
   # 2 minutes on 2 cores), the long one behind the long label; 0 refuted or red
-  add_test(NAME audit_bounded COMMAND dragon-verify --audit 600 --seed 1 --kinds state,collision_at,uturn_state
-           --no-progress --budget 30 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  add_test(NAME audit_bounded_continuum COMMAND dragon-verify --audit 12 --seed 1 --kinds first_collision
-           --no-progress --budget 20 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  add_test(NAME audit_bounded_pitch_speed COMMAND dragon-verify --audit 4 --seed 5 --kinds min_pitch,max_head_speed
-           --no-progress --budget 10 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  set_tests_properties(audit_bounded audit_bounded_continuum audit_bounded_pitch_speed PROPERTIES LABELS "verify;audit")
-  add_test(NAME audit_long COMMAND dragon-verify --audit 10000 --seed 2 --kinds state,collision_at,uturn_state
-           --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  add_test(NAME audit_long_continuum COMMAND dragon-verify --audit 200 --seed 3 --kinds first_collision
-           --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  add_test(NAME audit_long_pitch_speed COMMAND dragon-verify --audit 40 --seed 4 --kinds min_pitch,max_head_speed
-           --no-progress --budget 60 --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
-  set_tests_properties(audit_long audit_long_continuum audit_long_pitch_speed PROPERTIES LABELS "long")
+  function(dragon_audit name n seed kinds budget labels)
+    add_test(NAME ${name} COMMAND dragon-verify --audit ${n} --seed ${seed} --kinds ${kinds}
+             --no-progress --budget ${budget} --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+  endfunction()
+  dragon_audit(audit_bounded 600 1 state,collision_at,uturn_state 30 "verify;audit")
+  dragon_audit(audit_bounded_continuum 12 1 first_collision 20 "verify;audit")
+  dragon_audit(audit_bounded_pitch_speed 4 5 min_pitch,max_head_speed 10 "verify;audit")
+  dragon_audit(audit_long 10000 2 state,collision_at,uturn_state 60 "long")
+  dragon_audit(audit_long_continuum 200 3 first_collision 60 "long")
+  dragon_audit(audit_long_pitch_speed 40 4 min_pitch,max_head_speed 60 "long")
   # wrong answers of the solver the audit found and the verifier must keep refuting
   file(GLOB DRAGON_BUG_CASES ${PROJECT_SOURCE_DIR}/cases/solver-bugs/*.json)
   add_test(NAME solver_bug_cases COMMAND dragon-verify --no-progress ${DRAGON_BUG_CASES})

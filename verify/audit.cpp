@@ -38,9 +38,18 @@ std::string fixed(double x, int digits)
 }
 
 struct StateBox {
-    dragon_state_t *s;
+    dragon_state_t *s = nullptr;
+    StateBox() = default;
     explicit StateBox(int n) : s(dragon_state_alloc(n)) {}
+    StateBox(const StateBox &) = delete;
+    StateBox &operator=(const StateBox &) = delete;
     ~StateBox() { dragon_state_free(s); }
+    bool reset(int n)
+    {
+        dragon_state_free(s);
+        s = dragon_state_alloc(n);
+        return s != nullptr;
+    }
 };
 
 // One draw: a model and its JSON (exact short decimals, so the model the solver
@@ -148,14 +157,20 @@ struct Gen {
     }
 
     // ---- the kinds: false = the solver declined (draw again) ----
+    // a model of at least min_benches benches, an instant as `instant` draws it, and
+    // the solver's state there
+    bool model_state(Draw &d, int min_benches, double &t, std::string &why, StateBox &st)
+    {
+        if (!model(d, min_benches)) return false;
+        t = instant(d.m, domain_end(d.m), why);
+        return st.reset(d.m.benches) && dragon_state_at_time(&d.m, t, st.s) == DRAGON_OK;
+    }
     bool state(Draw &d)
     {
-        if (!model(d, 1)) return false;
-        double t_end = domain_end(d.m);
+        double t;
         std::string why;
-        double t = instant(d.m, t_end, why);
-        StateBox st(d.m.benches);
-        if (dragon_state_at_time(&d.m, t, st.s) != DRAGON_OK) return false;
+        StateBox st;
+        if (!model_state(d, 1, t, why, st)) return false;
         d.claim_json = "{\"kind\":\"state\",\"time\":" + num(t) + ",\"tolerance\":1e-9,\"handles\":" +
                        state_handles(st.s, handles(st.s->n_handles)) + "}";
         d.source = "state at an instant " + why;
@@ -163,14 +178,11 @@ struct Gen {
     }
     bool collision_at(Draw &d)
     {
-        if (!model(d, 3)) return false;
-        double t_end = domain_end(d.m);
+        double t;
         std::string why;
-        double t = instant(d.m, t_end, why);
-        StateBox st(d.m.benches);
+        StateBox st;
         dragon_pair_margin_t pm;
-        if (dragon_state_at_time(&d.m, t, st.s) != DRAGON_OK || dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK ||
-            pm.k < 0)
+        if (!model_state(d, 3, t, why, st) || dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK || pm.k < 0)
             return false;
         d.claim_json = "{\"kind\":\"collision_at\",\"time\":" + num(t) + ",\"pair\":[" + std::to_string(pm.k) + "," +
                        std::to_string(pm.m) + "],\"collides\":" + (pm.margin < 0 ? "true" : "false") + "}";
