@@ -228,7 +228,7 @@ static double sat_rate(const bench_info *bi, const bench_motion *bm, int i, int 
 /* The step controller's memory: per-bench data and, for each pair looked
    at, when it was last looked at, its separation's rate then, and the time up
    to which its own step bound held (pairs are remembered for troupes of up to
-   STEP_MEMORY_MAX benches: N^2 entries of 20 bytes). */
+   STEP_MEMORY_MAX benches: N^2 entries of 12 bytes, the upper triangle used). */
 #define STEP_MEMORY_MAX 1000
 /* A rate older than this (s) is not used to estimate how fast it changes. */
 #define STEP_MEMORY_AGE 10.0

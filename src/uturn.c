@@ -413,6 +413,41 @@ static double min_rear_cos(const dragon_state_t *st)
     return c;
 }
 
+/* What the peak search maximises at head time t (speed v): the largest speed
+   ratio, or (cos_objective) minus min_rear_cos. */
+static dragon_status objective(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double t,
+                               int cos_objective, double *f)
+{
+    double r;
+    dragon_status s = dragon_uturn_ratio_at(m, u, m->head_speed * t, st, &r, NULL);
+    *f = cos_objective ? -min_rear_cos(st) : r;
+    return s;
+}
+
+/* Golden-section search for the largest objective on [a, b], down to a bracket
+   of tol (times max(1, |a|) if rel): its best point *x and value *f, the final
+   bracket [*ra, *rb]. */
+static dragon_status golden_max(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
+                                double b, double tol, int rel, int cos_objective, double *x, double *f, double *ra,
+                                double *rb, int *evals)
+{
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
+    double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1 = -INFINITY, g2 = -INFINITY;
+    dragon_status s = objective(m, u, st, x1, cos_objective, &g1);
+    if (s == DRAGON_OK) s = objective(m, u, st, x2, cos_objective, &g2);
+    *evals += 2;
+    while (s == DRAGON_OK && b - a > tol * (rel ? fmax(1.0, fabs(a)) : 1.0)) {
+        if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = objective(m, u, st, x1, cos_objective, &g1); }
+        else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = objective(m, u, st, x2, cos_objective, &g2); }
+        ++*evals;
+    }
+    *f = fmax(g1, g2);
+    *x = g1 >= g2 ? x1 : x2;
+    *ra = a;
+    *rb = b;
+    return s;
+}
+
 /* The largest ratio over [a, b] (head times at speed v): 16 samples of [a, b],
    keeping the best one's neighbours, three times (to (b - a) / 2048; a spike
    narrower than the scan step is not smooth enough for the golden section to
@@ -420,7 +455,7 @@ static double min_rear_cos(const dragon_state_t *st)
 static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
                                double b, double *gm, double *tm, double *ra, double *rb, int *evals)
 {
-    const double gr = 0.5 * (sqrt(5.0) - 1.0), v = m->head_speed;
+    const double v = m->head_speed;
     dragon_status s = DRAGON_OK;
     double zbest = -1, ztm = a;
     for (int z = 0; z < 3 && s == DRAGON_OK; ++z) {
@@ -438,19 +473,7 @@ static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u,
         b = nb;
     }
     if (s != DRAGON_OK) return s;
-    double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1, g2;
-    s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL);
-    if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL);
-    *evals += 2;
-    while (s == DRAGON_OK && b - a > 1e-9) {
-        if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x1, st, &g1, NULL); }
-        else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x2, st, &g2, NULL); }
-        ++*evals;
-    }
-    *gm = fmax(g1, g2);
-    *tm = g1 >= g2 ? x1 : x2;
-    *ra = a;
-    *rb = b;
+    s = golden_max(m, u, st, a, b, 1e-9, 0, 0, tm, gm, ra, rb, evals);
     /* the golden section assumes one peak; where the chain jumps (a link's
        first root behind changes piece: the ratio steps from ~1 to a spike) it
        can walk off the step into the flat side: the best zoom sample stands */
@@ -467,20 +490,9 @@ static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u,
 static dragon_status least_cos(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
                                double b, double *tc, double *cmin, int *evals)
 {
-    const double gr = 0.5 * (sqrt(5.0) - 1.0), v = m->head_speed;
-    double x1 = b - gr * (b - a), x2 = a + gr * (b - a), c1, c2, r;
-    dragon_status s = dragon_uturn_ratio_at(m, u, v * x1, st, &r, NULL);
-    c1 = min_rear_cos(st);
-    if (s == DRAGON_OK) s = dragon_uturn_ratio_at(m, u, v * x2, st, &r, NULL);
-    c2 = min_rear_cos(st);
-    *evals += 2;
-    while (s == DRAGON_OK && b - a > 1e-12 * fmax(1.0, fabs(a))) {
-        if (c1 <= c2) { b = x2; x2 = x1; c2 = c1; x1 = b - gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x1, st, &r, NULL); c1 = min_rear_cos(st); }
-        else { a = x1; x1 = x2; c1 = c2; x2 = a + gr * (b - a); s = dragon_uturn_ratio_at(m, u, v * x2, st, &r, NULL); c2 = min_rear_cos(st); }
-        ++*evals;
-    }
-    *tc = c1 <= c2 ? x1 : x2;
-    *cmin = fmin(c1, c2);
+    double f, ra, rb;
+    dragon_status s = golden_max(m, u, st, a, b, 1e-12, 1, 1, tc, &f, &ra, &rb, evals);
+    *cmin = -f;
     return s;
 }
 
