@@ -2,6 +2,7 @@
 #include "boxes.h"
 #include "progress.h"
 #include "exact.h"
+#include "tangency.h"
 #include <flint/flint.h>
 #include <algorithm>
 #include <atomic>
@@ -375,6 +376,7 @@ struct Refine {
     Shared &sh;
     SweepOut &out;
     dragon_state_t *ds;
+    std::string lemma_why;  // why the tangency lemma last failed (for the message)
     // 0 proven, 1 collision (out filled), 2 undecided (out filled)
     int run(double a, double b, const std::vector<PairKM> &pairs)
     {
@@ -397,6 +399,34 @@ struct Refine {
             return 1;
         }
         if (failed.empty()) failed = pairs;  // the chain itself failed: all of them again
+        else if (b - a <= LEMMA_MAX_WIDTH) {
+            // the tangency lemma over the whole of [a, b], pair by pair
+            std::vector<PairKM> rest;
+            for (const PairKM &q : failed) {
+                EdgeLemma L = tangency_separate(m, a, b, q.k, q.m);
+                if (L.separated) {
+                    out.lemma++;
+                    continue;
+                }
+                rest.push_back(q);
+                lemma_why = L.why;
+                if (L.negative_at_point && L.point >= a && L.point <= b) {
+                    // the closest corner is inside the edge's line at that head angle:
+                    // try to prove the overlap there (a degenerate box, a point of [a, b])
+                    std::vector<PairKM> one{q};
+                    BoxEval pe = eval_box(m, L.point, L.point, ex_k, ex_m, only_k, only_m, ds, &one, nullptr);
+                    out.pairs += pe.pairs;
+                    out.exact += pe.exact;
+                    if (pe.r == BoxResult::COLLISION) {
+                        collision(out, L.point, L.point, pe);
+                        sh.stop.store(true);
+                        return 1;
+                    }
+                }
+            }
+            if (rest.empty()) return 0;
+            failed.swap(rest);
+        }
         return split(a, b, failed, e);
     }
     // decide the halves of [a, b] for these pairs (e: why [a, b] did not decide)
@@ -405,6 +435,7 @@ struct Refine {
         double c = 0.5 * (a + b);
         if (b - a < wmin || !(c > a && c < b)) {
             undecided(out, a, b, e, wmin);
+            if (!lemma_why.empty()) out.why += "; the tangency lemma: " + lemma_why;
             return 2;
         }
         out.splits++;
@@ -457,7 +488,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
     double w = std::max(1e-4, 1e-4 * hi);
     const double wmin = 1e-14 * std::max(1.0, hi);
     out.result = Sweep::SAFE;
-    Refine ref{m, ex_k, ex_m, only_k, only_m, wmin, sh, out, ds};
+    Refine ref{m, ex_k, ex_m, only_k, only_m, wmin, sh, out, ds, {}};
     while (pos > lo) {
         if (sh.stop.load()) { out.result = Sweep::UNDECIDED; out.why = "stopped: the other half decided first"; break; }
         if (std::chrono::duration<double>(Clock::now() - sh.start).count() > sh.budget) {
@@ -558,6 +589,7 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
         total.exact += p.exact;
         total.splits += p.splits;
         total.refined += p.refined;
+        total.lemma += p.lemma;
         // a chunk never started (stopped early) has result UNDECIDED with no reason
         if (p.result != Sweep::SAFE) all_done = false;
     }

@@ -9,7 +9,10 @@
 // other non-adjacent pair gets an exact separating-line certificate
 // (exact_decide). A box all of whose pairs are certified is safe for all its
 // angles. Boxes that stay undecided are split; a pair proven to overlap over a
-// whole box is a collision witness.
+// whole box is a collision witness. A pair still undecided over a sub-box at
+// most LEMMA_MAX_WIDTH wide is handed to the tangency lemma (tangency.h), which
+// proves it apart over the whole sub-box when it passes at a clearance far below
+// the enclosures' width; only what the lemma cannot prove is split further.
 #ifndef DRAGON_VERIFY_BOXES_H
 #define DRAGON_VERIFY_BOXES_H
 #include <arb.h>
@@ -30,6 +33,7 @@ struct SweepOut {
     long pruned = 0;         ///< pairs separated by their bounding boxes
     long splits = 0;         ///< boxes that had to be split
     long refined = 0;        ///< sub-boxes decided for a box's few undecided pairs alone
+    long lemma = 0;          ///< pairs proven over a whole sub-box by the tangency lemma (tangency.h)
     double seconds = 0;
     int k = -1, m = -1;      ///< the deciding pair (collision) or the offending pair (undecided)
     double box_lo = 0, box_hi = 0;  ///< the deciding / offending box of head angles
@@ -90,6 +94,10 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
 /// wide boxes the exact test, rational arithmetic, costs much and decides nothing
 /// the projections did not.
 const double SWEEP_EXACT_WIDTH = 1e-6;
+/// The widest sub-box of head angles (rad) handed to the tangency lemma: its
+/// second-derivative enclosure is still tight there, and wider boxes are decided
+/// by the projections anyway (any width would be sound).
+const double LEMMA_MAX_WIDTH = 1e-3;
 
 /// Cover head angles [lo, hi] (doubles; lo is rounded down and hi up to dyadics,
 /// so the true range must lie inside) for the model m (which may have a pitch box).

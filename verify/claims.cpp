@@ -1,6 +1,7 @@
 // claims.cpp - the dispatch to one decision procedure per claim kind (claims_*.cpp),
 // and --tighten.
 #include "claims_common.h"
+#include "decimal.h"
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -102,6 +103,17 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
     Outcome o;
     dragon_case_t c = c0;  // shallow copy: handles are not used by these kinds
     std::string lo, hi;
+    // the bracket: the high-precision candidate (tangency.h) +- 3e-13, rounded
+    // outward to 13 decimals (no wider than 1e-12); the solver's own bracket at
+    // 9 or 10 decimals when there is no candidate
+    auto around = [&](const arb_t x) {
+        Ball a, h;
+        arb_set_d(h.v, 3e-13);
+        arb_sub(a.v, x, h.v, 192);
+        lo = decimal_round(a.v, 13, -1);
+        arb_add(a.v, x, h.v, 192);
+        hi = decimal_round(a.v, 13, +1);
+    };
     if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) {
         dragon_collision_t hit;
         double b = dragon_model_b(&c.model);
@@ -110,8 +122,14 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
             o.sentence = "the solver finds no collision to tighten around";
             return o;
         }
-        lo = round_decimal(hit.t_lo, 9, -1);  // 9 decimals: the sweep resolves margins ~1e-11 m
-        hi = round_decimal(hit.t_hi, 9, +1);
+        Ball tc;
+        if (contact_instant_candidate(c, hit.t_lo, hit.k, hit.m, tc.v) && ball_mid(tc.v) > hit.t_lo - 1e-9 &&
+            ball_mid(tc.v) < hit.t_hi + 1e-9)
+            around(tc.v);
+        else {
+            lo = round_decimal(hit.t_lo, 9, -1);  // 9 decimals: the sweep resolves margins ~1e-11 m
+            hi = round_decimal(hit.t_hi, 9, +1);
+        }
         c.has_pair = 1;
         c.pair[0] = hit.k;
         c.pair[1] = hit.m;
@@ -121,8 +139,16 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
             o.sentence = "the solver finds no minimum pitch in [0.35, 0.55] to tighten around";
             return o;
         }
-        lo = round_decimal(r.pitch_lo, 10, -1);
-        hi = round_decimal(r.pitch_hi, 10, +1);
+        Ctx X{c, opt, Clock::now()};
+        Ball ps;
+        std::string why;
+        if (critical_pitch_candidate(X, r.pitch_lo, r.pitch_hi, ps.v, why) && ball_mid(ps.v) > r.pitch_lo - 1e-8 &&
+            ball_mid(ps.v) < r.pitch_hi + 1e-8)
+            around(ps.v);
+        else {
+            lo = round_decimal(r.pitch_lo, 10, -1);
+            hi = round_decimal(r.pitch_hi, 10, +1);
+        }
         c.range[0].present = 0;
     } else {
         o.sentence = "--tighten applies to first_collision and min_pitch cases";

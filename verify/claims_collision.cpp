@@ -1,5 +1,6 @@
 // claims_collision.cpp - claims over [0, T] on the spiral: safe_until and first_collision.
 #include "claims_common.h"
+#include "tangency.h"
 #include "decimal.h"
 #include <flint/flint.h>
 #include <algorithm>
@@ -70,15 +71,24 @@ Outcome decide_first_collision(Ctx &X)
     // the solver's bracket must be finer than the claimed interval
     double stol = std::max(1e-12, std::min(1e-9, c.tolerance.value / 8));
     dragon_status s = dragon_collide_first(&c.model, 0.0, ball_hi(hi.v) + 1.0, stol, &hit);
+    // the contact in high precision (a candidate: it only says where to look, and
+    // which of the branches below to try; every verdict is still proven)
+    Ball tc;
+    bool have_tc = s == DRAGON_OK && contact_instant_candidate(c, hit.t_lo, hit.k, hit.m, tc.v);
+    if (have_tc && ball_mid(tc.v) > hit.t_lo - 1e-9 && ball_mid(tc.v) < hit.t_hi + 1e-9) {
+        hit.t_lo = std::nextafter(ball_mid(tc.v), -INFINITY);
+        hit.t_hi = std::nextafter(ball_mid(tc.v), INFINITY);
+    } else have_tc = false;
+    const arb_struct *hint = have_tc ? tc.v : nullptr;
     if (s == DRAGON_OK && hit.t_hi < ball_lo(lo.v)) {
         std::string tw;
         PairProof pp;
-        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp)) {
+        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, hint, hit.k, hit.m)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = pp.prec;
             o.sentence = "the first collision is earlier than " + std::string(c.time.text) + " - " + c.tolerance.text +
-                         " s: " + overlap_sentence(c, tw, pp) + "; the solver's bracket is [" + fmt(hit.t_lo, 13) + ", " +
-                         fmt(hit.t_hi, 13) + "] s";
+                         " s: " + overlap_sentence(c, tw, pp) + "; the first contact is near [" + fmt(hit.t_lo, 16) + ", " +
+                         fmt(hit.t_hi, 16) + "] s";
             o.witness_json = pair_witness_json(tw, pp);
             return o;
         }
@@ -89,7 +99,7 @@ Outcome decide_first_collision(Ctx &X)
         // certify: a proven collision by the upper end, and no collision before the lower end
         std::string tw;
         PairProof pp;
-        if (!witness_collision(X, hit.t_hi, -1.0, hi, tw, pp)) {
+        if (!witness_collision(X, hit.t_hi, -1.0, hi, tw, pp, hint, hit.k, hit.m)) {
             o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s could not be proven by the upper end";
             return o;
         }

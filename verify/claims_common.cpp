@@ -1,5 +1,6 @@
 // claims_common.cpp - what the per-family deciders share (claims_common.h).
 #include "claims_common.h"
+#include "tangency.h"
 #include "progress.h"
 #include "decimal.h"
 #include <flint/flint.h>
@@ -112,18 +113,33 @@ std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, doub
 
 // A proven collision at some decimal instant in (after, upto]; candidates are the
 // shortest decimals above the solver's collision instant.
-bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp)
+bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp,
+                       const arb_struct *t_hint, int hint_k, int hint_m)
 {
     std::vector<std::string> cands;
+    if (t_hint) {
+        // a little after the contact, earliest first: the overlap grows linearly
+        // from it, and an instant on the contact itself cannot be decided
+        Ball t;
+        for (double dt : {1e-15, 1e-14, 3e-14, 1e-13, 3e-13})
+            for (int j = 17; j >= 13; --j) {
+                arb_set_d(t.v, dt);
+                arb_add(t.v, t.v, t_hint, 192);
+                std::string ts = decimal_round(t.v, j, +1);
+                if (std::find(cands.begin(), cands.end(), ts) == cands.end()) cands.push_back(ts);
+            }
+    }
     for (int j = 0; j <= 12; ++j) cands.push_back(ceil_decimal(solver_t_hi, j));
     for (const std::string &ts : cands) {
         if (X.over_budget()) return false;
+        if (ts.empty()) continue;
         Ball tb;
         need_decimal(tb.v, ts, "a candidate instant", 128);
         if (!arb_le(tb.v, upto.v)) continue;  // must be proven <= the bound
         double t = std::strtod(ts.c_str(), nullptr);
         if (!(t > after)) continue;
         auto pairs = overlapping_pairs(X.c.model, t);
+        if (hint_k >= 0) pairs.insert(pairs.begin(), {std::min(hint_k, hint_m), std::max(hint_k, hint_m)});
         int tried = 0;
         for (auto &pr : pairs) {
             if (tried++ >= 3) break;
@@ -133,6 +149,20 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
         }
     }
     return false;
+}
+
+bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out)
+{
+    BallModel bm;
+    std::string why;
+    if (!ball_model_init(bm, c, 192, why)) return false;
+    dragon_state_t *st = dragon_state_alloc(c.model.benches);
+    if (!st) return false;
+    bool ok = dragon_state_at_time(&c.model, t_near, st) == DRAGON_OK;
+    double th = ok ? st->theta[0] : 0;
+    dragon_state_free(st);
+    Ball thc;
+    return ok && contact_instant(bm, th, k, m, t_out, thc.v, why);
 }
 
 std::string overlap_sentence(const dragon_case_t &c, const std::string &t, const PairProof &p)
@@ -218,7 +248,9 @@ std::string sweep_stats(const SweepOut &s)
 {
     std::ostringstream o;
     o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by interval projections), "
-      << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, " << fmt(s.seconds, 3) << " s";
+      << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, ";
+    if (s.lemma) o << s.lemma << " pair(s) by the tangency lemma, ";
+    o << fmt(s.seconds, 3) << " s";
     return o.str();
 }
 
@@ -226,7 +258,7 @@ std::string sweep_json(const SweepOut &s)
 {
     std::ostringstream o;
     o << "{\"boxes\":" << s.boxes << ",\"pair_certificates\":" << s.pairs << ",\"exact_certificates\":" << s.exact
-      << ",\"pruned_pairs\":" << s.pruned << ",\"splits\":" << s.splits << ",\"seconds\":" << s.seconds;
+      << ",\"pruned_pairs\":" << s.pruned << ",\"splits\":" << s.splits << ",\"tangency_lemma_pairs\":" << s.lemma << ",\"seconds\":" << s.seconds;
     if (s.result == Sweep::COLLISION) o << ",\"collision\":" << s.witness_json;
     o << "}";
     return o.str();

@@ -57,7 +57,14 @@ bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int 
 std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, double t);
 /// A proven collision at some decimal instant t_w with after < t_w and t_w proven
 /// <= upto; candidates are the shortest decimals above the solver's instant.
-bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp);
+/// t_hint (optional): a high-precision contact instant (tangency.h contact_instant)
+/// whose outward decimals at 13..18 places are tried first, with the pair
+/// (hint_k, hint_m) before the solver's overlapping pairs.
+bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp,
+                       const arb_struct *t_hint = nullptr, int hint_k = -1, int hint_m = -1);
+/// The instant the solver's first contact (benches k, m near time t_near) happens,
+/// in high precision (a candidate, tangency.h); false when it cannot be located.
+bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out);
 std::string overlap_sentence(const dragon_case_t &c, const std::string &t, const PairProof &p);
 std::string pair_witness_json(const std::string &t, const PairProof &p);
 
@@ -95,6 +102,9 @@ struct Cand { double margin, theta; int k, m; };
 /// (|k - m| >= 2, checked) proven to overlap. Only the chain up to max(k, m) + 1
 /// is solved (the benches behind do not move these two) unless whole_chain.
 bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain = false);
+/// The critical pitch in high precision (tangency.h critical_pitch) from the
+/// solver's bracket [plo, phi] (plo infeasible): a candidate only.
+bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::string &why);
 /// The same pair's deepest overlap near cd.theta at md.pitch (a hint, by the solver).
 bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out);
 

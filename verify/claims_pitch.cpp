@@ -1,6 +1,7 @@
 // claims_pitch.cpp - min_pitch: feasibility by sweeps, infeasibility by pitch boxes.
 #include "claims_common.h"
 #include "pitch_jet.h"
+#include "tangency.h"
 #include "progress.h"
 #include <exception>
 #include "decimal.h"
@@ -46,31 +47,71 @@ std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
 {
     const dragon_case_t &c = X.c;
     std::vector<Cand> cands;
-    dragon_model_t md = c.model;
-    md.pitch = ball_mid(box);
-    if (dragon_model_check(&md, nullptr, 0, nullptr, 0) != DRAGON_OK) { why = "pitch outside the model"; return cands; }
-    dragon_feasibility_t f;
-    if (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) != DRAGON_OK || f.feasible) {
-        why = "the solver finds pitch " + fmt(md.pitch, 12) + " feasible";
-        return cands;
-    }
     double thR = 2 * M_PI * c.radius.value / ball_lo(box);  // hint; proven later
-    dragon_state_t *st = dragon_state_alloc(md.benches);
-    double t1 = f.t_reach;
-    for (int i = 0; i <= 160; ++i) {
-        double t = f.hit.t_hi + (t1 - f.hit.t_hi) * (i < 40 ? i * i / 1600.0 * 0.05 : (i - 40) / 120.0);
-        if (t > t1) break;
-        if (dragon_state_at_time(&md, t, st) != DRAGON_OK) break;
-        if (st->theta[0] < thR * (1 + 1e-9)) break;
-        dragon_pair_margin_t pm;
-        if (dragon_state_min_margin(&md, st, 0.0, &pm) != DRAGON_OK || !(pm.margin < 0)) continue;
-        cands.push_back({pm.margin, st->theta[0], pm.k, pm.m});
+    // the solver's deepest overlaps at pitch p, between its first contact and R
+    auto scan = [&](double p) {
+        std::vector<Cand> out;
+        dragon_model_t md = c.model;
+        md.pitch = p;
+        if (dragon_model_check(&md, nullptr, 0, nullptr, 0) != DRAGON_OK) { why = "pitch outside the model"; return out; }
+        dragon_feasibility_t f;
+        if (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) != DRAGON_OK || f.feasible) {
+            why = "the solver finds pitch " + fmt(md.pitch, 12) + " feasible";
+            return out;
+        }
+        dragon_state_t *st = dragon_state_alloc(md.benches);
+        double t1 = f.t_reach;
+        for (int i = 0; i <= 160; ++i) {
+            double t = f.hit.t_hi + (t1 - f.hit.t_hi) * (i < 40 ? i * i / 1600.0 * 0.05 : (i - 40) / 120.0);
+            if (t > t1) break;
+            if (dragon_state_at_time(&md, t, st) != DRAGON_OK) break;
+            if (st->theta[0] < thR * (1 + 1e-9)) break;
+            dragon_pair_margin_t pm;
+            if (dragon_state_min_margin(&md, st, 0.0, &pm) != DRAGON_OK || !(pm.margin < 0)) continue;
+            out.push_back({pm.margin, st->theta[0], pm.k, pm.m});
+        }
+        dragon_state_free(st);
+        std::sort(out.begin(), out.end(), [](const Cand &x, const Cand &y) { return x.margin < y.margin; });
+        if (out.size() > 4) out.resize(4);
+        return out;
+    };
+    const double pm = ball_mid(box);
+    cands = scan(pm);
+    if (!cands.empty()) return cands;
+    // Just below a tangency the overlap (~1e-13 m) is below what the solver's
+    // stepping sees: ask it a little lower, where the same pair overlaps visibly,
+    // and move each contact to this pitch by the closest approach in balls
+    // (tangency.h): the deepest point of that pass, a candidate for try_candidate.
+    std::vector<Cand> lower;
+    for (double dp : {1e-9, 1e-8, 1e-7, 1e-6}) {
+        lower = scan(pm * (1 - dp));
+        if (!lower.empty()) break;
     }
-    dragon_state_free(st);
-    std::sort(cands.begin(), cands.end(), [](const Cand &x, const Cand &y) { return x.margin < y.margin; });
-    if (cands.size() > 4) cands.resize(4);
-    if (cands.empty()) why = "the solver sees no overlap before the head reaches R";
+    BallModel bm;
+    std::string w2;
+    if (lower.empty() || !ball_model_init(bm, c, 128, w2)) return cands;
+    Ball p, th, f;
+    arb_set_d(p.v, pm);
+    ball_model_set_pitch(bm, p.v);
+    for (const Cand &cd : lower) {
+        if (!closest_approach(bm, cd.theta - 0.05, cd.theta + 0.05, cd.theta, cd.k, cd.m, th.v, f.v)) continue;
+        if (ball_mid(f.v) < 0) cands.push_back({ball_mid(f.v), ball_mid(th.v), cd.k, cd.m});
+    }
+    if (!cands.empty()) why.clear();
     return cands;
+}
+
+bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::string &why)
+{
+    Ball box;
+    arb_set_d(box.v, plo);
+    std::vector<Cand> cands = pitch_candidates(X, box.v, why);
+    BallModel bm;
+    if (cands.empty() || !ball_model_init(bm, X.c, 192, why)) return false;
+    Ball th;
+    for (const Cand &cd : cands)
+        if (critical_pitch(bm, cd.theta, plo, phi, cd.k, cd.m, p, th.v, why)) return true;
+    return false;
 }
 
 // Proves that every pitch in the ball box collides before the head reaches R:
@@ -364,6 +405,19 @@ Outcome decide_min_pitch(Ctx &X)
         return o;
     }
     if (sf.result == Sweep::COLLISION) {
+        // is every pitch of the interval infeasible? then the claim is refuted
+        std::vector<PitchBoxProof> all;
+        std::string why_all;
+        if (cover_infeasible(X, lo.v, hi.v, all, why_all)) {
+            o.verdict = Verdict::REFUTED;
+            o.prec_used = all.empty() ? 0 : all[0].p.prec;
+            o.sentence = "every pitch in [" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text +
+                         " + " + c.tolerance.text + "] is proven infeasible by " + std::to_string(all.size()) +
+                         " pitch box(es) (the solver saw the upper end feasible; the sweep found " +
+                         label(sf.k, c.model.benches) + " and " + label(sf.m, c.model.benches) + " overlapping there)";
+            o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(all) + "}";
+            return o;
+        }
         o.sentence = "pitch + tolerance is proven infeasible (" + label(sf.k, c.model.benches) + " and " +
                      label(sf.m, c.model.benches) + " overlap for head angles in [" + fmt(sf.box_lo, 15) + ", " +
                      fmt(sf.box_hi, 15) + "] rad), although the solver saw it feasible; the claim's upper end needs a feasible pitch";

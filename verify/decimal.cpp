@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <string>
+#include <flint/fmpz.h>
 
 namespace dv {
 
@@ -123,6 +124,35 @@ void need_decimal(arb_t out, const std::string &text, const char *what, slong pr
 {
     if (!ball_from_decimal(out, text.c_str(), prec))
         throw DecimalError(what, std::string(what) + " = '" + text + "' is not a decimal number the verifier can read exactly");
+}
+
+std::string decimal_round(const arb_t x, int j, int dir)
+{
+    if (!arb_is_finite(x) || j < 0 || j > 60) return "";
+    // n = floor(lower(x) 10^j) or ceil(upper(x) 10^j), exactly: the bound is an
+    // exact arf, 10^j an exact integer, and the product is formed exactly
+    arf_t b;
+    arf_init(b);
+    if (dir < 0) arb_get_lbound_arf(b, x, ARF_PREC_EXACT);
+    else arb_get_ubound_arf(b, x, ARF_PREC_EXACT);
+    fmpz_t p10, n;
+    fmpz_init(p10);
+    fmpz_init(n);
+    fmpz_ui_pow_ui(p10, 10, (ulong)j);
+    arf_mul_fmpz(b, b, p10, ARF_PREC_EXACT, ARF_RND_DOWN);
+    if (dir < 0) arf_get_fmpz(n, b, ARF_RND_FLOOR);
+    else arf_get_fmpz(n, b, ARF_RND_CEIL);
+    bool neg = fmpz_sgn(n) < 0;
+    fmpz_abs(n, n);
+    char *d = fmpz_get_str(nullptr, 10, n);
+    std::string digits(d);
+    flint_free(d);
+    fmpz_clear(p10);
+    fmpz_clear(n);
+    arf_clear(b);
+    if ((int)digits.size() <= j) digits.insert(0, (size_t)(j + 1 - digits.size()), '0');
+    std::string out = j ? digits.substr(0, digits.size() - j) + "." + digits.substr(digits.size() - j) : digits;
+    return (neg ? "-" : "") + out;
 }
 
 }  // namespace dv

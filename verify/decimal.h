@@ -35,6 +35,11 @@ std::string decimal_add(const char *a, const char *b, int sign);
 std::string decimal_midpoint(const char *a, const char *b);
 std::string decimal_halfwidth(const char *a, const char *b);
 
+/// A decimal with j fraction digits (0 <= j <= 60) at or below every point of
+/// x (dir < 0) or at or above (dir > 0): outward rounding of a ball to a text,
+/// exact (fmpz arithmetic). "" when x is not finite.
+std::string decimal_round(const arb_t x, int j, int dir);
+
 /// A number of a case that a proof needs but cannot read exactly.
 struct DecimalError : std::runtime_error {
     std::string field;
