@@ -50,8 +50,7 @@ Outcome decide_safe_until(Ctx &X)
         } else if (sw.result == Sweep::COLLISION) {
             o.verdict = Verdict::REFUTED;
             o.sentence = label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) +
-                         " overlap for every head angle in [" + fmt(sw.box_lo, 15) + ", " + fmt(sw.box_hi, 15) +
-                         "] rad, reached before " + c.time.text + " s (" + sw.why + ")";
+                         " overlap " + sweep_where(sw) + ", reached before " + c.time.text + " s (" + sw.why + ")";
         } else {
             o.sentence = "not certified: " + sweep_undecided(c, sw);
         }
@@ -111,8 +110,8 @@ Outcome decide_first_collision(Ctx &X)
         if (sw.result == Sweep::COLLISION) {
             o.verdict = Verdict::REFUTED;
             o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
-                         label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) + " overlap for head angles in [" +
-                         fmt(sw.box_lo, 15) + ", " + fmt(sw.box_hi, 15) + "] rad";
+                         label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) + " overlap " +
+                         sweep_where(sw);
             return o;
         }
         if (sw.result != Sweep::SAFE) {

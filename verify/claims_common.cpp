@@ -254,6 +254,11 @@ std::string sweep_stats(const SweepOut &s)
     return o.str();
 }
 
+std::string sweep_where(const SweepOut &s)
+{
+    if (s.box_lo == s.box_hi) return "at head angle " + fmt(s.box_lo, 17) + " rad";
+    return "for every head angle in [" + fmt(s.box_lo, 15) + ", " + fmt(s.box_hi, 15) + "] rad";
+}
 std::string sweep_json(const SweepOut &s)
 {
     std::ostringstream o;

@@ -86,6 +86,9 @@ bool box_meets(double a, double b, const arb_t lo, const arb_t hi);
 /// A COLLISION sweep whose box does not meet [lo, hi] becomes UNDECIDED (with why).
 void witness_in_range(SweepOut &o, const arb_t lo, const arb_t hi);
 std::string sweep_stats(const SweepOut &s);
+/// Where a sweep's collision witness holds: "for every head angle in [a, b] rad",
+/// or "at head angle a rad" (17 digits: the exact double) for a single angle.
+std::string sweep_where(const SweepOut &s);
 std::string sweep_json(const SweepOut &s);
 std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s);
 

@@ -419,8 +419,7 @@ Outcome decide_min_pitch(Ctx &X)
             return o;
         }
         o.sentence = "pitch + tolerance is proven infeasible (" + label(sf.k, c.model.benches) + " and " +
-                     label(sf.m, c.model.benches) + " overlap for head angles in [" + fmt(sf.box_lo, 15) + ", " +
-                     fmt(sf.box_hi, 15) + "] rad), although the solver saw it feasible; the claim's upper end needs a feasible pitch";
+                     label(sf.m, c.model.benches) + " overlap " + sweep_where(sf) + "), although the solver saw it feasible; the claim's upper end needs a feasible pitch";
         o.witness_json = "{" + stats_json + "}";
         return o;
     }

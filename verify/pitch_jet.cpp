@@ -75,6 +75,82 @@ bool pitch_forms(const BallModel &base, const arb_t pitch, const arb_t theta0, c
     return true;
 }
 
+GeoResult corner_inside_over_pitch_box(const PitchForm F[2], int k, int m, slong prec)
+{
+    GeoResult g;
+    const arb_struct *dev = F[0].dev.v;
+    // corner values over the box: c0 + c1 dev
+    Ball vx[2][4], vy[2][4];
+    for (int q = 0; q < 2; ++q)
+        for (int i = 0; i < 4; ++i) {
+            arb_mul(vx[q][i].v, F[q].c1x[i].v, dev, prec);
+            arb_add(vx[q][i].v, vx[q][i].v, F[q].c0x[i].v, prec);
+            arb_mul(vy[q][i].v, F[q].c1y[i].v, dev, prec);
+            arb_add(vy[q][i].v, vy[q][i].v, F[q].c0y[i].v, prec);
+        }
+    for (int owner = 0; owner < 2; ++owner) {
+        const int o = owner, c = 1 - owner;
+        // the owner's orientation, proven at the centre pitch (a rigid bench keeps it)
+        Ball ux, uy, wx, wy, cr;
+        arb_sub(ux.v, F[o].c0x[1].v, F[o].c0x[0].v, prec);
+        arb_sub(uy.v, F[o].c0y[1].v, F[o].c0y[0].v, prec);
+        arb_sub(wx.v, F[o].c0x[2].v, F[o].c0x[1].v, prec);
+        arb_sub(wy.v, F[o].c0y[2].v, F[o].c0y[1].v, prec);
+        arb_mul(cr.v, ux.v, wy.v, prec);
+        arb_submul(cr.v, uy.v, wx.v, prec);
+        const int sigma = arb_is_positive(cr.v) ? 1 : arb_is_negative(cr.v) ? -1 : 0;
+        if (!sigma) continue;
+        for (int i = 0; i < 4; ++i) {
+            bool inside = true;
+            double least = INFINITY;
+            for (int e = 0; e < 4 && inside; ++e) {
+                const int e1 = (e + 1) & 3;
+                // U = q - p, V = c_i - p: centre values, box values, derivatives
+                Ball U0x, U0y, V0x, V0y, UBx, UBy, VBx, VBy, U1x, U1y, V1x, V1y, h0, h1, t, h;
+                arb_sub(U0x.v, F[o].c0x[e1].v, F[o].c0x[e].v, prec);
+                arb_sub(U0y.v, F[o].c0y[e1].v, F[o].c0y[e].v, prec);
+                arb_sub(V0x.v, F[c].c0x[i].v, F[o].c0x[e].v, prec);
+                arb_sub(V0y.v, F[c].c0y[i].v, F[o].c0y[e].v, prec);
+                arb_sub(UBx.v, vx[o][e1].v, vx[o][e].v, prec);
+                arb_sub(UBy.v, vy[o][e1].v, vy[o][e].v, prec);
+                arb_sub(VBx.v, vx[c][i].v, vx[o][e].v, prec);
+                arb_sub(VBy.v, vy[c][i].v, vy[o][e].v, prec);
+                arb_sub(U1x.v, F[o].c1x[e1].v, F[o].c1x[e].v, prec);
+                arb_sub(U1y.v, F[o].c1y[e1].v, F[o].c1y[e].v, prec);
+                arb_sub(V1x.v, F[c].c1x[i].v, F[o].c1x[e].v, prec);
+                arb_sub(V1y.v, F[c].c1y[i].v, F[o].c1y[e].v, prec);
+                // h = cross(U, V) = Ux Vy - Uy Vx at the centre, h' over the box
+                arb_mul(h0.v, U0x.v, V0y.v, prec);
+                arb_submul(h0.v, U0y.v, V0x.v, prec);
+                arb_mul(h1.v, U1x.v, VBy.v, prec);
+                arb_addmul(h1.v, UBx.v, V1y.v, prec);
+                arb_submul(h1.v, U1y.v, VBx.v, prec);
+                arb_submul(h1.v, UBy.v, V1x.v, prec);
+                arb_mul(t.v, h1.v, dev, prec);
+                arb_add(h.v, h0.v, t.v, prec);
+                if (sigma < 0) arb_neg(h.v, h.v);
+                inside = arb_is_positive(h.v);
+                least = std::min(least, ball_lo(h.v));
+            }
+            if (!inside) continue;
+            g.verdict = Geo::OVERLAP;
+            g.clearance = least;
+            std::ostringstream how, j;
+            how.precision(6);
+            how << "corner " << i << " of bench " << (owner ? k : m) << " lies strictly inside bench " << (owner ? m : k)
+                << " at every pitch of the box (each edge's cross product, a mean-value form in the pitch, is at least "
+                << least << ")";
+            g.how = how.str();
+            j.precision(17);
+            j << "{\"kind\":\"corner_inside_over_pitch_box\",\"corner\":" << i << ",\"of_bench\":" << (owner ? k : m)
+              << ",\"inside_bench\":" << (owner ? m : k) << ",\"least_cross_product\":" << least << "}";
+            g.cert_json = j.str();
+            return g;
+        }
+    }
+    return g;
+}
+
 GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const arb_t theta0, const double *hints, int k,
                                  int m, std::string &why, bool whole_chain)
 {
@@ -131,6 +207,8 @@ GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const
     if (!finite) { why = "an enclosure in the moving coordinates is not finite"; return none; }
     GeoResult g = exact_decide(ax, ay, bx, by);
     if (g.verdict != Geo::OVERLAP) {
+        GeoResult gi = corner_inside_over_pitch_box(F, k, m, prec);
+        if (gi.verdict == Geo::OVERLAP) return gi;
         why = "in coordinates moving with the pitch: " + g.how;
         g.verdict = Geo::UNKNOWN;  // a separating line here proves nothing about the benches
         return g;

@@ -24,6 +24,19 @@
 // of the box: the two benches overlap throughout. The corners move with the pitch
 // by metres per metre of pitch, the overlap region barely -- so the relative
 // enclosures stay narrow over boxes hundreds of times wider than the absolute ones.
+//
+// Second certificate (a corner strictly inside the other bench). If a corner c of
+// bench A lies strictly inside bench B at every pitch of the box, the benches'
+// interiors meet (points of A near c lie inside B): they overlap. c is strictly
+// inside B iff sigma cross(q_e - p_e, c - p_e) > 0 for each of B's four directed
+// edges p_e -> q_e (sigma: B's orientation, constant for a rigid bench). Each
+// cross product h(p) is enclosed over the box by its mean-value form
+// h(p_c) + h'(P) (P - p_c), with h' = cross(U', V) + cross(U, V') from the corners'
+// forms (U = q_e - p_e, V = c - p_e). Unlike the corner balls, the cross product
+// keeps the correlation of B's corners: a corner that slides along B's edge as
+// the pitch changes (head and body 19 do, by tens of metres per metre of pitch)
+// changes h only by its motion across the edge -- near the critical pitch the
+// boxes this proves are ~100 times wider.
 #ifndef DRAGON_VERIFY_PITCH_JET_H
 #define DRAGON_VERIFY_PITCH_JET_H
 #include <arb.h>
@@ -44,6 +57,10 @@ struct PitchForm {
 /// head at theta0 (a ball). False with why when an enclosure fails.
 bool pitch_forms(const BallModel &bm, const arb_t pitch, const arb_t theta0, const double *hints, int n_benches,
                  const int *benches, PitchForm *out, std::string &why);
+
+/// The second certificate on the forms of two benches: OVERLAP when some corner of
+/// one is proven strictly inside the other at every pitch of the box.
+GeoResult corner_inside_over_pitch_box(const PitchForm F[2], int k, int m, slong prec);
 
 /// Benches k and m (|k - m| >= 2) with the head at theta0 (a ball, normally a
 /// decimal point) for every pitch of the box `pitch` (a ball; bm holds the model,
