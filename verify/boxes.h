@@ -39,6 +39,7 @@ struct SweepOut {
     double box_lo = 0, box_hi = 0;  ///< the deciding / offending box of head angles
     std::string why;
     std::string witness_json;
+    std::string reused;      ///< what an earlier claim of this run proved of the range (reuse.h), or ""
 };
 
 /// A bench's corners as a mean-value form in one parameter u (its own head angle

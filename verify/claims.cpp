@@ -150,8 +150,16 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
             hi = round_decimal(r.pitch_hi, 10, +1);
         }
         c.range[0].present = 0;
+    } else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED) {
+        Ball vs;
+        std::string why;
+        if (!speed_limit_candidate(c, vs.v, why)) {
+            o.sentence = "no speed limit to tighten around: " + why;
+            return o;
+        }
+        around(vs.v);
     } else {
-        o.sentence = "--tighten applies to first_collision and min_pitch cases";
+        o.sentence = "--tighten applies to first_collision, min_pitch and max_head_speed cases";
         return o;
     }
     // claim: the midpoint +- half the width, both exact decimals
@@ -161,6 +169,7 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
         return o;
     }
     if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) set_number(c.time, mid);
+    else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED) set_number(c.speed, mid);
     else set_number(c.pitch, mid);
     set_number(c.tolerance, half);
     o = decide_case(c, opt);

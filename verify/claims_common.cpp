@@ -1,6 +1,7 @@
 // claims_common.cpp - what the per-family deciders share (claims_common.h).
 #include "claims_common.h"
 #include "tangency.h"
+#include "reuse.h"
 #include "progress.h"
 #include "decimal.h"
 #include <flint/flint.h>
@@ -221,7 +222,20 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
         std::string what = only_k >= 0 ? "the pair's safety up to " : "safety up to ";
         X.opt.progress->begin_phase(what + T_text + " s");
     }
-    o = sweep_head_angles(bm, ball_lo(th.v), top, budget, sweep_threads(), ex_k, ex_m, only_k, only_m, X.opt.progress);
+    // what an earlier claim of this run proved of the same range (reuse.h) is not swept again
+    const std::string key = reuse_sweep_key(X.c, ex_k, ex_m, only_k, only_m);
+    const double lo = ball_lo(th.v);
+    double todo_hi = top;
+    std::string note;
+    if (reuse_spiral(key, lo, top, todo_hi, &note)) {
+        o.result = Sweep::SAFE;
+        o.reused = note;
+        if (X.opt.progress) X.opt.progress->add(1.0, 0, 0);
+        return o;
+    }
+    o = sweep_head_angles(bm, lo, todo_hi, budget, sweep_threads(), ex_k, ex_m, only_k, only_m, X.opt.progress);
+    o.reused = note;
+    if (o.result == Sweep::SAFE) reuse_spiral_store(key, lo, top);
     // the sweep covers the range rounded outward; a collision box must meet the exact range
     witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
     return o;
@@ -251,6 +265,7 @@ std::string sweep_stats(const SweepOut &s)
       << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, ";
     if (s.lemma) o << s.lemma << " pair(s) by the tangency lemma, ";
     o << fmt(s.seconds, 3) << " s";
+    if (!s.reused.empty()) o << "; " << s.reused;
     return o.str();
 }
 
@@ -264,6 +279,7 @@ std::string sweep_json(const SweepOut &s)
     std::ostringstream o;
     o << "{\"boxes\":" << s.boxes << ",\"pair_certificates\":" << s.pairs << ",\"exact_certificates\":" << s.exact
       << ",\"pruned_pairs\":" << s.pruned << ",\"splits\":" << s.splits << ",\"tangency_lemma_pairs\":" << s.lemma << ",\"seconds\":" << s.seconds;
+    if (!s.reused.empty()) o << ",\"reused\":\"" << json_escape(s.reused) << "\"";
     if (s.result == Sweep::COLLISION) o << ",\"collision\":" << s.witness_json;
     o << "}";
     return o.str();

@@ -108,6 +108,9 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
 /// The critical pitch in high precision (tangency.h critical_pitch) from the
 /// solver's bracket [plo, phi] (plo infeasible): a candidate only.
 bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::string &why);
+/// The largest head speed in high precision (claims_uturn.cpp; a candidate only),
+/// for a max_head_speed case whose speed is near it.
+bool speed_limit_candidate(const dragon_case_t &c, arb_t v, std::string &why);
 /// The same pair's deepest overlap near cd.theta at md.pitch (a hint, by the solver).
 bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out);
 

@@ -1,5 +1,6 @@
 // claims_uturn.cpp - claims on the U-turn path: uturn (its geometry), safe_until on the path, max_head_speed.
 #include "claims_common.h"
+#include "reuse.h"
 #include "decimal.h"
 #include <flint/flint.h>
 #include <algorithm>
@@ -73,6 +74,58 @@ bool path_setup(const dragon_case_t &c, const char *pitch, BallPath &p, BallMode
     return ball_path_init(p, pitch, c.radius.text, c.ratio.text, prec, why) && ball_model_init(m, c, prec, why, pitch, pitch);
 }
 
+// cover_path with what earlier claims of this run proved (reuse.h): the stored
+// part of [lo, hi] is not covered again, the rest is, and the union is stored
+// when the rest is proven. key: reuse_key(c, path pitch text).
+CoverOut cover_shared(Ctx &X, const std::string &key, const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi,
+                      const arb_struct *tau)
+{
+    const double qlo = arf_get_d(lo, ARF_RND_FLOOR), qhi = arf_get_d(hi, ARF_RND_CEIL);  // hull of the query
+    const double ilo = arf_get_d(lo, ARF_RND_CEIL), ihi = arf_get_d(hi, ARF_RND_FLOOR);  // inside it
+    double a = 0, b = 0, mu = 0;
+    if (!reuse_uturn(key, tau, qlo, qhi, a, b, mu))
+    {
+        CoverOut cv = cover_path(m, p, lo, hi, tau, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+        if (cv.result == CoverOut::PROVEN) reuse_uturn_store(key, tau, ilo, ihi, cv.max_upper);
+        return cv;
+    }
+    // [a, b] (doubles, exact) is proven; cover [lo, a] and [b, hi] where they are not empty
+    CoverOut total;
+    total.result = CoverOut::PROVEN;
+    total.max_upper = mu;
+    char note[200];
+    snprintf(note, sizeof note, "head positions [%.17g, %.17g] m were proven by an earlier claim of this run", a, b);
+    total.reused = note;
+    arf_t ea, eb;
+    arf_init(ea);
+    arf_init(eb);
+    arf_set_d(ea, a);
+    arf_set_d(eb, b);
+    for (int part = 0; part < 2; ++part) {
+        const arf_struct *pl = part ? eb : lo, *ph = part ? hi : ea;
+        if (arf_cmp(pl, ph) >= 0) continue;  // empty: the stored range reaches past this end
+        CoverOut cv = cover_path(m, p, pl, ph, tau, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+        total.boxes += cv.boxes;
+        total.splits += cv.splits;
+        total.seconds += cv.seconds;
+        total.pair_certs += cv.pair_certs;
+        if (cv.result != CoverOut::PROVEN) {
+            cv.boxes = total.boxes;
+            cv.splits = total.splits;
+            cv.seconds = total.seconds;
+            cv.reused = total.reused;
+            arf_clear(ea);
+            arf_clear(eb);
+            return cv;
+        }
+        total.max_upper = std::fmax(total.max_upper, cv.max_upper);
+    }
+    arf_clear(ea);
+    arf_clear(eb);
+    reuse_uturn_store(key, tau, std::fmin(a, ilo), std::fmax(b, ihi), total.max_upper);
+    return total;
+}
+
 // safe_until on the U-turn: no two non-adjacent benches touch for t in [from, time],
 // i.e. for head positions s0 in [v from, v time], by the collision cover of uturn.h.
 Outcome decide_safe_uturn(Ctx &X)
@@ -98,7 +151,7 @@ Outcome decide_safe_uturn(Ctx &X)
     arb_mul(s_to.v, m.v.v, t1.v, prec);
     arb_get_ubound_arf(hi, s_to.v, prec);
     if (X.opt.progress) X.opt.progress->begin_phase("safety on the U-turn");
-    CoverOut cv = cover_collisions(m, p, lo, hi, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);  // 64-bit balls
+    CoverOut cv = cover_shared(X, reuse_key(c, c.model_text.pitch.text), m, p, lo, hi, nullptr);  // 64-bit balls
     arf_clear(lo);
     arf_clear(hi);
     // the cover ran over the window rounded outward: the overlap must meet the exact one
@@ -115,7 +168,7 @@ Outcome decide_safe_uturn(Ctx &X)
         o.verdict = Verdict::CERTIFIED;
         o.sentence = "no two benches touch on the U-turn at any t in " + window + ": " + std::to_string(cv.boxes) +
                      " boxes of head positions, " + std::to_string(cv.pair_certs) + " pair certificates, " +
-                     std::to_string(cv.splits) + " splits, " + fmt(cv.seconds, 3) + " s";
+                     std::to_string(cv.splits) + " splits, " + fmt(cv.seconds, 3) + " s" + (cv.reused.empty() ? "" : "; " + cv.reused);
     } else if (cv.result == CoverOut::EXCEEDED) {
         o.verdict = Verdict::REFUTED;
         std::string where = cv.witness_box[0] == cv.witness_box[1]
@@ -134,6 +187,66 @@ Outcome decide_safe_uturn(Ctx &X)
     o.witness_json = w.str();
     return o;
 }
+
+// The largest head speed in high precision (a candidate, never trusted): the
+// solver's peak, then the secant method on dR_k / ds0 = 0 for the peak handle in
+// 192-bit balls (the chain's own derivative, path_chain), and limit / |R_k| there.
+bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why)
+{
+    BallPath p;
+    BallModel m;
+    if (!path_setup(c, c.pitch.text, p, m, why, 192)) return false;
+    dragon_model_t dm = c.model;
+    dm.pitch = c.pitch.value;
+    dm.head_speed = 1;
+    dragon_maxspeed_t pk;
+    double v = c.speed.value;
+    if (dragon_uturn_max_ratio(&dm, &p.dbl, c.window[0].value * v, c.window[1].value * v, 0.05, c.limit.value, &pk) != DRAGON_OK) {
+        why = "the solver found no speed peak";
+        return false;
+    }
+    const double s_star = 0.5 * (pk.t_lo + pk.t_hi);
+    PathChain at;
+    if (!path_chain_at(m, p, s_star, at, why)) return false;
+    int kb = 0;
+    for (size_t k = 1; k < at.R.size(); ++k)
+        if (std::fabs(ball_mid(at.R[k].v)) > std::fabs(ball_mid(at.R[kb].v))) kb = (int)k;
+    Ball S0, S1, f0, f1, R, num, den;
+    auto slope = [&](const arb_t s, arb_t f) {
+        PathChain ch;
+        if (!path_chain(m, p, s, nullptr, ch, why) || kb >= (int)ch.R.size()) return false;
+        arb_set(R.v, ch.R[kb].v);
+        arb_set(f, ch.dR[kb].v);
+        if (arb_is_negative(R.v)) { arb_neg(R.v, R.v); arb_neg(f, f); }  // the speed ratio is |R|
+        return true;
+    };
+    arb_set_d(S0.v, s_star);
+    arb_set_d(S1.v, s_star + 1e-6);
+    if (!slope(S0.v, f0.v) || !slope(S1.v, f1.v)) return false;
+    for (int it = 0; it < 40; ++it) {
+        arb_get_mid_arb(f0.v, f0.v);
+        arb_get_mid_arb(f1.v, f1.v);
+        arb_sub(den.v, f1.v, f0.v, 192);
+        if (!arb_is_nonzero(den.v)) break;
+        arb_sub(num.v, S1.v, S0.v, 192);
+        arb_mul(num.v, num.v, f1.v, 192);
+        arb_div(num.v, num.v, den.v, 192);
+        arb_get_mid_arb(num.v, num.v);
+        arb_swap(S0.v, S1.v);
+        arb_swap(f0.v, f1.v);
+        arb_sub(S1.v, S0.v, num.v, 192);
+        arb_get_mid_arb(S1.v, S1.v);
+        if (!(std::fabs(ball_mid(S1.v) - s_star) < 0.05)) { why = "the secant left the solver's peak"; return false; }
+        if (!slope(S1.v, f1.v)) return false;
+        if (arb_is_zero(num.v) || arf_cmpabs_2exp_si(arb_midref(num.v), -170) < 0) break;
+    }
+    Ball L;
+    need_decimal(L.v, c.limit, "claim.limit", 192);
+    arb_div(v_out, L.v, R.v, 192);
+    arb_get_mid_arb(v_out, v_out);
+    return true;
+}
+
 
 // max_head_speed: (1) at speed v - tol every ratio v_k / v_0 < limit / (v - tol) for
 // every head position of the window (cover_ratio), and (2) at v + tol some handle
@@ -219,14 +332,14 @@ Outcome decide_max_head_speed(Ctx &X)
     if (in_cover && arb_gt(W, tau1.v)) {
         o.verdict = Verdict::REFUTED;
         o.sentence = "at speed " + std::string(c.speed.text) + " - " + c.tolerance.text + " m/s " + hl + " already exceeds " +
-                     c.limit.text + " m/s: its speed ratio at head position s0 = " + fmt(s_star, 12) + " m is " + ball_str(W, 12) +
+                     c.limit.text + " m/s: its speed ratio at head position s0 = " + fmt(s_star, 17) + " m is " + ball_str(W, 20) +
                      " > limit / (speed - tolerance)";
         o.witness_json = "{" + peak.str() + "}";
         done();
         return o;
     }
     bool part2 = in_inner && arb_gt(W, tau2.v);
-    std::string up_ratio = ball_str(W, 12), up_why, up_json;  // the upper end's witness: the peak, or the cover's excess
+    std::string up_ratio = ball_str(W, 20), up_why, up_json;  // the upper end's witness: the peak, or the cover's excess
     double up_s = s_star;
     if (!part2) {
         // maybe even v + tol is safe: prove it over its whole window
@@ -237,7 +350,7 @@ Outcome decide_max_head_speed(Ctx &X)
         arb_mul(e.v, vhi.v, w1.v, prec);
         arb_get_ubound_arf(o_hi, e.v, prec);
         if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed + tolerance");
-        CoverOut cv = cover_ratio(m64, p64, o_lo, o_hi, tau2.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+        CoverOut cv = cover_shared(X, reuse_key(c, c.pitch.text), m64, p64, o_lo, o_hi, tau2.v);
         arf_clear(o_lo); arf_clear(o_hi);
         up_why = cv.result == CoverOut::EXCEEDED ? "the excess it found, at head position " + fmt(cv.witness_s, 17) +
                                                       " m, is in the rounding margin outside that window"
@@ -247,7 +360,8 @@ Outcome decide_max_head_speed(Ctx &X)
             o.verdict = Verdict::REFUTED;
             o.sentence = "even at speed " + std::string(c.speed.text) + " + " + c.tolerance.text + " m/s no handle exceeds " + c.limit.text +
                          " m/s (every speed ratio proven below limit / (speed + tolerance) on " + std::to_string(cv.boxes) +
-                         " boxes of head positions; largest bound " + fmt(cv.max_upper, 12) + "): the speed is not the largest";
+                         " boxes of head positions; largest bound " + fmt(cv.max_upper, 12) + (cv.reused.empty() ? "" : "; " + cv.reused) +
+                         "): the speed is not the largest";
             o.witness_json = "{" + peak.str() + ",\"boxes\":" + std::to_string(cv.boxes) + "}";
             return o;
         }
@@ -271,12 +385,12 @@ Outcome decide_max_head_speed(Ctx &X)
     }
     if (!part2) {
         done();
-        o.sentence = "the peak ratio " + ball_str(W, 12) + " is not proven above limit / (speed + tolerance), and the cover of the "
+        o.sentence = "the peak ratio " + ball_str(W, 20) + " is not proven above limit / (speed + tolerance), and the cover of the "
                      "window at speed + tolerance did not finish (" + up_why + "); a larger tolerance or --budget would decide it";
         return o;
     }
     if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed - tolerance");
-    CoverOut cv = cover_ratio(m64, p64, c_lo, c_hi, tau1.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+    CoverOut cv = cover_shared(X, reuse_key(c, c.pitch.text), m64, p64, c_lo, c_hi, tau1.v);
     done();
     std::ostringstream w;
     w << "{" << peak.str() << up_json << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
@@ -303,8 +417,9 @@ Outcome decide_max_head_speed(Ctx &X)
     o.prec_used = prec;
     o.sentence = "the largest head speed is in [" + std::string(c.speed.text) + " - " + c.tolerance.text + ", " + c.speed.text + " + " +
                  c.tolerance.text + "] m/s: every speed ratio is proven below limit / (speed - tolerance) over the window (" +
-                 std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s), and " +
-                 hl + " reaches ratio " + up_ratio + " > limit / (speed + tolerance) at head position s0 = " + fmt(up_s, 12) + " m";
+                 std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s" +
+                 (cv.reused.empty() ? "" : "; " + cv.reused) + "), and " +
+                 hl + " reaches ratio " + up_ratio + " > limit / (speed + tolerance) at head position s0 = " + fmt(up_s, 17) + " m";
     return o;
 }
 

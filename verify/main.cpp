@@ -14,6 +14,7 @@
 #include "workbook.h"
 #include "workbook_check.h"
 #include "audit.h"
+#include "reuse.h"
 #include <unistd.h>
 #include <cmath>
 #include <sstream>
@@ -24,7 +25,7 @@ void usage(FILE *f)
 {
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
-                 "                     [--progress | --no-progress] FILE...\n"
+                 "                     [--progress | --no-progress] [--no-reuse] FILE...\n"
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR]\n"
                  "                     [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
                  "       dragon-verify --audit N [--seed S] [--kinds K,...] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
@@ -33,8 +34,10 @@ void usage(FILE *f)
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
                  "witness), UNDECIDED (with the reason). Exit 0 when every verdict matches the case's\n"
                  "\"expect\" (CERTIFIED when absent), 1 otherwise, 2 on bad input.\n"
-                 "--tighten: for first_collision and min_pitch cases, certify the tightest interval\n"
-                 "the solver's bracket suggests (9 or 10 decimals) and print the certified digits.\n"
+                 "--tighten: for first_collision, min_pitch and max_head_speed cases, certify a bracket no wider\n"
+                 "than 1e-12 (13 decimals) around a high-precision candidate and print the certified digits.\n"
+                 "--no-reuse: decide every claim on its own (by default a range that an earlier claim of the\n"
+                 "run proved about the same model -- a sweep, a cover -- is not proven again).\n"
                  "--progress: one live line on stderr per running claim (share of the range proven,\n"
                  "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n"
                  "--workbook: check contest workbooks (result1, result4; result2 with --time T) cell by cell:\n"
@@ -114,7 +117,7 @@ dv::Verdict expected_verdict(dragon_expect e)
 int main(int argc, char **argv)
 {
     dv::Options opt;
-    bool json = false, tighten = false;
+    bool json = false, tighten = false, no_reuse = false;
     int progress_flag = -1;  // -1: on a terminal unless --json
     bool workbook = false, jsonl = false, model_opts = false;
     dv::WorkbookOptions wopt;
@@ -188,6 +191,7 @@ int main(int argc, char **argv)
             ++i;
         }
         else if (a == "--no-progress") progress_flag = 0;
+        else if (a == "--no-reuse") no_reuse = true;
         else if (a == "--tighten") tighten = true;
         else if (a == "--certificates") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --certificates needs a folder\n"); return 2; }
@@ -237,6 +241,7 @@ int main(int argc, char **argv)
         return 2;
     }
     dragon_output_cleanup_on_signals();
+    dv::reuse_enable(!no_reuse);  // claims on the same model share what they proved (reuse.h)
     const bool show_progress = progress_flag == 1 || (progress_flag < 0 && !json && isatty(STDERR_FILENO));
     bool bad = false, mismatch = false;
     std::string report = "[";
@@ -261,8 +266,11 @@ int main(int argc, char **argv)
             o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);
         }
         if (tighten && !interval.empty())
-            o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in " : "certified digits: minimum pitch in ") +
-                         interval + (c.kind == DRAGON_CLAIM_FIRST_COLLISION ? " s" : " m") + "; " + o.sentence;
+            o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in "
+                                     : c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? "certified digits: the largest head speed in "
+                                                                             : "certified digits: minimum pitch in ") +
+                         interval + (c.kind == DRAGON_CLAIM_FIRST_COLLISION ? " s" : c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? " m/s" : " m") +
+                         "; " + o.sentence;
         dv::Verdict want = tighten ? dv::Verdict::CERTIFIED : expected_verdict(c.expect);
         bool ok = o.verdict == want;
         if (!ok) mismatch = true;

@@ -854,7 +854,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             o.result = CoverOut::EXCEEDED;
             o.witness_s = ws;
             o.witness_k = (int)k;
-            o.witness_ratio = ball_str(a.v, 15);
+            o.witness_ratio = ball_str(a.v, 20);
             return;
         }
         if (bx.b - bx.a < 1e-11 * (1 + std::fabs(c))) {

@@ -73,6 +73,7 @@ struct CoverOut {
     std::string cert;           ///< collisions: the exact certificate (JSON)
     long pair_certs = 0;        ///< collisions: pairs proven apart
     std::string why;
+    std::string reused;         ///< what an earlier claim of this run proved of the range (reuse.h), or ""
 };
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
                      double budget_seconds, int threads = 2, Progress *progress = nullptr);

@@ -1,0 +1,149 @@
+// reuse.cpp - the store of proven statements shared between claims (reuse.h).
+#include "reuse.h"
+#include <algorithm>
+#include <cstdio>
+#include <mutex>
+#include <vector>
+
+namespace dv {
+namespace {
+
+struct Range {
+    std::string key;
+    double lo, hi;
+};
+struct Cover {
+    std::string key;
+    bool has_tau;
+    arb_t tau;  // owned; released by Store's destructor
+    double lo, hi, max_upper;
+};
+struct Store {
+    std::mutex mu;
+    bool on = false;  // off unless the program turns it on (dragon-verify does for case files)
+    std::vector<Range> spiral;
+    std::vector<Cover> uturn;
+    void clear()
+    {
+        for (auto &c : uturn) arb_clear(c.tau);
+        uturn.clear();
+        spiral.clear();
+    }
+    ~Store() { clear(); }
+};
+Store &store()
+{
+    static Store s;
+    return s;
+}
+
+std::string text(const dragon_number_t &n) { return n.present ? std::string(n.text) : std::string("-"); }
+
+}  // namespace
+
+std::string reuse_key(const dragon_case_t &c, const char *path_pitch)
+{
+    const dragon_model_text_t &t = c.model_text;
+    char ints[64];
+    std::snprintf(ints, sizeof ints, "|N%d|turn%d", c.model.benches, c.model.start_turn);
+    std::string k = text(t.pitch) + "|" + text(t.head_speed) + "|" + text(t.head_length) + "|" + text(t.body_length) + "|" +
+                    text(t.width) + "|" + text(t.handle_inset) + ints;
+    if (path_pitch) k += "|uturn|" + std::string(path_pitch) + "|" + text(c.radius) + "|" + text(c.ratio);
+    return k;
+}
+
+std::string reuse_sweep_key(const dragon_case_t &c, int ex_k, int ex_m, int only_k, int only_m)
+{
+    char f[96];
+    std::snprintf(f, sizeof f, "|ex%d,%d|only%d,%d", ex_k, ex_m, only_k, only_m);
+    return reuse_key(c) + f;
+}
+
+bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi, std::string *note)
+{
+    Store &s = store();
+    std::lock_guard<std::mutex> g(s.mu);
+    todo_hi = hi;
+    if (!s.on) return false;
+    const Range *best = nullptr;
+    for (const Range &r : s.spiral) {
+        if (r.key != key) continue;
+        if (r.lo <= lo && hi <= r.hi) {
+            if (note) *note = "every head angle of the range was proven by an earlier claim of this run";
+            return true;
+        }
+        // a stored range that covers the top of the query: only [lo, r.lo] is left
+        if (r.lo > lo && r.lo <= hi && hi <= r.hi && (!best || r.lo < best->lo)) best = &r;
+    }
+    if (best) {
+        todo_hi = best->lo;
+        if (note) {
+            char b[160];
+            std::snprintf(b, sizeof b, "head angles [%.17g, %.17g] rad were proven by an earlier claim of this run", best->lo, hi);
+            *note = b;
+        }
+    }
+    return false;
+}
+
+void reuse_spiral_store(const std::string &key, double lo, double hi)
+{
+    Store &s = store();
+    std::lock_guard<std::mutex> g(s.mu);
+    if (s.on && lo <= hi) s.spiral.push_back({key, lo, hi});
+}
+
+bool reuse_uturn(const std::string &key, const arb_struct *tau, double lo, double hi, double &have_lo, double &have_hi,
+                 double &max_upper)
+{
+    Store &s = store();
+    std::lock_guard<std::mutex> g(s.mu);
+    if (!s.on) return false;
+    double best = 0;
+    bool found = false;
+    for (const Cover &c : s.uturn) {
+        if (c.key != key || c.has_tau != (tau != nullptr)) continue;
+        // the stored bound implies the asked one: stored tau <= asked tau, proven
+        if (tau && !arb_le(c.tau, tau)) continue;
+        double a = std::max(lo, c.lo), b = std::min(hi, c.hi);
+        if (!(a < b) || b - a <= best) continue;
+        best = b - a;
+        found = true;
+        have_lo = a;
+        have_hi = b;
+        max_upper = c.max_upper;
+    }
+    return found;
+}
+
+void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo, double hi, double max_upper)
+{
+    Store &s = store();
+    std::lock_guard<std::mutex> g(s.mu);
+    if (!s.on || !(lo <= hi)) return;
+    Cover c;
+    c.key = key;
+    c.has_tau = tau != nullptr;
+    arb_init(c.tau);
+    if (tau) arb_set(c.tau, tau);
+    c.lo = lo;
+    c.hi = hi;
+    c.max_upper = max_upper;
+    s.uturn.push_back(c);
+}
+
+void reuse_clear()
+{
+    Store &s = store();
+    std::lock_guard<std::mutex> g(s.mu);
+    s.clear();
+}
+
+void reuse_enable(bool on)
+{
+    Store &s = store();
+    std::lock_guard<std::mutex> g(s.mu);
+    s.on = on;
+}
+
+}  // namespace dv
