@@ -13,6 +13,8 @@
 #include "exact.h"
 #include "pitch_jet.h"
 #include "case_util.h"
+#include "claims.h"
+#include "reuse.h"
 
 using namespace dv;
 
@@ -458,4 +460,71 @@ BOOST_AUTO_TEST_CASE(non_finite_enclosures_never_separate_or_overlap)
     arb_indeterminate(cx[13].v);
     BOOST_CHECK(exact_decide(ax, ay, bx, by).verdict == Geo::UNKNOWN);
     BOOST_CHECK(decide_pairs(N, cx, cy, -1, -1, -1, -1, nullptr, &one).r == PairsResult::UNKNOWN);
+}
+
+// Reuse between claims (verify/reuse.*): a stored statement answers only what it
+// implies -- the same model and pair filter, a range inside the stored one, a bound
+// at or above the stored one; every other query is left to be proven.
+BOOST_AUTO_TEST_CASE(reuse_answers_only_what_a_stored_proof_implies)
+{
+    reuse_clear();
+    reuse_enable(true);
+    dragon_case_t a = load(R"({"id":"a","claim":{"kind":"safe_until","time":100}})");
+    dragon_case_t b = load(R"({"id":"b","model":{"pitch":0.5500000001},"claim":{"kind":"safe_until","time":100}})");
+    const std::string ka = reuse_sweep_key(a, -1, -1, -1, -1), kb = reuse_sweep_key(b, -1, -1, -1, -1);
+    BOOST_CHECK(ka != kb);
+    BOOST_CHECK(ka != reuse_sweep_key(a, 0, 8, -1, -1));   // leaving a pair out proves less
+    BOOST_CHECK(ka != reuse_sweep_key(a, -1, -1, 0, 8));   // one pair alone proves less
+    reuse_spiral_store(ka, 20.0, 30.0);
+    double todo = 0;
+    BOOST_CHECK(reuse_spiral(ka, 20.0, 30.0, todo, nullptr));
+    BOOST_CHECK(reuse_spiral(ka, 21.0, 29.0, todo, nullptr));
+    BOOST_CHECK(!reuse_spiral(kb, 21.0, 29.0, todo, nullptr));                 // another model
+    BOOST_CHECK(!reuse_spiral(ka, 19.0, 31.0, todo, nullptr) && todo == 31.0);  // the top is not covered: all of it
+    BOOST_CHECK(!reuse_spiral(ka, 19.0, 30.0, todo, nullptr) && todo == 20.0);  // only [19, 20] is left
+    BOOST_CHECK(!reuse_spiral(ka, std::nextafter(20.0, 0), 30.0, todo, nullptr) && todo == 20.0);
+    // U-turn covers with a bound: only a bound at or above the stored one is implied
+    const std::string ku = reuse_key(a, "1.7");
+    BOOST_CHECK(ku != reuse_key(a, "1.70000001"));
+    Ball t1, t2, t0;
+    arb_set_str(t1.v, "1.6", 64);
+    arb_set_str(t2.v, "1.7", 64);
+    arb_set_str(t0.v, "1.5", 64);
+    reuse_uturn_store(ku, t1.v, -10.0, 10.0, 1.55);
+    double lo = 0, hi = 0, mu = 0;
+    BOOST_CHECK(reuse_uturn(ku, t2.v, -5.0, 5.0, lo, hi, mu) && lo == -5.0 && hi == 5.0);
+    BOOST_CHECK(reuse_uturn(ku, t1.v, -20.0, 5.0, lo, hi, mu) && lo == -10.0 && hi == 5.0);  // a part of it
+    BOOST_CHECK(!reuse_uturn(ku, t0.v, -5.0, 5.0, lo, hi, mu));     // a smaller bound is not implied
+    BOOST_CHECK(!reuse_uturn(ku, nullptr, -5.0, 5.0, lo, hi, mu));  // a ratio cover says nothing of collisions
+    BOOST_CHECK(!reuse_uturn(ku, t2.v, 11.0, 12.0, lo, hi, mu));    // outside the stored range
+    // the cover proved |R| < lower(stored tau): an asked tau whose lower end is below
+    // that is not implied, however close its midpoint
+    Ball fuzzy;
+    arb_set_str(fuzzy.v, "1.6 +/- 1e-10", 64);
+    BOOST_CHECK(!reuse_uturn(ku, fuzzy.v, -5.0, 5.0, lo, hi, mu));
+    // off: nothing is answered
+    reuse_enable(false);
+    BOOST_CHECK(!reuse_spiral(ka, 21.0, 29.0, todo, nullptr));
+    reuse_clear();
+    dragon_case_free(&a);
+    dragon_case_free(&b);
+}
+
+// Through whole claims: a safe range proven for an earlier, shorter claim must not
+// certify a later claim that runs into the first collision (412.47 s).
+BOOST_AUTO_TEST_CASE(a_reused_sweep_never_certifies_past_a_collision)
+{
+    reuse_clear();
+    reuse_enable(true);
+    dragon_case_t s1 = load(R"({"id":"a","claim":{"kind":"safe_until","time":412.4738}})");
+    dragon_case_t s2 = load(R"({"id":"b","claim":{"kind":"safe_until","time":412.474}})");
+    Outcome o1 = decide_case(s1, Options()), o2 = decide_case(s2, Options()), o3 = decide_case(s1, Options());
+    BOOST_CHECK(o1.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(o2.verdict == Verdict::REFUTED);
+    BOOST_CHECK(o3.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(o3.sentence.find("earlier claim of this run") != std::string::npos);  // it was reused
+    reuse_enable(false);
+    reuse_clear();
+    dragon_case_free(&s1);
+    dragon_case_free(&s2);
 }

@@ -37,6 +37,20 @@ Store &store()
     return s;
 }
 
+bool lower_le(const arb_t a, const arb_t b)
+{
+    if (!arb_is_finite(a) || !arb_is_finite(b)) return false;
+    arf_t x, y;
+    arf_init(x);
+    arf_init(y);
+    arb_get_lbound_arf(x, a, ARF_PREC_EXACT);
+    arb_get_lbound_arf(y, b, ARF_PREC_EXACT);
+    bool r = arf_cmp(x, y) <= 0;
+    arf_clear(x);
+    arf_clear(y);
+    return r;
+}
+
 std::string text(const dragon_number_t &n) { return n.present ? std::string(n.text) : std::string("-"); }
 
 }  // namespace
@@ -103,8 +117,10 @@ bool reuse_uturn(const std::string &key, const arb_struct *tau, double lo, doubl
     bool found = false;
     for (const Cover &c : s.uturn) {
         if (c.key != key || c.has_tau != (tau != nullptr)) continue;
-        // the stored bound implies the asked one: stored tau <= asked tau, proven
-        if (tau && !arb_le(c.tau, tau)) continue;
+        // the cover proved |R_k| < lower(stored tau) (arb_lt compares with the ball's
+        // lower end); the claim asking needs |R_k| < lower(asked tau) at most, so the
+        // stored lower end must be at or below the asked one (exact arf comparison)
+        if (tau && !lower_le(c.tau, tau)) continue;
         double a = std::max(lo, c.lo), b = std::min(hi, c.hi);
         if (!(a < b) || b - a <= best) continue;
         best = b - a;

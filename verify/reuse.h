@@ -5,13 +5,15 @@
 // on the U-turn also the path's pitch, radius and ratio texts):
 //   - spiral: "no two benches touch for any head angle in [lo, hi]", for the pair
 //     filter in the key (all pairs, all but one, or one alone);
-//   - U-turn, tau given: "every speed ratio |R_k| < tau for every head position in
-//     [lo, hi]" (tau an exact ball: its upper end is the bound proven);
+//   - U-turn, tau given: "every speed ratio |R_k| < lower(tau) for every head
+//     position in [lo, hi]" (the cover proves |R_k| < tau with arb_lt, which
+//     compares with tau's lower end);
 //   - U-turn, no tau: "no two benches touch for any head position in [lo, hi]".
 // A query is answered only by what those statements imply, with exact
 // comparisons: a range inside a stored one (doubles compared exactly, stored
-// ranges being the exact ranges proven), and a bound at or above the stored one
-// (arb_le on the two balls). A part not implied is proven afresh by the caller,
+// ranges being the exact ranges proven), and a bound whose lower end is at or
+// above the stored one's (a claim needs |R_k| below its tau's true value, which
+// is at least the lower end). A part not implied is proven afresh by the caller,
 // and the union is stored only when the caller proved its part. Nothing here is
 // ever a double estimate: no entry is made but from a PROVEN/SAFE result.
 #ifndef DRAGON_VERIFY_REUSE_H
