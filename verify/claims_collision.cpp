@@ -92,7 +92,10 @@ Outcome decide_first_collision(Ctx &X)
             return o;
         }
         o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s lies before the claimed interval, but no overlap could be proven";
-        return o;
+        // a candidate a hair below the lower end proves nothing either way: try to
+        // certify instead (the branch below proves all it says); the solver's own
+        // bracket, without a candidate, keeps this answer
+        if (!have_tc) return o;
     }
     if (s == DRAGON_OK && hit.t_hi <= ball_lo(hi.v)) {
         // certify: a proven collision by the upper end, and no collision before the lower end

@@ -72,6 +72,12 @@ void plus_minus(const dragon_number_t &value, const char *value_field, const dra
 // Decide benches (k, m) at time t_text, escalating precision.
 bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int m, long max_prec, PairProof &out)
 {
+    // only benches at least two apart can collide (neighbours share a handle and
+    // "overlap" there): checked here, for every caller, never left to the solver
+    if (k < 0 || m < 0 || k >= c.model.benches || m >= c.model.benches || std::abs(k - m) < 2) {
+        out.why = "benches " + std::to_string(k) + " and " + std::to_string(m) + " are not a pair two apart";
+        return false;
+    }
     for (long prec = 128; prec <= max_prec; prec *= 2) {
         BallModel bm;
         if (!ball_model_init(bm, c, prec, out.why)) return false;
@@ -137,6 +143,7 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
         Ball tb;
         need_decimal(tb.v, ts, "a candidate instant", 128);
         if (!arb_le(tb.v, upto.v)) continue;  // must be proven <= the bound
+        if (!arb_is_nonnegative(tb.v)) continue;  // and an instant of the motion (t >= 0)
         double t = std::strtod(ts.c_str(), nullptr);
         if (!(t > after)) continue;
         auto pairs = overlapping_pairs(X.c.model, t);

@@ -57,9 +57,10 @@ bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int 
 std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, double t);
 /// A proven collision at some decimal instant t_w with after < t_w and t_w proven
 /// <= upto; candidates are the shortest decimals above the solver's instant.
-/// t_hint (optional): a high-precision contact instant (tangency.h contact_instant)
-/// whose outward decimals at 13..18 places are tried first, with the pair
-/// (hint_k, hint_m) before the solver's overlapping pairs.
+/// t_hint (optional): a high-precision contact instant (tangency.h contact_instant):
+/// decimals (17 down to 13 places) a little after it are tried first, with the pair
+/// (hint_k, hint_m) before the solver's overlapping pairs. Every instant tried is
+/// proven in [0, upto]; the pair is checked (decide_pair_at_time).
 bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp,
                        const arb_struct *t_hint = nullptr, int hint_k = -1, int hint_m = -1);
 /// The instant the solver's first contact (benches k, m near time t_near) happens,

@@ -98,6 +98,8 @@ std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
         if (ball_mid(f.v) < 0) cands.push_back({ball_mid(f.v), ball_mid(th.v), cd.k, cd.m});
     }
     if (!cands.empty()) why.clear();
+    else why = "the solver finds pitch " + fmt(pm, 12) + " feasible, and no pass of the pairs it sees overlapping just below "
+               "is proven to overlap here";
     return cands;
 }
 

@@ -1,5 +1,6 @@
 // reuse.cpp - the store of proven statements shared between claims (reuse.h).
 #include "reuse.h"
+#include "ball.h"
 #include <algorithm>
 #include <cstdio>
 #include <mutex>
@@ -15,7 +16,7 @@ struct Range {
 struct Cover {
     std::string key;
     bool has_tau;
-    arb_t tau;  // owned; released by Store's destructor
+    Ball tau;
     double lo, hi, max_upper;
 };
 struct Store {
@@ -25,11 +26,9 @@ struct Store {
     std::vector<Cover> uturn;
     void clear()
     {
-        for (auto &c : uturn) arb_clear(c.tau);
         uturn.clear();
         spiral.clear();
     }
-    ~Store() { clear(); }
 };
 Store &store()
 {
@@ -51,7 +50,9 @@ bool lower_le(const arb_t a, const arb_t b)
     return r;
 }
 
-std::string text(const dragon_number_t &n) { return n.present ? std::string(n.text) : std::string("-"); }
+// the text always: the loader fills in a default's text (and a default depends on
+// the case: 0.55 on the spiral, 1.7 on the U-turn), so "absent" is no key
+std::string text(const dragon_number_t &n) { return std::string(n.text); }
 
 }  // namespace
 
@@ -120,7 +121,7 @@ bool reuse_uturn(const std::string &key, const arb_struct *tau, double lo, doubl
         // the cover proved |R_k| < lower(stored tau) (arb_lt compares with the ball's
         // lower end); the claim asking needs |R_k| < lower(asked tau) at most, so the
         // stored lower end must be at or below the asked one (exact arf comparison)
-        if (tau && !lower_le(c.tau, tau)) continue;
+        if (tau && !lower_le(c.tau.v, tau)) continue;
         double a = std::max(lo, c.lo), b = std::min(hi, c.hi);
         if (!(a < b) || b - a <= best) continue;
         best = b - a;
@@ -140,8 +141,7 @@ void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo,
     Cover c;
     c.key = key;
     c.has_tau = tau != nullptr;
-    arb_init(c.tau);
-    if (tau) arb_set(c.tau, tau);
+    if (tau) arb_set(c.tau.v, tau);
     c.lo = lo;
     c.hi = hi;
     c.max_upper = max_upper;

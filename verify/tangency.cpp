@@ -143,6 +143,9 @@ bool taylor_lower_bound(arf_t out, const arb_t F0, const arb_t F1, const arb_t F
 {
     if (!arb_is_finite(F0) || !arb_is_finite(F1) || !arb_is_finite(F2) || !arb_is_finite(hlo) || !arb_is_finite(hhi))
         return false;
+    // m must lie in S (hlo <= 0 <= hhi): Taylor's xi lies between m and s, and F2
+    // encloses f'' over S only
+    if (!arb_is_nonpositive(hlo) || !arb_is_nonnegative(hhi)) return false;
     // c: an exact lower bound of f''/2 over S
     Ball c, q, t, H;
     arf_t lb;
@@ -190,7 +193,7 @@ void edge_function(const BenchJets J[2], int owner, int edge, int corner, Jet &f
     // jets' values. A rigid bench keeps its orientation, and the corner map fixes
     // it (the bench's corners are F + a u + b u^perp with constant a, b), so the
     // sign proven at the enclosures is the sign everywhere.
-    Ball ux, uy, vx, vy, cr, t;
+    Ball ux, uy, vx, vy, cr;
     arb_sub(ux.v, E.x[1].v.v, E.x[0].v.v, prec);
     arb_sub(uy.v, E.y[1].v.v, E.y[0].v.v, prec);
     arb_sub(vx.v, E.x[2].v.v, E.x[1].v.v, prec);
@@ -218,7 +221,6 @@ void edge_function(const BenchJets J[2], int owner, int edge, int corner, Jet &f
         arb_indeterminate(f.d.v);
         arb_indeterminate(f.dd.v);
     }
-    (void)t;
 }
 
 EdgeLemma separate_by_edge(const BenchJets box[2], const BenchJets point[2], const arb_t hlo, const arb_t hhi, int owner,
@@ -332,6 +334,7 @@ bool closest_approach(const BallModel &m, double lo, double hi, double th0, int 
                       EdgeChoice *choice)
 {
     const slong prec = m.prec;
+    if (k < 0 || mm < 0 || std::abs(k - mm) < 2 || std::max(k, mm) >= m.N) return false;
     StateGuard ds(m.dbl.benches);
     if (!ds.p) return false;
     std::string why;
@@ -468,6 +471,7 @@ bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1,
 bool contact_instant(const BallModel &m, double th_hint, int k, int mm, arb_t t_out, arb_t th_out, std::string &why)
 {
     const slong prec = m.prec;
+    if (k < 0 || mm < 0 || std::abs(k - mm) < 2 || std::max(k, mm) >= m.N) { why = "not a pair two apart"; return false; }
     StateGuard ds(m.dbl.benches);
     if (!ds.p) { why = "out of memory"; return false; }
     Ball th, step;

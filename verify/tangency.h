@@ -78,9 +78,10 @@ bool chain_jets(const BallModel &m, const BallState &st, int K, std::vector<Jet>
 /// The corner jets of bench k from the handle jets.
 void bench_jets(const BallModel &m, const std::vector<Jet> &hx, const std::vector<Jet> &hy, int k, BenchJets &out);
 
-/// The lemma's bound: a lower bound (out, exact) of f over m + [hlo, hhi] from
-/// F0 ⊇ f(m), F1 ⊇ f'(m) and F2 ⊇ f''(S). hlo <= 0 <= hhi need not hold (any m).
-/// False when an input is not finite.
+/// The lemma's bound: a lower bound (out, exact) of f over S = m + [hlo, hhi] from
+/// F0 ⊇ f(m), F1 ⊇ f'(m) and F2 ⊇ f''(S). m must be a point of S (hlo <= 0 <= hhi,
+/// checked: Taylor's xi lies between m and s). False when that fails or an input
+/// is not finite.
 bool taylor_lower_bound(arf_t out, const arb_t F0, const arb_t F1, const arb_t F2, const arb_t hlo, const arb_t hhi,
                         slong prec);
 
