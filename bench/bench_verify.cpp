@@ -67,11 +67,36 @@ int main(int argc, char **argv)
             {"cases/near-miss-min-pitch-high.json", "min_pitch near miss above (0.45036 +- 1e-5 m)", 10},
             {"cases/dragon-max-head-speed.json", "max_head_speed over -100..100 s", 5},
             {"cases/dragon-uturn-safe.json", "safe_until on the U-turn, -100..100 s", 3},
+            // issue #11: twelve digits, each claim and its near misses both ways
+            {"cases/dragon-min-pitch-1e-12.json", "min_pitch +- 1e-12 m", 60},
+            {"cases/near-miss-min-pitch-1e-12-low.json", "min_pitch near miss: lower end feasible (+1.5e-12 m)", 60},
+            {"cases/near-miss-min-pitch-1e-12-high.json", "min_pitch near miss: upper end infeasible (-1.5e-12 m)", 60},
+            {"cases/dragon-first-collision-1e-12.json", "first_collision T* +- 1e-12 s", 60},
+            {"cases/near-miss-first-collision-1e-12-early.json", "first_collision near miss: upper end still safe", 60},
+            {"cases/near-miss-first-collision-1e-12-late.json", "first_collision near miss: lower end after contact", 60},
+            {"cases/dragon-max-head-speed-1e-12.json", "max_head_speed +- 1e-12 m/s", 60},
+            {"cases/near-miss-max-head-speed-1e-12-low.json", "max_head_speed near miss: 2e-12 below the limit", 60},
+            {"cases/near-miss-max-head-speed-1e-12-high.json", "max_head_speed near miss: 2e-12 above the limit", 60},
+            {"cases/near-tangent-pass-1e-11.json", "synthetic pass at +1e-11 m (safe_until)", 60},
+            {"cases/near-tangent-penetration-1e-12.json", "synthetic penetration of 1e-12 m (safe_until)", 60},
         };
         for (const Goal &g : goals) {
             const char *v;
             double t = time_case(g.file, 1, &v);
             std::printf("%-62s %-10s %6.2f s  (goal %g s)%s\n", g.what, v, t, g.goal, t <= g.goal ? "" : "  MISSED");
+        }
+        // --tighten: a certified bracket no wider than 1e-12 around each number
+        for (const char *f : {"cases/dragon-min-pitch.json", "cases/dragon-first-collision.json", "cases/dragon-max-head-speed.json"}) {
+            dragon_case_t c;
+            dragon_error_t e;
+            if (dragon_case_load_file(f, &c, &e) != DRAGON_OK) std::exit(2);
+            std::string interval;
+            auto t0 = std::chrono::steady_clock::now();
+            dv::Outcome o = dv::tighten_case(c, dv::Options(), &interval);
+            double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::printf("--tighten %-52s %-10s %6.2f s  (goal 60 s)%s  %s\n", f, dv::verdict_name(o.verdict), t,
+                        t <= 60 ? "" : "  MISSED", interval.c_str());
+            dragon_case_free(&c);
         }
         // proof against answer for the first collision, side by side in this run
         dragon_model_t md = dragon_model_default();

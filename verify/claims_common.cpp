@@ -267,6 +267,7 @@ void witness_in_range(SweepOut &o, const arb_t lo, const arb_t hi)
 
 std::string sweep_stats(const SweepOut &s)
 {
+    if (!s.reused.empty() && s.boxes == 0 && s.splits == 0) return s.reused;  // nothing swept afresh
     std::ostringstream o;
     o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by interval projections), "
       << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, ";

@@ -166,9 +166,12 @@ Outcome decide_safe_uturn(Ctx &X)
     std::string window = "[" + std::string(c.from.text) + ", " + c.time.text + "] s";
     if (cv.result == CoverOut::PROVEN) {
         o.verdict = Verdict::CERTIFIED;
-        o.sentence = "no two benches touch on the U-turn at any t in " + window + ": " + std::to_string(cv.boxes) +
-                     " boxes of head positions, " + std::to_string(cv.pair_certs) + " pair certificates, " +
-                     std::to_string(cv.splits) + " splits, " + fmt(cv.seconds, 3) + " s" + (cv.reused.empty() ? "" : "; " + cv.reused);
+        o.sentence = "no two benches touch on the U-turn at any t in " + window + ": " +
+                     (cv.boxes == 0 && !cv.reused.empty()
+                          ? cv.reused
+                          : std::to_string(cv.boxes) + " boxes of head positions, " + std::to_string(cv.pair_certs) +
+                                " pair certificates, " + std::to_string(cv.splits) + " splits, " + fmt(cv.seconds, 3) + " s" +
+                                (cv.reused.empty() ? "" : "; " + cv.reused));
     } else if (cv.result == CoverOut::EXCEEDED) {
         o.verdict = Verdict::REFUTED;
         std::string where = cv.witness_box[0] == cv.witness_box[1]
@@ -359,9 +362,11 @@ Outcome decide_max_head_speed(Ctx &X)
             done();
             o.verdict = Verdict::REFUTED;
             o.sentence = "even at speed " + std::string(c.speed.text) + " + " + c.tolerance.text + " m/s no handle exceeds " + c.limit.text +
-                         " m/s (every speed ratio proven below limit / (speed + tolerance) on " + std::to_string(cv.boxes) +
-                         " boxes of head positions; largest bound " + fmt(cv.max_upper, 12) + (cv.reused.empty() ? "" : "; " + cv.reused) +
-                         "): the speed is not the largest";
+                         " m/s (every speed ratio proven below limit / (speed + tolerance) " +
+                         (cv.boxes == 0 && !cv.reused.empty() ? std::string("over the window: ") + cv.reused
+                                                              : "on " + std::to_string(cv.boxes) + " boxes of head positions" +
+                                                                    (cv.reused.empty() ? "" : " (" + cv.reused + ")")) +
+                         "; largest bound " + fmt(cv.max_upper, 12) + "): the speed is not the largest";
             o.witness_json = "{" + peak.str() + ",\"boxes\":" + std::to_string(cv.boxes) + "}";
             return o;
         }
@@ -417,8 +422,11 @@ Outcome decide_max_head_speed(Ctx &X)
     o.prec_used = prec;
     o.sentence = "the largest head speed is in [" + std::string(c.speed.text) + " - " + c.tolerance.text + ", " + c.speed.text + " + " +
                  c.tolerance.text + "] m/s: every speed ratio is proven below limit / (speed - tolerance) over the window (" +
-                 std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s" +
-                 (cv.reused.empty() ? "" : "; " + cv.reused) + "), and " +
+                 (cv.boxes == 0 && !cv.reused.empty()
+                      ? cv.reused
+                      : std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s" +
+                            (cv.reused.empty() ? "" : "; " + cv.reused)) +
+                 "), and " +
                  hl + " reaches ratio " + up_ratio + " > limit / (speed + tolerance) at head position s0 = " + fmt(up_s, 17) + " m";
     return o;
 }
