@@ -224,13 +224,17 @@ BOOST_AUTO_TEST_CASE(the_second_order_bound_is_below_the_true_minimum)
         arb_set_d(Cq.v, cq);
         arb_set_d(Dv.v, d);
         arb_set_d(M.v, m);
-        // F0 = a + m (b + m (c + m d))
-        arb_mul(t.v, M.v, Dv.v, 128);
-        arb_add(t.v, t.v, Cq.v, 128);
-        arb_mul(t.v, t.v, M.v, 128);
-        arb_add(t.v, t.v, Bv.v, 128);
-        arb_mul(t.v, t.v, M.v, 128);
-        arb_add(F0.v, t.v, A.v, 128);
+        // a + x (b + x (c + x d)) in balls
+        auto cubic = [&](arb_t out, const arb_t x) {
+            Ball v;
+            arb_mul(v.v, x, Dv.v, 128);
+            arb_add(v.v, v.v, Cq.v, 128);
+            arb_mul(v.v, v.v, x, 128);
+            arb_add(v.v, v.v, Bv.v, 128);
+            arb_mul(v.v, v.v, x, 128);
+            arb_add(out, v.v, A.v, 128);
+        };
+        cubic(F0.v, M.v);
         // F1 = b + 2 c m + 3 d m^2
         arb_mul(t.v, M.v, Dv.v, 128);
         arb_mul_ui(t.v, t.v, 3, 128);
@@ -261,12 +265,7 @@ BOOST_AUTO_TEST_CASE(the_second_order_bound_is_below_the_true_minimum)
             fmin = std::min(fmin, f(si));
             Ball x, v;
             arb_set_d(x.v, si);
-            arb_mul(v.v, x.v, Dv.v, 128);
-            arb_add(v.v, v.v, Cq.v, 128);
-            arb_mul(v.v, v.v, x.v, 128);
-            arb_add(v.v, v.v, Bv.v, 128);
-            arb_mul(v.v, v.v, x.v, 128);
-            arb_add(v.v, v.v, A.v, 128);
+            cubic(v.v, x.v);
             if (!(bound <= ball_hi(v.v))) below = false;
         }
         BOOST_TEST_INFO("n " << n << " a " << a << " b " << b << " c " << cq << " d " << d << " m " << m);

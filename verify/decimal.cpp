@@ -50,6 +50,36 @@ bool parse_decimal(const char *s, mpz_t m, long &e)
     return true;
 }
 
+namespace {
+// The text of m * 10^e (exact): digits, a point before the last -e of them;
+// trim: drop trailing zeros of the fraction (and a bare point). The one place a
+// decimal text is written.
+std::string decimal_text(const mpz_t m, long e, bool trim)
+{
+    mpz_t a;
+    mpz_init(a);
+    mpz_abs(a, m);
+    const bool neg = mpz_sgn(m) < 0;
+    char *d = mpz_get_str(nullptr, 10, a);
+    std::string digits(d), out;
+    free(d);
+    mpz_clear(a);
+    if (e >= 0) {
+        out = digits + std::string((size_t)e, '0');
+    } else {
+        size_t f = (size_t)(-e);
+        if (digits.size() <= f) digits = std::string(f - digits.size() + 1, '0') + digits;
+        out = digits.substr(0, digits.size() - f) + "." + digits.substr(digits.size() - f);
+        if (trim) {
+            while (!out.empty() && out.back() == '0') out.pop_back();
+            if (!out.empty() && out.back() == '.') out.pop_back();
+        }
+    }
+    bool zero = out.find_first_not_of("0.") == std::string::npos;
+    return neg && !zero ? "-" + out : out;
+}
+}  // namespace
+
 // Claims are decimals, so their sums and differences are decimals too.
 std::string decimal_add(const char *a, const char *b, int sign)
 {
@@ -67,22 +97,8 @@ std::string decimal_add(const char *a, const char *b, int sign)
         mpz_ui_pow_ui(t, 10, (unsigned long)(eb - e));
         mpz_mul(mb, mb, t);
         if (sign < 0) mpz_sub(ma, ma, mb); else mpz_add(ma, ma, mb);
-        bool neg = mpz_sgn(ma) < 0;
-        mpz_abs(ma, ma);
-        char *d = mpz_get_str(nullptr, 10, ma);
-        std::string digits(d);
-        free(d);
         mpz_clear(t);
-        if (e >= 0) {
-            out = digits + std::string((size_t)e, '0');
-        } else {
-            size_t f = (size_t)(-e);
-            if (digits.size() <= f) digits = std::string(f - digits.size() + 1, '0') + digits;
-            out = digits.substr(0, digits.size() - f) + "." + digits.substr(digits.size() - f);
-            while (!out.empty() && out.back() == '0') out.pop_back();
-            if (!out.empty() && out.back() == '.') out.pop_back();
-        }
-        if (neg && out != "0") out = "-" + out;
+        out = decimal_text(ma, e, true);
     }
     mpz_clear(ma);
     mpz_clear(mb);
@@ -142,17 +158,15 @@ std::string decimal_round(const arb_t x, int j, int dir)
     arf_mul_fmpz(b, b, p10, ARF_PREC_EXACT, ARF_RND_DOWN);
     if (dir < 0) arf_get_fmpz(n, b, ARF_RND_FLOOR);
     else arf_get_fmpz(n, b, ARF_RND_CEIL);
-    bool neg = fmpz_sgn(n) < 0;
-    fmpz_abs(n, n);
-    char *d = fmpz_get_str(nullptr, 10, n);
-    std::string digits(d);
-    flint_free(d);
+    mpz_t z;
+    mpz_init(z);
+    fmpz_get_mpz(z, n);
+    std::string out = decimal_text(z, -(long)j, false);
+    mpz_clear(z);
     fmpz_clear(p10);
     fmpz_clear(n);
     arf_clear(b);
-    if ((int)digits.size() <= j) digits.insert(0, (size_t)(j + 1 - digits.size()), '0');
-    std::string out = j ? digits.substr(0, digits.size() - j) + "." + digits.substr(digits.size() - j) : digits;
-    return (neg ? "-" : "") + out;
+    return out;
 }
 
 }  // namespace dv
