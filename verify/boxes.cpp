@@ -399,35 +399,43 @@ struct Refine {
             return 1;
         }
         if (failed.empty()) failed = pairs;  // the chain itself failed: all of them again
-        else if (b - a <= LEMMA_MAX_WIDTH) {
-            // the tangency lemma over the whole of [a, b], pair by pair
-            std::vector<PairKM> rest;
-            for (const PairKM &q : failed) {
-                EdgeLemma L = tangency_separate(m, a, b, q.k, q.m);
-                if (L.separated) {
-                    out.lemma++;
-                    continue;
-                }
-                rest.push_back(q);
-                lemma_why = L.why;
-                if (L.negative_at_point && L.point >= a && L.point <= b) {
-                    // the closest corner is inside the edge's line at that head angle:
-                    // try to prove the overlap there (a degenerate box, a point of [a, b])
-                    std::vector<PairKM> one{q};
-                    BoxEval pe = eval_box(m, L.point, L.point, ex_k, ex_m, only_k, only_m, ds, &one, nullptr);
-                    out.pairs += pe.pairs;
-                    out.exact += pe.exact;
-                    if (pe.r == BoxResult::COLLISION) {
-                        collision(out, L.point, L.point, pe);
-                        sh.stop.store(true);
-                        return 1;
-                    }
-                }
-            }
-            if (rest.empty()) return 0;
-            failed.swap(rest);
+        else {
+            int r = lemma_pass(a, b, failed);
+            if (r != 2) return r;
         }
         return split(a, b, failed, e);
+    }
+    // The tangency lemma over the whole of [a, b] (at most LEMMA_MAX_WIDTH wide),
+    // pair by pair: the proven pairs leave `failed`. 0 all proven, 1 a collision
+    // proven at the lemma's point (out filled), 2 some pairs remain.
+    int lemma_pass(double a, double b, std::vector<PairKM> &failed)
+    {
+        if (!(b - a <= LEMMA_MAX_WIDTH)) return 2;
+        std::vector<PairKM> rest;
+        for (const PairKM &q : failed) {
+            EdgeLemma L = tangency_separate(m, a, b, q.k, q.m);
+            if (L.separated) {
+                out.lemma++;
+                continue;
+            }
+            rest.push_back(q);
+            lemma_why = L.why;
+            if (L.negative_at_point && L.point >= a && L.point <= b) {
+                // the closest corner is inside the edge's line at that head angle:
+                // try to prove the overlap there (a degenerate box, a point of [a, b])
+                std::vector<PairKM> one{q};
+                BoxEval pe = eval_box(m, L.point, L.point, ex_k, ex_m, only_k, only_m, ds, &one, nullptr);
+                out.pairs += pe.pairs;
+                out.exact += pe.exact;
+                if (pe.r == BoxResult::COLLISION) {
+                    collision(out, L.point, L.point, pe);
+                    sh.stop.store(true);
+                    return 1;
+                }
+            }
+        }
+        failed.swap(rest);
+        return failed.empty() ? 0 : 2;
     }
     // decide the halves of [a, b] for these pairs (e: why [a, b] did not decide)
     int split(double a, double b, const std::vector<PairKM> &pairs, const BoxEval &e)
@@ -516,6 +524,19 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
             sh.stop.store(true);
             break;
         }
+        if (!failed.empty() && failed.size() <= 16) {
+            // a narrow box whose few undecided pairs (too far back in the chain to be
+            // refined alone) the tangency lemma may prove over the whole box
+            std::vector<PairKM> left = failed;
+            int r = ref.lemma_pass(a, pos, left);
+            if (r == 1) break;  // a collision, proven at the lemma's point
+            if (r == 0) {
+                if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
+                out.boxes++;
+                pos = a;
+                continue;
+            }
+        }
         if (worth_refining(failed, m.N)) {
             long before = out.refined;
             int r = ref.split(a, pos, failed, e);
@@ -532,6 +553,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
         w *= 0.5;
         if (w < wmin) {
             Refine::undecided(out, a, pos, e, wmin);
+            if (!ref.lemma_why.empty()) out.why += "; the tangency lemma: " + ref.lemma_why;
             break;
         }
     }
