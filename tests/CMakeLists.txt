@@ -34,9 +34,9 @@ if(DRAGON_VERIFY)
   dragon_test(test_verify_uturn SOURCES test_verify_uturn.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_shortcuts SOURCES test_shortcuts.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_verify_soundness SOURCES test_verify_soundness.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
-  # the long certifications: every shipped case, and the near-tangent sweeps
   # every shipped case, in the default run (and so in CI): each verdict must match
-  # its expect (about 90 s on 2 cores); cases/long/ stays behind the long label
+  # its expect (about 65 s on 2 cores); cases/long/ (none at present) stays behind
+  # the long label
   file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json)
   add_test(NAME all_cases COMMAND dragon-verify --no-progress ${DRAGON_CASES})
   set_tests_properties(all_cases PROPERTIES LABELS "verify;cases")
@@ -62,8 +62,10 @@ if(DRAGON_VERIFY)
   add_test(NAME regress_cases COMMAND dragon-verify --no-progress ${DRAGON_REGRESS_CASES})
   set_tests_properties(regress_cases PROPERTIES LABELS "verify;cases")
   file(GLOB DRAGON_LONG_CASES ${PROJECT_SOURCE_DIR}/cases/long/*.json)
-  add_test(NAME long_cases COMMAND dragon-verify --no-progress --budget 900 ${DRAGON_LONG_CASES})
-  set_tests_properties(long_cases PROPERTIES LABELS "long")
+  if(DRAGON_LONG_CASES)
+    add_test(NAME long_cases COMMAND dragon-verify --no-progress --budget 900 ${DRAGON_LONG_CASES})
+    set_tests_properties(long_cases PROPERTIES LABELS "long")
+  endif()
   # --tighten: 12 certified digits of each number (brackets no wider than 1e-12)
   foreach(t first-collision min-pitch max-head-speed)
     add_test(NAME tighten_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tighten_test.sh $<TARGET_FILE:dragon-verify>
