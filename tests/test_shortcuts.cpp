@@ -528,3 +528,37 @@ BOOST_AUTO_TEST_CASE(a_reused_sweep_never_certifies_past_a_collision)
     dragon_case_free(&s1);
     dragon_case_free(&s2);
 }
+
+// The tangency lemma on the whole-chain sweep (a grazing contact too far back in
+// the chain to be refined alone: head and body 32 of 62 benches, audit seed 3 claim
+// 52, UNDECIDED before the lemma ran there): it certifies safety up to just before
+// the contact, and never across it (the benches overlap from about 214.1854641840681 s
+// to 214.18546418407 s: a graze).
+BOOST_AUTO_TEST_CASE(the_lemma_on_whole_chain_boxes_never_certifies_across_a_graze)
+{
+    const std::string model = R"("model":{"pitch":0.3848,"head_speed":2.605,"benches":62,"start_turn":31})";
+    dragon_case_t before = load(R"({"id":"a",)" + model + R"(,"claim":{"kind":"safe_until","time":214.18546418}})");
+    dragon_case_t across = load(R"({"id":"b",)" + model + R"(,"claim":{"kind":"safe_until","time":214.185464184069}})");
+    dragon_case_t first = load(R"({"id":"c",)" + model +
+                               R"(,"claim":{"kind":"first_collision","time":214.18546418442776,"tolerance":1.3814656085742172e-09,"pair":[0,32]}})");
+    Outcome ob = decide_case(before, Options()), oa = decide_case(across, Options()), of = decide_case(first, Options());
+    // the sweep itself over head angles around the graze (the claims above let the
+    // solver's witness refute first): never SAFE
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, across, 64, why));
+    const double lo = head_theta_at(across.model, 214.18546418407), hi = head_theta_at(across.model, 214.1854641830);
+    SweepOut sw = sweep_head_angles(bm, lo, hi, 60, 2);
+    BOOST_TEST_INFO(sw.why);
+    BOOST_CHECK(sw.result != Sweep::SAFE);  // UNDECIDED: an overlap of ~1e-17 m is below 64-bit balls
+    BOOST_TEST_INFO(ob.sentence);
+    BOOST_CHECK(ob.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(ob.sentence.find("tangency lemma") != std::string::npos);  // the path under test ran
+    BOOST_TEST_INFO(oa.sentence);
+    BOOST_CHECK(oa.verdict == Verdict::REFUTED);
+    BOOST_TEST_INFO(of.sentence);
+    BOOST_CHECK(of.verdict == Verdict::CERTIFIED);
+    dragon_case_free(&before);
+    dragon_case_free(&across);
+    dragon_case_free(&first);
+}

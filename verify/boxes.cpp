@@ -411,11 +411,13 @@ struct Refine {
     int lemma_pass(double a, double b, std::vector<PairKM> &failed)
     {
         if (!(b - a <= LEMMA_MAX_WIDTH)) return 2;
+        lemma_why.clear();  // the reason of this pass, not of an earlier box
         std::vector<PairKM> rest;
+        long proven = 0;
         for (const PairKM &q : failed) {
             EdgeLemma L = tangency_separate(m, a, b, q.k, q.m);
             if (L.separated) {
-                out.lemma++;
+                proven++;
                 continue;
             }
             rest.push_back(q);
@@ -435,6 +437,7 @@ struct Refine {
             }
         }
         failed.swap(rest);
+        if (failed.empty()) out.lemma += proven;  // counted where they decided a box
         return failed.empty() ? 0 : 2;
     }
     // decide the halves of [a, b] for these pairs (e: why [a, b] did not decide)
@@ -526,9 +529,10 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
         }
         if (!failed.empty() && failed.size() <= 16) {
             // a narrow box whose few undecided pairs (too far back in the chain to be
-            // refined alone) the tangency lemma may prove over the whole box
-            std::vector<PairKM> left = failed;
-            int r = ref.lemma_pass(a, pos, left);
+            // refined alone) the tangency lemma may prove over the whole box; the
+            // pairs it proves are proven over every part of it, so only the rest
+            // go on to be refined
+            int r = ref.lemma_pass(a, pos, failed);
             if (r == 1) break;  // a collision, proven at the lemma's point
             if (r == 0) {
                 if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);

@@ -29,7 +29,11 @@ Outcome decide_safe_until(Ctx &X)
         need_decimal(T.v, c.time, "claim.time", 128);
         std::string tw;
         PairProof pp;
-        if (witness_collision(X, hit.t_hi, -1.0, T, tw, pp)) {
+        // the contact in high precision: where to look when the solver's bracket
+        // reaches past the claimed instant (a candidate; the overlap is proven)
+        Ball tc;
+        bool have_tc = contact_instant_candidate(c, hit.t_lo, hit.k, hit.m, tc.v);
+        if (witness_collision(X, hit.t_hi, -1.0, T, tw, pp, have_tc ? tc.v : nullptr, hit.k, hit.m)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = pp.prec;
             o.sentence = "a collision before " + std::string(c.time.text) + " s is proven: " + overlap_sentence(c, tw, pp) +

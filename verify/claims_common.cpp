@@ -125,10 +125,10 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
 {
     std::vector<std::string> cands;
     if (t_hint) {
-        // a little after the contact, earliest first: the overlap grows linearly
-        // from it, and an instant on the contact itself cannot be decided
+        // a little after the contact, earliest first: the overlap grows from 0 there
+        // (slowly, for a graze), and an instant on the contact itself cannot be decided
         Ball t;
-        for (double dt : {1e-15, 1e-14, 3e-14, 1e-13, 3e-13})
+        for (double dt : {1e-15, 1e-14, 3e-14, 1e-13, 3e-13, 1e-12, 1e-11, 1e-10, 1e-9})
             for (int j = 17; j >= 13; --j) {
                 arb_set_d(t.v, dt);
                 arb_add(t.v, t.v, t_hint, 192);

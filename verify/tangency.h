@@ -138,9 +138,11 @@ bool closest_approach(const BallModel &m, double lo, double hi, double th0, int 
 /// solver's bracket [p0, p1]; at base.prec bits. p_out, th_out: midpoints.
 bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1, int k, int mm, arb_t p_out, arb_t th_out,
                     std::string &why);
-/// The instant benches k and mm first touch near head angle th_hint (on the safe
-/// side of the contact): Newton on f = 0 for the edge and corner choose_edge picks
-/// there, then t = (S(theta_start) - S(theta)) / v. t_out, th_out: midpoints.
+/// The instant benches k and mm first touch near head angle th_hint (a head angle
+/// on the safe side of the contact, where the edge and corner are chosen by
+/// choose_edge): Newton on f = 0 converges to the contact itself, then
+/// t = (S(theta_start) - S(theta)) / v. t_out, th_out: midpoints (callers look a
+/// little after it for a provable overlap).
 bool contact_instant(const BallModel &m, double th_hint, int k, int mm, arb_t t_out, arb_t th_out, std::string &why);
 
 }  // namespace dv
