@@ -35,7 +35,7 @@ if(DRAGON_VERIFY)
   dragon_test(test_shortcuts SOURCES test_shortcuts.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_verify_soundness SOURCES test_verify_soundness.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   # every shipped case, in the default run (and so in CI): each verdict must match
-  # its expect (about 65 s on 2 cores); cases/long/ (none at present) stays behind
+  # its expect (about 70 s on 2 cores); cases/long/ (none at present) stays behind
   # the long label
   file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json)
   add_test(NAME all_cases COMMAND dragon-verify --no-progress ${DRAGON_CASES})
