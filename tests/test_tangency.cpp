@@ -46,6 +46,16 @@ const Critical &critical()
     return c;
 }
 
+// the case's model in balls at prec bits, its pitch replaced by the ball p if given
+BallModel model_at(const dragon_case_t &c, slong prec, const arb_struct *p = nullptr)
+{
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE_MESSAGE(ball_model_init(bm, c, prec, why), why);
+    if (p) ball_model_set_pitch(bm, p);
+    return bm;
+}
+
 // benches k, mm of the model at the head-angle ball th (a point or a box) as jets
 bool jets_at(const BallModel &bm, const arb_t th, int k, int mm, BenchJets J[2], std::vector<Jet> *hx = nullptr,
              std::vector<Jet> *hy = nullptr)
@@ -88,12 +98,9 @@ BOOST_AUTO_TEST_CASE(jets_contain_finite_differences_in_256_bits)
     std::mt19937_64 rng(11);
     long checked = 0;
     for (double pitch : {0.55, 0.45033739302719549, 0.7}) {
-        BallModel bm;
-        std::string why;
-        BOOST_REQUIRE(ball_model_init(bm, c, 256, why));
         Ball pb;
         arb_set_d(pb.v, pitch);
-        ball_model_set_pitch(bm, pb.v);
+        BallModel bm = model_at(c, 256, pb.v);
         const double th_start = ball_mid(bm.theta0.v);
         std::uniform_real_distribution<double> centre(th_start * 0.45, th_start * 0.98);
         for (int box = 0; box < 6; ++box) {
@@ -164,10 +171,7 @@ BOOST_AUTO_TEST_CASE(the_clearance_jet_matches_its_differences_at_the_tangency)
     const Critical &cr = critical();
     BOOST_REQUIRE(cr.ok);
     dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
-    BallModel bm;
-    std::string why;
-    BOOST_REQUIRE(ball_model_init(bm, c, 256, why));
-    ball_model_set_pitch(bm, cr.p.v);
+    BallModel bm = model_at(c, 256, cr.p.v);
     BenchJets P[2];
     BOOST_REQUIRE(jets_at(bm, cr.th.v, 0, 19, P));
     EdgeChoice ch = choose_edge(P);
@@ -286,13 +290,10 @@ BOOST_AUTO_TEST_CASE(the_lemma_never_certifies_a_pass_that_touches)
     const double th = ball_mid(cr.th.v);
     for (int side = -1; side <= 1; side += 2) {
         for (double dp : {1e-12, 3e-12, 1e-11}) {
-            BallModel bm;
-            std::string why;
-            BOOST_REQUIRE(ball_model_init(bm, c, 64, why));
             Ball p, d;
             arb_set_d(d.v, side * dp);
             arb_add(p.v, cr.p.v, d.v, 128);
-            ball_model_set_pitch(bm, p.v);
+            BallModel bm = model_at(c, 64, p.v);
             int separated = 0, tried = 0;
             for (double w : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-9})
                 for (double off : {0.0, 0.3, -0.45}) {
@@ -397,9 +398,8 @@ BOOST_AUTO_TEST_CASE(the_pitch_box_corner_certificate_is_sound_on_both_sides)
     const Critical &cr = critical();
     BOOST_REQUIRE(cr.ok);
     dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
-    BallModel bm;
+    BallModel bm = model_at(c, 64);
     std::string why;
-    BOOST_REQUIRE(ball_model_init(bm, c, 64, why));
     dragon_state_t *ds = dragon_state_alloc(c.model.benches);
     int below = 0;
     for (int side = -1; side <= 1; side += 2)
