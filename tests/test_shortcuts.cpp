@@ -562,3 +562,95 @@ BOOST_AUTO_TEST_CASE(the_lemma_on_whole_chain_boxes_never_certifies_across_a_gra
     dragon_case_free(&across);
     dragon_case_free(&first);
 }
+
+// meet's fast path (the smaller ball when it provably lies inside the other) must
+// never lose the intersection or hide a disjoint pair: over nested, overlapping,
+// touching and disjoint balls at scales from 1e-18 to 1e6, with edges a few ulps
+// of the midpoint apart, the result contains arb_intersection's, is no wider than
+// the tighter input (up to its rounding), and is false exactly when they are
+// disjoint (x then unchanged).
+BOOST_AUTO_TEST_CASE(meet_keeps_the_intersection_and_reports_disjoint_balls)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    int nested = 0, partial = 0, apart = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double scale = std::pow(10.0, (int)(rng() % 25) - 18), centre = u(rng) * std::pow(10.0, (int)(rng() % 7));
+        Ball x, y, x0, in;
+        arb_set_d(x.v, centre);
+        mag_set_d(arb_radref(x.v), scale * (0.5 + 0.5 * u(rng)) + 1e-300);
+        // y: around x's edge or inside it, its own radius of any size
+        double off = scale * (i % 4 == 0 ? u(rng) : 1 + std::ldexp(u(rng), -(int)(rng() % 60)));
+        arb_set_d(y.v, centre);
+        Ball o;
+        arb_set_d(o.v, off);
+        arb_add(y.v, y.v, o.v, 200);
+        mag_set_d(arb_radref(y.v), std::fabs(off) * std::ldexp(1.0, -(int)(rng() % 8)) * (i % 3 == 0 ? 1 : 0.5) + 1e-300);
+        if (i % 2) arb_swap(x.v, y.v);
+        arb_set(x0.v, x.v);
+        bool overl = arb_overlaps(x.v, y.v);
+        bool had = arb_intersection(in.v, x.v, y.v, 200) != 0;
+        bool ok = meet(x.v, y.v, 64);
+        BOOST_TEST_INFO("case " << i << ": x " << ball_str(x0.v, 25) << ", y " << ball_str(y.v, 25));
+        BOOST_REQUIRE_EQUAL(ok, overl);
+        if (!ok) {
+            BOOST_CHECK(arb_equal(x.v, x0.v));
+            ++apart;
+            continue;
+        }
+        BOOST_REQUIRE(had);
+        // both ends of the exact intersection lie in the result
+        arf_t l1, l2, h1, h2, r;
+        arf_init(l1); arf_init(l2); arf_init(h1); arf_init(h2); arf_init(r);
+        arf_set_mag(r, arb_radref(x0.v));
+        arf_sub(l1, arb_midref(x0.v), r, ARF_PREC_EXACT, ARF_RND_DOWN);
+        arf_add(h1, arb_midref(x0.v), r, ARF_PREC_EXACT, ARF_RND_DOWN);
+        arf_set_mag(r, arb_radref(y.v));
+        arf_sub(l2, arb_midref(y.v), r, ARF_PREC_EXACT, ARF_RND_DOWN);
+        arf_add(h2, arb_midref(y.v), r, ARF_PREC_EXACT, ARF_RND_DOWN);
+        arf_max(l1, l1, l2);
+        arf_min(h1, h1, h2);
+        BOOST_CHECK(arb_contains_arf(x.v, l1) && arb_contains_arf(x.v, h1));
+        arf_clear(l1); arf_clear(l2); arf_clear(h1); arf_clear(h2); arf_clear(r);
+        mag_t mn;
+        mag_init(mn);
+        mag_min(mn, arb_radref(x0.v), arb_radref(y.v));
+        BOOST_CHECK_LE(mag_get_d(arb_radref(x.v)), mag_get_d(mn) * (1 + 1e-12) + 1e-300 + std::ldexp(std::fabs(centre), -60));
+        mag_clear(mn);
+        (arb_contains(x0.v, y.v) || arb_contains(y.v, x0.v) ? nested : partial)++;
+    }
+    // edges 2^-k apart, exactly (dyadic midpoints, radius 1/2): y = [1/2 + e +- 1/2]
+    // against x = [0 +- 1] sticks out by e > 0 (its intersection is [e, 1]) or lies
+    // inside (e <= 0); y = [3/2 + e +- 1/2] is disjoint for e > 0 and touches at 1 for e = 0
+    for (int k = 30; k <= 80; ++k)
+        for (int sg : {-1, 0, 1}) {
+            Ball x, y, e;
+            arb_zero(x.v);
+            mag_one(arb_radref(x.v));
+            arb_one(e.v);
+            arb_mul_2exp_si(e.v, e.v, -k);
+            arb_mul_si(e.v, e.v, sg, 64);
+            for (int far = 0; far < 2; ++far) {
+                Ball xx;
+                arb_set(xx.v, x.v);
+                arb_set_d(y.v, far ? 1.5 : 0.5);
+                arb_add(y.v, y.v, e.v, ARF_PREC_EXACT);
+                mag_set_ui_2exp_si(arb_radref(y.v), 1, -1);  // exactly 1/2 (mag_set_d rounds up)
+                BOOST_TEST_INFO("k " << k << ", sign " << sg << (far ? ", far" : ", near"));
+                bool ok = meet(xx.v, y.v, 64);
+                BOOST_CHECK_EQUAL(ok, !(far && sg > 0));
+                if (!far) BOOST_CHECK(arb_contains(xx.v, y.v) == (sg <= 0) || arb_contains_arf(xx.v, arb_midref(y.v)));
+                if (ok) {
+                    arf_t one;
+                    arf_init(one);
+                    arf_one(one);
+                    if (sg == 0 || (!far && sg > 0)) BOOST_CHECK(arb_contains_arf(xx.v, one));  // 1 is in both
+                    arf_clear(one);
+                }
+            }
+        }
+    BOOST_TEST_MESSAGE("meet: " << nested << " nested, " << partial << " partial, " << apart << " disjoint");
+    BOOST_CHECK_GT(nested, 1000);
+    BOOST_CHECK_GT(partial, 1000);
+    BOOST_CHECK_GT(apart, 1000);
+}

@@ -95,6 +95,14 @@ BOOST_FIXTURE_TEST_CASE(a_box_encloses_every_chain_in_it, Fixture)
         }
         BOOST_REQUIRE_MESSAGE(ok, why);
         BOOST_TEST_MESSAGE("box at " << c << ": width " << w);
+        // the lockstep version (the cover's) computes exactly the same two chains
+        PathChain pc2, box2;
+        BOOST_REQUIRE_MESSAGE(path_chain_centred(m, p, S.v, pc2, box2, why), why);
+        for (int k = 0; k <= dm.benches; ++k) {
+            BOOST_TEST_INFO("box at " << c << ", handle " << k);
+            BOOST_CHECK(arb_equal(pc2.s[k].v, pc.s[k].v) && arb_equal(box2.s[k].v, box.s[k].v));
+            BOOST_CHECK(arb_equal(box2.ratio[k].v, box.ratio[k].v) && arb_equal(box2.dR[k].v, box.dR[k].v));
+        }
         for (int j = 0; j <= 10; ++j) {
             double s0 = c - 0.999 * w / 2 + 0.999 * w * j / 10;
             BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, s0, st.s), DRAGON_OK);

@@ -26,6 +26,35 @@ double ball_hi(const arb_t x) { return ball_end(x, true); }
 
 double ball_mid(const arb_t x) { return arf_get_d(arb_midref(x), ARF_RND_NEAR); }
 
+bool meet(arb_t x, const arb_t y, slong prec)
+{
+    if (arf_is_finite(arb_midref(x)) && arf_is_finite(arb_midref(y)) && mag_is_finite(arb_radref(x)) &&
+        mag_is_finite(arb_radref(y))) {
+        // d >= |mid x - mid y|: the difference rounded away from zero, then a mag upper bound
+        arf_t t;
+        mag_t d;
+        arf_init(t);
+        mag_init(d);
+        arf_sub(t, arb_midref(x), arb_midref(y), MAG_BITS, ARF_RND_UP);
+        arf_get_mag(d, t);
+        arf_clear(t);
+        bool y_small = mag_cmp(arb_radref(y), arb_radref(x)) < 0;
+        mag_add(d, d, y_small ? arb_radref(y) : arb_radref(x));  // rounded up
+        bool inside = mag_cmp(d, y_small ? arb_radref(x) : arb_radref(y)) <= 0;
+        mag_clear(d);
+        if (inside) {
+            if (y_small) arb_set(x, y);
+            return true;
+        }
+    }
+    arb_t in;
+    arb_init(in);
+    bool ok = arb_intersection(in, x, y, prec) != 0;
+    if (ok) arb_swap(x, in);
+    arb_clear(in);
+    return ok;
+}
+
 std::string ball_str(const arb_t x, slong digits)
 {
     char *s = arb_get_str(x, digits, 0);
@@ -347,7 +376,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
             if (arb_contains_zero(gd.v)) { ok_c = false; break; }
             arb_div(step.v, gy.v, gd.v, prec);
             arb_sub(step.v, y.v, step.v, prec);
-            ok_c = arb_intersection(Xc.v, Xc.v, step.v, prec) != 0;
+            ok_c = meet(Xc.v, step.v, prec);
         }
         if (!ok_c || !arb_is_finite(Xc.v)) continue;  // then the direct enclosure only
         arb_add(st.phic[k].v, c.v, Xc.v, prec);
@@ -358,7 +387,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         arb_neg(st.dphi[k].v, tmp.v);  // phi' = 1 - g_theta / g_delta over the box
         arb_mul(mv.v, st.dphi[k].v, dev.v, prec);
         arb_add(mv.v, mv.v, st.phic[k].v, prec);
-        if (arb_intersection(inter.v, st.theta[k + 1].v, mv.v, prec)) arb_set(st.theta[k + 1].v, inter.v);
+        meet(st.theta[k + 1].v, mv.v, prec);
     }
     for (int k = 0; k < n; ++k) {
         spiral_point(st.x[k].v, st.y[k].v, m.b.v, st.theta[k].v, prec);
@@ -373,8 +402,8 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
         arb_add(t1.v, t1.v, px.v, prec);
         arb_mul(t2.v, dy.v, dv2.v, prec);
         arb_add(t2.v, t2.v, py.v, prec);
-        if (arb_intersection(px.v, st.x[k].v, t1.v, prec)) arb_set(st.x[k].v, px.v);
-        if (arb_intersection(py.v, st.y[k].v, t2.v, prec)) arb_set(st.y[k].v, py.v);
+        meet(st.x[k].v, t1.v, prec);
+        meet(st.y[k].v, t2.v, prec);
     }
     if (thetadot0) {
         st.thetadot.assign(n, Ball());
@@ -490,8 +519,8 @@ void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4],
         arb_add(mx.v, mx.v, c0x[i].v, prec);
         arb_mul(my.v, c1y[i].v, dev.v, prec);
         arb_add(my.v, my.v, c0y[i].v, prec);
-        if (arb_intersection(ix.v, cx[i], mx.v, prec)) arb_set(cx[i], ix.v);
-        if (arb_intersection(iy.v, cy[i], my.v, prec)) arb_set(cy[i], iy.v);
+        meet(cx[i], mx.v, prec);
+        meet(cy[i], my.v, prec);
     }
 }
 

@@ -83,6 +83,15 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
 struct CornerMV;
 void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4], arb_ptr cy[4], CornerMV *form = nullptr);
 
+/// x := an enclosure of x and y's intersection, for two enclosures of one number:
+/// the smaller ball when it provably lies inside the other (an upper bound of the
+/// distance of the midpoints plus its radius is at most the other's radius: then the
+/// intersection is exactly that ball), else arb_intersection at prec. Returns false,
+/// x unchanged, when the two are disjoint (two true enclosures always meet, so the
+/// caller treats that as "trust neither"). The containment test is the fast path:
+/// arb_intersection's exact comparisons cost more than the rest of a chain link.
+bool meet(arb_t x, const arb_t y, slong prec);
+
 /// Building blocks shared with the U-turn enclosures (uturn.cpp).
 namespace detail {
 /// S(theta) = b/2 (theta sqrt(1+theta^2) + asinh theta), for a ball theta.

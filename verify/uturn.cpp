@@ -279,7 +279,7 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
     auto tighten = [&](arb_t x, const arb_t xc, const arb_t dx) {
         arb_mul(mv.v, dx, dev, prec);
         arb_add(mv.v, mv.v, xc, prec);
-        if (arb_intersection(in.v, x, mv.v, prec)) arb_set(x, in.v);
+        meet(x, mv.v, prec);
     };
     // Derivatives along s0 with R_a factored out (R_b = R_a rho), so the width of
     // R_a enters only as a relative factor, never through a difference:
@@ -320,8 +320,7 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
     // rho becomes indeterminate, so the chain fails rather than proving anything)
     auto alt = [&]() {
         if (!rho_alt) return;
-        if (arb_intersection(in.v, rho.v, rho_alt, prec)) arb_set(rho.v, in.v);
-        else arb_indeterminate(rho.v);
+        if (!meet(rho.v, rho_alt, prec)) arb_indeterminate(rho.v);
     };
     dots();
     arb_div(rho.v, lk.num.v, lk.den.v, prec);
@@ -335,8 +334,8 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
         arb_set(n0.v, lk.num.v);
         arb_set(d0.v, lk.den.v);
         dots();
-        if (arb_intersection(in.v, lk.num.v, n0.v, prec)) arb_set(lk.num.v, in.v);
-        if (arb_intersection(in.v, lk.den.v, d0.v, prec)) arb_set(lk.den.v, in.v);
+        meet(lk.num.v, n0.v, prec);
+        meet(lk.den.v, d0.v, prec);
         tighten(lk.num.v, cl->num.v, nump.v);
         tighten(lk.den.v, cl->den.v, denp.v);
         arb_div(rho.v, lk.num.v, lk.den.v, prec);
@@ -522,7 +521,8 @@ bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_
             arb_sub(dev.v, J.v, mid.v, prec);
             arb_mul(dev.v, dev.v, v.v, prec);
             arb_add(fm.v, fm.v, dev.v, prec);
-            if (!arb_intersection(v.v, direct.v, fm.v, prec)) return false;  // cannot be: trust neither
+            arb_set(v.v, direct.v);
+            if (!meet(v.v, fm.v, prec)) return false;  // cannot be: trust neither
             if (arb_is_negative(v.v)) return true;
         }
         if (depth >= LINK_WALK_DEPTH) return false;
@@ -553,10 +553,28 @@ bool link_first_behind(const BallPath &p, double s_lead, const arb_t d, double h
     return path_link(p, lead, S.v, d, hint, out, why);
 }
 
-bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const PathChain *center, PathChain &out,
-                std::string &why)
+namespace {
+
+typedef std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> Hints;
+
+// the solver's chain at head position s0 (hints only, never trusted)
+bool chain_hints(const BallModel &m, const BallPath &p, double s0, Hints &st, std::string &why)
 {
-    slong prec = p.prec;
+    dragon_model_t dm = m.dbl;
+    dm.pitch = p.dbl.pitch;
+    dm.head_speed = 1;
+    st.reset(dragon_state_alloc(dm.benches));
+    if (!st || dragon_uturn_chain(&dm, &p.dbl, s0, st.get()) != DRAGON_OK) {
+        why = "no double chain for hints";
+        return false;
+    }
+    return true;
+}
+
+// the head (handle 0) of a chain over S0; dev = S0 - mid(S0) when a centre is used
+bool chain_start(const BallModel &m, const BallPath &p, const arb_t S0, bool centred, PathChain &out, Ball &dev,
+                 std::string &why)
+{
     int n = m.N + 1;
     out.s.assign(n, Ball());
     out.R.assign(n, Ball());
@@ -564,36 +582,41 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
     out.ratio.assign(n, Ball());
     out.pt.assign(n, PathPt());
     out.link.assign(n - 1, LinkData());
-    // solver hints at the midpoint
-    dragon_model_t dm = m.dbl;
-    dm.pitch = p.dbl.pitch;
-    dm.head_speed = 1;
-    std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(dm.benches), dragon_state_free);
-    if (!st || dragon_uturn_chain(&dm, &p.dbl, ball_mid(S0), st.get()) != DRAGON_OK) {
-        why = "no double chain for hints";
-        return false;
-    }
-    Ball dev;
-    if (center) {
+    if (centred) {
         Ball c;
         arb_get_mid_arb(c.v, S0);
-        arb_sub(dev.v, S0, c.v, prec);
+        arb_sub(dev.v, S0, c.v, p.prec);
     }
     arb_set(out.s[0].v, S0);
     if (!path_eval(p, S0, out.pt[0], why)) return false;
     arb_one(out.R[0].v);
     arb_zero(out.dR[0].v);
     arb_one(out.ratio[0].v);
+    return true;
+}
+
+// handle k + 1 of the chain from handle k (every quantity of handles 0..k already
+// in out; with a centre, the centre's handles 0..k + 1 already in center)
+bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st, int k, const PathChain *center,
+                const arb_t dev, PathChain &out, std::string &why)
+{
+    slong prec = p.prec;
     Ball tmp, mv;
-    for (int k = 0; k + 1 < n; ++k) {
+    {
         const arb_struct *d = m.d[k == 0 ? 0 : 1].v;
         PathPt &a = out.pt[k], &b = out.pt[k + 1];
         bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
         Ball rho_in;  // the implicit-function ratio of a link on one spiral (indeterminate: none)
         arb_indeterminate(rho_in.v);
+        Ball th;  // on the in-spiral: theta_{k+1}; its point set is made once theta is final
+        bool have_b = !in_in;
+        auto in_point = [&]() {
+            spiral_pt(p, th.v, 1, b);
+            b.piece = DRAGON_PIECE_IN;
+            have_b = true;
+        };
         if (in_in) {
             // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
-            Ball th;
             double hint = st->local[k + 1] - st->local[k];
             if (st->piece[k + 1] != DRAGON_PIECE_IN || !(hint > 0)) hint = 0.1;
             if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why, rho_in.v)) {
@@ -602,8 +625,6 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
             }
             arclength(tmp.v, p.b.v, th.v, prec);
             arb_sub(out.s[k + 1].v, p.s_a.v, tmp.v, prec);
-            spiral_pt(p, th.v, 1, b);
-            b.piece = DRAGON_PIECE_IN;
         } else {
             if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why, center ? &center->pt[k] : nullptr,
                            center ? center->s[k].v : nullptr)) {
@@ -613,44 +634,57 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
             if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
             out_link_rho(a, b, rho_in.v, prec);
         }
-        ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec, arb_is_finite(rho_in.v) ? rho_in.v : nullptr);
-        if (center) {
-            // s_{k+1}(S0) in s_{k+1}(c) + R_{k+1}(S0) (S0 - c): tighten, then redo the point set
-            arb_mul(mv.v, out.R[k + 1].v, dev.v, prec);
+        const arb_struct *alt = arb_is_finite(rho_in.v) ? rho_in.v : nullptr;
+        if (!center) {
+            if (!have_b) in_point();
+            ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, nullptr, dev, out.link[k], prec, alt);
+            arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
+        } else {
+            // s_{k+1}(S0) in s_{k+1}(c) + R_{k+1}(S0) (S0 - c), with any enclosure of R_{k+1}
+            // over the box: R_k times the implicit-function ratio of the link when there is
+            // one, else the bench relation's ratio without its mean-value passes (its width
+            // enters the form only as a relative factor of the deviation)
+            Ball Rest;
+            if (in_in && alt) {
+                arb_mul(Rest.v, out.R[k].v, alt, prec);
+            } else {
+                if (!have_b) in_point();
+                Ball dRest;
+                LinkData lk;
+                ratio_step(a, b, out.R[k].v, out.dR[k].v, Rest.v, dRest.v, &center->link[k], dev, lk, prec, alt);
+            }
+            arb_mul(mv.v, Rest.v, dev, prec);
             arb_add(mv.v, mv.v, center->s[k + 1].v, prec);
-            if (arb_intersection(tmp.v, out.s[k + 1].v, mv.v, prec) &&
-                mag_cmp(arb_radref(tmp.v), arb_radref(out.s[k + 1].v)) < 0) {
+            arb_set(tmp.v, out.s[k + 1].v);
+            if (arb_is_finite(Rest.v) && meet(tmp.v, mv.v, prec) && mag_cmp(arb_radref(tmp.v), arb_radref(out.s[k + 1].v)) < 0) {
                 arb_set(out.s[k + 1].v, tmp.v);
-                if (b.piece == DRAGON_PIECE_IN && arb_is_finite(b.theta.v)) {
+                if (in_in) {
                     // theta(s) is monotone: theta in theta(c) + theta'(Theta) (s - s(c)) with
                     // theta' = -1 / (b sqrt(1 + theta^2)); intersect with the direct enclosure
                     Ball q, th2;
-                    arb_sqr(q.v, b.theta.v, prec);
+                    arb_sqr(q.v, th.v, prec);
                     arb_add_ui(q.v, q.v, 1, prec);
                     arb_sqrt(q.v, q.v, prec);
                     arb_mul(q.v, q.v, p.b.v, prec);
                     arb_sub(th2.v, out.s[k + 1].v, center->s[k + 1].v, prec);
                     arb_div(th2.v, th2.v, q.v, prec);
                     arb_sub(th2.v, center->pt[k + 1].theta.v, th2.v, prec);
-                    Ball th3;
-                    if (arb_intersection(th3.v, th2.v, b.theta.v, prec)) {
-                        spiral_pt(p, th3.v, 1, b);
-                        b.piece = DRAGON_PIECE_IN;
-                    }
+                    meet(th.v, th2.v, prec);
+                    in_point();
                 } else {
                     PathPt q;
                     if (path_eval(p, out.s[k + 1].v, q, why)) b = q;
                 }
-                ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, center ? &center->link[k] : nullptr, dev.v, out.link[k], prec, arb_is_finite(rho_in.v) ? rho_in.v : nullptr);
             }
+            if (!have_b) in_point();
+            ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, &center->link[k], dev, out.link[k], prec, alt);
             // R_{k+1}(S0) in R_{k+1}(c) + dR_{k+1}(S0) (S0 - c)
-            arb_mul(mv.v, out.dR[k + 1].v, dev.v, prec);
+            arb_mul(mv.v, out.dR[k + 1].v, dev, prec);
             arb_add(mv.v, mv.v, center->R[k + 1].v, prec);
             // two enclosures of one value cannot be disjoint; if they are, trust neither
-            if (!arb_intersection(out.ratio[k + 1].v, out.R[k + 1].v, mv.v, prec)) arb_indeterminate(out.ratio[k + 1].v);
-            arb_set(out.R[k + 1].v, out.ratio[k + 1].v);  // both enclose R_{k+1}: carry the tighter on
-        } else {
             arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
+            if (!meet(out.ratio[k + 1].v, mv.v, prec)) arb_indeterminate(out.ratio[k + 1].v);
+            arb_set(out.R[k + 1].v, out.ratio[k + 1].v);  // both enclose R_{k+1}: carry the tighter on
         }
         // R_{k+1} = ds_{k+1} / ds0 may be of either sign (a rear handle moves back along
         // the path when its bench's front handle moves towards it); its speed is |R|
@@ -659,6 +693,38 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
             return false;
         }
     }
+    return true;
+}
+
+}  // namespace
+
+bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const PathChain *center, PathChain &out,
+                std::string &why)
+{
+    Hints st(nullptr, dragon_state_free);
+    Ball dev;
+    if (!chain_hints(m, p, ball_mid(S0), st, why) || !chain_start(m, p, S0, center != nullptr, out, dev, why)) return false;
+    for (int k = 0; k < m.N; ++k)
+        if (!chain_link(m, p, st.get(), k, center, dev.v, out, why)) return false;
+    return true;
+}
+
+// The same two chains as path_chain at the exact midpoint and then over S0 with it
+// as centre, handle by handle: handle k + 1 over the box needs only the centre's
+// handles up to k + 1, so a box that fails at a handle stops both chains there.
+bool path_chain_centred(const BallModel &m, const BallPath &p, const arb_t S0, PathChain &center, PathChain &box,
+                        std::string &why)
+{
+    Hints st(nullptr, dragon_state_free);
+    Ball mid, none, dev;
+    arb_get_mid_arb(mid.v, S0);
+    if (!chain_hints(m, p, ball_mid(S0), st, why) || !chain_start(m, p, mid.v, false, center, none, why) ||
+        !chain_start(m, p, S0, true, box, dev, why))
+        return false;
+    for (int k = 0; k < m.N; ++k)
+        if (!chain_link(m, p, st.get(), k, nullptr, none.v, center, why) ||
+            !chain_link(m, p, st.get(), k, &center, dev.v, box, why))
+            return false;
     return true;
 }
 
@@ -699,8 +765,8 @@ void path_corners(const BallModel &m, const PathChain &box, const PathChain *cen
         arb_add(mx.v, mx.v, c0x[i].v, prec);
         arb_mul(my.v, c1y[i].v, dev, prec);
         arb_add(my.v, my.v, c0y[i].v, prec);
-        if (arb_intersection(ix.v, cx[i], mx.v, prec)) arb_set(cx[i], ix.v);
-        if (arb_intersection(iy.v, cy[i], my.v, prec)) arb_set(cy[i], iy.v);
+        meet(cx[i], mx.v, prec);
+        meet(cy[i], my.v, prec);
     }
 }
 
@@ -758,8 +824,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
         // the centre chain at the exact midpoint of S0 (the mean-value forms need it)
         Ball mid;
         arb_get_mid_arb(mid.v, S0.v);
-        bool ok = path_chain(m, p, mid.v, nullptr, pc, why);
-        if (ok) ok = path_chain(m, p, S0.v, &pc, box, why);
+        bool ok = path_chain_centred(m, p, S0.v, pc, box, why);
         bool proven = ok;
         double up = 0;
         if (ok && !tau) {

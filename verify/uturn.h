@@ -58,6 +58,12 @@ struct PathChain {
 bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const PathChain *center, PathChain &out,
                 std::string &why);
 
+/// path_chain at the exact midpoint of S0 (center) and then over S0 with it as the
+/// centre (box), computed handle by handle so that a failure at a handle stops both
+/// there. The same enclosures as the two calls of path_chain.
+bool path_chain_centred(const BallModel &m, const BallPath &p, const arb_t S0, PathChain &center, PathChain &box,
+                        std::string &why);
+
 /// Cover head positions [lo, hi] (arc lengths; exact dyadic ends) with boxes and
 /// prove every ratio v_k / v_0 < tau on each, splitting where needed.
 struct CoverOut {
