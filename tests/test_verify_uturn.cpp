@@ -73,6 +73,41 @@ BOOST_FIXTURE_TEST_CASE(path_balls_contain_the_solver_doubles, Fixture)
     }
 }
 
+// The chain's closed-form links -- theta_{k+1} = theta_k - delta on the out-spiral
+// (out_link), s_{k+1} = s_k - 2 r asin(d / 2r) on one arc (same_arc) -- against the
+// generic link (interval Newton on the distance, proven first behind by its walk)
+// from the same leader: the two enclosures of one follower must meet, and the closed
+// form's must be at least as tight. Leaders on the out-spiral far and near the joint,
+// on arc 2 and on arc 1, each with a follower on the same piece.
+BOOST_FIXTURE_TEST_CASE(closed_form_links_agree_with_the_generic_link, Fixture)
+{
+    dragon_uturn_t u;
+    BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.7, 4.5, 2, &u), DRAGON_OK);
+    State st(dm.benches);
+    struct { double s0; int piece0, piece1; } table[] = {
+        {88.8, DRAGON_PIECE_OUT, DRAGON_PIECE_OUT}, {40.0, DRAGON_PIECE_OUT, DRAGON_PIECE_OUT},
+        {17.2, DRAGON_PIECE_OUT, DRAGON_PIECE_OUT}, {13.4, DRAGON_PIECE_ARC2, DRAGON_PIECE_ARC2},
+        {13.1, DRAGON_PIECE_ARC2, DRAGON_PIECE_ARC2}, {8.0, DRAGON_PIECE_ARC1, DRAGON_PIECE_ARC1},
+        {3.5, DRAGON_PIECE_ARC1, DRAGON_PIECE_ARC1},
+    };
+    for (auto &row : table) {
+        BOOST_TEST_INFO("head at " << row.s0);
+        BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, row.s0, st.s), DRAGON_OK);
+        BOOST_REQUIRE_EQUAL(st->piece[0], row.piece0);
+        BOOST_REQUIRE_EQUAL(st->piece[1], row.piece1);
+        PathChain pc;
+        std::string why;
+        BOOST_REQUIRE_MESSAGE(path_chain_at(m, p, row.s0, pc, why), why);
+        Ball g;
+        BOOST_REQUIRE_MESSAGE(link_first_behind(p, row.s0, m.d[0].v, st->theta[1], g.v, why), why);
+        BOOST_TEST_INFO("closed form " << ball_str(pc.s[1].v, 20) << ", generic " << ball_str(g.v, 20));
+        BOOST_CHECK(arb_overlaps(pc.s[1].v, g.v));
+        BOOST_CHECK_LE(mag_get_d(arb_radref(pc.s[1].v)), 2 * mag_get_d(arb_radref(g.v)) + 1e-30);
+        BOOST_CHECK_LT(mag_get_d(arb_radref(pc.s[1].v)), 1e-25);
+        BOOST_CHECK_EQUAL(pc.pt[1].piece, row.piece1);
+    }
+}
+
 BOOST_FIXTURE_TEST_CASE(a_box_encloses_every_chain_in_it, Fixture)
 {
     dragon_uturn_t u;

@@ -419,6 +419,97 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
     return true;
 }
 
+// Spiral link on the out-spiral (the in-spiral turned by pi, both handles on it):
+// the follower lies inside its leader, theta_{k+1} = Theta - delta with delta the
+// root of G(Theta, delta) = g(Theta - delta, delta) (the chord between the angles
+// Theta - delta and Theta is b sqrt(G + D2), g as in link_g), by interval Newton on
+// the centred form in Theta (G_Theta = g_th(Theta - delta, delta) over the box, as
+// spiral_link_delta does on the in-spiral), G_delta = g_delta - g_th at
+// (Theta - delta, delta). First behind: over Delta = [0, delta_hi],
+//   G_delta = 2 delta + 4 Theta sin(delta/2) ((Theta - delta) cos(delta/2) - sin(delta/2)),
+// with delta/2 in [0, pi) and the last factor proven positive G_delta > 0 for delta > 0,
+// so G (= -D2 < 0 at delta = 0) is strictly increasing there: the root is the only
+// point of the out-spiral behind the leader at distance d up to it, and theta_{k+1}
+// proven >= theta_a keeps that whole stretch on the out-spiral. rho (optional) is the
+// implicit-function ratio ds_{k+1}/ds_k: s = length - s_A + S(theta), S' = b sqrt(1 + theta^2),
+// dtheta_{k+1}/dTheta = 1 + G_Theta / G_delta, so
+//   rho = (1 + G_Theta / G_delta) sqrt(1 + theta_{k+1}^2) / sqrt(1 + Theta^2).
+bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
+              arb_ptr rho = nullptr)
+{
+    slong prec = p.prec;
+    Ball c, dev, X, in, gth, gd;
+    arb_get_mid_arb(c.v, Th);
+    arb_sub(dev.v, Th, c.v, prec);
+    auto F = [&](arb_t o, const arb_t x) {
+        Ball ic, ib, t;
+        arb_sub(ic.v, c.v, x, prec);
+        link_g(o, ic.v, x, D2, prec);
+        arb_sub(ib.v, Th, x, prec);
+        link_g_th(t.v, ib.v, x, prec);
+        arb_mul(t.v, t.v, dev.v, prec);
+        arb_add(o, o, t.v, prec);
+    };
+    auto dF = [&](arb_t o, const arb_t Xb) {
+        Ball ib, t;
+        arb_sub(ib.v, Th, Xb, prec);
+        link_g_delta(o, ib.v, Xb, prec);
+        link_g_th(t.v, ib.v, Xb, prec);
+        arb_sub(o, o, t.v, prec);
+    };
+    double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
+    if (!interval_newton(F, dF, hint, h0, X.v, prec, why)) return false;
+    if (!arb_is_positive(X.v)) {
+        why = "out-spiral link: delta not proven positive";
+        return false;
+    }
+    // the lemma's hypotheses over Delta = [0, delta_hi]
+    Ball D, h, sn, cs, q, pi;
+    arf_t hi;
+    arf_init(hi);
+    arb_get_ubound_arf(hi, X.v, prec);
+    arb_set_arf(q.v, hi);
+    arf_clear(hi);
+    arb_zero(h.v);
+    arb_union(D.v, q.v, h.v, prec);  // a ball holding [0, delta_hi]
+    arb_mul_2exp_si(h.v, D.v, -1);
+    arb_const_pi(pi.v, prec);
+    if (!arb_is_positive(Th) || !arb_lt(h.v, pi.v)) {  // delta/2 in [0, pi): sin(delta/2) >= 0
+        why = "out-spiral link: the first-behind lemma's range is not proven";
+        return false;
+    }
+    arb_sin_cos(sn.v, cs.v, h.v, prec);
+    arb_sub(q.v, Th, D.v, prec);
+    arb_mul(q.v, q.v, cs.v, prec);
+    arb_sub(q.v, q.v, sn.v, prec);
+    if (!arb_is_positive(q.v)) {
+        why = "out-spiral link: cannot prove the distance to the leader increasing up to the root";
+        return false;
+    }
+    arb_sub(out, Th, X.v, prec);
+    if (!arb_ge(out, p.theta_a.v)) {
+        why = "out-spiral link: the follower is not proven on the out-spiral";
+        return false;
+    }
+    if (rho) {
+        Ball r, w;
+        link_g_th(gth.v, out, X.v, prec);
+        link_g_delta(gd.v, out, X.v, prec);
+        arb_sub(gd.v, gd.v, gth.v, prec);  // G_delta
+        arb_div(q.v, gth.v, gd.v, prec);
+        arb_add_ui(q.v, q.v, 1, prec);
+        arb_sqr(r.v, out, prec);
+        arb_add_ui(r.v, r.v, 1, prec);
+        arb_sqr(w.v, Th, prec);
+        arb_add_ui(w.v, w.v, 1, prec);
+        arb_div(r.v, r.v, w.v, prec);
+        arb_sqrt(r.v, r.v, prec);
+        arb_mul(rho, q.v, r.v, prec);
+        if (!arb_is_positive(gd.v) || !arb_is_positive(rho)) arb_indeterminate(rho);
+    }
+    return true;
+}
+
 // Generic link: s_{k+1} = the largest x < s_k with |X(x) - X(s_k)| = d, proven by
 // (1) interval Newton on F(x) = |X(x) - X_k|^2 - d^2 (parametric in X_k), and
 // (2) F < 0 on (root, s_k,hi - d], walked from the root forwards over pieces J
@@ -442,8 +533,8 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
 constexpr int LINK_WALK_DEPTH = 30;
 constexpr int LINK_WALK_PIECES = 400;
 
-bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, double hint, arb_t out,
-               std::string &why, const PathPt *lead_c = nullptr, const arb_struct *s_c = nullptr)
+bool path_link_one(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, double hint, arb_t out,
+                   std::string &why, const PathPt *lead_c, const arb_struct *s_c)
 {
     slong prec = p.prec;
     Ball d2, dev;
@@ -542,6 +633,76 @@ bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_
     return ok;
 }
 
+// A link on one arc of radius r: from the leader at s_k the chord to x behind it is
+// 2 r sin((s_k - x) / 2r), increasing while s_k - x < pi r, so with d < 2r the first
+// point behind at distance d is at s_k - c, c = 2 r asin(d / 2r) < pi r -- if all of
+// [s_k - c, s_k] lies on that arc (its range proven to hold both ends, joints
+// included: the arc's formula holds on its closed range). Then s_{k+1} = s_k - c for
+// every leader of the ball and ds_{k+1}/ds_k = 1. False when any of it is not proven.
+bool same_arc(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, arb_t out)
+{
+    if (lead.piece != DRAGON_PIECE_ARC1 && lead.piece != DRAGON_PIECE_ARC2) return false;
+    slong prec = p.prec;
+    const bool one = lead.piece == DRAGON_PIECE_ARC1;
+    const arb_struct *r = one ? p.r1.v : p.r2.v;
+    Ball two_r, c, start, end;
+    arb_mul_2exp_si(two_r.v, r, 1);
+    if (!arb_lt(d, two_r.v)) return false;
+    arb_div(c.v, d, two_r.v, prec);
+    arb_asin(c.v, c.v, prec);
+    arb_mul(c.v, c.v, two_r.v, prec);
+    if (one) {
+        arb_zero(start.v);
+        arb_set(end.v, p.len1.v);
+    } else {
+        arb_set(start.v, p.len1.v);
+        arb_set(end.v, p.length.v);
+    }
+    Ball x;
+    arb_sub(x.v, Sk, c.v, prec);
+    if (!arb_is_finite(x.v) || !arb_ge(x.v, start.v) || !arb_le(Sk, end.v)) return false;
+    arb_set(out, x.v);
+    return true;
+}
+
+// path_link_one, and where it fails the leader's ball split: every leader of Sk lies
+// in one of the two halves, and the follower of each half is proven (its own root
+// enclosure, first behind) over that half's point set, so the union of the two
+// encloses the follower of every leader of Sk. Halves down to LINK_SPLIT_DEPTH.
+// (A leader ball wide against the path's curvature -- a bench behind another on a
+// tight U-turn arc -- makes the parametric Newton step wider than its box: the
+// halves contract where the whole does not.)
+constexpr int LINK_SPLIT_DEPTH = 3;
+
+bool path_link(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, double hint, arb_t out,
+               std::string &why, const PathPt *lead_c = nullptr, const arb_struct *s_c = nullptr, int depth = 0)
+{
+    if (path_link_one(p, lead, Sk, d, hint, out, why, lead_c, s_c)) return true;
+    if (depth >= LINK_SPLIT_DEPTH || mag_is_zero(arb_radref(Sk)) || !arb_is_finite(Sk)) return false;
+    slong prec = p.prec;
+    arf_t lo, hi, mid;
+    arf_init(lo); arf_init(hi); arf_init(mid);
+    arb_get_lbound_arf(lo, Sk, prec);
+    arb_get_ubound_arf(hi, Sk, prec);
+    arf_add(mid, lo, hi, ARF_PREC_EXACT, ARF_RND_DOWN);
+    arf_mul_2exp_si(mid, mid, -1);
+    const double c = ball_mid(Sk);
+    bool ok = true;
+    Ball all;
+    for (int half = 0; half < 2 && ok; ++half) {
+        Ball P, o;
+        if (half == 0) arb_set_interval_arf(P.v, lo, mid, prec);
+        else arb_set_interval_arf(P.v, mid, hi, prec);
+        PathPt lp;
+        // the follower moves about as far as its leader: the hint follows the half's centre
+        ok = path_eval(p, P.v, lp, why) && path_link(p, lp, P.v, d, hint + (ball_mid(P.v) - c), o.v, why, nullptr, nullptr, depth + 1);
+        if (ok) hull(all.v, o.v, half == 0, prec);
+    }
+    arf_clear(lo); arf_clear(hi); arf_clear(mid);
+    if (ok) arb_set(out, all.v);
+    return ok;
+}
+
 }  // namespace
 
 bool link_first_behind(const BallPath &p, double s_lead, const arb_t d, double hint, arb_t out, std::string &why)
@@ -609,11 +770,20 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
         Ball rho_in;  // the implicit-function ratio of a link on one spiral (indeterminate: none)
         arb_indeterminate(rho_in.v);
         Ball th;  // on the in-spiral: theta_{k+1}; its point set is made once theta is final
-        bool have_b = !in_in;
+        bool have_b = !in_in, same = false;
+        int sg = in_in ? 1 : 0;  // a spiral link: +1 in, -1 out (theta in th, b made from it once final)
         auto in_point = [&]() {
-            spiral_pt(p, th.v, 1, b);
-            b.piece = DRAGON_PIECE_IN;
+            spiral_pt(p, th.v, sg, b);
+            b.piece = sg > 0 ? DRAGON_PIECE_IN : DRAGON_PIECE_OUT;
             have_b = true;
+        };
+        // both on the out-spiral: the leader proven there and the follower proven there by out_link
+        auto out_out = [&](int k, Ball &th) {
+            if (a.piece != DRAGON_PIECE_OUT || !arb_is_finite(a.theta.v)) return false;
+            double hint = st->local[k] - st->local[k + 1];
+            if (st->piece[k + 1] != DRAGON_PIECE_OUT || st->piece[k] != DRAGON_PIECE_OUT || !(hint > 0)) return false;
+            std::string w;
+            return out_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, w, rho_in.v);
         };
         if (in_in) {
             // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
@@ -625,6 +795,16 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             }
             arclength(tmp.v, p.b.v, th.v, prec);
             arb_sub(out.s[k + 1].v, p.s_a.v, tmp.v, prec);
+        } else if (out_out(k, th)) {
+            // theta_{k+1} = theta_k - delta on the out-spiral; s from the arc length
+            arclength(tmp.v, p.b.v, th.v, prec);
+            arb_add(out.s[k + 1].v, tmp.v, p.length.v, prec);
+            arb_sub(out.s[k + 1].v, out.s[k + 1].v, p.s_a.v, prec);
+            sg = -1;
+            have_b = false;
+        } else if (same_arc(p, a, out.s[k].v, d, out.s[k + 1].v)) {
+            same = true;
+            if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
         } else {
             if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why, center ? &center->pt[k] : nullptr,
                            center ? center->s[k].v : nullptr)) {
@@ -645,7 +825,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             // one, else the bench relation's ratio without its mean-value passes (its width
             // enters the form only as a relative factor of the deviation)
             Ball Rest;
-            if (in_in && alt) {
+            if (sg != 0 && alt) {
                 arb_mul(Rest.v, out.R[k].v, alt, prec);
             } else {
                 if (!have_b) in_point();
@@ -658,9 +838,10 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             arb_set(tmp.v, out.s[k + 1].v);
             if (arb_is_finite(Rest.v) && meet(tmp.v, mv.v, prec) && mag_cmp(arb_radref(tmp.v), arb_radref(out.s[k + 1].v)) < 0) {
                 arb_set(out.s[k + 1].v, tmp.v);
-                if (in_in) {
+                if (sg != 0) {
                     // theta(s) is monotone: theta in theta(c) + theta'(Theta) (s - s(c)) with
-                    // theta' = -1 / (b sqrt(1 + theta^2)); intersect with the direct enclosure
+                    // theta' = -sg / (b sqrt(1 + theta^2)) (s = s_A - S(theta) on the in-spiral,
+                    // length - s_A + S(theta) on the out); intersect with the direct enclosure
                     Ball q, th2;
                     arb_sqr(q.v, th.v, prec);
                     arb_add_ui(q.v, q.v, 1, prec);
@@ -668,6 +849,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
                     arb_mul(q.v, q.v, p.b.v, prec);
                     arb_sub(th2.v, out.s[k + 1].v, center->s[k + 1].v, prec);
                     arb_div(th2.v, th2.v, q.v, prec);
+                    if (sg < 0) arb_neg(th2.v, th2.v);
                     arb_sub(th2.v, center->pt[k + 1].theta.v, th2.v, prec);
                     meet(th.v, th2.v, prec);
                     in_point();
@@ -685,6 +867,13 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
             if (!meet(out.ratio[k + 1].v, mv.v, prec)) arb_indeterminate(out.ratio[k + 1].v);
             arb_set(out.R[k + 1].v, out.ratio[k + 1].v);  // both enclose R_{k+1}: carry the tighter on
+        }
+        if (same) {
+            // both handles on one arc for every head position of the box: R_{k+1} = R_k
+            // exactly, and so dR_{k+1} = dR_k (the enclosures of handle k are the tightest)
+            arb_set(out.R[k + 1].v, out.R[k].v);
+            arb_set(out.dR[k + 1].v, out.dR[k].v);
+            arb_set(out.ratio[k + 1].v, out.ratio[k].v);
         }
         // R_{k+1} = ds_{k+1} / ds0 may be of either sign (a rear handle moves back along
         // the path when its bench's front handle moves towards it); its speed is |R|
