@@ -113,7 +113,7 @@ BOOST_FIXTURE_TEST_CASE(a_box_encloses_every_chain_in_it, Fixture)
     dragon_uturn_t u;
     BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.7, 4.5, 2, &u), DRAGON_OK);
     State st(dm.benches);
-    for (double c : {-20.0, 9.08, 13.62, 14.48, 40.0}) {
+    for (double c : {-90.0, -20.0, 9.08, 13.62, 14.48, 40.0, 95.0}) {
         // the widest box (from 0.8 m down) the enclosures prove; the cover splits the same way
         double w = 1.6;
         Ball S, mid;
@@ -141,12 +141,50 @@ BOOST_FIXTURE_TEST_CASE(a_box_encloses_every_chain_in_it, Fixture)
         for (int j = 0; j <= 10; ++j) {
             double s0 = c - 0.999 * w / 2 + 0.999 * w * j / 10;
             BOOST_REQUIRE_EQUAL(dragon_uturn_chain(&dm, &u, s0, st.s), DRAGON_OK);
+            // the chain at s0 in balls (its dR from the bench relation at a point): the
+            // box's R and dR (on the spirals also from the implicit function theorem,
+            // spiral_link_dR) must hold it
+            PathChain at;
+            BOOST_REQUIRE_MESSAGE(path_chain_at(m, p, s0, at, why), why);
             for (int k = 0; k < st->n_handles; k += 3) {
                 BOOST_TEST_INFO("box at " << c << ", s0 " << s0 << ", handle " << k);
                 BOOST_CHECK(near(box.s[k].v, st->theta[k]));
                 BOOST_CHECK(near(box.ratio[k].v, st->speed[k] / st->speed[0]));
+                BOOST_CHECK(arb_overlaps(box.ratio[k].v, at.ratio[k].v));
+                BOOST_CHECK(arb_overlaps(box.dR[k].v, at.dR[k].v));
             }
         }
+    }
+}
+
+// A narrow box's dR on the spirals is as tight as the implicit-function jet makes it
+// (spiral_link_dR): far below the size of dR itself (1e-6 .. 1e-5 here), so a wrong
+// sign or factor in it would put the box's enclosure apart from the chain at a point
+// of the box (its dR from the bench relation, independent of the jet).
+BOOST_FIXTURE_TEST_CASE(a_narrow_box_has_the_spiral_jets_dR, Fixture)
+{
+    for (double c : {-90.0, 95.0}) {
+        Ball S, mid;
+        arb_set_d(S.v, c);
+        mag_set_d(arb_radref(S.v), 5e-5);
+        PathChain pc, box;
+        std::string why;
+        BOOST_REQUIRE_MESSAGE(path_chain_centred(m, p, S.v, pc, box, why), why);
+        int tight = 0;
+        for (double f : {-0.9, 0.0, 0.7}) {
+            PathChain at;
+            BOOST_REQUIRE_MESSAGE(path_chain_at(m, p, c + f * 5e-5, at, why), why);
+            for (int k = 1; k <= dm.benches; ++k) {
+                if (at.pt[k].piece != DRAGON_PIECE_IN && at.pt[k].piece != DRAGON_PIECE_OUT) continue;
+                if (at.pt[k - 1].piece != at.pt[k].piece) continue;
+                BOOST_TEST_INFO("box at " << c << ", handle " << k << ": box dR " << ball_str(box.dR[k].v, 10) << ", at "
+                                          << ball_str(at.dR[k].v, 10));
+                BOOST_CHECK(arb_overlaps(box.dR[k].v, at.dR[k].v));
+                if (mag_cmp_2exp_si(arb_radref(box.dR[k].v), -20) < 0) ++tight;
+            }
+        }
+        BOOST_TEST_MESSAGE("box at " << c << ": " << tight << " spiral dR enclosures below 2^-20; handle 1 " << ball_str(box.dR[1].v, 8) << ", 100 " << ball_str(box.dR[100].v, 8) << ", 200 " << ball_str(box.dR[200].v, 8));
+        BOOST_CHECK_GT(tight, c < 0 ? 600 : 100);  // every in-spiral link; the out-spiral ones before the arcs
     }
 }
 

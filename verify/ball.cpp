@@ -140,6 +140,21 @@ void arclength(arb_t out, const arb_t b, const arb_t th, slong prec)
 // value theorem every root of F in X lies in N(X), and since 0 is not in F'(X)
 // F is strictly monotone on X, while N(X) subset of X gives existence (Brouwer).
 // The later iterations X <- N(X) intersect X keep the root.
+namespace {
+// the radius is within 2^-(prec - 8) of |mid|: a further step cannot shrink it
+// much, so stopping here only saves the step (the enclosure is proven already)
+bool at_precision(const arb_t X, slong prec)
+{
+    mag_t a;
+    mag_init(a);
+    arf_get_mag(a, arb_midref(X));
+    mag_mul_2exp_si(a, a, -(prec - 8));
+    bool r = mag_cmp(arb_radref(X), a) <= 0;
+    mag_clear(a);
+    return r;
+}
+}  // namespace
+
 bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
                      double x0, double h0, arb_t X, slong prec, std::string &why)
 {
@@ -170,10 +185,11 @@ bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std
                 bool slow = mag_cmp(arb_radref(N.v), r) > 0;
                 mag_clear(r);
                 arb_set(X, N.v);
-                if (slow) return true;  // no longer halving: the parameters' width dominates
+                if (slow || at_precision(X, prec)) return true;  // no longer halving: the parameters' width dominates
             } else {
                 ok = true;
                 arb_set(X, N.v);
+                if (at_precision(X, prec)) return true;  // a point problem solved to the working precision
             }
         } else if (ok) {
             arb_intersection(tmp.v, X, N.v, prec);

@@ -393,11 +393,12 @@ void out_link_rho(const PathPt &a, const PathPt &b, arb_t rho, slong prec)
 }
 
 bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
-             arb_ptr rho = nullptr)
+             arb_ptr rho = nullptr, arb_ptr delta = nullptr)
 {
     Ball X;
     slong prec = p.prec;
     if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, prec, why)) return false;
+    if (delta) arb_set(delta, X.v);
     arb_add(out, Th, X.v, prec);
     if (rho) {
         Ball gth, gd, q, r;
@@ -419,6 +420,109 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
     return true;
 }
 
+// The derivative along s0 of a spiral link's speed ratio, from the implicit
+// function theorem alone (no difference of the two handles' positions). With inner
+// angle theta, outer phi = theta + delta(theta), g(theta, delta) = 0:
+//   delta' = -g_th / g_d,  delta'' = -(g_thth + 2 g_thd delta' + g_dd delta'^2) / g_d,
+//   rho(theta) = phi' sqrt((1 + phi^2) / (1 + theta^2))   (ds_outer / ds_inner in size),
+//   d rho / d theta = rho L,  L = phi'' / phi' + phi phi' / (1 + phi^2) - theta / (1 + theta^2),
+// g = delta^2 + 4 theta (theta + delta) S - D2, S = sin^2(delta/2), S' = sin(delta)/2,
+// S'' = cos(delta)/2:  g_th = 4 (2 theta + delta) S,  g_d = 2 delta + 4 theta S + 4 theta (theta + delta) S',
+// g_thth = 8 S,  g_thd = 4 S + 4 (2 theta + delta) S',  g_dd = 2 + 8 theta S' + 4 theta (theta + delta) S''.
+// Every factor is enclosed over the balls (theta, delta, phi over the box), so rho and
+// L are for every head position of it. False unless g_d and phi' are proven positive.
+//   In-spiral (leader inner, theta_k = theta): R_{k+1} = R_k rho, dtheta_k/ds0 = -R_k / (b sqrt(1 + theta_k^2)),
+//     dR_{k+1} = dR_k rho + R_k rho L dtheta_k/ds0.
+//   Out-spiral (leader outer, theta_{k+1} = theta): R_{k+1} = R_k / rho,
+//     dtheta_{k+1}/ds0 = R_{k+1} / (b sqrt(1 + theta_{k+1}^2)), d(1/rho)/ds0 = -(L / rho) dtheta_{k+1}/ds0,
+//     dR_{k+1} = dR_k / rho - R_k (L / rho) dtheta_{k+1}/ds0.
+bool spiral_link_jet(const arb_t Th, const arb_t X, const arb_t Phi, arb_t rho, arb_t L, slong prec)
+{
+    Ball h, sn, cs, S, S1, S2, t2d, ttd, gth, gd, gtt, gtd, gdd, d1, d2, q, w, ph1;
+    arb_mul_2exp_si(h.v, X, -1);
+    arb_sin(S.v, h.v, prec);
+    arb_sqr(S.v, S.v, prec);
+    arb_sin_cos(sn.v, cs.v, X, prec);
+    arb_mul_2exp_si(S1.v, sn.v, -1);
+    arb_mul_2exp_si(S2.v, cs.v, -1);
+    arb_mul_2exp_si(t2d.v, Th, 1);
+    arb_add(t2d.v, t2d.v, X, prec);  // 2 theta + delta
+    arb_add(ttd.v, Th, X, prec);
+    arb_mul(ttd.v, ttd.v, Th, prec);  // theta (theta + delta)
+    arb_mul(gth.v, t2d.v, S.v, prec);
+    arb_mul_2exp_si(gth.v, gth.v, 2);
+    arb_mul(gd.v, Th, S.v, prec);
+    arb_addmul(gd.v, ttd.v, S1.v, prec);
+    arb_mul_2exp_si(gd.v, gd.v, 2);
+    arb_addmul_si(gd.v, X, 2, prec);
+    arb_mul_2exp_si(gtt.v, S.v, 3);
+    arb_mul(gtd.v, t2d.v, S1.v, prec);
+    arb_add(gtd.v, gtd.v, S.v, prec);
+    arb_mul_2exp_si(gtd.v, gtd.v, 2);
+    arb_mul(gdd.v, Th, S1.v, prec);
+    arb_mul_2exp_si(gdd.v, gdd.v, 1);
+    arb_addmul(gdd.v, ttd.v, S2.v, prec);
+    arb_mul_2exp_si(gdd.v, gdd.v, 2);
+    arb_add_ui(gdd.v, gdd.v, 2, prec);
+    arb_div(d1.v, gth.v, gd.v, prec);
+    arb_neg(d1.v, d1.v);  // delta'
+    arb_mul(d2.v, gdd.v, d1.v, prec);
+    arb_addmul_si(d2.v, gtd.v, 2, prec);
+    arb_mul(d2.v, d2.v, d1.v, prec);
+    arb_add(d2.v, d2.v, gtt.v, prec);
+    arb_div(d2.v, d2.v, gd.v, prec);
+    arb_neg(d2.v, d2.v);  // delta'' = phi''
+    arb_add_ui(ph1.v, d1.v, 1, prec);  // phi'
+    arb_sqr(q.v, Phi, prec);
+    arb_add_ui(q.v, q.v, 1, prec);
+    arb_sqr(w.v, Th, prec);
+    arb_add_ui(w.v, w.v, 1, prec);
+    arb_div(rho, q.v, w.v, prec);
+    arb_sqrt(rho, rho, prec);
+    arb_mul(rho, rho, ph1.v, prec);
+    arb_div(L, d2.v, ph1.v, prec);
+    arb_mul(h.v, Phi, ph1.v, prec);
+    arb_div(h.v, h.v, q.v, prec);
+    arb_add(L, L, h.v, prec);
+    arb_div(h.v, Th, w.v, prec);
+    arb_sub(L, L, h.v, prec);
+    return arb_is_positive(gd.v) && arb_is_positive(ph1.v) && arb_is_finite(L);
+}
+
+// dR_{k+1} of a spiral link by spiral_link_jet (sg = +1 in-spiral: inner = theta_k;
+// -1 out-spiral: inner = theta_{k+1}); indeterminate when the jet is not proven.
+void spiral_link_dR(const BallPath &p, int sg, const arb_t inner, const arb_t X, const arb_t outer, const arb_t Rk,
+                    const arb_t dRk, const arb_t Rk1, arb_t out, slong prec)
+{
+    Ball rho, L, w, t;
+    if (!spiral_link_jet(inner, X, outer, rho.v, L.v, prec)) {
+        arb_indeterminate(out);
+        return;
+    }
+    arb_sqr(w.v, inner, prec);
+    arb_add_ui(w.v, w.v, 1, prec);
+    arb_sqrt(w.v, w.v, prec);
+    arb_mul(w.v, w.v, p.b.v, prec);  // b sqrt(1 + inner^2)
+    if (sg > 0) {
+        // dR_k rho + R_k rho L (-R_k / w)
+        arb_mul(t.v, Rk, Rk, prec);
+        arb_mul(t.v, t.v, rho.v, prec);
+        arb_mul(t.v, t.v, L.v, prec);
+        arb_div(t.v, t.v, w.v, prec);
+        arb_neg(t.v, t.v);
+        arb_mul(out, dRk, rho.v, prec);
+        arb_add(out, out, t.v, prec);
+    } else {
+        // dR_k / rho - R_k (L / rho) R_{k+1} / w
+        arb_mul(t.v, Rk, Rk1, prec);
+        arb_mul(t.v, t.v, L.v, prec);
+        arb_div(t.v, t.v, rho.v, prec);
+        arb_div(t.v, t.v, w.v, prec);
+        arb_div(out, dRk, rho.v, prec);
+        arb_sub(out, out, t.v, prec);
+    }
+}
+
 // Spiral link on the out-spiral (the in-spiral turned by pi, both handles on it):
 // the follower lies inside its leader, theta_{k+1} = Theta - delta with delta the
 // root of G(Theta, delta) = g(Theta - delta, delta) (the chord between the angles
@@ -435,7 +539,7 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
 // dtheta_{k+1}/dTheta = 1 + G_Theta / G_delta, so
 //   rho = (1 + G_Theta / G_delta) sqrt(1 + theta_{k+1}^2) / sqrt(1 + Theta^2).
 bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
-              arb_ptr rho = nullptr)
+              arb_ptr rho = nullptr, arb_ptr delta = nullptr)
 {
     slong prec = p.prec;
     Ball c, dev, X, in, gth, gd;
@@ -487,6 +591,7 @@ bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, ar
         return false;
     }
     arb_sub(out, Th, X.v, prec);
+    if (delta) arb_set(delta, X.v);
     if (!arb_ge(out, p.theta_a.v)) {
         why = "out-spiral link: the follower is not proven on the out-spiral";
         return false;
@@ -575,7 +680,7 @@ bool path_link_one(const BallPath &p, const PathPt &lead, const arb_t Sk, const 
         dist_slope(q, lead, o, prec);
         arb_mul_2exp_si(o, o, 1);
     };
-    double h0 = 1e-10 + 4.0 * (ball_hi(Sk) - ball_lo(Sk));
+    double h0 = 1e-10 + (ball_hi(Sk) - ball_lo(Sk));  // the follower moves about as far as its leader
     if (!interval_newton(F, dF, hint, h0, out, prec, why)) return false;
     // behind the leader: a hint pointing ahead must not yield a root there
     if (!arb_lt(out, Sk)) {
@@ -769,7 +874,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
         bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
         Ball rho_in;  // the implicit-function ratio of a link on one spiral (indeterminate: none)
         arb_indeterminate(rho_in.v);
-        Ball th;  // on the in-spiral: theta_{k+1}; its point set is made once theta is final
+        Ball th, delta_in;  // on the in-spiral: theta_{k+1} and delta; its point set is made once theta is final
         bool have_b = !in_in, same = false;
         int sg = in_in ? 1 : 0;  // a spiral link: +1 in, -1 out (theta in th, b made from it once final)
         auto in_point = [&]() {
@@ -783,13 +888,13 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             double hint = st->local[k] - st->local[k + 1];
             if (st->piece[k + 1] != DRAGON_PIECE_OUT || st->piece[k] != DRAGON_PIECE_OUT || !(hint > 0)) return false;
             std::string w;
-            return out_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, w, rho_in.v);
+            return out_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, w, rho_in.v, delta_in.v);
         };
         if (in_in) {
             // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
             double hint = st->local[k + 1] - st->local[k];
             if (st->piece[k + 1] != DRAGON_PIECE_IN || !(hint > 0)) hint = 0.1;
-            if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why, rho_in.v)) {
+            if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why, rho_in.v, delta_in.v)) {
                 why = "handle " + std::to_string(k + 1) + ": " + why;
                 return false;
             }
@@ -860,6 +965,13 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             }
             if (!have_b) in_point();
             ratio_step(a, b, out.R[k].v, out.dR[k].v, out.R[k + 1].v, out.dR[k + 1].v, &center->link[k], dev, out.link[k], prec, alt);
+            if (sg != 0) {
+                // dR_{k+1} also from the implicit function theorem (spiral_link_dR): meet the two
+                Ball dR2;
+                if (sg > 0) spiral_link_dR(p, 1, a.theta.v, delta_in.v, th.v, out.R[k].v, out.dR[k].v, out.R[k + 1].v, dR2.v, prec);
+                else spiral_link_dR(p, -1, th.v, delta_in.v, a.theta.v, out.R[k].v, out.dR[k].v, out.R[k + 1].v, dR2.v, prec);
+                if (arb_is_finite(dR2.v) && !meet(out.dR[k + 1].v, dR2.v, prec)) arb_indeterminate(out.dR[k + 1].v);
+            }
             // R_{k+1}(S0) in R_{k+1}(c) + dR_{k+1}(S0) (S0 - c)
             arb_mul(mv.v, out.dR[k + 1].v, dev, prec);
             arb_add(mv.v, mv.v, center->R[k + 1].v, prec);
@@ -982,7 +1094,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
     // after a fresh box is proven whole and becomes half of one that had to be
     // split. Split halves wait on the stack and are taken before the next fresh box.
     std::vector<Box> stack;
-    double pos = a, w = 0.125;
+    double pos = a, w = 0.25;  // a chunk is a few metres: a first box near the usual width saves the ramp
     while (pos < b || !stack.empty()) {
         if (stack.empty()) {
             double e = pos + w;
