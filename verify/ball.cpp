@@ -192,8 +192,8 @@ bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std
                 if (at_precision(X, prec)) return true;  // a point problem solved to the working precision
             }
         } else if (ok) {
-            arb_intersection(tmp.v, X, N.v, prec);
-            arb_set(X, tmp.v);
+            // both hold the root: they meet (if not, trust neither)
+            if (!meet(X, N.v, prec)) { why = "Newton step disjoint from its box"; return false; }
             return true;
         } else {
             // inflate: hull of X and N, doubled

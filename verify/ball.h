@@ -88,7 +88,8 @@ void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4],
 /// distance of the midpoints plus its radius is at most the other's radius: then the
 /// intersection is exactly that ball), else arb_intersection at prec. Returns false,
 /// x unchanged, when the two are disjoint (two true enclosures always meet, so the
-/// caller treats that as "trust neither"). The containment test is the fast path:
+/// caller treats that as "trust neither"; a non-finite y gives true and leaves x
+/// indeterminate, as arb_intersection does). The containment test is the fast path:
 /// arb_intersection's exact comparisons cost more than the rest of a chain link.
 bool meet(arb_t x, const arb_t y, slong prec);
 

@@ -590,12 +590,14 @@ bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, ar
         why = "out-spiral link: cannot prove the distance to the leader increasing up to the root";
         return false;
     }
-    arb_sub(out, Th, X.v, prec);
-    if (delta) arb_set(delta, X.v);
-    if (!arb_ge(out, p.theta_a.v)) {
+    Ball th1;
+    arb_sub(th1.v, Th, X.v, prec);
+    if (!arb_ge(th1.v, p.theta_a.v)) {
         why = "out-spiral link: the follower is not proven on the out-spiral";
         return false;
     }
+    arb_set(out, th1.v);
+    if (delta) arb_set(delta, X.v);
     if (rho) {
         Ball r, w;
         link_g_th(gth.v, out, X.v, prec);
@@ -883,7 +885,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             have_b = true;
         };
         // both on the out-spiral: the leader proven there and the follower proven there by out_link
-        auto out_out = [&](int k, Ball &th) {
+        auto out_out = [&]() {
             if (a.piece != DRAGON_PIECE_OUT || !arb_is_finite(a.theta.v)) return false;
             double hint = st->local[k] - st->local[k + 1];
             if (st->piece[k + 1] != DRAGON_PIECE_OUT || st->piece[k] != DRAGON_PIECE_OUT || !(hint > 0)) return false;
@@ -900,7 +902,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             }
             arclength(tmp.v, p.b.v, th.v, prec);
             arb_sub(out.s[k + 1].v, p.s_a.v, tmp.v, prec);
-        } else if (out_out(k, th)) {
+        } else if (out_out()) {
             // theta_{k+1} = theta_k - delta on the out-spiral; s from the arc length
             arclength(tmp.v, p.b.v, th.v, prec);
             arb_add(out.s[k + 1].v, tmp.v, p.length.v, prec);
@@ -926,12 +928,14 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             arb_set(out.ratio[k + 1].v, out.R[k + 1].v);
         } else {
             // s_{k+1}(S0) in s_{k+1}(c) + R_{k+1}(S0) (S0 - c), with any enclosure of R_{k+1}
-            // over the box: R_k times the implicit-function ratio of the link when there is
-            // one, else the bench relation's ratio without its mean-value passes (its width
-            // enters the form only as a relative factor of the deviation)
+            // over the box: R_k times the implicit-function ratio of a spiral link, R_k itself
+            // on one arc, else the bench relation's ratio (its width enters the form only as
+            // a relative factor of the deviation)
             Ball Rest;
             if (sg != 0 && alt) {
                 arb_mul(Rest.v, out.R[k].v, alt, prec);
+            } else if (same) {
+                arb_set(Rest.v, out.R[k].v);  // R_{k+1} = R_k on one arc
             } else {
                 if (!have_b) in_point();
                 Ball dRest;
@@ -956,7 +960,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
                     arb_div(th2.v, th2.v, q.v, prec);
                     if (sg < 0) arb_neg(th2.v, th2.v);
                     arb_sub(th2.v, center->pt[k + 1].theta.v, th2.v, prec);
-                    meet(th.v, th2.v, prec);
+                    if (arb_is_finite(th2.v)) meet(th.v, th2.v, prec);  // (the centre's theta: none off the spirals)
                     in_point();
                 } else {
                     PathPt q;
@@ -980,9 +984,10 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             if (!meet(out.ratio[k + 1].v, mv.v, prec)) arb_indeterminate(out.ratio[k + 1].v);
             arb_set(out.R[k + 1].v, out.ratio[k + 1].v);  // both enclose R_{k+1}: carry the tighter on
         }
-        if (same) {
+        if (same && arb_is_finite(out.ratio[k + 1].v)) {
             // both handles on one arc for every head position of the box: R_{k+1} = R_k
-            // exactly, and so dR_{k+1} = dR_k (the enclosures of handle k are the tightest)
+            // exactly, and so dR_{k+1} = dR_k (the enclosures of handle k are the tightest;
+            // a failed meet above, which would mean a bug, is left to fail the chain)
             arb_set(out.R[k + 1].v, out.R[k].v);
             arb_set(out.dR[k + 1].v, out.dR[k].v);
             arb_set(out.ratio[k + 1].v, out.ratio[k].v);
