@@ -292,7 +292,12 @@ bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hi
         arb_add(o, gc.v, gth.v, prec);
     };
     auto dF = [&](arb_t o, const arb_t Xb) { link_g_delta(o, Th, Xb, prec); };
-    double h0 = 1e-10 + 4.0 * (ball_hi(Th) - ball_lo(Th));
+    // the first box: delta moves with theta by about |delta'| = g_th / g_delta (at the
+    // hint, in doubles: only where Newton starts, never part of the proof)
+    const double t = ball_mid(Th), sh = std::sin(0.5 * hint), s2 = sh * sh;
+    double slope = 4 * (2 * t + hint) * s2 / (2 * hint + 4 * t * s2 + 2 * t * (t + hint) * std::sin(hint));
+    if (!std::isfinite(slope)) slope = 2;
+    double h0 = 1e-10 + (0.25 + 2 * std::fabs(slope)) * (ball_hi(Th) - ball_lo(Th));  // was 4 x the width of Th
     if (!interval_newton(F, dF, hint, h0, X, prec, why)) return false;
     if (!arb_is_positive(X) || !arb_lt(X, pi)) {
         why = "root not certainly in (0, pi): cannot prove it is the first root behind";
