@@ -134,12 +134,6 @@ void arclength(arb_t out, const arb_t b, const arb_t th, slong prec)
     arb_mul_2exp_si(out, q.v, -1);
 }
 
-// Interval Newton with epsilon-inflation. F(out, m) encloses F at the exact point
-// m for every parameter in the boxes; dF(out, X) encloses F' over X (and the
-// boxes). On success X holds N(X) with N(X) inside the previous X: by the mean
-// value theorem every root of F in X lies in N(X), and since 0 is not in F'(X)
-// F is strictly monotone on X, while N(X) subset of X gives existence (Brouwer).
-// The later iterations X <- N(X) intersect X keep the root.
 namespace {
 // the radius is within 2^-(prec - 8) of |mid|: a further step cannot shrink it
 // much, so stopping here only saves the step (the enclosure is proven already)
@@ -155,6 +149,12 @@ bool at_precision(const arb_t X, slong prec)
 }
 }  // namespace
 
+// Interval Newton with epsilon-inflation. F(out, m) encloses F at the exact point
+// m for every parameter in the boxes; dF(out, X) encloses F' over X (and the
+// boxes). On success X holds N(X) with N(X) inside the previous X: by the mean
+// value theorem every root of F in X lies in N(X), and since 0 is not in F'(X)
+// F is strictly monotone on X, while N(X) subset of X gives existence (Brouwer).
+// The later iterations X <- N(X) intersect X keep the root.
 bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
                      double x0, double h0, arb_t X, slong prec, std::string &why)
 {

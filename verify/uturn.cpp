@@ -353,6 +353,34 @@ void ratio_step(const PathPt &a, const PathPt &b, const arb_t Ra, const arb_t dR
     arb_addmul(dRb, Ra, rhop.v, prec);
 }
 
+// The implicit-function speed ratio of a spiral link in size, ds_outer / ds_inner,
+// for the handles at the inner angle theta and the outer angle phi = theta + delta
+// (g(theta, delta) = 0, phi' = 1 - g_th / g_delta, S' = b sqrt(1 + theta^2)):
+//   rho = phi' sqrt((1 + phi^2) / (1 + theta^2)).
+// Every factor is enclosed over the balls, so rho is for every point of them.
+// Indeterminate (and false) unless g_delta, phi' and rho are proven positive.
+// On the in-spiral the leader is inner (R_{k+1} = R_k rho), on the out-spiral outer
+// (R_{k+1} = R_k / rho).
+bool spiral_link_rho(const arb_t inner, const arb_t X, const arb_t outer, arb_t rho, slong prec)
+{
+    Ball gth, gd, q, r, w;
+    link_g_th(gth.v, inner, X, prec);
+    link_g_delta(gd.v, inner, X, prec);
+    arb_div(q.v, gth.v, gd.v, prec);
+    arb_sub_ui(q.v, q.v, 1, prec);
+    arb_neg(q.v, q.v);  // phi'
+    arb_sqr(r.v, outer, prec);
+    arb_add_ui(r.v, r.v, 1, prec);
+    arb_sqr(w.v, inner, prec);
+    arb_add_ui(w.v, w.v, 1, prec);
+    arb_div(r.v, r.v, w.v, prec);
+    arb_sqrt(r.v, r.v, prec);
+    arb_mul(rho, q.v, r.v, prec);
+    if (arb_is_positive(gd.v) && arb_is_positive(q.v) && arb_is_positive(rho)) return true;
+    arb_indeterminate(rho);
+    return false;
+}
+
 // Spiral link on the in-spiral (both handles there): theta_{k+1} = theta_k + delta
 // with delta proven by spiral_link_delta (ball.h), the first root behind.
 // rho (optional) gets the link's speed ratio ds_{k+1}/ds_k over the box from the
@@ -374,22 +402,9 @@ void out_link_rho(const PathPt &a, const PathPt &b, arb_t rho, slong prec)
     arb_indeterminate(rho);
     if (a.piece != DRAGON_PIECE_OUT || b.piece != DRAGON_PIECE_OUT || !arb_is_finite(a.theta.v) || !arb_is_finite(b.theta.v))
         return;
-    Ball dl, gth, gd, q, r, w;
+    Ball dl, r;
     arb_sub(dl.v, a.theta.v, b.theta.v, prec);
-    link_g_th(gth.v, b.theta.v, dl.v, prec);
-    link_g_delta(gd.v, b.theta.v, dl.v, prec);
-    arb_div(q.v, gth.v, gd.v, prec);
-    arb_sub_ui(q.v, q.v, 1, prec);
-    arb_neg(q.v, q.v);  // phi'(theta_{k+1})
-    if (!arb_is_positive(q.v) || !arb_is_positive(gd.v)) return;
-    arb_sqr(r.v, b.theta.v, prec);
-    arb_add_ui(r.v, r.v, 1, prec);
-    arb_sqr(w.v, a.theta.v, prec);
-    arb_add_ui(w.v, w.v, 1, prec);
-    arb_div(r.v, r.v, w.v, prec);
-    arb_sqrt(r.v, r.v, prec);
-    arb_div(rho, r.v, q.v, prec);
-    if (!arb_is_positive(rho)) arb_indeterminate(rho);
+    if (spiral_link_rho(b.theta.v, dl.v, a.theta.v, r.v, prec)) arb_inv(rho, r.v, prec);
 }
 
 bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
@@ -400,23 +415,7 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
     if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, prec, why)) return false;
     if (delta) arb_set(delta, X.v);
     arb_add(out, Th, X.v, prec);
-    if (rho) {
-        Ball gth, gd, q, r;
-        link_g_th(gth.v, Th, X.v, prec);
-        link_g_delta(gd.v, Th, X.v, prec);
-        arb_div(q.v, gth.v, gd.v, prec);
-        arb_sub_ui(q.v, q.v, 1, prec);
-        arb_neg(q.v, q.v);  // phi'
-        Ball w;
-        arb_sqr(r.v, out, prec);
-        arb_add_ui(r.v, r.v, 1, prec);
-        arb_sqr(w.v, Th, prec);
-        arb_add_ui(w.v, w.v, 1, prec);
-        arb_div(r.v, r.v, w.v, prec);
-        arb_sqrt(r.v, r.v, prec);  // sqrt((1 + Theta_{k+1}^2) / (1 + Theta_k^2))
-        arb_mul(rho, q.v, r.v, prec);
-        if (!arb_is_positive(rho)) arb_indeterminate(rho);  // used only where proven positive (as on one spiral)
-    }
+    if (rho) spiral_link_rho(Th, X.v, out, rho, prec);  // used only where proven positive
     return true;
 }
 
@@ -535,14 +534,13 @@ void spiral_link_dR(const BallPath &p, int sg, const arb_t inner, const arb_t X,
 // so G (= -D2 < 0 at delta = 0) is strictly increasing there: the root is the only
 // point of the out-spiral behind the leader at distance d up to it, and theta_{k+1}
 // proven >= theta_a keeps that whole stretch on the out-spiral. rho (optional) is the
-// implicit-function ratio ds_{k+1}/ds_k: s = length - s_A + S(theta), S' = b sqrt(1 + theta^2),
-// dtheta_{k+1}/dTheta = 1 + G_Theta / G_delta, so
-//   rho = (1 + G_Theta / G_delta) sqrt(1 + theta_{k+1}^2) / sqrt(1 + Theta^2).
+// implicit-function ratio ds_{k+1}/ds_k = 1 / spiral_link_rho(theta_{k+1}, delta, Theta)
+// (s = length - s_A + S(theta) grows with theta here).
 bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
               arb_ptr rho = nullptr, arb_ptr delta = nullptr)
 {
     slong prec = p.prec;
-    Ball c, dev, X, in, gth, gd;
+    Ball c, dev, X;
     arb_get_mid_arb(c.v, Th);
     arb_sub(dev.v, Th, c.v, prec);
     auto F = [&](arb_t o, const arb_t x) {
@@ -599,20 +597,10 @@ bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, ar
     arb_set(out, th1.v);
     if (delta) arb_set(delta, X.v);
     if (rho) {
-        Ball r, w;
-        link_g_th(gth.v, out, X.v, prec);
-        link_g_delta(gd.v, out, X.v, prec);
-        arb_sub(gd.v, gd.v, gth.v, prec);  // G_delta
-        arb_div(q.v, gth.v, gd.v, prec);
-        arb_add_ui(q.v, q.v, 1, prec);
-        arb_sqr(r.v, out, prec);
-        arb_add_ui(r.v, r.v, 1, prec);
-        arb_sqr(w.v, Th, prec);
-        arb_add_ui(w.v, w.v, 1, prec);
-        arb_div(r.v, r.v, w.v, prec);
-        arb_sqrt(r.v, r.v, prec);
-        arb_mul(rho, q.v, r.v, prec);
-        if (!arb_is_positive(gd.v) || !arb_is_positive(rho)) arb_indeterminate(rho);
+        // the follower is the inner handle: ds_{k+1}/ds_k = 1 / spiral_link_rho
+        Ball r;
+        if (spiral_link_rho(out, X.v, Th, r.v, prec)) arb_inv(rho, r.v, prec);
+        else arb_indeterminate(rho);
     }
     return true;
 }
