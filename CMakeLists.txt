@@ -90,7 +90,11 @@ if(DRAGON_VERIFY)
   pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
   # The verifier core is a library so that the tests can reach it; only
   # verify/exact.cpp includes CGAL headers (each CGAL TU costs ~30 s).
-  add_library(dragon_verify_core STATIC
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_html.c
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/verify/report.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_html.c
+            -DNAME=dragon_report_html -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
+    DEPENDS verify/report.html scripts/embed.cmake VERBATIM)
+  add_library(dragon_verify_core STATIC ${CMAKE_CURRENT_BINARY_DIR}/report_html.c
     verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/exact.cpp verify/boxes.cpp verify/uturn.cpp
     verify/claims.cpp verify/claims_common.cpp verify/claims_state.cpp verify/claims_collision.cpp
     verify/claims_pitch.cpp verify/claims_uturn.cpp verify/workbook.cpp verify/workbook_check.cpp verify/pitch_jet.cpp verify/tangency.cpp verify/reuse.cpp verify/audit.cpp)

@@ -10,4 +10,4 @@ $SUDO apt-get install -y -q --no-install-recommends \
   build-essential cmake pkg-config unzip \
   libcgal-dev libgmp-dev libmpfr-dev libflint-arb-dev libflint-dev \
   libboost-test-dev libjansson-dev libxlsxwriter-dev libcairo2-dev libzip-dev libxml2-dev \
-  chromium fonts-dejavu-core man-db parallel
+  chromium fonts-dejavu-core fonts-wqy-zenhei man-db parallel libmpfi-dev

@@ -164,30 +164,14 @@ int cli_out_check(opts *o, const char *path)
 
 int cli_out_dir(opts *o, const char *dir)
 {
-    struct stat sb;
-    if (stat(dir, &sb) == 0) {
-        if (S_ISDIR(sb.st_mode)) return 0;
-        fprintf(stderr, "dragon %s: error: %s: exists and is not a folder\n", o->cmd, dir);
+    char why[600];
+    int created = 0;
+    if (dragon_output_mkdirs(dir, &created, why, sizeof why) != DRAGON_OK) {
+        fprintf(stderr, "dragon %s: error: %s\n", o->cmd, why);
         o->bad = 1;
         return 2;
     }
-    /* as mkdir -p: every missing folder on the way */
-    char buf[4096];
-    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf) return cli_bad_input(o, "%s: name too long", dir, NULL);
-    for (char *p = buf + 1;; ++p) {
-        if (*p == '/' || !*p) {
-            char c = *p;
-            *p = 0;
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-                fprintf(stderr, "dragon %s: error: %s: cannot create the folder (%s)\n", o->cmd, buf, strerror(errno));
-                o->bad = 1;
-                return 2;
-            }
-            *p = c;
-            if (!c) break;
-        }
-    }
-    fprintf(stderr, "dragon %s: created the folder %s\n", o->cmd, dir);
+    if (created) fprintf(stderr, "dragon %s: created the folder %s\n", o->cmd, dir);
     return 0;
 }
 

@@ -285,3 +285,39 @@ dragon_status dragon_output_write_all(const char *path, const void *data, size_t
     }
     return dragon_output_commit(&o, why, len);
 }
+
+dragon_status dragon_output_mkdirs(const char *dir, int *created, char *why, size_t len)
+{
+    struct stat sb;
+    if (created) *created = 0;
+    if (!dir || !*dir) {
+        if (why && len) snprintf(why, len, "no folder name given");
+        return DRAGON_E_INVAL;
+    }
+    if (stat(dir, &sb) == 0) {
+        if (S_ISDIR(sb.st_mode)) return DRAGON_OK;
+        if (why && len) snprintf(why, len, "%s: exists and is not a folder", dir);
+        return DRAGON_E_IO;
+    }
+    char buf[4096];
+    if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf) {
+        if (why && len) snprintf(why, len, "%.64s...: name too long", dir);
+        return DRAGON_E_INVAL;
+    }
+    for (char *p = buf + 1;; ++p) {
+        if (*p == '/' || !*p) {
+            char c = *p;
+            *p = 0;
+            if (mkdir(buf, 0777) == 0) {
+                if (created) *created = 1;
+            } else if (errno != EEXIST || stat(buf, &sb) != 0 || !S_ISDIR(sb.st_mode)) {
+                int e = errno == EEXIST ? ENOTDIR : errno;
+                if (why && len) snprintf(why, len, "%s: cannot create the folder (%s)", buf, strerror(e));
+                return DRAGON_E_IO;
+            }
+            *p = c;
+            if (!c) break;
+        }
+    }
+    return DRAGON_OK;
+}

@@ -42,11 +42,11 @@ BOOST_AUTO_TEST_CASE(solve_workbooks_certify_in_every_cell)
     Run r = run_shell(V + " --workbook " + dir() + q1 + " " + dir() + q4);
     BOOST_TEST_INFO(r.out << r.err);
     BOOST_CHECK_EQUAL(r.status, 0);
-    BOOST_CHECK(r.out.find("(result1): 202272 cells read, 202272 certified, 0 refuted, 0 missing") != std::string::npos);
-    BOOST_CHECK(r.out.find("(result4): 135072 cells read, 135072 certified, 0 refuted, 0 missing") != std::string::npos);
+    BOOST_CHECK(r.out.find("(result1): 202272 cells, 202272 read, 202272 certified, 0 refuted, 0 missing") != std::string::npos);
+    BOOST_CHECK(r.out.find("(result4): 135072 cells, 135072 read, 135072 certified, 0 refuted, 0 missing") != std::string::npos);
     r = run_shell(V + " --workbook --time " + t_star() + " " + dir() + q2);
     BOOST_CHECK_EQUAL(r.status, 0);
-    BOOST_CHECK(r.out.find("(result2): 672 cells read, 672 certified") != std::string::npos);
+    BOOST_CHECK(r.out.find("(result2): 672 cells, 672 read, 672 certified") != std::string::npos);
     // result2 without its instant is bad input
     r = run_shell(V + " --workbook " + dir() + q2);
     BOOST_CHECK_EQUAL(r.status, 2);
@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(a_workbook_from_another_tool_reads_the_same)
     Run r = run_shell(V + " --workbook --time 100 " + SRC + "/tests/fixtures/handmade-result2-t100.xlsx");
     BOOST_TEST_INFO(r.out << r.err);
     BOOST_CHECK_EQUAL(r.status, 0);
-    BOOST_CHECK(r.out.find("(result2): 672 cells read, 672 certified, 0 refuted, 0 missing") != std::string::npos);
+    BOOST_CHECK(r.out.find("(result2): 672 cells, 672 read, 672 certified, 0 refuted, 0 missing") != std::string::npos);
     // at another instant the same cells are wrong, and say so
     r = run_shell(V + " --workbook --time 101 " + SRC + "/tests/fixtures/handmade-result2-t100.xlsx");
     BOOST_CHECK_EQUAL(r.status, 1);
@@ -140,7 +140,7 @@ BOOST_AUTO_TEST_CASE(a_workbook_saved_by_libreoffice_reads_the_same)
     Run r = run_shell(V + " --workbook --time 412.4738376822711 " + SRC + "/tests/fixtures/libreoffice-result2-t412.4738376822711.xlsx");
     BOOST_TEST_INFO(r.out << r.err);
     BOOST_CHECK_EQUAL(r.status, 0);
-    BOOST_CHECK(r.out.find("(result2): 672 cells read, 672 certified, 0 refuted, 0 missing") != std::string::npos);
+    BOOST_CHECK(r.out.find("(result2): 672 cells, 672 read, 672 certified, 0 refuted, 0 missing") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(missing_cells_are_missing_never_zero)
@@ -228,13 +228,13 @@ BOOST_AUTO_TEST_CASE(layout_completeness_duplicates_and_impossible_values)
     rewrite(d + q4, d + "/minus.xlsx", "    if it.filename == 'xl/sharedStrings.xml': d = re.sub(rb'>-([0-9]+ s)<', lambda x: b'>\\xe2\\x88\\x92' + x.group(1) + b'<', d)");
     r = run_shell(V + " --workbook " + d + "/minus.xlsx");
     BOOST_CHECK_EQUAL(r.status, 0);
-    BOOST_CHECK(r.out.find("(result4): 135072 cells read, 135072 certified") != std::string::npos);
+    BOOST_CHECK(r.out.find("(result4): 135072 cells, 135072 read, 135072 certified") != std::string::npos);
     // a negative speed: that cell is missing (not a possible value), every other cell decided
     Run a = run_shell("python3 " + SRC + "/tests/fixtures/alter.py " + d + q1 + " " + d + "/negative.xlsx xl/worksheets/sheet2.xml -3 B3");
     BOOST_REQUIRE_EQUAL(a.status, 0);
     r = run_shell(V + " --workbook " + d + "/negative.xlsx");
     BOOST_CHECK_EQUAL(r.status, 1);
-    BOOST_CHECK(r.out.find("202271 cells read, 202271 certified, 0 refuted, 1 missing") != std::string::npos);
+    BOOST_CHECK(r.out.find("202272 cells, 202271 read, 202271 certified, 0 refuted, 1 missing") != std::string::npos);
     BOOST_CHECK(r.out.find("missing 速度!B3 (第1节龙身  (m/s), 0 s): not a possible value") != std::string::npos);
 }
 

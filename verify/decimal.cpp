@@ -105,6 +105,8 @@ std::string decimal_add(const char *a, const char *b, int sign)
     return out;
 }
 
+std::string decimal_canonical(const char *a) { return decimal_add(a, "0", +1); }
+
 namespace {
 // 5 * x / 10 exactly: halves of decimals are decimals
 std::string decimal_half(const std::string &x)

@@ -31,6 +31,11 @@ bool parse_decimal(const char *s, mpz_t m, long &e);
 /// not a plain decimal.
 std::string decimal_add(const char *a, const char *b, int sign);
 
+/// The one text of a decimal's exact value: equal values give equal texts
+/// ("300", "300.0", "3e2" and "300.000" all give "300"; "-0" gives "0"), so
+/// decimals compare exactly by their canonical texts. "" if not a plain decimal.
+std::string decimal_canonical(const char *a);
+
 /// Exact (a + b) / 2 and (b - a) / 2 of two decimal texts ("" on failure).
 std::string decimal_midpoint(const char *a, const char *b);
 std::string decimal_halfwidth(const char *a, const char *b);

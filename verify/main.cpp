@@ -26,8 +26,8 @@ void usage(FILE *f)
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
                  "                     [--progress | --no-progress] [--no-reuse] FILE...\n"
-                 "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR]\n"
-                 "                     [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
+                 "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] [--first]\n"
+                 "                     [--max-wrong N|all] [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
                  "       dragon-verify --audit N [--seed S] [--kinds K,...] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
                  "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
@@ -42,7 +42,10 @@ void usage(FILE *f)
                  "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n"
                  "--workbook: check contest workbooks (result1, result4; result2 with --time T) cell by cell:\n"
                  "every value proven within --tolerance (default 1e-6) of the true one, or refuted with the\n"
-                 "proven enclosure, or missing. Exit 0 all certified, 1 any refuted or missing, 2 unreadable.\n"
+                 "proven enclosure, or missing. Verdict REFUTED (a cell proven wrong), INCOMPLETE (none wrong, some\n"
+                 "missing), UNDECIDED or CERTIFIED. Exit 0 all certified, 1 otherwise, 2 unreadable or ambiguous\n"
+                 "(two columns for one instant, two rows for one handle, sheets named alike; --first takes the first).\n"
+                 "--max-wrong N: list at most N cells that are not certified (default 20 in text, 1000 in JSON).\n"
                  "--audit N: draw N models and questions (seeded), ask libdragon, claim its answers at its documented\n"
                  "precision and decide them; kinds: state, collision_at, first_collision, min_pitch, uturn_state,\n"
                  "max_head_speed (taken in turn). A refuted claim is written to --out (default audit-refuted) and\n"
@@ -67,20 +70,26 @@ bool parse_num(const char *s, double lo, double hi, double &out)
 
 // --workbook: every cell of each workbook; exit 0 all certified, 1 any refuted,
 // missing or undecided, 2 any workbook unreadable
-int check_workbooks(const std::vector<std::string> &files, const dv::WorkbookOptions &opt, bool json, bool jsonl,
-                    const std::string &report_dir)
+// An output folder of dragon-verify (--report, --certificates): created as mkdir -p
+// when missing (said on stderr), 2 with the reason when it cannot be.
+int out_folder(const char *opt, const std::string &dir)
 {
-    if (!report_dir.empty()) {
-        struct stat sb;
-        if (stat(report_dir.c_str(), &sb) != 0 && mkdir(report_dir.c_str(), 0777) != 0) {
-            std::fprintf(stderr, "dragon-verify: error: --report: cannot create the folder %s\n", report_dir.c_str());
-            return 2;
-        }
-        if (stat(report_dir.c_str(), &sb) != 0 || !S_ISDIR(sb.st_mode)) {
-            std::fprintf(stderr, "dragon-verify: error: --report: '%s' is not a folder\n", report_dir.c_str());
-            return 2;
-        }
+    char why[600];
+    int created = 0;
+    if (dragon_output_mkdirs(dir.c_str(), &created, why, sizeof why) != DRAGON_OK) {
+        std::fprintf(stderr, "dragon-verify: error: %s: %s\n", opt, why);
+        return 2;
     }
+    if (created) std::fprintf(stderr, "dragon-verify: created the folder %s\n", dir.c_str());
+    return 0;
+}
+
+// --workbook: every cell of each workbook; exit 0 all certified, 1 any refuted,
+// missing (INCOMPLETE) or undecided, 2 any workbook unreadable or ambiguous
+int check_workbooks(const std::vector<std::string> &files, const dv::WorkbookOptions &opt, bool json, bool jsonl,
+                    const std::string &report_dir, long max_wrong_text, long max_wrong_json)
+{
+    if (!report_dir.empty() && out_folder("--report", report_dir)) return 2;
     bool bad = false, wrong = false;
     if (json) std::printf("[");
     for (size_t i = 0; i < files.size(); ++i) {
@@ -89,9 +98,9 @@ int check_workbooks(const std::vector<std::string> &files, const dv::WorkbookOpt
             bad = true;
             std::fprintf(stderr, "%s\n", r.error.c_str());
         } else if (r.total(dv::CellResult::CERTIFIED) != (long)r.cells.size()) wrong = true;
-        if (jsonl) std::printf("%s\n", dv::workbook_json(r).c_str());
-        else if (json) std::printf("%s\n%s", i ? "," : "", dv::workbook_json(r).c_str());
-        else if (!r.bad_input) std::printf("%s", dv::workbook_text(r).c_str());
+        if (jsonl) std::printf("%s\n", dv::workbook_json(r, max_wrong_json).c_str());
+        else if (json) std::printf("%s\n%s", i ? "," : "", dv::workbook_json(r, max_wrong_json).c_str());
+        else if (!r.bad_input) std::printf("%s", dv::workbook_text(r, max_wrong_text).c_str());
         std::fflush(stdout);
         std::string why;
         if (!report_dir.empty() && !r.bad_input && !dv::workbook_report_files(r, report_dir, why)) {
@@ -124,6 +133,7 @@ int main(int argc, char **argv)
     wopt.model = dragon_model_default();
     std::string report_dir;
     std::string cert_dir;
+    long max_wrong_text = 20, max_wrong_json = 1000;  // --max-wrong: cells listed in the text / JSON reports
     std::vector<std::string> files;
     bool audit = false;
     dv::AuditOptions aopt;
@@ -185,6 +195,19 @@ int main(int argc, char **argv)
             if (a == "--benches") wopt.model.benches = std::atoi(d.c_str());
             model_opts = true;
             ++i;
+        } else if (a == "--first") {
+            wopt.first = true;
+            model_opts = true;
+        } else if (a == "--max-wrong") {
+            double d;
+            if (v && std::string(v) == "all") max_wrong_text = max_wrong_json = -1;
+            else if (parse_num(v, 0, 1e9, d) && d == std::floor(d)) max_wrong_text = max_wrong_json = (long)d;
+            else {
+                std::fprintf(stderr, "dragon-verify: error: --max-wrong needs a whole number >= 0 or 'all' (got '%s')\n", v ? v : "");
+                return 2;
+            }
+            model_opts = true;
+            ++i;
         } else if (a == "--report") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --report needs a folder\n"); return 2; }
             report_dir = v;
@@ -197,11 +220,7 @@ int main(int argc, char **argv)
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --certificates needs a folder\n"); return 2; }
             cert_dir = v;
             ++i;
-            struct stat sb;
-            if (stat(cert_dir.c_str(), &sb) != 0 || !S_ISDIR(sb.st_mode)) {
-                std::fprintf(stderr, "dragon-verify: error: --certificates: '%s' is not a folder\n", cert_dir.c_str());
-                return 2;
-            }
+            if (out_folder("--certificates", cert_dir)) return 2;
         } else if (a == "--budget") {
             aopt_budget_default = false;
             if (!parse_num(v, 0.01, 1e6, opt.budget_seconds)) {
@@ -235,9 +254,9 @@ int main(int argc, char **argv)
     }
     if (files.empty()) { usage(stderr); return 2; }
     wopt.max_prec = opt.max_prec;
-    if (workbook) return check_workbooks(files, wopt, json, jsonl, report_dir);
+    if (workbook) return check_workbooks(files, wopt, json, jsonl, report_dir, max_wrong_text, max_wrong_json);
     if (jsonl || !report_dir.empty() || model_opts || !wopt.time.empty()) {
-        std::fprintf(stderr, "dragon-verify: error: --jsonl, --time, --report and the model options go with --workbook\n");
+        std::fprintf(stderr, "dragon-verify: error: --jsonl, --time, --report, --first, --max-wrong and the model options go with --workbook\n");
         return 2;
     }
     dragon_output_cleanup_on_signals();

@@ -167,6 +167,37 @@ std::string fold(const std::string &s)
     return o;
 }
 
+bool is_date_format_id(int id)
+{
+    return (id >= 14 && id <= 22) || (id >= 27 && id <= 36) || (id >= 45 && id <= 47) || (id >= 50 && id <= 58);
+}
+
+bool is_date_format(const std::string &code)
+{
+    // only the first section (positive numbers) says how a value is shown
+    bool quoted = false;
+    for (size_t i = 0; i < code.size(); ++i) {
+        char ch = code[i];
+        if (quoted) { if (ch == '"') quoted = false; continue; }
+        if (ch == '"') { quoted = true; continue; }
+        if (ch == '\\' || ch == '_' || ch == '*') { ++i; continue; }  // an escaped or padding character
+        if (ch == ';') break;
+        if (ch == '[') {  // [Red], [$-804], [>100]: not a date -- but [h], [mm], [ss] are elapsed times
+            size_t e = code.find(']', i);
+            std::string in = code.substr(i + 1, e == std::string::npos ? std::string::npos : e - i - 1);
+            if (!in.empty() && in.find_first_not_of("hHmMsS") == std::string::npos) return true;
+            if (e == std::string::npos) break;
+            i = e;
+            continue;
+        }
+        char l = (char)std::tolower((unsigned char)ch);
+        if (l == 'y' || l == 'm' || l == 'd' || l == 'h' || l == 's') return true;
+        if ((l == 'a' || l == 'p') && i + 1 < code.size() && (code[i + 1] == 'm' || code[i + 1] == 'M' || code[i + 1] == '/'))
+            return true;
+    }
+    return false;
+}
+
 std::string as_decimal(const std::string &s0)
 {
     std::string s = trim(s0);
@@ -240,11 +271,39 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     if (!part(z.z, "xl/workbook.xml", wbx)) { err = path + ": no xl/workbook.xml in the package: not an .xlsx workbook"; return false; }
     if (!part(z.z, "xl/_rels/workbook.xml.rels", rels)) { err = path + ": no xl/_rels/workbook.xml.rels in the package"; return false; }
     std::map<std::string, std::string> target;
+    std::string styles_part = "xl/styles.xml";
     {
         Doc d;
         if (!parse_xml(rels, path + ": xl/_rels/workbook.xml.rels", d, err)) return false;
         for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next)
-            if (is(n, "Relationship")) target[attr(n, "Id")] = resolve("xl/", attr(n, "Target"));
+            if (is(n, "Relationship")) {
+                target[attr(n, "Id")] = resolve("xl/", attr(n, "Target"));
+                std::string ty = attr(n, "Type");
+                if (ty.size() >= 7 && ty.compare(ty.size() - 7, 7, "/styles") == 0) styles_part = resolve("xl/", attr(n, "Target"));
+            }
+    }
+    // the cell styles whose number format shows a date or a time: such a number is a
+    // date (a serial day count), not a value in metres or m/s
+    std::vector<bool> date_style;
+    {
+        std::string sx;
+        if (part(z.z, styles_part, sx)) {
+            Doc d;
+            if (!parse_xml(sx, path + ": " + styles_part, d, err)) return false;
+            std::map<int, std::string> custom;
+            for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next) {
+                if (is(n, "numFmts"))
+                    for (xmlNodePtr f = n->children; f; f = f->next)
+                        if (is(f, "numFmt")) custom[std::atoi(attr(f, "numFmtId").c_str())] = attr(f, "formatCode");
+                if (is(n, "cellXfs"))
+                    for (xmlNodePtr x = n->children; x; x = x->next)
+                        if (is(x, "xf")) {
+                            int id = std::atoi(attr(x, "numFmtId").c_str());
+                            auto c = custom.find(id);
+                            date_style.push_back(c != custom.end() ? is_date_format(c->second) : is_date_format_id(id));
+                        }
+            }
+        }
     }
     std::vector<std::string> strings;
     if (part(z.z, "xl/sharedStrings.xml", sst)) {
@@ -294,12 +353,16 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
                 }
                 col = cl;
                 Cell cell;
-                xmlNodePtr v = nullptr, isn = nullptr;
+                xmlNodePtr v = nullptr, isn = nullptr, fn = nullptr;
                 for (xmlNodePtr q = c->children; q; q = q->next) {
                     if (is(q, "v")) v = q;
                     if (is(q, "is")) isn = q;
+                    if (is(q, "f")) fn = q;
                 }
-                if (t == "s") {
+                if (fn && !v && t != "inlineStr") {  // a formula the saving program did not compute
+                    cell.kind = Cell::FORMULA;
+                    cell.formula = content(fn);
+                } else if (t == "s") {
                     if (!v) continue;
                     const std::string vs = content(v);  // kept alive: end points into it
                     char *end;
@@ -311,15 +374,18 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
                     cell.text = strings[(size_t)i];
                 } else if (t == "inlineStr") {
                     if (isn) texts(isn, cell.text);
-                } else if (t == "str" || t == "b" || t == "e") {
+                } else if (t == "str" || t == "b" || t == "e" || t == "d") {
                     if (v) cell.text = content(v);
+                    cell.kind = t == "str" ? Cell::TEXT : t == "b" ? Cell::BOOLEAN : t == "e" ? Cell::ERROR : Cell::DATE;
                 } else {  // a number (t="n" or none)
                     if (!v) continue;
                     cell.text = content(v);
-                    cell.numeric = true;
+                    std::string si = attr(c, "s");
+                    size_t st = si.empty() ? 0 : (size_t)std::atol(si.c_str());
+                    cell.kind = st < date_style.size() && date_style[st] ? Cell::DATE : Cell::NUMBER;
                 }
                 cell.text = trim(cell.text);
-                if (cell.text.empty()) continue;  // an empty cell is an absent one
+                if (cell.text.empty() && cell.kind != Cell::FORMULA) continue;  // an empty cell is an absent one
                 if (sh.cells.count({rw, cl})) {
                     err = path + ": sheet " + sh.name + ": the cell " + cell_ref(rw, cl) + " appears twice";
                     return false;

@@ -20,8 +20,13 @@ namespace dv {
 namespace xlsx {
 
 struct Cell {
-    std::string text;     ///< as stored (trimmed of surrounding white space)
-    bool numeric = false; ///< stored as a number (else a string, a boolean, an error)
+    /// What the cell holds: a number (<v> of t="n" or no t), a text (a shared or
+    /// inline string, t="str": numbers stored as text are texts), a boolean (t="b"),
+    /// an error value (t="e"), a date (a number whose style's format is a date or
+    /// time format, or t="d"), or a formula with no cached value (<f> and no <v>).
+    enum Kind { NUMBER, TEXT, BOOLEAN, ERROR, DATE, FORMULA } kind = TEXT;
+    std::string text;     ///< as stored (trimmed of surrounding white space); "" for FORMULA
+    std::string formula;  ///< FORMULA: the formula's text
 };
 
 struct Sheet {
@@ -46,6 +51,12 @@ std::string cell_ref(int row, int col);
 /// A label folded for comparison: white space removed, full-width brackets,
 /// letters and digits made ASCII ("龙尾（后） (m/s)" -> "龙尾(后)(m/s)").
 std::string fold(const std::string &s);
+
+/// Whether a number format code shows a date or a time (y, m, d, h, s, AM/PM
+/// outside quotes, brackets and escapes; [h], [m], [s] elapsed times), and the
+/// built-in format ids that are dates in any locale (14-22, 27-36, 45-47, 50-58).
+bool is_date_format(const std::string &code);
+bool is_date_format_id(int id);
 
 /// A text that is a plain decimal number (JSON's grammar, after trimming), as the
 /// text to prove with; "" when it is not one.

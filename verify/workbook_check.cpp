@@ -2,15 +2,20 @@
 #include "workbook_check.h"
 #include "claims_common.h"
 #include "workbook.h"
+#include "decimal.h"
 #include <flint/flint.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
+
+extern "C" const char dragon_report_html[];  // verify/report.html, embedded at build time
 
 namespace dv {
 
@@ -68,7 +73,9 @@ std::string parse_time_label(const std::string &label)
 struct Want {  // one cell the layout calls for
     int sheet, row, col, handle;
     char what;
-    std::string time;  // the column's instant
+    std::string time;  // the layout's instant (canonical exact decimal)
+    int row_index, time_index;
+    int grid_row, grid_col;
 };
 
 std::string handle_row_label(int k, int N, char what)
@@ -78,7 +85,95 @@ std::string handle_row_label(int k, int N, char what)
     return dragon_xlsx_row_label(k, N, what == 's' ? 0 : what, b, sizeof b);
 }
 
+// the handle's name as the contest writes it, without a quantity ("龙头", "第1节龙身")
+std::string bare_label(int k, int N)
+{
+    std::string l = handle_row_label(k, N, 's');
+    return l.substr(0, l.find(' '));
+}
+
+// why a cell that is there is not a number to check (empty: it is one)
+std::string not_a_number(const xlsx::Cell &x, std::string &decimal)
+{
+    decimal.clear();
+    switch (x.kind) {
+    case xlsx::Cell::BOOLEAN: return std::string("a boolean (") + (x.text == "1" ? "TRUE" : x.text == "0" ? "FALSE" : x.text) + "), not a number";
+    case xlsx::Cell::ERROR: return "an error value (" + x.text + "), not a number";
+    case xlsx::Cell::DATE: return "a date or time (serial " + x.text + "), not a number";
+    case xlsx::Cell::FORMULA:
+        return "a formula (=" + x.formula + ") with no cached value: open and save the workbook in a spreadsheet program to compute it";
+    default: break;
+    }
+    decimal = xlsx::as_decimal(x.text);
+    if (decimal.empty() || decimal.size() > 60) {
+        decimal.clear();
+        return "not a number";
+    }
+    return "";
+}
+
+// The missing cells of one sheet in words: the instants missing for every row, the
+// rows missing at every other instant, and the rest cell by cell (the first few).
+std::vector<std::string> missing_ranges(const std::vector<const CellResult *> &cells, const std::vector<std::string> &instants)
+{
+    std::vector<std::string> out;
+    int nr = 0, nt = (int)instants.size();
+    long nmiss = 0;
+    for (const CellResult *c : cells) {
+        nr = std::max(nr, c->row_index + 1);
+        nmiss += c->result == CellResult::MISSING;
+    }
+    if (!nmiss || !nt) return out;
+    if (nmiss == (long)cells.size()) return {"every cell is missing"};
+    std::vector<std::string> label((size_t)nr);
+    std::vector<char> miss((size_t)nr * (size_t)nt, 0), present((size_t)nr * (size_t)nt, 0);
+    for (const CellResult *c : cells) {
+        size_t q = (size_t)c->row_index * (size_t)nt + (size_t)c->time_index;
+        present[q] = 1;
+        miss[q] = c->result == CellResult::MISSING;
+        label[(size_t)c->row_index] = c->row_label;
+    }
+    std::vector<char> fullcol((size_t)nt, 1), fullrow((size_t)nr, 1);
+    for (int t = 0; t < nt; ++t)
+        for (int r = 0; r < nr; ++r)
+            if (present[(size_t)r * nt + t] && !miss[(size_t)r * nt + t]) fullcol[(size_t)t] = 0;
+    for (int r = 0; r < nr; ++r)
+        for (int t = 0; t < nt; ++t)
+            if (!fullcol[(size_t)t] && present[(size_t)r * nt + t] && !miss[(size_t)r * nt + t]) fullrow[(size_t)r] = 0;
+    auto ranges = [](const std::vector<char> &f, const std::function<std::string(int)> &name, const char *unit) {
+        std::string o;
+        for (int a = 0; a < (int)f.size();) {
+            if (!f[(size_t)a]) { ++a; continue; }
+            int b = a;
+            while (b + 1 < (int)f.size() && f[(size_t)b + 1]) ++b;
+            o += (o.empty() ? "" : ", ") + name(a) + (b > a ? ".." + name(b) : "") + unit;
+            a = b + 1;
+        }
+        return o;
+    };
+    std::string cols = ranges(fullcol, [&](int t) { return instants[(size_t)t]; }, " s");
+    if (!cols.empty()) out.push_back(cols + " missing for every row");
+    std::string rows = ranges(fullrow, [&](int r) { return label[(size_t)r]; }, "");
+    if (!rows.empty()) out.push_back("rows " + rows + " missing at every " + (cols.empty() ? "" : "other ") + "instant");
+    long other = 0;
+    std::string refs;
+    for (const CellResult *c : cells)
+        if (c->result == CellResult::MISSING && !fullcol[(size_t)c->time_index] && !fullrow[(size_t)c->row_index]) {
+            if (++other <= 8) refs += (refs.empty() ? "" : ", ") + c->ref;
+        }
+    if (other) out.push_back(std::to_string(other) + " other cell" + (other > 1 ? "s" : "") + ": " + refs + (other > 8 ? ", ..." : ""));
+    return out;
+}
+
 }  // namespace
+
+const char *WorkbookReport::verdict() const
+{
+    if (total(CellResult::REFUTED)) return "REFUTED";
+    if (total(CellResult::MISSING)) return "INCOMPLETE";
+    if (total(CellResult::UNDECIDED)) return "UNDECIDED";
+    return "CERTIFIED";
+}
 
 WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &opt)
 {
@@ -93,20 +188,27 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
         return rep;
     }
     const int N = opt.model.benches;
-    int pos = -1, spd = -1, snap = -1;
-    for (size_t i = 0; i < book.sheets.size(); ++i) {
-        std::string n = fold(book.sheets[i].name);
-        if (n == "位置") pos = (int)i;
-        if (n == "速度") spd = (int)i;
-    }
-    std::vector<Want> want;
-    bool uturn = false;
-    // the instants each layout calls for: result1 0, 1, ..., 300 s; result4 -100, ..., 100 s
     auto bad = [&](const std::string &why) {
         rep.bad_input = true;
         rep.error = path + ": " + why;
         return rep;
     };
+    const std::string first_hint = " (--first takes the first and notes the other)";
+    // sheets whose names fold alike ("位置" and "位置 ") are one name: which is meant?
+    std::map<std::string, int> by_name;
+    for (size_t i = 0; i < book.sheets.size(); ++i) {
+        std::string n = fold(book.sheets[i].name);
+        auto it = by_name.find(n);
+        if (it == by_name.end()) { by_name[n] = (int)i; continue; }
+        std::string both = "the sheets '" + book.sheets[(size_t)it->second].name + "' (sheet " + std::to_string(it->second + 1) +
+                           ") and '" + book.sheets[i].name + "' (sheet " + std::to_string(i + 1) + ") have the same name once spaces and full-width forms are folded";
+        if (!opt.first) return bad(both + ": which one holds the results?" + first_hint);
+        rep.notes.push_back(both + ": --first checks sheet " + std::to_string(it->second + 1));
+    }
+    auto sheet_of = [&](const char *name) { auto it = by_name.find(name); return it == by_name.end() ? -1 : it->second; };
+    int pos = sheet_of("位置"), spd = sheet_of("速度"), snap = -1;
+    std::vector<Want> want;
+    bool uturn = false;
     if (pos >= 0 && spd >= 0) {
         // result1 / result4: rows labelled by handle, columns by instant (row 1, or the
         // first of the first five rows that holds instants). Which layout: result4 when
@@ -120,15 +222,14 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                         if (const xlsx::Cell *x = sh.at(r, c)) {
                             std::string t = parse_time_label(x->text);
                             if (t.empty()) continue;
-                            double v = std::strtod(t.c_str(), nullptr);
+                            double v = std::strtod(t.c_str(), nullptr);  // which layout it looks like, not which instant
                             neg += v < 0;
                             above += v > 100;
                         }
             }
             uturn = neg > 0 && above == 0;
         }
-        std::vector<std::string> instants;
-        for (int t = uturn ? -100 : 0; t <= (uturn ? 100 : 300); ++t) instants.push_back(std::to_string(t));
+        for (int t = uturn ? -100 : 0; t <= (uturn ? 100 : 300); ++t) rep.instants.push_back(std::to_string(t));
         for (int s : {pos, spd}) {
             const xlsx::Sheet &sh = book.sheets[(size_t)s];
             int hdr = 0;
@@ -140,23 +241,31 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                 if (n > best) { best = n; hdr = r; }
             }
             if (!hdr) return bad("sheet " + sh.name + ": no column labelled with an instant (like \"0 s\") in its first five rows");
-            std::map<std::string, int> seen;
-            std::vector<std::pair<int, std::string>> cols;
+            // each labelled column by the exact value of its instant (decimal_canonical: 300 s and 300.0 s are one)
+            std::map<std::string, int> by_time;
+            std::set<std::string> layout(rep.instants.begin(), rep.instants.end());
             for (int c = 2; c <= sh.cols; ++c) {
                 const xlsx::Cell *x = sh.at(hdr, c);
                 std::string t = x ? parse_time_label(x->text) : "";
                 if (t.empty()) continue;  // an extra column
-                if (seen.count(t))
-                    return bad("sheet " + sh.name + ", cell " + xlsx::cell_ref(hdr, c) + ": the instant " + t + " s labels column " +
-                               xlsx::cell_ref(hdr, seen[t]) + " too");
-                seen[t] = c;
-            }
-            // every instant of the layout: a column that is absent or mislabelled leaves its cells missing
-            for (const std::string &t : instants) {
-                auto it = std::find_if(seen.begin(), seen.end(), [&](const std::pair<const std::string, int> &p) {
-                    return std::strtod(p.first.c_str(), nullptr) == std::strtod(t.c_str(), nullptr);
-                });
-                cols.push_back({it == seen.end() ? 0 : it->second, it == seen.end() ? t : it->first});
+                std::string key = decimal_canonical(t.c_str());
+                auto it = by_time.find(key);
+                if (it != by_time.end()) {
+                    std::string both = "sheet " + sh.name + ", cells " + xlsx::cell_ref(hdr, it->second) + " ('" +
+                                       sh.at(hdr, it->second)->text + "') and " + xlsx::cell_ref(hdr, c) + " ('" + x->text +
+                                       "') both label the instant " + key + " s";
+                    if (!opt.first) return bad(both + first_hint);
+                    rep.notes.push_back(both + ": --first checks column " + xlsx::cell_ref(hdr, it->second).substr(0, xlsx::cell_ref(hdr, it->second).size() - std::to_string(hdr).size()));
+                    continue;
+                }
+                by_time[key] = c;
+                if (!layout.count(key)) {
+                    std::string colname = xlsx::cell_ref(hdr, c);
+                    colname.resize(colname.size() - std::to_string(hdr).size());
+                    rep.notes.push_back("sheet " + sh.name + ", column " + colname + " (" + xlsx::cell_ref(hdr, c) + " '" + x->text +
+                                        "'): its instant " + key + " s is none of the layout's (" + rep.instants.front() + ", " +
+                                        rep.instants[1] + ", ..., " + rep.instants.back() + " s) exactly; its cells are not checked");
+                }
             }
             // the handles' rows
             std::map<std::pair<int, char>, int> rows;
@@ -166,54 +275,88 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                 char what;
                 if (!x || !parse_row_label(x->text, N, k, what)) continue;  // an extra row
                 if ((s == pos) != (what == 'x' || what == 'y')) continue;
-                if (rows.count({k, what}))
-                    return bad("sheet " + sh.name + ", cell " + xlsx::cell_ref(r, 1) + ": the row label " + x->text +
-                               " labels row " + std::to_string(rows[{k, what}]) + " too");
+                auto it = rows.find({k, what});
+                if (it != rows.end()) {
+                    std::string both = "sheet " + sh.name + ", cell " + xlsx::cell_ref(r, 1) + ": the row label " + x->text +
+                                       " labels row " + std::to_string(it->second) + " too";
+                    if (!opt.first) return bad(both + first_hint);
+                    rep.notes.push_back(both + ": --first checks row " + std::to_string(it->second));
+                    continue;
+                }
                 rows[{k, what}] = r;
             }
             if (rows.empty()) return bad("sheet " + sh.name + ": no row labelled with a handle (like \"" +
                                          handle_row_label(0, N, s == pos ? 'x' : 's') + "\") in column A");
+            int ri = 0;
             for (int k = 0; k <= N; ++k)
                 for (char what : s == pos ? std::string("xy") : std::string("s")) {
                     auto it = rows.find({k, what});
-                    for (auto &ct : cols)
-                        want.push_back({s, it == rows.end() || !ct.first ? 0 : it->second, ct.first ? ct.first : -1, k, what, ct.second});
+                    for (size_t ti = 0; ti < rep.instants.size(); ++ti) {
+                        auto ct = by_time.find(rep.instants[ti]);
+                        int col = ct == by_time.end() ? -1 : ct->second;
+                        want.push_back({s, it == rows.end() || col < 0 ? 0 : it->second, col, k, what, rep.instants[ti], ri, (int)ti, ri,
+                                        (int)ti});
+                    }
+                    ++ri;
                 }
         }
         rep.layout = uturn ? "result4" : "result1";
     } else {
-        // result2: one sheet, rows by handle, columns x, y, speed
-        for (size_t i = 0; i < book.sheets.size() && snap < 0; ++i) {
+        // result2: one sheet, rows by handle, columns x, y, speed (labelled in row 1)
+        for (size_t i = 0; i < book.sheets.size(); ++i) {
             const xlsx::Sheet &sh = book.sheets[i];
-            int cx = 0, cy = 0, cs = 0;
-            for (int c = 1; c <= sh.cols; ++c)
+            int cq[3] = {0, 0, 0};
+            const char *heads[3] = {"横坐标", "纵坐标", "速度"};
+            bool skip = false;
+            for (int c = 1; c <= sh.cols && !skip; ++c)
                 if (const xlsx::Cell *x = sh.at(1, c)) {
                     std::string f = fold(x->text);
-                    if (f.find("横坐标") != std::string::npos) cx = c;
-                    else if (f.find("纵坐标") != std::string::npos) cy = c;
-                    else if (f.find("速度") != std::string::npos) cs = c;
+                    for (int q = 0; q < 3; ++q) {
+                        if (f.find(heads[q]) == std::string::npos) continue;
+                        if (cq[q]) {
+                            std::string both = "sheet " + sh.name + ", cells " + xlsx::cell_ref(1, cq[q]) + " ('" + sh.at(1, cq[q])->text +
+                                               "') and " + xlsx::cell_ref(1, c) + " ('" + x->text + "') both head the column of " + heads[q];
+                            if (!opt.first) { rep.error = path + ": " + both + first_hint; skip = true; break; }
+                            rep.notes.push_back(both + ": --first checks column " + xlsx::cell_ref(1, cq[q]));
+                        } else cq[q] = c;
+                        break;
+                    }
                 }
-            if (!(cx && cy && cs)) continue;
+            if (skip) { rep.bad_input = true; return rep; }
+            if (!(cq[0] && cq[1] && cq[2])) continue;
+            if (snap >= 0) {
+                std::string both = "the sheets '" + book.sheets[(size_t)snap].name + "' and '" + sh.name + "' both have the result2 columns";
+                if (!opt.first) return bad(both + ": which one holds the results?" + first_hint);
+                rep.notes.push_back(both + ": --first checks '" + book.sheets[(size_t)snap].name + "'");
+                continue;
+            }
             snap = (int)i;
             if (opt.time.empty())
                 return bad("sheet " + sh.name + " holds one instant (the result2 layout): give it with --time T");
+            std::string tk = decimal_canonical(opt.time.c_str());
+            if (tk.empty()) return bad("--time " + opt.time + " is not a plain decimal number");
+            rep.instants = {tk};
             std::map<int, int> rows;
             for (int r = 2; r <= sh.rows; ++r) {
                 const xlsx::Cell *x = sh.at(r, 1);
                 int k;
                 char what;
                 if (!(x && parse_row_label(x->text, N, k, what) && what == 0)) continue;
-                if (rows.count(k))
-                    return bad("sheet " + sh.name + ", cell " + xlsx::cell_ref(r, 1) + ": the row label " + x->text + " labels row " +
-                               std::to_string(rows[k]) + " too");
+                if (rows.count(k)) {
+                    std::string both = "sheet " + sh.name + ", cell " + xlsx::cell_ref(r, 1) + ": the row label " + x->text +
+                                       " labels row " + std::to_string(rows[k]) + " too";
+                    if (!opt.first) return bad(both + first_hint);
+                    rep.notes.push_back(both + ": --first checks row " + std::to_string(rows[k]));
+                    continue;
+                }
                 rows[k] = r;
             }
             if (rows.empty()) return bad("sheet " + sh.name + ": no row labelled with a handle (like \"龙头\") in column A");
             for (int k = 0; k <= N; ++k) {
                 int r = rows.count(k) ? rows[k] : 0;
-                want.push_back({snap, r, cx, k, 'x', opt.time});
-                want.push_back({snap, r, cy, k, 'y', opt.time});
-                want.push_back({snap, r, cs, k, 's', opt.time});
+                want.push_back({snap, r, cq[0], k, 'x', tk, 3 * k, 0, k, 0});
+                want.push_back({snap, r, cq[1], k, 'y', tk, 3 * k + 1, 0, k, 1});
+                want.push_back({snap, r, cq[2], k, 's', tk, 3 * k + 2, 0, k, 2});
             }
         }
         if (snap < 0)
@@ -233,14 +376,19 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
         c.col = w.col;
         c.row_label = handle_row_label(w.handle, N, w.what);
         c.col_label = w.time + " s";
+        c.row_index = w.row_index;
+        c.time_index = w.time_index;
+        c.grid_row = w.grid_row;
+        c.grid_col = w.grid_col;
         if (w.col < 0) { c.ref = "(no column)"; c.why = "no column is labelled " + c.col_label; continue; }
         c.ref = w.row ? xlsx::cell_ref(w.row, w.col) : "(no row)";
         const xlsx::Cell *x = w.row ? sh.at(w.row, w.col) : nullptr;
         if (!w.row) { c.why = "the row " + c.row_label + " is missing"; continue; }
         if (!x) { c.why = "empty"; continue; }
-        c.claimed = x->text;
-        std::string d = xlsx::as_decimal(x->text);
-        if (d.empty() || d.size() > 60) { c.why = "not a number"; continue; }
+        c.claimed = x->kind == xlsx::Cell::FORMULA ? "=" + x->formula : x->text;
+        std::string d;
+        std::string why = not_a_number(*x, d);
+        if (!why.empty()) { c.why = why; continue; }
         c.claimed = d;
         by_time[w.time].push_back(i);
     }
@@ -331,17 +479,40 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
         SheetSummary sm;
         sm.name = book.sheets[s].name;
         bool used = false;
+        std::vector<const CellResult *> mine;
         for (size_t i = 0; i < want.size(); ++i)
             if (want[i].sheet == (int)s) {
                 used = true;
                 const CellResult &c = rep.cells[i];
+                mine.push_back(&c);
+                sm.cells++;
                 sm.read += c.result != CellResult::MISSING;
                 sm.certified += c.result == CellResult::CERTIFIED;
                 sm.refuted += c.result == CellResult::REFUTED;
                 sm.missing += c.result == CellResult::MISSING;
                 sm.undecided += c.result == CellResult::UNDECIDED;
             }
-        if (used) rep.sheets.push_back(sm);
+        if (!used) continue;
+        sm.missing_ranges = missing_ranges(mine, rep.instants);
+        // the grid's labels: result2's columns are x, y and speed, every other layout's the instants
+        for (size_t i = 0; i < want.size(); ++i) {
+            if (want[i].sheet != (int)s) continue;
+            const Want &w = want[i];
+            if ((int)sm.grid_rows.size() <= w.grid_row) {
+                sm.grid_rows.resize((size_t)w.grid_row + 1);
+                sm.grid_rownum.resize((size_t)w.grid_row + 1, 0);
+            }
+            if ((int)sm.grid_cols.size() <= w.grid_col) {
+                sm.grid_cols.resize((size_t)w.grid_col + 1);
+                sm.grid_colnum.resize((size_t)w.grid_col + 1, 0);
+            }
+            sm.grid_rows[(size_t)w.grid_row] = rep.layout == "result2" ? bare_label(w.handle, N) : rep.cells[i].row_label;
+            sm.grid_cols[(size_t)w.grid_col] = rep.layout == "result2" ? std::string(w.what == 'x' ? "x (m)" : w.what == 'y' ? "y (m)" : "speed (m/s)")
+                                                                      : rep.cells[i].col_label;
+            if (w.row) sm.grid_rownum[(size_t)w.grid_row] = w.row;
+            if (w.col > 0) sm.grid_colnum[(size_t)w.grid_col] = w.col;
+        }
+        rep.sheets.push_back(sm);
     }
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return rep;
@@ -354,48 +525,71 @@ std::string fmt_g(double x, int p = 3)
     snprintf(b, sizeof b, "%.*g", p, x);
     return b;
 }
-std::vector<const CellResult *> worst(const WorkbookReport &r, size_t n)
+// every cell that is not certified, the most telling first (the farthest off first among the refuted)
+std::vector<const CellResult *> not_certified(const WorkbookReport &r)
 {
     std::vector<const CellResult *> v;
     for (const CellResult &c : r.cells)
         if (c.result != CellResult::CERTIFIED) v.push_back(&c);
-    std::stable_sort(v.begin(), v.end(), [](const CellResult *a, const CellResult *b) {
-        if ((a->result == CellResult::REFUTED) != (b->result == CellResult::REFUTED)) return a->result == CellResult::REFUTED;
+    // refuted, undecided, then missing cells that hold something (a text, a boolean, ...), then absent ones
+    auto rank = [](const CellResult *c) {
+        return c->result == CellResult::REFUTED ? 0 : c->result == CellResult::UNDECIDED ? 1 : !c->claimed.empty() ? 2 : 3;
+    };
+    std::stable_sort(v.begin(), v.end(), [&](const CellResult *a, const CellResult *b) {
+        if (rank(a) != rank(b)) return rank(a) < rank(b);
         return a->distance > b->distance;
     });
-    if (v.size() > n) v.resize(n);
     return v;
 }
 const char *rname(CellResult::R r)
 {
     return r == CellResult::CERTIFIED ? "certified" : r == CellResult::REFUTED ? "refuted" : r == CellResult::MISSING ? "missing" : "undecided";
 }
+std::string counts(long cells, long read, long cert, long ref, long mis, long und)
+{
+    std::string o = std::to_string(cells) + " cells, " + std::to_string(read) + " read, " + std::to_string(cert) + " certified, " +
+                    std::to_string(ref) + " refuted, " + std::to_string(mis) + " missing";
+    if (und) o += ", " + std::to_string(und) + " undecided";
+    return o;
+}
+std::string cell_line(const CellResult &c)
+{
+    std::string o = std::string(rname(c.result)) + " " + c.sheet + "!" + c.ref + " (" + c.row_label + ", " + c.col_label + "): ";
+    if (c.result == CellResult::REFUTED)
+        return o + "claimed " + c.claimed + ", proven " + c.proven + ", off by at least " + fmt_g(c.distance, 3);
+    if (c.result == CellResult::MISSING) return o + c.why + (c.claimed.empty() ? "" : " ('" + c.claimed + "')");
+    return o + c.why;
+}
 }  // namespace
 
-std::string workbook_text(const WorkbookReport &r, int nworst)
+std::string workbook_text(const WorkbookReport &r, long max_wrong)
 {
     std::ostringstream o;
     if (r.bad_input) return "BAD INPUT  " + r.error + "\n";
-    long cert = r.total(CellResult::CERTIFIED), ref = r.total(CellResult::REFUTED), mis = r.total(CellResult::MISSING),
-         und = r.total(CellResult::UNDECIDED);
-    o << (ref || mis ? "REFUTED   " : und ? "UNDECIDED " : "CERTIFIED ") << " " << r.file << " (" << r.layout << "): "
-      << r.cells.size() - mis << " cells read, " << cert << " certified, " << ref << " refuted, " << mis << " missing";
-    if (und) o << ", " << und << " undecided";
-    o << " (" << fmt_g(r.seconds, 3) << " s)\n";
-    for (const SheetSummary &s : r.sheets)
-        o << "  sheet " << s.name << ": " << s.read << " read, " << s.certified << " certified, " << s.refuted << " refuted, " << s.missing
-          << " missing" << (s.undecided ? ", " + std::to_string(s.undecided) + " undecided" : "") << "\n";
-    for (const CellResult *c : worst(r, (size_t)nworst)) {
-        o << "  " << rname(c->result) << " " << c->sheet << "!" << c->ref << " (" << c->row_label << ", " << c->col_label << "): ";
-        if (c->result == CellResult::REFUTED)
-            o << "claimed " << c->claimed << ", proven " << c->proven << ", off by at least " << fmt_g(c->distance, 3) << "\n";
-        else if (c->result == CellResult::MISSING) o << c->why << (c->claimed.empty() ? "" : " ('" + c->claimed + "')") << "\n";
-        else o << c->why << "\n";
+    char v[16];
+    snprintf(v, sizeof v, "%-10s", r.verdict());
+    o << v << " " << r.file << " (" << r.layout << "): "
+      << counts((long)r.cells.size(), r.read(), r.total(CellResult::CERTIFIED), r.total(CellResult::REFUTED),
+                r.total(CellResult::MISSING), r.total(CellResult::UNDECIDED))
+      << " (" << fmt_g(r.seconds, 3) << " s)\n";
+    for (const SheetSummary &s : r.sheets) {
+        o << "  sheet " << s.name << ": " << counts(s.cells, s.read, s.certified, s.refuted, s.missing, s.undecided) << "\n";
+        for (const std::string &m : s.missing_ranges) o << "    missing: " << m << "\n";
     }
+    for (const std::string &n : r.notes) o << "  note: " << n << "\n";
+    // cell by cell: the refuted and undecided ones, and the missing ones that hold
+    // something that is not a number (absent and empty cells are in the ranges above)
+    std::vector<const CellResult *> w;
+    for (const CellResult *c : not_certified(r))
+        if (c->result != CellResult::MISSING || !c->claimed.empty()) w.push_back(c);
+    size_t shown = max_wrong < 0 ? w.size() : std::min(w.size(), (size_t)max_wrong);
+    for (size_t i = 0; i < shown; ++i) o << "  " << cell_line(*w[i]) << "\n";
+    if (shown < w.size())
+        o << "  ... and " << w.size() - shown << " more cells not certified (--max-wrong N lists more; --report DIR writes every one)\n";
     return o.str();
 }
 
-std::string workbook_json(const WorkbookReport &r)
+std::string workbook_json(const WorkbookReport &r, long max_wrong)
 {
     std::ostringstream o;
     o << "{\"file\":\"" << json_escape(r.file) << "\"";
@@ -403,42 +597,36 @@ std::string workbook_json(const WorkbookReport &r)
         o << ",\"verdict\":\"BAD_INPUT\",\"error\":\"" << json_escape(r.error) << "\"}";
         return o.str();
     }
-    long ref = r.total(CellResult::REFUTED), mis = r.total(CellResult::MISSING), und = r.total(CellResult::UNDECIDED);
-    o << ",\"layout\":\"" << r.layout << "\",\"verdict\":\"" << (ref || mis ? "REFUTED" : und ? "UNDECIDED" : "CERTIFIED")
-      << "\",\"cells\":" << r.cells.size() << ",\"certified\":" << r.total(CellResult::CERTIFIED) << ",\"refuted\":" << ref
-      << ",\"missing\":" << mis << ",\"undecided\":" << und << ",\"seconds\":" << fmt_g(r.seconds, 4) << ",\"sheets\":[";
+    auto ranges = [&](const std::vector<std::string> &v) {
+        std::string a = "[";
+        for (size_t i = 0; i < v.size(); ++i) a += (i ? ",\"" : "\"") + json_escape(v[i]) + "\"";
+        return a + "]";
+    };
+    o << ",\"layout\":\"" << r.layout << "\",\"verdict\":\"" << r.verdict() << "\",\"cells\":" << r.cells.size()
+      << ",\"read\":" << r.read() << ",\"certified\":" << r.total(CellResult::CERTIFIED) << ",\"refuted\":"
+      << r.total(CellResult::REFUTED) << ",\"missing\":" << r.total(CellResult::MISSING) << ",\"undecided\":"
+      << r.total(CellResult::UNDECIDED) << ",\"seconds\":" << fmt_g(r.seconds, 4) << ",\"sheets\":[";
     for (size_t i = 0; i < r.sheets.size(); ++i) {
         const SheetSummary &s = r.sheets[i];
-        o << (i ? "," : "") << "{\"name\":\"" << json_escape(s.name) << "\",\"read\":" << s.read << ",\"certified\":" << s.certified
-          << ",\"refuted\":" << s.refuted << ",\"missing\":" << s.missing << ",\"undecided\":" << s.undecided << "}";
+        o << (i ? "," : "") << "{\"name\":\"" << json_escape(s.name) << "\",\"cells\":" << s.cells << ",\"read\":" << s.read
+          << ",\"certified\":" << s.certified << ",\"refuted\":" << s.refuted << ",\"missing\":" << s.missing
+          << ",\"undecided\":" << s.undecided << ",\"missing_ranges\":" << ranges(s.missing_ranges) << "}";
     }
-    o << "],\"wrong\":[";
-    bool first = true;
-    for (const CellResult &c : r.cells) {
-        if (c.result == CellResult::CERTIFIED) continue;
-        o << (first ? "" : ",") << "{\"sheet\":\"" << json_escape(c.sheet) << "\",\"cell\":\"" << c.ref << "\",\"row\":\""
+    std::vector<const CellResult *> w = not_certified(r);
+    size_t shown = max_wrong < 0 ? w.size() : std::min(w.size(), (size_t)max_wrong);
+    o << "],\"notes\":" << ranges(r.notes) << ",\"not_certified\":" << w.size() << ",\"listed\":" << shown << ",\"wrong\":[";
+    for (size_t i = 0; i < shown; ++i) {
+        const CellResult &c = *w[i];
+        o << (i ? "," : "") << "{\"sheet\":\"" << json_escape(c.sheet) << "\",\"cell\":\"" << c.ref << "\",\"row\":\""
           << json_escape(c.row_label) << "\",\"column\":\"" << json_escape(c.col_label) << "\",\"result\":\"" << rname(c.result)
           << "\",\"claimed\":\"" << json_escape(c.claimed) << "\",\"proven\":\"" << json_escape(c.proven) << "\",\"distance\":"
           << fmt_g(c.distance, 6) << ",\"why\":\"" << json_escape(c.why) << "\"}";
-        first = false;
     }
     o << "]}";
     return o.str();
 }
 
 namespace {
-std::string html_escape(const std::string &s)
-{
-    std::string o;
-    for (char ch : s) {
-        if (ch == '<') o += "&lt;";
-        else if (ch == '>') o += "&gt;";
-        else if (ch == '&') o += "&amp;";
-        else if (ch == '"') o += "&quot;";
-        else o += ch;
-    }
-    return o;
-}
 std::string csv_field(const std::string &s)
 {
     if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -452,52 +640,69 @@ bool workbook_report_files(const WorkbookReport &r, const std::string &dir, std:
 {
     std::string base = r.file.substr(r.file.find_last_of('/') + 1);
     if (base.size() > 5 && base.compare(base.size() - 5, 5, ".xlsx") == 0) base.resize(base.size() - 5);
-    std::ostringstream h, c;
-    h << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>" << html_escape(base) << ": dragon-verify</title><style>"
-         "body{font:13px sans-serif}table{border-collapse:collapse;margin-bottom:2em}td,th{border:1px solid #ccc;padding:1px 4px;"
-         "font-variant-numeric:tabular-nums;white-space:nowrap}th{background:#f0f0f0}.refuted{background:#f88}.missing{background:#fc6}"
-         ".undecided{background:#ccf}.certified{}</style></head><body>\n";
-    h << "<h1>" << html_escape(r.file) << "</h1><pre>" << html_escape(workbook_text(r, 20)) << "</pre>\n";
-    c << "sheet,cell,row,column,result,claimed,proven,distance,why\n";
-    std::map<std::string, std::vector<const CellResult *>> by_sheet;
-    for (const CellResult &x : r.cells) by_sheet[x.sheet].push_back(&x);
-    for (auto &s : by_sheet) {
-        std::map<int, std::map<int, const CellResult *>> grid;
-        std::map<int, std::string> cols, rows;
-        for (const CellResult *x : s.second) {
-            if (!x->row) continue;
-            grid[x->row][x->col] = x;
-            cols[x->col] = x->col_label;
-            rows[x->row] = x->row_label;
-        }
-        h << "<h2>" << html_escape(s.first) << "</h2><table><tr><th></th>";
-        for (auto &col : cols) h << "<th>" << html_escape(col.second) << "</th>";
-        h << "</tr>\n";
-        for (auto &row : grid) {
-            h << "<tr><th>" << html_escape(rows[row.first]) << "</th>";
-            for (auto &col : cols) {
-                auto it = row.second.find(col.first);
-                if (it == row.second.end()) { h << "<td></td>"; continue; }
-                const CellResult *x = it->second;
-                std::string tip = x->ref + ": " + rname(x->result) + (x->proven.empty() ? "" : ", proven " + x->proven) +
-                                  (x->why.empty() ? "" : ", " + x->why);
-                h << "<td class=\"" << rname(x->result) << "\" title=\"" << html_escape(tip) << "\">" << html_escape(x->claimed) << "</td>";
-            }
-            h << "</tr>\n";
-        }
-        h << "</table>\n";
+    // the page: the template (verify/report.html, embedded at build time) with the data as JSON
+    auto str = [](const std::string &x) { return "\"" + json_escape(x) + "\""; };
+    auto strs = [&](const std::vector<std::string> &v) {
+        std::string a = "[";
+        for (size_t i = 0; i < v.size(); ++i) a += (i ? "," : "") + str(v[i]);
+        return a + "]";
+    };
+    auto ints = [](const std::vector<int> &v) {
+        std::string a = "[";
+        for (size_t i = 0; i < v.size(); ++i) a += (i ? "," : "") + std::to_string(v[i]);
+        return a + "]";
+    };
+    std::ostringstream d;
+    d << "{\"file\":" << str(r.file) << ",\"base\":" << str(base) << ",\"layout\":" << str(r.layout) << ",\"verdict\":"
+      << str(r.verdict()) << ",\"counts\":"
+      << str(counts((long)r.cells.size(), r.read(), r.total(CellResult::CERTIFIED), r.total(CellResult::REFUTED),
+                    r.total(CellResult::MISSING), r.total(CellResult::UNDECIDED)))
+      << ",\"notes\":" << strs(r.notes) << ",\"sheets\":[";
+    std::map<std::string, int> sheet_index;
+    for (size_t i = 0; i < r.sheets.size(); ++i) {
+        const SheetSummary &s = r.sheets[i];
+        sheet_index[s.name] = (int)i;
+        // one letter per grid cell, row by row: c certified, r refuted, m missing, u undecided
+        std::string status(s.grid_rows.size() * s.grid_cols.size(), 'm');
+        for (const CellResult &c : r.cells)
+            if (c.sheet == s.name)
+                status[(size_t)c.grid_row * s.grid_cols.size() + (size_t)c.grid_col] = "crmu"[c.result];
+        d << (i ? "," : "") << "{\"name\":" << str(s.name) << ",\"cells\":" << s.cells << ",\"read\":" << s.read
+          << ",\"certified\":" << s.certified << ",\"refuted\":" << s.refuted << ",\"missing\":" << s.missing
+          << ",\"undecided\":" << s.undecided << ",\"missing_ranges\":" << strs(s.missing_ranges) << ",\"rows\":"
+          << strs(s.grid_rows) << ",\"cols\":" << strs(s.grid_cols) << ",\"rownum\":" << ints(s.grid_rownum)
+          << ",\"colnum\":" << ints(s.grid_colnum) << ",\"status\":\"" << status << "\"}";
     }
-    for (const CellResult &x : r.cells)
-        if (x.result != CellResult::CERTIFIED)
-            c << csv_field(x.sheet) << "," << x.ref << "," << csv_field(x.row_label) << "," << csv_field(x.col_label) << ","
-              << rname(x.result) << "," << csv_field(x.claimed) << "," << csv_field(x.proven) << "," << fmt_g(x.distance, 6) << ","
-              << csv_field(x.why) << "\n";
-    h << "</body></html>\n";
-    char w[512];
-    std::string hs = h.str(), cs = c.str();
-    if (dragon_output_write_all((dir + "/" + base + ".html").c_str(), hs.data(), hs.size(), w, sizeof w) != DRAGON_OK ||
-        dragon_output_write_all((dir + "/" + base + "-wrong.csv").c_str(), cs.data(), cs.size(), w, sizeof w) != DRAGON_OK) {
-        why = w;
+    // the cells not certified, refuted first; at most PAGE_WRONG on the page (the CSV has every one)
+    const size_t PAGE_WRONG = 5000;
+    std::vector<const CellResult *> w = not_certified(r);
+    d << "],\"not_certified\":" << w.size() << ",\"wrong\":[";
+    for (size_t i = 0; i < w.size() && i < PAGE_WRONG; ++i) {
+        const CellResult &c = *w[i];
+        d << (i ? "," : "") << "{\"s\":" << sheet_index[c.sheet] << ",\"r\":" << c.grid_row << ",\"c\":" << c.grid_col
+          << ",\"ref\":" << str(c.ref) << ",\"result\":\"" << rname(c.result) << "\",\"claimed\":" << str(c.claimed)
+          << ",\"proven\":" << str(c.proven) << ",\"why\":"
+          << str(c.result == CellResult::REFUTED ? "off by at least " + fmt_g(c.distance, 3) : c.why) << "}";
+    }
+    d << "]}";
+    std::string data = d.str();
+    // inside <script>: no "</" may end it early
+    for (size_t q = 0; (q = data.find("</", q)) != std::string::npos; q += 3) data.replace(q, 2, "<\\/");
+    std::string page = dragon_report_html;
+    size_t at = page.find("/*DATA*/");
+    if (at == std::string::npos) { why = "the report page's template has no /*DATA*/ (build error)"; return false; }
+    page.replace(at, 8, data);
+    std::ostringstream c;
+    c << "sheet,cell,row,column,result,claimed,proven,distance,why\n";
+    for (const CellResult *x : w)
+        c << csv_field(x->sheet) << "," << x->ref << "," << csv_field(x->row_label) << "," << csv_field(x->col_label) << ","
+          << rname(x->result) << "," << csv_field(x->claimed) << "," << csv_field(x->proven) << "," << fmt_g(x->distance, 6) << ","
+          << csv_field(x->why) << "\n";
+    char e[512];
+    std::string cs = c.str();
+    if (dragon_output_write_all((dir + "/" + base + ".html").c_str(), page.data(), page.size(), e, sizeof e) != DRAGON_OK ||
+        dragon_output_write_all((dir + "/" + base + "-wrong.csv").c_str(), cs.data(), cs.size(), e, sizeof e) != DRAGON_OK) {
+        why = e;
         return false;
     }
     return true;

@@ -67,6 +67,15 @@ void dragon_output_abort(dragon_output_t *o);
 /** Write @p n bytes of @p data to @p path by the rules above (open + write + commit). */
 dragon_status dragon_output_write_all(const char *path, const void *data, size_t n, char *why, size_t len);
 
+/**
+ * An output folder: @p dir and every missing folder on the way are created (as
+ * `mkdir -p`, mode 0777 less the umask); *created (may be NULL) says whether any
+ * was. DRAGON_E_IO with @p why ("out/a: cannot create the folder (Permission
+ * denied)", "out: exists and is not a folder") when it cannot be; nothing else
+ * is touched.
+ */
+dragon_status dragon_output_mkdirs(const char *dir, int *created, char *why, size_t len);
+
 /** Install handlers so SIGINT, SIGTERM and SIGHUP remove the open temporaries, then
  *  die of the same signal; SIGXFSZ is ignored, so a file-size limit is a write error. */
 void dragon_output_cleanup_on_signals(void);
