@@ -59,21 +59,35 @@ static const char PIC_HELP[] =
     "  --radius R, --ratio K  the U-turn's circle and arc ratio (4.5, 2)\n"
     "  -o FILE          output; .png, .svg or .pdf by the extension (written atomically)\n";
 
-/* "p/q" or a decimal, as a double (for drawing only) */
+/* "p/q" or a decimal, as a double (for drawing only). Integers of more than 300
+   digits (the exact witnesses of 1024-bit proofs) lose the same number of trailing
+   digits in both, so that their ratio stays finite. */
 static int rational_d(json_t *j, double *out)
 {
     if (json_is_number(j)) { *out = json_number_value(j); return 1; }
     if (!json_is_string(j)) return 0;
-    const char *t = json_string_value(j);
+    const char *t = json_string_value(j), *slash = strchr(t, '/');
     char *end;
-    double p = strtod(t, &end), q = 1;
-    if (end == t) return 0;
-    if (*end == '/') {
-        const char *d = end + 1;
-        q = strtod(d, &end);
-        if (end == d || q == 0) return 0;
+    if (!slash) {
+        double p = strtod(t, &end);
+        if (end == t || *end) return 0;
+        *out = p;
+        return isfinite(p);
     }
-    if (*end) return 0;
+    size_t ln = (size_t)(slash - t), ld = strlen(slash + 1);
+    size_t sn = ln > 0 && (t[0] == '-' || t[0] == '+'), big = ln - sn > ld ? ln - sn : ld;
+    size_t cut = big > 300 ? big - 300 : 0;
+    if (ln == sn || ld == 0 || ld > 100000 || ln > 100000) return 0;
+    for (size_t i = sn; i < ln; ++i) if (t[i] < '0' || t[i] > '9') return 0;
+    for (size_t i = 0; i < ld; ++i) if (slash[1 + i] < '0' || slash[1 + i] > '9') return 0;
+    char nb[400], db[400];
+    size_t kn = ln - sn > cut ? ln - sn - cut : 0, kd = ld > cut ? ld - cut : 0;
+    if (kd == 0) return 0;
+    if (kn == 0) { *out = 0; return 1; }
+    snprintf(nb, sizeof nb, "%.*s%.*s", (int)sn, t, (int)kn, t + sn);
+    snprintf(db, sizeof db, "%.*s", (int)kd, slash + 1);
+    double p = strtod(nb, NULL), q = strtod(db, NULL);
+    if (q == 0) return 0;
     *out = p / q;
     return isfinite(*out);
 }

@@ -474,7 +474,9 @@ struct Refine {
         out.m = e.m;
         out.box_lo = a;
         out.box_hi = b;
-        out.why = "boxes of head angle below " + std::to_string(wmin) + " rad still do not decide " +
+        char w[32];
+        snprintf(w, sizeof w, "%.3g", wmin);
+        out.why = "boxes of head angle below " + std::string(w) + " rad still do not decide " +
                   (e.k >= 0 ? "benches " + std::to_string(e.k) + " and " + std::to_string(e.m) + " (" + e.detail + ")" : e.detail);
     }
 };

@@ -56,7 +56,16 @@ Outcome decide_safe_until(Ctx &X)
             o.sentence = label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) +
                          " overlap " + sweep_where(sw) + ", reached before " + c.time.text + " s (" + sw.why + ")";
         } else {
-            o.sentence = "not certified: " + sweep_undecided(c, sw);
+            std::string tw;
+            PairProof pp;
+            Ball T;
+            need_decimal(T.v, c.time, "claim.time", 128);
+            if (witness_near_sweep(X, sw, T, tw, pp)) {
+                o.verdict = Verdict::REFUTED;
+                o.prec_used = pp.prec;
+                o.sentence = "a collision before " + std::string(c.time.text) + " s is proven: " + overlap_sentence(c, tw, pp);
+                o.witness_json = pair_witness_json(tw, pp);
+            } else o.sentence = "not certified: " + sweep_undecided(c, sw);
         }
         return o;
     }
@@ -83,7 +92,9 @@ Outcome decide_first_collision(Ctx &X)
         hit.t_hi = std::nextafter(ball_mid(tc.v), INFINITY);
     } else have_tc = false;
     const arb_struct *hint = have_tc ? tc.v : nullptr;
-    if (s == DRAGON_OK && hit.t_hi < ball_lo(lo.v)) {
+    // the contact before the lower end: by the candidate proven below it (exact
+    // comparison: at 1e-13 from the contact the doubles cannot tell), or by the solver
+    if (s == DRAGON_OK && ((have_tc && arb_lt(tc.v, lo.v)) || hit.t_hi < ball_lo(lo.v))) {
         std::string tw;
         PairProof pp;
         if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, hint, hit.k, hit.m)) {
@@ -114,6 +125,16 @@ Outcome decide_first_collision(Ctx &X)
         SweepOut sw = sweep_until_time(X, lo_text.c_str());
         std::string wit = "{\"collision\":" + pair_witness_json(tw, pp) + ",\"safe_before\":" + sweep_json(sw) + "}";
         o.witness_json = wit;
+        std::string tw2;
+        PairProof pp2;
+        if (sw.result == Sweep::UNDECIDED && witness_near_sweep(X, sw, lo, tw2, pp2)) {
+            o.verdict = Verdict::REFUTED;
+            o.prec_used = pp2.prec;
+            o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
+                         overlap_sentence(c, tw2, pp2);
+            o.witness_json = pair_witness_json(tw2, pp2);
+            return o;
+        }
         if (sw.result == Sweep::COLLISION) {
             o.verdict = Verdict::REFUTED;
             o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +

@@ -159,6 +159,18 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
     return false;
 }
 
+bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp)
+{
+    if (sw.k < 0 || sw.m < 0 || !(sw.box_lo > 0) || X.over_budget()) return false;
+    const dragon_model_t &m = X.c.model;
+    // the instant of the box's head angle (a hint only)
+    double b = dragon_model_b(&m);
+    double t_near = (dragon_spiral_arclength(b, dragon_model_theta_start(&m)) - dragon_spiral_arclength(b, sw.box_lo)) / m.head_speed;
+    Ball tc;
+    if (!contact_instant_candidate(X.c, t_near, sw.k, sw.m, tc.v)) return false;
+    return witness_collision(X, ball_mid(tc.v), -1.0, upto, t_w, pp, tc.v, sw.k, sw.m);
+}
+
 bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out)
 {
     BallModel bm;

@@ -63,6 +63,12 @@ std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, doub
 /// proven in [0, upto]; the pair is checked (decide_pair_at_time).
 bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp,
                        const arb_struct *t_hint = nullptr, int hint_k = -1, int hint_m = -1);
+/// A sweep that stopped UNDECIDED at a pair near a contact (its witness in the
+/// outward-rounding margin of the range's end, or a box too close to the contact to
+/// decide): the contact instant of that pair in high precision, and an overlap
+/// proven at a decimal instant just after it and proven <= upto (witness_collision).
+/// False when the sweep names no pair or no such overlap is proven.
+bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp);
 /// The instant the solver's first contact (benches k, m near time t_near) happens,
 /// in high precision (a candidate, tangency.h); false when it cannot be located.
 bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out);

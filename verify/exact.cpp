@@ -182,6 +182,35 @@ bool candidate_point(const Rect &A, const Rect &B, double out[2])
     return true;
 }
 
+// The same candidate from the exact stand-ins (rational Sutherland-Hodgman): where
+// the overlap is a sliver a few ulp wide -- just after a contact -- the doubles'
+// centroid can fall outside it, while the exact intersection's vertex centroid
+// lies inside it whenever it has an interior. Still only a guess, checked exactly.
+bool candidate_point_exact(const Rect &A, const Rect &B, P2 &out)
+{
+    std::vector<P2> poly(A.c, A.c + 4);
+    for (int e = 0; e < 4 && !poly.empty(); ++e) {
+        const P2 &a = B.c[e], &b = B.c[(e + 1) & 3];
+        auto side = [&](const P2 &p) { return (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x()); };
+        std::vector<P2> out2;
+        for (size_t i = 0; i < poly.size(); ++i) {
+            const P2 &p = poly[i], &q = poly[(i + 1) % poly.size()];
+            Q sp = side(p), sq = side(q);
+            if (!(sp < 0)) out2.push_back(p);
+            if ((sp < 0) != (sq < 0) && sp != sq) {
+                Q t = sp / (sp - sq);
+                out2.push_back(P2(p.x() + t * (q.x() - p.x()), p.y() + t * (q.y() - p.y())));
+            }
+        }
+        poly.swap(out2);
+    }
+    if (poly.size() < 3) return false;
+    Q sx = 0, sy = 0;
+    for (const P2 &p : poly) { sx += p.x(); sy += p.y(); }
+    out = P2(sx / (int)poly.size(), sy / (int)poly.size());
+    return true;
+}
+
 GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
 {
     GeoResult g;
@@ -236,15 +265,28 @@ GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
         }
     }
     double qd[2];
-    if (candidate_point(A, B, qd)) {
-        P2 q{Q(qd[0]), Q(qd[1])};  // a double is an exact rational
+    // the doubles' centroid; else the exact centroid rounded to doubles (short
+    // rationals for the certificate); else the exact centroid itself
+    P2 qx;
+    bool have_exact = false;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        P2 q;
+        if (attempt == 0) {
+            if (!candidate_point(A, B, qd)) continue;
+            q = P2(Q(qd[0]), Q(qd[1]));  // a double is an exact rational
+        } else {
+            if (attempt == 1 && !(have_exact = candidate_point_exact(A, B, qx))) break;
+            qd[0] = q_to_d(qx.x());
+            qd[1] = q_to_d(qx.y());
+            q = attempt == 1 ? P2(Q(qd[0]), Q(qd[1])) : qx;
+        }
         double ca, cb;
         if (inside_with_budget(A, q, ca) && inside_with_budget(B, q, cb)) {
             g.verdict = Geo::OVERLAP;
             g.clearance = std::min(ca, cb);
             std::ostringstream h, j;
             h.precision(17);
-            h << "the point (" << qd[0] << ", " << qd[1] << ") lies inside both, at least " << std::min(ca, cb)
+            h << "the point (" << (attempt == 2 ? "~" : "") << qd[0] << ", " << qd[1] << ") lies inside both, at least " << std::min(ca, cb)
               << " m inside every edge beyond twice the enclosure radii";
             g.how = h.str();
             if (!want_cert) return g;
