@@ -613,7 +613,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         if ((s = read_num(X, cl, "claim", "pitch", 1, NULL, &c->pitch, kn))) return s;
         if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
         if ((s = read_pair_num(X, cl, "claim", "range", c->range, NULL, NULL))) return s;
-        char why[200];
+        char why[400];
         snprintf(why, sizeof why, "must exceed the bench width %.17g m (the benches cannot fit otherwise) and be <= 100 m", c->model.width);
         NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, why);
         NEED(c->pitch.value - c->tolerance.value > c->model.width, "claim.tolerance", &c->tolerance,
@@ -621,6 +621,16 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(c->radius.value > 0 && c->radius.value <= 1e3, "claim.radius", &c->radius, "must be > 0 and <= 1000 m");
         NEED(c->range[0].value > c->model.width, "claim.range[0]", &c->range[0], why);
         NEED(c->range[1].value <= 100, "claim.range[1]", &c->range[1], "must be <= 100 m");
+        /* below radius / start_turn the head starts inside the circle: the question has
+         * no answer there (in doubles with a little slack; dragon-verify re-checks exactly) */
+        double rk = c->radius.value / c->model.start_turn, rslack = 1e-12 * (1 + rk);
+        snprintf(why, sizeof why,
+                 "is below radius / start_turn = %.17g m: for smaller pitches the head starts inside the %s m circle "
+                 "(it starts at radius pitch x start_turn), so the question has no answer there",
+                 rk, c->radius.text);
+        NEED(c->range[0].value >= rk - rslack, "claim.range[0]", &c->range[0], why);
+        NEED(c->pitch.value - c->tolerance.value >= rk - rslack || c->range[0].present, "claim.tolerance", &c->tolerance,
+             "pitch - tolerance is below radius / start_turn: for smaller pitches the head starts inside the circle");
         /* in doubles, with a little slack so that exactly valid claims (0.66 = 0.7 - 0.04)
          * are not refused by rounding: dragon-verify checks both on the exact decimals */
         double slack = 1e-12 * (1 + fabs(c->pitch.value));

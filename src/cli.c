@@ -198,7 +198,7 @@ int dragon_cli_pitch(int argc, char **argv)
     }
     if (cli_prescan_case(&o, argc, argv)) return 2;
     double R = 4.5, lo = 0.35, hi = 0.55, tol = 1e-8;
-    int n = 21, json = 0;
+    int n = 21, json = 0, range_given = 0;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -207,6 +207,7 @@ int dragon_cli_pitch(int argc, char **argv)
         else if (!strcmp(a, "--range")) {
             if (cli_parse_double(&o, a, v, &lo)) return 2;
             if (cli_parse_double(&o, a, i + 2 < argc ? argv[i + 2] : NULL, &hi)) return 2;
+            range_given = 1;
             i += 2;
         } else if (!strcmp(a, "--scan")) { if (cli_parse_int(&o, a, v, 2, 4096, &n)) return 2; ++i; }
         else if (!strcmp(a, "--tol")) { if (cli_parse_double(&o, a, v, &tol)) return 2; ++i; }
@@ -223,7 +224,20 @@ int dragon_cli_pitch(int argc, char **argv)
     }
     if (!(hi <= 100)) return cli_bad_input(&o, "--range: HI must be <= 100 m%s%s", "", "");
     if (!(tol >= 1e-14 && tol <= 1)) return cli_bad_input(&o, "--tol must be from 1e-14 to 1 m%s%s", "", "");
-    if (R >= hi * o.model.start_turn) return cli_bad_input(&o, "--radius must be below the start radius%s%s", "", "");
+    /* below radius / start turn the head starts inside the circle: no answer there */
+    double dlo = dragon_pitch_domain_lo(&o.model, R);
+    char why[256];
+    if (!(hi >= dlo)) {
+        snprintf(why, sizeof why, "every pitch of the range is below radius / start turn = %.10g m: the head starts inside the %g m circle", dlo, R);
+        return cli_bad_input(&o, "--range: %s%s", why, "");
+    }
+    if (lo < dlo) {
+        if (range_given) {
+            snprintf(why, sizeof why, "LO = %g m is below radius / start turn = %.10g m: for smaller pitches the head starts inside the %g m circle", lo, dlo, R);
+            return cli_bad_input(&o, "--range: %s; start the range at %s or above", why, "radius / start turn");
+        }
+        lo = dlo; /* the default range starts where the question has an answer (said below) */
+    }
     dragon_pitch_result_t r;
     dragon_status s = dragon_pitch_min(&o.model, R, lo, hi, n, tol, &r);
     if (s == DRAGON_E_NOTFOUND) {
@@ -247,7 +261,10 @@ int dragon_cli_pitch(int argc, char **argv)
         printf("],\"nonmonotone\":%s}}\n", r.nonmonotone ? "true" : "false");
     } else {
         if (r.lo_feasible) {
-            printf("the low end of the range, %g m, is already feasible: widen --range\n", lo);
+            if (!range_given && lo == dlo)
+                printf("the minimum pitch is radius / start turn = %.10g m: there the head starts on the %g m circle, and below\n"
+                       "it inside; no lower pitch has an answer\n", lo, R);
+            else printf("the low end of the range, %g m, is already feasible: widen --range\n", lo);
             return 0;
         }
         printf("minimum pitch: in [%.10f, %.10f] m (width %.2g m): infeasible below, feasible above\n", r.pitch_lo,
@@ -256,7 +273,8 @@ int dragon_cli_pitch(int argc, char **argv)
                dragon_bench_label(r.k, o.model.benches, a, sizeof a), dragon_bench_label(r.m, o.model.benches, b, sizeof b),
                r.t_collision, r.head_radius);
         print_contact_text(&o.model, r.k, r.m, &r.contact);
-        printf("scan: %d samples in [%g, %g], %d change(s) of feasibility%s\n", r.n_scan, lo, hi, r.n_flips,
+        printf("scan: %d samples in [%.10g, %g]%s, %d change(s) of feasibility%s\n", r.n_scan, lo, hi,
+               !range_given && lo == dlo ? " (from radius / start turn: below it the head starts inside the circle)" : "", r.n_flips,
                r.nonmonotone ? " -- feasibility is NOT monotone in the pitch here" : "");
     }
     return 0;

@@ -35,11 +35,20 @@ static dragon_status feasible_at(const dragon_model_t *base, double p, double R,
 #define SCAN_TOL_T 1e-6
 #define MAX_SCAN 4096
 
+double dragon_pitch_domain_lo(const dragon_model_t *m, double R)
+{
+    if (!m || !(R > 0) || !isfinite(R) || m->start_turn < 1) return NAN;
+    dragon_model_t q = *m;
+    q.pitch = R / (double)m->start_turn;
+    for (int i = 0; i < 8 && R / dragon_model_b(&q) > dragon_model_theta_start(&q); ++i) q.pitch = nextafter(q.pitch, INFINITY);
+    return q.pitch;
+}
+
 dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, double hi, int n_scan, double tol,
                                dragon_pitch_result_t *out)
 {
     if (!m || !out || !(lo > 0) || !(hi >= lo) || !isfinite(hi) || n_scan < 2 || n_scan > MAX_SCAN ||
-        !(tol > 0))
+        !(tol > 0) || !(lo >= dragon_pitch_domain_lo(m, R)))
         return DRAGON_E_INVAL;
     memset(out, 0, sizeof *out);
     out->n_scan = n_scan;

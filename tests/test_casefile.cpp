@@ -154,6 +154,10 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
          "case.json:1:56: error: claim.tolerance: unknown field in a \"safe_until\" claim (allowed: kind, time, path, radius, ratio, from)"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1}, \"expect\": \"proved\"}",
          "case.json:1:67: error: expect: must be \"certified\", \"refuted\" or \"undecided\""},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"min_pitch\", \"pitch\": 0.45, \"tolerance\": 0.01, \"radius\": 5, \"range\": [0.31, 0.5]}}",
+         "case.json:1:101: error: claim.range[0]: is below radius / start_turn = 0.3125 m: for smaller pitches the head starts inside the 5 m circle (it starts at radius pitch x start_turn), so the question has no answer there (got 0.31)"},
+        {"{\"id\": \"a\", \"claim\": {\"kind\": \"min_pitch\", \"pitch\": 0.32, \"tolerance\": 0.01, \"radius\": 5}}",
+         "case.json:1:72: error: claim.tolerance: pitch - tolerance is below radius / start_turn: for smaller pitches the head starts inside the circle (got 0.01)"},
         {"", "case.json:1:1: error: malformed JSON: '[' or '{' expected near end of file"},
     };
     for (auto &r : rows) {

@@ -78,6 +78,19 @@ BOOST_AUTO_TEST_CASE(collide_json_keys)
         BOOST_CHECK_NE(r.out.find(k), std::string::npos);
 }
 
+// The default range starts where the question has an answer: at radius / start turn
+// when that is above 0.35 m (the head starts on the circle there, inside below).
+BOOST_AUTO_TEST_CASE(pitch_range_starts_at_radius_over_start_turn)
+{
+    Run r = run("pitch --radius 8");
+    BOOST_TEST_INFO(r.out << r.err);
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK_NE(r.out.find("the minimum pitch is radius / start turn = 0.5 m"), std::string::npos);
+    r = run("pitch --radius 6.4 --scan 6");  // R / K = 0.4: the scan starts there
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK_NE(r.out.find("scan: 6 samples in [0.4, 0.55] (from radius / start turn"), std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(pitch_json_keys)
 {
     Run r = run("pitch --range 0.40 0.50 --scan 6 --json");
@@ -192,7 +205,9 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_with_a_message)
         {"pitch --range 0.2 0.5", "dragon pitch: error: --range: LO must exceed the bench width 0.3 m"},
         {"pitch --range 0.5 0.4", "dragon pitch: error: --range: LO must be below HI"},
         {"pitch --radius -3", "dragon pitch: error: --radius must be > 0 and <= 1000 m"},
-        {"solve -o /etc/hostname/x", "dragon solve: error: /etc/hostname/x: cannot create the folder (Not a directory)"},
+        {"pitch --radius 8 --range 0.4 0.6", "dragon pitch: error: --range: LO = 0.4 m is below radius / start turn = 0.5 m: for smaller pitches the head starts inside the 8 m circle"},
+        {"pitch --radius 8 --range 0.31 0.45", "dragon pitch: error: --range: every pitch of the range is below radius / start turn = 0.5 m"},
+        {"solve -o /etc/hostname/x", "dragon solve: error: /etc/hostname: cannot create the folder (Not a directory)"},
         {"trace --case /nonexistent.json", "/nonexistent.json:0:0: error: cannot open the file"},
     };
     for (auto &r : rows) {

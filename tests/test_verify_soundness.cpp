@@ -240,6 +240,32 @@ BOOST_AUTO_TEST_CASE(pitch_box_shortcuts_never_change_a_proof)
     dragon_case_free(&c);
 }
 
+// The start configuration (t = 0, head at 2 pi start_turn for every pitch) proves a
+// pitch box only from a floor proven at or above R / start_turn: below it the head
+// starts inside the circle and the start is not on the approach (issue #24 item 7).
+BOOST_AUTO_TEST_CASE(a_start_configuration_proves_pitches_only_above_radius_over_start_turn)
+{
+    Options opt;
+    dragon_case_t c = load(R"({"id":"p","claim":{"kind":"min_pitch","pitch":0.43653,"tolerance":1e-5,"radius":5}})");
+    cl::Ctx X{c, opt, cl::Clock::now()};
+    dragon_model_t md = c.model;
+    md.pitch = 0.31251;
+    dragon_collision_t hit;
+    BOOST_REQUIRE_EQUAL(dragon_collide_first(&md, 0, 1, 1e-9, &hit), DRAGON_OK);
+    BOOST_REQUIRE_EQUAL(hit.t_hi, 0.0);  // colliding at the start
+    cl::Cand cd{hit.margin_hi, dragon_model_theta_start(&md), hit.k, hit.m, true};
+    Ball box, floor, below;
+    arb_set_str(box.v, "0.31251 +/- 1e-5", 256);  // [0.3125, 0.31252]: from R / K = 5 / 16 up
+    arb_set_str(floor.v, "0.3125", 256);
+    arb_set_str(below.v, "0.3124999999", 256);
+    cl::PitchBoxProof p;
+    BOOST_CHECK(cl::try_candidate(X, box.v, cd, p, false, floor.v));
+    BOOST_CHECK(p.theta.find("the start") != std::string::npos);
+    BOOST_CHECK(!cl::try_candidate(X, box.v, cd, p, false, below.v));  // a floor below R / K proves nothing
+    BOOST_CHECK(!cl::try_candidate(X, box.v, cd, p, false, nullptr));  // nor does none
+    dragon_case_free(&c);
+}
+
 // The chain over a box of head angles (the centre root by Newton steps from the
 // box's enclosure, then the mean-value forms) must contain the solver's chain at
 // every angle of the box: sampled at 21 angles of boxes of several widths, at both

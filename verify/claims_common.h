@@ -105,13 +105,20 @@ struct PitchBoxProof {
     PairProof p;
 };
 /// A configuration to try: head at angle theta (a hint), benches k and m, the solver's margin.
-struct Cand { double margin, theta; int k, m; };
+/// at_start: the configuration at t = 0 (head at the start angle 2 pi start_turn,
+/// whatever the pitch), which occurs on the approach for every pitch p with
+/// p start_turn >= R; theta is then a hint only.
+struct Cand { double margin, theta; int k, m; bool at_start = false; };
 /// Proves that every pitch in the ball box collides before the head reaches the
 /// radius: with the head at the decimal angle cd.theta (b theta > R and theta <=
 /// the start angle proven for all pitches of the box), benches cd.k and cd.m
 /// (|k - m| >= 2, checked) proven to overlap. Only the chain up to max(k, m) + 1
 /// is solved (the benches behind do not move these two) unless whole_chain.
-bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain = false);
+/// floor (optional): a ball proven at or above R / start_turn below which no pitch of
+/// the box is claimed; an at_start candidate needs it (it proves the pitches of the
+/// box from floor up: there the head starts on or outside the circle).
+bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain = false,
+                   const arb_struct *floor = nullptr);
 /// The critical pitch in high precision (tangency.h critical_pitch) from the
 /// solver's bracket [plo, phi] (plo infeasible): a candidate only.
 bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::string &why);

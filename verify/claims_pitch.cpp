@@ -59,6 +59,10 @@ std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
             why = "the solver finds pitch " + fmt(md.pitch, 12) + " feasible";
             return out;
         }
+        if (f.hit.t_hi == 0.0) {  // already at the start: the configuration of t = 0, for every pitch of the box
+            out.push_back({f.hit.margin_hi, dragon_model_theta_start(&md), f.hit.k, f.hit.m, true});
+            return out;
+        }
         dragon_state_t *st = dragon_state_alloc(md.benches);
         double t1 = f.t_reach;
         for (int i = 0; i <= 160; ++i) {
@@ -121,7 +125,7 @@ bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::stri
 // theta* has a proven overlapping pair, and b theta* > R (head still outside the
 // circle) with theta* <= 2 pi start_turn, so that configuration occurs on the way
 // in (theta decreases continuously from the start to R / b).
-bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain)
+bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain, const arb_struct *floor)
 {
     const dragon_case_t &c = X.c;
     std::string why;
@@ -142,12 +146,24 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
         // from the head backwards, so the first max(k, m) + 1 benches suffice
         if (!whole_chain) bm.N = std::max(cd.k, cd.m) + 1;
         Ball T, R, lhs;
-        need_decimal(T.v, std::string(th), "a candidate head angle", prec);
         need_decimal(R.v, c.radius, "claim.radius", prec);
-        arb_mul(lhs.v, bm.b.v, T.v, prec);
-        if (!arb_gt(lhs.v, R.v) || !arb_le(T.v, bm.theta0.v)) return false;
+        if (cd.at_start) {
+            // the start, t = 0: the head at theta_start for every pitch; on the approach
+            // for every claimed pitch p >= floor, since floor start_turn >= R is proven
+            if (!floor) return false;
+            arb_mul_si(lhs.v, floor, c.model.start_turn, prec);
+            if (!arb_ge(lhs.v, R.v)) return false;
+            arb_set(T.v, bm.theta0.v);
+            snprintf(th, sizeof th, "2 pi x %d (the start)", c.model.start_turn);
+        } else {
+            need_decimal(T.v, std::string(th), "a candidate head angle", prec);
+            arb_mul(lhs.v, bm.b.v, T.v, prec);
+            // the configuration occurs on the approach, up to and including the moment
+            // the head reaches R: R <= b theta* and theta* <= theta_start
+            if (!arb_ge(lhs.v, R.v) || !arb_le(T.v, bm.theta0.v)) return false;
+        }
         dragon_state_t *hs = dragon_state_alloc(md.benches);
-        if (!hs || dragon_chain_solve(&md, std::strtod(th, nullptr), -1.0, hs) != DRAGON_OK) {
+        if (!hs || dragon_chain_solve(&md, cd.at_start ? dragon_model_theta_start(&md) : std::strtod(th, nullptr), -1.0, hs) != DRAGON_OK) {
             dragon_state_free(hs);
             return false;
         }
@@ -191,6 +207,10 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
 // drifts only slowly with the pitch.
 bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out)
 {
+    if (cd.at_start) {  // the start does not move with the pitch
+        out = cd;
+        return true;
+    }
     dragon_model_t m = md;
     m.benches = std::max(cd.k, cd.m) + 1;  // the benches behind do not move these two
     dragon_state_t *st = dragon_state_alloc(m.benches);
@@ -222,7 +242,8 @@ bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, C
     return ok;
 }
 
-// Cover [lo, hi] (balls) by pitch boxes proven infeasible: an adaptive sweep from
+// Cover [lo, hi] (balls) by pitch boxes proven infeasible (each box for its pitches
+// from lo up: lo is the floor of try_candidate's start configurations): an adaptive sweep from
 // lo (widen after a success, halve after a failure); the last successful
 // configuration is tried first, and after a failure fresh ones from the solver. Consecutive boxes share their exact dyadic end points, so their
 // union covers [lo, hi].
@@ -256,7 +277,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
             md.pitch = ball_mid(box.v);
             for (size_t i = 0; i < last.size() && i < 2 && !ok; ++i) {
                 Cand r;
-                if (refine_candidate(md, X.c.radius.value, last[i], r) && (ok = try_candidate(X, box.v, r, pb)))
+                if (refine_candidate(md, X.c.radius.value, last[i], r) && (ok = try_candidate(X, box.v, r, pb, false, lo)))
                     last.insert(last.begin(), r);
             }
         }
@@ -267,7 +288,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
             last.swap(fresh);
         }
         for (size_t i = 0; i < last.size() && !ok; ++i)
-            if ((ok = try_candidate(X, box.v, last[i], pb)) && i > 0) std::swap(last[0], last[i]);
+            if ((ok = try_candidate(X, box.v, last[i], pb, false, lo)) && i > 0) std::swap(last[0], last[i]);
         if (last.size() > 8) last.resize(8);
         if (ok) {
             misses = 0;
@@ -358,15 +379,35 @@ Outcome decide_min_pitch(Ctx &X)
     // The claim's hypotheses, exactly (the loader compared doubles): the range
     // starts at or below pitch - tolerance (from the bench width by default) and,
     // when it has an end, pitch + tolerance lies inside it.
+    // The question has an answer for pitches from R / start_turn up (below it the
+    // head starts inside the circle) and above the bench width: the default range
+    // starts at the larger of the two.
     const bool given = c.range[0].present;
-    std::string r0_text = given ? c.range[0].text : c.model_text.width.text;
-    Ball r0;
+    Ball r0, rk, R;
+    need_decimal(R.v, c.radius, "claim.radius", P);
+    arb_div_si(rk.v, R.v, c.model.start_turn, P);
+    // for the sentences: R / K as written ("5 / 16"), with its value to 12 digits
+    const std::string rk_text = std::string(c.radius.text) + " / " + std::to_string(c.model.start_turn) + " = " + fmt(ball_mid(rk.v), 12);
     need_decimal(r0.v, given ? c.range[0] : c.model_text.width, given ? "claim.range[0]" : "model.width", P);
+    bool from_rk = false;
+    if (!given && arb_gt(rk.v, r0.v)) {
+        arb_set(r0.v, rk.v);
+        from_rk = true;
+    }
+    std::string r0_text = given ? c.range[0].text : from_rk ? rk_text : c.model_text.width.text;
+    if (given && !arb_ge(r0.v, rk.v)) {
+        o.sentence = "the claim's range starts at " + r0_text + " m, below radius / start_turn = " + rk_text +
+                     " m, where the head starts inside the circle: the question has no answer there; start the range at or above it";
+        return o;
+    }
     if (!arb_le(r0.v, lo.v)) {
-        o.sentence = std::string("the claim does not fit its range: ") + (given ? "range[0] = " : "the bench width ") + r0_text +
+        o.sentence = std::string("the claim does not fit its range: ") + (given ? "range[0] = " : from_rk ? "radius / start_turn = " : "the bench width ") + r0_text +
                      " is not proven at or below pitch - tolerance (exact decimals); lower range[0] or the tolerance";
         return o;
     }
+    const std::string default_range = from_rk ? " (the default range starts at radius / start_turn = " + rk_text +
+                                                    " m, where the head starts on the circle; below it the head starts inside)"
+                                              : " (the default range starts at the bench width)";
     if (c.range[1].present) {
         Ball r1;
         need_decimal(r1.v, c.range[1], "claim.range[1]", P);
@@ -449,8 +490,36 @@ Outcome decide_min_pitch(Ctx &X)
     // turns cannot lie side by side).
     std::vector<PitchBoxProof> rp;
     if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
+        // a pitch of the range the solver sees feasible, proven feasible, refutes the
+        // claim: the least feasible pitch lies below pitch - tolerance (near radius /
+        // start_turn the head reaches the circle before any bench can touch)
+        for (double f : {1e-6, 1e-3, 1e-2, 0.1, 0.3, 0.5, 0.7, 0.9}) {
+            if (X.over_budget()) break;
+            Ball q, d, fb;  // a point of the range to try (f only chooses where: qt is proven inside)
+            arb_sub(d.v, lo.v, r0.v, P);
+            arb_set_d(fb.v, f);
+            arb_mul(d.v, d.v, fb.v, P);
+            arb_add(q.v, r0.v, d.v, P);
+            std::string qt = decimal_round(q.v, 12, +1);
+            Ball qb;
+            need_decimal(qb.v, qt, "a pitch of the range", P);
+            if (!arb_gt(qb.v, r0.v) || !arb_lt(qb.v, lo.v)) continue;
+            dragon_model_t mq = c.model;
+            mq.pitch = std::strtod(qt.c_str(), nullptr);
+            dragon_feasibility_t fq;
+            if (dragon_model_check(&mq, nullptr, 0, nullptr, 0) != DRAGON_OK ||
+                dragon_pitch_feasible(&mq, c.radius.value, 1e-6, &fq) != DRAGON_OK || !fq.feasible)
+                continue;
+            SweepOut sq = sweep_pitch(X, qb.v);
+            if (sq.result != Sweep::SAFE) continue;
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "pitch " + qt + " m, in [" + r0_text + ", pitch - tolerance], is proven feasible (" + sweep_stats(sq) +
+                         "): the least feasible pitch of the range" + (given ? "" : default_range) + " lies below the claim";
+            o.witness_json = "{" + stats_json + ",\"feasible_below\":{\"pitch\":\"" + qt + "\",\"sweep\":" + sweep_json(sq) + "}}";
+            return o;
+        }
         o.sentence = "pitch + tolerance is feasible and " + below + ", but not every pitch in [" + r0_text +
-                     ", pitch - tolerance] is proven infeasible" + (given ? "" : " (the default range starts at the bench width)") +
+                     ", pitch - tolerance] is proven infeasible" + (given ? "" : default_range) +
                      ": " + why + "; a narrower range or a larger --budget would decide it";
         o.witness_json = "{" + stats_json + "}";
         return o;
@@ -460,7 +529,9 @@ Outcome decide_min_pitch(Ctx &X)
     proofs.insert(proofs.end(), rp.begin(), rp.end());
     o.verdict = Verdict::CERTIFIED;
     std::string what = given ? "the least feasible pitch from " + r0_text + " m up"
-                             : "the minimum pitch (the least feasible pitch from the bench width " + r0_text + " m up)";
+                             : from_rk ? "the minimum pitch (the least feasible pitch from radius / start_turn = " + r0_text +
+                                             " m up: below it the head starts inside the circle)"
+                                       : "the minimum pitch (the least feasible pitch from the bench width " + r0_text + " m up)";
     o.sentence = what + " is in (" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text + " + " +
                  c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
     o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(proofs) + "}";

@@ -36,12 +36,23 @@ typedef struct dragon_pitch_result_t {
 } dragon_pitch_result_t;
 
 /**
+ * The least pitch at which the question has an answer for radius @p R: below it
+ * the head starts inside the circle (its start radius is pitch x start_turn), so
+ * it never comes in to radius R. The smallest double p >= R / start_turn for
+ * which the head starts on or outside the circle in dragon_head_time_at_radius's
+ * arithmetic (at p itself the head is on the circle at t = 0). The bench width
+ * is a separate bound (pitch > width). NaN for R <= 0 or an invalid model.
+ */
+double dragon_pitch_domain_lo(const dragon_model_t *m, double R);
+
+/**
  * Least feasible pitch in [@p lo, @p hi]: scan with @p n_scan uniform samples
  * (>= 2), recording every change of feasibility (non-monotonicity is reported,
  * never assumed away), take the lowest infeasible->feasible change, and bisect
  * it to width <= @p tol. The bracket is only as good as the scan: a feasible
  * island narrower than the scan step below the reported bracket is not seen.
- * DRAGON_E_NOTFOUND if no sample in the range is feasible.
+ * DRAGON_E_NOTFOUND if no sample in the range is feasible; DRAGON_E_INVAL if
+ * @p lo is below dragon_pitch_domain_lo (the head would start inside the circle).
  */
 dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, double hi,
                                int n_scan, double tol, dragon_pitch_result_t *out);
