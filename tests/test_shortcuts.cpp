@@ -475,9 +475,12 @@ BOOST_AUTO_TEST_CASE(reuse_answers_only_what_a_stored_proof_implies)
     BOOST_CHECK(ka != kb);
     BOOST_CHECK(ka != reuse_sweep_key(a, 0, 8, -1, -1));   // leaving a pair out proves less
     BOOST_CHECK(ka != reuse_sweep_key(a, -1, -1, 0, 8));   // one pair alone proves less
-    reuse_spiral_store(ka, 20.0, 30.0);
+    reuse_spiral_store(ka, 20.0, 30.0, "claim-a");
     double todo = 0;
-    BOOST_CHECK(reuse_spiral(ka, 20.0, 30.0, todo, nullptr));
+    std::string note, owner;
+    BOOST_CHECK(reuse_spiral(ka, 20.0, 30.0, todo, &note, &owner));
+    BOOST_CHECK_EQUAL(owner, "claim-a");  // the claim whose proof answers is named
+    BOOST_CHECK(note.find("the earlier claim claim-a") != std::string::npos);
     BOOST_CHECK(reuse_spiral(ka, 21.0, 29.0, todo, nullptr));
     BOOST_CHECK(!reuse_spiral(kb, 21.0, 29.0, todo, nullptr));                 // another model
     BOOST_CHECK(!reuse_spiral(ka, 19.0, 31.0, todo, nullptr) && todo == 31.0);  // the top is not covered: all of it
@@ -490,9 +493,14 @@ BOOST_AUTO_TEST_CASE(reuse_answers_only_what_a_stored_proof_implies)
     arb_set_str(t1.v, "1.6", 64);
     arb_set_str(t2.v, "1.7", 64);
     arb_set_str(t0.v, "1.5", 64);
-    reuse_uturn_store(ku, t1.v, -10.0, 10.0, 1.55);
+    // its boxes: the largest bound 1.55 lies on [8, 10], outside [-5, 5]
+    std::vector<CoverBound> boxes{{-10.0, -4.0, 1.2}, {-4.0, 2.0, 1.3}, {2.0, 8.0, 1.25}, {8.0, 10.0, 1.55}};
+    reuse_uturn_store(ku, t1.v, -10.0, 10.0, boxes, "claim-u");
     double lo = 0, hi = 0, mu = 0;
-    BOOST_CHECK(reuse_uturn(ku, t2.v, -5.0, 5.0, lo, hi, mu) && lo == -5.0 && hi == 5.0);
+    BOOST_CHECK(reuse_uturn(ku, t2.v, -5.0, 5.0, lo, hi, mu, &owner) && lo == -5.0 && hi == 5.0);
+    BOOST_CHECK_EQUAL(mu, 1.3);  // over the asked range, not the stored one (1.55)
+    BOOST_CHECK_EQUAL(owner, "claim-u");
+    BOOST_CHECK(reuse_uturn(ku, t2.v, -5.0, 9.0, lo, hi, mu) && mu == 1.55);
     BOOST_CHECK(reuse_uturn(ku, t1.v, -20.0, 5.0, lo, hi, mu) && lo == -10.0 && hi == 5.0);  // a part of it
     BOOST_CHECK(!reuse_uturn(ku, t0.v, -5.0, 5.0, lo, hi, mu));     // a smaller bound is not implied
     BOOST_CHECK(!reuse_uturn(ku, nullptr, -5.0, 5.0, lo, hi, mu));  // a ratio cover says nothing of collisions

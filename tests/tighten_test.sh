@@ -1,11 +1,21 @@
 #!/bin/bash
-# tighten_test.sh DRAGON_VERIFY CASE: --tighten must certify (exit 0) and print a
-# bracket "certified digits: ... in [lo, hi]" no wider than 1e-12.
+# tighten_test.sh DRAGON_VERIFY CASE: --tighten must certify (exit 0) and report a
+# bracket no wider than 1e-12: in the sentence ("certified digits: ... in [lo, hi]")
+# and as the JSON verdict's "bracket": ["lo", "hi"] (the same exact texts); the
+# verdict's "seconds" is the claim's wall time (the candidate search included).
 set -u
-out=$("$1" --no-progress --tighten "$2") || { echo "$out"; echo "FAIL: not certified"; exit 1; }
+t0=$(date +%s.%N)
+out=$("$1" --no-progress --json --tighten "$2") || { echo "$out"; echo "FAIL: not certified"; exit 1; }
+t1=$(date +%s.%N)
 echo "$out"
 br=$(printf '%s\n' "$out" | sed -n 's/.*certified digits: [^[]*\[\([0-9.]*\), \([0-9.]*\)\].*/\1 \2/p' | head -1)
-[ -n "$br" ] || { echo "FAIL: no bracket printed"; exit 1; }
+[ -n "$br" ] || { echo "FAIL: no bracket in the sentence"; exit 1; }
+js=$(printf '%s\n' "$out" | sed -n 's/.*"bracket":\["\([0-9.]*\)","\([0-9.]*\)"\].*/\1 \2/p' | head -1)
+[ "$js" = "$br" ] || { echo "FAIL: the JSON bracket '$js' is not the sentence's '$br'"; exit 1; }
+sec=$(printf '%s\n' "$out" | grep -o '"matches":[a-z]*,"reason":".*","seconds":[0-9.]*' | head -1 | sed 's/.*"seconds"://')
+awk -v s="$sec" -v a="$t0" -v b="$t1" 'BEGIN {
+  w = b - a; printf "seconds %s, wall time of the command %.3f s\n", s, w;
+  if (!(s <= w + 0.05 && s >= w - 1.0)) { print "FAIL: seconds is not the claim'"'"'s wall time"; exit 1 } }' || exit 1
 # exact: both ends have the same number of decimals; as integers in units of the
 # last place (below 2^53, so awk's doubles hold them exactly) the width is hi - lo
 echo "$br" | awk '{

@@ -40,6 +40,7 @@ struct SweepOut {
     std::string why;
     std::string witness_json;
     std::string reused;      ///< what an earlier claim of this run proved of the range (reuse.h), or ""
+    std::string reused_from; ///< that claim's id, or ""
 };
 
 /// A bench's corners as a mean-value form in one parameter u (its own head angle

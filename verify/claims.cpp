@@ -77,6 +77,8 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
     }
     if (o.witness_json.empty()) o.witness_json = "null";
     o.seconds = X.elapsed();
+    for (const std::string &id : X.reused)
+        if (("," + o.reused_from + ",").find("," + id + ",") == std::string::npos) o.reused_from += (o.reused_from.empty() ? "" : ",") + id;
     return o;
 }
 
@@ -173,7 +175,11 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
     else set_number(c.pitch, mid);
     set_number(c.tolerance, half);
     o = decide_case(c, opt);
-    if (o.verdict == Verdict::CERTIFIED && interval) *interval = "[" + lo + ", " + hi + "]";
+    if (o.verdict == Verdict::CERTIFIED) {
+        if (interval) *interval = "[" + lo + ", " + hi + "]";
+        o.bracket_lo = lo;  // the same values as decide_case's, in the 13 decimals of the sentence
+        o.bracket_hi = hi;
+    }
     return o;
 }
 

@@ -21,7 +21,13 @@ struct Outcome {
     Verdict verdict = Verdict::UNDECIDED;
     std::string sentence;      ///< one sentence with the numbers that decided it
     std::string witness_json;  ///< the certificate ("null" if none)
-    double seconds = 0;
+    /// CERTIFIED claims of an interval (first_collision, min_pitch, max_head_speed,
+    /// uturn): the claimed interval [value - tolerance, value + tolerance], proven,
+    /// as exact decimal texts (min_pitch's excludes its low end: the least feasible
+    /// pitch is in (lo, hi]); empty otherwise.
+    std::string bracket_lo, bracket_hi;
+    double seconds = 0;        ///< wall time of the whole claim (main sets it around --tighten too)
+    std::string reused_from;   ///< ids of the earlier claims of this run whose proofs it used (reuse.h), comma-separated
     long prec_used = 0;
 };
 

@@ -170,6 +170,8 @@ Outcome decide_first_collision(Ctx &X)
             both += "; no other pair touches up to " + tw + " s";
         }
         o.verdict = Verdict::CERTIFIED;
+        o.bracket_lo = lo_text;  // the claimed interval (the witness instant tw inside it is in the sentence)
+        o.bracket_hi = decimal_add(c.time.text, c.tolerance.text, +1);
         o.sentence = "the first collision is in [" + lo_text + ", " + tw + "] s: " + both;
         return o;
     }

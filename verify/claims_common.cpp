@@ -137,8 +137,14 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
             }
     }
     for (int j = 0; j <= 12; ++j) cands.push_back(ceil_decimal(solver_t_hi, j));
+    // the first overlap proven; one whose interior point is a pair of doubles (a
+    // short certificate) is preferred among the next few candidates over one that
+    // needed the exact intersection's point (a sliver just after the contact)
+    bool have = false;
+    int after_first = 0;
     for (const std::string &ts : cands) {
-        if (X.over_budget()) return false;
+        if (have && ++after_first > 6) break;
+        if (X.over_budget()) return have;
         if (ts.empty()) continue;
         Ball tb;
         need_decimal(tb.v, ts, "a candidate instant", 128);
@@ -153,10 +159,14 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
             if (tried++ >= 3) break;
             PairProof p;
             if (!decide_pair_at_time(X.c, ts.c_str(), pr.first, pr.second, X.opt.max_prec, p)) continue;
-            if (p.g.verdict == Geo::OVERLAP) { t_w = ts; pp = p; return true; }
+            if (p.g.verdict != Geo::OVERLAP) continue;
+            bool exact_point = p.g.how.find("(~") != std::string::npos;
+            if (!have || !exact_point) { t_w = ts; pp = p; have = true; }
+            if (!exact_point) return true;
+            break;
         }
     }
-    return false;
+    return have;
 }
 
 bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp)
@@ -245,16 +255,20 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
     const std::string key = reuse_sweep_key(X.c, ex_k, ex_m, only_k, only_m);
     const double lo = ball_lo(th.v);
     double todo_hi = top;
-    std::string note;
-    if (reuse_spiral(key, lo, top, todo_hi, &note)) {
+    std::string note, owner;
+    if (reuse_spiral(key, lo, top, todo_hi, &note, &owner)) {
         o.result = Sweep::SAFE;
         o.reused = note;
+        o.reused_from = owner;
+        X.reused.push_back(owner);
         if (X.opt.progress) X.opt.progress->add(1.0, 0, 0);
         return o;
     }
     o = sweep_head_angles(bm, lo, todo_hi, budget, sweep_threads(), ex_k, ex_m, only_k, only_m, X.opt.progress);
     o.reused = note;
-    if (o.result == Sweep::SAFE) reuse_spiral_store(key, lo, top);
+    o.reused_from = owner;
+    if (!owner.empty()) X.reused.push_back(owner);
+    if (o.result == Sweep::SAFE) reuse_spiral_store(key, lo, top, X.c.id);
     // the sweep covers the range rounded outward; a collision box must meet the exact range
     witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
     return o;

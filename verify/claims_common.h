@@ -25,6 +25,7 @@ struct Ctx {
     const dragon_case_t &c;
     const Options &opt;
     Clock::time_point start;
+    std::vector<std::string> reused = {};  ///< ids of the earlier claims whose proofs this one used (reuse.h)
     double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
     bool over_budget() const { return elapsed() > opt.budget_seconds; }
 };

@@ -528,6 +528,8 @@ Outcome decide_min_pitch(Ctx &X)
              " pitch boxes";
     proofs.insert(proofs.end(), rp.begin(), rp.end());
     o.verdict = Verdict::CERTIFIED;
+    o.bracket_lo = decimal_add(c.pitch.text, c.tolerance.text, -1);
+    o.bracket_hi = decimal_add(c.pitch.text, c.tolerance.text, +1);
     std::string what = given ? "the least feasible pitch from " + r0_text + " m up"
                              : from_rk ? "the minimum pitch (the least feasible pitch from radius / start_turn = " + r0_text +
                                              " m up: below it the head starts inside the circle)"

@@ -55,6 +55,8 @@ Outcome decide_uturn(Ctx &X)
         }
         if (all_in) {
             o.verdict = Verdict::CERTIFIED;
+            o.bracket_lo = decimal_add(c.length.text, c.tolerance.text, -1);
+            o.bracket_hi = decimal_add(c.length.text, c.tolerance.text, +1);
             o.sentence = "proven: " + enc + " m (" + std::to_string(prec) + "-bit balls), each within the tolerance " + c.tolerance.text;
             o.witness_json = w.str();
             return o;
@@ -83,19 +85,23 @@ CoverOut cover_shared(Ctx &X, const std::string &key, const BallModel &m, const 
     const double qlo = arf_get_d(lo, ARF_RND_FLOOR), qhi = arf_get_d(hi, ARF_RND_CEIL);  // hull of the query
     const double ilo = arf_get_d(lo, ARF_RND_CEIL), ihi = arf_get_d(hi, ARF_RND_FLOOR);  // inside it
     double a = 0, b = 0, mu = 0;
-    if (!reuse_uturn(key, tau, qlo, qhi, a, b, mu))
+    std::string owner;
+    if (!reuse_uturn(key, tau, qlo, qhi, a, b, mu, &owner))
     {
         CoverOut cv = cover_path(m, p, lo, hi, tau, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
-        if (cv.result == CoverOut::PROVEN) reuse_uturn_store(key, tau, ilo, ihi, cv.max_upper);
+        if (cv.result == CoverOut::PROVEN) reuse_uturn_store(key, tau, ilo, ihi, cv.bounds, X.c.id);
         return cv;
     }
     // [a, b] (doubles, exact) is proven; cover [lo, a] and [b, hi] where they are not empty
     CoverOut total;
     total.result = CoverOut::PROVEN;
     total.max_upper = mu;
+    total.bounds.push_back({a, b, mu});
     char note[200];
-    snprintf(note, sizeof note, "head positions [%.17g, %.17g] m were proven by an earlier claim of this run", a, b);
-    total.reused = note;
+    snprintf(note, sizeof note, "head positions [%.17g, %.17g] m were proven by the earlier claim ", a, b);
+    total.reused = note + owner + " of this run";
+    total.reused_from = owner;
+    X.reused.push_back(owner);
     arf_t ea, eb;
     arf_init(ea);
     arf_init(eb);
@@ -114,15 +120,17 @@ CoverOut cover_shared(Ctx &X, const std::string &key, const BallModel &m, const 
             cv.splits = total.splits;
             cv.seconds = total.seconds;
             cv.reused = total.reused;
+            cv.reused_from = total.reused_from;
             arf_clear(ea);
             arf_clear(eb);
             return cv;
         }
         total.max_upper = std::fmax(total.max_upper, cv.max_upper);
+        total.bounds.insert(total.bounds.end(), cv.bounds.begin(), cv.bounds.end());
     }
     arf_clear(ea);
     arf_clear(eb);
-    reuse_uturn_store(key, tau, std::fmin(a, ilo), std::fmax(b, ihi), total.max_upper);
+    reuse_uturn_store(key, tau, std::fmin(a, ilo), std::fmax(b, ihi), total.bounds, X.c.id);
     return total;
 }
 
@@ -420,6 +428,8 @@ Outcome decide_max_head_speed(Ctx &X)
     }
     o.verdict = Verdict::CERTIFIED;
     o.prec_used = prec;
+    o.bracket_lo = decimal_add(c.speed.text, c.tolerance.text, -1);
+    o.bracket_hi = decimal_add(c.speed.text, c.tolerance.text, +1);
     o.sentence = "the largest head speed is in [" + std::string(c.speed.text) + " - " + c.tolerance.text + ", " + c.speed.text + " + " +
                  c.tolerance.text + "] m/s: every speed ratio is proven below limit / (speed - tolerance) over the window (" +
                  (cv.boxes == 0 && !cv.reused.empty()

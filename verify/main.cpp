@@ -16,6 +16,7 @@
 #include "audit.h"
 #include "reuse.h"
 #include <unistd.h>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -280,10 +281,12 @@ int main(int argc, char **argv)
         dv::Options copt = opt;
         if (show_progress) copt.progress = &pg;
         dv::Outcome o;
+        auto t0 = std::chrono::steady_clock::now();
         {
             dv::ProgressLine line(copt.progress, stderr);  // erased before the verdict is printed
             o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);
         }
+        o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // the whole claim's wall time
         if (tighten && !interval.empty())
             o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in "
                                      : c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? "certified digits: the largest head speed in "
@@ -300,6 +303,8 @@ int main(int argc, char **argv)
                       dv::json_escape(c.id) + "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
                       dv::verdict_name(o.verdict) + "\",\"expect\":\"" + dv::verdict_name(want) + "\",\"matches\":" +
                       (ok ? "true" : "false") + ",\"reason\":\"" + dv::json_escape(o.sentence) + "\",\"seconds\":" + sec +
+                      (o.bracket_lo.empty() ? "" : ",\"bracket\":[\"" + o.bracket_lo + "\",\"" + o.bracket_hi + "\"]") +
+                      (o.reused_from.empty() ? "" : ",\"reused_from\":\"" + dv::json_escape(o.reused_from) + "\"") +
                       ",\"witness\":" + o.witness_json + "}";
         } else {
             std::printf("%-10s %s  %s: %s (%.2f s)%s\n", dv::verdict_name(o.verdict), f.c_str(), c.id, o.sentence.c_str(),

@@ -2,6 +2,7 @@
 #include "reuse.h"
 #include "ball.h"
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <vector>
@@ -12,12 +13,15 @@ namespace {
 struct Range {
     std::string key;
     double lo, hi;
+    std::string owner;
 };
 struct Cover {
     std::string key;
     bool has_tau;
     Ball tau;
-    double lo, hi, max_upper;
+    double lo, hi;
+    std::vector<CoverBound> bounds;
+    std::string owner;
 };
 struct Store {
     std::mutex mu;
@@ -74,7 +78,7 @@ std::string reuse_sweep_key(const dragon_case_t &c, int ex_k, int ex_m, int only
     return reuse_key(c) + f;
 }
 
-bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi, std::string *note)
+bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi, std::string *note, std::string *owner)
 {
     Store &s = store();
     std::lock_guard<std::mutex> g(s.mu);
@@ -84,7 +88,8 @@ bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi,
     for (const Range &r : s.spiral) {
         if (r.key != key) continue;
         if (r.lo <= lo && hi <= r.hi) {
-            if (note) *note = "every head angle of the range was proven by an earlier claim of this run";
+            if (note) *note = "every head angle of the range was proven by the earlier claim " + r.owner + " of this run";
+            if (owner) *owner = r.owner;
             return true;
         }
         // a stored range that covers the top of the query: only [lo, r.lo] is left
@@ -92,30 +97,31 @@ bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi,
     }
     if (best) {
         todo_hi = best->lo;
+        if (owner) *owner = best->owner;
         if (note) {
             char b[160];
-            std::snprintf(b, sizeof b, "head angles [%.17g, %.17g] rad were proven by an earlier claim of this run", best->lo, hi);
-            *note = b;
+            std::snprintf(b, sizeof b, "head angles [%.17g, %.17g] rad were proven by the earlier claim ", best->lo, hi);
+            *note = b + best->owner + " of this run";
         }
     }
     return false;
 }
 
-void reuse_spiral_store(const std::string &key, double lo, double hi)
+void reuse_spiral_store(const std::string &key, double lo, double hi, const std::string &owner)
 {
     Store &s = store();
     std::lock_guard<std::mutex> g(s.mu);
-    if (s.on && lo <= hi) s.spiral.push_back({key, lo, hi});
+    if (s.on && lo <= hi) s.spiral.push_back({key, lo, hi, owner});
 }
 
 bool reuse_uturn(const std::string &key, const arb_struct *tau, double lo, double hi, double &have_lo, double &have_hi,
-                 double &max_upper)
+                 double &max_upper, std::string *owner)
 {
     Store &s = store();
     std::lock_guard<std::mutex> g(s.mu);
     if (!s.on) return false;
     double best = 0;
-    bool found = false;
+    const Cover *used = nullptr;
     for (const Cover &c : s.uturn) {
         if (c.key != key || c.has_tau != (tau != nullptr)) continue;
         // the cover proved |R_k| < lower(stored tau) (arb_lt compares with the ball's
@@ -125,15 +131,21 @@ bool reuse_uturn(const std::string &key, const arb_struct *tau, double lo, doubl
         double a = std::max(lo, c.lo), b = std::min(hi, c.hi);
         if (!(a < b) || b - a <= best) continue;
         best = b - a;
-        found = true;
+        used = &c;
         have_lo = a;
         have_hi = b;
-        max_upper = c.max_upper;
     }
-    return found;
+    if (!used) return false;
+    // the largest bound over the boxes that meet the part reused, not the whole store
+    max_upper = 0;
+    for (const CoverBound &q : used->bounds)
+        if (q[1] >= have_lo && q[0] <= have_hi) max_upper = std::fmax(max_upper, q[2]);
+    if (owner) *owner = used->owner;
+    return true;
 }
 
-void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo, double hi, double max_upper)
+void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo, double hi, const std::vector<CoverBound> &bounds,
+                       const std::string &owner)
 {
     Store &s = store();
     std::lock_guard<std::mutex> g(s.mu);
@@ -144,7 +156,8 @@ void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo,
     if (tau) arb_set(c.tau.v, tau);
     c.lo = lo;
     c.hi = hi;
-    c.max_upper = max_upper;
+    c.bounds = bounds;
+    c.owner = owner;
     s.uturn.push_back(c);
 }
 

@@ -19,7 +19,9 @@
 #ifndef DRAGON_VERIFY_REUSE_H
 #define DRAGON_VERIFY_REUSE_H
 #include <arb.h>
+#include <array>
 #include <string>
+#include <vector>
 #include <dragon.h>
 
 namespace dv {
@@ -31,16 +33,25 @@ std::string reuse_sweep_key(const dragon_case_t &c, int ex_k, int ex_m, int only
 
 /// The part of [lo, hi] still to prove: true when [lo, hi] is implied whole; else
 /// false with [lo, todo_hi] (todo_hi = hi, or the lower end of a stored range that
-/// covers [todo_hi, hi]) and, in *note, what was reused.
-bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi, std::string *note);
-void reuse_spiral_store(const std::string &key, double lo, double hi);
+/// covers [todo_hi, hi]) and, in *note, what was reused and the id of the claim
+/// that proved it (*owner, when given, gets that id).
+bool reuse_spiral(const std::string &key, double lo, double hi, double &todo_hi, std::string *note,
+                  std::string *owner = nullptr);
+/// owner: the id of the claim whose proof this is.
+void reuse_spiral_store(const std::string &key, double lo, double hi, const std::string &owner);
 
+/// One box of a stored U-turn cover: head positions [a, b] and the proven upper bound there.
+typedef std::array<double, 3> CoverBound;
 /// U-turn covers (tau == nullptr: collisions). The best stored entry with bound <=
 /// tau meeting [lo, hi]: true with [have_lo, have_hi] (its range clipped to [lo,
-/// hi]) and its largest proven upper bound; the caller proves the rest.
+/// hi]), the largest proven upper bound over the boxes that meet [have_lo,
+/// have_hi] (not over the whole stored range) and the id of the claim that proved
+/// it; the caller proves the rest.
 bool reuse_uturn(const std::string &key, const arb_struct *tau, double lo, double hi, double &have_lo, double &have_hi,
-                 double &max_upper);
-void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo, double hi, double max_upper);
+                 double &max_upper, std::string *owner = nullptr);
+/// bounds: the cover's proven boxes with their upper bounds (CoverOut::bounds).
+void reuse_uturn_store(const std::string &key, const arb_struct *tau, double lo, double hi, const std::vector<CoverBound> &bounds,
+                       const std::string &owner);
 
 /// Forget everything (tests; a run that must not share).
 void reuse_clear();

@@ -1196,6 +1196,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
             ++o.boxes;
             o.max_upper = std::fmax(o.max_upper, up);
+            o.bounds.push_back({bx.a, bx.b, up});
             continue;
         }
         // a proven excess at the centre? The centre need not be a double: the witness is
@@ -1274,6 +1275,7 @@ CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const
         o.splits += q.splits;
         o.pair_certs += q.pair_certs;
         o.max_upper = std::fmax(o.max_upper, q.max_upper);
+        o.bounds.insert(o.bounds.end(), q.bounds.begin(), q.bounds.end());
         if (q.result != CoverOut::PROVEN && o.result == CoverOut::PROVEN) o.result = CoverOut::UNDECIDED;
     }
     for (auto &q : parts)

@@ -5,6 +5,7 @@
 #ifndef DRAGON_VERIFY_UTURN_H
 #define DRAGON_VERIFY_UTURN_H
 #include <arb.h>
+#include <array>
 #include <string>
 #include <vector>
 #include "ball.h"
@@ -71,6 +72,10 @@ struct CoverOut {
     long boxes = 0, splits = 0;
     double seconds = 0;
     double max_upper = 0;       ///< largest proven upper bound of the ratio met on a proven box
+    /// every proven box of head positions [a, b] with its proven upper bound of the ratios
+    /// (0 for the collision cover): what reuse.h keeps, so a later claim's "largest
+    /// bound" is over its own range
+    std::vector<std::array<double, 3>> bounds;
     double witness_s = 0;       ///< EXCEEDED: head position (a double, taken exactly) where some |ratio| is proven > tau
     int witness_k = -1;
     std::string witness_ratio;  ///< its enclosure (collisions: how the overlap was proven)
@@ -80,6 +85,7 @@ struct CoverOut {
     long pair_certs = 0;        ///< collisions: pairs proven apart
     std::string why;
     std::string reused;         ///< what an earlier claim of this run proved of the range (reuse.h), or ""
+    std::string reused_from;    ///< that claim's id, or ""
 };
 CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
                      double budget_seconds, int threads = 2, Progress *progress = nullptr);
