@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 #include "run_cmd.h"
@@ -88,6 +89,29 @@ BOOST_AUTO_TEST_CASE(json_report_and_certificates)
     std::system(("rm -rf " + dir).c_str());
 }
 
+// The updates of a progress line: the texts between the erases ("\r" ESC[K).
+std::vector<std::string> updates(const std::string &err)
+{
+    std::vector<std::string> u;
+    const std::string erase = "\r\033[K";
+    for (size_t p = 0; (p = err.find(erase, p)) != std::string::npos;) {
+        p += erase.size();
+        size_t q = err.find(erase, p);
+        std::string t = err.substr(p, q == std::string::npos ? std::string::npos : q - p);
+        if (!t.empty()) u.push_back(t);
+        if (q == std::string::npos) break;
+        p = q;
+    }
+    return u;
+}
+// columns of a UTF-8 text (what the tests' texts hold: ASCII and the ellipsis)
+size_t columns(const std::string &t)
+{
+    size_t n = 0;
+    for (unsigned char c : t) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
 // A live progress line on stderr with --progress (the default on a terminal);
 // nothing without a terminal; the verdict on stdout is the same either way.
 BOOST_AUTO_TEST_CASE(progress_line_on_request_and_quiet_otherwise)
@@ -101,14 +125,47 @@ BOOST_AUTO_TEST_CASE(progress_line_on_request_and_quiet_otherwise)
     BOOST_CHECK_EQUAL(quiet.out.substr(0, 40), shown.out.substr(0, 40));
     // at least the final erase; a line with the share covered when the claim takes longer than half a second
     BOOST_CHECK(shown.err.find("\r\033[K") != std::string::npos);
-    Run longer = run("--progress " + std::string("cases/dragon-safe-until-300.json"));
-    BOOST_CHECK(longer.err.find("p: ") == std::string::npos);
-    BOOST_CHECK(longer.err.find("dragon-safe-until-300: safety up to 300 s") != std::string::npos);
-    BOOST_CHECK(longer.err.find("% ") != std::string::npos || longer.err.find("%,") != std::string::npos);
-    BOOST_CHECK(longer.err.find("left in this phase") != std::string::npos);
     Run json = run("--json --no-progress " + f);
     BOOST_CHECK_EQUAL(json.err, "");
     std::remove(f.c_str());
+}
+
+// The line fits the terminal (issue #24 item 10): every update of a long claim is
+// at most width - 1 columns for COLUMNS=80 and 100 (and for the pty's own width
+// under script(1)), names the claim and its phase from the first update, never
+// shows "0.0%" or "?", and the line is erased at the end and on SIGINT.
+BOOST_AUTO_TEST_CASE(progress_line_fits_the_terminal_and_is_cleared)
+{
+    for (int w : {80, 100}) {
+        Run r = run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && COLUMNS=" + std::to_string(w) + " " + DRAGON_VERIFY_BIN +
+                          " --progress cases/dragon-safe-until-300.json");
+        std::vector<std::string> u = updates(r.err);
+        BOOST_TEST_INFO("COLUMNS=" << w << ": " << r.err);
+        BOOST_REQUIRE_GE(u.size(), 2u);
+        for (const std::string &t : u) BOOST_CHECK_LE(columns(t), (size_t)w - 1);
+        BOOST_CHECK_EQUAL(u[0].rfind("dragon-safe-until-300: deciding the safe_until claim", 0), 0u);
+        bool phase = false;
+        for (const std::string &t : u) {
+            BOOST_CHECK(t.find("0.0%") == std::string::npos && t.find("?") == std::string::npos);
+            phase |= t.rfind("dragon-safe-until-300: safety up to 300 s: ", 0) == 0;
+        }
+        BOOST_CHECK(phase);
+        BOOST_CHECK_EQUAL(r.err.substr(r.err.size() - 4), "\r\033[K");  // erased at the end
+    }
+    // a real terminal of 72 columns: script(1) gives the command a pty, stty sets its width
+    Run p = run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && COLUMNS= script -qfec 'stty cols 72; " + DRAGON_VERIFY_BIN +
+                      " cases/dragon-safe-until-300.json' /dev/null");
+    std::vector<std::string> u = updates(p.out);
+    BOOST_TEST_INFO(p.out);
+    BOOST_CHECK_GE(u.size(), 2u);  // on a terminal the line is the default
+    for (size_t i = 0; i + 1 < u.size(); ++i) BOOST_CHECK_LE(columns(u[i]), 71u);  // the last holds the verdict's line
+    // SIGINT while the line is drawn: erased before the process dies of it
+    Run s = run_shell(std::string("{ cd ") + DRAGON_SOURCE_DIR + " && timeout -s INT 1.5 " + DRAGON_VERIFY_BIN +
+                      " --progress cases/dragon-min-pitch.json; echo \"status $?\"; }");
+    BOOST_TEST_INFO(s.err << s.out);
+    BOOST_CHECK(s.out.find("status 124") != std::string::npos || s.out.find("status 130") != std::string::npos);
+    BOOST_REQUIRE_GE(s.err.size(), 4u);
+    BOOST_CHECK_EQUAL(s.err.substr(s.err.size() - 4), "\r\033[K");
 }
 
 // --audit: a small seeded run decides every claim it draws and ends with the

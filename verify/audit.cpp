@@ -1,5 +1,6 @@
 // audit.cpp - dragon-verify --audit (see audit.h for the contract and ranges).
 #include "audit.h"
+#include "progress.h"
 #include "claims.h"
 #include <dragon.h>
 #include <algorithm>
@@ -294,6 +295,11 @@ int run_audit(const AuditOptions &o, FILE *out)
     auto t0 = Clock::now();
     std::string js = "[";
     bool made_dir = false;
+    Progress pg;
+    pg.label = "audit";
+    pg.begin_phase(std::to_string(o.n) + " claims (seed " + std::to_string((unsigned long long)o.seed) + ")");
+    ProgressLine line(o.progress ? &pg : nullptr, stderr);
+    auto say = [&](const std::string &t) { line.print(out, t); };
     for (long i = 0; i < o.n; ++i) {
         const std::string &kind = kinds[i % kinds.size()];
         Draw d;
@@ -301,7 +307,7 @@ int run_audit(const AuditOptions &o, FILE *out)
         for (int tries = 0; tries < 50 && !(ok = g.draw(kind, d)); ++tries) ++declined;
         if (!ok) {
             ++und;
-            std::fprintf(out, "UNDECIDED  audit %ld (%s): the solver declined 50 draws in a row\n", i, kind.c_str());
+            say("UNDECIDED  audit " + std::to_string(i) + " (" + kind + "): the solver declined 50 draws in a row\n");
             continue;
         }
         std::string id = "audit-" + std::to_string(o.seed) + "-" + std::to_string(i) + "-" + kind;
@@ -314,19 +320,15 @@ int run_audit(const AuditOptions &o, FILE *out)
             // the generator wrote something the loader refuses: a bug of the audit itself
             ++und;
             char buf[800];
-            std::fprintf(out, "UNDECIDED  %s: the loader refused the drawn claim: %s\n", id.c_str(), dragon_error_format(&e, buf, sizeof buf));
+            say("UNDECIDED  " + id + ": the loader refused the drawn claim: " + dragon_error_format(&e, buf, sizeof buf) + "\n");
             continue;
         }
         Outcome oc = decide_case(c, opt);
         dragon_case_free(&c);
-        if (o.progress)
-            std::fprintf(stderr, "\r\033[Kaudit: %ld/%ld claims, %ld refuted, %ld undecided, %.0f s", i + 1, o.n, ref, und,
-                         std::chrono::duration<double>(Clock::now() - t0).count());
         if (oc.verdict == Verdict::CERTIFIED) ++cert;
         else if (oc.verdict == Verdict::UNDECIDED) {
             ++und;
-            if (o.progress) std::fprintf(stderr, "\r\033[K");
-            std::fprintf(out, "UNDECIDED  %s: %s\n", id.c_str(), oc.sentence.c_str());
+            say("UNDECIDED  " + id + ": " + oc.sentence + "\n");
         } else {
             ++ref;
             if (!made_dir) {
@@ -337,21 +339,23 @@ int run_audit(const AuditOptions &o, FILE *out)
             std::string body = text.substr(0, text.size() - 1) + ",\"expect\":\"certified\"}\n";
             char why[256] = "";
             bool wrote = dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) == DRAGON_OK;
-            if (o.progress) std::fprintf(stderr, "\r\033[K");
-            std::fprintf(out, "REFUTED    %s: %s [%s]\n", id.c_str(), oc.sentence.c_str(),
-                         wrote ? path.c_str() : (std::string("not written: ") + why).c_str());
+            say("REFUTED    " + id + ": " + oc.sentence + " [" + (wrote ? path : std::string("not written: ") + why) + "]\n");
         }
+        pg.add(1.0 / (double)o.n, 0, 0);
+        pg.set_detail(std::to_string(i + 1) + "/" + std::to_string(o.n) + " claims, " + std::to_string(ref) + " refuted, " +
+                      std::to_string(und) + " undecided");
         if (o.json) {
             js += std::string(i ? "," : "") + "\n{\"claim\":" + text + ",\"verdict\":\"" + verdict_name(oc.verdict) +
                   "\",\"reason\":" + jstr(oc.sentence) + ",\"seconds\":" + fixed(oc.seconds, 3) + "}";
         }
     }
-    if (o.progress) std::fprintf(stderr, "\r\033[K");
     double T = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (o.json) std::fprintf(out, "%s\n]\n", js.c_str());
-    std::fprintf(o.json ? stderr : out, "audit: %ld claims, %ld certified, %ld refuted, %ld undecided in %.1f s (seed %llu)\n",
-                 o.n, cert, ref, und, T, (unsigned long long)o.seed);
-    if (declined) std::fprintf(stderr, "audit: %ld draws the solver declined were drawn again\n", declined);
+    if (o.json) line.print(out, js + "\n]\n");
+    char sum[256];
+    std::snprintf(sum, sizeof sum, "audit: %ld claims, %ld certified, %ld refuted, %ld undecided in %.1f s (seed %llu)\n", o.n, cert, ref,
+                  und, T, (unsigned long long)o.seed);
+    line.print(o.json ? stderr : out, sum);
+    if (declined) line.print(stderr, "audit: " + std::to_string(declined) + " draws the solver declined were drawn again\n");
     return ref ? 1 : 0;
 }
 

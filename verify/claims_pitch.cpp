@@ -32,7 +32,7 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
     need_decimal(R.v, X.c.radius, "claim.radius", 128);
     arb_div(thR.v, R.v, bm.b.v, 128);
     if (!arb_lt(thR.v, bm.theta0.v)) { o.why = "the head starts inside the circle"; return o; }
-    if (X.opt.progress) X.opt.progress->begin_phase("feasibility of pitch " + ball_str(pitch, 10));
+    if (X.opt.progress) X.opt.progress->begin_phase("feasibility of pitch " + fmt(ball_mid(pitch), 12) + " m");
     o = sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads(), -1, -1,
                           -1, -1, X.opt.progress);
     witness_in_range(o, thR.v, bm.theta0.v);
@@ -322,7 +322,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
 // The same on both cores: the two halves of [lo, hi] (split at a dyadic point).
 bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
 {
-    if (X.opt.progress) X.opt.progress->begin_phase("pitch boxes over [" + ball_str(lo, 8) + ", " + ball_str(hi, 8) + "]");
+    if (X.opt.progress) X.opt.progress->begin_phase("pitch boxes over [" + fmt(ball_mid(lo), 10) + ", " + fmt(ball_mid(hi), 10) + "] m");
     if (sweep_threads() < 2 || arb_equal(lo, hi)) return cover_range(X, lo, hi, proofs, why);
     Ball mid;
     arb_add(mid.v, lo, hi, 256);

@@ -278,6 +278,7 @@ int main(int argc, char **argv)
         std::string interval;
         dv::Progress pg;
         pg.label = c.id;
+        pg.begin_phase(std::string(tighten ? "tightening the " : "deciding the ") + dragon_claim_kind_name(c.kind) + " claim");
         dv::Options copt = opt;
         if (show_progress) copt.progress = &pg;
         dv::Outcome o;
