@@ -58,11 +58,17 @@ typedef struct pic {
     int uturn;
     double radius, ratio;
     const char *out;
+    dragon_format format;  /* --format, else by the extension; a stream gets the command's default */
+    int to_stream;         /* -o names standard output, a device or a FIFO: no "wrote" line on stdout */
 } pic;
-/* --path, --radius, --ratio, -o and the model options; 1 if argv[*i] was one. */
+/* --path, --radius, --ratio, -o, --format and the model options; 1 if argv[*i] was one. */
 int cli_pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc);
-/* After parsing: model check, U-turn path, output name (need_ext: .png/.svg/.pdf). */
-int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext);
+/* After parsing: model check, U-turn path, output name and format. want: the formats
+   the command writes (a mask of 1 << DRAGON_FORMAT_*), 0 for a folder (animate);
+   dflt: the format for "-", /dev/stdout, a device or a FIFO when --format is not given. */
+int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, unsigned want, dragon_format dflt);
+/* -o names standard output, a character or block device or a FIFO (written into directly). */
+int cli_is_stream(const char *path);
 /* A dragon-verify --certificates file's geometry witness: 0 ok, 1 none in it, 2 unreadable (said). */
 int cli_read_certificate(const char *file, dragon_cert_t *c, int *uturn);
 #endif

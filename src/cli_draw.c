@@ -30,20 +30,62 @@ int cli_pic_option(opts *o, pic *p, int argc, char **argv, int *i, int *rc)
         ++*i;
         return 1;
     }
+    if (!strcmp(a, "--format")) {
+        p->format = dragon_format_parse(v);
+        if (p->format == DRAGON_FORMAT_AUTO) *rc = cli_bad_input(o, "--format must be png, svg, pdf or html (got '%s')%s", v ? v : "", "");
+        ++*i;
+        return 1;
+    }
     return cli_model_option(o, argc, argv, i, rc);
 }
 
-int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, int need_ext)
+int cli_is_stream(const char *path)
+{
+    struct stat sb;
+    if (!strcmp(path, "-") || !strcmp(path, "/dev/stdout")) return 1;
+    return stat(path, &sb) == 0 && (S_ISCHR(sb.st_mode) || S_ISBLK(sb.st_mode) || S_ISFIFO(sb.st_mode));
+}
+
+static const char *format_name(dragon_format f)
+{
+    return f == DRAGON_FORMAT_PNG ? "png" : f == DRAGON_FORMAT_SVG ? "svg" : f == DRAGON_FORMAT_PDF ? "pdf" : "html";
+}
+
+int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, unsigned want, dragon_format dflt)
 {
     if (p->uturn && !o->pitch_set) o->model.pitch = 1.7;
     if (cli_check_model(o)) return 2;
     if (p->uturn && cli_uturn_path(o, p->radius, p->ratio, u)) return 2;
     if (!p->out) return cli_bad_input(o, "-o FILE is required%s%s", "", "");
-    if (need_ext && dragon_draw_format(p->out) < 0)
-        return cli_bad_input(o, "-o %s: the name must end in .png, .svg or .pdf%s", p->out, "");
-    if (need_ext && cli_out_check(o, p->out)) return 2;
+    if (!want) {
+        if (p->format != DRAGON_FORMAT_AUTO) return cli_bad_input(o, "--format does not apply: -o names a folder%s%s", "", "");
+        return 0;
+    }
+    char names[64] = "";
+    for (int f = DRAGON_FORMAT_PNG; f <= DRAGON_FORMAT_HTML; ++f)
+        if (want & (1u << f)) {
+            size_t n = strlen(names);
+            snprintf(names + n, sizeof names - n, "%s.%s", n ? ", " : "", format_name((dragon_format)f));
+        }
+    p->to_stream = cli_is_stream(p->out);
+    dragon_format ext = dragon_draw_format(p->out);
+    if (p->format == DRAGON_FORMAT_AUTO) {
+        if (ext != DRAGON_FORMAT_AUTO && (want & (1u << ext))) p->format = ext;
+        else if (p->to_stream) p->format = dflt;
+        else return cli_bad_input(o, "-o %s: the name must end in one of %s (or give --format)", p->out, names);
+    } else if (ext != DRAGON_FORMAT_AUTO && ext != p->format && !p->to_stream) {
+        char why[160];
+        snprintf(why, sizeof why, "the name ends in .%s but --format is %s", format_name(ext), format_name(p->format));
+        return cli_bad_input(o, "-o %s: %s", p->out, why);
+    }
+    if (!(want & (1u << p->format)))
+        return cli_bad_input(o, "--format %s: this command writes %s", format_name(p->format), names);
+    if (cli_out_check(o, p->out)) return 2;
     return 0;
 }
+
+/* the picture formats of draw and plot */
+#define PICTURES ((1u << DRAGON_FORMAT_PNG) | (1u << DRAGON_FORMAT_SVG) | (1u << DRAGON_FORMAT_PDF))
 
 static int draw_failed(opts *o, const char *path, dragon_status s, double t)
 {
@@ -57,7 +99,10 @@ static int draw_failed(opts *o, const char *path, dragon_status s, double t)
 static const char PIC_HELP[] =
     "  --path spiral|uturn  the spiral in (default) or the U-turn path (pitch 1.7 unless given)\n"
     "  --radius R, --ratio K  the U-turn's circle and arc ratio (4.5, 2)\n"
-    "  -o FILE          output; .png, .svg or .pdf by the extension (written atomically)\n";
+    "  -o FILE          output: a file (written to a temporary, renamed when complete), or '-',\n"
+    "                   /dev/stdout, a device or a FIFO (written into directly)\n"
+    "  --format png|svg|pdf  the format; by default the file's extension (.png, .svg, .pdf),\n"
+    "                   PNG for '-' and devices\n";
 
 /* "p/q" or a decimal, as a double (for drawing only). Integers of more than 300
    digits (the exact witnesses of 1024-bit proofs) lose the same number of trailing
@@ -165,7 +210,7 @@ int cli_read_certificate(const char *file, dragon_cert_t *c, int *uturn)
     return ok ? 0 : 1;
 }
 
-static int draw_certificate(opts *o, const char *file, const char *out)
+static int draw_certificate(opts *o, const char *file, const pic *p)
 {
     dragon_cert_t c;
     int uturn = 0, r = cli_read_certificate(file, &c, &uturn);
@@ -175,9 +220,10 @@ static int draw_certificate(opts *o, const char *file, const char *out)
                         "line at one instant); certificates of collision_at and first_collision claims have one\n", file);
         return 2;
     }
-    dragon_status s = dragon_draw_certificate(out, &c, uturn ? NULL : &o->model);
-    if (s != DRAGON_OK) return draw_failed(o, out, s, c.t);
-    printf("wrote %s (%s %s at t = %.13g s, benches %d and %d)\n", out, c.id, c.kind, c.t, c.k, c.m);
+    dragon_status s = dragon_draw_certificate(p->out, &c, uturn ? NULL : &o->model, p->format);
+    if (s != DRAGON_OK) return draw_failed(o, p->out, s, c.t);
+    fprintf(p->to_stream ? stderr : stdout, "wrote %s (%s %s at t = %.13g s, benches %d and %d)\n", p->out, c.id, c.kind, c.t,
+            c.k, c.m);
     return 0;
 }
 
@@ -198,7 +244,7 @@ int dragon_cli_draw(int argc, char **argv)
         return 0;
     }
     if (cli_prescan_case(&o, argc, argv)) return 2;
-    pic p = {0, 4.5, 2, NULL};
+    pic p = {0, 4.5, 2, NULL, DRAGON_FORMAT_AUTO, 0};
     dragon_draw_opts_t d = dragon_draw_opts_default();
     double t = NAN;
     const char *cert = NULL;
@@ -229,13 +275,14 @@ int dragon_cli_draw(int argc, char **argv)
     }
     if (isnan(t) && !cert) return cli_bad_input(&o, "--time T (or --certificate FILE) is required%s%s", "", "");
     dragon_uturn_t u;
-    if (cli_pic_finish(&o, &p, &u, 1)) return 2;
-    if (cert) return draw_certificate(&o, cert, p.out);
+    if (cli_pic_finish(&o, &p, &u, PICTURES, DRAGON_FORMAT_PNG)) return 2;
+    if (cert) return draw_certificate(&o, cert, &p);
     if (p.uturn) d.circle = p.radius;
+    d.format = p.format;
     int ncol = 0;
     dragon_status s = dragon_draw_state(p.out, &o.model, p.uturn ? &u : NULL, t, &d, &ncol);
     if (s != DRAGON_OK) return draw_failed(&o, p.out, s, t);
-    printf("wrote %s (t = %g s, %d overlapping pair(s))\n", p.out, t, ncol);
+    fprintf(p.to_stream ? stderr : stdout, "wrote %s (t = %g s, %d overlapping pair(s))\n", p.out, t, ncol);
     return 0;
 }
 
@@ -259,7 +306,7 @@ int dragon_cli_plot(int argc, char **argv)
     argc -= 1;
     argv += 1;
     if (cli_prescan_case(&o, argc, argv)) return 2;
-    pic p = {0, 4.5, 2, NULL};
+    pic p = {0, 4.5, 2, NULL, DRAGON_FORMAT_AUTO, 0};
     double from = NAN, to = NAN, t = NAN;
     int n = 0, peak = 0, by_radius = 0;
     for (int i = 1; i < argc; ++i) {
@@ -279,7 +326,7 @@ int dragon_cli_plot(int argc, char **argv)
     }
     if (peak) p.uturn = 1;
     dragon_uturn_t u;
-    if (cli_pic_finish(&o, &p, &u, 1)) return 2;
+    if (cli_pic_finish(&o, &p, &u, PICTURES, DRAGON_FORMAT_PNG)) return 2;
     if (speed && !peak && isnan(t)) return cli_bad_input(&o, "plot speed needs --time T (or --peak)%s%s", "", "");
     if (margin && p.uturn) return cli_bad_input(&o, "plot margin is for the spiral in (--path spiral)%s%s", "", "");
     dragon_state_t *st = dragon_state_alloc(o.model.benches);
@@ -355,11 +402,12 @@ int dragon_cli_plot(int argc, char **argv)
     pl.n = np;
     pl.mark = marks;
     pl.n_mark = nm;
+    pl.format = p.format;
     {
         dragon_status s = dragon_draw_plot(p.out, &pl);
         if (s != DRAGON_OK) { rc = draw_failed(&o, p.out, s, 0); goto out; }
     }
-    printf("wrote %s (%d points)\n", p.out, np);
+    fprintf(p.to_stream ? stderr : stdout, "wrote %s (%d points)\n", p.out, np);
 out:
     free(xs);
     free(ys);
@@ -373,14 +421,18 @@ int dragon_cli_animate(int argc, char **argv)
     if (cli_wants_help(argc, argv)) {
         printf("usage: dragon animate --from T0 --to T1 [--fps N] [--speedup S] -o DIR [--path spiral|uturn]\n"
                "                      [model options]\n"
-               "Frames of the troupe from T0 to T1 as DIR/frame_00000.png ..., N frames per second of\n"
-               "film (default 10) showing S seconds of motion per second (default 10), and\n"
-               "DIR/index.html, which plays them in a browser.\n%s%s",
-               PIC_HELP, CLI_MODEL_HELP);
+               "Writes a folder: the frames of the troupe from T0 to T1 as DIR/frame_00000.png ...,\n"
+               "N frames per second of film (default 10) showing S seconds of motion per second\n"
+               "(default 10); DIR/index.html, which plays them in any browser; and, when ffmpeg is\n"
+               "installed, DIR/dragon.mp4. DIR is created (as mkdir -p) when missing.\n"
+               "  --path spiral|uturn  the spiral in (default) or the U-turn path (pitch 1.7 unless given)\n"
+               "  --radius R, --ratio K  the U-turn's circle and arc ratio (4.5, 2)\n"
+               "  -o DIR           the folder\n%s",
+               CLI_MODEL_HELP);
         return 0;
     }
     if (cli_prescan_case(&o, argc, argv)) return 2;
-    pic p = {0, 4.5, 2, NULL};
+    pic p = {0, 4.5, 2, NULL, DRAGON_FORMAT_AUTO, 0};
     double from = NAN, to = NAN, speedup = 10;
     int fps = 10;
     for (int i = 1; i < argc; ++i) {
@@ -394,7 +446,7 @@ int dragon_cli_animate(int argc, char **argv)
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
     dragon_uturn_t u;
-    if (cli_pic_finish(&o, &p, &u, 0)) return 2;
+    if (cli_pic_finish(&o, &p, &u, 0, DRAGON_FORMAT_AUTO)) return 2;
     if (isnan(from) || isnan(to) || !(to > from)) return cli_bad_input(&o, "--from T0 --to T1 with T1 > T0 are required%s%s", "", "");
     if (!(speedup > 0 && speedup <= 1e4)) return cli_bad_input(&o, "--speedup must be > 0 and <= 10000%s%s", "", "");
     int nf = (int)ceil((to - from) / speedup * fps) + 1;

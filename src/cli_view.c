@@ -8,7 +8,7 @@
 #include <string.h>
 
 static const char VIEW_HELP[] =
-    "usage: dragon view -o FILE.html [--path spiral|uturn] [--from T0] [--to T1] [--fps F]\n"
+    "usage: dragon view -o FILE.html|- [--path spiral|uturn] [--from T0] [--to T1] [--fps F]\n"
     "                   [--certificates DIR] [--radius R] [--ratio K] [model options]\n"
     "One self-contained HTML page (no network, no external files) to explore the motion:\n"
     "a time slider, play/pause and speed, frame steps (arrow keys), pan (drag) and zoom\n"
@@ -28,7 +28,7 @@ int dragon_cli_view(int argc, char **argv)
         return 0;
     }
     if (cli_prescan_case(&o, argc, argv)) return 2;
-    pic p = {0, 4.5, 2, NULL};
+    pic p = {0, 4.5, 2, NULL, DRAGON_FORMAT_AUTO, 0};
     double from = NAN, to = NAN, fps = 10;
     const char *certdir = NULL;
     for (int i = 1; i < argc; ++i) {
@@ -47,15 +47,11 @@ int dragon_cli_view(int argc, char **argv)
         return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
     dragon_uturn_t u;
-    if (cli_pic_finish(&o, &p, &u, 0)) return 2;
-    size_t L = strlen(p.out);
-    if (strcmp(p.out, "-") && !(L > 5 && !strcmp(p.out + L - 5, ".html")) && !(L > 4 && !strcmp(p.out + L - 4, ".htm")))
-        return cli_bad_input(&o, "-o %s: the page's name must end in .html%s", p.out, "");
+    if (cli_pic_finish(&o, &p, &u, 1u << DRAGON_FORMAT_HTML, DRAGON_FORMAT_HTML)) return 2;
     if (isnan(from)) from = p.uturn ? -100 : 0;
     if (isnan(to)) to = p.uturn ? 100 : 420;
     if (!(fps > 0 && fps <= 1000)) return cli_bad_input(&o, "--fps must be > 0 and <= 1000%s%s", "", "");
     if (!(to > from)) return cli_bad_input(&o, "--to must be above --from%s%s", "", "");
-    if (cli_out_check(&o, p.out)) return 2;
     /* certificates with a geometry witness (others are listed as skipped) */
     dragon_cert_t *certs = NULL;
     int nc = 0, skipped = 0;
@@ -88,7 +84,7 @@ int dragon_cli_view(int argc, char **argv)
         fprintf(stderr, "dragon view: error: %s\n", why[0] ? why : dragon_strerror(s));
         return 1;
     }
-    if (strcmp(p.out, "-"))
+    if (!p.to_stream)
         fprintf(stderr, "wrote %s (%s, t = %g .. %g s at %g frames per second, %d certificate(s)%s)\n", p.out,
                 p.uturn ? "the U-turn" : "the spiral in", from, to, fps, nc, skipped ? ", others without a geometry witness skipped" : "");
     return 0;

@@ -26,32 +26,50 @@ dragon_draw_opts_t dragon_draw_opts_default(void)
     return o;
 }
 
-int dragon_draw_format(const char *path)
+dragon_format dragon_draw_format(const char *path)
 {
     const char *d = path ? strrchr(path, '.') : NULL;
-    if (!d) return -1;
-    if (!strcmp(d, ".png")) return 0;
-    if (!strcmp(d, ".svg")) return 1;
-    if (!strcmp(d, ".pdf")) return 2;
-    return -1;
+    if (!d || strchr(d, '/')) return DRAGON_FORMAT_AUTO;
+    if (!strcmp(d, ".png")) return DRAGON_FORMAT_PNG;
+    if (!strcmp(d, ".svg")) return DRAGON_FORMAT_SVG;
+    if (!strcmp(d, ".pdf")) return DRAGON_FORMAT_PDF;
+    if (!strcmp(d, ".html") || !strcmp(d, ".htm")) return DRAGON_FORMAT_HTML;
+    return DRAGON_FORMAT_AUTO;
+}
+
+dragon_format dragon_format_parse(const char *name)
+{
+    if (!name) return DRAGON_FORMAT_AUTO;
+    if (!strcmp(name, "png")) return DRAGON_FORMAT_PNG;
+    if (!strcmp(name, "svg")) return DRAGON_FORMAT_SVG;
+    if (!strcmp(name, "pdf")) return DRAGON_FORMAT_PDF;
+    if (!strcmp(name, "html")) return DRAGON_FORMAT_HTML;
+    return DRAGON_FORMAT_AUTO;
+}
+
+/* the picture format to write: the one asked for, else the extension's; AUTO if none */
+static dragon_format picture_format(const char *path, dragon_format asked)
+{
+    dragon_format f = asked != DRAGON_FORMAT_AUTO ? asked : dragon_draw_format(path);
+    return f == DRAGON_FORMAT_HTML ? DRAGON_FORMAT_AUTO : f;
 }
 
 /* ---- surfaces written to <path>.tmp, renamed when complete ---- */
 typedef struct canvas {
     cairo_surface_t *sf;
     cairo_t *cr;
-    int fmt;
+    dragon_format fmt;
     dragon_output_t out;
 } canvas;
 
-static dragon_status canvas_open(canvas *c, const char *path, int w, int h)
+static dragon_status canvas_open(canvas *c, const char *path, int w, int h, dragon_format asked)
 {
     memset(c, 0, sizeof *c);
-    c->fmt = dragon_draw_format(path);
-    if (c->fmt < 0 || w < 16 || h < 16 || w > 20000 || h > 20000) return DRAGON_E_INVAL;
+    c->fmt = picture_format(path, asked);
+    if (c->fmt == DRAGON_FORMAT_AUTO || w < 16 || h < 16 || w > 20000 || h > 20000) return DRAGON_E_INVAL;
     if (dragon_output_open(&c->out, path, NULL, 0) != DRAGON_OK) return DRAGON_E_IO;
-    if (c->fmt == 0) c->sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-    else if (c->fmt == 1) c->sf = cairo_svg_surface_create(c->out.tmp, w, h);
+    if (c->fmt == DRAGON_FORMAT_PNG) c->sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    else if (c->fmt == DRAGON_FORMAT_SVG) c->sf = cairo_svg_surface_create(c->out.tmp, w, h);
     else c->sf = cairo_pdf_surface_create(c->out.tmp, w, h);
     if (cairo_surface_status(c->sf) != CAIRO_STATUS_SUCCESS) {
         cairo_surface_destroy(c->sf);
@@ -69,7 +87,7 @@ static dragon_status canvas_close(canvas *c, int ok)
     dragon_status s = DRAGON_OK;
     if (cairo_status(c->cr) != CAIRO_STATUS_SUCCESS) s = DRAGON_E_IO;
     cairo_destroy(c->cr);
-    if (ok && s == DRAGON_OK && c->fmt == 0 && cairo_surface_write_to_png(c->sf, c->out.tmp) != CAIRO_STATUS_SUCCESS)
+    if (ok && s == DRAGON_OK && c->fmt == DRAGON_FORMAT_PNG && cairo_surface_write_to_png(c->sf, c->out.tmp) != CAIRO_STATUS_SUCCESS)
         s = DRAGON_E_IO;
     cairo_surface_finish(c->sf);
     if (cairo_surface_status(c->sf) != CAIRO_STATUS_SUCCESS) s = DRAGON_E_IO;
@@ -247,7 +265,7 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
                                 const dragon_draw_opts_t *opt, int *n_colliding)
 {
     dragon_draw_opts_t o = opt ? *opt : dragon_draw_opts_default();
-    if (!path || !m || !isfinite(t) || dragon_draw_format(path) < 0) return DRAGON_E_INVAL;
+    if (!path || !m || !isfinite(t) || picture_format(path, o.format) == DRAGON_FORMAT_AUTO) return DRAGON_E_INVAL;
     if (o.zoom && !(o.zw > 0 && isfinite(o.zx) && isfinite(o.zy) && isfinite(o.zw))) return DRAGON_E_INVAL;
     int nb = m->benches;
     dragon_state_t *st = dragon_state_alloc(nb);
@@ -299,7 +317,7 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
         xmin -= pad; xmax += pad; ymin -= pad; ymax += pad;
     }
     canvas cv;
-    s = canvas_open(&cv, path, o.width, o.height);
+    s = canvas_open(&cv, path, o.width, o.height, o.format);
     if (s != DRAGON_OK) { dragon_state_free(st); free(rect); free(hot); return s; }
     cairo_t *cr = cv.cr;
     scene sc = {m, u, st, rect, hot, o.circle};
@@ -359,7 +377,7 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
 
 dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p)
 {
-    if (!path || !p || !p->x || !p->y || p->n < 2 || dragon_draw_format(path) < 0) return DRAGON_E_INVAL;
+    if (!path || !p || !p->x || !p->y || p->n < 2 || picture_format(path, p->format) == DRAGON_FORMAT_AUTO) return DRAGON_E_INVAL;
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
     for (int i = 0; i < p->n; ++i) {
         if (!isfinite(p->x[i]) || !isfinite(p->y[i])) continue;
@@ -374,7 +392,7 @@ dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p)
     ymax += pad;
     int W = 1000, H = 600;
     canvas cv;
-    dragon_status s = canvas_open(&cv, path, W, H);
+    dragon_status s = canvas_open(&cv, path, W, H, p->format);
     if (s != DRAGON_OK) return s;
     cairo_t *cr = cv.cr;
     double ml = 90, mt = 50, mr = 30, mb = 70, w = W - ml - mr, h = H - mt - mb;
@@ -452,9 +470,9 @@ dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p)
     return canvas_close(&cv, 1);
 }
 
-dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, const dragon_model_t *m)
+dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, const dragon_model_t *m, dragon_format format)
 {
-    if (!path || !c || dragon_draw_format(path) < 0) return DRAGON_E_INVAL;
+    if (!path || !c || picture_format(path, format) == DRAGON_FORMAT_AUTO) return DRAGON_E_INVAL;
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
     for (int i = 0; i < 4; ++i) {
         xmin = fmin(xmin, fmin(c->A[i][0], c->B[i][0]));
@@ -466,7 +484,7 @@ dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, 
     double pad = 0.15 * fmax(xmax - xmin, ymax - ymin);
     xmin -= pad; xmax += pad; ymin -= pad; ymax += pad;
     canvas cv;
-    dragon_status s = canvas_open(&cv, path, 1000, 1000);
+    dragon_status s = canvas_open(&cv, path, 1000, 1000, format);
     if (s != DRAGON_OK) return s;
     cairo_t *cr = cv.cr;
     view v;

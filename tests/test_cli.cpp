@@ -14,6 +14,13 @@
 
 namespace {
 Run run(const std::string &args) { return run_shell(std::string(DRAGON_BIN) + " " + args); }
+std::string slurp(const std::string &path)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
 std::string slurp_cmd(const std::string &cmd)
 {
     FILE *p = popen(cmd.c_str(), "r");
@@ -89,6 +96,40 @@ BOOST_AUTO_TEST_CASE(pitch_range_starts_at_radius_over_start_turn)
     r = run("pitch --radius 6.4 --scan 6");  // R / K = 0.4: the scan starts there
     BOOST_CHECK_EQUAL(r.status, 0);
     BOOST_CHECK_NE(r.out.find("scan: 6 samples in [0.4, 0.55] (from radius / start turn"), std::string::npos);
+}
+
+// Pictures to standard output and devices (issue #24 item 11): with "-" or
+// /dev/stdout the format comes from --format (PNG by default); the "wrote" line
+// goes to stderr so the picture on stdout stays whole.
+BOOST_AUTO_TEST_CASE(pictures_to_standard_output_and_devices)
+{
+    char d[] = "/tmp/dragon_cli_pic_XXXXXX";
+    BOOST_REQUIRE(mkdtemp(d));
+    std::string dir = d;
+    BOOST_CHECK_EQUAL(run("draw --time 10 -o - > " + dir + "/a.out").status, 0);
+    BOOST_CHECK_EQUAL(slurp(dir + "/a.out").substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    BOOST_CHECK_EQUAL(run("draw --time 10 -o - --format svg > " + dir + "/b.out").status, 0);
+    BOOST_CHECK(slurp(dir + "/b.out").find("<svg") != std::string::npos);
+    BOOST_CHECK_EQUAL(run("plot margin --to 20 --samples 50 -o /dev/stdout --format pdf > " + dir + "/c.out").status, 0);
+    BOOST_CHECK_EQUAL(slurp(dir + "/c.out").substr(0, 5), "%PDF-");
+    BOOST_CHECK_EQUAL(run("view --from 0 --to 1 -o - > " + dir + "/d.out").status, 0);
+    BOOST_CHECK_EQUAL(slurp(dir + "/d.out").substr(0, 15), "<!DOCTYPE html>");
+    Run r = run("draw --time 10 -o /dev/null --format pdf");
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(r.out.empty());  // nothing but the picture on stdout
+    struct { const char *args, *msg; } bad[] = {
+        {"draw --time 10 -o x.svg --format png", "dragon draw: error: -o x.svg: the name ends in .svg but --format is png"},
+        {"draw --time 10 -o noext", "dragon draw: error: -o noext: the name must end in one of .png, .svg, .pdf (or give --format)"},
+        {"draw --time 10 -o - --format gif", "dragon draw: error: --format must be png, svg, pdf or html (got 'gif')"},
+        {"view -o - --format png", "dragon view: error: --format png: this command writes .html"},
+    };
+    for (auto &b : bad) {
+        Run x = run(b.args);
+        BOOST_TEST_INFO(b.args << " -> " << x.err);
+        BOOST_CHECK_EQUAL(x.status, 2);
+        BOOST_CHECK_NE(x.err.find(b.msg), std::string::npos);
+    }
+    std::system(("rm -rf " + dir).c_str());
 }
 
 BOOST_AUTO_TEST_CASE(pitch_json_keys)

@@ -123,7 +123,7 @@ BOOST_AUTO_TEST_CASE(bad_requests_fail_with_a_message_and_leave_no_file)
     // unknown extension, missing time, bad zoom
     r = run_shell(bin + " draw --time 10 -o " + tmp("x.bmp"));
     BOOST_CHECK_EQUAL(r.status, 2);
-    BOOST_CHECK(r.err.find("must end in .png, .svg or .pdf") != std::string::npos);
+    BOOST_CHECK(r.err.find("must end in one of .png, .svg, .pdf") != std::string::npos);
     r = run_shell(bin + " draw -o " + out);
     BOOST_CHECK_EQUAL(r.status, 2);
     BOOST_CHECK(r.err.find("--time T (or --certificate FILE) is required") != std::string::npos);

@@ -90,7 +90,7 @@ BOOST_AUTO_TEST_CASE(the_page_is_self_contained_and_small)
     // bad input
     r = run_shell(D + " view -o " + tmpdir() + "/x.png");
     BOOST_CHECK_EQUAL(r.status, 2);
-    BOOST_CHECK(r.err.find("must end in .html") != std::string::npos);
+    BOOST_CHECK(r.err.find("must end in one of .html") != std::string::npos);
     r = run_shell(D + " view --fps 0 -o " + tmpdir() + "/x.html");
     BOOST_CHECK_EQUAL(r.status, 2);
 }

@@ -1,6 +1,9 @@
 /* dragon/draw.h - pictures with cairo: the troupe at an instant, and line plots.
- * The format follows the file's extension: .png, .svg or .pdf. Every file is
- * written to "<path>.tmp" and renamed, so no partial file is left behind. */
+ * The format is the one asked for (the format fields), else the file's extension:
+ * .png, .svg or .pdf. Every file goes through dragon/output.h: a regular file is
+ * written to a temporary and renamed, so no partial file is left behind; "-",
+ * /dev/stdout, a device or a FIFO is written into directly (with no extension to
+ * go by, the format must be given). */
 #ifndef DRAGON_DRAW_H
 #define DRAGON_DRAW_H
 #include "status.h"
@@ -15,6 +18,16 @@ extern "C" {
 #define DRAGON_DRAW_WARN_G 0.0
 #define DRAGON_DRAW_WARN_B 0.0
 
+/** A picture's format; AUTO: by the file's extension. */
+typedef enum dragon_format {
+    DRAGON_FORMAT_AUTO = 0, DRAGON_FORMAT_PNG, DRAGON_FORMAT_SVG, DRAGON_FORMAT_PDF, DRAGON_FORMAT_HTML
+} dragon_format;
+
+/** The format a path's extension names (.png, .svg, .pdf, .html/.htm); AUTO for any other. */
+dragon_format dragon_draw_format(const char *path);
+/** "png", "svg", "pdf", "html" -> the format; AUTO for anything else (NULL included). */
+dragon_format dragon_format_parse(const char *name);
+
 typedef struct dragon_draw_opts_t {
     int width, height;     /**< pixels (PNG) or points (SVG, PDF); default 1000 x 1000 */
     int zoom;              /**< non-zero: frame the square centred at (zx, zy) of side zw metres */
@@ -22,13 +35,11 @@ typedef struct dragon_draw_opts_t {
     double circle;         /**< radius of the turning circle drawn (m); 0: none */
     int inset;             /**< non-zero: an inset zoomed on the first colliding pair */
     const char *caption;   /**< extra caption text, or NULL */
+    dragon_format format;  /**< AUTO (default): by the extension of the path */
 } dragon_draw_opts_t;
 
 /** Defaults: 1000 x 1000, whole troupe, circle 4.5 m, inset on. */
 dragon_draw_opts_t dragon_draw_opts_default(void);
-
-/** 0 for .png, 1 for .svg, 2 for .pdf, -1 otherwise. */
-int dragon_draw_format(const char *path);
 
 /**
  * Draw the troupe at time @p t on the spiral (u == NULL) or the U-turn path @p u:
@@ -37,7 +48,8 @@ int dragon_draw_format(const char *path);
  * and a caption (time, pitch, smallest margin). Every pair of non-adjacent
  * benches that overlaps (signed margin <= 0, all pairs tested) is filled in the
  * warning colour; *n_colliding (if non-NULL) receives how many pairs do.
- * DRAGON_E_INVAL for an unknown extension, DRAGON_E_DOMAIN when the troupe does
+ * DRAGON_E_INVAL when no format is given and the extension names none (or names
+ * HTML), DRAGON_E_DOMAIN when the troupe does
  * not exist at t, DRAGON_E_IO when the file cannot be written.
  */
 dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const dragon_uturn_t *u, double t,
@@ -52,9 +64,10 @@ typedef struct dragon_plot_t {
     int n_mark;
     int zero_line;   /**< draw y = 0 */
     int points;      /**< draw markers at the points as well */
+    dragon_format format; /**< AUTO: by the extension of the path */
 } dragon_plot_t;
 
-/** Draw @p p into @p path (format by extension, 1000 x 600). */
+/** Draw @p p into @p path (1000 x 600; the format as in dragon_draw_state). */
 dragon_status dragon_draw_plot(const char *path, const dragon_plot_t *p);
 
 /** A dragon-verify geometry certificate, with its rationals rounded to doubles for drawing. */
@@ -73,7 +86,7 @@ typedef struct dragon_cert_t {
  * separating line, the radii (in the caption: far below a pixel), and, when @p m
  * is non-NULL, the solver's troupe at c->t around them (spiral in), zoomed on the pair.
  */
-dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, const dragon_model_t *m);
+dragon_status dragon_draw_certificate(const char *path, const dragon_cert_t *c, const dragon_model_t *m, dragon_format format);
 
 #ifdef __cplusplus
 }
