@@ -149,6 +149,60 @@ dragon_status dragon_state_min_margin(const dragon_model_t *m, const dragon_stat
     return evaluate(m, st, cutoff, -1, -1, out);
 }
 
+dragon_status dragon_state_contacts(const dragon_model_t *m, const dragon_state_t *st, double cutoff, double *min_margin,
+                                    int (*pairs)[2], int max_pairs, int *n_pairs, int *order)
+{
+    if (!m || !st || !min_margin || !n_pairs || isnan(cutoff) || max_pairs < 0 || (max_pairs > 0 && !pairs)) return DRAGON_E_INVAL;
+    int N = m->benches;
+    bench_info *bi = malloc(sizeof *bi * (size_t)N);
+    int *own = order ? NULL : malloc(sizeof(int) * (size_t)N), *ord = order ? order : own;
+    if (!bi || !ord) { free(bi); free(own); return DRAGON_E_NOMEM; }
+    if (own)
+        for (int k = 0; k < N; ++k) own[k] = k;
+    double Rmax = 0;
+    for (int k = 0; k < N; ++k) {
+        fill_bench(m, st, k, &bi[k]);
+        Rmax = fmax(Rmax, bi[k].R);
+    }
+    for (int a = 1; a < N; ++a) { /* insertion sort by centre x: nearly sorted from the last state */
+        int k = ord[a], b = a - 1;
+        while (b >= 0 && bi[ord[b]].cx > bi[k].cx) { ord[b + 1] = ord[b]; --b; }
+        ord[b + 1] = k;
+    }
+    double best = INFINITY;
+    int np = 0;
+    for (int a = 0; a < N; ++a) {
+        const bench_info *p = &bi[ord[a]];
+        for (int b = a + 1; b < N; ++b) {
+            const bench_info *q = &bi[ord[b]];
+            double dx = q->cx - p->cx;
+            if (dx > p->R + Rmax + cutoff) break; /* and every later one in x */
+            int i = ord[a], j = ord[b];
+            if (abs(i - j) < 2) continue;
+            /* a lower bound of the margin above max(0, min(best, cutoff)): it neither
+               overlaps nor can be the smallest margin that is reported */
+            double keep = fmax(0.0, fmin(best, cutoff));
+            double dy = q->cy - p->cy, lim = p->R + q->R + keep;
+            if (dx * dx + dy * dy > lim * lim) continue; /* |c_i - c_j| - R_i - R_j > keep */
+            if (obb_lower_bound(p, q) > keep) continue;
+            double g = dragon_rect_margin(&p->r, &q->r, NULL);
+            if (g < best) best = g;
+            if (g <= 0) {
+                if (np < max_pairs) {
+                    pairs[np][0] = i < j ? i : j;
+                    pairs[np][1] = i < j ? j : i;
+                }
+                ++np;
+            }
+        }
+    }
+    *min_margin = best <= cutoff ? best : INFINITY;
+    *n_pairs = np;
+    free(bi);
+    free(own);
+    return DRAGON_OK;
+}
+
 typedef struct tracker {
     const dragon_model_t *m;
     dragon_state_t *st;

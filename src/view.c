@@ -73,12 +73,10 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
     double *V = malloc(sizeof(double) * (size_t)nf * H), *mar = malloc(sizeof(double) * (size_t)nf);
     int **ov = calloc((size_t)nf, sizeof *ov), *nov = calloc((size_t)nf, sizeof *nov);
     dragon_state_t *st = dragon_state_alloc(N);
-    dragon_rect_t *rc = malloc(sizeof *rc * (size_t)N);
-    double (*ctr)[2] = malloc(sizeof *ctr * (size_t)N);
+    int *order = malloc(sizeof(int) * (size_t)N);  /* benches by centre x, kept from frame to frame */
     dragon_status s = DRAGON_OK;
-    if (!X || !Y || !V || !mar || !ov || !nov || !st || !rc || !ctr) { s = DRAGON_E_NOMEM; goto out; }
-    /* circumradius of the longest bench, for the broad phase */
-    double Lmax = fmax(m->head_length, m->body_length), R = 0.5 * hypot(Lmax, m->width);
+    if (!X || !Y || !V || !mar || !ov || !nov || !st || !order) { s = DRAGON_E_NOMEM; goto out; }
+    for (int k = 0; k < N; ++k) order[k] = k;
     const double cutoff = 1.0;
     int made = 0;
     for (int f = 0; f < nf; ++f) {
@@ -90,30 +88,18 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
             Y[(size_t)f * H + k] = st->y[k];
             V[(size_t)f * H + k] = st->speed[k];
         }
-        for (int k = 0; k < N; ++k) {
-            dragon_bench_rect(m, st, k, &rc[k]);
-            ctr[k][0] = 0.25 * (rc[k].c[0][0] + rc[k].c[1][0] + rc[k].c[2][0] + rc[k].c[3][0]);
-            ctr[k][1] = 0.25 * (rc[k].c[0][1] + rc[k].c[1][1] + rc[k].c[2][1] + rc[k].c[3][1]);
-        }
-        double best = INFINITY;
-        int cap = 0;
-        for (int k = 0; k < N; ++k)
-            for (int j = k + 2; j < N; ++j) {
-                double d = hypot(ctr[k][0] - ctr[j][0], ctr[k][1] - ctr[j][1]);
-                if (d > 2 * R + cutoff) continue; /* their margin exceeds the cutoff */
-                double g = dragon_rect_margin(&rc[k], &rc[j], NULL);
-                if (g < best) best = g;
-                if (g < 0) {
-                    if (nov[f] + 2 > cap) {
-                        cap = cap ? 2 * cap : 16;
-                        int *nn = realloc(ov[f], sizeof(int) * (size_t)cap);
-                        if (!nn) { s = DRAGON_E_NOMEM; goto out; }
-                        ov[f] = nn;
-                    }
-                    ov[f][nov[f]++] = k;
-                    ov[f][nov[f]++] = j;
-                }
+        /* the overlapping pairs and the smallest margin, by sort and sweep (collide.h) */
+        double best;
+        int np = 0;
+        if (dragon_state_contacts(m, st, cutoff, &best, NULL, 0, &np, order) != DRAGON_OK) { s = DRAGON_E_NOMEM; goto out; }
+        if (np > 0) {
+            ov[f] = malloc(sizeof(int) * 2 * (size_t)np);
+            if (!ov[f] || dragon_state_contacts(m, st, cutoff, &best, (int (*)[2])ov[f], np, &np, order) != DRAGON_OK) {
+                s = DRAGON_E_NOMEM;
+                goto out;
             }
+            nov[f] = 2 * np;
+        }
         mar[f] = best;
         made = f + 1;
     }
@@ -249,8 +235,7 @@ out:
     free(Y);
     free(V);
     free(mar);
-    free(rc);
-    free(ctr);
+    free(order);
     dragon_state_free(st);
     return s;
 }

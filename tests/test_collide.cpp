@@ -3,6 +3,8 @@
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <random>
+#include <set>
+#include <vector>
 #include <dragon.h>
 #include "state_guard.h"
 
@@ -28,6 +30,53 @@ double margin_at(const dragon_model_t &m, double t)
     BOOST_REQUIRE_EQUAL(dragon_state_min_margin(&m, st.s, INFINITY, &pm), DRAGON_OK);
     return pm.margin;
 }
+}
+
+// dragon_state_contacts (the viewer's broad phase): the same overlapping pairs and
+// the same smallest margin as every pair tested, on states with and without
+// overlaps (pitches 0.32..0.9, times up to and past the first collision, a
+// troupe of mixed sizes), with the sweep's order kept from state to state.
+BOOST_AUTO_TEST_CASE(contacts_sweep_finds_every_overlap_and_the_minimum)
+{
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> pp(0.32, 0.9), uu(0, 1);
+    int with_overlaps = 0;
+    for (int i = 0; i < 24; ++i) {
+        dragon_model_t m = dragon_model_default();
+        m.pitch = pp(rng);
+        if (i % 3 == 0) { m.benches = 40 + (int)(uu(rng) * 300); m.start_turn = 10 + (int)(uu(rng) * 20); }
+        State st(m.benches);
+        std::vector<int> order(m.benches);
+        for (int k = 0; k < m.benches; ++k) order[k] = k;
+        double tmax = 0.99 * dragon_spiral_arclength(dragon_model_b(&m), dragon_model_theta_start(&m)) / m.head_speed;
+        for (int q = 0; q < 12; ++q) {
+            double t = tmax * (0.4 + 0.6 * q / 11.0);
+            if (dragon_state_at_time(&m, t, st.s) != DRAGON_OK) continue;
+            std::vector<dragon_rect_t> r(m.benches);
+            for (int k = 0; k < m.benches; ++k) dragon_bench_rect(&m, st.s, k, &r[k]);
+            std::set<std::pair<int, int>> want;
+            double best = INFINITY;
+            for (int a = 0; a < m.benches; ++a)
+                for (int b = a + 2; b < m.benches; ++b) {
+                    double g = dragon_rect_margin(&r[a], &r[b], nullptr);
+                    best = std::min(best, g);
+                    if (g <= 0) want.insert({a, b});
+                }
+            const double cutoff = 1.0;
+            std::vector<int> buf(2 * want.size() + 2);
+            double got_min;
+            int n;
+            BOOST_REQUIRE_EQUAL(dragon_state_contacts(&m, st.s, cutoff, &got_min, (int (*)[2])buf.data(), (int)want.size() + 1, &n,
+                                                      order.data()), DRAGON_OK);
+            std::set<std::pair<int, int>> got;
+            for (int k = 0; k < n; ++k) got.insert({buf[2 * k], buf[2 * k + 1]});
+            BOOST_TEST_INFO("pitch " << m.pitch << ", benches " << m.benches << ", t = " << t);
+            BOOST_CHECK(got == want);
+            BOOST_CHECK_EQUAL(got_min, best <= cutoff ? best : INFINITY);
+            with_overlaps += !want.empty();
+        }
+    }
+    BOOST_CHECK_GT(with_overlaps, 20);  // the table tests overlaps, not only clear states
 }
 
 BOOST_AUTO_TEST_CASE(broad_phase_never_loses_the_minimum)

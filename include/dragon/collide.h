@@ -28,6 +28,23 @@ typedef struct dragon_pair_margin_t {
 dragon_status dragon_state_min_margin(const dragon_model_t *m, const dragon_state_t *st,
                                       double cutoff, dragon_pair_margin_t *out);
 
+/**
+ * Every pair of non-adjacent benches that overlaps or touches (signed margin
+ * <= 0) at the state @p st, and the smallest margin over all pairs when it is at
+ * most @p cutoff (else *min_margin = INFINITY). Broad phase: sort and sweep of
+ * the benches' centres along x (pairs farther apart in x than the sum of their
+ * circumradii plus the cutoff are never looked at), then the separating-axis
+ * lower bound; a pair is skipped only when that bound proves its margin
+ * positive and above both the cutoff and the smallest margin found so far, so
+ * no overlapping pair and no pair attaining the minimum is ever dropped.
+ * @p pairs receives (k, m) with k < m, at most @p max_pairs of them (in
+ * *n_pairs, which counts all of them even beyond max_pairs). @p order: a
+ * permutation of 0..benches-1 kept by the caller between states of one motion
+ * (the sort is then nearly linear), or NULL.
+ */
+dragon_status dragon_state_contacts(const dragon_model_t *m, const dragon_state_t *st, double cutoff, double *min_margin,
+                                    int (*pairs)[2], int max_pairs, int *n_pairs, int *order);
+
 /** The first collision instant, as a bracket. */
 typedef struct dragon_collision_t {
     double t_lo, t_hi;        /**< no collision found at t_lo (margin > 0), collision at t_hi */
