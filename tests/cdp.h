@@ -16,6 +16,8 @@
 #include <unistd.h>
 #include <jansson.h>
 #include <chrono>
+#include <cctype>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>

@@ -7,10 +7,12 @@
 #include <cairo.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include "cdp.h"
 #include "run_cmd.h"
 
 namespace {
@@ -135,4 +137,85 @@ BOOST_AUTO_TEST_CASE(a_certificate_is_on_the_timeline_and_draws_its_witness)
     BOOST_REQUIRE(shoot("file://" + page + "#cert=collide-head-body8-at-412.4738376825", tmpdir() + "/cert.png", &log));
     BOOST_CHECK(console_clean(log));
     BOOST_CHECK_GT(count_rgb(tmpdir() + "/cert.png", 51, 102, 204), 50);  // the witness, in #36c
+}
+
+// The controls, driven as a person would over the DevTools protocol (issue #24 item
+// 13): timeline labels that do not overlap and stay inside the timeline, a click on
+// one jumps there; the slider keeps its width whatever the status says, and a drag
+// along it lands where it is let go; the first view holds the whole troupe; Home,
+// End and one arrow press (one frame, also with the slider focused); the fragment
+// follows the view; #t=abc is ignored with a message.
+BOOST_AUTO_TEST_CASE(in_a_browser_the_controls_work)
+{
+    BOOST_REQUIRE(!chromium().empty());
+    std::string certs = tmpdir() + "/certs6";
+    mkdir(certs.c_str(), 0777);
+    Run v = run_shell(std::string(DRAGON_VERIFY_BIN) + " --no-reuse --certificates " + certs + " " + DRAGON_SOURCE_DIR +
+                      "/cases/collide-head-body8-at-412*.json " + DRAGON_SOURCE_DIR + "/cases/collide-head-body8-at-413.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    std::string page = tmpdir() + "/controls.html";
+    BOOST_REQUIRE_EQUAL(run_shell(D + " view --from 400 --to 420 --certificates " + certs + " -o " + page).status, 0);
+    Cdp b;
+    BOOST_REQUIRE(b.start(chromium(), tmpdir() + "/cdp-profile", 1000, 700));
+    BOOST_REQUIRE(b.navigate("file://" + page));
+    // the timeline: no two labels overlap, every one inside the timeline
+    std::string lay = b.str(
+        "(function(){var t=document.getElementById('timeline').getBoundingClientRect(),ms=[].slice.call(document.querySelectorAll('.mark'));"
+        "var out=[];for(var i=0;i<ms.length;++i){var a=ms[i].getBoundingClientRect();if(a.left<t.left-0.5||a.right>t.right+0.5)out.push('outside '+i);"
+        "for(var j=0;j<i;++j){var c=ms[j].getBoundingClientRect();if(a.left<c.right-0.5&&c.left<a.right-0.5&&a.top<c.bottom-0.5&&c.top<a.bottom-0.5)"
+        "out.push('overlap '+i+' '+j);}}return ms.length+' labels; '+out.join(', ');})()");
+    BOOST_TEST_INFO(lay);
+    BOOST_CHECK(lay.find("outside") == std::string::npos && lay.find("overlap") == std::string::npos);
+    BOOST_CHECK_GE(std::atoi(lay.c_str()) + (int)b.num("document.querySelectorAll('#more option').length"), 8);
+    // a click on the last label of the lowest row (the one drawn on top) takes the view to its instant
+    std::string lab = "(function(){var ms=[].slice.call(document.querySelectorAll('.mark'));ms.sort(function(a,b){return (+b.dataset.row)-(+a.dataset.row);});return ms[0];})()";
+    double mx = b.num("(function(){var r=" + lab + ".getBoundingClientRect();return r.left+r.width/2;})()");
+    double my = b.num("(function(){var r=" + lab + ".getBoundingClientRect();return r.top+r.height/2;})()");
+    double mt = b.num("(function(){var t=" + lab + ".title;return +t.slice(t.lastIndexOf('t = ')+4,-2);})()");
+    BOOST_REQUIRE(std::isfinite(mx) && std::isfinite(mt));
+    b.eval("dragonView.setTime(400)");
+    b.click(mx, my);
+    BOOST_CHECK_LE(std::fabs(b.num("dragonView.time") - mt), 0.051);  // to its frame (10 per second)
+    // the slider's width does not follow the status text (no overlap at 400 s, an overlap at 412.5 s)
+    b.eval("dragonView.setTime(400)");
+    double w0 = b.num("document.getElementById('slider').getBoundingClientRect().width");
+    b.eval("dragonView.setTime(412.5)");
+    BOOST_CHECK(b.str("document.getElementById('stat').textContent").find("OVERLAP") != std::string::npos);
+    BOOST_CHECK_EQUAL(b.num("document.getElementById('slider').getBoundingClientRect().width"), w0);
+    // a drag along the slider to its middle, across the first collision, lands in the middle
+    double sl = b.num("document.getElementById('slider').getBoundingClientRect().left");
+    double sw = b.num("document.getElementById('slider').getBoundingClientRect().width");
+    double sy = b.num("(function(){var r=document.getElementById('slider').getBoundingClientRect();return r.top+r.height/2;})()");
+    b.drag(sl + 8, sy, sl + sw * 0.65, sy, 12);
+    double nf = b.num("dragonView.frames"), fr = b.num("dragonView.frame");
+    BOOST_TEST_INFO("frame " << fr << " of " << nf);
+    BOOST_CHECK(fr > 0.5 * nf && fr < 0.8 * nf);
+    // End, Home, and one arrow press with the slider focused: one frame
+    b.key("End");
+    BOOST_CHECK_EQUAL(b.num("dragonView.frame"), nf - 1);
+    b.key("Home");
+    BOOST_CHECK_EQUAL(b.num("dragonView.frame"), 0);
+    b.eval("document.getElementById('slider').focus()");
+    b.key("ArrowRight");
+    BOOST_CHECK_EQUAL(b.num("dragonView.frame"), 1);
+    b.key("ArrowRight");
+    BOOST_CHECK_EQUAL(b.num("dragonView.frame"), 2);
+    // the fragment follows the view
+    b.key("End");
+    usleep(400000);
+    std::string hash = b.str("location.hash");
+    BOOST_TEST_INFO(hash);
+    BOOST_CHECK(hash.find("#t=420&x=") == 0 && hash.find("&w=") != std::string::npos);
+    // the first view (no fragment) holds every handle of the first frame
+    BOOST_REQUIRE(b.navigate("file://" + page + "?fresh"));
+    std::string fit = b.str("(function(){var r=document.getElementById('c').getBoundingClientRect(),n=0;"
+                            "for(var k=0;k<dragonView.handles;++k){var h=dragonView.handle(k),p=dragonView.toScreen(h[0],h[1]);"
+                            "if(p[0]<r.left||p[0]>r.right||p[1]<r.top||p[1]>r.bottom)++n;}return n+' outside';})()");
+    BOOST_CHECK_EQUAL(fit, "0 outside");
+    // #t=abc: ignored, and said
+    BOOST_REQUIRE(b.navigate("file://" + page + "?abc#t=abc&w=3"));
+    BOOST_CHECK(b.str("document.getElementById('note').textContent").find("ignored in the link: t=abc") != std::string::npos);
+    BOOST_CHECK_EQUAL(b.num("dragonView.frame"), 0);
+    BOOST_CHECK_EQUAL(b.num("dragonView.view.w"), 3);
+    for (const std::string &e : b.errors()) BOOST_ERROR("console: " << e);
 }
