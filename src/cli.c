@@ -26,15 +26,15 @@ int dragon_cli_trace(int argc, char **argv)
     }
     if (cli_prescan_case(&o, argc, argv)) return 2;
     double from = NAN, to = NAN, step = 1, radius = 4.5, ratio = 2;
-    const char *fmt = "csv", *out = NULL;
+    const char *fmt = "csv", *out = NULL, *from_text = NULL, *step_text = "1";
     int uturn = 0;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (cli_model_option(&o, argc, argv, &i, &rc)) { if (rc) return rc; continue; }
-        if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
+        if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; from_text = v; ++i; }
         else if (!strcmp(a, "--to")) { if (cli_parse_double(&o, a, v, &to)) return 2; ++i; }
-        else if (!strcmp(a, "--step")) { if (cli_parse_double(&o, a, v, &step)) return 2; ++i; }
+        else if (!strcmp(a, "--step")) { if (cli_parse_double(&o, a, v, &step)) return 2; step_text = v; ++i; }
         else if (!strcmp(a, "--radius")) { if (cli_parse_double(&o, a, v, &radius)) return 2; ++i; }
         else if (!strcmp(a, "--ratio")) { if (cli_parse_double(&o, a, v, &ratio)) return 2; ++i; }
         else if (!strcmp(a, "--path")) {
@@ -49,7 +49,7 @@ int dragon_cli_trace(int argc, char **argv)
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
     if (uturn && !o.pitch_set) o.model.pitch = 1.7;
-    if (isnan(from)) from = uturn ? -100 : 0;
+    if (isnan(from)) { from = uturn ? -100 : 0; from_text = uturn ? "-100" : "0"; }
     if (isnan(to)) to = uturn ? 100 : 300;
     if (cli_check_model(&o)) return 2;
     dragon_uturn_t path;
@@ -69,8 +69,14 @@ int dragon_cli_trace(int argc, char **argv)
     else fprintf(of.f, "t,handle,label,x,y,speed\n");
     char label[32];
     dragon_status s = DRAGON_OK;
+    char tt[80];
     for (long j = 0; j < (long)n_inst; ++j) {
+        /* the instant from + j step as a decimal, exactly (the CSV says what was asked),
+           and the double nearest it; in doubles when the texts are too long for that */
         double t = from + (double)j * step;
+        if (cli_decimal_step(from_text, step_text, j, tt, sizeof tt)) t = strtod(tt, NULL);
+        else snprintf(tt, sizeof tt, "%s", cli_instant(t));
+        if (t > to) break;
         s = uturn ? dragon_uturn_state_at_time(&o.model, &path, t, st) : dragon_state_at_time(&o.model, t, st);
         if (s != DRAGON_OK) {
             char tb[64];
@@ -78,14 +84,15 @@ int dragon_cli_trace(int argc, char **argv)
             cli_failed(&o, tb, s);
             break;
         }
-        if (json) fprintf(of.f, "%s{\"t\":%.17g,\"handles\":[", j ? "," : "", t);
+        if (json) fprintf(of.f, "%s{\"t\":%s,\"handles\":[", j ? "," : "", tt);
         for (int k = 0; k < st->n_handles; ++k) {
             dragon_handle_label(k, o.model.benches, label, sizeof label);
             if (json)
                 fprintf(of.f, "%s{\"index\":%d,\"label\":\"%s\",\"x\":%.17g,\"y\":%.17g,\"speed\":%.17g}", k ? "," : "",
                         k, label, st->x[k], st->y[k], st->speed[k]);
             else
-                fprintf(of.f, "%.10g,%d,%s,%.12f,%.12f,%.12f\n", t, k, label, st->x[k], st->y[k], st->speed[k]);
+                fprintf(of.f, "%s,%d,%s,%s,%s,%s\n", tt, k, label, cli_fixed(st->x[k], 12), cli_fixed(st->y[k], 12),
+                        cli_fixed(st->speed[k], 12));
         }
         if (json) fprintf(of.f, "]}");
     }
@@ -175,7 +182,8 @@ int dragon_cli_collide(int argc, char **argv)
         printf("pair: %s (bench %d) and %s (bench %d)\n", dragon_bench_label(c.k, o.model.benches, a, sizeof a), c.k,
                dragon_bench_label(c.m, o.model.benches, b, sizeof b), c.m);
         print_contact_text(&o.model, c.k, c.m, &c.contact);
-        printf("head: x = %.9f m, y = %.9f m, theta = %.9f rad (radius %.9f m)\n", c.head_x, c.head_y, c.head_theta, r);
+        printf("head: x = %s m, y = %s m, theta = %.9f rad (radius %.9f m)\n", cli_fixed(c.head_x, 9), cli_fixed(c.head_y, 9),
+               c.head_theta, r);
         printf("margin: %.3g m at t_lo, %.3g m at t_hi; %d evaluations\n", c.margin_lo, c.margin_hi, c.evaluations);
     }
     return 0;
@@ -283,9 +291,26 @@ int dragon_cli_pitch(int argc, char **argv)
 /* ---- solve --------------------------------------------------------------------------- */
 
 /* The contest's table of selected handles: (x, y) speed at t0, t0 + dt, ..., t1. */
+/* the handles the contest's tables ask for: head, bodies 1, 51, 101, 151, 201, tail, tail (rear) */
+static const int TABLE_HANDLES[] = {0, 1, 51, 101, 151, 201, -1, -2};
+
+/* Question 2's table: x, y and speed of the same handles at one instant. */
+static void print_snapshot(const dragon_model_t *m, double t, dragon_state_t *st)
+{
+    if (dragon_state_at_time(m, t, st) != DRAGON_OK) return;
+    printf("    at t = %s s:\n    %-14s  %12s  %12s  %12s\n", cli_instant(t), "handle", "x (m)", "y (m)", "speed (m/s)");
+    char lab[32];
+    for (int q = 0; q < 8; ++q) {
+        int k = TABLE_HANDLES[q] == -1 ? m->benches - 1 : TABLE_HANDLES[q] == -2 ? m->benches : TABLE_HANDLES[q];
+        if (k > m->benches) continue;
+        printf("    %-14s  %12s  %12s  %12s\n", dragon_handle_label(k, m->benches, lab, sizeof lab), cli_fixed(st->x[k], 6),
+               cli_fixed(st->y[k], 6), cli_fixed(st->speed[k], 6));
+    }
+}
+
 static void print_table(const dragon_model_t *m, const dragon_uturn_t *u, int t0, int t1, int dt, dragon_state_t *st)
 {
-    static const int show[] = {0, 1, 51, 101, 151, 201, -1, -2};
+    const int *show = TABLE_HANDLES;
     printf("    %-14s", "handle");
     for (int t = t0; t <= t1; t += dt) printf("  %22d s", t);
     printf("\n");
@@ -297,7 +322,7 @@ static void print_table(const dragon_model_t *m, const dragon_uturn_t *u, int t0
         for (int t = t0; t <= t1; t += dt) {
             dragon_status s = u ? dragon_uturn_state_at_time(m, u, t, st) : dragon_state_at_time(m, t, st);
             if (s != DRAGON_OK) { printf("  %24s", "-"); continue; }
-            printf("  (%9.6f,%9.6f) %8.6f", st->x[k], st->y[k], st->speed[k]);
+            printf("  (%9s,%9s) %8s", cli_fixed(st->x[k], 6), cli_fixed(st->y[k], 6), cli_fixed(st->speed[k], 6));
         }
         printf("\n");
     }
@@ -350,9 +375,13 @@ int dragon_cli_solve(int argc, char **argv)
         s = dragon_xlsx_write_snapshot(p2, &o.model, c.t_hi);
         if (s != DRAGON_OK) { rc = cli_failed(&o, p2, s); goto out; }
         char a[32], bb[32];
-        printf("Q2: first collision in [%.10f, %.10f] s: %s and %s; wrote %s (state at %.10f s)\n", c.t_lo, c.t_hi,
+        printf("Q2: first collision in [%.10f, %.10f] s: %s and %s; wrote %s (state at %s s)\n", c.t_lo, c.t_hi,
                dragon_bench_label(c.k, o.model.benches, a, sizeof a), dragon_bench_label(c.m, o.model.benches, bb, sizeof bb),
-               p2, c.t_hi);
+               p2, cli_instant(c.t_hi));
+        dragon_state_t *s2 = dragon_state_alloc(o.model.benches);
+        if (!s2) { rc = cli_failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
+        print_snapshot(&o.model, c.t_hi, s2);
+        dragon_state_free(s2);
     } else {
         printf("Q2: no collision found (%s); result2.xlsx not written\n", dragon_strerror(s));
     }

@@ -25,6 +25,16 @@ typedef struct opts {
     int pitch_set; /* --pitch or --case gave the pitch */
 } opts;
 
+/* v with a fixed number of decimals and never "-0.000": the one way the commands print
+   a coordinate or a speed. Returns one of 16 rotating buffers (the command's thread only). */
+const char *cli_fixed(double v, int decimals);
+/* An instant as the user wrote it: the shortest decimal that reads back as t. */
+const char *cli_instant(double t);
+/* The decimal text of from + j * step, exactly (from and step decimal texts of at
+   most 18 significant digits and exponents within +-18); 0 when it cannot be formed
+   exactly (then the caller steps in doubles). */
+int cli_decimal_step(const char *from, const char *step, long j, char *out, size_t len);
+
 /* Print "dragon CMD: error: " + fmt(a, b); returns 2. */
 int cli_bad_input(opts *o, const char *fmt, const char *a, const char *b);
 int cli_parse_double(opts *o, const char *name, const char *s, double *out);

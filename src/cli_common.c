@@ -175,3 +175,89 @@ int cli_out_dir(opts *o, const char *dir)
     return 0;
 }
 
+const char *cli_fixed(double v, int decimals)
+{
+    static char ring[16][64];
+    static int next;
+    char *b = ring[next++ & 15];
+    snprintf(b, 64, "%.*f", decimals, v);
+    if (b[0] == '-' && strspn(b + 1, "0.") == strlen(b + 1)) memmove(b, b + 1, strlen(b)); /* -0.000 -> 0.000 */
+    return b;
+}
+
+const char *cli_instant(double t)
+{
+    static char ring[4][40];
+    static int next;
+    char *b = ring[next++ & 3];
+    for (int p = 1; p <= 17; ++p) {
+        snprintf(b, 40, "%.*g", p, t);
+        if (strtod(b, NULL) == t) break;
+    }
+    if (!strcmp(b, "-0")) strcpy(b, "0");
+    return b;
+}
+
+/* a decimal text as m * 10^e; 0 if it is not one or does not fit */
+static int dec_parse(const char *s, long long *m, int *e)
+{
+    int neg = 0, digits = 0, frac = 0, dot = 0;
+    long long v = 0;
+    if (*s == '-' || *s == '+') neg = *s++ == '-';
+    for (; *s && *s != 'e' && *s != 'E'; ++s) {
+        if (*s == '.') { if (dot++) return 0; continue; }
+        if (*s < '0' || *s > '9') return 0;
+        if (v == 0 && *s == '0' && !dot) continue;
+        if (++digits > 18) return 0;
+        v = v * 10 + (*s - '0');
+        if (dot) ++frac;
+    }
+    int ex = 0;
+    if (*s) {
+        char *end;
+        long x = strtol(s + 1, &end, 10);
+        if (*end || end == s + 1 || x > 18 || x < -18) return 0;
+        ex = (int)x;
+    }
+    *m = neg ? -v : v;
+    *e = ex - frac;
+    return 1;
+}
+
+int cli_decimal_step(const char *from, const char *step, long j, char *out, size_t len)
+{
+    long long mf, ms;
+    int ef, es;
+    if (!from || !step || !dec_parse(from, &mf, &ef) || !dec_parse(step, &ms, &es)) return 0;
+    int e = ef < es ? ef : es;
+    if (e < -30) return 0;
+    long long a = mf, b = ms, v;
+    for (int i = e; i < ef; ++i)
+        if (__builtin_mul_overflow(a, 10, &a)) return 0;
+    for (int i = e; i < es; ++i)
+        if (__builtin_mul_overflow(b, 10, &b)) return 0;
+    if (__builtin_mul_overflow(b, (long long)j, &b) || __builtin_add_overflow(a, b, &v)) return 0;
+    char d[64];
+    int n = 0, neg = v < 0;
+    unsigned long long u = neg ? 0ULL - (unsigned long long)v : (unsigned long long)v;
+    do { d[n++] = (char)('0' + (int)(u % 10)); u /= 10; } while (u);
+    while (e < 0 && n <= -e) d[n++] = '0';
+    /* digits d[n-1] .. d[0]; a point before the last -e of them; trailing fraction zeros dropped */
+    char t[80];
+    int k = 0;
+    if (neg) t[k++] = '-';
+    for (int i = n - 1; i >= 0; --i) {
+        if (e < 0 && i == -e - 1) t[k++] = '.';
+        t[k++] = d[i];
+    }
+    for (int i = 0; i < e; ++i) t[k++] = '0';
+    t[k] = 0;
+    if (strchr(t, '.')) {
+        while (t[k - 1] == '0') t[--k] = 0;
+        if (t[k - 1] == '.') t[--k] = 0;
+    }
+    if (!strcmp(t, "-0")) strcpy(t, "0");
+    if (strlen(t) + 1 > len) return 0;
+    strcpy(out, t);
+    return 1;
+}

@@ -78,9 +78,10 @@ int dragon_cli_uturn(int argc, char **argv)
     printf("S-curve length: %.12f m (arc 1: %.12f m, arc 2: %.12f m)\n", u.length, u.len1, u.len2);
     printf("radii: r1 = %.12f m, r2 = %.12f m (r1 + r2 = R sqrt(1 + theta^2) / theta)\n", u.r1, u.r2);
     printf("each arc sweeps %.12f rad (= 2 atan(theta_entry), theta_entry = %.12f)\n", u.alpha, u.theta_a);
-    printf("entry A = (%.9f, %.9f), exit B = (%.9f, %.9f)\n", u.entry[0], u.entry[1], u.exit[0], u.exit[1]);
-    printf("centres C1 = (%.9f, %.9f), C2 = (%.9f, %.9f); joint (%.9f, %.9f)\n", u.c1[0], u.c1[1], u.c2[0], u.c2[1],
-           u.joint[0], u.joint[1]);
+    printf("entry A = (%s, %s), exit B = (%s, %s)\n", cli_fixed(u.entry[0], 9), cli_fixed(u.entry[1], 9), cli_fixed(u.exit[0], 9),
+           cli_fixed(u.exit[1], 9));
+    printf("centres C1 = (%s, %s), C2 = (%s, %s); joint (%s, %s)\n", cli_fixed(u.c1[0], 9), cli_fixed(u.c1[1], 9),
+           cli_fixed(u.c2[0], 9), cli_fixed(u.c2[1], 9), cli_fixed(u.joint[0], 9), cli_fixed(u.joint[1], 9));
     printf("farthest point of the S-curve from the centre: %.9f m (%s the circle)\n", u.max_radius,
            u.max_radius <= u.radius * (1 + 1e-12) ? "inside" : "OUTSIDE");
     return 0;

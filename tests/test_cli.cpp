@@ -132,6 +132,24 @@ BOOST_AUTO_TEST_CASE(pictures_to_standard_output_and_devices)
     std::system(("rm -rf " + dir).c_str());
 }
 
+// trace prints each instant as asked (the decimal from + j step, not a rounding of its
+// double) and never a negative zero; animate's help says it writes a folder.
+BOOST_AUTO_TEST_CASE(trace_instants_as_asked_and_no_negative_zero)
+{
+    Run r = run("trace --from 412.4738376823 --to 412.4738376823");
+    BOOST_CHECK_NE(r.out.find("\n412.4738376823,0,head,"), std::string::npos);
+    r = run("trace --from 0 --to 0.3 --step 0.1");
+    for (const char *t : {"\n0,0,head,", "\n0.1,0,head,", "\n0.2,0,head,", "\n0.3,0,head,"}) BOOST_CHECK_NE(r.out.find(t), std::string::npos);
+    BOOST_CHECK_EQUAL(r.out.find("0.30000000000000004"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("\n0,0,head,8.800000000000,0.000000000000,"), std::string::npos);  // y at 0 s is -3e-14
+    BOOST_CHECK_EQUAL(r.out.find("-0.000000"), std::string::npos);
+    r = run("trace --from 412.4738376823 --to 412.4738376823 --format json");
+    BOOST_CHECK_NE(r.out.find("\"t\":412.4738376823,"), std::string::npos);
+    r = run("animate --help");
+    BOOST_CHECK_NE(r.out.find("Writes a folder"), std::string::npos);
+    BOOST_CHECK_NE(r.out.find("dragon.mp4"), std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(pitch_json_keys)
 {
     Run r = run("pitch --range 0.40 0.50 --scan 6 --json");
@@ -147,6 +165,14 @@ BOOST_AUTO_TEST_CASE(solve_writes_contest_workbooks)
     BOOST_REQUIRE_EQUAL(r.status, 0);
     BOOST_CHECK_NE(r.out.find("Q2: first collision"), std::string::npos);
     BOOST_CHECK_NE(r.out.find("Q3: minimum pitch"), std::string::npos);
+    // question 2's table, like those of questions 1 and 4: the instant, then x, y and speed of
+    // head, bodies 1, 51, 101, 151, 201, tail and tail (rear); and no "-0.000000" anywhere
+    size_t q2 = r.out.find("    at t = 412.47383768");
+    BOOST_CHECK_NE(q2, std::string::npos);
+    BOOST_CHECK_LT(q2, r.out.find("Q3: "));
+    for (const char *row : {"\n    head ", "\n    body 51 ", "\n    body 201 ", "\n    tail (rear) "})
+        BOOST_CHECK_NE(r.out.find(row, q2), std::string::npos);
+    BOOST_CHECK_EQUAL(r.out.find("-0.000000"), std::string::npos);
     std::string wb = slurp_cmd("unzip -p " + d + "/result1.xlsx xl/workbook.xml");
     BOOST_CHECK_NE(wb.find("name=\"位置\""), std::string::npos);
     BOOST_CHECK_NE(wb.find("name=\"速度\""), std::string::npos);
