@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(dragon VERSION 0.1.0 LANGUAGES C CXX)
+project(dragon VERSION 0.2.0 LANGUAGES C CXX)
 
 # C11 for libdragon and the `dragon` command, C++17 for the verifier and tests.
 set(CMAKE_C_STANDARD 11)
@@ -28,7 +28,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(XLSX REQUIRED IMPORTED_TARGET xlsxwriter)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-find_library(M_LIB m)
 
 # ---- libdragon -----------------------------------------------------------
 # The kinematics core (C11 and libm only) and the I/O modules (case files,
@@ -37,7 +36,8 @@ find_library(M_LIB m)
 # checked by tests/core_only.c). libdragon is both: static for the commands
 # and the tests, shared (and static) when installed.
 include(GNUInstallDirs)
-add_compile_definitions(DRAGON_VERSION="${PROJECT_VERSION}")
+# dragon/version.h: DRAGON_VERSION_STRING and friends, generated into the build tree
+configure_file(scripts/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/dragon/version.h @ONLY)
 set(DRAGON_CORE_SOURCES src/status.c src/model.c src/spiral.c src/chain.c src/geom.c src/collide.c src/pitch.c src/uturn.c)
 # the viewer's page, embedded as a C string at build time
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
@@ -45,7 +45,8 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
           -DNAME=dragon_view_html -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
   DEPENDS src/view.html scripts/embed.cmake VERBATIM)
 set(DRAGON_IO_SOURCES src/casefile.c src/xlsx.c src/draw.c src/output.c src/view.c ${CMAKE_CURRENT_BINARY_DIR}/view_html.c)
-set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
 add_library(dragon_io_obj OBJECT ${DRAGON_IO_SOURCES})
 foreach(t dragon_core_obj dragon_io_obj)
@@ -55,22 +56,28 @@ foreach(t dragon_core_obj dragon_io_obj)
 endforeach()
 target_link_libraries(dragon_io_obj PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO)
 
+# libm by name, never by an absolute path: the exported CMake package must work on
+# any machine (the linker finds libm where the system keeps it)
 add_library(dragon_core STATIC $<TARGET_OBJECTS:dragon_core_obj>)
 target_include_directories(dragon_core PUBLIC ${DRAGON_INCLUDE})
-target_link_libraries(dragon_core PUBLIC ${M_LIB})
+target_link_libraries(dragon_core PUBLIC m)
 
 add_library(dragon_lib STATIC $<TARGET_OBJECTS:dragon_core_obj> $<TARGET_OBJECTS:dragon_io_obj>)
 add_library(dragon::dragon ALIAS dragon_lib)
-set_target_properties(dragon_lib PROPERTIES OUTPUT_NAME dragon)
+set_target_properties(dragon_lib PROPERTIES OUTPUT_NAME dragon EXPORT_NAME dragon_static)
 target_include_directories(dragon_lib PUBLIC ${DRAGON_INCLUDE})
-target_link_libraries(dragon_lib PUBLIC PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO ${M_LIB})
+# in the build tree the pkg-config targets; installed, the libraries by name (the
+# consumer's linker finds them; libdragon-dev depends on their -dev packages)
+target_link_libraries(dragon_lib PUBLIC
+  $<BUILD_INTERFACE:PkgConfig::JANSSON> $<BUILD_INTERFACE:PkgConfig::XLSX> $<BUILD_INTERFACE:PkgConfig::CAIRO>
+  $<INSTALL_INTERFACE:jansson> $<INSTALL_INTERFACE:xlsxwriter> $<INSTALL_INTERFACE:cairo> m)
 
 add_library(dragon_shared SHARED $<TARGET_OBJECTS:dragon_core_obj> $<TARGET_OBJECTS:dragon_io_obj>)
 set_target_properties(dragon_shared PROPERTIES OUTPUT_NAME dragon EXPORT_NAME dragon
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(dragon_shared PUBLIC ${DRAGON_INCLUDE})
 # the headers use none of the I/O libraries' types: they stay private to the .so
-target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC ${M_LIB})
+target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC m)
 
 add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c src/cli_draw.c src/cli_view.c)
 target_compile_options(dragon PRIVATE ${DRAGON_WARN_C})
@@ -121,52 +128,87 @@ if(DRAGON_VERIFY)
   target_link_libraries(dragon-verify-bench PRIVATE dragon_verify_core)
 endif()
 
-# ---- install, pkg-config, CMake package, man pages, completion, Debian package ----
+# ---- install, pkg-config, CMake package, man pages, completion, Debian packages ----
+# Three components, the Debian way: "lib" (libdragon0: the shared library), "dev"
+# (libdragon-dev: headers, the static library, the .so link, pkg-config and CMake
+# files), "bin" (dragon: the commands, man pages, completion, cases, documents).
 include(CMakePackageConfigHelpers)
-install(TARGETS dragon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(DRAGON_MAINTAINER "Dragon maintainers <maintainers@users.noreply.dragon.example>" CACHE STRING
+    "the Maintainer of the Debian packages")
+install(TARGETS dragon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bin)
 if(DRAGON_VERIFY)
-  install(TARGETS dragon-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS dragon-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bin)
 endif()
 install(TARGETS dragon_shared EXPORT dragonTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS dragon_lib ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES include/dragon.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/dragon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT lib NAMELINK_COMPONENT dev
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(TARGETS dragon_lib EXPORT dragonTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(FILES include/dragon.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev)
+install(DIRECTORY include/dragon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/dragon/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dragon COMPONENT dev)
 file(RELATIVE_PATH DRAGON_PC_TO_PREFIX "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
 configure_file(scripts/dragon.pc.in ${CMAKE_CURRENT_BINARY_DIR}/dragon.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dragon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-install(EXPORT dragonTargets NAMESPACE dragon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dragon.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
+install(EXPORT dragonTargets NAMESPACE dragon:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon COMPONENT dev)
 configure_package_config_file(scripts/dragonConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/dragonConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/dragonConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/dragonConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dragonConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/dragonConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon COMPONENT dev)
 # man pages, written in docs/man, installed compressed (gzip -n: reproducible)
 find_program(GZIP gzip REQUIRED)
 foreach(page dragon.1 dragon-verify.1)
+  configure_file(docs/man/${page} ${CMAKE_CURRENT_BINARY_DIR}/man/${page} @ONLY)  # the version
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz
-    COMMAND ${GZIP} -9 -n -c ${CMAKE_CURRENT_SOURCE_DIR}/docs/man/${page} > ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz
-    DEPENDS docs/man/${page} VERBATIM)
+    COMMAND ${GZIP} -9 -n -c ${CMAKE_CURRENT_BINARY_DIR}/man/${page} > ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz
+    DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/man/${page} VERBATIM)
   list(APPEND DRAGON_MAN ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz)
 endforeach()
 add_custom_target(dragon_man ALL DEPENDS ${DRAGON_MAN})
-install(FILES ${DRAGON_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon)
-install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon-verify)
-install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dragon/cases FILES_MATCHING PATTERN "*.json")
-install(FILES README.md docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${DRAGON_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bin)
+install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon COMPONENT bin)
+install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon-verify COMPONENT bin)
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dragon/cases COMPONENT bin FILES_MATCHING PATTERN "*.json")
+install(FILES README.md NEWS.md LICENSE docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bin)
+# each package's copyright file, Debian's machine-readable format
+configure_file(scripts/debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/copyright @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/dragon COMPONENT bin)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/libdragon0 COMPONENT lib)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/libdragon-dev COMPONENT dev)
 
 set(CPACK_PACKAGE_NAME dragon)
-set(CPACK_PACKAGE_VENDOR "the dragon developers")
-set(CPACK_PACKAGE_CONTACT "dragon developers <dragon@localhost>")
+set(CPACK_PACKAGE_VENDOR "The dragon developers")
+set(CPACK_PACKAGE_CONTACT "${DRAGON_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${DRAGON_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "bench-dragon kinematics solver and rigorous verifier")
-set(CPACK_PACKAGE_DESCRIPTION "dragon solves the kinematics of a bench-dragon troupe (positions, exact speeds, first collision, minimum pitch, U-turn, head-speed limit); dragon-verify certifies or refutes claims about it with Arb ball arithmetic and CGAL exact predicates.")
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
 set(CPACK_GENERATOR DEB)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL lib dev bin)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
-# Depends: from the shared libraries the binaries and libdragon.so link (dpkg-shlibdeps)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)  # libdragon.so: shlibs and the ldconfig trigger
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends of lib and bin from the shared libraries they link
+set(CPACK_DEBIAN_LIB_PACKAGE_NAME libdragon0)
+set(CPACK_DEBIAN_LIB_PACKAGE_SECTION libs)
+set(CPACK_DEBIAN_LIB_DESCRIPTION "bench-dragon kinematics library: shared library
+ libdragon computes the positions and exact speeds of a bench-dragon troupe on
+ its path, first collisions, minimum pitches, the U-turn and the head-speed limit.
+ This package holds the shared library.")
+set(CPACK_DEBIAN_LIB_PACKAGE_GENERATE_SHLIBS ON)  # shlibs and the ldconfig trigger
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME libdragon-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEV_PACKAGE_SHLIBDEPS OFF)
+# what dragon.pc's Requires.private and the CMake package's static target need on a machine
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libdragon0 (= ${PROJECT_VERSION}), libjansson-dev, libxlsxwriter-dev, libcairo2-dev, pkg-config")
+set(CPACK_DEBIAN_DEV_DESCRIPTION "bench-dragon kinematics library: development files
+ Headers, the static library, the pkg-config file and the CMake package
+ (dragon::dragon, dragon::dragon_static) of libdragon.")
+set(CPACK_DEBIAN_BIN_PACKAGE_NAME dragon)
+set(CPACK_DEBIAN_BIN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_BIN_DESCRIPTION "bench-dragon kinematics solver and rigorous verifier
+ dragon solves the kinematics of a bench-dragon troupe (positions, exact speeds,
+ first collision, minimum pitch, U-turn, head-speed limit) and writes the
+ contest's workbooks and pictures; dragon-verify certifies or refutes claims
+ about it with Arb ball arithmetic and CGAL exact predicates.")
 include(CPack)

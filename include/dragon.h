@@ -2,6 +2,7 @@
  * a bench-dragon troupe coiling along an Archimedean spiral (docs/design.md §1). */
 #ifndef DRAGON_H
 #define DRAGON_H
+#include "dragon/version.h"
 #include "dragon/status.h"
 #include "dragon/model.h"
 #include "dragon/spiral.h"

@@ -238,7 +238,7 @@ int dragon_cli_draw(int argc, char **argv)
                "the head in orange, the 4.5 m circle, axes in metres, a scale bar and a caption.\n"
                "Overlapping benches are filled red, with an inset zoomed on the first contact.\n"
                "--zoom X Y W frames the square of side W metres centred at (X, Y).\n"
-               "--certificate: the witness a dragon-verify --certificates file proves (the two\n"
+               "--certificate: the witness a certificate file of dragon-verify proves (the two\n"
                "rectangles, the interior point or separating line, the radii) at its instant.\n%s%s",
                PIC_HELP, CLI_MODEL_HELP);
         return 0;

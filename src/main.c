@@ -29,7 +29,7 @@ int main(int argc, char **argv)
     const char *c = argv[1];
     if (!strcmp(c, "--help") || !strcmp(c, "-h") || !strcmp(c, "help")) { usage(stdout); return 0; }
     if (!strcmp(c, "--version")) {
-        printf("dragon %s\n", DRAGON_VERSION);
+        printf("dragon %s\n", dragon_version());
         return 0;
     }
     dragon_output_cleanup_on_signals();  /* SIGINT/SIGTERM remove half-written temporaries */

@@ -1,5 +1,8 @@
-/* status.c - dragon_strerror. */
+/* status.c - dragon_strerror and dragon_version. */
 #include "dragon/status.h"
+#include "dragon/version.h"
+
+const char *dragon_version(void) { return DRAGON_VERSION_STRING; }
 
 const char *dragon_strerror(dragon_status s)
 {

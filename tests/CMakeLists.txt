@@ -101,7 +101,7 @@ set_tests_properties(core_only PROPERTIES LABELS "sanitize;solver")
 # install, consumers, man pages, completion; the Debian package
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install PROPERTIES LABELS "install" PASS_REGULAR_EXPRESSION "install test: all checks passed")
-add_test(NAME deb_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME deb_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(deb_package PROPERTIES LABELS "install" PASS_REGULAR_EXPRESSION "deb test: all checks passed")
 # --version of both commands
 add_test(NAME version_dragon COMMAND dragon --version)

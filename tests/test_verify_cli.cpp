@@ -86,7 +86,25 @@ BOOST_AUTO_TEST_CASE(json_report_and_certificates)
     BOOST_CHECK_NE(ss.str().find("\"radius\":\""), std::string::npos);
     std::ifstream c2(dir + "/paper-table2-t60.json");
     BOOST_CHECK(c2.good());
-    std::system(("rm -rf " + dir).c_str());
+    // missing folders are created (as mkdir -p), and said; one that cannot be names why
+    r = run("--certificates " + dir + "/a/b/c cases/collide-head-body8-at-413.json");
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(std::ifstream(dir + "/a/b/c/collide-head-body8-at-413.json").good());
+    BOOST_CHECK_NE(r.err.find("created the folder " + dir + "/a/b/c"), std::string::npos);
+    std::ofstream(dir + "/plainfile") << "x";
+    r = run("--certificates " + dir + "/plainfile/sub cases/collide-head-body8-at-413.json");
+    BOOST_CHECK_EQUAL(r.status, 2);
+    BOOST_CHECK_NE(r.err.find("--certificates: " + dir + "/plainfile: cannot create the folder (Not a directory)"), std::string::npos);
+    r = run("--workbook --report " + dir + "/r/s tests/fixtures/handmade-result2-t100.xlsx --time 100");
+    BOOST_CHECK_EQUAL(r.status, 0);
+    BOOST_CHECK(std::ifstream(dir + "/r/s/handmade-result2-t100.html").good());
+    std::system(("chmod 500 " + dir + "/r").c_str());
+    r = run("--workbook --report " + dir + "/r/t tests/fixtures/handmade-result2-t100.xlsx --time 100");
+    if (geteuid() != 0) {  // root writes anywhere
+        BOOST_CHECK_EQUAL(r.status, 2);
+        BOOST_CHECK_NE(r.err.find("cannot create the folder (Permission denied)"), std::string::npos);
+    }
+    std::system(("chmod 700 " + dir + "/r; rm -rf " + dir).c_str());
 }
 
 // The updates of a progress line: the texts between the erases ("\r" ESC[K).

@@ -55,7 +55,7 @@ void usage(FILE *f)
 
 void print_version()
 {
-    std::printf("dragon-verify %s\n%s\n", DRAGON_VERSION, dv::exact_library_versions().c_str());
+    std::printf("dragon-verify %s\n%s\n", DRAGON_VERSION_STRING, dv::exact_library_versions().c_str());
 }
 
 bool parse_num(const char *s, double lo, double hi, double &out)

@@ -1,4 +1,7 @@
-# bash completion for dragon and dragon-verify (installed as both names)
+# bash completion for dragon and dragon-verify (installed under both names).
+# Every option of every subcommand (tests/install_test.sh checks them against --help);
+# folders where a folder is asked for, files where a file is, the values of
+# options that take a word from a list.
 _dragon_model_opts="--pitch --speed --benches --start-turn --case --help"
 _dragon()
 {
@@ -11,11 +14,25 @@ _dragon()
     fi
     cmd=${COMP_WORDS[1]}
     case $prev in
-        -o|--case|--certificate|--certificates) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+        -o)
+            case $cmd in
+                solve|animate) COMPREPLY=($(compgen -d -- "$cur")) ;;  # a folder
+                *) COMPREPLY=($(compgen -f -- "$cur")) ;;
+            esac
+            return ;;
+        --case|--certificate) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
+        --certificates) COMPREPLY=($(compgen -d -- "$cur")); return ;;
         --path) COMPREPLY=($(compgen -W "spiral uturn" -- "$cur")); return ;;
-        --format) COMPREPLY=($(compgen -W "csv json" -- "$cur")); return ;;
+        --format)
+            case $cmd in
+                trace) COMPREPLY=($(compgen -W "csv json" -- "$cur")) ;;
+                view) COMPREPLY=($(compgen -W "html" -- "$cur")) ;;
+                *) COMPREPLY=($(compgen -W "png svg pdf" -- "$cur")) ;;
+            esac
+            return ;;
         --x) COMPREPLY=($(compgen -W "time radius" -- "$cur")); return ;;
-        margin|speed) ;;
+        --pitch|--speed|--benches|--start-turn|--from|--to|--step|--tol|--radius|--ratio|--range|--scan|--limit|--time|--zoom|--size|--samples|--fps|--speedup)
+            return ;;  # a number
     esac
     local o
     case $cmd in
@@ -24,11 +41,11 @@ _dragon()
         pitch) o="--radius --range --scan --tol --json" ;;
         uturn) o="--radius --ratio --json" ;;
         maxspeed) o="--limit --from --to --step --json --radius --ratio" ;;
-        draw) o="--time -o --path --zoom --no-inset --size --certificate --radius --ratio" ;;
+        draw) o="--time -o --format --path --zoom --no-inset --size --certificate --radius --ratio" ;;
         plot) if [ "$COMP_CWORD" -eq 2 ]; then COMPREPLY=($(compgen -W "margin speed" -- "$cur")); return; fi
-              o="--from --to --samples --x --time --peak --path -o --radius --ratio" ;;
+              o="--from --to --samples --x --time --peak --path -o --format --radius --ratio" ;;
         animate) o="--from --to --fps --speedup -o --path --radius --ratio" ;;
-        view) o="-o --path --from --to --fps --certificates --radius --ratio" ;;
+        view) o="-o --format --path --from --to --fps --certificates --radius --ratio" ;;
         solve) o="-o" ;;
     esac
     COMPREPLY=($(compgen -W "$o $_dragon_model_opts" -- "$cur"))
@@ -39,14 +56,15 @@ _dragon_verify()
     cur=${COMP_WORDS[COMP_CWORD]}
     prev=${COMP_WORDS[COMP_CWORD-1]}
     case $prev in
-        --certificates) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-        --budget|--max-prec|--time|--tolerance) return ;;
-        --report|--out) COMPREPLY=($(compgen -d -- "$cur")); return ;;
+        --certificates|--report|--out) COMPREPLY=($(compgen -d -- "$cur")); return ;;  # folders (created when missing)
         --kinds) COMPREPLY=($(compgen -W "state collision_at first_collision min_pitch uturn_state max_head_speed" -- "$cur")); return ;;
-        --audit|--seed|--pitch|--speed|--benches|--start-turn|--radius|--ratio) return ;;
+        --max-wrong) COMPREPLY=($(compgen -W "all 20 100 1000" -- "$cur")); return ;;
+        --budget|--max-prec|--time|--tolerance|--audit|--seed|--pitch|--speed|--benches|--start-turn|--radius|--ratio) return ;;
     esac
     if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --workbook --time --tolerance --report --pitch --speed --benches --start-turn --radius --ratio --audit --seed --kinds --out --help --version" -- "$cur"))
+        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --no-reuse
+                                 --workbook --time --tolerance --report --first --max-wrong --pitch --speed --benches --start-turn
+                                 --radius --ratio --audit --seed --kinds --out --help --version" -- "$cur"))
     else
         COMPREPLY=($(compgen -f -X '!*.@(json|xlsx)' -- "$cur") $(compgen -d -- "$cur"))
     fi
