@@ -530,7 +530,8 @@ BOOST_AUTO_TEST_CASE(a_reused_sweep_never_certifies_past_a_collision)
     BOOST_CHECK(o1.verdict == Verdict::CERTIFIED);
     BOOST_CHECK(o2.verdict == Verdict::REFUTED);
     BOOST_CHECK(o3.verdict == Verdict::CERTIFIED);
-    BOOST_CHECK(o3.sentence.find("earlier claim of this run") != std::string::npos);  // it was reused
+    BOOST_CHECK(o3.sentence.find("proven by the earlier claim a of this run") != std::string::npos);  // it was reused, and says whose
+    BOOST_CHECK_EQUAL(o3.reused_from, "a");
     reuse_enable(false);
     reuse_clear();
     dragon_case_free(&s1);

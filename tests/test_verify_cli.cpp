@@ -63,8 +63,9 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_2_and_names_the_place)
     Run o = run("--budget nope " + good);
     BOOST_CHECK_EQUAL(o.status, 2);
     BOOST_CHECK_NE(o.err.find("--budget needs seconds"), std::string::npos);
-    Run d = run("--certificates /nonexistent " + good);
+    Run d = run("--certificates " + good + "/sub " + good);  // a folder under a file cannot be made
     BOOST_CHECK_EQUAL(d.status, 2);
+    BOOST_CHECK_NE(d.err.find("cannot create the folder (Not a directory)"), std::string::npos);
     Run none = run("");
     BOOST_CHECK_EQUAL(none.status, 2);
     std::remove(f.c_str());
