@@ -38,13 +38,16 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 include(GNUInstallDirs)
 # dragon/version.h: DRAGON_VERSION_STRING and friends, generated into the build tree
 configure_file(scripts/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/dragon/version.h @ONLY)
-set(DRAGON_CORE_SOURCES src/status.c src/model.c src/spiral.c src/chain.c src/geom.c src/collide.c src/pitch.c src/uturn.c)
+# src/core: the kinematics (C11 and libm only); src/io: files, pictures, the viewer's
+# page; src/cli: the dragon command
+set(DRAGON_CORE_SOURCES src/core/status.c src/core/model.c src/core/spiral.c src/core/chain.c src/core/geom.c
+    src/core/collide.c src/core/pitch.c src/core/uturn.c)
 # the viewer's page, embedded as a C string at build time
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/view.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/view_html.c
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/io/view.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/view_html.c
           -DNAME=dragon_view_html -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
-  DEPENDS src/view.html scripts/embed.cmake VERBATIM)
-set(DRAGON_IO_SOURCES src/casefile.c src/xlsx.c src/draw.c src/output.c src/view.c ${CMAKE_CURRENT_BINARY_DIR}/view_html.c)
+  DEPENDS src/io/view.html scripts/embed.cmake VERBATIM)
+set(DRAGON_IO_SOURCES src/io/casefile.c src/io/xlsx.c src/io/draw.c src/io/output.c src/io/view.c ${CMAKE_CURRENT_BINARY_DIR}/view_html.c)
 set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
@@ -55,6 +58,7 @@ foreach(t dragon_core_obj dragon_io_obj)
   target_compile_options(${t} PRIVATE ${DRAGON_WARN_C})
 endforeach()
 target_link_libraries(dragon_io_obj PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO)
+target_include_directories(dragon_io_obj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # why.h, internal to libdragon
 
 # libm by name, never by an absolute path: the exported CMake package must work on
 # any machine (the linker finds libm where the system keeps it)
@@ -79,7 +83,7 @@ target_include_directories(dragon_shared PUBLIC ${DRAGON_INCLUDE})
 # the headers use none of the I/O libraries' types: they stay private to the .so
 target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC m)
 
-add_executable(dragon src/main.c src/cli.c src/cli_common.c src/cli_uturn.c src/cli_draw.c src/cli_view.c)
+add_executable(dragon src/cli/main.c src/cli/cli.c src/cli/cli_common.c src/cli/cli_uturn.c src/cli/cli_draw.c src/cli/cli_view.c)
 target_compile_options(dragon PRIVATE ${DRAGON_WARN_C})
 target_link_libraries(dragon PRIVATE dragon::dragon)
 
