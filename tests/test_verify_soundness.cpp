@@ -254,14 +254,18 @@ BOOST_AUTO_TEST_CASE(a_start_configuration_proves_pitches_only_above_radius_over
     BOOST_REQUIRE_EQUAL(dragon_collide_first(&md, 0, 1, 1e-9, &hit), DRAGON_OK);
     BOOST_REQUIRE_EQUAL(hit.t_hi, 0.0);  // colliding at the start
     cl::Cand cd{hit.margin_hi, dragon_model_theta_start(&md), hit.k, hit.m, true};
-    Ball box, floor, below;
+    Ball box;
     arb_set_str(box.v, "0.31251 +/- 1e-5", 256);  // [0.3125, 0.31252]: from R / K = 5 / 16 up
-    arb_set_str(floor.v, "0.3125", 256);
-    arb_set_str(below.v, "0.3124999999", 256);
+    cl::PitchFloor rk, at, below;
+    rk.rk = true;            // R / K itself
+    at.text = "0.3125";      // = 5 / 16, exactly
+    below.text = "0.3124999999";
     cl::PitchBoxProof p;
-    BOOST_CHECK(cl::try_candidate(X, box.v, cd, p, false, floor.v));
+    BOOST_CHECK(cl::try_candidate(X, box.v, cd, p, false, &rk));
     BOOST_CHECK(p.theta.find("the start") != std::string::npos);
-    BOOST_CHECK(!cl::try_candidate(X, box.v, cd, p, false, below.v));  // a floor below R / K proves nothing
+    BOOST_CHECK_EQUAL(p.lo, "R / start_turn");  // the box's claim starts at the floor, not at its ball's lower end
+    BOOST_CHECK(cl::try_candidate(X, box.v, cd, p, false, &at));
+    BOOST_CHECK(!cl::try_candidate(X, box.v, cd, p, false, &below));  // a floor below R / K proves nothing
     BOOST_CHECK(!cl::try_candidate(X, box.v, cd, p, false, nullptr));  // nor does none
     dragon_case_free(&c);
 }

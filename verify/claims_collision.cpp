@@ -92,9 +92,13 @@ Outcome decide_first_collision(Ctx &X)
         hit.t_hi = std::nextafter(ball_mid(tc.v), INFINITY);
     } else have_tc = false;
     const arb_struct *hint = have_tc ? tc.v : nullptr;
+    // "T* < lo" needs lo > 0: an overlap at tw in [0, lo] gives T* < tw by continuity
+    // only for tw > 0, and with lo = 0 the claim [0, 2 tol] holds whatever T* >= 0 is
+    // (a troupe that collides at t = 0 has T* = 0)
+    const bool lo_positive = arb_is_positive(lo.v);
     // the contact before the lower end: by the candidate proven below it (exact
     // comparison: at 1e-13 from the contact the doubles cannot tell), or by the solver
-    if (s == DRAGON_OK && ((have_tc && arb_lt(tc.v, lo.v)) || hit.t_hi < ball_lo(lo.v))) {
+    if (s == DRAGON_OK && lo_positive && ((have_tc && arb_lt(tc.v, lo.v)) || hit.t_hi < ball_lo(lo.v))) {
         std::string tw;
         PairProof pp;
         if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, hint, hit.k, hit.m)) {
@@ -122,12 +126,15 @@ Outcome decide_first_collision(Ctx &X)
         }
         std::string lo_text = decimal_add(c.time.text, c.tolerance.text, -1);  // exact
         if (lo_text.empty()) { o.sentence = "time or tolerance is not a plain decimal"; return o; }
-        SweepOut sw = sweep_until_time(X, lo_text.c_str());
+        // [0, lo]: nothing to prove when lo = 0 (T* >= 0 always), else a sweep
+        SweepOut sw;
+        if (lo_positive) sw = sweep_until_time(X, lo_text.c_str());
+        else sw.result = Sweep::SAFE;
         std::string wit = "{\"collision\":" + pair_witness_json(tw, pp) + ",\"safe_before\":" + sweep_json(sw) + "}";
         o.witness_json = wit;
         std::string tw2;
         PairProof pp2;
-        if (sw.result == Sweep::UNDECIDED && witness_near_sweep(X, sw, lo, tw2, pp2)) {
+        if (sw.result == Sweep::UNDECIDED && lo_positive && witness_near_sweep(X, sw, lo, tw2, pp2)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = pp2.prec;
             o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
@@ -146,7 +153,9 @@ Outcome decide_first_collision(Ctx &X)
             o.sentence = overlap_sentence(c, tw, pp) + ", but safety before the lower end is not certified: " + sweep_undecided(c, sw);
             return o;
         }
-        std::string both = "no collision for t in [0, " + lo_text + "] s (" + sweep_stats(sw) + ") and " + overlap_sentence(c, tw, pp);
+        std::string both = (lo_positive ? "no collision for t in [0, " + lo_text + "] s (" + sweep_stats(sw) + ")"
+                                        : std::string("T* >= 0, the claimed lower end")) +
+                           " and " + overlap_sentence(c, tw, pp);
         if (c.has_pair) {
             int k = std::min(c.pair[0], c.pair[1]), m = std::max(c.pair[0], c.pair[1]);
             if (k != pp.k || m != pp.m) {

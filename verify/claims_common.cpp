@@ -25,6 +25,17 @@ std::string hlabel(int k, int N)
     char b[32];
     return dragon_handle_label(k, N, b, sizeof b);
 }
+std::string fmt_up(double x, int prec)
+{
+    char b[48];
+    snprintf(b, sizeof b, "%.*g", prec, x);
+    for (int i = 0; i < 4 && std::strtod(b, nullptr) < x; ++i) {  // round the printed text up, not to nearest
+        double y = std::strtod(b, nullptr), step = std::fabs(y) * std::pow(10.0, 1 - prec);
+        snprintf(b, sizeof b, "%.*g", prec, y + (i + 1) * step * 0.5);
+    }
+    return b;
+}
+
 std::string fmt(double x, int prec)
 {
     std::ostringstream o;
@@ -39,7 +50,8 @@ std::string ceil_decimal(double t, int j)
     double s = std::pow(10.0, j);
     double n = std::ceil(t * s - 1e-9);
     char b[64];
-    snprintf(b, sizeof b, "%.*f", j, n / s);
+    snprintf(b, sizeof b, "%.*f", j, n / s + 0.0);  // + 0.0: never "-0"
+    if (b[0] == '-' && std::strspn(b + 1, "0.") == std::strlen(b + 1)) std::memmove(b, b + 1, std::strlen(b));
     return b;
 }
 
@@ -160,7 +172,7 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
             PairProof p;
             if (!decide_pair_at_time(X.c, ts.c_str(), pr.first, pr.second, X.opt.max_prec, p)) continue;
             if (p.g.verdict != Geo::OVERLAP) continue;
-            bool exact_point = p.g.how.find("(~") != std::string::npos;
+            bool exact_point = p.g.long_point;
             if (!have || !exact_point) { t_w = ts; pp = p; have = true; }
             if (!exact_point) return true;
             break;

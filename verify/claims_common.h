@@ -33,6 +33,8 @@ struct Ctx {
 std::string label(int k, int N);   ///< bench label ("head", "body 8", "tail")
 std::string hlabel(int k, int N);  ///< handle label
 std::string fmt(double x, int prec = 10);
+/// x printed with prec significant digits, rounded up (a proven upper bound stays one)
+std::string fmt_up(double x, int prec = 10);
 /// A short decimal >= t with j decimals (a candidate instant; a hint, proven later).
 std::string ceil_decimal(double t, int j);
 
@@ -115,11 +117,16 @@ struct Cand { double margin, theta; int k, m; bool at_start = false; };
 /// the start angle proven for all pitches of the box), benches cd.k and cd.m
 /// (|k - m| >= 2, checked) proven to overlap. Only the chain up to max(k, m) + 1
 /// is solved (the benches behind do not move these two) unless whole_chain.
-/// floor (optional): a ball proven at or above R / start_turn below which no pitch of
-/// the box is claimed; an at_start candidate needs it (it proves the pitches of the
-/// box from floor up: there the head starts on or outside the circle).
+/// The lowest pitch a cover claims, exactly: R / start_turn itself (rk), or a decimal.
+struct PitchFloor {
+    bool rk = false;   ///< the floor is R / start_turn (the head starts on the circle there)
+    std::string text;  ///< else the floor's exact decimal text ("" for none)
+};
+/// floor (optional): the lowest pitch the caller claims; an at_start candidate needs
+/// one proven, exactly, at or above R / start_turn (it proves the pitches of the box
+/// from floor up: there the head starts on or outside the circle).
 bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain = false,
-                   const arb_struct *floor = nullptr);
+                   const PitchFloor *floor = nullptr);
 /// The critical pitch in high precision (tangency.h critical_pitch) from the
 /// solver's bracket [plo, phi] (plo infeasible): a candidate only.
 bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::string &why);

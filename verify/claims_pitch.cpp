@@ -125,7 +125,7 @@ bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::stri
 // theta* has a proven overlapping pair, and b theta* > R (head still outside the
 // circle) with theta* <= 2 pi start_turn, so that configuration occurs on the way
 // in (theta decreases continuously from the start to R / b).
-bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain, const arb_struct *floor)
+bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, bool whole_chain, const PitchFloor *floor)
 {
     const dragon_case_t &c = X.c;
     std::string why;
@@ -149,10 +149,11 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
         need_decimal(R.v, c.radius, "claim.radius", prec);
         if (cd.at_start) {
             // the start, t = 0: the head at theta_start for every pitch; on the approach
-            // for every claimed pitch p >= floor, since floor start_turn >= R is proven
-            if (!floor) return false;
-            arb_mul_si(lhs.v, floor, c.model.start_turn, prec);
-            if (!arb_ge(lhs.v, R.v)) return false;
+            // for every claimed pitch p >= floor, since floor start_turn >= R holds exactly
+            // (floor = R / start_turn itself, or a decimal compared exactly)
+            bool ok_cmp = false;
+            if (!floor || (!floor->rk && (decimal_cmp_scaled(floor->text.c_str(), c.model.start_turn, c.radius.text, &ok_cmp) < 0 || !ok_cmp)))
+                return false;
             arb_set(T.v, bm.theta0.v);
             snprintf(th, sizeof th, "2 pi x %d (the start)", c.model.start_turn);
         } else {
@@ -186,6 +187,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
         dragon_state_free(hs);
         if (g.verdict == Geo::OVERLAP) {
             out.lo = fmt(ball_lo(box), 15);
+            if (cd.at_start && floor) out.lo = floor->rk ? "R / start_turn" : floor->text;  // what it proves: from the floor up
             out.hi = fmt(ball_hi(box), 15);
             out.theta = th;
             out.p.k = cd.k;
@@ -247,8 +249,8 @@ bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, C
 // lo (widen after a success, halve after a failure); the last successful
 // configuration is tried first, and after a failure fresh ones from the solver. Consecutive boxes share their exact dyadic end points, so their
 // union covers [lo, hi].
-bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why,
-                 double share = 1.0)
+bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, const PitchFloor &floor, std::vector<PitchBoxProof> &proofs,
+                 std::string &why, double share = 1.0)
 {
     const slong P = 256;
     Ball pos, next, box, w, width, wmin;
@@ -277,7 +279,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
             md.pitch = ball_mid(box.v);
             for (size_t i = 0; i < last.size() && i < 2 && !ok; ++i) {
                 Cand r;
-                if (refine_candidate(md, X.c.radius.value, last[i], r) && (ok = try_candidate(X, box.v, r, pb, false, lo)))
+                if (refine_candidate(md, X.c.radius.value, last[i], r) && (ok = try_candidate(X, box.v, r, pb, false, &floor)))
                     last.insert(last.begin(), r);
             }
         }
@@ -288,7 +290,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
             last.swap(fresh);
         }
         for (size_t i = 0; i < last.size() && !ok; ++i)
-            if ((ok = try_candidate(X, box.v, last[i], pb, false, lo)) && i > 0) std::swap(last[0], last[i]);
+            if ((ok = try_candidate(X, box.v, last[i], pb, false, &floor)) && i > 0) std::swap(last[0], last[i]);
         if (last.size() > 8) last.resize(8);
         if (ok) {
             misses = 0;
@@ -320,10 +322,11 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxPro
 }
 
 // The same on both cores: the two halves of [lo, hi] (split at a dyadic point).
-bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchBoxProof> &proofs, std::string &why)
+bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, const PitchFloor &floor, std::vector<PitchBoxProof> &proofs,
+                      std::string &why)
 {
     if (X.opt.progress) X.opt.progress->begin_phase("pitch boxes over [" + fmt(ball_mid(lo), 10) + ", " + fmt(ball_mid(hi), 10) + "] m");
-    if (sweep_threads() < 2 || arb_equal(lo, hi)) return cover_range(X, lo, hi, proofs, why);
+    if (sweep_threads() < 2 || arb_equal(lo, hi)) return cover_range(X, lo, hi, floor, proofs, why);
     Ball mid;
     arb_add(mid.v, lo, hi, 256);
     arb_mul_2exp_si(mid.v, mid.v, -1);
@@ -336,7 +339,7 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     std::exception_ptr e1, e2;
     std::thread t([&] {
         try {
-            ok2 = cover_range(X, mid.v, hi, p2, why2, 0.5);
+            ok2 = cover_range(X, mid.v, hi, floor, p2, why2, 0.5);  // the same floor: every pitch of it is above
         } catch (...) {
             ok2 = false;
             e2 = std::current_exception();
@@ -345,7 +348,7 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, std::vector<PitchB
     });
     bool ok1 = false;
     try {
-        ok1 = cover_range(X, lo, mid.v, proofs, why, 0.5);
+        ok1 = cover_range(X, lo, mid.v, floor, proofs, why, 0.5);
     } catch (...) {
         e1 = std::current_exception();
     }
@@ -389,22 +392,29 @@ Outcome decide_min_pitch(Ctx &X)
     // for the sentences: R / K as written ("5 / 16"), with its value to 12 digits
     const std::string rk_text = std::string(c.radius.text) + " / " + std::to_string(c.model.start_turn) + " = " + fmt(ball_mid(rk.v), 12);
     need_decimal(r0.v, given ? c.range[0] : c.model_text.width, given ? "claim.range[0]" : "model.width", P);
-    bool from_rk = false;
-    if (!given && arb_gt(rk.v, r0.v)) {
-        arb_set(r0.v, rk.v);
-        from_rk = true;
-    }
+    // every comparison with R / start_turn on the exact decimals: x >= R / K is x K >= R
+    const long K = c.model.start_turn;
+    bool ok1 = true, ok2 = true, ok3 = true;
+    const std::string lo_text = decimal_add(c.pitch.text, c.tolerance.text, -1);
+    bool from_rk = !given && decimal_cmp_scaled(c.model_text.width.text, K, c.radius.text, &ok1) < 0;  // R / K above the width
+    if (from_rk) arb_set(r0.v, rk.v);
     std::string r0_text = given ? c.range[0].text : from_rk ? rk_text : c.model_text.width.text;
-    if (given && !arb_ge(r0.v, rk.v)) {
+    if (given && (decimal_cmp_scaled(c.range[0].text, K, c.radius.text, &ok2) < 0 || !ok2)) {
         o.sentence = "the claim's range starts at " + r0_text + " m, below radius / start_turn = " + rk_text +
                      " m, where the head starts inside the circle: the question has no answer there; start the range at or above it";
         return o;
     }
-    if (!arb_le(r0.v, lo.v)) {
+    if (!ok1 || lo_text.empty() ||
+        (from_rk ? decimal_cmp_scaled(lo_text.c_str(), K, c.radius.text, &ok3) < 0 || !ok3 : !arb_le(r0.v, lo.v))) {
         o.sentence = std::string("the claim does not fit its range: ") + (given ? "range[0] = " : from_rk ? "radius / start_turn = " : "the bench width ") + r0_text +
                      " is not proven at or below pitch - tolerance (exact decimals); lower range[0] or the tolerance";
         return o;
     }
+    // the covers' floors: the range's start (R / K itself when the range starts there)
+    PitchFloor floor_r0, floor_lo;
+    floor_r0.rk = from_rk;
+    floor_r0.text = from_rk ? "" : r0_text;
+    floor_lo.text = lo_text;
     const std::string default_range = from_rk ? " (the default range starts at radius / start_turn = " + rk_text +
                                                     " m, where the head starts on the circle; below it the head starts inside)"
                                               : " (the default range starts at the bench width)";
@@ -424,7 +434,7 @@ Outcome decide_min_pitch(Ctx &X)
     std::string why;
     if (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) == DRAGON_OK && !f.feasible) {
         std::vector<PitchBoxProof> proofs;
-        if (cover_infeasible(X, lo.v, hi.v, proofs, why)) {
+        if (cover_infeasible(X, lo.v, hi.v, floor_lo, proofs, why)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = proofs.empty() ? 0 : proofs[0].p.prec;
             const PitchBoxProof &b0 = proofs.front();
@@ -451,7 +461,7 @@ Outcome decide_min_pitch(Ctx &X)
         // is every pitch of the interval infeasible? then the claim is refuted
         std::vector<PitchBoxProof> all;
         std::string why_all;
-        if (cover_infeasible(X, lo.v, hi.v, all, why_all)) {
+        if (cover_infeasible(X, lo.v, hi.v, floor_lo, all, why_all)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = all.empty() ? 0 : all[0].p.prec;
             o.sentence = "every pitch in [" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text +
@@ -468,7 +478,7 @@ Outcome decide_min_pitch(Ctx &X)
     }
     // p - tol infeasible?
     std::vector<PitchBoxProof> proofs;
-    if (!cover_infeasible(X, lo.v, lo.v, proofs, why)) {
+    if (!cover_infeasible(X, lo.v, lo.v, floor_lo, proofs, why)) {
         SweepOut sl = sweep_pitch(X, lo.v);
         if (sl.result == Sweep::SAFE) {
             o.verdict = Verdict::REFUTED;
@@ -489,7 +499,7 @@ Outcome decide_min_pitch(Ctx &X)
     // takes pitches above the width only: below it the benches of neighbouring
     // turns cannot lie side by side).
     std::vector<PitchBoxProof> rp;
-    if (!cover_infeasible(X, r0.v, lo.v, rp, why)) {
+    if (!cover_infeasible(X, r0.v, lo.v, floor_r0, rp, why)) {
         // a pitch of the range the solver sees feasible, proven feasible, refutes the
         // claim: the least feasible pitch lies below pitch - tolerance (near radius /
         // start_turn the head reaches the circle before any bench can touch)

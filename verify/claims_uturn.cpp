@@ -374,7 +374,7 @@ Outcome decide_max_head_speed(Ctx &X)
                          (cv.boxes == 0 && !cv.reused.empty() ? std::string("over the window: ") + cv.reused
                                                               : "on " + std::to_string(cv.boxes) + " boxes of head positions" +
                                                                     (cv.reused.empty() ? "" : " (" + cv.reused + ")")) +
-                         "; largest bound " + fmt(cv.max_upper, 12) + "): the speed is not the largest";
+                         "; largest bound " + fmt_up(cv.max_upper, 12) + "): the speed is not the largest";
             o.witness_json = "{" + peak.str() + ",\"boxes\":" + std::to_string(cv.boxes) + "}";
             return o;
         }
@@ -407,7 +407,7 @@ Outcome decide_max_head_speed(Ctx &X)
     done();
     std::ostringstream w;
     w << "{" << peak.str() << up_json << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
-      << ",\"largest_upper_bound\":" << fmt(cv.max_upper, 15) << "}";
+      << ",\"largest_upper_bound\":" << fmt_up(cv.max_upper, 15) << "}";
     o.witness_json = w.str();
     if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_s, cv.witness_s, x_lo.v, x_hi.v)) {
         cv.result = CoverOut::UNDECIDED;
@@ -434,7 +434,7 @@ Outcome decide_max_head_speed(Ctx &X)
                  c.tolerance.text + "] m/s: every speed ratio is proven below limit / (speed - tolerance) over the window (" +
                  (cv.boxes == 0 && !cv.reused.empty()
                       ? cv.reused
-                      : std::to_string(cv.boxes) + " boxes, largest bound " + fmt(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s" +
+                      : std::to_string(cv.boxes) + " boxes, largest bound " + fmt_up(cv.max_upper, 12) + ", " + fmt(cv.seconds, 3) + " s" +
                             (cv.reused.empty() ? "" : "; " + cv.reused)) +
                  "), and " +
                  hl + " reaches ratio " + up_ratio + " > limit / (speed + tolerance) at head position s0 = " + fmt(up_s, 17) + " m";

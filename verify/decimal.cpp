@@ -107,6 +107,34 @@ std::string decimal_add(const char *a, const char *b, int sign)
 
 std::string decimal_canonical(const char *a) { return decimal_add(a, "0", +1); }
 
+int decimal_cmp_scaled(const char *a, long k, const char *b, bool *ok)
+{
+    mpz_t ma, mb;
+    mpz_init(ma);
+    mpz_init(mb);
+    long ea, eb;
+    int r = 0;
+    bool good = parse_decimal(a, ma, ea) && parse_decimal(b, mb, eb);
+    if (good) {
+        // a k - b = (ma k 10^(ea - e) - mb 10^(eb - e)) 10^e with e = min(ea, eb)
+        long e = std::min(ea, eb);
+        mpz_t t;
+        mpz_init(t);
+        mpz_mul_si(ma, ma, k);
+        mpz_ui_pow_ui(t, 10, (unsigned long)(ea - e));
+        mpz_mul(ma, ma, t);
+        mpz_ui_pow_ui(t, 10, (unsigned long)(eb - e));
+        mpz_mul(mb, mb, t);
+        r = mpz_cmp(ma, mb);
+        r = r < 0 ? -1 : r > 0 ? 1 : 0;
+        mpz_clear(t);
+    }
+    if (ok) *ok = good;
+    mpz_clear(ma);
+    mpz_clear(mb);
+    return r;
+}
+
 namespace {
 // 5 * x / 10 exactly: halves of decimals are decimals
 std::string decimal_half(const std::string &x)

@@ -36,6 +36,10 @@ std::string decimal_add(const char *a, const char *b, int sign);
 /// decimals compare exactly by their canonical texts. "" if not a plain decimal.
 std::string decimal_canonical(const char *a);
 
+/// The sign of a * k - b (-1, 0, +1), exactly, for decimal texts a, b and an
+/// integer k; *ok false (0 returned) when a or b is not a plain decimal.
+int decimal_cmp_scaled(const char *a, long k, const char *b, bool *ok);
+
 /// Exact (a + b) / 2 and (b - a) / 2 of two decimal texts ("" on failure).
 std::string decimal_midpoint(const char *a, const char *b);
 std::string decimal_halfwidth(const char *a, const char *b);

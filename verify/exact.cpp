@@ -266,16 +266,20 @@ GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
     }
     double qd[2];
     // the doubles' centroid; else the exact centroid rounded to doubles (short
-    // rationals for the certificate); else the exact centroid itself
+    // rationals for the certificate); else the exact centroid itself. The exact ones
+    // only when the doubles see an overlap deeper than the budget needs (an interior
+    // point must clear twice the radii from every edge): the rational clipping costs,
+    // and where it cannot succeed it is skipped (only an OVERLAP could be lost, never made)
+    const double depth = -order[0].first, need = 2.0 * std::max(q_to_d(A.r), q_to_d(B.r));
+    const bool try_exact = depth > need - 1e-14 * (1.0 + std::fabs(A.d[0][0]) + std::fabs(A.d[0][1]));
     P2 qx;
-    bool have_exact = false;
     for (int attempt = 0; attempt < 3; ++attempt) {
         P2 q;
         if (attempt == 0) {
             if (!candidate_point(A, B, qd)) continue;
             q = P2(Q(qd[0]), Q(qd[1]));  // a double is an exact rational
         } else {
-            if (attempt == 1 && !(have_exact = candidate_point_exact(A, B, qx))) break;
+            if (!try_exact || (attempt == 1 && !candidate_point_exact(A, B, qx))) break;
             qd[0] = q_to_d(qx.x());
             qd[1] = q_to_d(qx.y());
             q = attempt == 1 ? P2(Q(qd[0]), Q(qd[1])) : qx;
@@ -283,6 +287,7 @@ GeoResult decide_rects(const Rect &A, const Rect &B, bool want_cert)
         double ca, cb;
         if (inside_with_budget(A, q, ca) && inside_with_budget(B, q, cb)) {
             g.verdict = Geo::OVERLAP;
+            g.long_point = attempt == 2;
             g.clearance = std::min(ca, cb);
             std::ostringstream h, j;
             h.precision(17);

@@ -17,6 +17,7 @@ struct GeoResult {
     double clearance = 0;   ///< proven margin beyond the radii (m, rounded down), for messages
     std::string how;        ///< one sentence: which line separates, or which point is inside both
     std::string cert_json;  ///< the witness: rational corners, radii, line or point
+    bool long_point = false; ///< OVERLAP by an interior point that is not a pair of doubles (a long rational)
 };
 
 /// Decide two closed rectangles whose true corners (counter-clockwise) lie in the
