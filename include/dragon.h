@@ -16,4 +16,5 @@
 #include "dragon/draw.h"
 #include "dragon/view.h"
 #include "dragon/output.h"
+#include "dragon/path.h"
 #endif

@@ -131,7 +131,7 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
         {"{\"id\": \"a\", \"model\": {\"benches\": 2.5}, \"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
          "case.json:1:34: error: model.benches: must be a whole number (no fraction or exponent)"},
         {"{\"id\": \"a\", \"model\": {\"pitchh\": 1}, \"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
-         "case.json:1:23: error: model.pitchh: unknown field in model (allowed: pitch, head_speed, start_turn, benches, head_length, body_length, width, handle_inset)"},
+         "case.json:1:23: error: model.pitchh: unknown field in model (allowed: pitch, head_speed, start_turn, benches, head_length, body_length, tail_length, width, handle_inset, lengths, widths, path)"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"collision_at\", \"time\": 1, \"pair\": [3, 4], \"collides\": true}}",
          "case.json:1:66: error: claim.pair: benches 3 and 4 are adjacent: only benches at least two apart can collide (adjacent benches overlap at their hinge and are exempt)"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"collision_at\", \"time\": 1, \"pair\": [0, 223], \"collides\": true}}",

@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include "status.h"
 #include "model.h"
+#include "path.h"
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -53,14 +54,32 @@ typedef struct dragon_handle_claim_t {
 
 /** The model as exact decimal texts (defaults filled in): "0.55", "1", ... */
 typedef struct dragon_model_text_t {
-    dragon_number_t pitch, head_speed, head_length, body_length, width, handle_inset;
+    dragon_number_t pitch, head_speed, head_length, body_length, width, handle_inset, tail_length;
+    dragon_number_t *lengths, *widths;  /**< NULL, or one text per bench (the case's "lengths", "widths") */
 } dragon_model_text_t;
+
+/** A path piece's numbers as written (those its kind has; the others absent). */
+typedef struct dragon_piece_text_t {
+    dragon_number_t length, radius, sweep, pitch, from, to;
+    int line, column;  /**< where the piece stands in the file */
+} dragon_piece_text_t;
+
+/** The model's "path" as written: the pieces, their texts, the start, heading and head. */
+typedef struct dragon_path_text_t {
+    int n;                        /**< pieces (0: no path, the spiral) */
+    dragon_piece_spec_t *specs;   /**< n specs (doubles, for the solver) */
+    dragon_piece_text_t *text;    /**< n exact texts (for the verifier) */
+    dragon_number_t start[2], heading, head;
+} dragon_path_text_t;
 
 typedef struct dragon_case_t {
     char id[128];
     char source[512];
-    dragon_model_t model;
+    dragon_model_t model;           /**< its lengths, widths and path point into this case (see below) */
     dragon_model_text_t model_text;
+    dragon_path_text_t path_text;   /**< n == 0 without a path */
+    dragon_path_t *path;            /**< the built path (model.path), owned; NULL without one */
+    double *lengths, *widths;       /**< owned; model.lengths and model.widths */
     dragon_claim_kind kind;
     int claim_line, claim_column;
     dragon_number_t time, tolerance, pitch, radius, ratio, length, speed, limit, r1, r2;
@@ -78,11 +97,14 @@ const char *dragon_claim_kind_name(dragon_claim_kind k);
 const char *dragon_expect_name(dragon_expect e);
 
 /**
- * Parse and validate a claim file. Rejects malformed JSON, duplicate keys,
+ * Parse and validate a claim file (docs/design.md §3: the model -- the troupe, and
+ * the spiral or a "path" of pieces -- and one claim). Rejects malformed JSON, duplicate keys,
  * unknown fields, wrong types, missing required fields and out-of-range values
  * (pitch too small for the benches to fit, negative tolerances, ...). On
  * failure returns DRAGON_E_PARSE (or DRAGON_E_IO) and fills @p err; @p c is left
- * zeroed (safe to dragon_case_free).
+ * zeroed (safe to dragon_case_free). A loaded case owns its path and per-bench
+ * lists and its model points at them: shallow copies of the case share them, and
+ * only one of the copies may be freed, after the others' last use.
  */
 dragon_status dragon_case_load_file(const char *path, dragon_case_t *c, dragon_error_t *err);
 dragon_status dragon_case_load_string(const char *text, size_t len, const char *source,

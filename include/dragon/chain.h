@@ -48,7 +48,11 @@ dragon_status dragon_chain_link(double b, double theta, double d, double hint_de
  */
 dragon_status dragon_chain_solve(const dragon_model_t *m, double theta0, double thetadot0, dragon_state_t *st);
 
-/** The troupe at time @p t (head by dragon_head_theta, then dragon_chain_solve). */
+/** The troupe at time @p t: on the spiral the head by dragon_head_theta, then
+ *  dragon_chain_solve (theta[k] the spiral angles); on the model's path the head at
+ *  arc length path_head + v t, then dragon_path_chain (theta[k] the arc lengths s_k;
+ *  DRAGON_E_DOMAIN when the head leaves the path or the tail would need path before
+ *  its start). */
 dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_state_t *st);
 
 #ifdef __cplusplus

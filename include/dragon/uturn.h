@@ -18,11 +18,12 @@
 #include "status.h"
 #include "model.h"
 #include "chain.h"
+#include "path.h"
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/** Pieces of the path, in the order the head travels them. */
+/** Pieces of the path, in the order the head travels them (their indices in dragon_uturn_path). */
 typedef enum dragon_piece {
     DRAGON_PIECE_IN = 0,   /**< spiral in: P(theta), theta >= theta_A, s <= 0 */
     DRAGON_PIECE_ARC1 = 1, /**< arc 1 (radius r1, clockwise), 0 <= s <= len1 */
@@ -45,7 +46,12 @@ typedef struct dragon_uturn_t {
     double len1, len2, length;   /**< arc lengths r1 alpha, r2 alpha, and their sum */
     double phi1, phi2;           /**< polar angle of A about C1, of the joint about C2 */
     double max_radius;           /**< largest distance of the S-curve from the centre */
+    dragon_piece_t pieces[4];    /**< the path's four pieces (dragon/path.h), s = 0 at the entry */
 } dragon_uturn_t;
+
+/** The U-turn as a path (dragon/path.h): a view of u's four pieces (valid while u
+ *  lives; never dragon_path_free it), the spirals open (s from -inf to +inf). */
+dragon_path_t dragon_uturn_path(const dragon_uturn_t *u);
 
 /**
  * Build the path for spiral pitch @p pitch, turning circle @p radius and arc
@@ -69,10 +75,9 @@ dragon_status dragon_uturn_eval(const dragon_uturn_t *u, double s, double xy[2],
 
 /**
  * The troupe on the U-turn path with the head at arc length @p s0 moving at the
- * model's head speed. Every handle k+1 is the first point behind handle k (largest
- * s < s_k) at distance d_k: on the piece of handle k if it is there, otherwise on
- * the earlier pieces in turn (closed form on an arc, the spiral link of
- * dragon_chain_link when both are on the in-spiral, safeguarded Newton otherwise).
+ * model's head speed: dragon_path_chain on dragon_uturn_path (every handle k+1 the
+ * first point behind handle k at distance d_k: closed forms on one piece, the
+ * earlier pieces searched in turn).
  * Speeds by the rigid-bench relation v_{k+1} (D . T_{k+1}) = v_k (D . T_k).
  * In @p st: theta[k] holds s_k (arc length along the path), thetadot[k] = ds_k/dt
  * (the path speed), x, y, vx, vy, speed as for the spiral-in; piece[k] and
@@ -127,6 +132,18 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
  */
 dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                        double step, double limit, dragon_maxspeed_t *out);
+
+/**
+ * The same three on any path (dragon/path.h), the head at s = @p s_at_0 + v t:
+ * dragon_path_max_ratio, dragon_path_speed_limit and dragon_path_ratio_at (the
+ * U-turn's are these on dragon_uturn_path with s_at_0 = 0).
+ */
+dragon_status dragon_path_max_ratio(const dragon_model_t *m, const dragon_path_t *p, double s_at_0, double t0, double t1,
+                                    double step, double limit, dragon_maxspeed_t *out);
+dragon_status dragon_path_speed_limit(const dragon_model_t *m, const dragon_path_t *p, double s_at_0, double t0, double t1,
+                                      double step, double limit, dragon_maxspeed_t *out);
+dragon_status dragon_path_ratio_at(const dragon_model_t *m, const dragon_path_t *p, double s0, dragon_state_t *st, double *ratio,
+                                   int *handle);
 
 /** Largest ratio over k of v_k / v_0 at head position s0 (and the first k attaining it to 1e-12, if non-NULL). */
 dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st,

@@ -50,21 +50,27 @@ int cli_parse_int(opts *o, const char *name, const char *s, int lo, int hi, int 
     return 0;
 }
 
+/* The case of --case stays loaded while the command runs: its model points at its
+   path and per-bench lists. Freed at exit. */
+static dragon_case_t g_case;
+static void free_case(void) { dragon_case_free(&g_case); }
+
 /* --case FILE: read the model of a claim file (same loader as dragon-verify). */
 int cli_load_case_model(opts *o, const char *path)
 {
     if (!path) return cli_bad_input(o, "--case needs a file%s", "", "");
-    dragon_case_t c;
     dragon_error_t e;
-    if (dragon_case_load_file(path, &c, &e) != DRAGON_OK) {
+    dragon_case_free(&g_case);
+    if (dragon_case_load_file(path, &g_case, &e) != DRAGON_OK) {
         char buf[1024];
         fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
         o->bad = 1;
         return 2;
     }
-    o->model = c.model;
+    static int registered;
+    if (!registered) { atexit(free_case); registered = 1; }
+    o->model = g_case.model;
     o->pitch_set = 1;
-    dragon_case_free(&c);
     return 0;
 }
 
@@ -74,6 +80,16 @@ int cli_model_option(opts *o, int argc, char **argv, int *i, int *rc)
     const char *a = argv[*i];
     const char *v = *i + 1 < argc ? argv[*i + 1] : NULL;
     *rc = 0;
+    if ((!strcmp(a, "--pitch") || !strcmp(a, "--start-turn")) && o->model.path) {
+        *rc = cli_bad_input(o, "%s does not apply: the model of --case has its own path%s", a, "");
+        ++*i;
+        return 1;
+    }
+    if (!strcmp(a, "--benches") && (o->model.lengths || o->model.widths)) {
+        *rc = cli_bad_input(o, "--benches does not apply: the model of --case lists every bench%s%s", "", "");
+        ++*i;
+        return 1;
+    }
     if (!strcmp(a, "--pitch")) { *rc = cli_parse_double(o, a, v, &o->model.pitch); o->pitch_set = 1; ++*i; return 1; }
     if (!strcmp(a, "--speed")) { *rc = cli_parse_double(o, a, v, &o->model.head_speed); ++*i; return 1; }
     if (!strcmp(a, "--benches")) { *rc = cli_parse_int(o, a, v, 1, 100000, &o->model.benches); ++*i; return 1; }

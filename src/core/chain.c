@@ -1,6 +1,7 @@
 /* chain.c - handles behind the head (first root behind) and exact speeds. */
 #include "dragon/chain.h"
 #include "dragon/spiral.h"
+#include "dragon/path.h"
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -120,6 +121,13 @@ dragon_status dragon_chain_solve(const dragon_model_t *m, double theta0, double 
 
 dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_state_t *st)
 {
+    if (m && m->path) {
+        /* on a path: the head at arc length path_head + v t (dragon/path.h) */
+        if (!isfinite(t)) return DRAGON_E_INVAL;
+        dragon_status s = dragon_path_chain(m, m->path, m->path_head + m->head_speed * t, st);
+        if (s == DRAGON_OK) st->t = t;
+        return s;
+    }
     double th, thd;
     dragon_status s = dragon_head_theta(m, t, &th, &thd);
     if (s != DRAGON_OK) return s;

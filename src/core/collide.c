@@ -17,7 +17,7 @@ typedef struct bench_info {
 static void fill_bench(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
 {
     dragon_bench_rect(m, st, k, &bi->r);
-    double d = dragon_model_spacing(m, k), e = m->handle_inset, w = 0.5 * m->width;
+    double d = dragon_model_spacing(m, k), e = m->handle_inset, w = 0.5 * dragon_model_bench_width(m, k);
     double dx = st->x[k + 1] - st->x[k], dy = st->y[k + 1] - st->y[k];
     double L = hypot(dx, dy);
     bi->cx = 0.5 * (st->x[k] + st->x[k + 1]);
@@ -234,7 +234,7 @@ static void fill_motion(const dragon_model_t *m, const dragon_state_t *st, bench
         bm[k].cvx = 0.5 * (st->vx[k] + st->vx[k + 1]);
         bm[k].cvy = 0.5 * (st->vy[k] + st->vy[k + 1]);
         bm[k].omega = (ux * (st->vy[k + 1] - st->vy[k]) - uy * (st->vx[k + 1] - st->vx[k])) / d;
-        bm[k].w = fabs(bm[k].omega) * hypot(d + m->handle_inset, 0.5 * m->width);
+        bm[k].w = fabs(bm[k].omega) * hypot(d + m->handle_inset, 0.5 * dragon_model_bench_width(m, k));
         bm[k].speed = st->speed[k];
     }
 }

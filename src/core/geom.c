@@ -30,7 +30,7 @@ void dragon_rect_from_handles(double fx, double fy, double bx, double by, double
 void dragon_bench_rect(const dragon_model_t *m, const dragon_state_t *st, int k, dragon_rect_t *r)
 {
     dragon_rect_from_handles(st->x[k], st->y[k], st->x[k + 1], st->y[k + 1], m->handle_inset,
-                             0.5 * m->width, r);
+                             0.5 * dragon_model_bench_width(m, k), r);
 }
 
 /* Distance from point p to segment [a, b]. */

@@ -24,6 +24,8 @@ static double arc_max_radius(const double C[2], double r, double a, double sweep
     return best;
 }
 
+static void build_pieces(dragon_uturn_t *u);
+
 dragon_status dragon_uturn_init(double pitch, double radius, double ratio, dragon_uturn_t *u)
 {
     if (!u || !finite_in(pitch, 1e-3, 1e6) || !finite_in(radius, 1e-3, 1e6) || !finite_in(ratio, 1e-3, 1e3))
@@ -65,7 +67,81 @@ dragon_status dragon_uturn_init(double pitch, double radius, double ratio, drago
     u->joint[1] = u->c1[1] + u->r1 * sin(u->phi1 - u->alpha);
     u->max_radius = fmax(arc_max_radius(u->c1, u->r1, u->phi1, -u->alpha),
                          arc_max_radius(u->c2, u->r2, u->phi2, u->alpha));
+    build_pieces(u);
     return DRAGON_OK;
+}
+
+/* The four pieces on the path's arc length (s = 0 at the entry), in closed form:
+   the spiral in (open: every theta >= theta_A), arc 1, arc 2, the spiral out (open). */
+static void build_pieces(dragon_uturn_t *u)
+{
+    dragon_piece_t *q = u->pieces;
+    memset(q, 0, sizeof u->pieces);
+    for (int i = 0; i < 4; ++i) q[i].rot[0] = 1;
+    /* the spiral in: theta from +inf down to theta_A, s from -inf to 0 */
+    q[0].kind = DRAGON_SPIRAL;
+    q[0].s0 = -INFINITY;
+    q[0].s1 = 0;
+    q[0].b = u->b;
+    q[0].th_from = INFINITY;
+    q[0].th_to = u->theta_a;
+    q[0].dir = -1;
+    q[0].mirror = 1;
+    q[0].th_min = u->theta_a;
+    q[0].S_min = u->s_a;
+    q[0].s_min = 0;
+    /* arc 1, clockwise, from A */
+    q[1].kind = DRAGON_ARC;
+    q[1].s0 = 0;
+    q[1].s1 = u->len1;
+    q[1].r = u->r1;
+    q[1].sg = -1;
+    q[1].c[0] = u->c1[0];
+    q[1].c[1] = u->c1[1];
+    q[1].psi0 = u->phi1;
+    /* arc 2, counter-clockwise, from the joint */
+    q[2].kind = DRAGON_ARC;
+    q[2].s0 = u->len1;
+    q[2].s1 = u->length;
+    q[2].r = u->r2;
+    q[2].sg = 1;
+    q[2].c[0] = u->c2[0];
+    q[2].c[1] = u->c2[1];
+    q[2].psi0 = u->phi2;
+    /* the spiral out: the spiral in turned by pi, theta from theta_A up */
+    q[3].kind = DRAGON_SPIRAL;
+    q[3].s0 = u->length;
+    q[3].s1 = INFINITY;
+    q[3].b = u->b;
+    q[3].th_from = u->theta_a;
+    q[3].th_to = INFINITY;
+    q[3].dir = 1;
+    q[3].mirror = -1;
+    q[3].th_min = u->theta_a;
+    q[3].S_min = u->s_a;
+    q[3].s_min = u->length;
+    for (int i = 0; i < 4; ++i) {
+        double pt[2], tg[2];
+        double s0 = isfinite(q[i].s0) ? q[i].s0 : q[i].s1;
+        dragon_path_t v = dragon_uturn_path(u);
+        dragon_path_eval(&v, s0, pt, tg, NULL, NULL, NULL);
+        memcpy(q[i].p0, pt, sizeof pt);
+        memcpy(q[i].t0, tg, sizeof tg);
+    }
+}
+
+dragon_path_t dragon_uturn_path(const dragon_uturn_t *u)
+{
+    dragon_path_t p;
+    memset(&p, 0, sizeof p);
+    p.n = 4;
+    p.pieces = (dragon_piece_t *)u->pieces;  /* a view: dragon_path_free must not be called on it */
+    p.s_begin = -INFINITY;
+    p.s_end = INFINITY;
+    p.start[0] = u->entry[0];
+    p.start[1] = u->entry[1];
+    p.heading = atan2(u->tangent[1], u->tangent[0]);
+    return p;
 }
 
 dragon_piece dragon_uturn_piece(const dragon_uturn_t *u, double s)
@@ -76,293 +152,18 @@ dragon_piece dragon_uturn_piece(const dragon_uturn_t *u, double s)
     return DRAGON_PIECE_OUT;
 }
 
-/* point and d/dq of piece p at local parameter q (theta on the spirals, arc length on arcs) */
-static void piece_point(const dragon_uturn_t *u, int p, double q, double xy[2], double dq[2])
-{
-    double sn, cs;
-    switch (p) {
-    case DRAGON_PIECE_IN:
-    case DRAGON_PIECE_OUT: {
-        sn = sin(q);
-        cs = cos(q);
-        double sg = p == DRAGON_PIECE_IN ? 1.0 : -1.0;
-        xy[0] = sg * u->b * q * cs;
-        xy[1] = sg * u->b * q * sn;
-        if (dq) {
-            dq[0] = sg * u->b * (cs - q * sn);
-            dq[1] = sg * u->b * (sn + q * cs);
-        }
-        return;
-    }
-    case DRAGON_PIECE_ARC1: {
-        double psi = u->phi1 - q / u->r1;
-        sn = sin(psi);
-        cs = cos(psi);
-        xy[0] = u->c1[0] + u->r1 * cs;
-        xy[1] = u->c1[1] + u->r1 * sn;
-        if (dq) { dq[0] = sn; dq[1] = -cs; }
-        return;
-    }
-    default: {
-        double psi = u->phi2 + q / u->r2;
-        sn = sin(psi);
-        cs = cos(psi);
-        xy[0] = u->c2[0] + u->r2 * cs;
-        xy[1] = u->c2[1] + u->r2 * sn;
-        if (dq) { dq[0] = -sn; dq[1] = cs; }
-        return;
-    }
-    }
-}
-
-/* unit direction of motion (increasing s) of piece p at q */
-static void piece_tangent(const dragon_uturn_t *u, int p, double q, double t[2])
-{
-    double xy[2], dq[2];
-    piece_point(u, p, q, xy, dq);
-    if (p == DRAGON_PIECE_IN) { dq[0] = -dq[0]; dq[1] = -dq[1]; } /* s decreases as theta grows */
-    double n = hypot(dq[0], dq[1]);
-    t[0] = dq[0] / n;
-    t[1] = dq[1] / n;
-}
-
-static double piece_s(const dragon_uturn_t *u, int p, double q)
-{
-    switch (p) {
-    case DRAGON_PIECE_IN: return u->s_a - dragon_spiral_arclength(u->b, q);
-    case DRAGON_PIECE_ARC1: return q;
-    case DRAGON_PIECE_ARC2: return u->len1 + q;
-    default: return u->length + dragon_spiral_arclength(u->b, q) - u->s_a;
-    }
-}
-
-/* local parameter of arc length s on its piece */
-static dragon_status piece_local(const dragon_uturn_t *u, double s, int *p, double *q)
-{
-    *p = dragon_uturn_piece(u, s);
-    switch (*p) {
-    case DRAGON_PIECE_IN: return dragon_spiral_theta_of_arclength(u->b, u->s_a - s, q, NULL);
-    case DRAGON_PIECE_ARC1: *q = s; return DRAGON_OK;
-    case DRAGON_PIECE_ARC2: *q = s - u->len1; return DRAGON_OK;
-    default: return dragon_spiral_theta_of_arclength(u->b, u->s_a + (s - u->length), q, NULL);
-    }
-}
-
 dragon_status dragon_uturn_eval(const dragon_uturn_t *u, double s, double xy[2], double tan[2], double *curvature)
 {
-    if (!u || !isfinite(s)) return DRAGON_E_INVAL;
-    int p;
-    double q, pt[2], tg[2];
-    dragon_status st = piece_local(u, s, &p, &q);
-    if (st != DRAGON_OK) return st;
-    piece_point(u, p, q, pt, NULL);
-    piece_tangent(u, p, q, tg);
-    if (xy) { xy[0] = pt[0]; xy[1] = pt[1]; }
-    if (tan) { tan[0] = tg[0]; tan[1] = tg[1]; }
-    if (curvature) {
-        double k;
-        if (p == DRAGON_PIECE_ARC1) k = -1.0 / u->r1;
-        else if (p == DRAGON_PIECE_ARC2) k = 1.0 / u->r2;
-        else {
-            double w = 1.0 + q * q;
-            k = (2.0 + q * q) / (u->b * w * sqrt(w));
-            if (p == DRAGON_PIECE_IN) k = -k; /* inward: clockwise */
-        }
-        *curvature = k;
-    }
-    return DRAGON_OK;
-}
-
-/* h(q) = |Q(q) - X|^2 - d^2 on piece p and dh/dq */
-static double link_h(const dragon_uturn_t *u, int p, double q, const double X[2], double d2, double *dh)
-{
-    double xy[2], dq[2];
-    piece_point(u, p, q, xy, dq);
-    double ex = xy[0] - X[0], ey = xy[1] - X[1];
-    if (dh) *dh = 2.0 * (ex * dq[0] + ey * dq[1]);
-    return ex * ex + ey * ey - d2;
-}
-
-/* root of h on piece p between qa (h(qa) < 0) and qb (h(qb) >= 0): Newton kept in
-   the bracket, bisection when it leaves; stops after a Newton step below 1e-10 of
-   the bracket's scale (the error is then ~1e-20 of it) or a bracket of 4 ulp. */
-static dragon_status solve_piece(const dragon_uturn_t *u, int p, const double X[2], double d2, double qa, double qb,
-                                 double hint, double *q)
-{
-    double lo = qa, hi = qb; /* h(lo) < 0 <= h(hi); lo may be above hi */
-    double scale = fmax(fabs(qa), fabs(qb)) + 1.0;
-    double x = (hint - qa) * (hint - qb) < 0 ? hint : 0.5 * (qa + qb);
-    for (int it = 0; it < 200; ++it) {
-        double dh, h = link_h(u, p, x, X, d2, &dh);
-        if (h == 0.0) { *q = x; return DRAGON_OK; }
-        if (h < 0) lo = x; else hi = x;
-        double nx = x - h / dh;
-        int newton = isfinite(nx) && (nx - lo) * (nx - hi) < 0;
-        if (!newton) nx = 0.5 * (lo + hi);
-        double step = fabs(nx - x);
-        x = nx;
-        if ((newton && step <= 1e-10 * scale) || fabs(hi - lo) <= 4.0 * DBL_EPSILON * scale) {
-            *q = x;
-            return DRAGON_OK;
-        }
-    }
-    *q = x;
-    return DRAGON_E_NOCONV;
-}
-
-/* Walk piece p from qa (h(qa) < 0) towards qend in steps dq (signed) until h >= 0.
-   On success [*lo, *hi] brackets the first sign change met: 1; 0 if none on the piece. */
-static int scan_piece(const dragon_uturn_t *u, int p, const double X[2], double d2, double qa, double qend, double dq,
-                      double *lo, double *hi)
-{
-    for (int i = 0; i < 100000; ++i) {
-        double qb = qa + dq;
-        int last = (dq > 0) ? qb >= qend : qb <= qend;
-        if (last) qb = qend;
-        if (link_h(u, p, qb, X, d2, NULL) >= 0) { *lo = qa; *hi = qb; return 1; }
-        if (last) return 0;
-        qa = qb;
-    }
-    return 0;
-}
-
-/* On arc p (an earlier piece than the leader's), the largest q in [0, len] at
-   distance d from X, in closed form: with E = C - X (e = |E|, angle alpha) the
-   point at polar angle psi is at squared distance e^2 + r^2 + 2 r e cos(psi - alpha),
-   so the roots are psi = alpha +- acos((d^2 - e^2 - r^2) / (2 r e)). Returns 0 if
-   the arc has none. (A backward scan in steps of d/8, as before, missed two
-   crossings within one step where a tight arc curls back towards the leader:
-   audit seed 1, claims 2 and 5 of min_pitch,max_head_speed.) */
-static int arc_last_root(const dragon_uturn_t *u, int p, const double X[2], double d, double *q)
-{
-    const double *C = p == DRAGON_PIECE_ARC1 ? u->c1 : u->c2;
-    double r = p == DRAGON_PIECE_ARC1 ? u->r1 : u->r2, len = p == DRAGON_PIECE_ARC1 ? u->len1 : u->len2;
-    double ex = C[0] - X[0], ey = C[1] - X[1], e = hypot(ex, ey);
-    if (!(e > 0)) return 0;
-    double c = (d * d - e * e - r * r) / (2.0 * r * e);
-    if (!(c >= -1.0 && c <= 1.0)) return 0;
-    /* P(psi) - X = E + r (cos psi, sin psi): |P - X|^2 = e^2 + r^2 + 2 r e cos(psi - alpha) */
-    double alpha = atan2(ey, ex), beta = acos(c), per = 2.0 * PI * r;
-    int found = 0;
-    double best = -1.0;
-    for (int sgn = -1; sgn <= 1; sgn += 2) {
-        double psi = alpha + sgn * beta;
-        double q0 = p == DRAGON_PIECE_ARC1 ? r * (u->phi1 - psi) : r * (psi - u->phi2);
-        double qb = q0 + per * floor((len - q0) / per);
-        if (qb > len) qb -= per;
-        if (qb >= 0 && qb > best) { best = qb; found = 1; }
-    }
-    if (found) *q = best;
-    return found;
-}
-
-/* Handle behind (piece p, parameter q, at X) at distance d: the first point
-   behind on p, else on the pieces before it in turn. Off the in-spiral the
-   distance to X is scanned backwards in steps of d/8 of path from the nearest
-   possible place (the chord is at most the arc, so the root is at least d of
-   path behind), and the first sign change is solved: a second crossing inside
-   one step would need the path to come back within a step, which the verifier
-   rules out when it proves a state. */
-static dragon_status link_behind(const dragon_uturn_t *u, int p, double q, const double X[2], double d, double hint_q,
-                                 int hint_p, int *np, double *nq)
-{
-    double d2 = d * d, lo, hi;
-    if (p == DRAGON_PIECE_IN) {
-        double hint = hint_p == DRAGON_PIECE_IN ? hint_q - q : -1.0, delta;
-        dragon_status s = dragon_chain_link(u->b, q, d, hint, &delta);
-        if (s != DRAGON_OK) return s;
-        *np = DRAGON_PIECE_IN;
-        *nq = q + delta;
-        return DRAGON_OK;
-    }
-    if (p == DRAGON_PIECE_OUT) {
-        /* arc length over [theta - dl, theta] is at most b sqrt(1+theta^2) dl */
-        double dl = d / (u->b * sqrt(1.0 + q * q));
-        double qa = q - 0.999 * dl;
-        if (qa > u->theta_a && link_h(u, p, qa, X, d2, NULL) < 0 &&
-            scan_piece(u, p, X, d2, qa, u->theta_a, -dl / 8.0, &lo, &hi)) {
-            *np = p;
-            return solve_piece(u, p, X, d2, lo, hi, hint_p == p ? hint_q : -1.0, nq);
-        }
-        p = DRAGON_PIECE_ARC2;
-        q = 1e300; /* the whole arc is behind */
-    }
-    for (; p >= DRAGON_PIECE_ARC1; --p, q = 1e300) {
-        double r = p == DRAGON_PIECE_ARC1 ? u->r1 : u->r2;
-        double len = p == DRAGON_PIECE_ARC1 ? u->len1 : u->len2;
-        double qa = len;
-        if (q <= len) {
-            /* X on this arc at q: the chord 2 r sin(D / 2r) grows for D < pi r */
-            if (d < 2.0 * r) {
-                double D = 2.0 * r * asin(d / (2.0 * r));
-                if (D <= q) { *np = p; *nq = q - D; return DRAGON_OK; }
-            }
-            continue;
-        }
-        double qr;
-        if (link_h(u, p, qa, X, d2, NULL) < 0 && arc_last_root(u, p, X, d, &qr)) {
-            *np = p;
-            /* polish the closed form by Newton inside a small bracket, when it has one */
-            double del = 1e-9 * (1.0 + r);
-            double qlo = fmin(len, qr + del), qhi = fmax(0.0, qr - del);
-            if (link_h(u, p, qlo, X, d2, NULL) < 0 && link_h(u, p, qhi, X, d2, NULL) >= 0)
-                return solve_piece(u, p, X, d2, qlo, qhi, qr, nq);
-            *nq = qr;
-            return DRAGON_OK;
-        }
-    }
-    /* on the in-spiral, theta > theta_a */
-    double dq = d / (8.0 * u->b * sqrt(1.0 + u->theta_a * u->theta_a));
-    if (!(link_h(u, DRAGON_PIECE_IN, u->theta_a, X, d2, NULL) < 0) ||
-        !scan_piece(u, DRAGON_PIECE_IN, X, d2, u->theta_a, 1e300, dq, &lo, &hi))
-        return DRAGON_E_DOMAIN;
-    *np = DRAGON_PIECE_IN;
-    return solve_piece(u, DRAGON_PIECE_IN, X, d2, lo, hi, hint_p == DRAGON_PIECE_IN ? hint_q : -1.0, nq);
+    if (!u) return DRAGON_E_INVAL;
+    dragon_path_t p = dragon_uturn_path(u);
+    return dragon_path_eval(&p, s, xy, tan, curvature, NULL, NULL);
 }
 
 dragon_status dragon_uturn_chain(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st)
 {
-    if (!m || !u || !st || st->n_handles != m->benches + 1 || !isfinite(s0)) return DRAGON_E_INVAL;
-    int n = st->n_handles, warm = st->valid;
-    st->valid = 0;
-    int p;
-    double q;
-    dragon_status s = piece_local(u, s0, &p, &q);
-    if (s != DRAGON_OK) return s;
-    st->piece[0] = p;
-    st->local[0] = q;
-    for (int k = 0;; ++k) {
-        double xy[2], tg[2];
-        piece_point(u, st->piece[k], st->local[k], xy, NULL);
-        piece_tangent(u, st->piece[k], st->local[k], tg);
-        st->x[k] = xy[0];
-        st->y[k] = xy[1];
-        st->vx[k] = tg[0]; /* unit tangent for now */
-        st->vy[k] = tg[1];
-        st->theta[k] = k == 0 ? s0 : piece_s(u, st->piece[k], st->local[k]);
-        if (k + 1 == n) break;
-        int hp = warm ? st->piece[k + 1] : -1;
-        double hq = warm ? st->local[k + 1] : 0.0;
-        s = link_behind(u, st->piece[k], st->local[k], xy, dragon_model_spacing(m, k), hq, hp, &st->piece[k + 1],
-                        &st->local[k + 1]);
-        if (s != DRAGON_OK) return s;
-    }
-    /* speeds: D . (v_{k+1} T_{k+1} - v_k T_k) = 0 for the rigid bench */
-    st->thetadot[0] = m->head_speed;
-    for (int k = 0; k + 1 < n; ++k) {
-        double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
-        double num = Dx * st->vx[k] + Dy * st->vy[k];
-        double den = Dx * st->vx[k + 1] + Dy * st->vy[k + 1];
-        if (!(den < 0.0)) return DRAGON_E_DOMAIN; /* the bench would not be trailing its front handle */
-        st->thetadot[k + 1] = st->thetadot[k] * num / den;
-    }
-    for (int k = 0; k < n; ++k) {
-        st->speed[k] = fabs(st->thetadot[k]);
-        st->vx[k] *= st->thetadot[k];
-        st->vy[k] *= st->thetadot[k];
-    }
-    st->valid = 1;
-    return DRAGON_OK;
+    if (!u) return DRAGON_E_INVAL;
+    dragon_path_t p = dragon_uturn_path(u);
+    return dragon_path_chain(m, &p, s0, st);
 }
 
 dragon_status dragon_uturn_state_at_time(const dragon_model_t *m, const dragon_uturn_t *u, double t, dragon_state_t *st)
@@ -373,10 +174,10 @@ dragon_status dragon_uturn_state_at_time(const dragon_model_t *m, const dragon_u
     return s;
 }
 
-dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st,
-                                    double *ratio, int *handle)
+dragon_status dragon_path_ratio_at(const dragon_model_t *m, const dragon_path_t *u, double s0, dragon_state_t *st, double *ratio,
+                                   int *handle)
 {
-    dragon_status s = dragon_uturn_chain(m, u, s0, st);
+    dragon_status s = dragon_path_chain(m, u, s0, st);
     if (s != DRAGON_OK) return s;
     double best = 0;
     for (int k = 0; k < st->n_handles; ++k) best = fmax(best, st->speed[k] / st->speed[0]);
@@ -415,11 +216,11 @@ static double min_rear_cos(const dragon_state_t *st)
 
 /* What the peak search maximises at head time t (speed v): the largest speed
    ratio, or (cos_objective) minus min_rear_cos. */
-static dragon_status objective(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double t,
+static dragon_status objective(const dragon_model_t *m, const dragon_path_t *u, double u0, dragon_state_t *st, double t,
                                int cos_objective, double *f)
 {
     double r;
-    dragon_status s = dragon_uturn_ratio_at(m, u, m->head_speed * t, st, &r, NULL);
+    dragon_status s = dragon_path_ratio_at(m, u, u0 + m->head_speed * t, st, &r, NULL);
     *f = cos_objective ? -min_rear_cos(st) : r;
     return s;
 }
@@ -427,18 +228,18 @@ static dragon_status objective(const dragon_model_t *m, const dragon_uturn_t *u,
 /* Golden-section search for the largest objective on [a, b], down to a bracket
    of tol (times max(1, |a|) if rel): its best point *x and value *f, the final
    bracket [*ra, *rb]. */
-static dragon_status golden_max(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
+static dragon_status golden_max(const dragon_model_t *m, const dragon_path_t *u, double u0, dragon_state_t *st, double a,
                                 double b, double tol, int rel, int cos_objective, double *x, double *f, double *ra,
                                 double *rb, int *evals)
 {
     const double gr = 0.5 * (sqrt(5.0) - 1.0);
     double x1 = b - gr * (b - a), x2 = a + gr * (b - a), g1 = -INFINITY, g2 = -INFINITY;
-    dragon_status s = objective(m, u, st, x1, cos_objective, &g1);
-    if (s == DRAGON_OK) s = objective(m, u, st, x2, cos_objective, &g2);
+    dragon_status s = objective(m, u, u0, st, x1, cos_objective, &g1);
+    if (s == DRAGON_OK) s = objective(m, u, u0, st, x2, cos_objective, &g2);
     *evals += 2;
     while (s == DRAGON_OK && b - a > tol * (rel ? fmax(1.0, fabs(a)) : 1.0)) {
-        if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = objective(m, u, st, x1, cos_objective, &g1); }
-        else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = objective(m, u, st, x2, cos_objective, &g2); }
+        if (g1 >= g2) { b = x2; x2 = x1; g2 = g1; x1 = b - gr * (b - a); s = objective(m, u, u0, st, x1, cos_objective, &g1); }
+        else { a = x1; x1 = x2; g1 = g2; x2 = a + gr * (b - a); s = objective(m, u, u0, st, x2, cos_objective, &g2); }
         ++*evals;
     }
     *f = fmax(g1, g2);
@@ -452,7 +253,7 @@ static dragon_status golden_max(const dragon_model_t *m, const dragon_uturn_t *u
    keeping the best one's neighbours, three times (to (b - a) / 2048; a spike
    narrower than the scan step is not smooth enough for the golden section to
    find from the scan's samples alone), then golden section to 1e-9 s. */
-static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
+static dragon_status zoom_peak(const dragon_model_t *m, const dragon_path_t *u, double u0, dragon_state_t *st, double a,
                                double b, double *gm, double *tm, double *ra, double *rb, int *evals)
 {
     const double v = m->head_speed;
@@ -463,7 +264,7 @@ static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u,
         int bi = 0;
         for (int q = 0; q <= 16 && s == DRAGON_OK; ++q) {
             double gq, tq = q == 16 ? b : a + q * h;
-            s = dragon_uturn_ratio_at(m, u, v * tq, st, &gq, NULL);
+            s = dragon_path_ratio_at(m, u, u0 + v * tq, st, &gq, NULL);
             ++*evals;
             if (gq > bg) { bg = gq; bi = q; }
             if (gq > zbest) { zbest = gq; ztm = tq; }
@@ -473,7 +274,7 @@ static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u,
         b = nb;
     }
     if (s != DRAGON_OK) return s;
-    s = golden_max(m, u, st, a, b, 1e-9, 0, 0, tm, gm, ra, rb, evals);
+    s = golden_max(m, u, u0, st, a, b, 1e-9, 0, 0, tm, gm, ra, rb, evals);
     /* the golden section assumes one peak; where the chain jumps (a link's
        first root behind changes piece: the ratio steps from ~1 to a spike) it
        can walk off the step into the flat side: the best zoom sample stands */
@@ -487,11 +288,11 @@ static dragon_status zoom_peak(const dragon_model_t *m, const dragon_uturn_t *u,
 
 /* The instant in [a, b] where min_rear_cos is least (golden section: it is
    smooth near its minimum, unlike the spike it causes), and that value. */
-static dragon_status least_cos(const dragon_model_t *m, const dragon_uturn_t *u, dragon_state_t *st, double a,
+static dragon_status least_cos(const dragon_model_t *m, const dragon_path_t *u, double u0, dragon_state_t *st, double a,
                                double b, double *tc, double *cmin, int *evals)
 {
     double f, ra, rb;
-    dragon_status s = golden_max(m, u, st, a, b, 1e-12, 1, 1, tc, &f, &ra, &rb, evals);
+    dragon_status s = golden_max(m, u, u0, st, a, b, 1e-12, 1, 1, tc, &f, &ra, &rb, evals);
     *cmin = -f;
     return s;
 }
@@ -504,8 +305,8 @@ static dragon_status least_cos(const dragon_model_t *m, const dragon_uturn_t *u,
    smallest cosine over -100..100 s is 0.31). */
 #define DIP_COS 0.25
 
-dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
-                                     double step, double limit, dragon_maxspeed_t *out)
+dragon_status dragon_path_max_ratio(const dragon_model_t *m, const dragon_path_t *u, double u0, double t0, double t1,
+                                    double step, double limit, dragon_maxspeed_t *out)
 {
     if (!m || !u || !out || !isfinite(t0) || !isfinite(t1) || !(t1 > t0) || !(step > 0) || !(limit > 0) ||
         !isfinite(limit) || (t1 - t0) / step > 1e7)
@@ -523,7 +324,7 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
     int evals = 0;
     for (int i = 0; i < ns && s == DRAGON_OK; ++i, ++evals) {
         double t = i + 1 == ns ? t1 : t0 + i * step;
-        s = dragon_uturn_ratio_at(m, u, v * t, st, &g[i], NULL);
+        s = dragon_path_ratio_at(m, u, u0 + v * t, st, &g[i], NULL);
         if (s == DRAGON_OK) c[i] = min_rear_cos(st);
     }
     /* candidates: the scan's local maxima of the ratio, and its local minima of
@@ -549,12 +350,12 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
             /* the spike sits where the cosine is least; its width is about where
                the cosine has doubled: cos ~ c0 + c2 (t - tc)^2 / 2 */
             double tc, c0, e = 0, r;
-            s = least_cos(m, u, st, ta, tb, &tc, &c0, &evals);
+            s = least_cos(m, u, u0, st, ta, tb, &tc, &c0, &evals);
             if (s != DRAGON_OK) break;
             double w = 1e-6 * step;
             for (int z = 0; z < 40 && s == DRAGON_OK; ++z, w *= 2) {
                 if (tc - w < ta && tc + w > tb) break;
-                s = dragon_uturn_ratio_at(m, u, v * fmin(tb, tc + w), st, &r, NULL);
+                s = dragon_path_ratio_at(m, u, u0 + v * fmin(tb, tc + w), st, &r, NULL);
                 ++evals;
                 e = min_rear_cos(st);
                 if (e > 2 * c0 + 1e-12) break;
@@ -564,7 +365,7 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
             tb = fmin(tb, tc + 2 * w);
         }
         double gm, tm, a, b;
-        s = zoom_peak(m, u, st, ta, tb, &gm, &tm, &a, &b, &evals);
+        s = zoom_peak(m, u, u0, st, ta, tb, &gm, &tm, &a, &b, &evals);
         if (s == DRAGON_OK && gm > best) {
             best = gm;
             bt = tm;
@@ -577,7 +378,7 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
     if (s == DRAGON_OK && best > 0) {
         int k = 0;
         double r;
-        s = dragon_uturn_ratio_at(m, u, v * bt, st, &r, &k);
+        s = dragon_path_ratio_at(m, u, u0 + v * bt, st, &r, &k);
         ++evals;
         out->ratio_lo = best;
         out->ratio_hi = best + lip * (bhi - blo) + 4.0 * DBL_EPSILON * best;
@@ -601,20 +402,20 @@ dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn
 }
 
 /* v M(v) - limit at head speed v, both ways round: lo with ratio_lo, hi with ratio_hi */
-static dragon_status limit_gap(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1, double step,
+static dragon_status limit_gap(const dragon_model_t *m, const dragon_path_t *u, double u0, double t0, double t1, double step,
                                double limit, double v, double *lo, double *hi, dragon_maxspeed_t *r)
 {
     dragon_model_t mv = *m;
     mv.head_speed = v;
-    dragon_status s = dragon_uturn_max_ratio(&mv, u, t0, t1, step, limit, r);
+    dragon_status s = dragon_path_max_ratio(&mv, u, u0, t0, t1, step, limit, r);
     if (s != DRAGON_OK) return s;
     *lo = v * r->ratio_lo - limit;
     *hi = v * r->ratio_hi - limit;
     return DRAGON_OK;
 }
 
-dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
-                                       double step, double limit, dragon_maxspeed_t *out)
+dragon_status dragon_path_speed_limit(const dragon_model_t *m, const dragon_path_t *u, double u0, double t0, double t1,
+                                      double step, double limit, dragon_maxspeed_t *out)
 {
     if (!m || !u || !out || !(t0 <= 0) || !(t1 >= 0) || !(t1 > t0) || !(m->head_speed > 0)) return DRAGON_E_INVAL;
     dragon_maxspeed_t r;
@@ -624,7 +425,7 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
        window (M constant near the answer), which is the usual case */
     double v = m->head_speed;
     for (int it = 0; it < 6; ++it) {
-        dragon_status s = limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r);
+        dragon_status s = limit_gap(m, u, u0, t0, t1, step, limit, v, &lo, &hi, &r);
         samples += r.samples;
         if (s != DRAGON_OK) return s;
         if (lo <= 0 && hi >= 0) {  /* v is inside its own bracket: self-consistent */
@@ -640,7 +441,7 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
     /* a peak at the window's edge moves with v: bisect v M(v) - limit (increasing
        in v: the window of positions v [t0, t1] grows with v since t0 <= 0 <= t1) */
     double a = v, b = v, vr = v;  /* vr: the speed r was last evaluated at */
-    if (limit_gap(m, u, t0, t1, step, limit, v, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+    if (limit_gap(m, u, u0, t0, t1, step, limit, v, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
     samples += r.samples;
     /* widen one way only: after widening up, b's evaluation has lo > 0 and must
        not send the bracket down again (audit seed 1, claim 5 of min_pitch and
@@ -649,18 +450,18 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
     for (int i = 0; i < 60 && hi < 0; ++i) {
         a = b;
         b *= 2;
-        if (limit_gap(m, u, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+        if (limit_gap(m, u, u0, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
         samples += r.samples;
     }
     for (int i = 0; i < 60 && !up && lo > 0; ++i) {
         b = a;
         a *= 0.5;
-        if (limit_gap(m, u, t0, t1, step, limit, vr = a, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+        if (limit_gap(m, u, u0, t0, t1, step, limit, vr = a, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
         samples += r.samples;
     }
     for (int i = 0; i < 80 && b - a > 1e-13 * b; ++i) {
         double c = 0.5 * (a + b);
-        dragon_status s = limit_gap(m, u, t0, t1, step, limit, vr = c, &lo, &hi, &r);
+        dragon_status s = limit_gap(m, u, u0, t0, t1, step, limit, vr = c, &lo, &hi, &r);
         samples += r.samples;
         if (s != DRAGON_OK) return s;
         if (hi < 0) a = c;
@@ -677,7 +478,7 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
        peak at the window's edge M changes with v. Audit seed 1, claim 2 took the
        union of the two and claimed [0.347, 1.888] m/s.) */
     if (!(r.speed_lo <= b && b <= r.speed_hi) && vr != b) { /* report the peak as seen at b */
-        if (limit_gap(m, u, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
+        if (limit_gap(m, u, u0, t0, t1, step, limit, vr = b, &lo, &hi, &r)) return DRAGON_E_NOTFOUND;
         samples += r.samples;
     }
     *out = r;
@@ -687,4 +488,30 @@ dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_utu
     out->t_lo *= vr / m->head_speed;  /* the peak's instant at the model's head speed */
     out->t_hi *= vr / m->head_speed;
     return DRAGON_OK;
+}
+
+/* ---- the U-turn's: the path of dragon_uturn_path, the head at s = v t ---- */
+
+dragon_status dragon_uturn_ratio_at(const dragon_model_t *m, const dragon_uturn_t *u, double s0, dragon_state_t *st,
+                                    double *ratio, int *handle)
+{
+    if (!u) return DRAGON_E_INVAL;
+    dragon_path_t p = dragon_uturn_path(u);
+    return dragon_path_ratio_at(m, &p, s0, st, ratio, handle);
+}
+
+dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
+                                     double step, double limit, dragon_maxspeed_t *out)
+{
+    if (!u) return DRAGON_E_INVAL;
+    dragon_path_t p = dragon_uturn_path(u);
+    return dragon_path_max_ratio(m, &p, 0.0, t0, t1, step, limit, out);
+}
+
+dragon_status dragon_uturn_speed_limit(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
+                                       double step, double limit, dragon_maxspeed_t *out)
+{
+    if (!u) return DRAGON_E_INVAL;
+    dragon_path_t p = dragon_uturn_path(u);
+    return dragon_path_speed_limit(m, &p, 0.0, t0, t1, step, limit, out);
 }

@@ -24,6 +24,8 @@ typedef struct locator {
     loc_entry *e;
     size_t ne, cap;
     int depth;
+    size_t *hash; /* open addressing over e by path (loc_index), hcap slots; NULL: linear search */
+    size_t hcap;
 } locator;
 
 static void adv(locator *L)
@@ -187,8 +189,40 @@ static void scan_value(locator *L, const char *path)
     L->depth--;
 }
 
+static size_t fnv(const char *s)
+{
+    size_t h = 1469598103934665603ULL;
+    for (; *s; ++s) h = (h ^ (unsigned char)*s) * 1099511628211ULL;
+    return h;
+}
+
+/* an index of the entries by path: a troupe of 100000 benches or a path of 100000
+   pieces looks up each of its numbers in constant time (the first entry of a path wins) */
+static void loc_index(locator *L)
+{
+    L->hcap = 16;
+    while (L->hcap < 2 * L->ne) L->hcap *= 2;
+    L->hash = malloc(sizeof(size_t) * L->hcap);
+    if (!L->hash) return;
+    for (size_t i = 0; i < L->hcap; ++i) L->hash[i] = (size_t)-1;
+    for (size_t i = 0; i < L->ne; ++i) {
+        size_t h = fnv(L->e[i].path) & (L->hcap - 1);
+        int dup = 0;
+        while (L->hash[h] != (size_t)-1) {
+            if (strcmp(L->e[L->hash[h]].path, L->e[i].path) == 0) { dup = 1; break; }
+            h = (h + 1) & (L->hcap - 1);
+        }
+        if (!dup) L->hash[h] = i;
+    }
+}
+
 static const loc_entry *loc_find(const locator *L, const char *path)
 {
+    if (L->hash) {
+        for (size_t h = fnv(path) & (L->hcap - 1); L->hash[h] != (size_t)-1; h = (h + 1) & (L->hcap - 1))
+            if (strcmp(L->e[L->hash[h]].path, path) == 0) return &L->e[L->hash[h]];
+        return NULL;
+    }
     for (size_t i = 0; i < L->ne; ++i)
         if (strcmp(L->e[i].path, path) == 0) return &L->e[i];
     return NULL;
@@ -394,6 +428,27 @@ static dragon_status read_int(ctx *X, json_t *obj, const char *objpath, const ch
     return DRAGON_OK;
 }
 
+/* two numbers [a, b] in any order (a point); absent -> the defaults */
+static dragon_status read_pair_any(ctx *X, json_t *obj, const char *objpath, const char *key, dragon_number_t out[2],
+                                   const char *d0, const char *d1)
+{
+    char p[128], q[160];
+    snprintf(p, sizeof p, "%s.%s", objpath, key);
+    json_t *v = json_object_get(obj, key);
+    if (!v) {
+        set_default(&out[0], d0);
+        set_default(&out[1], d1);
+        return DRAGON_OK;
+    }
+    if (!json_is_array(v) || json_array_size(v) != 2) return errf(X, p, "must be an array of two numbers [x, y]");
+    for (int i = 0; i < 2; ++i) {
+        snprintf(q, sizeof q, "%s[%d]", p, i);
+        dragon_status st = take_num(X, json_array_get(v, (size_t)i), q, &out[i]);
+        if (st) return st;
+    }
+    return DRAGON_OK;
+}
+
 static dragon_status read_pair_num(ctx *X, json_t *obj, const char *objpath, const char *key, dragon_number_t out[2],
                                    const char *d0, const char *d1)
 {
@@ -415,6 +470,122 @@ static dragon_status read_pair_num(ctx *X, json_t *obj, const char *objpath, con
     return DRAGON_OK;
 }
 
+/* a list of one number per bench ("lengths", "widths"): n entries, exact texts kept */
+static dragon_status read_bench_list(ctx *X, json_t *v, const char *key, int n, double **vals, dragon_number_t **texts)
+{
+    char p[64];
+    snprintf(p, sizeof p, "model.%s", key);
+    if (!json_is_array(v) || json_array_size(v) == 0) return errf(X, p, "must be an array of numbers, one per bench");
+    if (json_array_size(v) != (size_t)n)
+        return errf(X, p, "has %zu entries but the troupe has %d benches: give one per bench", json_array_size(v), n);
+    *vals = calloc((size_t)n, sizeof **vals);
+    *texts = calloc((size_t)n, sizeof **texts);
+    if (!*vals || !*texts) return errf(X, p, "out of memory");
+    for (int k = 0; k < n; ++k) {
+        char q[80];
+        snprintf(q, sizeof q, "%s[%d]", p, k);
+        dragon_status s = take_num(X, json_array_get(v, (size_t)k), q, &(*texts)[k]);
+        if (s) return s;
+        (*vals)[k] = (*texts)[k].value;
+    }
+    return DRAGON_OK;
+}
+
+/* "path": { "start": [x, y], "heading": a, "pieces": [ {"line": {...}} | {"arc": {...}} | {"spiral": {...}} ], "head": s } */
+static dragon_status read_model_path(ctx *X, json_t *pa, dragon_case_t *c)
+{
+    dragon_status s;
+    if (!json_is_object(pa)) return errf(X, "model.path", "must be an object {start, heading, pieces, head}, not %s", type_name(pa));
+    static const char *const allowed[] = {"start", "heading", "pieces", "head", NULL};
+    if ((s = check_keys(X, pa, "model.path", allowed, "a path"))) return s;
+    dragon_path_text_t *pt = &c->path_text;
+    if ((s = read_pair_any(X, pa, "model.path", "start", pt->start, "0", "0"))) return s;
+    if ((s = read_num(X, pa, "model.path", "heading", 0, "0", &pt->heading, NULL))) return s;
+    if ((s = read_num(X, pa, "model.path", "head", 1, NULL, &pt->head, NULL))) return s;
+    json_t *pcs = json_object_get(pa, "pieces");
+    if (!pcs) return errf(X, "model.path.pieces", "required but missing (a list of {\"line\": ...}, {\"arc\": ...}, {\"spiral\": ...})");
+    if (!json_is_array(pcs) || json_array_size(pcs) == 0)
+        return errf(X, "model.path.pieces", "must be a non-empty array of pieces");
+    size_t n = json_array_size(pcs);
+    if (n > DRAGON_PATH_MAX_PIECES) return errf(X, "model.path.pieces", "has %zu pieces: at most %d", n, DRAGON_PATH_MAX_PIECES);
+    pt->specs = calloc(n, sizeof *pt->specs);
+    pt->text = calloc(n, sizeof *pt->text);
+    if (!pt->specs || !pt->text) return errf(X, "model.path.pieces", "out of memory");
+    pt->n = (int)n;
+    for (size_t i = 0; i < n; ++i) {
+        char p[96], q[128];
+        snprintf(p, sizeof p, "model.path.pieces[%zu]", i);
+        json_t *pc = json_array_get(pcs, i);
+        const loc_entry *le = loc_find(&X->L, p);
+        pt->text[i].line = le ? le->line : 0;
+        pt->text[i].column = le ? le->col : 0;
+        if (!json_is_object(pc) || json_object_size(pc) != 1)
+            return errf(X, p, "must be an object with one key: line, arc or spiral");
+        const char *kind = json_object_iter_key(json_object_iter(pc));
+        json_t *body = json_object_iter_value(json_object_iter(pc));
+        snprintf(q, sizeof q, "%s.%s", p, kind);
+        dragon_piece_spec_t *sp = &pt->specs[i];
+        dragon_piece_text_t *tx = &pt->text[i];
+        if (!json_is_object(body)) return errf(X, q, "must be an object, not %s", type_name(body));
+        if (!strcmp(kind, "line")) {
+            static const char *const a_line[] = {"length", NULL};
+            if ((s = check_keys(X, body, q, a_line, "a line"))) return s;
+            if ((s = read_num(X, body, q, "length", 1, NULL, &tx->length, "line"))) return s;
+            sp->kind = DRAGON_LINE;
+            sp->length = tx->length.value;
+        } else if (!strcmp(kind, "arc")) {
+            static const char *const a_arc[] = {"radius", "sweep", NULL};
+            if ((s = check_keys(X, body, q, a_arc, "an arc"))) return s;
+            if ((s = read_num(X, body, q, "radius", 1, NULL, &tx->radius, "arc"))) return s;
+            if ((s = read_num(X, body, q, "sweep", 1, NULL, &tx->sweep, "arc"))) return s;
+            sp->kind = DRAGON_ARC;
+            sp->radius = tx->radius.value;
+            sp->sweep = tx->sweep.value;
+        } else if (!strcmp(kind, "spiral")) {
+            static const char *const a_sp[] = {"pitch", "from", "to", "mirror", NULL};
+            if ((s = check_keys(X, body, q, a_sp, "a spiral"))) return s;
+            if ((s = read_num(X, body, q, "pitch", 1, NULL, &tx->pitch, "spiral"))) return s;
+            if ((s = read_num(X, body, q, "from", 1, NULL, &tx->from, "spiral"))) return s;
+            if ((s = read_num(X, body, q, "to", 1, NULL, &tx->to, "spiral"))) return s;
+            json_t *mi = json_object_get(body, "mirror");
+            if (mi && !json_is_boolean(mi)) {
+                char r[150];
+                snprintf(r, sizeof r, "%s.mirror", q);
+                return errf(X, r, "must be true or false, not %s", type_name(mi));
+            }
+            sp->kind = DRAGON_SPIRAL;
+            sp->pitch = tx->pitch.value;
+            sp->from = tx->from.value;
+            sp->to = tx->to.value;
+            sp->mirror = mi && json_is_true(mi);
+        } else {
+            return errf_key(X, q, "unknown piece (allowed: line, arc, spiral)");
+        }
+        char why[200], r[160];
+        const char *bad = dragon_piece_spec_check(sp, why, sizeof why);
+        if (bad) {
+            snprintf(r, sizeof r, "%s.%s", q, bad);
+            return errf(X, r, "%s", why);
+        }
+    }
+    c->path = calloc(1, sizeof *c->path);
+    if (!c->path) return errf(X, "model.path", "out of memory");
+    double st[2] = {pt->start[0].value, pt->start[1].value};
+    char why[320];
+    int bad = -1;
+    dragon_status b = dragon_path_build(pt->specs, pt->n, st, pt->heading.value, c->path, &bad, why, sizeof why);
+    if (b == DRAGON_E_NOMEM) return errf(X, "model.path", "out of memory");
+    if (b != DRAGON_OK) {
+        char p[96];
+        if (bad >= 0) snprintf(p, sizeof p, "model.path.pieces[%d]", bad);
+        else snprintf(p, sizeof p, "model.path");
+        return errf(X, p, "%s", why);
+    }
+    c->model.path = c->path;
+    c->model.path_head = pt->head.value;
+    return DRAGON_OK;
+}
+
 static dragon_status read_model(ctx *X, json_t *mo, dragon_case_t *c)
 {
     dragon_model_t *m = &c->model;
@@ -426,23 +597,64 @@ static dragon_status read_model(ctx *X, json_t *mo, dragon_case_t *c)
     set_default(&t->body_length, "2.20");
     set_default(&t->width, "0.30");
     set_default(&t->handle_inset, "0.275");
+    set_default(&t->tail_length, "2.20");
     if (!mo) return DRAGON_OK;
     if (!json_is_object(mo)) return errf(X, "model", "must be an object, not %s", type_name(mo));
-    static const char *const allowed[] = {"pitch", "head_speed", "start_turn", "benches", "head_length",
-                                          "body_length", "width", "handle_inset", NULL};
+    static const char *const allowed[] = {"pitch", "head_speed", "start_turn", "benches", "head_length", "body_length",
+                                          "tail_length", "width", "handle_inset", "lengths", "widths", "path", NULL};
     dragon_status s = check_keys(X, mo, "model", allowed, "model");
     if (s) return s;
     struct { const char *k; dragon_number_t *n; double *d; } f[] = {
         {"pitch", &t->pitch, &m->pitch}, {"head_speed", &t->head_speed, &m->head_speed},
         {"head_length", &t->head_length, &m->head_length}, {"body_length", &t->body_length, &m->body_length},
+        {"tail_length", &t->tail_length, &m->tail_length},
         {"width", &t->width, &m->width}, {"handle_inset", &t->handle_inset, &m->handle_inset}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; ++i) {
         if (!json_object_get(mo, f[i].k)) continue;
         if ((s = read_num(X, mo, "model", f[i].k, 0, NULL, f[i].n, NULL))) return s;
         *f[i].d = f[i].n->value;
     }
+    if (!t->tail_length.present) {  /* the tail is a body section unless said otherwise */
+        t->tail_length = t->body_length;
+        t->tail_length.present = 0;
+        m->tail_length = m->body_length;
+    }
     if ((s = read_int(X, mo, "model", "start_turn", -2147483647, 2147483647, &m->start_turn))) return s;
-    if ((s = read_int(X, mo, "model", "benches", -2147483647, 2147483647, &m->benches))) return s;
+    json_t *ls = json_object_get(mo, "lengths"), *ws = json_object_get(mo, "widths"), *pa = json_object_get(mo, "path");
+    if (json_object_get(mo, "benches")) {
+        if ((s = read_int(X, mo, "model", "benches", -2147483647, 2147483647, &m->benches))) return s;
+    } else if (ls && json_is_array(ls)) {
+        m->benches = (int)json_array_size(ls);  /* one length per bench gives the count */
+    } else if (ws && json_is_array(ws)) {
+        m->benches = (int)json_array_size(ws);
+    }
+    if (m->benches < 1 || m->benches > 100000) return errf(X, "model.benches", "must be an integer from 1 to 100000");
+    if (ls) {
+        static const char *const scalar[] = {"head_length", "body_length", "tail_length"};
+        for (int i = 0; i < 3; ++i)
+            if (json_object_get(mo, scalar[i])) {
+                char p[64];
+                snprintf(p, sizeof p, "model.%s", scalar[i]);
+                return errf_key(X, p, "not with \"lengths\": the list gives every bench's length");
+            }
+        if ((s = read_bench_list(X, ls, "lengths", m->benches, &c->lengths, &t->lengths))) return s;
+        m->lengths = c->lengths;
+    }
+    if (ws) {
+        if (json_object_get(mo, "width")) return errf_key(X, "model.width", "not with \"widths\": the list gives every bench's width");
+        if ((s = read_bench_list(X, ws, "widths", m->benches, &c->widths, &t->widths))) return s;
+        m->widths = c->widths;
+    }
+    if (pa) {
+        static const char *const spiral_only[] = {"pitch", "start_turn"};
+        for (int i = 0; i < 2; ++i)
+            if (json_object_get(mo, spiral_only[i])) {
+                char p[64];
+                snprintf(p, sizeof p, "model.%s", spiral_only[i]);
+                return errf_key(X, p, "does not apply with a \"path\" (the path's pieces say where the troupe goes)");
+            }
+        if ((s = read_model_path(X, pa, c))) return s;
+    }
     char field[64], why[256], p[96];
     if (dragon_model_check(m, field, sizeof field, why, sizeof why) != DRAGON_OK) {
         snprintf(p, sizeof p, "model.%s", field);
@@ -499,6 +711,11 @@ static dragon_status read_path(ctx *X, json_t *cl, dragon_case_t *c, const char 
 {
     dragon_status s;
     json_t *pa = json_object_get(cl, "path");
+    if (c->model.path) {  /* the model's own path: the claim names no other */
+        const char *extra = pa ? "claim.path" : json_object_get(cl, "radius") ? "claim.radius" : json_object_get(cl, "ratio") ? "claim.ratio" : NULL;
+        if (extra) return errf_key(X, extra, "does not apply: the model has its own \"path\"");
+        return DRAGON_OK;
+    }
     if (pa) {
         const char *v = json_is_string(pa) ? json_string_value(pa) : NULL;
         if (!v || (strcmp(v, "spiral") && strcmp(v, "uturn")))
@@ -558,8 +775,8 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
     int needs_tol = kind == DRAGON_CLAIM_STATE || kind == DRAGON_CLAIM_FIRST_COLLISION || kind >= DRAGON_CLAIM_MIN_PITCH;
     if ((s = read_num(X, cl, "claim", "time", needs_time, NULL, &c->time, kn))) return s;
     if ((s = read_num(X, cl, "claim", "tolerance", needs_tol, NULL, &c->tolerance, kn))) return s;
-    int uturn_safe = kind == DRAGON_CLAIM_SAFE_UNTIL && json_is_string(json_object_get(cl, "path")) &&
-                     !strcmp(json_string_value(json_object_get(cl, "path")), "uturn");
+    int uturn_safe = kind == DRAGON_CLAIM_SAFE_UNTIL && ((json_is_string(json_object_get(cl, "path")) &&
+                     !strcmp(json_string_value(json_object_get(cl, "path")), "uturn")) || c->model.path);
     if ((kind == DRAGON_CLAIM_SAFE_UNTIL && !uturn_safe) || kind == DRAGON_CLAIM_FIRST_COLLISION)
         NEED(c->time.value >= 0 && c->time.value <= 1e5, "claim.time", &c->time, "must be >= 0 s and <= 100000 s");
     else
@@ -568,7 +785,11 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
     switch (kind) {
     case DRAGON_CLAIM_SAFE_UNTIL:
         if ((s = read_path(X, cl, c, kn))) return s;
-        if (c->uturn_path) {
+        if (c->model.path) {  /* on the model's path: no collision for t in [from, time], from 0 by default */
+            if ((s = read_num(X, cl, "claim", "from", 0, "0", &c->from, kn))) return s;
+            NEED(fabs(c->from.value) <= 1e5, "claim.from", &c->from, "must be within +-100000 s");
+            NEED(c->from.value < c->time.value, "claim.from", &c->from, "must be below claim.time");
+        } else if (c->uturn_path) {
             if ((s = read_num(X, cl, "claim", "from", 0, "-100", &c->from, kn))) return s;
             NEED(fabs(c->from.value) <= 1e5, "claim.from", &c->from, "must be within +-100000 s");
             NEED(c->from.value < c->time.value, "claim.from", &c->from, "must be below claim.time");
@@ -610,6 +831,9 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         return DRAGON_OK;
     }
     case DRAGON_CLAIM_MIN_PITCH: {
+        if (c->model.path)
+            return errf(X, "claim.kind", "\"min_pitch\" is a question about the spiral's pitch: it does not apply to a model "
+                        "with a \"path\" (give the model without one)");
         if ((s = read_num(X, cl, "claim", "pitch", 1, NULL, &c->pitch, kn))) return s;
         if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
         if ((s = read_pair_num(X, cl, "claim", "range", c->range, NULL, NULL))) return s;
@@ -641,6 +865,9 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         return DRAGON_OK;
     }
     case DRAGON_CLAIM_UTURN:
+        if (c->model.path)
+            return errf(X, "claim.kind", "\"uturn\" is a question about the contest's S-curve: it does not apply to a model "
+                        "with a \"path\"");
         if ((s = read_num(X, cl, "claim", "pitch", 0, "1.7", &c->pitch, kn))) return s;
         if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
         if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
@@ -656,12 +883,20 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         return DRAGON_OK;
     case DRAGON_CLAIM_MAX_HEAD_SPEED:
         if ((s = read_num(X, cl, "claim", "speed", 1, NULL, &c->speed, kn))) return s;
-        if ((s = read_num(X, cl, "claim", "pitch", 0, "1.7", &c->pitch, kn))) return s;
-        if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
-        if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
-        NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, "must exceed the bench width and be <= 100 m");
-        NEED(c->radius.value > 0 && c->radius.value < c->pitch.value * c->model.start_turn, "claim.radius", &c->radius, "must be > 0 and below the start radius");
-        NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
+        if (c->model.path) {  /* on the model's path: its pieces, and a window the claim must give */
+            const char *extra = json_object_get(cl, "pitch") ? "claim.pitch" : json_object_get(cl, "radius") ? "claim.radius" :
+                                json_object_get(cl, "ratio") ? "claim.ratio" : NULL;
+            if (extra) return errf_key(X, extra, "does not apply: the model has its own \"path\"");
+            if (!json_object_get(cl, "window"))
+                return errf(X, "claim.window", "required with a model \"path\" (the instants [t0, t1], t0 <= 0 <= t1, the head at path.head + speed t)");
+        } else {
+            if ((s = read_num(X, cl, "claim", "pitch", 0, "1.7", &c->pitch, kn))) return s;
+            if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
+            if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
+            NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, "must exceed the bench width and be <= 100 m");
+            NEED(c->radius.value > 0 && c->radius.value < c->pitch.value * c->model.start_turn, "claim.radius", &c->radius, "must be > 0 and below the start radius");
+            NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
+        }
         if ((s = read_num(X, cl, "claim", "limit", 0, "2", &c->limit, kn))) return s;
         if ((s = read_pair_num(X, cl, "claim", "window", c->window, "-100", "100"))) return s;
         NEED(c->speed.value > 0 && c->speed.value <= 1e3, "claim.speed", &c->speed, "must be > 0 and <= 1000 m/s");
@@ -723,6 +958,7 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
     X.L.line = 1;
     X.L.col = 1;
     scan_value(&X.L, "");
+    loc_index(&X.L);
     dragon_status s = DRAGON_OK;
     static const char *const top[] = {"id", "source", "model", "claim", "expect", "note", NULL};
     if (!json_is_object(root)) { s = errf(&X, "", "the case must be a JSON object"); goto out; }
@@ -755,6 +991,7 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
 out:
     json_decref(root);
     free(X.L.e);
+    free(X.L.hash);
     if (s != DRAGON_OK) {
         dragon_case_free(c);
         memset(c, 0, sizeof *c);
@@ -819,4 +1056,18 @@ void dragon_case_free(dragon_case_t *c)
     free(c->handles);
     c->handles = NULL;
     c->n_handles = 0;
+    free(c->lengths);
+    free(c->widths);
+    free(c->model_text.lengths);
+    free(c->model_text.widths);
+    free(c->path_text.specs);
+    free(c->path_text.text);
+    if (c->path) dragon_path_free(c->path);
+    free(c->path);
+    c->lengths = c->widths = NULL;
+    c->model_text.lengths = c->model_text.widths = NULL;
+    memset(&c->path_text, 0, sizeof c->path_text);
+    c->path = NULL;
+    c->model.lengths = c->model.widths = NULL;
+    c->model.path = NULL;
 }

@@ -141,9 +141,15 @@ typedef struct scene {
 static void path_line(cairo_t *cr, const view *v, const scene *sc)
 {
     const dragon_state_t *st = sc->st;
-    double b = dragon_model_b(sc->m);
     cairo_new_path(cr);
-    if (!sc->u) {
+    dragon_path_t up;
+    const dragon_path_t *p = sc->m->path;
+    if (sc->u) {
+        up = dragon_uturn_path(sc->u);
+        p = &up;
+    }
+    if (!p) {
+        double b = dragon_model_b(sc->m);
         double th1 = st->theta[st->n_handles - 1] + 2 * PI;
         int n = 6000;
         for (int i = 0; i <= n; ++i) {
@@ -151,19 +157,44 @@ static void path_line(cairo_t *cr, const view *v, const scene *sc)
             to_dev(v, b * th * cos(th), b * th * sin(th), &dx, &dy);
             if (i) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
         }
-    } else {
-        double s0 = st->theta[st->n_handles - 1] - 20, s1 = st->theta[0] + 20;
-        int n = 6000;
-        for (int i = 0; i <= n; ++i) {
-            double xy[2], dx, dy;
-            if (dragon_uturn_eval(sc->u, s0 + (s1 - s0) * i / n, xy, NULL, NULL) != DRAGON_OK) continue;
-            to_dev(v, xy[0], xy[1], &dx, &dy);
-            if (i) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
-        }
+        cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+        cairo_set_line_width(cr, 0.8);
+        cairo_stroke(cr);
+        return;
+    }
+    /* a path: its stretch around the troupe, and its joints marked across it */
+    double s0 = fmax(p->s_begin, st->theta[st->n_handles - 1] - 20), s1 = fmin(p->s_end, st->theta[0] + 20);
+    if (!sc->u) { s0 = p->s_begin; s1 = p->s_end; } /* a path of a case: all of it */
+    int n = 6000, pen = 0;
+    for (int i = 0; i <= n; ++i) {
+        double xy[2], dx, dy;
+        if (dragon_path_eval(p, s0 + (s1 - s0) * i / n, xy, NULL, NULL, NULL, NULL) != DRAGON_OK) { pen = 0; continue; }
+        to_dev(v, xy[0], xy[1], &dx, &dy);
+        if (pen) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
+        pen = 1;
     }
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
     cairo_set_line_width(cr, 0.8);
     cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+    cairo_set_line_width(cr, 1.4);
+    for (int i = 1; i <= p->n; ++i) {
+        double sj = i < p->n ? p->pieces[i].s0 : p->s_end, xy[2], tg[2], dx, dy;
+        if (!isfinite(sj) || sj < s0 || sj > s1 || dragon_path_eval(p, sj, xy, tg, NULL, NULL, NULL) != DRAGON_OK) continue;
+        to_dev(v, xy[0], xy[1], &dx, &dy);
+        double nx = -tg[1] * 7, ny = -tg[0] * 7; /* 7 px across the path (device y runs down) */
+        cairo_move_to(cr, dx - nx, dy - ny);
+        cairo_line_to(cr, dx + nx, dy + ny);
+        cairo_stroke(cr);
+    }
+    if (!sc->u && p->s_begin == 0) { /* the start too */
+        double xy[2], tg[2], dx, dy;
+        if (dragon_path_eval(p, 0, xy, tg, NULL, NULL, NULL) == DRAGON_OK) {
+            to_dev(v, xy[0], xy[1], &dx, &dy);
+            cairo_arc(cr, dx, dy, 3, 0, 2 * PI);
+            cairo_fill(cr);
+        }
+    }
 }
 
 static void draw_scene(cairo_t *cr, const view *v, const scene *sc)
@@ -280,11 +311,11 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
     double minm = INFINITY;
     dragon_contact_t fc = {0, 0, 0};
     for (int k = 0; k < nb; ++k) {
-        double rk = 0.5 * hypot(dragon_model_bench_length(m, k), m->width);
+        double rk = 0.5 * hypot(dragon_model_bench_length(m, k), dragon_model_bench_width(m, k));
         double cxk = 0.25 * (rect[k].c[0][0] + rect[k].c[1][0] + rect[k].c[2][0] + rect[k].c[3][0]);
         double cyk = 0.25 * (rect[k].c[0][1] + rect[k].c[1][1] + rect[k].c[2][1] + rect[k].c[3][1]);
         for (int j = k + 2; j < nb; ++j) {
-            double rj = 0.5 * hypot(dragon_model_bench_length(m, j), m->width);
+            double rj = 0.5 * hypot(dragon_model_bench_length(m, j), dragon_model_bench_width(m, j));
             double cxj = 0.25 * (rect[j].c[0][0] + rect[j].c[1][0] + rect[j].c[2][0] + rect[j].c[3][0]);
             double cyj = 0.25 * (rect[j].c[0][1] + rect[j].c[1][1] + rect[j].c[2][1] + rect[j].c[3][1]);
             double gap = hypot(cxk - cxj, cyk - cyj) - rk - rj;
@@ -328,8 +359,12 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
     axes(cr, &v);
     /* caption */
     char cap[512];
-    snprintf(cap, sizeof cap, "t = %.13g s  |  %s  |  pitch %.10g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
-             t, u ? "U-turn" : "spiral in", m->pitch, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");
+    if (m->path && !u)
+        snprintf(cap, sizeof cap, "t = %.13g s  |  a path of %d piece(s), head at s = %.6g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
+                 t, m->path->n, m->path_head + m->head_speed * t, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");
+    else
+        snprintf(cap, sizeof cap, "t = %.13g s  |  %s  |  pitch %.10g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
+                 t, u ? "U-turn" : "spiral in", m->pitch, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
     cairo_set_font_size(cr, o.width >= 900 ? 13 : 11);
