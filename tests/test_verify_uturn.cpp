@@ -99,7 +99,7 @@ BOOST_FIXTURE_TEST_CASE(closed_form_links_agree_with_the_generic_link, Fixture)
         std::string why;
         BOOST_REQUIRE_MESSAGE(path_chain_at(m, p, row.s0, pc, why), why);
         Ball g;
-        BOOST_REQUIRE_MESSAGE(link_first_behind(p, row.s0, m.d[0].v, st->theta[1], g.v, why), why);
+        BOOST_REQUIRE_MESSAGE(link_first_behind(p, row.s0, m.d(0), st->theta[1], g.v, why), why);
         BOOST_TEST_INFO("closed form " << ball_str(pc.s[1].v, 20) << ", generic " << ball_str(g.v, 20));
         BOOST_CHECK(arb_overlaps(pc.s[1].v, g.v));
         BOOST_CHECK_LE(mag_get_d(arb_radref(pc.s[1].v)), 2 * mag_get_d(arb_radref(g.v)) + 1e-30);
@@ -268,17 +268,17 @@ BOOST_AUTO_TEST_CASE(the_link_walk_refuses_a_root_that_is_not_the_first_behind)
     BOOST_REQUIRE_EQUAL(after->piece[1], DRAGON_PIECE_ARC2);  // the jump is between them
     Ball out;
     // the new root is proven the first behind, and holds the solver's
-    BOOST_REQUIRE_MESSAGE(link_first_behind(p, 17.026, m.d[0].v, after->theta[1], out.v, why), why);
+    BOOST_REQUIRE_MESSAGE(link_first_behind(p, 17.026, m.d(0), after->theta[1], out.v, why), why);
     BOOST_CHECK(near(out.v, after->theta[1]));
     // the old one, followed from before the jump (it moves at ratio 0.27), is refused
     double old_hint = before->theta[1] + 0.27 * 0.02;
     why.clear();
-    BOOST_CHECK(!link_first_behind(p, 17.026, m.d[0].v, old_hint, out.v, why));
+    BOOST_CHECK(!link_first_behind(p, 17.026, m.d(0), old_hint, out.v, why));
     BOOST_TEST_MESSAGE("old root: " << why);
     BOOST_CHECK(why.find("first behind") != std::string::npos);
     // before the jump the old root is the first behind, though the distance is not monotone
     why.clear();
-    BOOST_CHECK_MESSAGE(link_first_behind(p, 17.006, m.d[0].v, before->theta[1], out.v, why), why);
+    BOOST_CHECK_MESSAGE(link_first_behind(p, 17.006, m.d(0), before->theta[1], out.v, why), why);
     BOOST_CHECK(near(out.v, before->theta[1]));
     dragon_case_free(&c);
 }

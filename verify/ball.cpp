@@ -1,5 +1,6 @@
 // ball.cpp - Arb enclosures (see ball.h). Soundness notes are next to each step.
 #include "ball.h"
+#include <map>
 #include "boxes.h"
 #include <cmath>
 #include <functional>
@@ -70,10 +71,7 @@ bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::stri
     m.N = c.model.benches;
     m.dbl = c.model;
     const dragon_model_text_t &t = c.model_text;
-    Ball hl, bl, w;
-    if (!ball_from_decimal(m.v.v, t.head_speed.text, prec) || !ball_from_decimal(hl.v, t.head_length.text, prec) ||
-        !ball_from_decimal(bl.v, t.body_length.text, prec) || !ball_from_decimal(w.v, t.width.text, prec) ||
-        !ball_from_decimal(m.inset.v, t.handle_inset.text, prec)) {
+    if (!ball_from_decimal(m.v.v, t.head_speed.text, prec) || !ball_from_decimal(m.inset.v, t.handle_inset.text, prec)) {
         why = "a model value is not a decimal number";
         return false;
     }
@@ -92,14 +90,40 @@ bool ball_model_init(BallModel &m, const dragon_case_t &c, slong prec, std::stri
     arb_const_pi(m.pi.v, prec);
     arb_div(m.b.v, m.pitch.v, m.pi.v, prec);
     arb_mul_2exp_si(m.b.v, m.b.v, -1);
-    arb_mul_2exp_si(m.halfw.v, w.v, -1);
+    // the benches' classes: bench k's length text (lengths[k], else head / body / tail)
+    // and width text (widths[k], else width), from the case's exact decimals
     Ball two_e;
     arb_mul_2exp_si(two_e.v, m.inset.v, 1);
-    arb_sub(m.d[0].v, hl.v, two_e.v, prec);
-    arb_sub(m.d[1].v, bl.v, two_e.v, prec);
-    for (int i = 0; i < 2; ++i) {
-        arb_div(m.D2[i].v, m.d[i].v, m.b.v, prec);
-        arb_sqr(m.D2[i].v, m.D2[i].v, prec);
+    std::map<std::pair<std::string, std::string>, int> keys;
+    m.cls.assign(m.N, 0);
+    m.dc.clear();
+    m.D2c.clear();
+    m.halfwc.clear();
+    for (int k = 0; k < m.N; ++k) {
+        const char *L = t.lengths ? t.lengths[k].text : k == 0 ? t.head_length.text
+                                                     : k == m.N - 1 ? t.tail_length.text : t.body_length.text;
+        const char *W = t.widths ? t.widths[k].text : t.width.text;
+        std::pair<std::string, std::string> key(L, W);
+        auto it = keys.find(key);
+        int j = it == keys.end() ? (int)m.dc.size() : it->second;
+        if (it == keys.end()) {
+            Ball len, w, d, hw;
+            if (!ball_from_decimal(len.v, L, prec) || !ball_from_decimal(w.v, W, prec)) {
+                why = "bench " + std::to_string(k) + "'s length or width is not a decimal number";
+                return false;
+            }
+            arb_sub(d.v, len.v, two_e.v, prec);
+            arb_mul_2exp_si(hw.v, w.v, -1);
+            keys.emplace(key, j);
+            m.dc.push_back(d);
+            m.halfwc.push_back(hw);
+            m.D2c.push_back(Ball());
+        }
+        m.cls[k] = j;
+    }
+    for (size_t j = 0; j < m.dc.size(); ++j) {
+        arb_div(m.D2c[j].v, m.dc[j].v, m.b.v, prec);
+        arb_sqr(m.D2c[j].v, m.D2c[j].v, prec);
     }
     arb_mul_si(m.theta0.v, m.pi.v, 2 * c.model.start_turn, prec);
     return true;
@@ -111,9 +135,9 @@ void ball_model_set_pitch(BallModel &bm, const arb_t p)
     arb_set(bm.pitch.v, p);
     arb_div(bm.b.v, bm.pitch.v, bm.pi.v, prec);
     arb_mul_2exp_si(bm.b.v, bm.b.v, -1);
-    for (int i = 0; i < 2; ++i) {
-        arb_div(bm.D2[i].v, bm.d[i].v, bm.b.v, prec);
-        arb_sqr(bm.D2[i].v, bm.D2[i].v, prec);
+    for (size_t j = 0; j < bm.dc.size(); ++j) {
+        arb_div(bm.D2c[j].v, bm.dc[j].v, bm.b.v, prec);
+        arb_sqr(bm.D2c[j].v, bm.D2c[j].v, prec);
     }
     bm.dbl.pitch = ball_mid(p);
 }
@@ -363,7 +387,7 @@ bool ball_chain(const BallModel &m, const arb_t theta0, const double *hints, Bal
     Ball c, dev, X, gc, gth, tmp;
     for (int k = 0; k + 1 < n; ++k) {
         const arb_struct *Th = st.theta[k].v;
-        const arb_struct *D2 = m.D2[k == 0 ? 0 : 1].v;
+        const arb_struct *D2 = m.D2(k);
         arb_get_mid_arb(c.v, Th);
         arb_sub(dev.v, Th, c.v, prec);  // Theta - c, a ball around 0
         if (!spiral_link_delta(Th, D2, m.pi.v, hints[k + 1] - hints[k], X.v, prec, why)) {
@@ -465,13 +489,13 @@ void corners_from(const BallModel &m, int k, const arb_t Fx, const arb_t Fy, con
                   arb_ptr cx[4], arb_ptr cy[4])
 {
     slong prec = m.prec;
-    const Ball &d = m.d[k == 0 ? 0 : 1];
+    const arb_struct *d = m.d(k);
     // true |B - F| = d exactly, so u = (B - F) / d; t = -u; l = (u_y, -u_x)
     Ball ux, uy, tx, ty, lx, ly, fx, fy, bx, by, a, w;
     arb_sub(ux.v, Bx, Fx, prec);
-    arb_div(ux.v, ux.v, d.v, prec);
+    arb_div(ux.v, ux.v, d, prec);
     arb_sub(uy.v, By, Fy, prec);
-    arb_div(uy.v, uy.v, d.v, prec);
+    arb_div(uy.v, uy.v, d, prec);
     arb_neg(tx.v, ux.v);
     arb_neg(ty.v, uy.v);
     arb_set(lx.v, uy.v);
@@ -487,8 +511,8 @@ void corners_from(const BallModel &m, int k, const arb_t Fx, const arb_t Fy, con
     arb_set(by.v, By);
     arb_submul(by.v, m.inset.v, ty.v, prec);
     // FR = front - w l, FL = front + w l, RL = rear + w l, RR = rear - w l
-    arb_mul(a.v, m.halfw.v, lx.v, prec);
-    arb_mul(w.v, m.halfw.v, ly.v, prec);
+    arb_mul(a.v, m.halfw(k), lx.v, prec);
+    arb_mul(w.v, m.halfw(k), ly.v, prec);
     arb_sub(cx[DRAGON_FR], fx.v, a.v, prec);
     arb_sub(cy[DRAGON_FR], fy.v, w.v, prec);
     arb_add(cx[DRAGON_FL], fx.v, a.v, prec);

@@ -27,14 +27,19 @@ double ball_hi(const arb_t x);
 double ball_mid(const arb_t x);
 std::string ball_str(const arb_t x, slong digits = 12);
 
-/// The model as balls: every length from the case file's exact decimals.
+/// The model as balls: every length from the case file's exact decimals. Benches
+/// come in classes of equal (length, width) texts (the contest's troupe has two:
+/// the head and the rest), so a pitch change recomputes one (d / b)^2 per class.
 struct BallModel {
     slong prec = 128;
     int N = 223;
-    Ball pitch, b, v, inset, halfw, theta0, pi;
-    Ball d[2];       ///< handle spacing: [0] head, [1] body
-    Ball D2[2];      ///< (d / b)^2
-    dragon_model_t dbl;  ///< the same model in doubles, for hints
+    Ball pitch, b, v, inset, theta0, pi;
+    std::vector<int> cls;               ///< bench k's class
+    std::vector<Ball> dc, D2c, halfwc;  ///< per class: handle spacing d (length - 2 inset), (d / b)^2, half width
+    dragon_model_t dbl;  ///< the same model in doubles, for hints (its arrays and path point into the case)
+    const arb_struct *d(int k) const { return dc[cls[k]].v; }
+    const arb_struct *D2(int k) const { return D2c[cls[k]].v; }
+    const arb_struct *halfw(int k) const { return halfwc[cls[k]].v; }
 };
 
 /// Build from a case's model texts. If pitch_lo/pitch_hi are given, the pitch is

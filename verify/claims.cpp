@@ -49,6 +49,11 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
         Ball probe;
         for (const auto &q : nums)
             if (q.n->present) need_decimal(probe.v, *q.n, q.field, 64);
+        if (c.model_text.tail_length.present) need_decimal(probe.v, c.model_text.tail_length, "model.tail_length", 64);
+        for (int k = 0; k < c.model.benches; ++k) {
+            if (c.model_text.lengths) need_decimal(probe.v, c.model_text.lengths[k], ("model.lengths[" + std::to_string(k) + "]").c_str(), 64);
+            if (c.model_text.widths) need_decimal(probe.v, c.model_text.widths[k], ("model.widths[" + std::to_string(k) + "]").c_str(), 64);
+        }
         for (int i = 0; i < c.n_handles; ++i) {
             const dragon_handle_claim_t &h = c.handles[i];
             const std::string at = "claim.handles[" + std::to_string(i) + "].";
@@ -56,8 +61,8 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
             if (h.y.present) need_decimal(probe.v, h.y, (at + "y").c_str(), 64);
             if (h.speed.present) need_decimal(probe.v, h.speed, (at + "speed").c_str(), 64);
         }
-        if (c.model.path || c.model.lengths || c.model.widths || c.model_text.tail_length.present) {
-            o.sentence = "a model with a path, per-bench lengths or widths, or a tail length is not decided by this build yet";
+        if (c.model.path) {
+            o.sentence = "a model with a path is not decided by this build yet";
             o.witness_json = "null";
             return o;
         }

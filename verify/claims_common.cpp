@@ -36,6 +36,21 @@ std::string fmt_up(double x, int prec)
     return b;
 }
 
+const dragon_number_t &widest_width(const dragon_case_t &c, std::string *field)
+{
+    const dragon_model_text_t &t = c.model_text;
+    if (field) *field = "model.width";
+    if (!t.widths) return t.width;
+    int best = 0;
+    for (int k = 1; k < c.model.benches; ++k) {
+        bool ok = true;
+        if (decimal_cmp_scaled(t.widths[k].text, 1, t.widths[best].text, &ok) > 0 && ok) best = k;
+        if (!ok) throw DecimalError("model.widths[" + std::to_string(k) + "]", "not a decimal number");
+    }
+    if (field) *field = "model.widths[" + std::to_string(best) + "]";
+    return t.widths[best];
+}
+
 std::string fmt(double x, int prec)
 {
     std::ostringstream o;

@@ -33,6 +33,8 @@ struct Ctx {
 std::string label(int k, int N);   ///< bench label ("head", "body 8", "tail")
 std::string hlabel(int k, int N);  ///< handle label
 std::string fmt(double x, int prec = 10);
+/// The widest bench's width text (widths[k] compared exactly, else width), and its field.
+const dragon_number_t &widest_width(const dragon_case_t &c, std::string *field = nullptr);
 /// x printed with prec significant digits, rounded up (a proven upper bound stays one)
 std::string fmt_up(double x, int prec = 10);
 /// A short decimal >= t with j decimals (a candidate instant; a hint, proven later).

@@ -391,14 +391,16 @@ Outcome decide_min_pitch(Ctx &X)
     arb_div_si(rk.v, R.v, c.model.start_turn, P);
     // for the sentences: R / K as written ("5 / 16"), with its value to 12 digits
     const std::string rk_text = std::string(c.radius.text) + " / " + std::to_string(c.model.start_turn) + " = " + fmt(ball_mid(rk.v), 12);
-    need_decimal(r0.v, given ? c.range[0] : c.model_text.width, given ? "claim.range[0]" : "model.width", P);
+    std::string wfield;
+    const dragon_number_t &width = widest_width(c, &wfield);
+    need_decimal(r0.v, given ? c.range[0] : width, given ? "claim.range[0]" : wfield.c_str(), P);
     // every comparison with R / start_turn on the exact decimals: x >= R / K is x K >= R
     const long K = c.model.start_turn;
     bool ok1 = true, ok2 = true, ok3 = true;
     const std::string lo_text = decimal_add(c.pitch.text, c.tolerance.text, -1);
-    bool from_rk = !given && decimal_cmp_scaled(c.model_text.width.text, K, c.radius.text, &ok1) < 0;  // R / K above the width
+    bool from_rk = !given && decimal_cmp_scaled(width.text, K, c.radius.text, &ok1) < 0;  // R / K above the width
     if (from_rk) arb_set(r0.v, rk.v);
-    std::string r0_text = given ? c.range[0].text : from_rk ? rk_text : c.model_text.width.text;
+    std::string r0_text = given ? c.range[0].text : from_rk ? rk_text : width.text;
     if (given && (decimal_cmp_scaled(c.range[0].text, K, c.radius.text, &ok2) < 0 || !ok2)) {
         o.sentence = "the claim's range starts at " + r0_text + " m, below radius / start_turn = " + rk_text +
                      " m, where the head starts inside the circle: the question has no answer there; start the range at or above it";

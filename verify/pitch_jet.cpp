@@ -33,7 +33,7 @@ bool pitch_forms(const BallModel &base, const arb_t pitch, const arb_t theta0, c
     arb_zero(dth[0].v);
     Ball gth, gd, t, dD2;
     for (int j = 0; j < K; ++j) {
-        const arb_struct *D2 = mb.D2[j == 0 ? 0 : 1].v;
+        const arb_struct *D2 = mb.D2(j);
         link_g_th(gth.v, sb.theta[j].v, sb.delta[j].v, prec);
         link_g_delta(gd.v, sb.theta[j].v, sb.delta[j].v, prec);
         if (!arb_is_positive(gd.v)) { why = "g_delta not proven positive over the pitch box"; return false; }

@@ -67,6 +67,22 @@ std::string reuse_key(const dragon_case_t &c, const char *path_pitch)
     std::snprintf(ints, sizeof ints, "|N%d|turn%d", c.model.benches, c.model.start_turn);
     std::string k = text(t.pitch) + "|" + text(t.head_speed) + "|" + text(t.head_length) + "|" + text(t.body_length) + "|" +
                     text(t.width) + "|" + text(t.handle_inset) + ints;
+    k += "|tail" + text(t.tail_length);
+    for (int i = 0; t.lengths && i < c.model.benches; ++i) k += (i ? "," : "|lengths") + text(t.lengths[i]);
+    for (int i = 0; t.widths && i < c.model.benches; ++i) k += (i ? "," : "|widths") + text(t.widths[i]);
+    const dragon_path_text_t &pt = c.path_text;
+    if (pt.n > 0) {
+        // the path as written: every piece's kind and numbers, the start, heading and head
+        k += "|path" + text(pt.start[0]) + "," + text(pt.start[1]) + "," + text(pt.heading) + "," + text(pt.head);
+        for (int i = 0; i < pt.n; ++i) {
+            const dragon_piece_text_t &q = pt.text[i];
+            switch (pt.specs[i].kind) {
+            case DRAGON_LINE: k += ";L" + text(q.length); break;
+            case DRAGON_ARC: k += ";A" + text(q.radius) + "," + text(q.sweep); break;
+            default: k += std::string(";S") + (pt.specs[i].mirror ? "m" : "") + text(q.pitch) + "," + text(q.from) + "," + text(q.to); break;
+            }
+        }
+    }
     if (path_pitch) k += "|uturn|" + std::string(path_pitch) + "|" + text(c.radius) + "|" + text(c.ratio);
     return k;
 }

@@ -859,7 +859,7 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
     slong prec = p.prec;
     Ball tmp, mv;
     {
-        const arb_struct *d = m.d[k == 0 ? 0 : 1].v;
+        const arb_struct *d = m.d(k);
         PathPt &a = out.pt[k], &b = out.pt[k + 1];
         bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
         Ball rho_in;  // the implicit-function ratio of a link on one spiral (indeterminate: none)
@@ -878,13 +878,13 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             double hint = st->local[k] - st->local[k + 1];
             if (st->piece[k + 1] != DRAGON_PIECE_OUT || st->piece[k] != DRAGON_PIECE_OUT || !(hint > 0)) return false;
             std::string w;
-            return out_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, w, rho_in.v, delta_in.v);
+            return out_link(p, a.theta.v, m.D2(k), hint, th.v, w, rho_in.v, delta_in.v);
         };
         if (in_in) {
             // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
             double hint = st->local[k + 1] - st->local[k];
             if (st->piece[k + 1] != DRAGON_PIECE_IN || !(hint > 0)) hint = 0.1;
-            if (!in_link(p, a.theta.v, m.D2[k == 0 ? 0 : 1].v, hint, th.v, why, rho_in.v, delta_in.v)) {
+            if (!in_link(p, a.theta.v, m.D2(k), hint, th.v, why, rho_in.v, delta_in.v)) {
                 why = "handle " + std::to_string(k + 1) + ": " + why;
                 return false;
             }
