@@ -61,11 +61,6 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
             if (h.y.present) need_decimal(probe.v, h.y, (at + "y").c_str(), 64);
             if (h.speed.present) need_decimal(probe.v, h.speed, (at + "speed").c_str(), 64);
         }
-        if (c.model.path) {
-            o.sentence = "a model with a path is not decided by this build yet";
-            o.witness_json = "null";
-            return o;
-        }
         switch (c.kind) {
         case DRAGON_CLAIM_STATE: o = decide_state(X); break;
         case DRAGON_CLAIM_COLLISION_AT: o = decide_collision_at(X); break;

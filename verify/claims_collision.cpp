@@ -15,12 +15,10 @@ namespace cl {
 
 // ---- safe_until / first_collision (witness side) -----------------------------------------
 
-Outcome decide_safe_uturn(Ctx &X);
-
 Outcome decide_safe_until(Ctx &X)
 {
     const dragon_case_t &c = X.c;
-    if (c.uturn_path) return decide_safe_uturn(X);
+    if (on_path(c)) return decide_safe_path(X);
     Outcome o;
     dragon_collision_t hit;
     dragon_status s = dragon_collide_first(&c.model, 0.0, c.time.value, 1e-9, &hit);
@@ -76,6 +74,7 @@ Outcome decide_safe_until(Ctx &X)
 Outcome decide_first_collision(Ctx &X)
 {
     const dragon_case_t &c = X.c;
+    if (on_path(c)) return decide_first_collision_path(X);
     Outcome o;
     Ball lo, hi;
     plus_minus(c.time, "claim.time", c.tolerance, 128, lo.v, hi.v);

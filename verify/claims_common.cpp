@@ -94,6 +94,63 @@ void plus_minus(const dragon_number_t &value, const char *value_field, const dra
     arb_add(hi, v.v, t.v, prec);
 }
 
+// ---- the path of a claim ------------------------------------------------------------
+
+bool on_path(const dragon_case_t &c) { return c.model.path != nullptr || c.uturn_path; }
+
+bool path_ctx(const dragon_case_t &c, const char *uturn_pitch, slong prec, PathCtx &x, std::string &why)
+{
+    x.own = c.model.path != nullptr;
+    if (x.own) {
+        x.where = "on the path";
+        if (!ball_path_from_case(x.p, c, prec, why) || !ball_model_init(x.m, c, prec, why)) return false;
+        need_decimal(x.s_head.v, c.path_text.head, "model.path.head", prec);
+        return true;
+    }
+    x.where = "on the U-turn";
+    arb_zero(x.s_head.v);
+    return ball_path_init(x.p, uturn_pitch, c.radius.text, c.ratio.text, prec, why) &&
+           ball_model_init(x.m, c, prec, why, uturn_pitch, uturn_pitch);
+}
+
+void head_position(const PathCtx &x, const dragon_number_t &t, const char *field, arb_t out, slong prec)
+{
+    Ball tb;
+    need_decimal(tb.v, t, field, prec);
+    arb_mul(out, x.m.v.v, tb.v, prec);
+    arb_add(out, out, x.s_head.v, prec);
+}
+
+bool ball_state_of_case(const dragon_case_t &c, const BallModel &bm, const char *t_text, BallState &st, std::string &why)
+{
+    if (!on_path(c)) return ball_state_at_time(bm, t_text, st, why);
+    slong prec = bm.prec;
+    PathCtx x;
+    if (!path_ctx(c, c.model_text.pitch.text, prec, x, why)) return false;
+    dragon_number_t t{};
+    t.present = 1;
+    snprintf(t.text, sizeof t.text, "%s", t_text);
+    Ball s0;
+    head_position(x, t, "the instant", s0.v, prec);
+    PathChain pc;
+    if (!path_chain(bm, x.p, s0.v, nullptr, pc, why)) {
+        why = "could not enclose the troupe " + x.where + " at t = " + std::string(t_text) + " s: " + why;
+        return false;
+    }
+    int n = bm.N + 1;
+    st = BallState();
+    st.x.assign(n, Ball());
+    st.y.assign(n, Ball());
+    st.speed.assign(n, Ball());
+    for (int k = 0; k < n; ++k) {
+        arb_set(st.x[k].v, pc.pt[k].x.v);
+        arb_set(st.y[k].v, pc.pt[k].y.v);
+        arb_abs(st.speed[k].v, pc.R[k].v);  // a speed is |R_k| v_0 (R_k may be negative)
+        arb_mul(st.speed[k].v, st.speed[k].v, bm.v.v, prec);
+    }
+    return true;
+}
+
 // ---- a proven overlap of two benches at one instant ------------------------------
 
 // Decide benches (k, m) at time t_text, escalating precision.
@@ -109,7 +166,7 @@ bool decide_pair_at_time(const dragon_case_t &c, const char *t_text, int k, int 
         BallModel bm;
         if (!ball_model_init(bm, c, prec, out.why)) return false;
         BallState st;
-        if (!ball_state_at_time(bm, t_text, st, out.why)) return false;
+        if (!ball_state_of_case(c, bm, t_text, st, out.why)) return false;
         out.g = decide_benches(bm, st, k, m);
         out.k = k;
         out.m = m;
@@ -210,6 +267,7 @@ bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::strin
 
 bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out)
 {
+    if (on_path(c)) return false;  // the contact equations are the spiral's (tangency.h)
     BallModel bm;
     std::string why;
     if (!ball_model_init(bm, c, 192, why)) return false;

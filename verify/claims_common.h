@@ -1,5 +1,5 @@
 // claims_common.h - what the per-family deciders (claims_state.cpp,
-// claims_collision.cpp, claims_pitch.cpp, claims_uturn.cpp) share: the claim's
+// claims_collision.cpp, claims_pitch.cpp, claims_path.cpp) share: the claim's
 // context and budget, labels and number formatting for sentences, a proven
 // overlap of two benches at one instant, and the sweeps over the approach.
 // Internal to verify/: claims.h is the interface.
@@ -14,6 +14,7 @@
 #include "claims.h"
 #include "decimal.h"
 #include "exact.h"
+#include "uturn.h"
 
 namespace dv {
 namespace cl {
@@ -132,14 +133,34 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
 /// The critical pitch in high precision (tangency.h critical_pitch) from the
 /// solver's bracket [plo, phi] (plo infeasible): a candidate only.
 bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::string &why);
-/// The largest head speed in high precision (claims_uturn.cpp; a candidate only),
+/// The largest head speed in high precision (claims_path.cpp; a candidate only),
 /// for a max_head_speed case whose speed is near it.
 bool speed_limit_candidate(const dragon_case_t &c, arb_t v, std::string &why);
 /// The same pair's deepest overlap near cd.theta at md.pitch (a hint, by the solver).
 bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out);
 
-/// Every handle of a state claim enclosed at prec bits (spiral, or the U-turn path
-/// when c.uturn_path): positions and speeds.
+/// The path a claim's troupe moves on -- the model's own (c.model.path), or the
+/// U-turn of the claim (its radius and ratio; pitch: uturn_pitch) -- with the troupe
+/// as balls and the head's arc length at t = 0 (the model's "head"; 0 on the U-turn,
+/// whose t = 0 is the head's entry): the head is at s_head + v t.
+struct PathCtx {
+    BallPath p;
+    BallModel m;
+    Ball s_head;
+    bool own = false;   ///< the model's path (else the U-turn)
+    std::string where;  ///< "on the path" / "on the U-turn", for sentences
+};
+/// True for a claim decided on a path: the model has one, or the claim is on the U-turn.
+bool on_path(const dragon_case_t &c);
+bool path_ctx(const dragon_case_t &c, const char *uturn_pitch, slong prec, PathCtx &x, std::string &why);
+/// s_head + v t for the decimal t (field: its name, for a message).
+void head_position(const PathCtx &x, const dragon_number_t &t, const char *field, arb_t out, slong prec);
+/// The troupe at the decimal instant t_text as balls: on the spiral (ball_state_at_time),
+/// or on the claim's path (positions and speeds |R_k| v only). bm: the troupe at prec.
+bool ball_state_of_case(const dragon_case_t &c, const BallModel &bm, const char *t_text, BallState &st, std::string &why);
+
+/// Every handle of a state claim enclosed at prec bits (spiral, or the claim's path:
+/// the model's, or the U-turn when c.uturn_path): positions and speeds.
 bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::string &why);
 
 /// One claimed value of a state claim, decided on its own.
@@ -162,7 +183,8 @@ Outcome decide_safe_until(Ctx &X);
 Outcome decide_first_collision(Ctx &X);
 Outcome decide_min_pitch(Ctx &X);
 Outcome decide_uturn(Ctx &X);
-Outcome decide_safe_uturn(Ctx &X);
+Outcome decide_safe_path(Ctx &X);
+Outcome decide_first_collision_path(Ctx &X);
 Outcome decide_max_head_speed(Ctx &X);
 
 }  // namespace cl

@@ -19,33 +19,9 @@ bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::strin
 {
     BallModel bm;
     if (!ball_model_init(bm, c, prec, why)) return false;
-    if (!c.uturn_path) {
-        if (!ball_state_at_time(bm, c.time.text, st, why)) {
-            why = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
-            return false;
-        }
-        return true;
-    }
-    // on the U-turn path: head at s0 = v t (exact decimals), the chain by path_chain
-    BallPath bp;
-    PathChain pc;
-    Ball t, s0;
-    if (!ball_path_init(bp, c.model_text.pitch.text, c.radius.text, c.ratio.text, prec, why)) return false;
-    need_decimal(t.v, c.time, "claim.time", prec);
-    arb_mul(s0.v, bm.v.v, t.v, prec);
-    if (!path_chain(bm, bp, s0.v, nullptr, pc, why)) {
-        why = "could not enclose the state on the U-turn at t = " + std::string(c.time.text) + " s: " + why;
+    if (!ball_state_of_case(c, bm, c.time.text, st, why)) {
+        if (!on_path(c)) why = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
         return false;
-    }
-    int n = bm.N + 1;
-    st.x.assign(n, Ball());
-    st.y.assign(n, Ball());
-    st.speed.assign(n, Ball());
-    for (int k = 0; k < n; ++k) {
-        arb_set(st.x[k].v, pc.pt[k].x.v);
-        arb_set(st.y[k].v, pc.pt[k].y.v);
-        arb_abs(st.speed[k].v, pc.R[k].v);  // a speed is |R_k| v_0 (R_k may be negative)
-        arb_mul(st.speed[k].v, st.speed[k].v, bm.v.v, prec);
     }
     return true;
 }

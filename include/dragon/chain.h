@@ -55,6 +55,14 @@ dragon_status dragon_chain_solve(const dragon_model_t *m, double theta0, double 
  *  its start). */
 dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_state_t *st);
 
+/** The instants the model's motion is defined for, as far as closed forms tell:
+ *  on the spiral [0, 0.999 S(theta_start) / v] (the head's approach to the centre;
+ *  the chain may leave the model earlier near it), on a path [tmin, (s_end - path_head) / v]
+ *  with tmin the instant the head is at arc length chain_length (the least path the
+ *  troupe needs behind its head: at a curve it needs more, and the chain says
+ *  DRAGON_E_DOMAIN there). Either output may be NULL. */
+void dragon_model_time_range(const dragon_model_t *m, double *t0, double *t1);
+
 #ifdef __cplusplus
 }
 #endif

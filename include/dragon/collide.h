@@ -53,6 +53,11 @@ typedef struct dragon_collision_t {
     dragon_contact_t contact; /**< the feature pair at t_hi */
     double head_x, head_y, head_theta; /**< handle 0 at t_hi */
     int evaluations;          /**< chain + margin evaluations spent */
+    int jump;                 /**< on a path: -1, or the first handle whose place jumps between t_lo and
+                                   t_hi (its first point behind switched to a nearer stretch of the path:
+                                   the path comes back within a bench of itself), so the "collision" is
+                                   the chain's discontinuity, not a contact */
+    double jump_from, jump_to; /**< that handle's arc length at t_lo and at t_hi */
 } dragon_collision_t;
 
 /**

@@ -48,9 +48,13 @@ int dragon_cli_trace(int argc, char **argv)
         } else if (!strcmp(a, "-o")) { if (!v) return cli_bad_input(&o, "-o needs a file%s%s", "", ""); out = v; ++i; }
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
+    if (uturn && o.model.path) return cli_bad_input(&o, "--path uturn does not apply: the model of --case has its own path%s%s", "", "");
     if (uturn && !o.pitch_set) o.model.pitch = 1.7;
     if (isnan(from)) { from = uturn ? -100 : 0; from_text = uturn ? "-100" : "0"; }
-    if (isnan(to)) to = uturn ? 100 : 300;
+    if (isnan(to)) {
+        to = uturn ? 100 : 300;
+        if (o.model.path) dragon_model_time_range(&o.model, NULL, &to);  /* to the path's end */
+    }
     if (cli_check_model(&o)) return 2;
     dragon_uturn_t path;
     if (uturn && cli_uturn_path(&o, radius, ratio, &path)) return 2;
@@ -65,7 +69,7 @@ int dragon_cli_trace(int argc, char **argv)
     if (rc) { dragon_state_free(st); return rc; }
     int json = !strcmp(fmt, "json");
     if (json) fprintf(of.f, "{\"path\":\"%s\",\"model\":{\"pitch\":%.17g,\"head_speed\":%.17g,\"benches\":%d},\"instants\":[",
-                      uturn ? "uturn" : "spiral", o.model.pitch, o.model.head_speed, o.model.benches);
+                      uturn ? "uturn" : o.model.path ? "model" : "spiral", o.model.pitch, o.model.head_speed, o.model.benches);
     else fprintf(of.f, "t,handle,label,x,y,speed\n");
     char label[32];
     dragon_status s = DRAGON_OK;
@@ -125,7 +129,8 @@ int dragon_cli_collide(int argc, char **argv)
     opts o = {"collide", dragon_model_default(), 0, 0};
     if (cli_wants_help(argc, argv)) {
         printf("usage: dragon collide [--from T0] [--to T1] [--tol DT] [--json] [model options]\n"
-               "First instant in [T0, T1] (defaults 0 and the head's last instant on the spiral)\n"
+               "First instant in [T0, T1] (defaults 0 and the head's last instant on the spiral,\n"
+               "or at the end of the path of --case)\n"
                "at which two non-adjacent benches touch, as a bracket [t_lo, t_hi] of width <= DT\n"
                "(default 1e-9 s): the minimum margin is > 0 at t_lo and <= 0 at t_hi.\n"
                "The search steps adaptively in time and is a heuristic; dragon-verify proves it.\n%s",
@@ -147,18 +152,17 @@ int dragon_cli_collide(int argc, char **argv)
     }
     if (cli_check_model(&o)) return 2;
     if (!(tol >= 1e-12 && tol <= 10)) return cli_bad_input(&o, "--tol must be from 1e-12 to 10 s%s%s", "", "");
-    if (isnan(to)) {
-        /* the head's last instant before the chain leaves the model's domain */
-        double b = dragon_model_b(&o.model);
-        double s0 = dragon_spiral_arclength(b, dragon_model_theta_start(&o.model));
-        to = 0.999 * s0 / o.model.head_speed;
-    }
+    if (isnan(to)) dragon_model_time_range(&o.model, NULL, &to);  /* the head's last instant in the model */
     if (!(to >= from)) return cli_bad_input(&o, "--to must not be below --from%s%s", "", "");
     dragon_collision_t c;
     dragon_status s = dragon_collide_first(&o.model, from, to, tol, &c);
     if (s == DRAGON_E_DOMAIN) {
-        fprintf(stderr, "dragon collide: error: the chain left the spiral model before any collision "
-                        "(a bench would span more than half a turn near the centre); lower --to\n");
+        if (o.model.path)
+            fprintf(stderr, "dragon collide: error: the troupe left the path before any collision (the head past its "
+                            "end, or the tail before its start); change --from or --to\n");
+        else
+            fprintf(stderr, "dragon collide: error: the chain left the spiral model before any collision "
+                            "(a bench would span more than half a turn near the centre); lower --to\n");
         return 1;
     }
     if (s == DRAGON_E_NOTFOUND) {
@@ -174,6 +178,8 @@ int dragon_cli_collide(int argc, char **argv)
                "\"pair_labels\":[\"%s\",\"%s\"],", c.t_lo, c.t_hi, c.t_hi - c.t_lo, c.k, c.m,
                dragon_bench_label(c.k, o.model.benches, a, sizeof a), dragon_bench_label(c.m, o.model.benches, b, sizeof b));
         print_contact_json(stdout, c.k, c.m, &c.contact);
+        if (c.jump >= 0) printf(",\"jump\":{\"handle\":%d,\"from\":%.17g,\"to\":%.17g}", c.jump, c.jump_from, c.jump_to);
+        else printf(",\"jump\":null");
         printf(",\"head\":{\"x\":%.17g,\"y\":%.17g,\"theta\":%.17g,\"radius\":%.17g},\"margin_lo\":%.3g,\"margin_hi\":%.3g,"
                "\"evaluations\":%d,\"method\":\"adaptive event location then bisection (heuristic; dragon-verify proves)\"}\n",
                c.head_x, c.head_y, c.head_theta, r, c.margin_lo, c.margin_hi, c.evaluations);
@@ -182,9 +188,20 @@ int dragon_cli_collide(int argc, char **argv)
         printf("pair: %s (bench %d) and %s (bench %d)\n", dragon_bench_label(c.k, o.model.benches, a, sizeof a), c.k,
                dragon_bench_label(c.m, o.model.benches, b, sizeof b), c.m);
         print_contact_text(&o.model, c.k, c.m, &c.contact);
-        printf("head: x = %s m, y = %s m, theta = %.9f rad (radius %.9f m)\n", cli_fixed(c.head_x, 9), cli_fixed(c.head_y, 9),
-               c.head_theta, r);
+        if (o.model.path)
+            printf("head: x = %s m, y = %s m, at arc length %.9f m of the path\n", cli_fixed(c.head_x, 9), cli_fixed(c.head_y, 9),
+                   c.head_theta);
+        else
+            printf("head: x = %s m, y = %s m, theta = %.9f rad (radius %.9f m)\n", cli_fixed(c.head_x, 9), cli_fixed(c.head_y, 9),
+                   c.head_theta, r);
         printf("margin: %.3g m at t_lo, %.3g m at t_hi; %d evaluations\n", c.margin_lo, c.margin_hi, c.evaluations);
+        if (c.jump >= 0) {
+            char h[32];
+            printf("warning: not a contact: %s (handle %d) jumps from arc length %.9f to %.9f m inside the bracket -- its\n"
+                   "first point behind switched to a nearer stretch of the path, which comes back within a bench of\n"
+                   "itself there (a turn tighter than half the bench spacing); the chain is not continuous\n",
+                   dragon_handle_label(c.jump, o.model.benches, h, sizeof h), c.jump, c.jump_from, c.jump_to);
+        }
     }
     return 0;
 }
@@ -222,12 +239,13 @@ int dragon_cli_pitch(int argc, char **argv)
         else if (!strcmp(a, "--json")) json = 1;
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
+    if (cli_no_path(&o, "the least pitch")) return 2;
     if (cli_check_model(&o)) return 2;
     if (!(R > 0 && R <= 1000)) return cli_bad_input(&o, "--radius must be > 0 and <= 1000 m%s%s", "", "");
     if (!(lo < hi)) return cli_bad_input(&o, "--range: LO must be below HI%s%s", "", "");
-    if (!(lo > o.model.width)) {
+    if (!(lo > dragon_model_max_width(&o.model))) {
         char w[32];
-        snprintf(w, sizeof w, "%g", o.model.width);
+        snprintf(w, sizeof w, "%g", dragon_model_max_width(&o.model));
         return cli_bad_input(&o, "--range: LO must exceed the bench width %s m (the benches cannot fit otherwise)%s", w, "");
     }
     if (!(hi <= 100)) return cli_bad_input(&o, "--range: HI must be <= 100 m%s%s", "", "");
@@ -349,6 +367,7 @@ int dragon_cli_solve(int argc, char **argv)
         if (!strcmp(a, "-o")) { if (!v) return cli_bad_input(&o, "-o needs a folder%s%s", "", ""); dir = v; ++i; }
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
+    if (cli_no_path(&o, "the competition's five questions")) return 2;
     if (cli_check_model(&o)) return 2;
     if (cli_out_dir(&o, dir)) return 2;
     size_t dl = strlen(dir) + 32;

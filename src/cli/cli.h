@@ -44,6 +44,9 @@ int cli_model_option(opts *o, int argc, char **argv, int *i, int *rc);
 /* Default model, then the model of --case FILE if given. */
 int cli_prescan_case(opts *o, int argc, char **argv);
 int cli_check_model(opts *o);
+/** Bad input (2) when the model of --case has a path: @p what ("the spiral's pitch") is a question
+ *  about the spiral or the U-turn only. */
+int cli_no_path(opts *o, const char *what);
 int cli_wants_help(int argc, char **argv);
 int cli_failed(opts *o, const char *what, dragon_status s);
 extern const char CLI_MODEL_HELP[];

@@ -117,6 +117,15 @@ int cli_check_model(opts *o)
     return 0;
 }
 
+int cli_no_path(opts *o, const char *what)
+{
+    if (!o->model.path) return 0;
+    fprintf(stderr, "dragon %s: error: %s is a question about the spiral (and its U-turn): the model of --case has a "
+                    "path of its own\n", o->cmd, what);
+    o->bad = 1;
+    return 2;
+}
+
 int cli_wants_help(int argc, char **argv)
 {
     for (int i = 1; i < argc; ++i)

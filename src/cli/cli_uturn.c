@@ -4,10 +4,15 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *piece_name(int p)
+static const char *piece_name(const dragon_path_t *path, int p)
 {
     static const char *names[] = {"spiral in", "arc 1", "arc 2", "spiral out"};
-    return p >= 0 && p <= 3 ? names[p] : "?";
+    if (!path) return p >= 0 && p <= 3 ? names[p] : "?";
+    static char b[64];
+    static const char *kinds[] = {"line", "arc", "spiral"};
+    if (p < 0 || p >= path->n) return "?";
+    snprintf(b, sizeof b, "piece %d (%s)", p, kinds[path->pieces[p].kind]);
+    return b;
 }
 
 int cli_uturn_path(opts *o, double radius, double ratio, dragon_uturn_t *u)
@@ -60,6 +65,7 @@ int dragon_cli_uturn(int argc, char **argv)
         if (!strcmp(argv[i], "--json")) json = 1;
         else return cli_bad_input(&o, "unknown option '%s'%s", argv[i], "");
     }
+    if (cli_no_path(&o, "the U-turn")) return 2;
     if (!o.pitch_set) o.model.pitch = 1.7;
     if (cli_check_model(&o)) return 2;
     dragon_uturn_t u;
@@ -99,16 +105,19 @@ int dragon_cli_maxspeed(int argc, char **argv)
                "otherwise the times are at the model's head speed). Speeds scale with the head speed;\n"
                "the maximum is found by a scan every DT s (default 0.1) refined by golden-section\n"
                "search of the continuous function max_k v_k / v_0 to 1e-9 s, and printed as a\n"
-               "bracket. A heuristic: dragon-verify's max_head_speed claim proves the digits.\n%s%s",
+               "bracket. A heuristic: dragon-verify's max_head_speed claim proves the digits.\n"
+               "With the path of --case: the head at its \"head\" at t = 0, default window 0 to the\n"
+               "instant it reaches the path's end (--radius and --ratio do not apply).\n%s%s",
                UTURN_HELP, CLI_MODEL_HELP);
         return 0;
     }
     if (cli_prescan_case(&o, argc, argv)) return 2;
-    double radius = 4.5, ratio = 2, limit = 2, from = -100, to = 100, step = 0.1;
-    int json = 0;
+    double radius = 4.5, ratio = 2, limit = 2, from = NAN, to = NAN, step = 0.1;
+    int json = 0, uturn_opt = 0;
     for (int i = 1; i < argc; ++i) {
         int rc;
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "--radius") || !strcmp(a, "--ratio")) uturn_opt = 1;
         if (uturn_option(&o, argc, argv, &i, &radius, &ratio, &rc)) { if (rc) return rc; continue; }
         if (!strcmp(a, "--limit")) { if (cli_parse_double(&o, a, v, &limit)) return 2; ++i; }
         else if (!strcmp(a, "--from")) { if (cli_parse_double(&o, a, v, &from)) return 2; ++i; }
@@ -117,17 +126,28 @@ int dragon_cli_maxspeed(int argc, char **argv)
         else if (!strcmp(a, "--json")) json = 1;
         else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
+    const dragon_path_t *own = o.model.path;
+    if (own && uturn_opt) return cli_bad_input(&o, "--radius and --ratio do not apply: the model of --case has its own path%s%s", "", "");
     if (!o.pitch_set) o.model.pitch = 1.7;
     if (cli_check_model(&o)) return 2;
     dragon_uturn_t u;
-    if (cli_uturn_path(&o, radius, ratio, &u)) return 2;
+    if (!own && cli_uturn_path(&o, radius, ratio, &u)) return 2;
+    if (isnan(from)) from = own ? 0 : -100;
+    if (isnan(to)) {
+        to = 100;
+        if (own) dragon_model_time_range(&o.model, NULL, &to);
+    }
     if (!(limit > 0 && limit <= 1e6)) return cli_bad_input(&o, "--limit must be > 0 and <= 1e6 m/s%s%s", "", "");
     if (!(to > from)) return cli_bad_input(&o, "--to must be above --from%s%s", "", "");
     if (!(step >= 1e-6 && step <= 10)) return cli_bad_input(&o, "--step must be from 1e-6 to 10 s%s%s", "", "");
     if ((to - from) / step > 1e7) return cli_bad_input(&o, "too many samples (more than 1e7): raise --step%s%s", "", "");
     dragon_maxspeed_t r;
-    dragon_status s = from <= 0 && to >= 0 ? dragon_uturn_speed_limit(&o.model, &u, from, to, step, limit, &r)
-                                         : dragon_uturn_max_ratio(&o.model, &u, from, to, step, limit, &r);
+    dragon_path_t up;
+    if (!own) up = dragon_uturn_path(&u);
+    const dragon_path_t *path = own ? own : &up;
+    double s_at_0 = own ? o.model.path_head : 0;
+    dragon_status s = from <= 0 && to >= 0 ? dragon_path_speed_limit(&o.model, path, s_at_0, from, to, step, limit, &r)
+                                         : dragon_path_max_ratio(&o.model, path, s_at_0, from, to, step, limit, &r);
     if (s != DRAGON_OK) return cli_failed(&o, "speed-ratio search", s);
     char lab[32];
     dragon_handle_label(r.handle, o.model.benches, lab, sizeof lab);
@@ -135,14 +155,14 @@ int dragon_cli_maxspeed(int argc, char **argv)
         printf("{\"limit\":%.17g,\"speed_lo\":%.17g,\"speed_hi\":%.17g,\"ratio_lo\":%.17g,\"ratio_hi\":%.17g,"
                "\"t_lo\":%.17g,\"t_hi\":%.17g,\"handle\":%d,\"handle_last\":%d,\"label\":\"%s\",\"piece\":\"%s\",\"window\":[%.17g,%.17g],"
                "\"samples\":%d,\"method\":\"scan every %g s, golden-section refinement (heuristic; dragon-verify proves)\"}\n",
-               limit, r.speed_lo, r.speed_hi, r.ratio_lo, r.ratio_hi, r.t_lo, r.t_hi, r.handle, r.handle_last, lab, piece_name(r.piece),
+               limit, r.speed_lo, r.speed_hi, r.ratio_lo, r.ratio_hi, r.t_lo, r.t_hi, r.handle, r.handle_last, lab, piece_name(own, r.piece),
                from, to, r.samples, step);
         return 0;
     }
     printf("head-speed limit: in [%.10f, %.10f] m/s (no handle above %g m/s on t in [%g, %g] s)\n", r.speed_lo,
            r.speed_hi, limit, from, to);
     printf("peak speed ratio v_k / v_0 in [%.12f, %.12f], %s (handle %d) on %s", r.ratio_lo, r.ratio_hi, lab,
-           r.handle, piece_name(r.piece));
+           r.handle, piece_name(own, r.piece));
     if (r.handle_last > r.handle) printf(" (handles %d..%d share it: they move rigidly on one arc)", r.handle, r.handle_last);
     printf("\n");
     printf("at t in [%.10f, %.10f] s (head speed %g m/s); %d chain solves\n", r.t_lo, r.t_hi, o.model.head_speed,

@@ -135,3 +135,18 @@ dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_sta
     if (s == DRAGON_OK) st->t = t;
     return s;
 }
+
+void dragon_model_time_range(const dragon_model_t *m, double *t0, double *t1)
+{
+    double a = 0, b;
+    if (m->path) {
+        a = (dragon_model_chain_length(m) - m->path_head) / m->head_speed;
+        if (a > 0) a = 0;  /* the model is checked to start with the troupe on the path */
+        b = (m->path->s_end - m->path_head) / m->head_speed;
+    } else {
+        double bb = dragon_model_b(m);
+        b = 0.999 * dragon_spiral_arclength(bb, dragon_model_theta_start(m)) / m->head_speed;
+    }
+    if (t0) *t0 = a;
+    if (t1) *t1 = b;
+}

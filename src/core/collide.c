@@ -431,6 +431,7 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
     if (!m || !out || !isfinite(t_from) || !isfinite(t_to) || !(t_to >= t_from) || !(tol >= 1e-12))
         return DRAGON_E_INVAL;
     memset(out, 0, sizeof *out);
+    out->jump = -1;
     tracker tr = {m, dragon_state_alloc(m->benches), {INFINITY, -1, -1, {0, 0, 0}, 0}, 0};
     if (!tr.st) return DRAGON_E_NOMEM;
     stepper sp;
@@ -500,6 +501,29 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
             if (tr.last.margin <= 0) hi = mid;
             else { lo = mid; glo = tr.last.margin; }
         }
+    }
+    out->jump = -1;
+    if (m->path) {
+        /* continuity across the bracket: every handle moves by at most its speed
+           times the bracket's width (with room for rounding); a larger move is the
+           first-point-behind rule switching stretches of the path */
+        s = eval_at(&tr, lo);
+        if (s != DRAGON_OK) goto done;
+        int n = tr.st->n_handles;
+        double *sl = malloc(sizeof *sl * (size_t)n * 2);
+        if (!sl) { s = DRAGON_E_NOMEM; goto done; }
+        for (int k = 0; k < n; ++k) { sl[k] = tr.st->theta[k]; sl[n + k] = fabs(tr.st->thetadot[k]); }
+        s = eval_at(&tr, hi);
+        if (s != DRAGON_OK) { free(sl); goto done; }
+        for (int k = 0; k < n && out->jump < 0; ++k) {
+            double v = fmax(sl[n + k], fabs(tr.st->thetadot[k]));
+            if (fabs(tr.st->theta[k] - sl[k]) > 4 * v * (hi - lo) + 1e-9 * (1 + fabs(sl[k]))) {
+                out->jump = k;
+                out->jump_from = sl[k];
+                out->jump_to = tr.st->theta[k];
+            }
+        }
+        free(sl);
     }
     s = eval_at(&tr, hi);
     if (s != DRAGON_OK) goto done;

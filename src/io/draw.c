@@ -162,16 +162,30 @@ static void path_line(cairo_t *cr, const view *v, const scene *sc)
         cairo_stroke(cr);
         return;
     }
-    /* a path: its stretch around the troupe, and its joints marked across it */
+    /* a path: its stretch around the troupe (the U-turn's open spirals), or all of a
+       case's path, sampled by its turning; its joints marked across it */
     double s0 = fmax(p->s_begin, st->theta[st->n_handles - 1] - 20), s1 = fmin(p->s_end, st->theta[0] + 20);
-    if (!sc->u) { s0 = p->s_begin; s1 = p->s_end; } /* a path of a case: all of it */
-    int n = 6000, pen = 0;
-    for (int i = 0; i <= n; ++i) {
-        double xy[2], dx, dy;
-        if (dragon_path_eval(p, s0 + (s1 - s0) * i / n, xy, NULL, NULL, NULL, NULL) != DRAGON_OK) { pen = 0; continue; }
-        to_dev(v, xy[0], xy[1], &dx, &dy);
-        if (pen) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
-        pen = 1;
+    if (!sc->u) {
+        s0 = p->s_begin;
+        s1 = p->s_end;
+        int max = 20000 + 4 * p->n;
+        double *xy = malloc(sizeof *xy * 2 * (size_t)max);
+        int n = xy ? dragon_path_sample(p, xy, max, NULL) : 0;
+        for (int i = 0; i < n; ++i) {
+            double dx, dy;
+            to_dev(v, xy[2 * i], xy[2 * i + 1], &dx, &dy);
+            if (i) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
+        }
+        free(xy);
+    } else {
+        int n = 6000, pen = 0;
+        for (int i = 0; i <= n; ++i) {
+            double xy[2], dx, dy;
+            if (dragon_path_eval(p, s0 + (s1 - s0) * i / n, xy, NULL, NULL, NULL, NULL) != DRAGON_OK) { pen = 0; continue; }
+            to_dev(v, xy[0], xy[1], &dx, &dy);
+            if (pen) cairo_line_to(cr, dx, dy); else cairo_move_to(cr, dx, dy);
+            pen = 1;
+        }
     }
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
     cairo_set_line_width(cr, 0.8);
@@ -298,6 +312,7 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
     dragon_draw_opts_t o = opt ? *opt : dragon_draw_opts_default();
     if (!path || !m || !isfinite(t) || picture_format(path, o.format) == DRAGON_FORMAT_AUTO) return DRAGON_E_INVAL;
     if (o.zoom && !(o.zw > 0 && isfinite(o.zx) && isfinite(o.zy) && isfinite(o.zw))) return DRAGON_E_INVAL;
+    if (m->path && !u) o.circle = 0;  /* the contest's turning circle is the spiral's, not a path's */
     int nb = m->benches;
     dragon_state_t *st = dragon_state_alloc(nb);
     dragon_rect_t *rect = malloc(sizeof *rect * (size_t)nb);
@@ -360,8 +375,8 @@ dragon_status dragon_draw_state(const char *path, const dragon_model_t *m, const
     /* caption */
     char cap[512];
     if (m->path && !u)
-        snprintf(cap, sizeof cap, "t = %.13g s  |  a path of %d piece(s), head at s = %.6g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
-                 t, m->path->n, m->path_head + m->head_speed * t, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");
+        snprintf(cap, sizeof cap, "t = %.13g s  |  a path of %d piece%s, head at s = %.6g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
+                 t, m->path->n, m->path->n == 1 ? "" : "s", m->path_head + m->head_speed * t, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");
     else
         snprintf(cap, sizeof cap, "t = %.13g s  |  %s  |  pitch %.10g m  |  v = %g m/s  |  %d benches  |  min margin %.3g m%s",
                  t, u ? "U-turn" : "spiral in", m->pitch, m->head_speed, nb, minm, ncol ? "  |  COLLISION" : "");

@@ -1,10 +1,6 @@
-// uturn.cpp - U-turn enclosures (see uturn.h). Soundness notes next to each step.
-#include "uturn.h"
-#include "progress.h"
+// links.cpp - the chain on a path as balls (see links.h). Soundness notes next to each step.
+#include "links.h"
 #include "boxes.h"
-#include <atomic>
-#include <chrono>
-#include <thread>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -13,235 +9,10 @@ namespace dv {
 using namespace detail;
 
 namespace {
-void set2(Ball v[2], const arb_t x, const arb_t y)
-{
-    arb_set(v[0].v, x);
-    arb_set(v[1].v, y);
-}
-// hull into acc (first: set)
-void hull(arb_t acc, const arb_t x, bool first, slong prec)
-{
-    if (first) arb_set(acc, x);
-    else arb_union(acc, acc, x, prec);
-}
+thread_local bool g_generic = false;  // tests: every link by the generic method
 }  // namespace
 
-bool ball_path_init(BallPath &p, const char *pitch, const char *radius, const char *ratio, slong prec, std::string &why)
-{
-    p.prec = prec;
-    Ball pitchb;
-    if (!ball_from_decimal(pitchb.v, pitch, prec) || !ball_from_decimal(p.R.v, radius, prec) ||
-        !ball_from_decimal(p.ratio.v, ratio, prec)) {
-        why = "the U-turn's pitch, radius or ratio is not a decimal number";
-        return false;
-    }
-    if (dragon_uturn_init(std::strtod(pitch, nullptr), std::strtod(radius, nullptr), std::strtod(ratio, nullptr), &p.dbl) !=
-        DRAGON_OK) {
-        why = "the U-turn cannot be built for these values";
-        return false;
-    }
-    arb_const_pi(p.pi.v, prec);
-    arb_div(p.b.v, pitchb.v, p.pi.v, prec);
-    arb_mul_2exp_si(p.b.v, p.b.v, -1);
-    arb_div(p.theta_a.v, p.R.v, p.b.v, prec);
-    arclength(p.s_a.v, p.b.v, p.theta_a.v, prec);
-    Ball x, y, dx, dy, n, q, sum;
-    spiral_point(x.v, y.v, p.b.v, p.theta_a.v, prec);
-    set2(p.A, x.v, y.v);
-    spiral_dpoint(dx.v, dy.v, p.b.v, p.theta_a.v, prec);
-    // |P'| = b sqrt(1 + theta^2); T = -P' / |P'| (inward), N = (T_y, -T_x) (right of T,
-    // the centre's side: A x P' = b^2 theta^2 > 0)
-    arb_sqr(q.v, p.theta_a.v, prec);
-    arb_add_ui(q.v, q.v, 1, prec);
-    arb_sqrt(q.v, q.v, prec);
-    arb_mul(n.v, q.v, p.b.v, prec);
-    arb_div(p.T[0].v, dx.v, n.v, prec);
-    arb_neg(p.T[0].v, p.T[0].v);
-    arb_div(p.T[1].v, dy.v, n.v, prec);
-    arb_neg(p.T[1].v, p.T[1].v);
-    arb_set(p.N[0].v, p.T[1].v);
-    arb_neg(p.N[1].v, p.T[0].v);
-    // r1 + r2 = R sqrt(1+theta^2) / theta; r2 = sum / (ratio + 1); alpha = 2 atan(theta)
-    arb_mul(sum.v, p.R.v, q.v, prec);
-    arb_div(sum.v, sum.v, p.theta_a.v, prec);
-    Ball k1;
-    arb_add_ui(k1.v, p.ratio.v, 1, prec);
-    arb_div(p.r2.v, sum.v, k1.v, prec);
-    arb_mul(p.r1.v, p.ratio.v, p.r2.v, prec);
-    arb_atan(p.alpha.v, p.theta_a.v, prec);
-    arb_mul_2exp_si(p.alpha.v, p.alpha.v, 1);
-    arb_mul(p.len1.v, p.r1.v, p.alpha.v, prec);
-    arb_mul(p.len2.v, p.r2.v, p.alpha.v, prec);
-    arb_mul(p.length.v, sum.v, p.alpha.v, prec);
-    for (int i = 0; i < 2; ++i) {
-        arb_mul(q.v, p.r1.v, p.N[i].v, prec);
-        arb_add(p.C1[i].v, p.A[i].v, q.v, prec);
-        arb_mul(q.v, p.r2.v, p.N[i].v, prec);
-        arb_neg(x.v, p.A[i].v);
-        arb_sub(p.C2[i].v, x.v, q.v, prec);  // C2 = B - r2 N, B = -A
-    }
-    arb_neg(x.v, p.N[0].v);
-    arb_neg(y.v, p.N[1].v);
-    arb_atan2(p.phi1.v, y.v, x.v, prec);
-    arb_atan2(p.phi2.v, p.N[1].v, p.N[0].v, prec);
-    arb_sub(p.phi2.v, p.phi2.v, p.alpha.v, prec);
-    if (!arb_is_finite(p.phi1.v) || !arb_is_finite(p.phi2.v)) {
-        why = "arc angles not finite";
-        return false;
-    }
-    return true;
-}
-
-namespace {
-
-// theta with S(theta) = U (U a ball) by interval Newton on the increasing S
-bool spiral_theta(const BallPath &p, const arb_t U, arb_t th, std::string &why)
-{
-    slong prec = p.prec;
-    double um = ball_mid(U), hint;
-    if (dragon_spiral_theta_of_arclength(p.dbl.b, um, &hint, nullptr) != DRAGON_OK) {
-        why = "spiral angle: no double hint";
-        return false;
-    }
-    double w = ball_hi(U) - ball_lo(U);
-    double h0 = 1e-12 * (1 + hint) + 2.0 * w / (p.dbl.b * std::sqrt(1 + hint * hint));
-    return theta_of_arclength(p.b.v, U, hint, h0, th, prec, why);
-}
-
-// curvature magnitude of the spiral (2 + th^2) / (b (1 + th^2)^{3/2})
-void spiral_kappa(arb_t out, const arb_t b, const arb_t th, slong prec)
-{
-    Ball w, n, d;
-    arb_sqr(w.v, th, prec);
-    arb_add_ui(n.v, w.v, 2, prec);
-    arb_add_ui(w.v, w.v, 1, prec);
-    arb_sqrt(d.v, w.v, prec);
-    arb_mul(d.v, d.v, w.v, prec);
-    arb_mul(d.v, d.v, b, prec);
-    arb_div(out, n.v, d.v, prec);
-}
-
-// point set of a spiral piece from theta (sg = +1 in, -1 out)
-void spiral_pt(const BallPath &p, const arb_t th, int sg, PathPt &o)
-{
-    slong prec = p.prec;
-    Ball x, y, dx, dy, q, n;
-    spiral_point(x.v, y.v, p.b.v, th, prec);
-    spiral_dpoint(dx.v, dy.v, p.b.v, th, prec);
-    arb_sqr(q.v, th, prec);
-    arb_add_ui(q.v, q.v, 1, prec);
-    arb_sqrt(q.v, q.v, prec);
-    arb_mul(n.v, q.v, p.b.v, prec);
-    if (sg < 0) {
-        arb_neg(x.v, x.v);
-        arb_neg(y.v, y.v);
-    }
-    arb_set(o.x.v, x.v);
-    arb_set(o.y.v, y.v);
-    arb_div(o.tx.v, dx.v, n.v, prec);  // T = -P'/|P'| on both spiral pieces
-    arb_neg(o.tx.v, o.tx.v);
-    arb_div(o.ty.v, dy.v, n.v, prec);
-    arb_neg(o.ty.v, o.ty.v);
-    spiral_kappa(o.kap.v, p.b.v, th, prec);
-    if (sg > 0) arb_neg(o.kap.v, o.kap.v);  // inward: clockwise
-    arb_set(o.theta.v, th);
-}
-
-// point set of an arc: C + r (cos psi, sin psi), tangent sg (-sin psi, cos psi),
-// curvature sg / r (sg = +1 counter-clockwise, -1 clockwise)
-void arc_pt(const Ball C[2], const arb_t r, const arb_t psi, int sg, PathPt &o, slong prec)
-{
-    Ball sn, cs;
-    arb_sin_cos(sn.v, cs.v, psi, prec);
-    arb_mul(o.x.v, r, cs.v, prec);
-    arb_add(o.x.v, o.x.v, C[0].v, prec);
-    arb_mul(o.y.v, r, sn.v, prec);
-    arb_add(o.y.v, o.y.v, C[1].v, prec);
-    arb_mul_si(o.tx.v, sn.v, -sg, prec);
-    arb_mul_si(o.ty.v, cs.v, sg, prec);
-    arb_inv(o.kap.v, r, prec);
-    arb_mul_si(o.kap.v, o.kap.v, sg, prec);
-    arb_indeterminate(o.theta.v);
-}
-
-bool piece_eval(const BallPath &p, int piece, const arb_t s, PathPt &o, std::string &why)
-{
-    slong prec = p.prec;
-    Ball u, th, psi;
-    o.piece = piece;
-    switch (piece) {
-    case DRAGON_PIECE_IN:
-        arb_sub(u.v, p.s_a.v, s, prec);
-        if (!spiral_theta(p, u.v, th.v, why)) return false;
-        spiral_pt(p, th.v, 1, o);
-        return true;
-    case DRAGON_PIECE_OUT:
-        arb_sub(u.v, s, p.length.v, prec);
-        arb_add(u.v, u.v, p.s_a.v, prec);
-        if (!spiral_theta(p, u.v, th.v, why)) return false;
-        spiral_pt(p, th.v, -1, o);
-        return true;
-    case DRAGON_PIECE_ARC1:  // psi = phi1 - s / r1, clockwise
-        arb_div(psi.v, s, p.r1.v, prec);
-        arb_sub(psi.v, p.phi1.v, psi.v, prec);
-        arc_pt(p.C1, p.r1.v, psi.v, -1, o, prec);
-        return true;
-    default:  // psi = phi2 + (s - len1) / r2, counter-clockwise
-        arb_sub(psi.v, s, p.len1.v, prec);
-        arb_div(psi.v, psi.v, p.r2.v, prec);
-        arb_add(psi.v, p.phi2.v, psi.v, prec);
-        arc_pt(p.C2, p.r2.v, psi.v, 1, o, prec);
-        return true;
-    }
-}
-
-}  // namespace
-
-// Each piece's formula is evaluated on the part of s that can lie in that piece
-// (its range widened by the joints' own radii); the hull of the results contains
-// the true point set because every s in the ball lies in one piece's true range.
-bool path_eval(const BallPath &p, const arb_t s, PathPt &out, std::string &why)
-{
-    slong prec = p.prec;
-    arf_t lo, hi, a, b, l2, h2;
-    arf_init(lo); arf_init(hi); arf_init(a); arf_init(b); arf_init(l2); arf_init(h2);
-    arb_get_lbound_arf(lo, s, prec);
-    arb_get_ubound_arf(hi, s, prec);
-    const arb_struct *ends[5] = {nullptr, nullptr, p.len1.v, p.length.v, nullptr};
-    Ball zero;
-    ends[1] = zero.v;
-    int used = 0;
-    bool ok = true;
-    for (int piece = 0; piece < 4 && ok; ++piece) {
-        // range [ends[piece], ends[piece+1]] (nullptr: unbounded)
-        if (ends[piece]) arb_get_lbound_arf(a, ends[piece], prec); else arf_neg_inf(a);
-        if (ends[piece + 1]) arb_get_ubound_arf(b, ends[piece + 1], prec); else arf_pos_inf(b);
-        if (arf_cmp(hi, a) < 0 || arf_cmp(lo, b) > 0) continue;
-        arf_max(l2, lo, a);
-        arf_min(h2, hi, b);
-        Ball sub;
-        arb_set_interval_arf(sub.v, l2, h2, prec);
-        PathPt q;
-        if (!piece_eval(p, piece, sub.v, q, why)) { ok = false; break; }
-        bool first = used == 0;
-        hull(out.x.v, q.x.v, first, prec);
-        hull(out.y.v, q.y.v, first, prec);
-        hull(out.tx.v, q.tx.v, first, prec);
-        hull(out.ty.v, q.ty.v, first, prec);
-        hull(out.kap.v, q.kap.v, first, prec);
-        if (first) {
-            arb_set(out.theta.v, q.theta.v);
-            out.piece = piece;
-        } else {
-            arb_indeterminate(out.theta.v);
-            out.piece = -1;
-        }
-        ++used;
-    }
-    arf_clear(lo); arf_clear(hi); arf_clear(a); arf_clear(b); arf_clear(l2); arf_clear(h2);
-    if (ok && !used) { why = "arc length not finite"; ok = false; }
-    return ok;
-}
+void links_force_generic(bool on) { g_generic = on; }
 
 namespace {
 
@@ -397,17 +168,18 @@ bool spiral_link_rho(const arb_t inner, const arb_t X, const arb_t outer, arb_t 
 //   rho = sqrt(1 + Theta_{k+1}^2) / (sqrt(1 + Theta_k^2) phi'(Theta_{k+1})),
 // phi' over (Theta_{k+1}, Theta_k - Theta_{k+1}) (which holds delta). Indeterminate
 // unless both handles are proven on the out-spiral and phi' is proven positive.
-void out_link_rho(const PathPt &a, const PathPt &b, arb_t rho, slong prec)
+void out_link_rho(const BallPath &p, const PathPt &a, const PathPt &b, arb_t rho, slong prec)
 {
     arb_indeterminate(rho);
-    if (a.piece != DRAGON_PIECE_OUT || b.piece != DRAGON_PIECE_OUT || !arb_is_finite(a.theta.v) || !arb_is_finite(b.theta.v))
+    if (a.piece < 0 || b.piece != a.piece || p.pc[a.piece].kind != DRAGON_SPIRAL || p.pc[a.piece].dir < 0 ||
+        !arb_is_finite(a.theta.v) || !arb_is_finite(b.theta.v))
         return;
     Ball dl, r;
     arb_sub(dl.v, a.theta.v, b.theta.v, prec);
     if (spiral_link_rho(b.theta.v, dl.v, a.theta.v, r.v, prec)) arb_inv(rho, r.v, prec);
 }
 
-bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
+bool in_link(const BallPath &p, const BallPiece &q, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
              arb_ptr rho = nullptr, arb_ptr delta = nullptr)
 {
     Ball X;
@@ -415,6 +187,11 @@ bool in_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb
     if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, prec, why)) return false;
     if (delta) arb_set(delta, X.v);
     arb_add(out, Th, X.v, prec);
+    // the follower (and so the stretch of spiral between the two) on this piece
+    if (!q.th_hi_open && !arb_le(out, q.th_hi.v)) {
+        why = "in-spiral link: the follower is not proven on the leader's piece";
+        return false;
+    }
     if (rho) spiral_link_rho(Th, X.v, out, rho, prec);  // used only where proven positive
     return true;
 }
@@ -490,7 +267,7 @@ bool spiral_link_jet(const arb_t Th, const arb_t X, const arb_t Phi, arb_t rho, 
 
 // dR_{k+1} of a spiral link by spiral_link_jet (sg = +1 in-spiral: inner = theta_k;
 // -1 out-spiral: inner = theta_{k+1}); indeterminate when the jet is not proven.
-void spiral_link_dR(const BallPath &p, int sg, const arb_t inner, const arb_t X, const arb_t outer, const arb_t Rk,
+void spiral_link_dR(const BallPiece &p, int sg, const arb_t inner, const arb_t X, const arb_t outer, const arb_t Rk,
                     const arb_t dRk, const arb_t Rk1, arb_t out, slong prec)
 {
     Ball rho, L, w, t;
@@ -533,10 +310,10 @@ void spiral_link_dR(const BallPath &p, int sg, const arb_t inner, const arb_t X,
 // with delta/2 in [0, pi) and the last factor proven positive G_delta > 0 for delta > 0,
 // so G (= -D2 < 0 at delta = 0) is strictly increasing there: the root is the only
 // point of the out-spiral behind the leader at distance d up to it, and theta_{k+1}
-// proven >= theta_a keeps that whole stretch on the out-spiral. rho (optional) is the
+// proven >= the piece's start angle keeps that whole stretch on the piece. rho (optional) is the
 // implicit-function ratio ds_{k+1}/ds_k = 1 / spiral_link_rho(theta_{k+1}, delta, Theta)
 // (s = length - s_A + S(theta) grows with theta here).
-bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
+bool out_link(const BallPath &p, const BallPiece &pq, const arb_t Th, const arb_t D2, double hint, arb_t out, std::string &why,
               arb_ptr rho = nullptr, arb_ptr delta = nullptr)
 {
     slong prec = p.prec;
@@ -590,7 +367,7 @@ bool out_link(const BallPath &p, const arb_t Th, const arb_t D2, double hint, ar
     }
     Ball th1;
     arb_sub(th1.v, Th, X.v, prec);
-    if (!arb_ge(th1.v, p.theta_a.v)) {
+    if (!arb_ge(th1.v, pq.th_lo.v)) {
         why = "out-spiral link: the follower is not proven on the out-spiral";
         return false;
     }
@@ -736,26 +513,31 @@ bool path_link_one(const BallPath &p, const PathPt &lead, const arb_t Sk, const 
 // every leader of the ball and ds_{k+1}/ds_k = 1. False when any of it is not proven.
 bool same_arc(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, arb_t out)
 {
-    if (lead.piece != DRAGON_PIECE_ARC1 && lead.piece != DRAGON_PIECE_ARC2) return false;
+    if (lead.piece < 0 || p.pc[lead.piece].kind != DRAGON_ARC) return false;
+    const BallPiece &q = p.pc[lead.piece];
     slong prec = p.prec;
-    const bool one = lead.piece == DRAGON_PIECE_ARC1;
-    const arb_struct *r = one ? p.r1.v : p.r2.v;
-    Ball two_r, c, start, end;
-    arb_mul_2exp_si(two_r.v, r, 1);
+    Ball two_r, c, x;
+    arb_mul_2exp_si(two_r.v, q.r.v, 1);
     if (!arb_lt(d, two_r.v)) return false;
     arb_div(c.v, d, two_r.v, prec);
     arb_asin(c.v, c.v, prec);
     arb_mul(c.v, c.v, two_r.v, prec);
-    if (one) {
-        arb_zero(start.v);
-        arb_set(end.v, p.len1.v);
-    } else {
-        arb_set(start.v, p.len1.v);
-        arb_set(end.v, p.length.v);
-    }
-    Ball x;
     arb_sub(x.v, Sk, c.v, prec);
-    if (!arb_is_finite(x.v) || !arb_ge(x.v, start.v) || !arb_le(Sk, end.v)) return false;
+    if (!arb_is_finite(x.v) || !arb_ge(x.v, q.s0.v) || !arb_le(Sk, q.s1.v)) return false;
+    arb_set(out, x.v);
+    return true;
+}
+
+// A link on one line: the distance to x behind the leader is s_k - x, strictly
+// increasing, so the first point behind at distance d is s_k - d -- if [s_k - d, s_k]
+// lies on the line (proven for every leader of the ball). ds_{k+1}/ds_k = 1.
+bool same_line(const BallPath &p, const PathPt &lead, const arb_t Sk, const arb_t d, arb_t out)
+{
+    if (lead.piece < 0 || p.pc[lead.piece].kind != DRAGON_LINE) return false;
+    const BallPiece &q = p.pc[lead.piece];
+    Ball x;
+    arb_sub(x.v, Sk, d, p.prec);
+    if (!arb_is_finite(x.v) || !arb_ge(x.v, q.s0.v) || !arb_le(Sk, q.s1.v)) return false;
     arb_set(out, x.v);
     return true;
 }
@@ -817,10 +599,11 @@ typedef std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> Hints;
 bool chain_hints(const BallModel &m, const BallPath &p, double s0, Hints &st, std::string &why)
 {
     dragon_model_t dm = m.dbl;
-    dm.pitch = p.dbl.pitch;
+    if (p.uturn) dm.pitch = p.dbl.pitch;
     dm.head_speed = 1;
+    dm.path = &p.dpath;
     st.reset(dragon_state_alloc(dm.benches));
-    if (!st || dragon_uturn_chain(&dm, &p.dbl, s0, st.get()) != DRAGON_OK) {
+    if (!st || dragon_path_chain(&dm, &p.dpath, s0, st.get()) != DRAGON_OK) {
         why = "no double chain for hints";
         return false;
     }
@@ -838,6 +621,7 @@ bool chain_start(const BallModel &m, const BallPath &p, const arb_t S0, bool cen
     out.ratio.assign(n, Ball());
     out.pt.assign(n, PathPt());
     out.link.assign(n - 1, LinkData());
+    out.way.assign(n - 1, PathChain::GENERIC);
     if (centred) {
         Ball c;
         arb_get_mid_arb(c.v, S0);
@@ -861,53 +645,61 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
     {
         const arb_struct *d = m.d(k);
         PathPt &a = out.pt[k], &b = out.pt[k + 1];
-        bool in_in = arb_is_negative(out.s[k].v) && a.piece == DRAGON_PIECE_IN;
+        // the leader's piece when its whole ball lies on one
+        const BallPiece *qa = a.piece >= 0 ? &p.pc[a.piece] : nullptr;
         Ball rho_in;  // the implicit-function ratio of a link on one spiral (indeterminate: none)
         arb_indeterminate(rho_in.v);
-        Ball th, delta_in;  // on the in-spiral: theta_{k+1} and delta; its point set is made once theta is final
-        bool have_b = !in_in, same = false;
-        int sg = in_in ? 1 : 0;  // a spiral link: +1 in, -1 out (theta in th, b made from it once final)
+        Ball th, delta_in;  // a spiral link: theta_{k+1} and delta; its point set is made once theta is final
+        bool have_b = true, same = false;
+        int sg = 0;  // a spiral link on the leader's piece: +1 inward (the follower further out), -1 outward
         auto in_point = [&]() {
-            spiral_pt(p, th.v, sg, b);
-            b.piece = sg > 0 ? DRAGON_PIECE_IN : DRAGON_PIECE_OUT;
+            spiral_pt(*qa, a.piece, th.v, b, prec);
             have_b = true;
         };
-        // both on the out-spiral: the leader proven there and the follower proven there by out_link
-        auto out_out = [&]() {
-            if (a.piece != DRAGON_PIECE_OUT || !arb_is_finite(a.theta.v)) return false;
-            double hint = st->local[k] - st->local[k + 1];
-            if (st->piece[k + 1] != DRAGON_PIECE_OUT || st->piece[k] != DRAGON_PIECE_OUT || !(hint > 0)) return false;
+        if (!g_generic && qa && qa->kind == DRAGON_SPIRAL && arb_is_finite(a.theta.v)) {
+            // both handles on the leader's spiral piece: the link in theta, (d / b)^2 of that piece
+            Ball D2;
+            arb_div(D2.v, d, qa->b.v, prec);
+            arb_sqr(D2.v, D2.v, prec);
             std::string w;
-            return out_link(p, a.theta.v, m.D2(k), hint, th.v, w, rho_in.v, delta_in.v);
-        };
-        if (in_in) {
-            // theta_{k+1} = theta_k + delta on the in-spiral; s from the arc length
-            double hint = st->local[k + 1] - st->local[k];
-            if (st->piece[k + 1] != DRAGON_PIECE_IN || !(hint > 0)) hint = 0.1;
-            if (!in_link(p, a.theta.v, m.D2(k), hint, th.v, why, rho_in.v, delta_in.v)) {
+            if (qa->dir < 0) {
+                double hint = st->piece[k + 1] == a.piece ? st->local[k + 1] - st->local[k] : 0.1;
+                if (!(hint > 0)) hint = 0.1;
+                if (in_link(p, *qa, a.theta.v, D2.v, hint, th.v, w, rho_in.v, delta_in.v)) sg = 1;
+            } else {
+                double hint = st->local[k] - st->local[k + 1];
+                if (st->piece[k + 1] == a.piece && st->piece[k] == a.piece && hint > 0 &&
+                    out_link(p, *qa, a.theta.v, D2.v, hint, th.v, w, rho_in.v, delta_in.v))
+                    sg = -1;
+            }
+            if (sg != 0) {
+                spiral_s_of_theta(*qa, th.v, out.s[k + 1].v, prec);
+                have_b = false;
+                out.way[k] = sg > 0 ? PathChain::SPIRAL_IN : PathChain::SPIRAL_OUT;
+            } else {
+                arb_indeterminate(rho_in.v);  // a failed attempt leaves nothing behind
+            }
+        }
+        if (sg == 0) {
+            if (!g_generic && same_arc(p, a, out.s[k].v, d, out.s[k + 1].v)) {
+                same = true;
+                out.way[k] = PathChain::ARC;
+            } else if (!g_generic && same_line(p, a, out.s[k].v, d, out.s[k + 1].v)) {
+                same = true;
+                out.way[k] = PathChain::LINE;
+            } else {
+                if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why, center ? &center->pt[k] : nullptr,
+                               center ? center->s[k].v : nullptr)) {
+                    why = "handle " + std::to_string(k + 1) + ": " + why;
+                    return false;
+                }
+                out.way[k] = PathChain::GENERIC;
+            }
+            if (!path_eval(p, out.s[k + 1].v, b, why)) {
                 why = "handle " + std::to_string(k + 1) + ": " + why;
                 return false;
             }
-            arclength(tmp.v, p.b.v, th.v, prec);
-            arb_sub(out.s[k + 1].v, p.s_a.v, tmp.v, prec);
-        } else if (out_out()) {
-            // theta_{k+1} = theta_k - delta on the out-spiral; s from the arc length
-            arclength(tmp.v, p.b.v, th.v, prec);
-            arb_add(out.s[k + 1].v, tmp.v, p.length.v, prec);
-            arb_sub(out.s[k + 1].v, out.s[k + 1].v, p.s_a.v, prec);
-            sg = -1;
-            have_b = false;
-        } else if (same_arc(p, a, out.s[k].v, d, out.s[k + 1].v)) {
-            same = true;
-            if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
-        } else {
-            if (!path_link(p, a, out.s[k].v, d, st->theta[k + 1], out.s[k + 1].v, why, center ? &center->pt[k] : nullptr,
-                           center ? center->s[k].v : nullptr)) {
-                why = "handle " + std::to_string(k + 1) + ": " + why;
-                return false;
-            }
-            if (!path_eval(p, out.s[k + 1].v, b, why)) return false;
-            out_link_rho(a, b, rho_in.v, prec);
+            if (!same) out_link_rho(p, a, b, rho_in.v, prec);
         }
         const arb_struct *alt = arb_is_finite(rho_in.v) ? rho_in.v : nullptr;
         if (!center) {
@@ -937,18 +729,17 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
                 arb_set(out.s[k + 1].v, tmp.v);
                 if (sg != 0) {
                     // theta(s) is monotone: theta in theta(c) + theta'(Theta) (s - s(c)) with
-                    // theta' = -sg / (b sqrt(1 + theta^2)) (s = s_A - S(theta) on the in-spiral,
-                    // length - s_A + S(theta) on the out); intersect with the direct enclosure
-                    Ball q, th2;
-                    arb_sqr(q.v, th.v, prec);
-                    arb_add_ui(q.v, q.v, 1, prec);
-                    arb_sqrt(q.v, q.v, prec);
-                    arb_mul(q.v, q.v, p.b.v, prec);
-                    arb_sub(th2.v, out.s[k + 1].v, center->s[k + 1].v, prec);
-                    arb_div(th2.v, th2.v, q.v, prec);
-                    if (sg < 0) arb_neg(th2.v, th2.v);
-                    arb_sub(th2.v, center->pt[k + 1].theta.v, th2.v, prec);
-                    if (arb_is_finite(th2.v)) meet(th.v, th2.v, prec);  // (the centre's theta: none off the spirals)
+                    // theta' = dir / (b sqrt(1 + theta^2)) on the piece (s = s_min + dir (S(theta) -
+                    // S_min)); the centre's theta is of the same piece only when its follower's
+                    // point set lies on it; intersect with the direct enclosure
+                    if (center->pt[k + 1].piece == a.piece) {
+                        Ball q, th2;
+                        spiral_dtheta_ds(*qa, th.v, q.v, prec);
+                        arb_sub(th2.v, out.s[k + 1].v, center->s[k + 1].v, prec);
+                        arb_mul(th2.v, th2.v, q.v, prec);
+                        arb_add(th2.v, center->pt[k + 1].theta.v, th2.v, prec);
+                        if (arb_is_finite(th2.v)) meet(th.v, th2.v, prec);
+                    }
                     in_point();
                 } else {
                     PathPt q;
@@ -960,8 +751,8 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
             if (sg != 0) {
                 // dR_{k+1} also from the implicit function theorem (spiral_link_dR): meet the two
                 Ball dR2;
-                if (sg > 0) spiral_link_dR(p, 1, a.theta.v, delta_in.v, th.v, out.R[k].v, out.dR[k].v, out.R[k + 1].v, dR2.v, prec);
-                else spiral_link_dR(p, -1, th.v, delta_in.v, a.theta.v, out.R[k].v, out.dR[k].v, out.R[k + 1].v, dR2.v, prec);
+                if (sg > 0) spiral_link_dR(*qa, 1, a.theta.v, delta_in.v, th.v, out.R[k].v, out.dR[k].v, out.R[k + 1].v, dR2.v, prec);
+                else spiral_link_dR(*qa, -1, th.v, delta_in.v, a.theta.v, out.R[k].v, out.dR[k].v, out.R[k + 1].v, dR2.v, prec);
                 if (arb_is_finite(dR2.v) && !meet(out.dR[k + 1].v, dR2.v, prec)) arb_indeterminate(out.dR[k + 1].v);
             }
             // R_{k+1}(S0) in R_{k+1}(c) + dR_{k+1}(S0) (S0 - c)
@@ -1064,239 +855,5 @@ void path_corners(const BallModel &m, const PathChain &box, const PathChain *cen
     }
 }
 
-namespace {
-typedef std::chrono::steady_clock Clock;
-
-struct CoverShared {
-    Clock::time_point start;
-    double budget;
-    std::atomic<bool> stop{false};
-    Progress *pg = nullptr;  // told how much is proven (never asked anything)
-    double total = 1;
-};
-
-// one chunk [a, b] of head positions, boxes of about 0.1 m split where needed; with
-// tau: every ratio < tau; without (nullptr): no two non-adjacent benches touch
-void cover_range(const BallModel &m, const BallPath &p, double a, double b, const arb_struct *tau, CoverShared &sh,
-                 CoverOut &o)
-{
-    slong prec = p.prec;
-    struct Box { double a, b; bool fresh; };
-    // A walk from a to b with adaptive widths: a fresh box of width w starts where
-    // the last ended (shared double ends, so the boxes tile [a, b]); w grows by 1.5
-    // after a fresh box is proven whole and becomes half of one that had to be
-    // split. Split halves wait on the stack and are taken before the next fresh box.
-    std::vector<Box> stack;
-    double pos = a, w = 0.25;  // a chunk is a few metres: a first box near the usual width saves the ramp
-    while (pos < b || !stack.empty()) {
-        if (stack.empty()) {
-            double e = pos + w;
-            if (!(e < b) || b - e < 0.25 * w) e = b;
-            stack.push_back({pos, e, true});
-            pos = e;
-        }
-        if (sh.stop.load()) { o.why = "stopped"; return; }
-        if (std::chrono::duration<double>(Clock::now() - sh.start).count() > sh.budget) {
-            o.why = "budget exhausted with " + std::to_string(stack.size()) + " boxes left in [" + std::to_string(a) + ", " +
-                    std::to_string(b) + "]";
-            return;
-        }
-        Box bx = stack.back();
-        stack.pop_back();
-        double c = 0.5 * (bx.a + bx.b);
-        PathChain pc, box;
-        std::string why;
-        Ball S0;
-        arf_t ea, eb;
-        arf_init(ea);
-        arf_init(eb);
-        arf_set_d(ea, bx.a);
-        arf_set_d(eb, bx.b);
-        arb_set_interval_arf(S0.v, ea, eb, prec);
-        arf_clear(ea);
-        arf_clear(eb);
-        // the centre chain at the exact midpoint of S0 (the mean-value forms need it)
-        Ball mid;
-        arb_get_mid_arb(mid.v, S0.v);
-        bool ok = path_chain_centred(m, p, S0.v, pc, box, why);
-        bool proven = ok;
-        double up = 0;
-        if (ok && !tau) {
-            // collisions: corners over the box, every pair decided (boxes.h)
-            int N = m.N;
-            std::vector<Ball> cx(4 * (size_t)N), cy(4 * (size_t)N);
-            std::vector<CornerMV> mv(N);
-            Ball dev;
-            arb_sub(dev.v, S0.v, mid.v, prec);
-            for (int k = 0; k < N; ++k) {
-                arb_ptr px[4], py[4];
-                for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
-                path_corners(m, box, &pc, dev.v, k, px, py, &mv[k]);
-            }
-            PairsResult pr = decide_pairs(N, cx, cy, -1, -1, -1, -1, &mv);
-            o.pair_certs += pr.pairs;
-            if (pr.r == PairsResult::SAFE) {
-                ++o.boxes;
-                if (bx.fresh) w *= 1.5;
-                if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, pr.pairs);
-                continue;
-            }
-            if (pr.r == PairsResult::COLLISION) {
-                o.result = CoverOut::EXCEEDED;
-                o.witness_s = ball_mid(mid.v);
-                o.witness_box[0] = bx.a;
-                o.witness_box[1] = bx.b;
-                o.witness_k = pr.k;
-                o.witness_m = pr.m;
-                o.witness_ratio = pr.detail;
-                o.cert = pr.cert;
-                return;
-            }
-            proven = false;
-            why = "benches " + std::to_string(pr.k) + " and " + std::to_string(pr.m) + ": " + pr.detail;
-            ok = false;
-            if (bx.b - bx.a < 1e-7 * (1 + std::fabs(c))) {
-                // a contact begins (or ends) inside this box: look for an exact head
-                // position just ahead where the pair is proven to overlap
-                for (int j = 0; j < 48; ++j) {
-                    double s1 = bx.b + 1e-7 * std::pow(1.4, j);
-                    if (s1 > b) break;
-                    PathChain q;
-                    std::string w2;
-                    if (!path_chain_at(m, p, s1, q, w2)) continue;
-                    std::vector<Ball> qx(4 * (size_t)N), qy(4 * (size_t)N);
-                    for (int k : {pr.k, pr.m}) {
-                        arb_ptr px[4], py[4];
-                        for (int i = 0; i < 4; ++i) { px[i] = qx[4 * k + i].v; py[i] = qy[4 * k + i].v; }
-                        path_corners(m, q, nullptr, nullptr, k, px, py);
-                    }
-                    PairsResult pw = decide_pairs(N, qx, qy, -1, -1, pr.k, pr.m);
-                    if (pw.r == PairsResult::COLLISION) {
-                        o.result = CoverOut::EXCEEDED;
-                        o.witness_s = s1;
-                        o.witness_box[0] = o.witness_box[1] = s1;
-                        o.witness_k = pr.k;
-                        o.witness_m = pr.m;
-                        o.witness_ratio = pw.detail;
-                        o.cert = pw.cert;
-                        return;
-                    }
-                }
-            }
-        } else if (ok) {
-            for (size_t k = 0; k < box.ratio.size(); ++k) {
-                Ball a;  // the speed ratio is |R_k|
-                arb_abs(a.v, box.ratio[k].v);
-                if (!arb_lt(a.v, tau)) { proven = false; break; }
-                up = std::fmax(up, ball_hi(a.v));
-            }
-        }
-        if (proven) {
-            if (bx.fresh) w *= 1.5;
-            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
-            ++o.boxes;
-            o.max_upper = std::fmax(o.max_upper, up);
-            o.bounds.push_back({bx.a, bx.b, up});
-            continue;
-        }
-        // a proven excess at the centre? The centre need not be a double: the witness is
-        // the double nearest it, and the excess is proven again at exactly that double
-        for (size_t k = 0; tau && k < pc.ratio.size(); ++k) {
-            Ball a;  // the speed ratio |R_k|
-            arb_abs(a.v, pc.ratio[k].v);
-            if (!arb_gt(a.v, tau)) continue;
-            double ws = ball_mid(mid.v);
-            PathChain at;
-            std::string w2;
-            if (!path_chain_at(m, p, ws, at, w2) || k >= at.ratio.size()) continue;
-            arb_abs(a.v, at.ratio[k].v);
-            if (!arb_gt(a.v, tau)) continue;
-            o.result = CoverOut::EXCEEDED;
-            o.witness_s = ws;
-            o.witness_k = (int)k;
-            o.witness_ratio = ball_str(a.v, 20);
-            return;
-        }
-        if (bx.b - bx.a < 1e-11 * (1 + std::fabs(c))) {
-            o.why = "box [" + std::to_string(bx.a) + ", " + std::to_string(bx.b) + "] of head positions stays undecided" +
-                    (ok ? " (a ratio equals the bound within rounding)" : ": " + why);
-            return;
-        }
-        ++o.splits;
-        if (bx.fresh) w = 0.5 * (bx.b - bx.a);
-        stack.push_back({c, bx.b, false});
-        stack.push_back({bx.a, c, false});
-    }
-    o.result = CoverOut::PROVEN;
-}
-}  // namespace
-
-CoverOut cover_ratio(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_t tau,
-                     double budget_seconds, int threads, Progress *progress)
-{
-    return cover_path(m, p, lo, hi, tau, budget_seconds, threads, progress);
-}
-
-CoverOut cover_collisions(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, double budget_seconds,
-                          int threads, Progress *progress)
-{
-    return cover_path(m, p, lo, hi, nullptr, budget_seconds, threads, progress);
-}
-
-CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const arf_t hi, const arb_struct *tau,
-                    double budget_seconds, int threads, Progress *progress)
-{
-    CoverShared sh;
-    sh.start = Clock::now();
-    sh.budget = budget_seconds;
-    double a = arf_get_d(lo, ARF_RND_FLOOR), b = arf_get_d(hi, ARF_RND_CEIL);
-    sh.pg = progress;
-    sh.total = b > a ? b - a : 1;
-    // chunks taken in turn by the threads; shared doubles as ends, so they tile [a, b]
-    const int n_chunks = threads > 1 ? 64 : 1;
-    std::vector<double> cut(n_chunks + 1);
-    for (int i = 0; i <= n_chunks; ++i) cut[i] = i == 0 ? a : i == n_chunks ? b : a + (b - a) * i / n_chunks;
-    std::vector<CoverOut> parts(n_chunks);
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, threads); ++t)
-        pool.emplace_back([&] {
-            for (int i; (i = next.fetch_add(1)) < n_chunks;) {
-                cover_range(m, p, cut[i], cut[i + 1], tau, sh, parts[i]);
-                if (parts[i].result != CoverOut::PROVEN) sh.stop.store(true);
-            }
-            flint_cleanup();  // this thread's FLINT/Arb caches
-        });
-    for (auto &t : pool) t.join();
-    CoverOut o;
-    o.result = CoverOut::PROVEN;
-    for (auto &q : parts) {
-        o.boxes += q.boxes;
-        o.splits += q.splits;
-        o.pair_certs += q.pair_certs;
-        o.max_upper = std::fmax(o.max_upper, q.max_upper);
-        o.bounds.insert(o.bounds.end(), q.bounds.begin(), q.bounds.end());
-        if (q.result != CoverOut::PROVEN && o.result == CoverOut::PROVEN) o.result = CoverOut::UNDECIDED;
-    }
-    for (auto &q : parts)
-        if (q.result == CoverOut::EXCEEDED) {
-            o.result = CoverOut::EXCEEDED;
-            o.witness_s = q.witness_s;
-            o.witness_k = q.witness_k;
-            o.witness_ratio = q.witness_ratio;
-            o.witness_m = q.witness_m;
-            o.witness_box[0] = q.witness_box[0];
-            o.witness_box[1] = q.witness_box[1];
-            o.cert = q.cert;
-            break;
-        }
-    if (o.result == CoverOut::UNDECIDED) {
-        o.why = "the cover did not finish";
-        for (auto &q : parts)
-            if (q.result == CoverOut::UNDECIDED && !q.why.empty() && q.why != "stopped") { o.why = q.why; break; }
-    }
-    o.seconds = std::chrono::duration<double>(Clock::now() - sh.start).count();
-    return o;
-}
 
 }  // namespace dv

@@ -1,4 +1,5 @@
-// claims_uturn.cpp - claims on the U-turn path: uturn (its geometry), safe_until on the path, max_head_speed.
+// claims_path.cpp - claims on a path (the model's own, or the U-turn): uturn (the U-turn's
+// geometry), safe_until and first_collision on the path, max_head_speed.
 #include "claims_common.h"
 #include "reuse.h"
 #include "decimal.h"
@@ -68,14 +69,6 @@ Outcome decide_uturn(Ctx &X)
     return o;
 }
 
-// The U-turn path and the troupe on it for a case, in balls of prec bits (pitch:
-// the path's): 128 at instants; the covers use SWEEP_PREC, their boxes are far
-// wider than 2^-64 relative.
-bool path_setup(const dragon_case_t &c, const char *pitch, BallPath &p, BallModel &m, std::string &why, slong prec = 128)
-{
-    return ball_path_init(p, pitch, c.radius.text, c.ratio.text, prec, why) && ball_model_init(m, c, prec, why, pitch, pitch);
-}
-
 // cover_path with what earlier claims of this run proved (reuse.h): the stored
 // part of [lo, hi] is not covered again, the rest is, and the union is stored
 // when the rest is proven. key: reuse_key(c, path pitch text).
@@ -134,47 +127,33 @@ CoverOut cover_shared(Ctx &X, const std::string &key, const BallModel &m, const 
     return total;
 }
 
-// safe_until on the U-turn: no two non-adjacent benches touch for t in [from, time],
-// i.e. for head positions s0 in [v from, v time], by the collision cover of uturn.h.
-Outcome decide_safe_uturn(Ctx &X)
+// The key of a cover on the claim's path (reuse.h): the model's texts, and the path's
+// (the model's own pieces are in reuse_key; the U-turn's pitch, radius and ratio here).
+std::string path_key(const dragon_case_t &c, const PathCtx &x, const char *uturn_pitch)
 {
-    const dragon_case_t &c = X.c;
-    Outcome o;
-    std::string why;
-    const slong prec = 128;
-    BallPath p;
-    BallModel m;
-    if (!path_setup(c, c.model_text.pitch.text, p, m, why, SWEEP_PREC)) {
-        o.sentence = why;
-        return o;
-    }
-    Ball t0, t1, s_from, s_to;
-    need_decimal(t0.v, c.from, "claim.from", prec);
-    need_decimal(t1.v, c.time, "claim.time", prec);
-    arf_t lo, hi;
-    arf_init(lo);
-    arf_init(hi);
-    arb_mul(s_from.v, m.v.v, t0.v, prec);  // the exact window of head positions [v from, v time]
+    return x.own ? reuse_key(c) + "|onpath" : reuse_key(c, uturn_pitch);
+}
+
+// The exact window of head positions [s_head + v t0, s_head + v t1] and its outward
+// arf ends (the cover's), for decimal instants t0 <= t1.
+void head_window(const PathCtx &x, const dragon_number_t &t0, const char *f0, const dragon_number_t &t1, const char *f1,
+                 Ball &s_from, Ball &s_to, arf_t lo, arf_t hi, slong prec)
+{
+    head_position(x, t0, f0, s_from.v, prec);
+    head_position(x, t1, f1, s_to.v, prec);
     arb_get_lbound_arf(lo, s_from.v, prec);
-    arb_mul(s_to.v, m.v.v, t1.v, prec);
     arb_get_ubound_arf(hi, s_to.v, prec);
-    if (X.opt.progress) X.opt.progress->begin_phase("safety on the U-turn");
-    CoverOut cv = cover_shared(X, reuse_key(c, c.model_text.pitch.text), m, p, lo, hi, nullptr);  // 64-bit balls
-    arf_clear(lo);
-    arf_clear(hi);
-    // the cover ran over the window rounded outward: the overlap must meet the exact one
-    if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_box[0], cv.witness_box[1], s_from.v, s_to.v)) {
-        cv.result = CoverOut::UNDECIDED;
-        cv.why = "the only overlap found (head positions [" + fmt(cv.witness_box[0], 17) + ", " + fmt(cv.witness_box[1], 17) +
-                 "] m) lies in the rounding margin outside the claimed window, so it witnesses nothing";
-    }
-    std::ostringstream w;
+}
+
+// A collision cover's sentence and witness for a window of instants (text).
+void collision_cover_outcome(const dragon_case_t &c, const PathCtx &x, const CoverOut &cv, const std::string &window,
+                             Outcome &o, std::ostringstream &w)
+{
     w << "{\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"pair_certificates\":" << cv.pair_certs
       << ",\"seconds\":" << fmt(cv.seconds, 4);
-    std::string window = "[" + std::string(c.from.text) + ", " + c.time.text + "] s";
     if (cv.result == CoverOut::PROVEN) {
         o.verdict = Verdict::CERTIFIED;
-        o.sentence = "no two benches touch on the U-turn at any t in " + window + ": " +
+        o.sentence = "no two benches touch " + x.where + " at any t in " + window + ": " +
                      (cv.boxes == 0 && !cv.reused.empty()
                           ? cv.reused
                           : std::to_string(cv.boxes) + " boxes of head positions, " + std::to_string(cv.pair_certs) +
@@ -182,20 +161,226 @@ Outcome decide_safe_uturn(Ctx &X)
                                 (cv.reused.empty() ? "" : "; " + cv.reused));
     } else if (cv.result == CoverOut::EXCEEDED) {
         o.verdict = Verdict::REFUTED;
+        const std::string t_of = x.own ? "t = (s0 - head) / v" : "t = s0 / v";
         std::string where = cv.witness_box[0] == cv.witness_box[1]
-                                ? "at head position s0 = " + fmt(cv.witness_box[0], 17) + " m (t = s0 / v)"
+                                ? "at head position s0 = " + fmt(cv.witness_box[0], 17) + " m (" + t_of + ")"
                                 : "for every head position in [" + fmt(cv.witness_box[0], 15) + ", " +
                                       fmt(cv.witness_box[1], 15) + "] m";
-        o.sentence = label(cv.witness_k, c.model.benches) + " and " + label(cv.witness_m, c.model.benches) + " overlap on the U-turn " +
-                     where + ", inside " + window + " (" + cv.witness_ratio + ")";
-        w << ",\"path\":\"uturn\",\"pair\":[" << cv.witness_k << "," << cv.witness_m << "],\"head_positions\":["
-          << fmt(cv.witness_box[0], 17) << "," << fmt(cv.witness_box[1], 17) << "],\"time\":" << fmt(cv.witness_s / c.model.head_speed, 17);
+        o.sentence = label(cv.witness_k, c.model.benches) + " and " + label(cv.witness_m, c.model.benches) + " overlap " + x.where +
+                     " " + where + ", inside " + window + " (" + cv.witness_ratio + ")";
+        double sh = x.own ? c.path_text.head.value : 0;
+        w << ",\"path\":\"" << (x.own ? "model" : "uturn") << "\",\"pair\":[" << cv.witness_k << "," << cv.witness_m
+          << "],\"head_positions\":[" << fmt(cv.witness_box[0], 17) << "," << fmt(cv.witness_box[1], 17)
+          << "],\"time\":" << fmt((cv.witness_s - sh) / c.model.head_speed, 17);
         if (!cv.cert.empty()) w << ",\"geometry\":" << cv.cert;
     } else {
         o.sentence = "not certified: " + cv.why + "; a larger --budget would decide it";
     }
     w << "}";
+}
+
+// A collision cover of the window [t0, t1] of instants: head positions from the
+// exact window rounded outward; an overlap found only in the rounding margin
+// witnesses nothing.
+CoverOut collision_cover(Ctx &X, const PathCtx &x, const dragon_number_t &t0, const char *f0, const dragon_number_t &t1,
+                         const char *f1, const char *phase, const PairFilter &filter = PairFilter())
+{
+    const slong prec = 128;
+    Ball s_from, s_to;
+    arf_t lo, hi;
+    arf_init(lo);
+    arf_init(hi);
+    head_window(x, t0, f0, t1, f1, s_from, s_to, lo, hi, prec);
+    if (X.opt.progress) X.opt.progress->begin_phase(phase);
+    std::string key = path_key(X.c, x, X.c.model_text.pitch.text);
+    CoverOut cv;
+    if (filter.active()) {
+        // a filtered cover proves less than "no pair touches": not stored, not reused
+        cv = cover_path(x.m, x.p, lo, hi, nullptr, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress, filter);
+    } else {
+        cv = cover_shared(X, key, x.m, x.p, lo, hi, nullptr);
+    }
+    arf_clear(lo);
+    arf_clear(hi);
+    if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_box[0], cv.witness_box[1], s_from.v, s_to.v)) {
+        cv.result = CoverOut::UNDECIDED;
+        cv.why = "the only overlap found (head positions [" + fmt(cv.witness_box[0], 17) + ", " + fmt(cv.witness_box[1], 17) +
+                 "] m) lies in the rounding margin outside the claimed window, so it witnesses nothing";
+    }
+    return cv;
+}
+
+// safe_until on a path: no two non-adjacent benches touch for t in [from, time],
+// i.e. for head positions s0 in [s_head + v from, s_head + v time], by the collision
+// cover (cover.h) in 64-bit balls.
+Outcome decide_safe_path(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    PathCtx x;
+    if (!path_ctx(c, c.model_text.pitch.text, SWEEP_PREC, x, why)) {
+        o.sentence = why;
+        return o;
+    }
+    CoverOut cv = collision_cover(X, x, c.from, "claim.from", c.time, "claim.time", x.own ? "safety on the path" : "safety on the U-turn");
+    std::ostringstream w;
+    collision_cover_outcome(c, x, cv, "[" + std::string(c.from.text) + ", " + c.time.text + "] s", o, w);
     o.witness_json = w.str();
+    return o;
+}
+
+// first_collision on the model's path: T* = the first instant t >= 0 at which two
+// non-adjacent benches touch. Certified by a proven overlap at a decimal instant t_w
+// <= time + tolerance and the collision cover of [0, time - tolerance] (nothing to
+// prove when that end is 0); refuted by an overlap proven before time - tolerance
+// (> 0), or by the cover of [0, time + tolerance].
+Outcome decide_first_collision_path(Ctx &X)
+{
+    const dragon_case_t &c = X.c;
+    Outcome o;
+    std::string why;
+    PathCtx x;
+    if (!path_ctx(c, c.model_text.pitch.text, SWEEP_PREC, x, why)) {
+        o.sentence = why;
+        return o;
+    }
+    Ball lo, hi;
+    plus_minus(c.time, "claim.time", c.tolerance, 128, lo.v, hi.v);
+    const bool lo_positive = arb_is_positive(lo.v);
+    std::string lo_text = decimal_add(c.time.text, c.tolerance.text, -1), hi_text = decimal_add(c.time.text, c.tolerance.text, +1);
+    if (lo_text.empty() || hi_text.empty()) { o.sentence = "time or tolerance is not a plain decimal"; return o; }
+    dragon_number_t zero{}, t_lo{}, t_hi{};
+    zero.present = t_lo.present = t_hi.present = 1;
+    snprintf(zero.text, sizeof zero.text, "0");
+    snprintf(t_lo.text, sizeof t_lo.text, "%s", lo_text.c_str());
+    snprintf(t_hi.text, sizeof t_hi.text, "%s", hi_text.c_str());
+    dragon_collision_t hit;
+    double stol = std::max(1e-12, std::min(1e-9, c.tolerance.value / 8));
+    dragon_status s = dragon_collide_first(&c.model, 0.0, ball_hi(hi.v) + 1.0, stol, &hit);
+    if (s == DRAGON_OK && lo_positive && hit.t_hi < ball_lo(lo.v)) {
+        std::string tw;
+        PairProof pp;
+        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, nullptr, hit.k, hit.m)) {
+            o.verdict = Verdict::REFUTED;
+            o.prec_used = pp.prec;
+            o.sentence = "the first collision is earlier than " + lo_text + " s: " + overlap_sentence(c, tw, pp) +
+                         "; the first contact is near [" + fmt(hit.t_lo, 16) + ", " + fmt(hit.t_hi, 16) + "] s";
+            o.witness_json = pair_witness_json(tw, pp);
+            return o;
+        }
+        o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s lies before the claimed interval, but no overlap could be proven";
+        return o;
+    }
+    if (s == DRAGON_OK && hit.t_hi <= ball_lo(hi.v)) {
+        std::string tw;
+        PairProof pp;
+        if (!witness_collision(X, hit.t_hi, -1.0, hi, tw, pp, nullptr, hit.k, hit.m)) {
+            o.sentence = "the solver's collision at " + fmt(hit.t_hi, 13) + " s could not be proven by the upper end";
+            return o;
+        }
+        CoverOut cv;
+        if (lo_positive) cv = collision_cover(X, x, zero, "0", t_lo, "claim.time - claim.tolerance", "safety before the first collision");
+        else cv.result = CoverOut::PROVEN;
+        std::ostringstream w;
+        w << "{\"collision\":" << pair_witness_json(tw, pp) << ",\"safe_before\":{\"boxes\":" << cv.boxes
+          << ",\"pair_certificates\":" << cv.pair_certs << "}}";
+        o.witness_json = w.str();
+        if (cv.result == CoverOut::EXCEEDED) {
+            Outcome r;
+            std::ostringstream w2;
+            collision_cover_outcome(c, x, cv, "[0, " + lo_text + "] s", r, w2);
+            o.verdict = Verdict::REFUTED;
+            o.sentence = "a collision before " + lo_text + " s is proven: " + r.sentence;
+            o.witness_json = w2.str();
+            return o;
+        }
+        if (cv.result != CoverOut::PROVEN) {
+            o.sentence = overlap_sentence(c, tw, pp) + ", but safety before the lower end is not certified: " + cv.why +
+                         "; a larger --budget would decide it";
+            return o;
+        }
+        // the chain is continuous from the lower end to the witness: a first point behind
+        // that switches to a nearer stretch of the path (a path that comes back within a
+        // bench of itself) makes an "overlap" no contact leads to. The ratio cover proves
+        // every handle the first point behind, a continuous function of s0, on each box
+        // (interval Newton's unique root with F' != 0), so on all of [lo, t_w].
+        {
+            dragon_number_t t_w{};
+            t_w.present = 1;
+            snprintf(t_w.text, sizeof t_w.text, "%s", tw.c_str());
+            Ball s_a, s_b, big;
+            arf_t ca, cb;
+            arf_init(ca);
+            arf_init(cb);
+            head_window(x, lo_positive ? t_lo : zero, "claim.time - claim.tolerance", t_w, "the witness instant", s_a, s_b, ca, cb, 128);
+            arb_set_ui(big.v, 1000000);
+            CoverOut cc = cover_path(x.m, x.p, ca, cb, big.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+            arf_clear(ca);
+            arf_clear(cb);
+            if (cc.result != CoverOut::PROVEN) {
+                o.sentence = overlap_sentence(c, tw, pp) + ", but the chain is not proven continuous from " + lo_text + " s to then (" +
+                             (cc.result == CoverOut::EXCEEDED ? "a speed ratio above 1e6" : cc.why) +
+                             "): a handle may jump to a nearer stretch of the path, where it comes back within a bench of itself; "
+                             "a claim before the jump, or a path whose turns are wider than half the bench spacing, would decide it";
+                return o;
+            }
+        }
+        std::string both = (lo_positive ? "no collision for t in [0, " + lo_text + "] s " + x.where + " (" +
+                                              (cv.boxes == 0 && !cv.reused.empty() ? cv.reused
+                                                                                     : std::to_string(cv.boxes) + " boxes of head positions, " +
+                                                                                           std::to_string(cv.pair_certs) + " pair certificates, " +
+                                                                                           fmt(cv.seconds, 3) + " s") + ")"
+                                        : std::string("T* >= 0, the claimed lower end")) +
+                           " and " + overlap_sentence(c, tw, pp);
+        if (c.has_pair) {
+            int k = std::min(c.pair[0], c.pair[1]), m = std::max(c.pair[0], c.pair[1]);
+            dragon_number_t t_w{};
+            t_w.present = 1;
+            snprintf(t_w.text, sizeof t_w.text, "%s", tw.c_str());
+            if (k != pp.k || m != pp.m) {
+                // the claimed pair must not touch before the witness instant
+                CoverOut cp = collision_cover(X, x, zero, "0", t_w, "the witness instant", "the claimed pair", PairFilter{-1, -1, k, m});
+                if (cp.result == CoverOut::PROVEN) {
+                    o.verdict = Verdict::REFUTED;
+                    o.sentence = "the first collision is in the claimed interval but not between " + label(k, c.model.benches) +
+                                 " and " + label(m, c.model.benches) + ": they stay apart up to " + tw + " s, while " + both;
+                } else {
+                    o.sentence = both + "; which pair touches first is not decided (" + cp.why + ")";
+                }
+                return o;
+            }
+            // no other pair may touch in [lo, t_w] (before lo none touches at all)
+            CoverOut co = collision_cover(X, x, lo_positive ? t_lo : zero, "claim.time - claim.tolerance", t_w, "the witness instant",
+                                          "the other pairs", PairFilter{k, m, -1, -1});
+            if (co.result != CoverOut::PROVEN) {
+                o.sentence = both + "; that no other pair touches first is not certified (" +
+                             (co.result == CoverOut::EXCEEDED ? "another pair overlaps before the witness" : co.why) + ")";
+                return o;
+            }
+            both += "; no other pair touches up to " + tw + " s";
+        }
+        o.verdict = Verdict::CERTIFIED;
+        o.bracket_lo = lo_text;
+        o.bracket_hi = hi_text;
+        o.sentence = "the first collision is in [" + lo_text + ", " + tw + "] s: " + both;
+        return o;
+    }
+    // the solver sees no collision by the upper end: refute by certifying safety there
+    CoverOut cv = collision_cover(X, x, zero, "0", t_hi, "claim.time + claim.tolerance", "safety up to the upper end");
+    std::ostringstream w;
+    Outcome r;
+    collision_cover_outcome(c, x, cv, "[0, " + hi_text + "] s", r, w);
+    o.witness_json = w.str();
+    if (cv.result == CoverOut::PROVEN) {
+        o.verdict = Verdict::REFUTED;
+        o.sentence = "no collision happens by " + hi_text + " s: " + r.sentence;
+    } else if (cv.result == CoverOut::EXCEEDED) {
+        o.sentence = "the solver finds no collision by the upper end, but the cover proves one: " + r.sentence +
+                     "; the first collision is then earlier, but this run did not locate it";
+    } else {
+        o.sentence = "the solver finds no collision by the upper end, but that is not certified: " + cv.why;
+    }
     return o;
 }
 
@@ -204,19 +389,20 @@ Outcome decide_safe_uturn(Ctx &X)
 // 192-bit balls (the chain's own derivative, path_chain), and limit / |R_k| there.
 bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why)
 {
-    BallPath p;
-    BallModel m;
-    if (!path_setup(c, c.pitch.text, p, m, why, 192)) return false;
+    PathCtx x;
+    if (!path_ctx(c, c.pitch.text, 192, x, why)) return false;
+    const BallPath &p = x.p;
+    const BallModel &m = x.m;
     dragon_model_t dm = c.model;
-    dm.pitch = c.pitch.value;
+    if (!x.own) dm.pitch = c.pitch.value;
     dm.head_speed = 1;
     dragon_maxspeed_t pk;
-    double v = c.speed.value;
-    if (dragon_uturn_max_ratio(&dm, &p.dbl, c.window[0].value * v, c.window[1].value * v, 0.05, c.limit.value, &pk) != DRAGON_OK) {
+    double v = c.speed.value, sh = x.own ? c.path_text.head.value : 0;
+    if (dragon_path_max_ratio(&dm, &p.dpath, sh, c.window[0].value * v, c.window[1].value * v, 0.05, c.limit.value, &pk) != DRAGON_OK) {
         why = "the solver found no speed peak";
         return false;
     }
-    const double s_star = 0.5 * (pk.t_lo + pk.t_hi);
+    const double s_star = sh + 0.5 * (pk.t_lo + pk.t_hi);  // at head speed 1, s = s_head + t
     PathChain at;
     if (!path_chain_at(m, p, s_star, at, why)) return false;
     int kb = 0;
@@ -268,14 +454,14 @@ Outcome decide_max_head_speed(Ctx &X)
     Outcome o;
     std::string why;
     const slong prec = 128;
-    BallPath p;
-    BallModel m;
-    BallPath p64;
-    BallModel m64;
-    if (!path_setup(c, c.pitch.text, p, m, why) || !path_setup(c, c.pitch.text, p64, m64, why, SWEEP_PREC)) {
+    PathCtx x, x64;
+    if (!path_ctx(c, c.pitch.text, prec, x, why) || !path_ctx(c, c.pitch.text, SWEEP_PREC, x64, why)) {
         o.sentence = why;
         return o;
     }
+    const BallPath &p = x.p, &p64 = x64.p;
+    const BallModel &m = x.m, &m64 = x64.m;
+    const std::string key = path_key(c, x, c.pitch.text);
     Ball vlo, vhi, L, w0, w1, tau1, tau2, e, x_lo, x_hi;
     plus_minus(c.speed, "claim.speed", c.tolerance, prec, vlo.v, vhi.v);
     need_decimal(L.v, c.limit, "claim.limit", prec);
@@ -290,34 +476,40 @@ Outcome decide_max_head_speed(Ctx &X)
     }
     arb_div(tau1.v, L.v, vlo.v, prec);
     arb_div(tau2.v, L.v, vhi.v, prec);
+    // head positions s_head + v w (s_head = 0 on the U-turn)
+    auto pos = [&](arb_t out, const arb_t v, const arb_t w) {
+        arb_mul(out, v, w, prec);
+        arb_add(out, out, x.s_head.v, prec);
+    };
     // the exact window of head positions at speed - tolerance (where excess refutes)
-    arb_mul(x_lo.v, vlo.v, w0.v, prec);
-    arb_mul(x_hi.v, vlo.v, w1.v, prec);
+    pos(x_lo.v, vlo.v, w0.v);
+    pos(x_hi.v, vlo.v, w1.v);
     // windows of head positions: [v w0, v w1]; outer ends for the cover, inner for the witness
     arf_t c_lo, c_hi, i_lo, i_hi;
     arf_init(c_lo); arf_init(c_hi); arf_init(i_lo); arf_init(i_hi);
-    arb_mul(e.v, vlo.v, w0.v, prec);
+    pos(e.v, vlo.v, w0.v);
     arb_get_lbound_arf(c_lo, e.v, prec);
-    arb_mul(e.v, vlo.v, w1.v, prec);
+    pos(e.v, vlo.v, w1.v);
     arb_get_ubound_arf(c_hi, e.v, prec);
-    arb_mul(e.v, vhi.v, w0.v, prec);
+    pos(e.v, vhi.v, w0.v);
     arb_get_ubound_arf(i_lo, e.v, prec);
-    arb_mul(e.v, vhi.v, w1.v, prec);
+    pos(e.v, vhi.v, w1.v);
     arb_get_lbound_arf(i_hi, e.v, prec);
     auto done = [&]() { arf_clear(c_lo); arf_clear(c_hi); arf_clear(i_lo); arf_clear(i_hi); };
     // the solver's peak as the witness candidate
     dragon_model_t dm = c.model;
-    dm.pitch = c.pitch.value;
+    if (!x.own) dm.pitch = c.pitch.value;
     dm.head_speed = 1;
     dragon_maxspeed_t pk;
+    const double sh = x.own ? c.path_text.head.value : 0;  // a hint's offset only
     double s_from = std::fmin(c.window[0].value * (c.speed.value - c.tolerance.value), c.window[0].value * (c.speed.value + c.tolerance.value));
     double s_to = std::fmax(c.window[1].value * (c.speed.value - c.tolerance.value), c.window[1].value * (c.speed.value + c.tolerance.value));
-    if (dragon_uturn_max_ratio(&dm, &p.dbl, s_from, s_to, 0.05, c.limit.value, &pk) != DRAGON_OK) {
+    if (dragon_path_max_ratio(&dm, &p.dpath, sh, s_from, s_to, 0.05, c.limit.value, &pk) != DRAGON_OK) {
         o.sentence = "the solver found no speed peak to test";
         done();
         return o;
     }
-    double s_star = 0.5 * (pk.t_lo + pk.t_hi);
+    double s_star = sh + 0.5 * (pk.t_lo + pk.t_hi);
     PathChain at;
     if (!path_chain_at(m, p, s_star, at, why)) {
         o.sentence = "the chain at the solver's peak cannot be enclosed: " + why;
@@ -356,12 +548,12 @@ Outcome decide_max_head_speed(Ctx &X)
         // maybe even v + tol is safe: prove it over its whole window
         arf_t o_lo, o_hi;
         arf_init(o_lo); arf_init(o_hi);
-        arb_mul(e.v, vhi.v, w0.v, prec);
+        pos(e.v, vhi.v, w0.v);
         arb_get_lbound_arf(o_lo, e.v, prec);
-        arb_mul(e.v, vhi.v, w1.v, prec);
+        pos(e.v, vhi.v, w1.v);
         arb_get_ubound_arf(o_hi, e.v, prec);
         if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed + tolerance");
-        CoverOut cv = cover_shared(X, reuse_key(c, c.pitch.text), m64, p64, o_lo, o_hi, tau2.v);
+        CoverOut cv = cover_shared(X, key, m64, p64, o_lo, o_hi, tau2.v);
         arf_clear(o_lo); arf_clear(o_hi);
         up_why = cv.result == CoverOut::EXCEEDED ? "the excess it found, at head position " + fmt(cv.witness_s, 17) +
                                                       " m, is in the rounding margin outside that window"
@@ -384,8 +576,8 @@ Outcome decide_max_head_speed(Ctx &X)
             // its outward-rounded hull)
             Ball ws, a0, a1;
             arb_set_d(ws.v, cv.witness_s);
-            arb_mul(a0.v, vhi.v, w0.v, prec);
-            arb_mul(a1.v, vhi.v, w1.v, prec);
+            pos(a0.v, vhi.v, w0.v);
+            pos(a1.v, vhi.v, w1.v);
             if (arb_ge(ws.v, a0.v) && arb_le(ws.v, a1.v)) {
                 part2 = true;
                 hl = hlabel(cv.witness_k, c.model.benches);
@@ -403,7 +595,7 @@ Outcome decide_max_head_speed(Ctx &X)
         return o;
     }
     if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed - tolerance");
-    CoverOut cv = cover_shared(X, reuse_key(c, c.pitch.text), m64, p64, c_lo, c_hi, tau1.v);
+    CoverOut cv = cover_shared(X, key, m64, p64, c_lo, c_hi, tau1.v);
     done();
     std::ostringstream w;
     w << "{" << peak.str() << up_json << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
