@@ -53,6 +53,8 @@ static const char *format_name(dragon_format f)
 
 int cli_pic_finish(opts *o, pic *p, dragon_uturn_t *u, unsigned want, dragon_format dflt)
 {
+    if (p->uturn && o->model.path)
+        return cli_bad_input(o, "--path uturn does not apply: the model of --case has its own path%s%s", "", "");
     if (p->uturn && !o->pitch_set) o->model.pitch = 1.7;
     if (cli_check_model(o)) return 2;
     if (p->uturn && cli_uturn_path(o, p->radius, p->ratio, u)) return 2;
@@ -324,7 +326,8 @@ int dragon_cli_plot(int argc, char **argv)
             ++i;
         } else return cli_bad_input(&o, "unknown option '%s'%s", a, "");
     }
-    if (peak) p.uturn = 1;
+    const dragon_path_t *own = o.model.path;  /* the path of --case: --peak and margin run on it */
+    if (peak && !own) p.uturn = 1;
     dragon_uturn_t u;
     if (cli_pic_finish(&o, &p, &u, PICTURES, DRAGON_FORMAT_PNG)) return 2;
     if (speed && !peak && isnan(t)) return cli_bad_input(&o, "plot speed needs --time T (or --peak)%s%s", "", "");
@@ -343,14 +346,24 @@ int dragon_cli_plot(int argc, char **argv)
         dragon_status s = p.uturn ? dragon_uturn_state_at_time(&o.model, &u, t, st) : dragon_state_at_time(&o.model, t, st);
         if (s != DRAGON_OK) { rc = draw_failed(&o, p.out, s, t); goto out; }
         for (int k = 0; k < np; ++k) { xs[k] = k; ys[k] = st->speed[k]; }
-        snprintf(title, sizeof title, "speed of every handle at t = %g s (%s, pitch %g m, head %g m/s)", t,
-                 p.uturn ? "U-turn" : "spiral in", o.model.pitch, o.model.head_speed);
+        if (own)
+            snprintf(title, sizeof title, "speed of every handle at t = %g s (the path of the case, head %g m/s)", t, o.model.head_speed);
+        else
+            snprintf(title, sizeof title, "speed of every handle at t = %g s (%s, pitch %g m, head %g m/s)", t,
+                     p.uturn ? "U-turn" : "spiral in", o.model.pitch, o.model.head_speed);
         pl.xlabel = "handle (0 = head)";
         pl.ylabel = "speed (m/s)";
         pl.points = 1;
     } else {
-        if (isnan(from)) from = peak ? -100 : 0;
-        if (isnan(to)) to = peak ? 100 : 420;
+        if (isnan(from)) from = peak && !own ? -100 : 0;
+        if (isnan(to)) {
+            to = peak ? 100 : 420;
+            if (own) dragon_model_time_range(&o.model, NULL, &to);
+        }
+        dragon_path_t up;
+        if (p.uturn) up = dragon_uturn_path(&u);
+        const dragon_path_t *pth = own ? own : p.uturn ? &up : NULL;
+        const double s_at_0 = own ? o.model.path_head : 0;
         if (!(to > from)) { rc = cli_bad_input(&o, "--to must be above --from%s%s", "", ""); goto out; }
         np = n ? n : (peak ? 4001 : 2101);
         xs = malloc(sizeof(double) * (size_t)np);
@@ -362,36 +375,43 @@ int dragon_cli_plot(int argc, char **argv)
             ys[i] = NAN;
             if (peak) {
                 double r;
-                if (dragon_uturn_ratio_at(&o.model, &u, o.model.head_speed * ti, st, &r, NULL) == DRAGON_OK) ys[i] = r;
+                if (dragon_path_ratio_at(&o.model, pth, s_at_0 + o.model.head_speed * ti, st, &r, NULL) == DRAGON_OK) ys[i] = r;
             } else {
                 dragon_pair_margin_t pm;
                 if (dragon_state_at_time(&o.model, ti, st) == DRAGON_OK &&
                     dragon_state_min_margin(&o.model, st, 0.5, &pm) == DRAGON_OK) {
                     ys[i] = isfinite(pm.margin) ? pm.margin : 0.5;
-                    if (by_radius) xs[i] = hypot(st->x[0], st->y[0]);
+                    if (by_radius) xs[i] = own ? st->theta[0] : hypot(st->x[0], st->y[0]);
                 }
             }
         }
         if (peak) {
             dragon_maxspeed_t ms;
-            if (dragon_uturn_max_ratio(&o.model, &u, from, to, 0.1, 2, &ms) == DRAGON_OK) marks[nm++] = 0.5 * (ms.t_lo + ms.t_hi);
-            snprintf(title, sizeof title, "largest speed ratio v_k / v_0 on the U-turn (pitch %g m, ratio %g); red: the peak",
-                     o.model.pitch, p.ratio);
+            if (dragon_path_max_ratio(&o.model, pth, s_at_0, from, to, 0.1, 2, &ms) == DRAGON_OK) marks[nm++] = 0.5 * (ms.t_lo + ms.t_hi);
+            if (own)
+                snprintf(title, sizeof title, "largest speed ratio v_k / v_0 on the path of the case; red: the peak");
+            else
+                snprintf(title, sizeof title, "largest speed ratio v_k / v_0 on the U-turn (pitch %g m, ratio %g); red: the peak",
+                         o.model.pitch, p.ratio);
             pl.xlabel = "t (s) at head speed 1 m/s";
             pl.ylabel = "max_k v_k / v_0";
         } else {
             dragon_collision_t c;
             if (dragon_collide_first(&o.model, from, to, 1e-9, &c) == DRAGON_OK) {
                 if (by_radius) {
-                    if (dragon_state_at_time(&o.model, c.t_lo, st) == DRAGON_OK) marks[nm++] = hypot(st->x[0], st->y[0]);
+                    if (dragon_state_at_time(&o.model, c.t_lo, st) == DRAGON_OK) marks[nm++] = own ? st->theta[0] : hypot(st->x[0], st->y[0]);
                 } else {
                     marks[nm++] = c.t_lo;
                     marks[nm++] = c.t_hi;
                 }
             }
-            snprintf(title, sizeof title, "smallest margin between non-adjacent benches (pitch %g m)%s", o.model.pitch,
-                     nm ? "; red: first collision" : "");
-            pl.xlabel = by_radius ? "head radius (m)" : "t (s)";
+            if (own)
+                snprintf(title, sizeof title, "smallest margin between non-adjacent benches (the path of the case)%s",
+                         nm ? "; red: first collision" : "");
+            else
+                snprintf(title, sizeof title, "smallest margin between non-adjacent benches (pitch %g m)%s", o.model.pitch,
+                         nm ? "; red: first collision" : "");
+            pl.xlabel = by_radius ? (own ? "head arc length (m)" : "head radius (m)") : "t (s)";
             pl.ylabel = "margin (m), capped at 0.5";
             pl.zero_line = 1;
         }

@@ -49,7 +49,10 @@ int dragon_cli_view(int argc, char **argv)
     dragon_uturn_t u;
     if (cli_pic_finish(&o, &p, &u, 1u << DRAGON_FORMAT_HTML, DRAGON_FORMAT_HTML)) return 2;
     if (isnan(from)) from = p.uturn ? -100 : 0;
-    if (isnan(to)) to = p.uturn ? 100 : 420;
+    if (isnan(to)) {
+        to = p.uturn ? 100 : 420;
+        if (o.model.path) dragon_model_time_range(&o.model, NULL, &to);  /* to the path's end */
+    }
     if (!(fps > 0 && fps <= 1000)) return cli_bad_input(&o, "--fps must be > 0 and <= 1000%s%s", "", "");
     if (!(to > from)) return cli_bad_input(&o, "--to must be above --from%s%s", "", "");
     /* certificates with a geometry witness (others are listed as skipped) */
@@ -86,6 +89,6 @@ int dragon_cli_view(int argc, char **argv)
     }
     if (!p.to_stream)
         fprintf(stderr, "wrote %s (%s, t = %g .. %g s at %g frames per second, %d certificate(s)%s)\n", p.out,
-                p.uturn ? "the U-turn" : "the spiral in", from, to, fps, nc, skipped ? ", others without a geometry witness skipped" : "");
+                p.uturn ? "the U-turn" : o.model.path ? "the path of the case" : "the spiral in", from, to, fps, nc, skipped ? ", others without a geometry witness skipped" : "");
     return 0;
 }

@@ -8,6 +8,7 @@
 #include "dragon/output.h"
 #include "dragon/pitch.h"
 #include "dragon/spiral.h"
+#include "dragon/path.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -104,7 +105,8 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
         made = f + 1;
     }
     if (made < 1) {
-        dragon_why(why, len, "no troupe at t = %g s (the head is past the centre)", o->t0);
+        dragon_why(why, len, m->path && !u ? "no troupe at t = %g s (it is not on the path then)"
+                                          : "no troupe at t = %g s (the head is past the centre)", o->t0);
         s = DRAGON_E_INVAL;
         goto out;
     }
@@ -143,9 +145,14 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
     double ext = 0;
     for (int k = 0; k < H; ++k) ext = fmax(ext, fmax(fabs(X[k]), fabs(Y[k])));
     fputs("const DRAGON = {\"title\":", f);
-    json_str(f, o->title ? o->title : (u ? "the U-turn" : "the spiral in"));
-    fprintf(f, ",\"model\":{\"benches\":%d,\"width\":%.17g,\"inset\":%.17g},\"extent\":%.6g,", N, m->width, m->handle_inset,
-            ext + 1);
+    json_str(f, o->title ? o->title : (u ? "the U-turn" : m->path ? "the path of the case" : "the spiral in"));
+    fprintf(f, ",\"model\":{\"benches\":%d,\"width\":%.17g,\"inset\":%.17g", N, m->width, m->handle_inset);
+    if (m->widths) {
+        fputs(",\"widths\":[", f);
+        for (int k = 0; k < N; ++k) fprintf(f, k ? ",%.9g" : "%.9g", m->widths[k]);
+        fputc(']', f);
+    }
+    fprintf(f, "},\"extent\":%.6g,", ext + 1);
     double b_sp = dragon_model_b(m);
     if (u) {
         double cr1 = (u->entry[0] - u->c1[0]) * u->tangent[1] - (u->entry[1] - u->c1[1]) * u->tangent[0];
@@ -155,6 +162,22 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
                    "{\"cx\":%.17g,\"cy\":%.17g,\"r\":%.17g,\"phi\":%.17g,\"sweep\":%.17g}]},",
                 u->b, dragon_model_theta_start(m), u->radius, u->theta_a, u->c1[0], u->c1[1], u->r1, u->phi1, sgn * u->alpha,
                 u->c2[0], u->c2[1], u->r2, u->phi2, -sgn * u->alpha);
+    } else if (m->path) {
+        /* a path of a case: a polyline sampled by its turning, and its joints (point, tangent) */
+        const dragon_path_t *pp = m->path;
+        int max = 8000 + 4 * pp->n;
+        double *xy = malloc(sizeof *xy * 2 * (size_t)max);
+        int np = xy ? dragon_path_sample(pp, xy, max, NULL) : 0;
+        fputs("\"path\":{\"uturn\":false,\"b\":0,\"theta_start\":0,\"radius\":0,\"points\":[", f);
+        for (int i = 0; i < np; ++i) fprintf(f, i ? ",%.6f,%.6f" : "%.6f,%.6f", xy[2 * i], xy[2 * i + 1]);
+        free(xy);
+        fputs("],\"joints\":[", f);
+        for (int i = 0, w = 0; i <= pp->n; ++i) {
+            double sj = i == 0 ? pp->s_begin : i < pp->n ? pp->pieces[i].s0 : pp->s_end, p2[2], tg[2];
+            if (dragon_path_eval(pp, sj, p2, tg, NULL, NULL, NULL) != DRAGON_OK) continue;
+            fprintf(f, "%s[%.6f,%.6f,%.6f,%.6f]", w++ ? "," : "", p2[0], p2[1], tg[0], tg[1]);
+        }
+        fputs("]},", f);
     } else {
         fprintf(f, "\"path\":{\"uturn\":false,\"b\":%.17g,\"theta_start\":%.17g,\"radius\":4.5},", b_sp,
                 dragon_model_theta_start(m));
