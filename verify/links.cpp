@@ -667,10 +667,12 @@ bool chain_link(const BallModel &m, const BallPath &p, const dragon_state_t *st,
                 if (!(hint > 0)) hint = 0.1;
                 if (in_link(p, *qa, a.theta.v, D2.v, hint, th.v, w, rho_in.v, delta_in.v)) sg = 1;
             } else {
-                double hint = st->local[k] - st->local[k + 1];
-                if (st->piece[k + 1] == a.piece && st->piece[k] == a.piece && hint > 0 &&
-                    out_link(p, *qa, a.theta.v, D2.v, hint, th.v, w, rho_in.v, delta_in.v))
-                    sg = -1;
+                // tried whatever the solver says (its hint aside): out_link itself proves the
+                // follower on this piece, or fails and the generic link takes over
+                double th_d = ball_mid(a.theta.v), hint = st->local[k] - st->local[k + 1];
+                if (st->piece[k + 1] != a.piece || st->piece[k] != a.piece || !(hint > 0))
+                    hint = ball_mid(d) / (qa->bd * std::sqrt(1 + th_d * th_d));
+                if (out_link(p, *qa, a.theta.v, D2.v, hint, th.v, w, rho_in.v, delta_in.v)) sg = -1;
             }
             if (sg != 0) {
                 spiral_s_of_theta(*qa, th.v, out.s[k + 1].v, prec);

@@ -113,6 +113,21 @@ dragon_status dragon_path_eval(const dragon_path_t *p, double s, double xy[2], d
  */
 dragon_status dragon_path_chain(const struct dragon_model_t *m, const dragon_path_t *p, double s0, struct dragon_state_t *st);
 
+/**
+ * The chain with the head on piece @p piece at local parameter @p local (theta on a
+ * spiral, else the arc length from the piece's start), at arc length @p s0, moving
+ * at @p v0 (m/s along the path): what dragon_path_chain does after locating the
+ * head. With @p spiral_angles (a path of spiral pieces: the spiral model), theta[k]
+ * holds each handle's spiral angle and thetadot[k] its rate, else the arc lengths
+ * and their rates as in dragon_path_chain.
+ */
+dragon_status dragon_path_chain_from(const struct dragon_model_t *m, const dragon_path_t *p, int piece, double local, double s0,
+                                     double v0, int spiral_angles, struct dragon_state_t *st);
+
+/** The spiral model as a piece: the inward spiral of constant @p b open outward, theta
+ *  from +infinity down to 0 at s = -S(theta), so s in (-infinity, 0]. */
+void dragon_path_spiral_piece(double b, dragon_piece_t *q);
+
 /** Sample the path for drawing: at most @p max points (x, y) spread over each piece
  *  by its turning (at least 2 per piece), returned in @p xy (2 per point); the index of
  *  each piece's first point in @p first (n + 1 entries, may be NULL). Returns the count. */

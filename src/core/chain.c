@@ -79,44 +79,16 @@ dragon_status dragon_chain_link(double b, double theta, double d, double hint, d
 
 dragon_status dragon_chain_solve(const dragon_model_t *m, double theta0, double thetadot0, dragon_state_t *st)
 {
-    if (!m || !st || st->n_handles != m->benches + 1 || !isfinite(theta0) || !(theta0 >= 0))
+    if (!m || !st || st->n_handles != m->benches + 1 || !isfinite(theta0) || !(theta0 >= 0) || !isfinite(thetadot0))
         return DRAGON_E_INVAL;
+    /* the spiral is a path of one piece (path.h): the same chain as every path, its
+       spiral link in closed form (dragon_chain_link), angles kept as angles */
     double b = dragon_model_b(m);
-    int n = st->n_handles;
-    int warm = st->valid;
-    st->valid = 0;
-    st->theta[0] = theta0;
-    for (int k = 0; k + 1 < n; ++k) {
-        double hint = warm ? st->theta[k + 1] - st->theta[k] : -1.0;
-        double delta;
-        dragon_status s = dragon_chain_link(b, st->theta[k], dragon_model_spacing(m, k), hint, &delta);
-        if (s != DRAGON_OK) return s;
-        st->theta[k + 1] = st->theta[k] + delta;
-    }
-    /* positions; vx, vy temporarily hold dP/dtheta (one sin/cos per handle) */
-    for (int k = 0; k < n; ++k) {
-        double th = st->theta[k], sn = sin(th), cs = cos(th);
-        st->x[k] = b * th * cs;
-        st->y[k] = b * th * sn;
-        st->vx[k] = b * (cs - th * sn);
-        st->vy[k] = b * (sn + th * cs);
-    }
-    /* Rigid bench: (P_{k+1}-P_k) . (P'_{k+1} thd_{k+1} - P'_k thd_k) = 0. */
-    st->thetadot[0] = thetadot0;
-    for (int k = 0; k + 1 < n; ++k) {
-        double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
-        double num = Dx * st->vx[k] + Dy * st->vy[k];
-        double den = Dx * st->vx[k + 1] + Dy * st->vy[k + 1];
-        if (!(den > 0.0)) return DRAGON_E_DOMAIN; /* cannot happen on (0, pi]: f' > 0 */
-        st->thetadot[k + 1] = st->thetadot[k] * num / den;
-    }
-    for (int k = 0; k < n; ++k) {
-        st->vx[k] *= st->thetadot[k];
-        st->vy[k] *= st->thetadot[k];
-        st->speed[k] = fabs(st->thetadot[k]) * b * sqrt(1.0 + st->theta[k] * st->theta[k]);
-    }
-    st->valid = 1;
-    return DRAGON_OK;
+    dragon_piece_t q;
+    dragon_path_spiral_piece(b, &q);
+    dragon_path_t p = {1, &q, {0, 0}, 0, -INFINITY, 0};
+    double v0 = -thetadot0 * b * sqrt(1.0 + theta0 * theta0); /* ds/dt: s = -S(theta) */
+    return dragon_path_chain_from(m, &p, 0, theta0, -dragon_spiral_arclength(b, theta0), v0, 1, st);
 }
 
 dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_state_t *st)

@@ -472,18 +472,16 @@ static dragon_status link_behind(const dragon_path_t *p, int i, double u, const 
     return DRAGON_E_DOMAIN; /* the follower would need path before the start */
 }
 
-dragon_status dragon_path_chain(const dragon_model_t *m, const dragon_path_t *p, double s0, dragon_state_t *st)
+dragon_status dragon_path_chain_from(const dragon_model_t *m, const dragon_path_t *p, int piece, double local, double s0,
+                                     double v0, int spiral_angles, dragon_state_t *st)
 {
-    if (!m || !p || !p->n || !st || st->n_handles != m->benches + 1 || !isfinite(s0)) return DRAGON_E_INVAL;
-    if (s0 < p->s_begin || s0 > p->s_end) return DRAGON_E_DOMAIN;
+    if (!m || !p || !p->n || !st || st->n_handles != m->benches + 1 || !isfinite(local) || !isfinite(v0) || piece < 0 ||
+        piece >= p->n)
+        return DRAGON_E_INVAL;
     int n = st->n_handles, warm = st->valid;
     st->valid = 0;
-    int pc;
-    double u;
-    dragon_status s = dragon_path_eval(p, s0, NULL, NULL, NULL, &pc, &u);
-    if (s != DRAGON_OK) return s;
-    st->piece[0] = pc;
-    st->local[0] = u;
+    st->piece[0] = piece;
+    st->local[0] = local;
     for (int k = 0;; ++k) {
         const dragon_piece_t *q = &p->pieces[st->piece[k]];
         double xy[2], tg[2];
@@ -492,15 +490,16 @@ dragon_status dragon_path_chain(const dragon_model_t *m, const dragon_path_t *p,
         st->y[k] = xy[1];
         st->vx[k] = tg[0]; /* unit tangent for now */
         st->vy[k] = tg[1];
-        st->theta[k] = k == 0 ? s0 : piece_s(q, st->local[k]);
+        st->theta[k] = spiral_angles ? st->local[k] : k == 0 ? s0 : piece_s(q, st->local[k]);
         if (k + 1 == n) break;
         int hp = warm ? st->piece[k + 1] : -1;
         double hq = warm ? st->local[k + 1] : 0.0;
-        s = link_behind(p, st->piece[k], st->local[k], xy, dragon_model_spacing(m, k), hp, hq, &st->piece[k + 1], &st->local[k + 1]);
+        dragon_status s = link_behind(p, st->piece[k], st->local[k], xy, dragon_model_spacing(m, k), hp, hq, &st->piece[k + 1],
+                                      &st->local[k + 1]);
         if (s != DRAGON_OK) return s;
     }
     /* speeds: D . (v_{k+1} T_{k+1} - v_k T_k) = 0 for the rigid bench */
-    st->thetadot[0] = m->head_speed;
+    st->thetadot[0] = v0;
     for (int k = 0; k + 1 < n; ++k) {
         double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
         double num = Dx * st->vx[k] + Dy * st->vy[k];
@@ -512,9 +511,42 @@ dragon_status dragon_path_chain(const dragon_model_t *m, const dragon_path_t *p,
         st->speed[k] = fabs(st->thetadot[k]);
         st->vx[k] *= st->thetadot[k];
         st->vy[k] *= st->thetadot[k];
+        if (spiral_angles) { /* dtheta/dt = (ds/dt) dir / (b sqrt(1 + theta^2)) on the piece */
+            const dragon_piece_t *q = &p->pieces[st->piece[k]];
+            st->thetadot[k] *= q->dir / (q->b * sqrt(1.0 + st->local[k] * st->local[k]));
+        }
     }
     st->valid = 1;
     return DRAGON_OK;
+}
+
+dragon_status dragon_path_chain(const dragon_model_t *m, const dragon_path_t *p, double s0, dragon_state_t *st)
+{
+    if (!m || !p || !p->n || !st || st->n_handles != m->benches + 1 || !isfinite(s0)) return DRAGON_E_INVAL;
+    if (s0 < p->s_begin || s0 > p->s_end) return DRAGON_E_DOMAIN;
+    int pc;
+    double u;
+    dragon_status s = dragon_path_eval(p, s0, NULL, NULL, NULL, &pc, &u);
+    if (s != DRAGON_OK) return s;
+    return dragon_path_chain_from(m, p, pc, u, s0, m->head_speed, 0, st);
+}
+
+void dragon_path_spiral_piece(double b, dragon_piece_t *q)
+{
+    memset(q, 0, sizeof *q);
+    q->kind = DRAGON_SPIRAL;
+    q->s0 = -INFINITY;
+    q->s1 = 0;
+    q->b = b;
+    q->th_from = INFINITY;
+    q->th_to = 0;
+    q->dir = -1;
+    q->mirror = 1;
+    q->th_min = 0;
+    q->S_min = 0;
+    q->s_min = 0;
+    q->rot[0] = 1;
+    q->t0[0] = 1;
 }
 
 /* ---- drawing ------------------------------------------------------------------------------- */
