@@ -96,7 +96,93 @@ def main():
             "model": {"pitch": 1.7},
             "claim": {"kind": "state", "path": "uturn", "time": t, "tolerance": 5e-7, "handles": hs},
             "expect": "certified"})
-    sys.stdout.write("wrote %d cases\n" % (3 * len(TIMES) + len(UTIMES)))
+    n = 3 * len(TIMES) + len(UTIMES) + path_cases(dragon)
+    sys.stdout.write("wrote %d cases\n" % n)
+
+
+def collide_json(dragon, case_file):
+    out = subprocess.run([dragon, "collide", "--case", case_file, "--json"], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def path_cases(dragon):
+    """Claims on paths of a case's own: a loop that crosses itself, a hairpin tighter
+    than half a bench, an S-bend's speed limit, a long straight line, the contest's
+    U-turn written as pieces, and a troupe of mixed benches on the spiral. Instants
+    come from the solver (`dragon collide --case`, `dragon maxspeed --case`) rounded
+    to the claimed digits; the verdicts are dragon-verify's."""
+    PI = 3.141592653589793
+    loop = {"benches": 16, "path": {"pieces": [{"line": {"length": 40}}, {"arc": {"radius": 2.8, "sweep": 4.71238898038469}},
+                                                {"line": {"length": 30}}], "head": 38}}
+    tmp = os.path.join(CASES, ".path-tmp.json")
+    def solver_on(model):
+        with open(tmp, "w") as f:
+            json.dump({"id": "tmp", "model": model, "claim": {"kind": "safe_until", "time": 1}}, f)
+    solver_on(loop)
+    hit = collide_json(dragon, tmp)
+    t_star = float("%.8f" % hit["t_hi"])
+    k, m = hit["pair"]
+    src = "a loop of a line, three quarters of a circle of radius 2.8 m and a line that crosses the first: the head runs into body %d on the first line (dragon collide --case: [%.10f, %.10f] s)" % (m, hit["t_lo"], hit["t_hi"])
+    write("path-loop-first-collision", {"id": "path-loop-first-collision", "source": src, "model": loop,
+          "claim": {"kind": "first_collision", "time": t_star, "tolerance": 1e-8, "pair": [k, m]}, "expect": "certified"})
+    write("path-loop-first-collision-early", {"id": "path-loop-first-collision-early", "source": src + "; the claim 1e-7 s too late",
+          "model": loop, "claim": {"kind": "first_collision", "time": round(t_star + 1e-7, 8), "tolerance": 1e-8},
+          "expect": "refuted"})
+    write("path-loop-safe-until", {"id": "path-loop-safe-until", "source": src + "; safe a little before",
+          "model": loop, "claim": {"kind": "safe_until", "time": round(t_star - 0.05, 2)}, "expect": "certified"})
+    write("path-loop-collides-by", {"id": "path-loop-collides-by", "source": src + "; not safe a little after",
+          "model": loop, "claim": {"kind": "safe_until", "time": round(t_star + 0.05, 2)}, "expect": "refuted"})
+    hairpin = {"benches": 12, "path": {"pieces": [{"line": {"length": 30}}, {"arc": {"radius": 0.14, "sweep": PI}},
+                                                  {"line": {"length": 30}}], "head": 29}}
+    solver_on(hairpin)
+    hp = collide_json(dragon, tmp)
+    write("path-hairpin-jump", {"id": "path-hairpin-jump",
+          "source": "a hairpin of radius 0.14 m, tighter than half a bench: the first point behind handle %d switches legs at %.9f s, where dragon collide sees a 'collision' and warns; dragon-verify does not certify across the jump" % (hp["jump"]["handle"] if hp["jump"] else -1, hp["t_hi"]),
+          "model": hairpin, "claim": {"kind": "first_collision", "time": float("%.9f" % hp["t_hi"]), "tolerance": 1e-8},
+          "expect": "undecided"})
+    sbend = {"benches": 20, "path": {"pieces": [{"line": {"length": 50}}, {"arc": {"radius": 1.8, "sweep": 2.4}},
+                                                {"arc": {"radius": 2.2, "sweep": -2.4}}, {"line": {"length": 40}}], "head": 48}}
+    solver_on(sbend)
+    ms = json.loads(subprocess.run([dragon, "maxspeed", "--case", tmp, "--from", "0", "--to", "30", "--step", "0.02", "--json"],
+                                   check=True, capture_output=True, text=True).stdout)
+    v = float("%.9f" % (0.5 * (ms["speed_lo"] + ms["speed_hi"])))
+    write("path-s-bend-max-head-speed", {"id": "path-s-bend-max-head-speed",
+          "source": "an S-bend (arcs of 1.8 m and 2.2 m): the largest head speed keeping every handle at or below 2 m/s for t in [0, 30] s (dragon maxspeed --case: [%.10f, %.10f] m/s)" % (ms["speed_lo"], ms["speed_hi"]),
+          "model": sbend, "claim": {"kind": "max_head_speed", "speed": v, "tolerance": 1e-8, "limit": 2, "window": [0, 30]},
+          "expect": "certified"})
+    line = {"path": {"pieces": [{"line": {"length": 600}}], "head": 430}}
+    write("path-straight-line", {"id": "path-straight-line", "source": "the contest's 223 benches on a 600 m straight line: nothing ever touches",
+          "model": line, "claim": {"kind": "safe_until", "time": 150}, "expect": "certified"})
+    # the U-turn of question 4 as pieces: the spiral in from 24 turns to the entry, the two arcs, the spiral out
+    uo = json.loads(subprocess.run([dragon, "uturn", "--json"], check=True, capture_output=True, text=True).stdout)
+    b = 1.7 / (2 * PI)
+    far = 2 * PI * 24
+    S = lambda th: 0.5 * b * (th * (1 + th * th) ** 0.5 + __import__("math").asinh(th))
+    e, c1, tg = uo["entry"], uo["centers"][0], uo["tangent"]
+    sw1 = -uo["alpha"] if (c1[0] - e[0]) * tg[1] - (c1[1] - e[1]) * tg[0] > 0 else uo["alpha"]
+    ut = {"pitch": 1.7, "path": {"pieces": [{"spiral": {"pitch": 1.7, "from": far, "to": uo["theta_entry"]}},
+                                            {"arc": {"radius": uo["r1"], "sweep": sw1}}, {"arc": {"radius": uo["r2"], "sweep": -sw1}},
+                                            {"spiral": {"pitch": 1.7, "from": uo["theta_entry"], "to": far, "mirror": True}}],
+                                 "head": S(far) - S(uo["theta_entry"])}}
+    del ut["pitch"]
+    hs = traced_handles(dragon, ["--path", "uturn", "--pitch", "1.7", "--from", "50", "--to", "50"])
+    write("path-uturn-as-pieces-state-t50", {"id": "path-uturn-as-pieces-state-t50",
+          "source": "question 4's U-turn written as four pieces (closed forms from dragon uturn --json, 17 digits); the claim: dragon trace --path uturn at 50 s, all 224 handles to 6 decimals",
+          "model": ut, "claim": {"kind": "state", "time": 50, "tolerance": 1e-6, "handles": hs}, "expect": "certified"})
+    # a mixed troupe on the spiral: a wider head and one wide body bench, a short tail
+    widths = [0.3] * 223
+    widths[0], widths[5] = 0.36, 0.42
+    lengths = [2.2] * 223
+    lengths[0], lengths[222] = 3.41, 1.8
+    mixed = {"lengths": lengths, "widths": widths}
+    solver_on(mixed)
+    mh = collide_json(dragon, tmp)
+    write("mixed-troupe-first-collision", {"id": "mixed-troupe-first-collision",
+          "source": "the contest's spiral with a head 0.36 m wide, body 5 0.42 m wide and a 1.8 m tail: first collision (dragon collide --case: [%.10f, %.10f] s)" % (mh["t_lo"], mh["t_hi"]),
+          "model": mixed, "claim": {"kind": "first_collision", "time": float("%.9f" % mh["t_hi"]), "tolerance": 1e-8},
+          "expect": "certified"})
+    os.remove(tmp)
+    return 9
 
 
 if __name__ == "__main__":
