@@ -140,6 +140,20 @@ def path_cases(dragon):
           "source": "a hairpin of radius 0.14 m, tighter than half a bench: the first point behind handle %d switches legs at %.9f s, where dragon collide sees a 'collision' and warns; dragon-verify does not certify across the jump" % (hp["jump"]["handle"] if hp["jump"] else -1, hp["t_hi"]),
           "model": hairpin, "claim": {"kind": "first_collision", "time": float("%.9f" % hp["t_hi"]), "tolerance": 1e-8},
           "expect": "undecided"})
+    # a keyhole: the path turns into a loop of radius 2 m and comes back 0.25 m beside itself,
+    # closer than a bench is wide: the legs collide (radii above half a spacing: no jump)
+    al = 1.01
+    key = {"benches": 20, "path": {"pieces": [{"line": {"length": 50}}, {"arc": {"radius": 2, "sweep": -al}},
+                                              {"arc": {"radius": 2, "sweep": round(PI + 2 * al, 15)}}, {"arc": {"radius": 2, "sweep": -al}},
+                                              {"line": {"length": 40}}], "head": 49}}
+    solver_on(key)
+    kh = collide_json(dragon, tmp)
+    ksrc = "a keyhole: a line, a loop of radius 2 m and the line back 0.25 m beside the first, closer than the 0.3 m benches are wide: body %d on the way in and the head on the way out collide (dragon collide --case: [%.10f, %.10f] s)" % (kh["pair"][1], kh["t_lo"], kh["t_hi"])
+    write("path-keyhole-legs-collide", {"id": "path-keyhole-legs-collide", "source": ksrc, "model": key,
+          "claim": {"kind": "first_collision", "time": float("%.8f" % kh["t_hi"]), "tolerance": 1e-8}, "expect": "certified"})
+    write("path-keyhole-legs-collide-late", {"id": "path-keyhole-legs-collide-late", "source": ksrc + "; the claim 1e-7 s late",
+          "model": key, "claim": {"kind": "first_collision", "time": round(float("%.8f" % kh["t_hi"]) + 1e-7, 8), "tolerance": 1e-8},
+          "expect": "refuted"})
     sbend = {"benches": 20, "path": {"pieces": [{"line": {"length": 50}}, {"arc": {"radius": 1.8, "sweep": 2.4}},
                                                 {"arc": {"radius": 2.2, "sweep": -2.4}}, {"line": {"length": 40}}], "head": 48}}
     solver_on(sbend)
@@ -153,6 +167,9 @@ def path_cases(dragon):
     line = {"path": {"pieces": [{"line": {"length": 600}}], "head": 430}}
     write("path-straight-line", {"id": "path-straight-line", "source": "the contest's 223 benches on a 600 m straight line: nothing ever touches",
           "model": line, "claim": {"kind": "safe_until", "time": 150}, "expect": "certified"})
+    write("path-straight-line-no-collision", {"id": "path-straight-line-no-collision",
+          "source": "the same line: a first collision at 150 s is refuted (nothing touches by 151 s)",
+          "model": line, "claim": {"kind": "first_collision", "time": 150, "tolerance": 1}, "expect": "refuted"})
     # the U-turn of question 4 as pieces: the spiral in from 24 turns to the entry, the two arcs, the spiral out
     uo = json.loads(subprocess.run([dragon, "uturn", "--json"], check=True, capture_output=True, text=True).stdout)
     b = 1.7 / (2 * PI)
@@ -169,6 +186,21 @@ def path_cases(dragon):
     write("path-uturn-as-pieces-state-t50", {"id": "path-uturn-as-pieces-state-t50",
           "source": "question 4's U-turn written as four pieces (closed forms from dragon uturn --json, 17 digits); the claim: dragon trace --path uturn at 50 s, all 224 handles to 6 decimals",
           "model": ut, "claim": {"kind": "state", "time": 50, "tolerance": 1e-6, "handles": hs}, "expect": "certified"})
+    write("path-uturn-as-pieces-state-t50-1e-7", {"id": "path-uturn-as-pieces-state-t50-1e-7",
+          "source": "the same claim at tolerance 1e-7: the 6-decimal values are up to 5e-7 off",
+          "model": ut, "claim": {"kind": "state", "time": 50, "tolerance": 1e-7, "handles": hs}, "expect": "refuted"})
+    # the contest's spiral as one piece: from 30 turns outside the start inward to one turn
+    th0, thout = 2 * PI * 16, 2 * PI * 46
+    b55 = 0.55 / (2 * PI)
+    S55 = lambda th: 0.5 * b55 * (th * (1 + th * th) ** 0.5 + __import__("math").asinh(th))
+    sp = {"path": {"pieces": [{"spiral": {"pitch": 0.55, "from": thout, "to": 2 * PI}}], "head": S55(thout) - S55(th0)}}
+    hs = traced_handles(dragon, ["--from", "300", "--to", "300"])
+    write("path-spiral-as-piece-state-t300", {"id": "path-spiral-as-piece-state-t300",
+          "source": "question 1's spiral written as one piece (pitch 0.55, from 92 pi inward; the head at the start turn's arc length); the claim: dragon trace at 300 s, all 224 handles to 6 decimals",
+          "model": sp, "claim": {"kind": "state", "time": 300, "tolerance": 5e-7, "handles": hs}, "expect": "certified"})
+    write("path-spiral-as-piece-state-t300-1e-7", {"id": "path-spiral-as-piece-state-t300-1e-7",
+          "source": "the same claim at tolerance 1e-7: the 6-decimal values are up to 5e-7 off",
+          "model": sp, "claim": {"kind": "state", "time": 300, "tolerance": 1e-7, "handles": hs}, "expect": "refuted"})
     # a mixed troupe on the spiral: a wider head and one wide body bench, a short tail
     widths = [0.3] * 223
     widths[0], widths[5] = 0.36, 0.42
@@ -181,8 +213,11 @@ def path_cases(dragon):
           "source": "the contest's spiral with a head 0.36 m wide, body 5 0.42 m wide and a 1.8 m tail: first collision (dragon collide --case: [%.10f, %.10f] s)" % (mh["t_lo"], mh["t_hi"]),
           "model": mixed, "claim": {"kind": "first_collision", "time": float("%.9f" % mh["t_hi"]), "tolerance": 1e-8},
           "expect": "certified"})
+    write("mixed-troupe-first-collision-contest-t", {"id": "mixed-troupe-first-collision-contest-t",
+          "source": "the mixed troupe claimed at the contest's first collision, 412.4738376821 s: its own is 14 s earlier",
+          "model": mixed, "claim": {"kind": "first_collision", "time": 412.4738376821, "tolerance": 1e-9}, "expect": "refuted"})
     os.remove(tmp)
-    return 9
+    return 17
 
 
 if __name__ == "__main__":

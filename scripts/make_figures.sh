@@ -15,6 +15,8 @@ $D draw --pitch "$p" --time "$t" -o "$out/min-pitch-contact.png"
 $D draw --path uturn --time 14.48 --zoom 0 0 13 -o "$out/uturn-peak.png"
 $D plot speed --peak -o "$out/speed-peak.png"
 $D plot margin -o "$out/margin.png"
+# any path: the loop that crosses itself, just after the head runs into body 10
+$D draw --case cases/path-loop-first-collision.json --time 17.6 --size 900 700 -o "$out/path-loop.png"
 # a verifier certificate, drawn
 if [ -x build/dragon-verify ]; then
   tmp=$(mktemp -d)

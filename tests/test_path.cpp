@@ -278,9 +278,9 @@ BOOST_AUTO_TEST_CASE(the_spiral_written_as_a_path_is_the_spiral)
         BOOST_REQUIRE_EQUAL(dragon_state_at_time(&pm, t, c.s), DRAGON_OK);
         for (int k = 0; k <= sm.benches; ++k) {
             BOOST_TEST_INFO("t " << t << " handle " << k);
-            BOOST_CHECK_SMALL(a->x[k] - c->x[k], 1e-9);
-            BOOST_CHECK_SMALL(a->y[k] - c->y[k], 1e-9);
-            BOOST_CHECK_SMALL(a->speed[k] - c->speed[k], 1e-9);
+            BOOST_CHECK_SMALL(a->x[k] - c->x[k], 1e-12);
+            BOOST_CHECK_SMALL(a->y[k] - c->y[k], 1e-12);
+            BOOST_CHECK_SMALL(a->speed[k] - c->speed[k], 1e-12);
         }
     }
 }
@@ -306,9 +306,9 @@ BOOST_AUTO_TEST_CASE(the_uturn_written_as_a_path_is_the_uturn)
         BOOST_REQUIRE_EQUAL(dragon_state_at_time(&m, t, c.s), DRAGON_OK);
         for (int k = 0; k <= m.benches; ++k) {
             BOOST_TEST_INFO("t " << t << " handle " << k);
-            BOOST_CHECK_SMALL(a->x[k] - c->x[k], 1e-8);
-            BOOST_CHECK_SMALL(a->y[k] - c->y[k], 1e-8);
-            BOOST_CHECK_SMALL(a->speed[k] - c->speed[k], 1e-8);
+            BOOST_CHECK_SMALL(a->x[k] - c->x[k], 1e-12);
+            BOOST_CHECK_SMALL(a->y[k] - c->y[k], 1e-12);
+            BOOST_CHECK_SMALL(a->speed[k] - c->speed[k], 1e-12);
         }
     }
 }

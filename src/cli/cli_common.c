@@ -138,7 +138,8 @@ const char CLI_MODEL_HELP[] =
     "  --speed V        head speed in m/s (default 1)\n"
     "  --benches N      number of benches (default 223)\n"
     "  --start-turn K   the head starts on turn K, theta = 2 pi K (default 16)\n"
-    "  --case FILE      read the model from a claim file (options after it override)\n";
+    "  --case FILE      read the model from a claim file (options after it override):\n"
+    "                   its per-bench lengths and widths, and its path if it has one\n";
 
 int cli_failed(opts *o, const char *what, dragon_status s)
 {

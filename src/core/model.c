@@ -78,6 +78,11 @@ dragon_status dragon_model_check(const dragon_model_t *m, char *field, size_t fl
                      m->path->s_end - m->path->s_begin, need);
             return fail(field, fl, why, wl, "path", msg);
         }
+        if (!(m->path_head - m->path->s_begin >= need)) {
+            snprintf(msg, sizeof msg, "%.10g m leaves too little path behind the head at t = 0: the troupe needs at least "
+                     "%.10g m (the sum of its handle spacings)", m->path_head, need);
+            return fail(field, fl, why, wl, "path.head", msg);
+        }
         return DRAGON_OK;
     }
     if (!isfinite(m->pitch)) return fail(field, fl, why, wl, "pitch", "must be a finite number");
