@@ -46,13 +46,17 @@ if(DRAGON_VERIFY)
   # 2 minutes on 2 cores), the long one behind the long label; 0 refuted or red
   function(dragon_audit name n seed kinds budget labels)
     add_test(NAME ${name} COMMAND dragon-verify --audit ${n} --seed ${seed} --kinds ${kinds}
-             --no-progress --budget ${budget} --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted)
+             --no-progress --budget ${budget} --out ${CMAKE_CURRENT_BINARY_DIR}/audit-refuted ${ARGN})
     set_tests_properties(${name} PROPERTIES LABELS "${labels}")
   endfunction()
   dragon_audit(audit_bounded 600 1 state,collision_at,uturn_state 30 "verify;audit")
   dragon_audit(audit_bounded_continuum 12 1 first_collision 20 "verify;audit")
   dragon_audit(audit_bounded_pitch_speed 4 5 min_pitch,max_head_speed 10 "verify;audit")
+  # random troupes on random paths (--paths random)
+  dragon_audit(audit_bounded_paths 120 6 state,collision_at,first_collision,max_head_speed 20 "verify;audit" --paths random)
   dragon_audit(audit_long 10000 2 state,collision_at,uturn_state 60 "long")
+  dragon_audit(audit_long_paths 1000 8 state,collision_at 60 "long" --paths random)
+  dragon_audit(audit_long_paths_continuum 200 9 first_collision,max_head_speed 60 "long" --paths random)
   dragon_audit(audit_long_continuum 200 3 first_collision 60 "long")
   dragon_audit(audit_long_pitch_speed 40 4 min_pitch,max_head_speed 60 "long")
   # wrong answers of the solver the audit found and the verifier must keep refuting

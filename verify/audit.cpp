@@ -21,6 +21,12 @@ const std::vector<std::string> &audit_kinds()
     return k;
 }
 
+const std::vector<std::string> &audit_path_kinds()
+{
+    static const std::vector<std::string> k = {"state", "collision_at", "first_collision", "max_head_speed"};
+    return k;
+}
+
 namespace {
 
 typedef std::chrono::steady_clock Clock;
@@ -58,6 +64,8 @@ struct StateBox {
 struct Draw {
     dragon_model_t m = dragon_model_default();
     std::string model_json;
+    /// a random path model: the case it was loaded from (the model points into it)
+    std::shared_ptr<dragon_case_t> pc;
     double radius = 4.5, ratio = 2;  // U-turn
     std::string claim_json, source;
 };
@@ -155,6 +163,141 @@ struct Gen {
         // the circle must lie inside the start of the spiral (the loader's rule)
         if (!(d.radius < 0.999 * d.m.pitch * d.m.start_turn)) return false;
         return dragon_uturn_init(d.m.pitch, d.radius, d.ratio, &ut) == DRAGON_OK;
+    }
+
+    // a random troupe on a random path (audit.h, --paths random), loaded from its JSON
+    // so that the solver's doubles are the decimals the verifier reads
+    bool path_model(Draw &d, double max_sweep = 3.0)
+    {
+        int n = benches(1);
+        bool mixed = chance(0.6);
+        std::string lens, wids;
+        double need = 0, wmax = 0.3;
+        double L0 = std::round(u(1.2, 3.5) * 100) / 100, W0 = std::round(u(0.2, 0.5) * 100) / 100;
+        for (int k = 0; k < n; ++k) {
+            double L = mixed ? std::round(u(1.2, 3.5) * 100) / 100 : L0, W = mixed ? std::round(u(0.2, 0.5) * 100) / 100 : W0;
+            lens += (k ? "," : "") + fixed(L, 2);
+            wids += (k ? "," : "") + fixed(W, 2);
+            need += L - 0.55;
+            wmax = std::max(wmax, W);
+        }
+        double v = std::round(u(0.1, 3.0) * 1e3) / 1e3;
+        std::string pieces;
+        double len = 0;
+        int np = ui(1, 12);
+        bool sp = chance(0.25);
+        if (sp) {
+            // a first spiral, inward: pitch above the widest bench
+            double pitch = std::round(u(wmax + 0.2, 2.0) * 1e3) / 1e3, from = std::round(u(20, 80) * 1e3) / 1e3;
+            double to = std::round((from - u(5, 15)) * 1e3) / 1e3, b = pitch / (2 * M_PI);
+            auto S = [&](double th) { return 0.5 * b * (th * std::sqrt(1 + th * th) + std::asinh(th)); };
+            pieces = "{\"spiral\":{\"pitch\":" + fixed(pitch, 3) + ",\"from\":" + fixed(from, 3) + ",\"to\":" + fixed(to, 3) + "}}";
+            len += S(from) - S(to);
+        }
+        // lines and arcs until the troupe fits with room to move
+        for (int i = 0; i < np || len < need + 5; ++i) {
+            if (i > 200) return false;
+            std::string pc;
+            if (chance(0.5)) {
+                double l = std::round(u(0.5, 30) * 100) / 100;
+                len += l;
+                pc = "{\"line\":{\"length\":" + fixed(l, 2) + "}}";
+            } else {
+                double r = std::round((chance(0.15) ? u(0.3, 1.5) : u(1.5, 12)) * 100) / 100, w = std::round(u(0.2, max_sweep) * 1e3) / 1e3;
+                if (chance(0.5)) w = -w;
+                len += r * std::fabs(w);
+                pc = "{\"arc\":{\"radius\":" + fixed(r, 2) + ",\"sweep\":" + fixed(w, 3) + "}}";
+            }
+            pieces += (pieces.empty() ? "" : ",") + pc;
+        }
+        double head = std::round((need + u(0.5, std::max(1.0, len - need - 0.5))) * 100) / 100;
+        if (!(head <= len - 0.01)) head = std::floor(len * 100 - 1) / 100;
+        d.model_json = "{\"head_speed\":" + fixed(v, 3) + ",\"lengths\":[" + lens + "],\"widths\":[" + wids + "],\"path\":{\"start\":[" +
+                       fixed(u(-20, 20), 2) + "," + fixed(u(-20, 20), 2) + "],\"heading\":" + fixed(u(-3, 3), 3) + ",\"pieces\":[" + pieces +
+                       "],\"head\":" + fixed(head, 2) + "}}";
+        std::string text = "{\"id\":\"audit\",\"model\":" + d.model_json + ",\"claim\":{\"kind\":\"safe_until\",\"time\":0}}";
+        auto c = std::shared_ptr<dragon_case_t>(new dragon_case_t(), [](dragon_case_t *p) { dragon_case_free(p); delete p; });
+        dragon_error_t e;
+        if (dragon_case_load_string(text.data(), text.size(), "audit", c.get(), &e) != DRAGON_OK) return false;
+        d.pc = c;
+        d.m = c->model;
+        return true;
+    }
+    // an instant on a path model: uniform over the time range, near its end, or at
+    // the solver's collision bracket
+    double path_instant(const dragon_model_t &m, std::string &why)
+    {
+        double t0, t1;
+        dragon_model_time_range(&m, &t0, &t1);
+        double r = u(0, 1);
+        if (r < 0.55) { why = "uniform"; return u(0, t1); }
+        if (r < 0.7) { why = "next to the path's end"; return t1 * (1 - std::pow(10.0, -u(2, 9))); }
+        dragon_collision_t hit;
+        if (m.benches >= 3 && dragon_collide_first(&m, 0, t1, 1e-9, &hit) == DRAGON_OK && hit.jump < 0) {
+            double t = chance(0.5) ? hit.t_lo : hit.t_hi;
+            int k = ui(-1, 1);
+            why = std::string("at the solver's collision bracket") + (k ? " +- 1 ulp" : "");
+            return k < 0 ? std::nextafter(t, -INFINITY) : k > 0 ? std::nextafter(t, INFINITY) : t;
+        }
+        why = "uniform";
+        return u(0, t1);
+    }
+    bool path_state(Draw &d, int min_benches, double &t, std::string &why, StateBox &st)
+    {
+        if (!path_model(d) || d.m.benches < min_benches) return false;
+        t = path_instant(d.m, why);
+        return st.reset(d.m.benches) && dragon_state_at_time(&d.m, t, st.s) == DRAGON_OK;
+    }
+    bool draw_path(const std::string &kind, Draw &d)
+    {
+        double t;
+        std::string why;
+        StateBox st;
+        if (kind == "state") {
+            if (!path_state(d, 1, t, why, st)) return false;
+            d.claim_json = "{\"kind\":\"state\",\"time\":" + num(t) + ",\"tolerance\":1e-9,\"handles\":" +
+                           state_handles(st.s, handles(st.s->n_handles)) + "}";
+            d.source = "a random path: state at an instant " + why;
+            return true;
+        }
+        if (kind == "collision_at") {
+            dragon_pair_margin_t pm;
+            if (!path_state(d, 3, t, why, st) || dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK || pm.k < 0)
+                return false;
+            d.claim_json = "{\"kind\":\"collision_at\",\"time\":" + num(t) + ",\"pair\":[" + std::to_string(pm.k) + "," +
+                           std::to_string(pm.m) + "],\"collides\":" + (pm.margin < 0 ? "true" : "false") + "}";
+            d.source = "a random path: the closest pair's margin sign (" + num(pm.margin) + " m) at an instant " + why;
+            return true;
+        }
+        if (kind == "first_collision") {
+            // sweeps up to 6 rad: loops, so that paths cross themselves and troupes collide
+            if (!path_model(d, 6.0) || d.m.benches < 3) return false;
+            double t0, t1;
+            dragon_model_time_range(&d.m, &t0, &t1);
+            dragon_collision_t hit;
+            // a jump of the chain is no contact: the solver says so, and such draws are declined
+            if (dragon_collide_first(&d.m, 0, t1, 1e-9, &hit) != DRAGON_OK || !(hit.t_hi > 0) || hit.jump >= 0) return false;
+            double lo = hit.t_lo - 1e-9, hi = hit.t_hi + 1e-9;
+            d.claim_json = "{\"kind\":\"first_collision\",\"time\":" + num(0.5 * (lo + hi)) + ",\"tolerance\":" +
+                           num(0.5 * (hi - lo)) + ",\"pair\":[" + std::to_string(hit.k) + "," + std::to_string(hit.m) + "]}";
+            d.source = "a random path: the solver's first collision bracket [" + num(hit.t_lo) + ", " + num(hit.t_hi) + "] s";
+            return true;
+        }
+        // max_head_speed over [0, w]: w keeps the head on the path up to 2.5 m/s
+        if (!path_model(d)) return false;
+        double t0, t1;
+        dragon_model_time_range(&d.m, &t0, &t1);
+        double room = (d.m.path->s_end - d.m.path_head) / 2.5, w = std::floor(u(0.3, 1.0) * room * 100) / 100;
+        if (!(w > 0.5)) return false;
+        dragon_maxspeed_t ms;
+        if (dragon_path_speed_limit(&d.m, d.m.path, d.m.path_head, 0, w, 0.05, 2.0, &ms) != DRAGON_OK || !(ms.speed_hi > ms.speed_lo) ||
+            !(ms.speed_hi < 2.5))
+            return false;
+        double a = ms.speed_lo * (1 - 1e-9), b = ms.speed_hi * (1 + 1e-9);
+        d.claim_json = "{\"kind\":\"max_head_speed\",\"speed\":" + num(0.5 * (a + b)) + ",\"tolerance\":" + num(0.5 * (b - a)) +
+                       ",\"limit\":2,\"window\":[0," + fixed(w, 2) + "]}";
+        d.source = "a random path: the solver's head-speed limit bracket [" + num(ms.speed_lo) + ", " + num(ms.speed_hi) + "] m/s";
+        return true;
     }
 
     // ---- the kinds: false = the solver declined (draw again) ----
@@ -282,10 +425,19 @@ std::string jstr(const std::string &s)
 
 int run_audit(const AuditOptions &o, FILE *out)
 {
-    std::vector<std::string> kinds = o.kinds.empty() ? audit_kinds() : o.kinds;
+    const bool on_paths = o.paths == "random";
+    if (!o.paths.empty() && !on_paths) {
+        std::fprintf(stderr, "dragon-verify: error: --paths: must be 'random' (got '%s')\n", o.paths.c_str());
+        return 2;
+    }
+    const std::vector<std::string> &known = on_paths ? audit_path_kinds() : audit_kinds();
+    std::vector<std::string> kinds = o.kinds.empty() ? known : o.kinds;
     for (const std::string &k : kinds)
-        if (std::find(audit_kinds().begin(), audit_kinds().end(), k) == audit_kinds().end()) {
-            std::fprintf(stderr, "dragon-verify: error: --kinds: unknown kind '%s'\n", k.c_str());
+        if (std::find(known.begin(), known.end(), k) == known.end()) {
+            std::fprintf(stderr, "dragon-verify: error: --kinds: unknown kind '%s'%s\n", k.c_str(),
+                         on_paths && std::find(audit_kinds().begin(), audit_kinds().end(), k) != audit_kinds().end()
+                             ? " with --paths random (min_pitch and uturn_state are questions about the spiral)"
+                             : "");
             return 2;
         }
     Gen g(o.seed);
@@ -304,10 +456,12 @@ int run_audit(const AuditOptions &o, FILE *out)
         const std::string &kind = kinds[i % kinds.size()];
         Draw d;
         bool ok = false;
-        for (int tries = 0; tries < 50 && !(ok = g.draw(kind, d)); ++tries) ++declined;
+        const int max_tries = on_paths ? 400 : 50;  // random paths collide less often than spirals
+        for (int tries = 0; tries < max_tries && !(ok = on_paths ? g.draw_path(kind, d) : g.draw(kind, d)); ++tries) ++declined;
         if (!ok) {
             ++und;
-            say("UNDECIDED  audit " + std::to_string(i) + " (" + kind + "): the solver declined 50 draws in a row\n");
+            say("UNDECIDED  audit " + std::to_string(i) + " (" + kind + "): the solver declined " + std::to_string(max_tries) +
+                " draws in a row\n");
             continue;
         }
         std::string id = "audit-" + std::to_string(o.seed) + "-" + std::to_string(i) + "-" + kind;

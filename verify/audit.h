@@ -39,10 +39,19 @@ struct AuditOptions {
     double budget_seconds = 60;      ///< per claim
     bool json = false;               ///< every claim and verdict on stdout as JSON
     bool progress = false;           ///< a live line on stderr
+    /// "" (the spiral and the U-turn, as above) or "random": every model a random
+    /// troupe (1-400 benches, lengths 1.2-3.5 m and widths 0.2-0.5 m each drawn per
+    /// bench, or uniform) on a random path of 1-12 pieces (lines 0.5-30 m, arcs of
+    /// radius 0.3-12 m sweeping up to 3 rad either way -- tight hairpins included --,
+    /// a first spiral sometimes), the head anywhere the troupe fits; kinds state
+    /// (1e-9), collision_at, first_collision and max_head_speed (window [0, w]).
+    std::string paths;
 };
 
-/// The kinds the audit draws, in the order of --kinds.
+/// The kinds the audit draws, in the order of --kinds (with --paths random: those of
+/// audit_path_kinds).
 const std::vector<std::string> &audit_kinds();
+const std::vector<std::string> &audit_path_kinds();
 
 /// Run the audit; prints the summary line (and with json the claims) on out.
 /// Returns 0 (nothing refuted), 1 (something refuted), 2 (bad options).

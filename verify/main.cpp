@@ -29,7 +29,7 @@ void usage(FILE *f)
                  "                     [--progress | --no-progress] [--no-reuse] FILE...\n"
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] [--first]\n"
                  "                     [--max-wrong N|all] [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
-                 "       dragon-verify --audit N [--seed S] [--kinds K,...] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
+                 "       dragon-verify --audit N [--seed S] [--kinds K,...] [--paths random] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
                  "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
@@ -49,8 +49,9 @@ void usage(FILE *f)
                  "--max-wrong N: list at most N cells that are not certified (default 20 in text, 1000 in JSON).\n"
                  "--audit N: draw N models and questions (seeded), ask libdragon, claim its answers at its documented\n"
                  "precision and decide them; kinds: state, collision_at, first_collision, min_pitch, uturn_state,\n"
-                 "max_head_speed (taken in turn). A refuted claim is written to --out (default audit-refuted) and\n"
-                 "the run exits 1. Ends with 'audit: N claims, C certified, R refuted, U undecided in T s (seed S)'.\n");
+                 "max_head_speed (taken in turn). --paths random: random troupes on random paths of lines, arcs\n"
+                 "and spirals instead (kinds state, collision_at, first_collision, max_head_speed).\n"
+                 "A refuted claim is written to --out (default audit-refuted) and the run exits 1. Ends with 'audit: N claims, C certified, R refuted, U undecided in T s (seed S)'.\n");
 }
 
 void print_version()
@@ -136,7 +137,7 @@ int main(int argc, char **argv)
     std::string cert_dir;
     long max_wrong_text = 20, max_wrong_json = 1000;  // --max-wrong: cells listed in the text / JSON reports
     std::vector<std::string> files;
-    bool audit = false;
+    bool audit = false, paths_given = false;
     dv::AuditOptions aopt;
     bool aopt_budget_default = true;  // --audit's budget per claim: 60 s unless --budget says
     for (int i = 1; i < argc; ++i) {
@@ -161,6 +162,14 @@ int main(int argc, char **argv)
             std::stringstream ss(list);
             while (std::getline(ss, item, ','))
                 if (!item.empty()) aopt.kinds.push_back(item);
+            ++i;
+        } else if (a == "--paths") {
+            if (!v || std::string(v) != "random") {
+                std::fprintf(stderr, "dragon-verify: error: --paths must be 'random' (got '%s')\n", v ? v : "");
+                return 2;
+            }
+            aopt.paths = v;
+            paths_given = true;
             ++i;
         } else if (a == "--out") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --out needs a folder\n"); return 2; }
@@ -242,6 +251,10 @@ int main(int argc, char **argv)
             usage(stderr);
             return 2;
         } else files.push_back(a);
+    }
+    if (paths_given && !audit) {
+        std::fprintf(stderr, "dragon-verify: error: --paths applies to --audit only\n");
+        return 2;
     }
     if (audit) {
         if (!files.empty() || workbook || tighten) {

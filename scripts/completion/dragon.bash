@@ -58,13 +58,14 @@ _dragon_verify()
     case $prev in
         --certificates|--report|--out) COMPREPLY=($(compgen -d -- "$cur")); return ;;  # folders (created when missing)
         --kinds) COMPREPLY=($(compgen -W "state collision_at first_collision min_pitch uturn_state max_head_speed" -- "$cur")); return ;;
+        --paths) COMPREPLY=($(compgen -W "random" -- "$cur")); return ;;
         --max-wrong) COMPREPLY=($(compgen -W "all 20 100 1000" -- "$cur")); return ;;
         --budget|--max-prec|--time|--tolerance|--audit|--seed|--pitch|--speed|--benches|--start-turn|--radius|--ratio) return ;;
     esac
     if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --no-reuse
                                  --workbook --time --tolerance --report --first --max-wrong --pitch --speed --benches --start-turn
-                                 --radius --ratio --audit --seed --kinds --out --help --version" -- "$cur"))
+                                 --radius --ratio --audit --seed --kinds --paths --out --help --version" -- "$cur"))
     else
         COMPREPLY=($(compgen -f -X '!*.@(json|xlsx)' -- "$cur") $(compgen -d -- "$cur"))
     fi

@@ -448,10 +448,21 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
            as this search once did, steps over a second pair that closes in
            while the closest one opens: audit seed 31 claim 22, cases/regress/.) */
         if (!stepper_init(&sp, m->benches)) { s = DRAGON_E_NOMEM; goto done; }
-        double gmin, gseen = INFINITY, prev = lo;
-        double h = safe_step(m, tr.st, &sp, lo, STEP_MAX, &gmin);
+        /* A bracket whose safe end is not safe means the stepping went over an
+           earlier, short contact (the step bound assumes speeds that change
+           slowly; a bench swinging round a turn tighter than its spacing breaks
+           that): the search starts again from t_from with steps capped 16 times
+           lower, at most three times (random paths of the audit, --paths random). */
+        double step_max = STEP_MAX, step_min = STEP_MIN;
+        int restarts = 0;
+    restart:;
+        double gmin, gseen = INFINITY, prev = t_from;
+        lo = t_from;
+        s = eval_at(&tr, lo);
+        if (s != DRAGON_OK) goto done;
+        double h = safe_step(m, tr.st, &sp, lo, step_max, &gmin);
         for (;;) {
-            if (!(h >= STEP_MIN)) h = STEP_MIN;
+            if (!(h >= step_min)) h = step_min;
             double tn = fmin(lo + h, t_to);
             /* the chain alone: the separations in the step bound decide whether
                the benches touch at tn; exact margins only at a new smallest
@@ -461,14 +472,14 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
             tr.count++;
             /* at most twice the last step: steps grow gradually, and the
                pairs the step bound must look at stay few */
-            double hn = safe_step(m, tr.st, &sp, tn, fmin(STEP_MAX, 2 * h), &gmin);
+            double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h), &gmin);
             if (hn == 0.0 || gmin < gseen) {
                 s = evaluate(m, tr.st, INFINITY, tr.last.k, tr.last.m, &tr.last);
                 if (s != DRAGON_OK) goto done;
                 if (tr.last.margin <= 0) { hi = tn; break; }
                 if (tr.last.margin < smallest) smallest = tr.last.margin;
                 if (gmin < gseen) gseen = gmin;
-                if (hn == 0.0) hn = STEP_MIN; /* the bound at its limit; the margin decides */
+                if (hn == 0.0) hn = step_min; /* the bound at its limit; the margin decides */
             }
             prev = lo;
             lo = tn;
@@ -492,6 +503,18 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
             s = eval_at(&tr, lo);
             if (s != DRAGON_OK) goto done;
             glo = tr.last.margin;
+        }
+        if (!(glo > 0)) {
+            if (restarts++ < 3) {
+                step_max /= 16;
+                step_min /= 16;
+                stepper_free(&sp);
+                memset(&sp, 0, sizeof sp);
+                if (!stepper_init(&sp, m->benches)) { s = DRAGON_E_NOMEM; goto done; }
+                goto restart;
+            }
+            s = DRAGON_E_NOCONV; /* no safe instant before the contact found: say so, no bracket */
+            goto done;
         }
         while (hi - lo > tol) { /* bisection on the sign of g */
             double mid = 0.5 * (lo + hi);
