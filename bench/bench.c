@@ -87,6 +87,44 @@ int main(int argc, char **argv)
         printf("maxspeed (limit in [%.10f, %.10f] m/s, %d chain solves): median %.1f ms over %d runs (goal 200 ms)\n",
                ms.speed_lo, ms.speed_hi, ms.samples, 1e3 * median(v, reps), reps);
     }
+    {
+        /* any path (issue 25): 400 benches of mixed lengths on a 3-piece path that
+           crosses itself -- a line, 3/4 of a circle of radius 6 m, a line back across */
+        dragon_model_t mp = dragon_model_default();
+        mp.benches = 400;
+        double L[400];
+        for (int k = 0; k < 400; ++k) L[k] = k == 0 ? 3.41 : 1.8 + 0.4 * ((k * 7) % 5) / 4.0;
+        mp.lengths = L;
+        dragon_piece_spec_t sp[3] = {{DRAGON_LINE, 800, 0, 0, 0, 0, 0, 0},
+                                     {DRAGON_ARC, 0, 6, 4.71238898038469, 0, 0, 0, 0},
+                                     {DRAGON_LINE, 60, 0, 0, 0, 0, 0, 0}};
+        dragon_path_t path;
+        double start[2] = {0, 0};
+        char why[320];
+        int bad;
+        if (dragon_path_build(sp, 3, start, 0, &path, &bad, why, sizeof why) != DRAGON_OK) return 1;
+        mp.path = &path;
+        mp.path_head = 790;
+        dragon_state_t *sq = dragon_state_alloc(mp.benches);
+        for (int r = 0; r < reps; ++r) {
+            double t0 = now();
+            for (int t = 0; t <= 60; ++t) {
+                if (dragon_state_at_time(&mp, t, sq) != DRAGON_OK) return 1;
+                sink += sq->x[mp.benches];
+            }
+            v[r] = now() - t0;
+        }
+        printf("trace on a 3-piece path, 400 benches, 61 instants x 401 handles: median %.3f ms over %d runs\n", 1e3 * median(v, reps), reps);
+        for (int r = 0; r < reps; ++r) {
+            double t0 = now();
+            if (dragon_collide_first(&mp, 0, 60, 1e-9, &c) != DRAGON_OK) return 1;
+            v[r] = now() - t0;
+        }
+        printf("collide on that path (bracket %.10f..%.10f s, %s, benches %d and %d, %d evaluations): median %.3f ms over %d runs\n",
+               c.t_lo, c.t_hi, c.jump < 0 ? "a contact" : "a JUMP", c.k, c.m, c.evaluations, 1e3 * median(v, reps), reps);
+        dragon_state_free(sq);
+        dragon_path_free(&path);
+    }
     dragon_state_free(st);
     return sink == 12345.678 ? 2 : 0;
 }

@@ -341,3 +341,57 @@ BOOST_AUTO_TEST_CASE(the_uturn_as_a_path_gives_the_uturn_s_answers)
     BOOST_TEST_INFO(o.sentence);
     BOOST_CHECK(o.verdict == Verdict::CERTIFIED);
 }
+
+// The review's holes (each gave a wrong verdict before its fix): a troupe that
+// collides at t = 0 -- T* = 0 -- with claims whose lower end is positive but tiny,
+// or whose windows shrink to one point.
+BOOST_AUTO_TEST_CASE(first_collision_at_the_start_of_a_path_is_never_certified_late)
+{
+    const std::string at0 = R"({"id": "at0", "model": {"benches": 30, "path": {"pieces": [{"spiral": {"pitch": 0.34, "from": 120, "to": 1}}],
+        "head": 116.171875}}, "claim": )";
+    // the troupe overlaps at t = 0
+    Outcome o = decide_text(at0 + R"({"kind": "collision_at", "time": 0, "pair": [0, 20], "collides": true}})");
+    BOOST_TEST_INFO(o.sentence);
+    BOOST_REQUIRE(o.verdict == Verdict::CERTIFIED);
+    // lower end 1e-41 > 0 = T*: a ball of it straddles 0; the claim is false
+    o = decide_text(at0 + R"({"kind": "first_collision", "time": 1, "tolerance": 0.99999999999999999999999999999999999999999}})");
+    BOOST_TEST_INFO(o.sentence);
+    BOOST_CHECK(o.verdict != Verdict::CERTIFIED);
+    // [0, 1] holds T* = 0, and pair (0, 20) overlaps at 0 while other pairs do too:
+    // "this pair first" is neither certified nor refuted from a window of one point
+    for (const char *pair : {"[0, 22]", "[3, 25]", "[0, 20]"}) {
+        o = decide_text(at0 + R"({"kind": "first_collision", "time": 0.5, "tolerance": 0.5, "pair": )" + pair + "}}");
+        BOOST_TEST_INFO(pair << ": " << o.sentence);
+        BOOST_CHECK(o.verdict != Verdict::CERTIFIED);
+        if (std::string(pair) != "[3, 25]") BOOST_CHECK(o.verdict != Verdict::REFUTED);
+    }
+    // and the spiral's decider: lower end 1e-41, T* = 0 refuted (an overlap at t = 0 < 1e-41)
+    o = decide_text(R"({"id": "s", "model": {"pitch": 0.34}, "claim": {"kind": "first_collision", "time": 1,
+        "tolerance": 0.99999999999999999999999999999999999999999}})");
+    BOOST_TEST_INFO(o.sentence);
+    BOOST_CHECK(o.verdict != Verdict::CERTIFIED);
+}
+
+BOOST_AUTO_TEST_CASE(a_cover_of_one_point_decides_that_point)
+{
+    dragon_case_t c = load(R"({"id": "at0", "model": {"benches": 30, "path": {"pieces": [{"spiral": {"pitch": 0.34, "from": 120, "to": 1}}],
+        "head": 116.171875}}, "claim": {"kind": "safe_until", "time": 1}})");
+    BallPath p;
+    BallModel m;
+    std::string why;
+    BOOST_REQUIRE(ball_path_from_case(p, c, 64, why) && ball_model_init(m, c, 64, why));
+    arf_t a, b;
+    arf_init(a);
+    arf_init(b);
+    arf_set_d(a, 116.171875);
+    arf_set_d(b, 116.171875);
+    CoverOut cv = cover_collisions(m, p, a, b, 30);
+    BOOST_TEST_INFO(cv.why);
+    BOOST_CHECK(cv.result == CoverOut::EXCEEDED);  // the troupe overlaps there: never "proven safe" by no box
+    arf_set_d(b, 116.0);
+    cv = cover_collisions(m, p, a, b, 30);
+    BOOST_CHECK(cv.result == CoverOut::UNDECIDED);  // an empty window proves nothing
+    arf_clear(a);
+    arf_clear(b);
+    dragon_case_free(&c);
+}

@@ -94,13 +94,14 @@ Outcome decide_first_collision(Ctx &X)
     // "T* < lo" needs lo > 0: an overlap at tw in [0, lo] gives T* < tw by continuity
     // only for tw > 0, and with lo = 0 the claim [0, 2 tol] holds whatever T* >= 0 is
     // (a troupe that collides at t = 0 has T* = 0)
-    const bool lo_positive = arb_is_positive(lo.v);
+    // (the sign of the exact decimal time - tolerance: a ball of it can straddle 0)
+    const bool lo_positive = decimal_positive(decimal_add(c.time.text, c.tolerance.text, -1));
     // the contact before the lower end: by the candidate proven below it (exact
     // comparison: at 1e-13 from the contact the doubles cannot tell), or by the solver
     if (s == DRAGON_OK && lo_positive && ((have_tc && arb_lt(tc.v, lo.v)) || hit.t_hi < ball_lo(lo.v))) {
         std::string tw;
         PairProof pp;
-        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, hint, hit.k, hit.m)) {
+        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, hint, hit.k, hit.m, true)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = pp.prec;
             o.sentence = "the first collision is earlier than " + std::string(c.time.text) + " - " + c.tolerance.text +
@@ -133,7 +134,7 @@ Outcome decide_first_collision(Ctx &X)
         o.witness_json = wit;
         std::string tw2;
         PairProof pp2;
-        if (sw.result == Sweep::UNDECIDED && lo_positive && witness_near_sweep(X, sw, lo, tw2, pp2)) {
+        if (sw.result == Sweep::UNDECIDED && lo_positive && witness_near_sweep(X, sw, lo, tw2, pp2, true)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = pp2.prec;
             o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
@@ -142,6 +143,17 @@ Outcome decide_first_collision(Ctx &X)
             return o;
         }
         if (sw.result == Sweep::COLLISION) {
+            // T* < lo needs an overlap strictly before lo: the box reaching above the
+            // head angle at lo (angles fall with time); one that only touches it says T* <= lo
+            BallModel bm;
+            Ball th_lo, top;
+            std::string w2;
+            arb_set_d(top.v, sw.box_hi);
+            if (!ball_model_init(bm, c, 128, w2) || !head_angle_ball(X, bm, lo_text.c_str(), th_lo.v, w2) || !arb_gt(top.v, th_lo.v)) {
+                o.sentence = overlap_sentence(c, tw, pp) + ", and an overlap is proven " + sweep_where(sw) +
+                             ", not proven before the lower end: T* <= " + lo_text + " s only";
+                return o;
+            }
             o.verdict = Verdict::REFUTED;
             o.sentence = "a collision before " + std::string(c.time.text) + " - " + c.tolerance.text + " s is proven: " +
                          label(sw.k, c.model.benches) + " and " + label(sw.m, c.model.benches) + " overlap " +

@@ -186,11 +186,13 @@ std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, doub
     if (dragon_state_at_time(&m, t, st) == DRAGON_OK) {
         std::vector<dragon_rect_t> rc(m.benches);
         for (int k = 0; k < m.benches; ++k) dragon_bench_rect(&m, st, k, &rc[k]);
+        const double reach = 2 * dragon_model_max_length(&m) + 2 * dragon_model_max_width(&m);
+        const double reach2 = reach * reach;
         std::vector<std::pair<double, std::pair<int, int>>> v;
         for (int i = 0; i < m.benches; ++i) {
             for (int j = i + 2; j < m.benches; ++j) {
                 double dx = rc[i].c[0][0] - rc[j].c[0][0], dy = rc[i].c[0][1] - rc[j].c[0][1];
-                if (dx * dx + dy * dy > 49.0) continue;  // hint only: corners > 7 m apart cannot overlap
+                if (dx * dx + dy * dy > reach2) continue;  // hint only: corners farther apart than two benches cannot overlap
                 double g = dragon_rect_margin(&rc[i], &rc[j], nullptr);
                 if (g < 0) v.push_back({g, {i, j}});
             }
@@ -204,8 +206,15 @@ std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, doub
 
 // A proven collision at some decimal instant in (after, upto]; candidates are the
 // shortest decimals above the solver's collision instant.
+bool decimal_positive(const std::string &text)
+{
+    bool ok = true;
+    int c = decimal_cmp_scaled(text.c_str(), 1, "0", &ok);
+    return ok && c > 0;
+}
+
 bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp,
-                       const arb_struct *t_hint, int hint_k, int hint_m)
+                       const arb_struct *t_hint, int hint_k, int hint_m, bool strict)
 {
     std::vector<std::string> cands;
     if (t_hint) {
@@ -232,7 +241,7 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
         if (ts.empty()) continue;
         Ball tb;
         need_decimal(tb.v, ts, "a candidate instant", 128);
-        if (!arb_le(tb.v, upto.v)) continue;  // must be proven <= the bound
+        if (strict ? !arb_lt(tb.v, upto.v) : !arb_le(tb.v, upto.v)) continue;  // must be proven < (<=) the bound
         if (!arb_is_nonnegative(tb.v)) continue;  // and an instant of the motion (t >= 0)
         double t = std::strtod(ts.c_str(), nullptr);
         if (!(t > after)) continue;
@@ -253,7 +262,7 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
     return have;
 }
 
-bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp)
+bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp, bool strict)
 {
     if (sw.k < 0 || sw.m < 0 || !(sw.box_lo > 0) || X.over_budget()) return false;
     const dragon_model_t &m = X.c.model;
@@ -262,7 +271,7 @@ bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::strin
     double t_near = (dragon_spiral_arclength(b, dragon_model_theta_start(&m)) - dragon_spiral_arclength(b, sw.box_lo)) / m.head_speed;
     Ball tc;
     if (!contact_instant_candidate(X.c, t_near, sw.k, sw.m, tc.v)) return false;
-    return witness_collision(X, ball_mid(tc.v), -1.0, upto, t_w, pp, tc.v, sw.k, sw.m);
+    return witness_collision(X, ball_mid(tc.v), -1.0, upto, t_w, pp, tc.v, sw.k, sw.m, strict);
 }
 
 bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out)

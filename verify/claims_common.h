@@ -67,14 +67,19 @@ std::vector<std::pair<int, int>> overlapping_pairs(const dragon_model_t &m, doub
 /// decimals (17 down to 13 places) a little after it are tried first, with the pair
 /// (hint_k, hint_m) before the solver's overlapping pairs. Every instant tried is
 /// proven in [0, upto]; the pair is checked (decide_pair_at_time).
+/// strict: the witness instant proven < upto (a refutation of T* >= upto needs an
+/// overlap strictly before it), else <= upto.
 bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upto, std::string &t_w, PairProof &pp,
-                       const arb_struct *t_hint = nullptr, int hint_k = -1, int hint_m = -1);
+                       const arb_struct *t_hint = nullptr, int hint_k = -1, int hint_m = -1, bool strict = false);
 /// A sweep that stopped UNDECIDED at a pair near a contact (its witness in the
 /// outward-rounding margin of the range's end, or a box too close to the contact to
 /// decide): the contact instant of that pair in high precision, and an overlap
 /// proven at a decimal instant just after it and proven <= upto (witness_collision).
 /// False when the sweep names no pair or no such overlap is proven.
-bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp);
+bool witness_near_sweep(Ctx &X, const SweepOut &sw, const Ball &upto, std::string &t_w, PairProof &pp, bool strict = false);
+/// The sign of an exact decimal text: true when it is proven > 0 (a text that is no
+/// plain decimal: false).
+bool decimal_positive(const std::string &text);
 /// The instant the solver's first contact (benches k, m near time t_near) happens,
 /// in high precision (a candidate, tangency.h); false when it cannot be located.
 bool contact_instant_candidate(const dragon_case_t &c, double t_near, int k, int m, arb_t t_out);

@@ -182,8 +182,11 @@ void collision_cover_outcome(const dragon_case_t &c, const PathCtx &x, const Cov
 // A collision cover of the window [t0, t1] of instants: head positions from the
 // exact window rounded outward; an overlap found only in the rounding margin
 // witnesses nothing.
+// past_end: the cover runs on beyond the window's end by 2^-30 (1 + |s|) m, so that
+// "safe over the window" implies a first collision strictly after it (on a path the
+// overlap set need not be closed where the first point behind jumps).
 CoverOut collision_cover(Ctx &X, const PathCtx &x, const dragon_number_t &t0, const char *f0, const dragon_number_t &t1,
-                         const char *f1, const char *phase, const PairFilter &filter = PairFilter())
+                         const char *f1, const char *phase, const PairFilter &filter = PairFilter(), bool past_end = false)
 {
     const slong prec = 128;
     Ball s_from, s_to;
@@ -191,6 +194,15 @@ CoverOut collision_cover(Ctx &X, const PathCtx &x, const dragon_number_t &t0, co
     arf_init(lo);
     arf_init(hi);
     head_window(x, t0, f0, t1, f1, s_from, s_to, lo, hi, prec);
+    if (past_end) {
+        arf_t e;
+        arf_init(e);
+        arf_abs(e, hi);
+        arf_add_ui(e, e, 1, 64, ARF_RND_UP);
+        arf_mul_2exp_si(e, e, -30);
+        arf_add(hi, hi, e, 64, ARF_RND_UP);
+        arf_clear(e);
+    }
     if (X.opt.progress) X.opt.progress->begin_phase(phase);
     std::string key = path_key(X.c, x, X.c.model_text.pitch.text);
     CoverOut cv;
@@ -247,9 +259,10 @@ Outcome decide_first_collision_path(Ctx &X)
     }
     Ball lo, hi;
     plus_minus(c.time, "claim.time", c.tolerance, 128, lo.v, hi.v);
-    const bool lo_positive = arb_is_positive(lo.v);
     std::string lo_text = decimal_add(c.time.text, c.tolerance.text, -1), hi_text = decimal_add(c.time.text, c.tolerance.text, +1);
     if (lo_text.empty() || hi_text.empty()) { o.sentence = "time or tolerance is not a plain decimal"; return o; }
+    // the sign of the exact lower end (a ball of it can straddle 0 when it is tiny)
+    const bool lo_positive = decimal_positive(lo_text);
     dragon_number_t zero{}, t_lo{}, t_hi{};
     zero.present = t_lo.present = t_hi.present = 1;
     snprintf(zero.text, sizeof zero.text, "0");
@@ -261,7 +274,7 @@ Outcome decide_first_collision_path(Ctx &X)
     if (s == DRAGON_OK && lo_positive && hit.t_hi < ball_lo(lo.v)) {
         std::string tw;
         PairProof pp;
-        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, nullptr, hit.k, hit.m)) {
+        if (witness_collision(X, hit.t_hi, -1.0, lo, tw, pp, nullptr, hit.k, hit.m, true)) {
             o.verdict = Verdict::REFUTED;
             o.prec_used = pp.prec;
             o.sentence = "the first collision is earlier than " + lo_text + " s: " + overlap_sentence(c, tw, pp) +
@@ -287,6 +300,15 @@ Outcome decide_first_collision_path(Ctx &X)
           << ",\"pair_certificates\":" << cv.pair_certs << "}}";
         o.witness_json = w.str();
         if (cv.result == CoverOut::EXCEEDED) {
+            // T* < lo needs an overlap strictly before lo: the box's start proven below s(lo)
+            Ball s_lo, a;
+            head_position(x, t_lo, "claim.time - claim.tolerance", s_lo.v, 128);
+            arb_set_d(a.v, cv.witness_box[0]);
+            if (!arb_lt(a.v, s_lo.v)) {
+                o.sentence = overlap_sentence(c, tw, pp) + ", and an overlap is proven at the lower end itself (head position " +
+                             fmt(cv.witness_box[0], 17) + " m), not before it: T* <= " + lo_text + " s only";
+                return o;
+            }
             Outcome r;
             std::ostringstream w2;
             collision_cover_outcome(c, x, cv, "[0, " + lo_text + "] s", r, w2);
@@ -367,7 +389,8 @@ Outcome decide_first_collision_path(Ctx &X)
         return o;
     }
     // the solver sees no collision by the upper end: refute by certifying safety there
-    CoverOut cv = collision_cover(X, x, zero, "0", t_hi, "claim.time + claim.tolerance", "safety up to the upper end");
+    // (and a hair beyond it: then T* > hi strictly)
+    CoverOut cv = collision_cover(X, x, zero, "0", t_hi, "claim.time + claim.tolerance", "safety up to the upper end", PairFilter(), true);
     std::ostringstream w;
     Outcome r;
     collision_cover_outcome(c, x, cv, "[0, " + hi_text + "] s", r, w);
@@ -447,7 +470,8 @@ bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why
 
 // max_head_speed: (1) at speed v - tol every ratio v_k / v_0 < limit / (v - tol) for
 // every head position of the window (cover_ratio), and (2) at v + tol some handle
-// exceeds the limit inside its window (a proven point). Head at s = speed * t.
+// exceeds the limit inside its window (a proven point). Head at s = s_head + speed * t
+// (s_head = 0 on the U-turn).
 Outcome decide_max_head_speed(Ctx &X)
 {
     const dragon_case_t &c = X.c;
@@ -552,6 +576,18 @@ Outcome decide_max_head_speed(Ctx &X)
         arb_get_lbound_arf(o_lo, e.v, prec);
         pos(e.v, vhi.v, w1.v);
         arb_get_ubound_arf(o_hi, e.v, prec);
+        // a hair beyond the window at both ends: the ratios stay below the bound a little
+        // past it, so a speed a little above speed + tolerance is safe too
+        for (arf_struct *e : {o_lo, o_hi}) {
+            arf_t d;
+            arf_init(d);
+            arf_abs(d, e);
+            arf_add_ui(d, d, 1, 64, ARF_RND_UP);
+            arf_mul_2exp_si(d, d, -30);
+            if (e == o_lo) arf_sub(e, e, d, 64, ARF_RND_DOWN);
+            else arf_add(e, e, d, 64, ARF_RND_UP);
+            arf_clear(d);
+        }
         if (X.opt.progress) X.opt.progress->begin_phase("speed ratios at speed + tolerance");
         CoverOut cv = cover_shared(X, key, m64, p64, o_lo, o_hi, tau2.v);
         arf_clear(o_lo); arf_clear(o_hi);

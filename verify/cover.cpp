@@ -35,6 +35,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
     // split. Split halves wait on the stack and are taken before the next fresh box.
     std::vector<Box> stack;
     double pos = a, w = 0.25;  // a chunk is a few metres: a first box near the usual width saves the ramp
+    if (a == b) stack.push_back({a, a, false});  // a window of one point is that point's box, never no box
     while (pos < b || !stack.empty()) {
         if (stack.empty()) {
             double e = pos + w;
@@ -198,6 +199,12 @@ CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const
     sh.start = Clock::now();
     sh.budget = budget_seconds;
     double a = arf_get_d(lo, ARF_RND_FLOOR), b = arf_get_d(hi, ARF_RND_CEIL);
+    if (!(a <= b)) {  // an empty (or NaN) window proves nothing
+        CoverOut o;
+        o.result = CoverOut::UNDECIDED;
+        o.why = "the window of head positions is empty";
+        return o;
+    }
     sh.pg = progress;
     sh.total = b > a ? b - a : 1;
     // chunks taken in turn by the threads; shared doubles as ends, so they tile [a, b]

@@ -184,6 +184,10 @@ bool in_link(const BallPath &p, const BallPiece &q, const arb_t Th, const arb_t 
 {
     Ball X;
     slong prec = p.prec;
+    if (!arb_is_nonnegative(Th)) {  // the link lemma (ball.h) is for theta >= 0
+        why = "in-spiral link: the leader's angle is not proven >= 0";
+        return false;
+    }
     if (!spiral_link_delta(Th, D2, p.pi.v, hint, X.v, prec, why)) return false;
     if (delta) arb_set(delta, X.v);
     arb_add(out, Th, X.v, prec);
@@ -790,6 +794,15 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
 {
     Hints st(nullptr, dragon_state_free);
     Ball dev;
+    if (center) {
+        // the mean-value forms hold only about the chain at the exact midpoint of S0
+        Ball mid;
+        arb_get_mid_arb(mid.v, S0);
+        if (center->s.empty() || (int)center->s.size() != m.N + 1 || !arb_equal(center->s[0].v, mid.v)) {
+            why = "the centre chain given is not the chain at the midpoint of the box";
+            return false;
+        }
+    }
     if (!chain_hints(m, p, ball_mid(S0), st, why) || !chain_start(m, p, S0, center != nullptr, out, dev, why)) return false;
     for (int k = 0; k < m.N; ++k)
         if (!chain_link(m, p, st.get(), k, center, dev.v, out, why)) return false;

@@ -393,6 +393,10 @@ bool ball_path_from_case(BallPath &p, const dragon_case_t &c, slong prec, std::s
             if (!dec(pitch.v, tx.pitch, at + ".spiral.pitch") || !dec(from.v, tx.from, at + ".spiral.from") ||
                 !dec(to.v, tx.to, at + ".spiral.to"))
                 return false;
+            if (!arb_is_nonnegative(from.v) || !arb_is_nonnegative(to.v) || !arb_is_positive(pitch.v)) {
+                why = at + ".spiral: from and to are not proven >= 0, or the pitch > 0 (exact decimals)";
+                return false;
+            }
             arb_div(q.b.v, pitch.v, p.pi.v, prec);
             arb_mul_2exp_si(q.b.v, q.b.v, -1);
             q.bd = sp.pitch / (2 * M_PI);
