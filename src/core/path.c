@@ -482,13 +482,26 @@ dragon_status dragon_path_chain_from(const dragon_model_t *m, const dragon_path_
     st->valid = 0;
     st->piece[0] = piece;
     st->local[0] = local;
+    /* the spiral model (one spiral piece, no rigid move): its closed form with one
+       sincos per handle and dP/dtheta unnormalised, speeds in theta below */
+    const int plain = spiral_angles && p->n == 1 && p->pieces[0].kind == DRAGON_SPIRAL && p->pieces[0].rot[0] == 1 &&
+                      p->pieces[0].rot[1] == 0 && p->pieces[0].off[0] == 0 && p->pieces[0].off[1] == 0 &&
+                      p->pieces[0].mirror == 1;
     for (int k = 0;; ++k) {
         const dragon_piece_t *q = &p->pieces[st->piece[k]];
         double xy[2], tg[2];
-        piece_at_local(q, st->local[k], xy, tg, NULL);
+        if (plain) {
+            double th = st->local[k], sn = sin(th), cs = cos(th), b = q->b;
+            xy[0] = b * th * cs;
+            xy[1] = b * th * sn;
+            tg[0] = b * (cs - th * sn); /* dP/dtheta for now */
+            tg[1] = b * (sn + th * cs);
+        } else {
+            piece_at_local(q, st->local[k], xy, tg, NULL); /* the unit tangent for now */
+        }
         st->x[k] = xy[0];
         st->y[k] = xy[1];
-        st->vx[k] = tg[0]; /* unit tangent for now */
+        st->vx[k] = tg[0];
         st->vy[k] = tg[1];
         st->theta[k] = spiral_angles ? st->local[k] : k == 0 ? s0 : piece_s(q, st->local[k]);
         if (k + 1 == n) break;
@@ -497,6 +510,26 @@ dragon_status dragon_path_chain_from(const dragon_model_t *m, const dragon_path_
         dragon_status s = link_behind(p, st->piece[k], st->local[k], xy, dragon_model_spacing(m, k), hp, hq, &st->piece[k + 1],
                                       &st->local[k + 1]);
         if (s != DRAGON_OK) return s;
+    }
+    if (plain) {
+        /* the same rigid-bench relation with T = -P' / |P'| and ds/dt = -|P'| dtheta/dt:
+           thetadot_{k+1} (D . P'_{k+1}) = thetadot_k (D . P'_k) */
+        const double b = p->pieces[0].b;
+        st->thetadot[0] = -v0 / (b * sqrt(1.0 + local * local));
+        for (int k = 0; k + 1 < n; ++k) {
+            double Dx = st->x[k + 1] - st->x[k], Dy = st->y[k + 1] - st->y[k];
+            double num = Dx * st->vx[k] + Dy * st->vy[k];
+            double den = Dx * st->vx[k + 1] + Dy * st->vy[k + 1];
+            if (!(den > 0.0)) return DRAGON_E_DOMAIN;
+            st->thetadot[k + 1] = st->thetadot[k] * num / den;
+        }
+        for (int k = 0; k < n; ++k) {
+            st->vx[k] *= st->thetadot[k];
+            st->vy[k] *= st->thetadot[k];
+            st->speed[k] = fabs(st->thetadot[k]) * b * sqrt(1.0 + st->local[k] * st->local[k]);
+        }
+        st->valid = 1;
+        return DRAGON_OK;
     }
     /* speeds: D . (v_{k+1} T_{k+1} - v_k T_k) = 0 for the rigid bench */
     st->thetadot[0] = v0;
