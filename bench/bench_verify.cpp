@@ -79,6 +79,9 @@ int main(int argc, char **argv)
             {"cases/near-miss-max-head-speed-1e-12-high.json", "max_head_speed near miss: 2e-12 above the limit", 60},
             {"cases/near-tangent-pass-1e-11.json", "synthetic pass at +1e-11 m (safe_until)", 60},
             {"cases/near-tangent-penetration-1e-12.json", "synthetic penetration of 1e-12 m (safe_until)", 60},
+            // issue #25: 400 benches on a 3-piece path that crosses itself
+            {"bench/cases/path-400-safe-until.json", "safe_until on a 3-piece path, 400 benches, [0, 43.8] s", 5},
+            {"bench/cases/path-400-first-collision.json", "first_collision there, T* +- 1e-8 s", 5},
         };
         for (const Goal &g : goals) {
             const char *v;
@@ -112,6 +115,22 @@ int main(int argc, char **argv)
         double a = median(ans);
         std::printf("first collision: answer (dragon_collide_first) %.1f ms, proof %.2f s: ratio %.0f (goal 100)\n", 1e3 * a,
                     proof, proof / a);
+        {
+            // the same on the 400-bench path
+            dragon_case_t pc;
+            dragon_error_t e;
+            if (dragon_case_load_file("bench/cases/path-400-first-collision.json", &pc, &e) != DRAGON_OK) std::exit(2);
+            std::vector<double> pa;
+            for (int r = 0; r < 5; ++r) {
+                dragon_collision_t hit;
+                auto t0 = std::chrono::steady_clock::now();
+                dragon_collide_first(&pc.model, 0.0, 60.0, 1.25e-9, &hit);
+                pa.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+            }
+            dragon_case_free(&pc);
+            double pp = time_case("bench/cases/path-400-first-collision.json", 3, &v), aa = median(pa);
+            std::printf("first collision on the 400-bench path: answer %.1f ms, proof %.2f s: ratio %.0f\n", 1e3 * aa, pp, pp / aa);
+        }
         return 0;
     }
     if (argc > 1 && std::string(argv[1]) == "--long") {

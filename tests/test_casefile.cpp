@@ -158,6 +158,37 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
          "case.json:1:101: error: claim.range[0]: is below radius / start_turn = 0.3125 m: for smaller pitches the head starts inside the 5 m circle (it starts at radius pitch x start_turn), so the question has no answer there (got 0.31)"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"min_pitch\", \"pitch\": 0.32, \"tolerance\": 0.01, \"radius\": 5}}",
          "case.json:1:72: error: claim.tolerance: pitch - tolerance is below radius / start_turn: for smaller pitches the head starts inside the circle (got 0.01)"},
+        // any troupe on any path (issue #25): the field, the piece, the reason
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": -3}}], "head": 25}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:78: error: model.path.pieces[0].line.length: a line's length must be > 0 and <= 1e6 m (got -3)"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"circle": {"length": 3}}], "head": 25}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:59: error: model.path.pieces[0].circle: unknown piece (allowed: line, arc, spiral)"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": 3}}], "head": 2}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:46: error: model.path: the path (3 m) is shorter than the troupe (17.71 m from the head's front handle to the tail's rear one)"},
+        {R"({"id": "a", "model": {"benches": 3, "lengths": [3.41, 2.2, 2.2, 2.2]}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:48: error: model.lengths: has 4 entries but the troupe has 3 benches: give one per bench"},
+        {R"({"id": "a", "model": {"pitch": 0.55, "path": {"pieces": [{"line": {"length": 30}}], "head": 25}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:23: error: model.pitch: does not apply with a \"path\" (the path's pieces say where the troupe goes)"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": 30}}], "head": 25}}, "claim": {"kind": "min_pitch", "pitch": 0.45, "tolerance": 0.01}})",
+         "case.json:1:117: error: claim.kind: \"min_pitch\" is a question about the spiral's pitch: it does not apply to a model with a \"path\" (give the model without one)"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": 30}}, {"spiral": {"pitch": 0.55, "from": 0, "to": 10}}], "head": 25}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:84: error: model.path.pieces[1]: a spiral must join the end of the piece before it within 1e-09 m and 1e-09 rad: the path ends at (30, 0) heading 0 rad, the spiral starts at (0, 0) heading 0 rad, 30 m and 0 rad apart"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": 30}}], "head": 15}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:93: error: model.path.head: 15 m leaves too little path behind the head at t = 0: the troupe needs at least 17.71 m (the sum of its handle spacings)"},
+        {R"({"id": "a", "model": {"benches": 2, "lengths": [3.41, 2.2], "head_length": 3}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:61: error: model.head_length: not with \"lengths\": the list gives every bench's length"},
+        {R"({"id": "a", "model": {"benches": 2, "widths": [0.3, 0.3], "width": 0.3}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:59: error: model.width: not with \"widths\": the list gives every bench's width"},
+        {R"({"id": "a", "model": {"benches": 2, "lengths": [3.41, 0.4]}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:55: error: model.lengths[1]: must exceed twice handle_inset (the handles must not cross) and be <= 100 m"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"arc": {"radius": 2, "sweep": 0}}], "head": 25}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:89: error: model.path.pieces[0].arc.sweep: an arc's sweep must be a non-zero angle of at most 1000 rad (positive: a left turn) (got 0)"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": []}}, "claim": {"kind": "safe_until", "time": 1}})",
+         "case.json:1:46: error: model.path.head: required but missing"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": 30}}], "head": 25}}, "claim": {"kind": "max_head_speed", "speed": 1, "tolerance": 0.1}})",
+         "case.json:1:108: error: claim.window: required with a model \"path\" (the instants [t0, t1], t0 <= 0 <= t1, the head at path.head + speed t)"},
+        {R"({"id": "a", "model": {"benches": 10, "path": {"pieces": [{"line": {"length": 30}}], "head": 25}}, "claim": {"kind": "state", "time": 1, "tolerance": 1, "path": "uturn", "handles": [{"index": 0, "x": 1}]}})",
+         "case.json:1:153: error: claim.path: does not apply: the model has its own \"path\""},
         {"", "case.json:1:1: error: malformed JSON: '[' or '{' expected near end of file"},
     };
     for (auto &r : rows) {
@@ -264,7 +295,22 @@ void same_case(const dragon_case_t &a, const dragon_case_t &b)
     BOOST_CHECK_EQUAL(a.kind, b.kind);
     BOOST_CHECK_EQUAL(a.expect, b.expect);
     BOOST_CHECK_EQUAL(std::string(a.id), std::string(b.id));
-    BOOST_CHECK(std::memcmp(&a.model, &b.model, sizeof a.model) == 0);
+    // field by field (the struct has padding, and pointers into each case)
+    BOOST_CHECK_EQUAL(a.model.pitch, b.model.pitch);
+    BOOST_CHECK_EQUAL(a.model.head_speed, b.model.head_speed);
+    BOOST_CHECK_EQUAL(a.model.start_turn, b.model.start_turn);
+    BOOST_CHECK_EQUAL(a.model.benches, b.model.benches);
+    BOOST_CHECK_EQUAL(a.model.head_length, b.model.head_length);
+    BOOST_CHECK_EQUAL(a.model.body_length, b.model.body_length);
+    BOOST_CHECK_EQUAL(a.model.tail_length, b.model.tail_length);
+    BOOST_CHECK_EQUAL(a.model.width, b.model.width);
+    BOOST_CHECK_EQUAL(a.model.handle_inset, b.model.handle_inset);
+    BOOST_CHECK_EQUAL(a.model.path_head, b.model.path_head);
+    BOOST_CHECK_EQUAL(!a.model.path, !b.model.path);
+    BOOST_CHECK_EQUAL(!a.model.lengths, !b.model.lengths);
+    BOOST_CHECK_EQUAL(!a.model.widths, !b.model.widths);
+    for (int k = 0; a.model.lengths && b.model.lengths && k < a.model.benches; ++k) BOOST_CHECK_EQUAL(a.model.lengths[k], b.model.lengths[k]);
+    for (int k = 0; a.model.widths && b.model.widths && k < a.model.benches; ++k) BOOST_CHECK_EQUAL(a.model.widths[k], b.model.widths[k]);
     const dragon_number_t *na[] = {&a.model_text.pitch, &a.model_text.head_speed, &a.model_text.head_length,
                                    &a.model_text.body_length, &a.model_text.width, &a.model_text.handle_inset,
                                    &a.time, &a.tolerance, &a.pitch, &a.radius, &a.ratio, &a.length, &a.speed, &a.limit,

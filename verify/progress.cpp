@@ -114,7 +114,8 @@ std::string Progress::line(int width) const
     bool started = !phase_.empty() && (f > 0 || bx > 0);
     if (started) {
         char b[32];
-        snprintf(b, sizeof b, "%.1f%%", 100 * f);
+        if (f < 0.0005) snprintf(b, sizeof b, "<0.1%%");  // boxes proven, but not yet a tenth of a percent
+        else snprintf(b, sizeof b, "%.1f%%", 100 * f);
         parts.push_back(b);
         if (!detail_.empty()) parts.push_back(detail_);
         if (f > 1e-3 && pel > 0.5 && f < 1) parts.push_back("~" + secs(pel * (1 - f) / f) + " left");

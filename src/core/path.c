@@ -218,9 +218,10 @@ dragon_status dragon_path_build(const dragon_piece_spec_t *specs, int n, const d
                 if (!(gap <= JOIN_TOL) || !(fabs(ang) <= JOIN_TOL)) {
                     if (bad) *bad = i;
                     dragon_why(why, len,
-                               "a spiral must join the end of the piece before it within %g m and %g rad: it starts %.3g m "
-                               "and %.3g rad from it (at (%.9g, %.9g), heading %.9g rad)",
-                               JOIN_TOL, JOIN_TOL, gap, fabs(ang), E[0], E[1], atan2(T[1], T[0]));
+                               "a spiral must join the end of the piece before it within %g m and %g rad: the path ends at "
+                               "(%.9g, %.9g) heading %.9g rad, the spiral starts at (%.9g, %.9g) heading %.9g rad, %.3g m and "
+                               "%.3g rad apart",
+                               JOIN_TOL, JOIN_TOL, E[0], E[1], atan2(T[1], T[0]), raw[0], raw[1], atan2(tr[1], tr[0]), gap, fabs(ang));
                     goto fail;
                 }
                 q->rot[0] = cos(ang);
