@@ -121,8 +121,14 @@ struct Gen {
         if (r < 0.45) { why = "uniform"; return u(0, t_end); }
         if (r < 0.6) { why = "before the start (t < 0)"; return -u(0, 50); }
         if (r < 0.75) { why = "next to the domain limit"; return t_end * (1 - std::pow(10.0, -u(2, 9))); }
+        return bracket_instant(m, t_end, why);
+    }
+    // an end of the solver's collision bracket, or one ulp around it (a bracket that is
+    // the chain jumping is no contact: uniform then), else uniform in [0, t_end]
+    double bracket_instant(const dragon_model_t &m, double t_end, std::string &why)
+    {
         dragon_collision_t hit;
-        if (m.benches >= 3 && dragon_collide_first(&m, 0, t_end, 1e-9, &hit) == DRAGON_OK) {
+        if (m.benches >= 3 && dragon_collide_first(&m, 0, t_end, 1e-9, &hit) == DRAGON_OK && hit.jump < 0) {
             double t = chance(0.5) ? hit.t_lo : hit.t_hi;
             int k = ui(-1, 1);
             why = std::string("at the solver's collision bracket") + (k ? " +- 1 ulp" : "");
@@ -232,15 +238,7 @@ struct Gen {
         double r = u(0, 1);
         if (r < 0.55) { why = "uniform"; return u(0, t1); }
         if (r < 0.7) { why = "next to the path's end"; return t1 * (1 - std::pow(10.0, -u(2, 9))); }
-        dragon_collision_t hit;
-        if (m.benches >= 3 && dragon_collide_first(&m, 0, t1, 1e-9, &hit) == DRAGON_OK && hit.jump < 0) {
-            double t = chance(0.5) ? hit.t_lo : hit.t_hi;
-            int k = ui(-1, 1);
-            why = std::string("at the solver's collision bracket") + (k ? " +- 1 ulp" : "");
-            return k < 0 ? std::nextafter(t, -INFINITY) : k > 0 ? std::nextafter(t, INFINITY) : t;
-        }
-        why = "uniform";
-        return u(0, t1);
+        return bracket_instant(m, t1, why);
     }
     bool path_state(Draw &d, int min_benches, double &t, std::string &why, StateBox &st)
     {

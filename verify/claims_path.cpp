@@ -229,12 +229,8 @@ Outcome decide_safe_path(Ctx &X)
 {
     const dragon_case_t &c = X.c;
     Outcome o;
-    std::string why;
     PathCtx x;
-    if (!path_ctx(c, c.model_text.pitch.text, SWEEP_PREC, x, why)) {
-        o.sentence = why;
-        return o;
-    }
+    if (!path_ctx(c, c.model_text.pitch.text, SWEEP_PREC, x, o.sentence)) return o;
     CoverOut cv = collision_cover(X, x, c.from, "claim.from", c.time, "claim.time", x.own ? "safety on the path" : "safety on the U-turn");
     std::ostringstream w;
     collision_cover_outcome(c, x, cv, "[" + std::string(c.from.text) + ", " + c.time.text + "] s", o, w);
@@ -251,12 +247,8 @@ Outcome decide_first_collision_path(Ctx &X)
 {
     const dragon_case_t &c = X.c;
     Outcome o;
-    std::string why;
     PathCtx x;
-    if (!path_ctx(c, c.model_text.pitch.text, SWEEP_PREC, x, why)) {
-        o.sentence = why;
-        return o;
-    }
+    if (!path_ctx(c, c.model_text.pitch.text, SWEEP_PREC, x, o.sentence)) return o;
     Ball lo, hi;
     plus_minus(c.time, "claim.time", c.tolerance, 128, lo.v, hi.v);
     std::string lo_text = decimal_add(c.time.text, c.tolerance.text, -1), hi_text = decimal_add(c.time.text, c.tolerance.text, +1);

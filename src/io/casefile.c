@@ -428,29 +428,10 @@ static dragon_status read_int(ctx *X, json_t *obj, const char *objpath, const ch
     return DRAGON_OK;
 }
 
-/* two numbers [a, b] in any order (a point); absent -> the defaults */
-static dragon_status read_pair_any(ctx *X, json_t *obj, const char *objpath, const char *key, dragon_number_t out[2],
-                                   const char *d0, const char *d1)
-{
-    char p[128], q[160];
-    snprintf(p, sizeof p, "%s.%s", objpath, key);
-    json_t *v = json_object_get(obj, key);
-    if (!v) {
-        set_default(&out[0], d0);
-        set_default(&out[1], d1);
-        return DRAGON_OK;
-    }
-    if (!json_is_array(v) || json_array_size(v) != 2) return errf(X, p, "must be an array of two numbers [x, y]");
-    for (int i = 0; i < 2; ++i) {
-        snprintf(q, sizeof q, "%s[%d]", p, i);
-        dragon_status st = take_num(X, json_array_get(v, (size_t)i), q, &out[i]);
-        if (st) return st;
-    }
-    return DRAGON_OK;
-}
-
-static dragon_status read_pair_num(ctx *X, json_t *obj, const char *objpath, const char *key, dragon_number_t out[2],
-                                   const char *d0, const char *d1)
+/* two numbers: a point [x, y] (ordered = 0) or an interval [low, high] with low < high
+   (ordered = 1); absent -> the defaults (d0 NULL: left absent) */
+static dragon_status read_pair(ctx *X, json_t *obj, const char *objpath, const char *key, dragon_number_t out[2],
+                               const char *d0, const char *d1, int ordered)
 {
     char p[128], q[160];
     snprintf(p, sizeof p, "%s.%s", objpath, key);
@@ -460,13 +441,15 @@ static dragon_status read_pair_num(ctx *X, json_t *obj, const char *objpath, con
         else memset(out, 0, 2 * sizeof *out);
         return DRAGON_OK;
     }
-    if (!json_is_array(v) || json_array_size(v) != 2) return errf(X, p, "must be an array of two numbers [low, high]");
+    if (!json_is_array(v) || json_array_size(v) != 2)
+        return errf(X, p, "must be an array of two numbers %s", ordered ? "[low, high]" : "[x, y]");
     for (int i = 0; i < 2; ++i) {
         snprintf(q, sizeof q, "%s[%d]", p, i);
         dragon_status st = take_num(X, json_array_get(v, (size_t)i), q, &out[i]);
         if (st) return st;
     }
-    if (!(out[0].value < out[1].value)) return errf(X, p, "low end must be below high end (got [%s, %s])", out[0].text, out[1].text);
+    if (ordered && !(out[0].value < out[1].value))
+        return errf(X, p, "low end must be below high end (got [%s, %s])", out[0].text, out[1].text);
     return DRAGON_OK;
 }
 
@@ -499,7 +482,7 @@ static dragon_status read_model_path(ctx *X, json_t *pa, dragon_case_t *c)
     static const char *const allowed[] = {"start", "heading", "pieces", "head", NULL};
     if ((s = check_keys(X, pa, "model.path", allowed, "a path"))) return s;
     dragon_path_text_t *pt = &c->path_text;
-    if ((s = read_pair_any(X, pa, "model.path", "start", pt->start, "0", "0"))) return s;
+    if ((s = read_pair(X, pa, "model.path", "start", pt->start, "0", "0", 0))) return s;
     if ((s = read_num(X, pa, "model.path", "heading", 0, "0", &pt->heading, NULL))) return s;
     if ((s = read_num(X, pa, "model.path", "head", 1, NULL, &pt->head, NULL))) return s;
     json_t *pcs = json_object_get(pa, "pieces");
@@ -836,7 +819,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
                         "with a \"path\" (give the model without one)");
         if ((s = read_num(X, cl, "claim", "pitch", 1, NULL, &c->pitch, kn))) return s;
         if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
-        if ((s = read_pair_num(X, cl, "claim", "range", c->range, NULL, NULL))) return s;
+        if ((s = read_pair(X, cl, "claim", "range", c->range, NULL, NULL, 1))) return s;
         char why[400];
         snprintf(why, sizeof why, "must exceed the bench width %.17g m (the benches cannot fit otherwise) and be <= 100 m", c->model.width);
         NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, why);
@@ -898,7 +881,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
             NEED(c->ratio.value >= 1e-3 && c->ratio.value <= 1e3, "claim.ratio", &c->ratio, "must be from 0.001 to 1000");
         }
         if ((s = read_num(X, cl, "claim", "limit", 0, "2", &c->limit, kn))) return s;
-        if ((s = read_pair_num(X, cl, "claim", "window", c->window, "-100", "100"))) return s;
+        if ((s = read_pair(X, cl, "claim", "window", c->window, "-100", "100", 1))) return s;
         NEED(c->speed.value > 0 && c->speed.value <= 1e3, "claim.speed", &c->speed, "must be > 0 and <= 1000 m/s");
         NEED(c->speed.value - c->tolerance.value > 0, "claim.tolerance", &c->tolerance, "speed - tolerance must stay > 0");
         NEED(c->limit.value > 0 && c->limit.value <= 1e3, "claim.limit", &c->limit, "must be > 0 and <= 1000 m/s");
