@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <regex>
 #include <string>
 #include <vector>
 #include <sys/wait.h>
@@ -165,7 +166,8 @@ BOOST_AUTO_TEST_CASE(progress_line_fits_the_terminal_and_is_cleared)
         BOOST_CHECK_EQUAL(u[0].rfind("dragon-safe-until-300: deciding the safe_until claim", 0), 0u);
         bool phase = false;
         for (const std::string &t : u) {
-            BOOST_CHECK(t.find("0.0%") == std::string::npos && t.find("?") == std::string::npos);
+            // a share of exactly 0.0% (not 10.0%, 80.0%: multiples of ten are fine)
+            BOOST_CHECK_MESSAGE(!std::regex_search(t, std::regex("(^|[^0-9.])0\\.0%")) && t.find("?") == std::string::npos, t);
             phase |= t.rfind("dragon-safe-until-300: safety up to 300 s: ", 0) == 0;
         }
         BOOST_CHECK(phase);
