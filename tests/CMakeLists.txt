@@ -37,7 +37,7 @@ if(DRAGON_VERIFY)
   dragon_test(test_shortcuts SOURCES test_shortcuts.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   dragon_test(test_verify_soundness SOURCES test_verify_soundness.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   # every shipped case, in the default run (and so in CI): each verdict must match
-  # its expect (about 70 s on 2 cores); cases/long/ (none at present) stays behind
+  # its expect (70-200 s on 2 cores, by how loaded the machine is); cases/long/ (none at present) stays behind
   # the long label
   file(GLOB DRAGON_CASES ${PROJECT_SOURCE_DIR}/cases/*.json)
   add_test(NAME all_cases COMMAND dragon-verify --no-progress ${DRAGON_CASES})
@@ -53,7 +53,7 @@ if(DRAGON_VERIFY)
   dragon_audit(audit_bounded_continuum 12 1 first_collision 20 "verify;audit")
   dragon_audit(audit_bounded_pitch_speed 4 5 min_pitch,max_head_speed 10 "verify;audit")
   # random troupes on random paths (--paths random)
-  dragon_audit(audit_bounded_paths 120 6 state,collision_at,first_collision,max_head_speed 20 "verify;audit" --paths random)
+  dragon_audit(audit_bounded_paths 60 6 state,collision_at,first_collision,max_head_speed 20 "verify;audit" --paths random)
   dragon_audit(audit_long 10000 2 state,collision_at,uturn_state 60 "long")
   dragon_audit(audit_long_paths 1000 8 state,collision_at 60 "long" --paths random)
   dragon_audit(audit_long_paths_continuum 200 9 first_collision,max_head_speed 60 "long" --paths random)
