@@ -1,6 +1,12 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+# A sanitizer build (DRAGON_SANITIZE, build-asan/ of scripts/test.sh) runs only the
+# tests labelled sanitize, so it compiles only those: the other test programs
+# (workbooks, the browser pages) cost ~150 s of CPU there and would never run.
 function(dragon_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(DRAGON_SANITIZE AND NOT "sanitize" IN_LIST T_LABELS)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
@@ -81,13 +87,15 @@ if(DRAGON_VERIFY)
   add_test(NAME test_sweep_long COMMAND test_sweep --run_test=near_tangent_pitches)
   set_tests_properties(test_sweep_long PROPERTIES LABELS "long")
   target_compile_definitions(test_verify_cli PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>")
+  dragon_test(test_workbook_replay SOURCES test_workbook_replay.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
+endif()
+if(DRAGON_VERIFY AND NOT DRAGON_SANITIZE)
   dragon_test(test_workbook SOURCES test_workbook.cpp LIBS dragon_verify_core LABELS "verify")
   add_dependencies(test_workbook dragon dragon-verify)
   target_compile_definitions(test_workbook PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>")
   dragon_test(test_workbook_layout SOURCES test_workbook_layout.cpp LIBS dragon::dragon LABELS "verify")
   add_dependencies(test_workbook_layout dragon dragon-verify)
   target_compile_definitions(test_workbook_layout PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>")
-  dragon_test(test_workbook_replay SOURCES test_workbook_replay.cpp LIBS dragon_verify_core LABELS "verify;sanitize")
   # the workbook report page, driven in headless chromium over the DevTools protocol
   dragon_test(test_report_page SOURCES test_report_page.cpp LIBS dragon::dragon LABELS "browser")
   add_dependencies(test_report_page dragon dragon-verify)
@@ -96,6 +104,8 @@ if(DRAGON_VERIFY)
   dragon_test(test_view SOURCES test_view.cpp LIBS PkgConfig::CAIRO PkgConfig::JANSSON LABELS "browser")
   add_dependencies(test_view dragon dragon-verify)
   target_compile_definitions(test_view PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>")
+endif()
+if(DRAGON_VERIFY)
   add_dependencies(test_verify_cli dragon-verify)
 endif()
 

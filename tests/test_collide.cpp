@@ -3,6 +3,7 @@
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <random>
+#include <array>
 #include <set>
 #include <vector>
 #include <dragon.h>
@@ -54,15 +55,28 @@ BOOST_AUTO_TEST_CASE(contacts_sweep_finds_every_overlap_and_the_minimum)
             if (dragon_state_at_time(&m, t, st.s) != DRAGON_OK) continue;
             std::vector<dragon_rect_t> r(m.benches);
             for (int k = 0; k < m.benches; ++k) dragon_bench_rect(&m, st.s, k, &r[k]);
+            // the reference: every pair's exact margin, except pairs whose centres lie
+            // farther apart than their half-diagonals plus the cutoff (the distance of
+            // two rectangles is at least that of their circumscribed circles, so their
+            // margin exceeds the cutoff and counts neither as an overlap nor as the minimum)
+            std::vector<std::array<double, 3>> disc(m.benches);
+            for (int k = 0; k < m.benches; ++k) {
+                double cx = 0.25 * (r[k].c[0][0] + r[k].c[1][0] + r[k].c[2][0] + r[k].c[3][0]);
+                double cy = 0.25 * (r[k].c[0][1] + r[k].c[1][1] + r[k].c[2][1] + r[k].c[3][1]);
+                double R = 0;
+                for (int c = 0; c < 4; ++c) R = std::max(R, std::hypot(r[k].c[c][0] - cx, r[k].c[c][1] - cy));
+                disc[k] = {cx, cy, R * (1 + 1e-12)};
+            }
+            const double cutoff = 1.0;
             std::set<std::pair<int, int>> want;
             double best = INFINITY;
             for (int a = 0; a < m.benches; ++a)
                 for (int b = a + 2; b < m.benches; ++b) {
+                    if (std::hypot(disc[a][0] - disc[b][0], disc[a][1] - disc[b][1]) - disc[a][2] - disc[b][2] > 2 * cutoff) continue;
                     double g = dragon_rect_margin(&r[a], &r[b], nullptr);
                     best = std::min(best, g);
                     if (g <= 0) want.insert({a, b});
                 }
-            const double cutoff = 1.0;
             std::vector<int> buf(2 * want.size() + 2);
             double got_min;
             int n;
