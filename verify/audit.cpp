@@ -258,15 +258,7 @@ struct Gen {
             d.source = "a random path: state at an instant " + why;
             return true;
         }
-        if (kind == "collision_at") {
-            dragon_pair_margin_t pm;
-            if (!path_state(d, 3, t, why, st) || dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK || pm.k < 0)
-                return false;
-            d.claim_json = "{\"kind\":\"collision_at\",\"time\":" + num(t) + ",\"pair\":[" + std::to_string(pm.k) + "," +
-                           std::to_string(pm.m) + "],\"collides\":" + (pm.margin < 0 ? "true" : "false") + "}";
-            d.source = "a random path: the closest pair's margin sign (" + num(pm.margin) + " m) at an instant " + why;
-            return true;
-        }
+        if (kind == "collision_at") return path_state(d, 3, t, why, st) && closest_pair_claim(d, st, t, why, "a random path: ");
         if (kind == "first_collision") {
             // sweeps up to 6 rad: loops, so that paths cross themselves and troupes collide
             if (!path_model(d, 6.0) || d.m.benches < 3) return false;
@@ -318,18 +310,22 @@ struct Gen {
         d.source = "state at an instant " + why;
         return true;
     }
+    // collision_at on the closest non-adjacent pair of a drawn state: its margin's sign
+    bool closest_pair_claim(Draw &d, StateBox &st, double t, const std::string &why, const char *source_prefix)
+    {
+        dragon_pair_margin_t pm;
+        if (dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK || pm.k < 0) return false;
+        d.claim_json = "{\"kind\":\"collision_at\",\"time\":" + num(t) + ",\"pair\":[" + std::to_string(pm.k) + "," +
+                       std::to_string(pm.m) + "],\"collides\":" + (pm.margin < 0 ? "true" : "false") + "}";
+        d.source = source_prefix + std::string("the closest pair's margin sign (") + num(pm.margin) + " m) at an instant " + why;
+        return true;
+    }
     bool collision_at(Draw &d)
     {
         double t;
         std::string why;
         StateBox st;
-        dragon_pair_margin_t pm;
-        if (!model_state(d, 3, t, why, st) || dragon_state_min_margin(&d.m, st.s, INFINITY, &pm) != DRAGON_OK || pm.k < 0)
-            return false;
-        d.claim_json = "{\"kind\":\"collision_at\",\"time\":" + num(t) + ",\"pair\":[" + std::to_string(pm.k) + "," +
-                       std::to_string(pm.m) + "],\"collides\":" + (pm.margin < 0 ? "true" : "false") + "}";
-        d.source = "the closest pair's margin sign (" + num(pm.margin) + " m) at an instant " + why;
-        return true;
+        return model_state(d, 3, t, why, st) && closest_pair_claim(d, st, t, why, "");
     }
     bool first_collision(Draw &d)
     {
