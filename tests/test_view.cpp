@@ -97,6 +97,18 @@ BOOST_AUTO_TEST_CASE(the_page_is_self_contained_and_small)
     BOOST_CHECK_EQUAL(r.status, 2);
 }
 
+// a path model's timeline: the solver's first collision on that path, and not the
+// spiral's pitch question (the head reaching 4.5 m means nothing on a path)
+BOOST_AUTO_TEST_CASE(a_path_page_marks_its_collision_and_not_the_pitch_question)
+{
+    std::string page = tmpdir() + "/keyhole.html";
+    Run r = run_shell(D + " view --case " + DRAGON_SOURCE_DIR + "/cases/path-keyhole-legs-collide.json -o " + page);
+    BOOST_REQUIRE_EQUAL(r.status, 0);
+    std::string html = slurp(page);
+    BOOST_CHECK(html.find("first collision head / body 6 (solver") != std::string::npos);
+    BOOST_CHECK(html.find("4.5 m") == std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(in_a_browser_the_first_contact_shows_red)
 {
     BOOST_REQUIRE_MESSAGE(!chromium().empty(), "chromium is not installed (scripts/install-deps.sh installs it)");

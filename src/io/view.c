@@ -205,6 +205,7 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
     int nm = 0;
     if (!u) {
         double to = 0.999 * dragon_spiral_arclength(b_sp, dragon_model_theta_start(m)) / m->head_speed;
+        if (m->path) dragon_model_time_range(m, NULL, &to); /* to the path's end */
         dragon_collision_t c;
         if (dragon_collide_first(m, 0, fmin(to, fmax(o->t1, 0)), 1e-6, &c) == DRAGON_OK) {
             char a[32], bb[32], lab[160];
@@ -216,7 +217,8 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
             ++nm;
         }
         dragon_feasibility_t fe;
-        if (dragon_pitch_feasible(m, 4.5, 1e-6, &fe) == DRAGON_OK) {
+        /* the pitch question (the head reaching 4.5 m) is the spiral's, not a path's */
+        if (!m->path && dragon_pitch_feasible(m, 4.5, 1e-6, &fe) == DRAGON_OK) {
             char lab[200];
             double t = fe.feasible ? fe.t_reach : fe.hit.t_hi;
             if (fe.feasible) snprintf(lab, sizeof lab, "head at 4.5 m: this pitch is feasible (solver)");
