@@ -101,7 +101,7 @@ struct Gen {
         StateBox st(m.benches);
         double th0 = dragon_model_theta_start(&m), S0;
         double b = m.pitch / (2 * M_PI);
-        S0 = 0.5 * b * (th0 * std::sqrt(1 + th0 * th0) + std::asinh(th0));
+        S0 = dragon_spiral_arclength(b, th0);
         double lo = 0, hi = S0 / m.head_speed;
         if (dragon_state_at_time(&m, hi, st.s) == DRAGON_OK) return hi;
         for (int i = 0; i < 60 && hi - lo > 1e-9 * hi; ++i) {
@@ -196,7 +196,7 @@ struct Gen {
             // a first spiral, inward: pitch above the widest bench
             double pitch = std::round(u(wmax + 0.2, 2.0) * 1e3) / 1e3, from = std::round(u(20, 80) * 1e3) / 1e3;
             double to = std::round((from - u(5, 15)) * 1e3) / 1e3, b = pitch / (2 * M_PI);
-            auto S = [&](double th) { return 0.5 * b * (th * std::sqrt(1 + th * th) + std::asinh(th)); };
+            auto S = [&](double th) { return dragon_spiral_arclength(b, th); };
             pieces = "{\"spiral\":{\"pitch\":" + fixed(pitch, 3) + ",\"from\":" + fixed(from, 3) + ",\"to\":" + fixed(to, 3) + "}}";
             len += S(from) - S(to);
         }

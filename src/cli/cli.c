@@ -386,8 +386,8 @@ int dragon_cli_solve(int argc, char **argv)
     if (!st) { rc = cli_failed(&o, "allocation", DRAGON_E_NOMEM); goto out; }
     print_table(&o.model, NULL, 0, 300, 60, st);
     dragon_state_free(st);
-    double b = dragon_model_b(&o.model);
-    double to = 0.999 * dragon_spiral_arclength(b, dragon_model_theta_start(&o.model)) / o.model.head_speed;
+    double to;
+    dragon_model_time_range(&o.model, NULL, &to);
     dragon_collision_t c;
     s = dragon_collide_first(&o.model, 0, to, 1e-9, &c);
     if (s == DRAGON_OK) {

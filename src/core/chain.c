@@ -88,7 +88,8 @@ dragon_status dragon_chain_solve(const dragon_model_t *m, double theta0, double 
     dragon_path_spiral_piece(b, &q);
     dragon_path_t p = {1, &q, {0, 0}, 0, -INFINITY, 0};
     double v0 = -thetadot0 * b * sqrt(1.0 + theta0 * theta0); /* ds/dt: s = -S(theta) */
-    return dragon_path_chain_from(m, &p, 0, theta0, -dragon_spiral_arclength(b, theta0), v0, 1, st);
+    /* s0 (the head's arc length) is read only when angles are not kept as angles */
+    return dragon_path_chain_from(m, &p, 0, theta0, 0.0, v0, 1, st);
 }
 
 dragon_status dragon_state_at_time(const dragon_model_t *m, double t, dragon_state_t *st)

@@ -415,10 +415,10 @@ static int last_root(const dragon_piece_t *q, const double Xk[2], double d, doub
     double du = d / (8.0 * q->b * sqrt(1.0 + u_end * u_end));
     if (q->dir < 0) {
         /* inward: theta grows backwards; the steps stay d/8 of path as theta grows */
-        double lo2, hi2, ua = u_end;
+        double ua = u_end;
         for (int guard = 0; guard < 1000000; ++guard) {
             double step = d / (8.0 * q->b * sqrt(1.0 + ua * ua)), ub = fmin(ua + step, u_start);
-            if (link_h(q, ub, Xk, d2, NULL) >= 0) { lo2 = ua; hi2 = ub; return solve_bracket(q, Xk, d2, lo2, hi2, hint, u) == DRAGON_OK; }
+            if (link_h(q, ub, Xk, d2, NULL) >= 0) return solve_bracket(q, Xk, d2, ua, ub, hint, u) == DRAGON_OK;
             if (ub >= u_start) return 0;
             ua = ub;
         }

@@ -204,8 +204,8 @@ dragon_status dragon_view_write(const char *path, const dragon_model_t *m, const
     /* the solver's events, labelled as such */
     int nm = 0;
     if (!u) {
-        double to = 0.999 * dragon_spiral_arclength(b_sp, dragon_model_theta_start(m)) / m->head_speed;
-        if (m->path) dragon_model_time_range(m, NULL, &to); /* to the path's end */
+        double to;
+        dragon_model_time_range(m, NULL, &to); /* to the path's end, or 0.999 of the spiral's */
         dragon_collision_t c;
         if (dragon_collide_first(m, 0, fmin(to, fmax(o->t1, 0)), 1e-6, &c) == DRAGON_OK) {
             char a[32], bb[32], lab[160];
