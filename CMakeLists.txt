@@ -106,7 +106,7 @@ if(DRAGON_VERIFY)
             -DNAME=dragon_report_html -P ${CMAKE_CURRENT_SOURCE_DIR}/scripts/embed.cmake
     DEPENDS verify/report.html scripts/embed.cmake VERBATIM)
   add_library(dragon_verify_core STATIC ${CMAKE_CURRENT_BINARY_DIR}/report_html.c
-    verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/exact.cpp verify/boxes.cpp verify/path.cpp verify/links.cpp verify/cover.cpp
+    verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/fast.cpp verify/exact.cpp verify/boxes.cpp verify/path.cpp verify/links.cpp verify/cover.cpp
     verify/claims.cpp verify/claims_common.cpp verify/claims_state.cpp verify/claims_collision.cpp
     verify/claims_pitch.cpp verify/claims_path.cpp verify/workbook.cpp verify/workbook_check.cpp verify/pitch_jet.cpp verify/tangency.cpp verify/reuse.cpp verify/audit.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})

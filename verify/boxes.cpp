@@ -3,6 +3,7 @@
 #include "progress.h"
 #include "exact.h"
 #include "tangency.h"
+#include "fast.h"
 #include <flint/flint.h>
 #include <algorithm>
 #include <atomic>
@@ -30,8 +31,34 @@ struct BoxEval {
 
 struct Aabb { double x0, x1, y0, y1; int k; };
 
-// Corner enclosures as double intervals, rounded outward from the Arb balls.
-struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
+// The sort-and-sweep on x shared by both levels: test(k, m) (k < m) is called for
+// every non-adjacent pair, not excluded, whose rigorous bounding boxes meet (pairs
+// whose boxes are apart cannot touch: the bounds are rounded outward, and comparing
+// doubles is exact). test returns 0 separated, 1 overlap (stop), 2 undecided (stop
+// unless collect). Returns 0 all separated, 1 stopped at an overlap, 2 some undecided;
+// candidates counts the pairs tested.
+template <class T>
+int sweep_pairs(const std::vector<Aabb> &box, int ex_k, int ex_m, int only_k, int only_m, bool collect, T &&test,
+                long &candidates)
+{
+    std::vector<Aabb> sorted(box);
+    std::sort(sorted.begin(), sorted.end(), [](const Aabb &p, const Aabb &q) { return p.x0 < q.x0; });
+    bool undecided = false;
+    for (size_t i = 0; i < sorted.size(); ++i) {
+        for (size_t j = i + 1; j < sorted.size() && sorted[j].x0 <= sorted[i].x1; ++j) {
+            int k = std::min(sorted[i].k, sorted[j].k), mm = std::max(sorted[i].k, sorted[j].k);
+            if (mm - k < 2) continue;
+            if (sorted[i].y1 < sorted[j].y0 || sorted[j].y1 < sorted[i].y0) continue;
+            if (k == ex_k && mm == ex_m) continue;
+            if (only_k >= 0 && !(k == only_k && mm == only_m)) continue;
+            ++candidates;
+            int t = test(k, mm);
+            if (t == 1) return 1;
+            if (t == 2) { undecided = true; if (!collect) return 2; }
+        }
+    }
+    return undecided ? 2 : 0;
+}
 
 // Every edge normal of the stand-ins P, S (4 points each, doubles) that separates
 // them, oriented from P toward S, with its separation: f(nx, ny, sep) is called for
@@ -273,25 +300,11 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
     }
     for (int k = 0; k < N; ++k)
         if (!fill(k)) { out.detail = "corner enclosure not finite"; return out; }
-    // Sweep on x: pairs whose rigorous bounding boxes are apart cannot touch (the
-    // bounds are rounded outward, and comparing doubles is exact).
-    std::vector<Aabb> sorted(box);
-    std::sort(sorted.begin(), sorted.end(), [](const Aabb &p, const Aabb &q) { return p.x0 < q.x0; });
-    long total_pairs = (long)N * (N - 1) / 2 - (N - 1);
     long candidates = 0;
-    for (size_t i = 0; i < sorted.size(); ++i) {
-        for (size_t j = i + 1; j < sorted.size() && sorted[j].x0 <= sorted[i].x1; ++j) {
-            int k = std::min(sorted[i].k, sorted[j].k), mm = std::max(sorted[i].k, sorted[j].k);
-            if (mm - k < 2) continue;
-            if (sorted[i].y1 < sorted[j].y0 || sorted[j].y1 < sorted[i].y0) continue;
-            if (k == ex_k && mm == ex_m) continue;
-            if (only_k >= 0 && !(k == only_k && mm == only_m)) continue;
-            ++candidates;
-            int t = test(k, mm);
-            if (t == 1) return out;
-            if (t == 2) { undecided = true; if (!failed) return out; }
-        }
-    }
+    int r = sweep_pairs(box, ex_k, ex_m, only_k, only_m, failed != nullptr, test, candidates);
+    if (r == 1) return out;
+    undecided = r == 2;
+    long total_pairs = (long)N * (N - 1) / 2 - (N - 1);
     out.pruned = (only_k >= 0 ? 1 : total_pairs) - candidates;
     if (!undecided) out.r = PairsResult::SAFE;
     return out;
@@ -327,8 +340,70 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
         }
         if (upto < 0) { out.r = BoxResult::SAFE; return out; }
     }
-    BallState st;
     std::string why;
+    // The double level (fast.h) first. A pair it proves apart is proven: its
+    // enclosures hold for every angle of the box, as Arb's do. Only the pairs it
+    // leaves undecided (and every pair, when its chain fails) go to Arb below, which
+    // decides them exactly as it would without the double level: a verdict never
+    // rests on fewer digits than it needs.
+    std::vector<PairKM> fast_failed;
+    if (fast::enabled) {
+        fast::Model fm = fast::model_from(m);
+        std::vector<CornerIv> civ;
+        std::vector<CornerMV> fmv;
+        if (fm.ok && fast::chain_corners(fm, lo, hi, ds->theta, upto, civ, fmv, why)) {
+            long pairs = 0;
+            auto test = [&](int k, int mm) -> int {
+                if (iv_separated(civ[k], civ[mm]) || mv_separated(fmv[k], fmv[mm])) { pairs++; return 0; }
+                fast_failed.push_back({k, mm});
+                return 2;
+            };
+            std::vector<Aabb> box;
+            bool finite = true;
+            for (int k = 0; k < (subset ? upto : N) && finite; ++k) {
+                if (subset && !need[k]) continue;
+                Aabb q{INFINITY, -INFINITY, INFINITY, -INFINITY, k};
+                for (int i = 0; i < 4; ++i) {
+                    finite = finite && std::isfinite(civ[k].x0[i]) && std::isfinite(civ[k].x1[i]) &&
+                             std::isfinite(civ[k].y0[i]) && std::isfinite(civ[k].y1[i]);
+                    q.x0 = std::min(q.x0, civ[k].x0[i]);
+                    q.x1 = std::max(q.x1, civ[k].x1[i]);
+                    q.y0 = std::min(q.y0, civ[k].y0[i]);
+                    q.y1 = std::max(q.y1, civ[k].y1[i]);
+                }
+                box.push_back(q);
+            }
+            if (finite) {
+                long candidates = 0;
+                if (subset) {
+                    for (const PairKM &q : *subset) {
+                        int k = std::min(q.k, q.m), mm = std::max(q.k, q.m);
+                        if (mm - k < 2 || mm >= N || k < 0) continue;
+                        ++candidates;
+                        test(k, mm);
+                    }
+                } else {
+                    sweep_pairs(box, ex_k, ex_m, only_k, only_m, true, test, candidates);
+                }
+                out.pairs = pairs;
+                out.pruned = subset ? 0 : (only_k >= 0 ? 1 : (long)N * (N - 1) / 2 - (N - 1)) - candidates;
+                if (fast_failed.empty()) {
+                    out.r = BoxResult::SAFE;
+                    return out;
+                }
+                subset = &fast_failed;  // Arb decides what is left
+                upto = -1;
+                need.assign(N, 0);
+                for (const PairKM &q : fast_failed) {
+                    need[q.k] = need[q.m] = 1;
+                    upto = std::max(upto, std::max(q.k, q.m) + 1);
+                }
+            } else {
+                fast_failed.clear();
+            }
+        }
+    }
+    BallState st;
     if (!ball_chain(m, th.v, ds->theta, st, why, nullptr, upto)) {
         out.detail = "chain enclosure failed: " + why;
         return out;
@@ -344,8 +419,8 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
     PairsResult pr = decide_pairs(N, cx, cy, ex_k, ex_m, only_k, only_m, &mv, subset, failed, SWEEP_EXACT_WIDTH);
     out.k = pr.k;
     out.m = pr.m;
-    out.pairs = pr.pairs;
-    out.pruned = pr.pruned;
+    out.pairs += pr.pairs;
+    out.pruned += pr.pruned;
     out.exact = pr.exact;
     out.detail = pr.detail;
     out.cert = pr.cert;

@@ -43,6 +43,10 @@ struct SweepOut {
     std::string reused_from; ///< that claim's id, or ""
 };
 
+/// A bench's corners as double intervals (corner i in [x0, x1] x [y0, y1]), rounded
+/// outward from an enclosure (the Arb balls, or the double level of fast.h).
+struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
+
 /// A bench's corners as a mean-value form in one parameter u (its own head angle
 /// theta_k on the spiral, the head's arc length on the U-turn): for every
 /// configuration of the box, corner_i = C_i + D_i t for some C_i in the centre

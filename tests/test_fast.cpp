@@ -1,0 +1,224 @@
+// The double level of the two-level arithmetic (verify/fast.*) against Arb at 128
+// bits: on 100k random arguments of sin and cos, 100k random link boxes and 200
+// random chains, every Arb enclosure of a point of the box lies inside the double
+// level's enclosure of the box (and, for a point box, Arb's enclosure of the box
+// itself). The same checks with the double level rounded to nearest instead of
+// upward (fast::mutate_rounding) find violations: a wrongly rounded level is caught.
+// And a sweep decides exactly as Arb alone does (same boxes, splits and verdicts):
+// the double level only takes work off Arb, it never changes what is proven.
+#define BOOST_TEST_MODULE fast
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <random>
+#include <string>
+#include "ball.h"
+#include "boxes.h"
+#include "fast.h"
+#include "case_util.h"
+
+using namespace dv;
+
+namespace {
+
+bool inside(const arb_t a, const fast::Iv &I) { return I.lo <= ball_lo(a) && ball_hi(a) <= I.hi; }
+
+struct Mutation {  // the mutated level for one scope
+    explicit Mutation(bool on) { fast::mutate_rounding = on; }
+    ~Mutation() { fast::mutate_rounding = false; }
+};
+
+// sin/cos on n random intervals: the number of Arb point enclosures outside
+long sin_cos_violations(int n, unsigned seed, long *loose = nullptr)
+{
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> X(-130.0, 130.0), U(0, 1), E(-16, -1);
+    long bad = 0;
+    Ball x, s, c;
+    for (int i = 0; i < n; ++i) {
+        double lo = X(g), w = i % 4 == 0 ? 0.0 : std::pow(10.0, E(g));
+        if (i % 8 == 1) lo = std::ldexp(U(g) - 0.5, -(int)(U(g) * 40));  // near 0
+        double hi = lo + w;
+        fast::Iv fs, fc;
+        fast::sin_cos(lo, hi, fs, fc);
+        for (double p : {lo, hi, lo + U(g) * (hi - lo)}) {
+            if (!(p >= lo && p <= hi)) continue;
+            arb_set_d(x.v, p);
+            arb_sin_cos(s.v, c.v, x.v, 128);
+            if (!inside(s.v, fs) || !inside(c.v, fc)) bad++;
+        }
+        if (loose && w == 0 && std::fabs(lo) < 200 && (fs.hi - fs.lo > 1e-14 || fc.hi - fc.lo > 1e-14)) (*loose)++;
+    }
+    return bad;
+}
+
+// the link root on n random boxes (Th, D2): Arb's root at corners and an inner point
+// of the box must lie in the double level's root of the box. fails: boxes the
+// double level could not decide although Arb did at every point.
+long link_violations(int n, unsigned seed, long *fails = nullptr, long *tried = nullptr)
+{
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> T(1.0, 120.0), U(0, 1), E(-15, -4), P(0.3, 1.8), Dd(0.5, 3.5);
+    dragon_case_t cs = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, cs, 128, why));
+    fast::Model fm = fast::model_from(bm);
+    BOOST_REQUIRE(fm.ok);
+    long bad = 0;
+    Ball th, d2, X;
+    for (int i = 0; i < n; ++i) {
+        double t = T(g), w = i % 4 == 0 ? 0.0 : std::pow(10.0, E(g)) * t;
+        double d = i % 3 == 0 ? 2.86 : i % 3 == 1 ? 1.65 : Dd(g), b = P(g) / (2 * M_PI);
+        double D2 = (d / b) * (d / b), dw = i % 5 == 0 ? D2 * 1e-9 * U(g) : 0.0;
+        // a double estimate of the root by bisection (g increases on (0, pi]): the hint
+        auto gd = [&](double x, double th0) { double s = std::sin(x / 2); return x * x + 4 * th0 * (th0 + x) * s * s - D2; };
+        if (!(gd(M_PI, t) > 0)) continue;
+        double a = 0, c = M_PI;
+        for (int it = 0; it < 80; ++it) { double m = 0.5 * (a + c); (gd(m, t) < 0 ? a : c) = m; }
+        double hint = 0.5 * (a + c);
+        if (!(hint > 1e-3 && hint < 3.0)) continue;
+        fast::Iv Fx;
+        bool ok = fast::link_delta(fm, {t, t + w}, {D2, D2 + dw}, hint, Fx, why);
+        if (tried) (*tried)++;
+        bool arb_all = true;
+        for (int q = 0; q < 3; ++q) {
+            double tp = q == 0 ? t : q == 1 ? t + w : t + U(g) * w;
+            double Dp = q == 1 ? D2 + dw : D2;
+            if (tp > t + w) tp = t + w;
+            arb_set_d(th.v, tp);
+            arb_set_d(d2.v, Dp);
+            if (!detail::spiral_link_delta(th.v, d2.v, bm.pi.v, hint, X.v, 128, why)) { arb_all = false; continue; }
+            if (ok && !inside(X.v, Fx)) bad++;
+        }
+        if (!ok && arb_all && fails) (*fails)++;
+    }
+    dragon_case_free(&cs);
+    return bad;
+}
+
+// whole chains on n random boxes: Arb's handles and corners at points of the box
+// inside the double level's enclosures of the box
+long chain_violations(int n, unsigned seed, long *fails = nullptr, long *checked = nullptr)
+{
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> U(0, 1), E(-12, -2), P(0.45, 1.0);
+    long bad = 0;
+    for (int i = 0; i < n; ++i) {
+        double p = i % 4 == 0 ? 0.55 : P(g);
+        char text[256];
+        snprintf(text, sizeof text, R"({"id":"x","model":{"pitch":%.17g},"claim":{"kind":"safe_until","time":1}})", p);
+        dragon_case_t cs = load(text);
+        BallModel bm;
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(bm, cs, 128, why));
+        fast::Model fm = fast::model_from(bm);
+        BOOST_REQUIRE(fm.ok);
+        const double thmax = 32 * M_PI, thmin = 2 * M_PI * 4.5 / p;
+        double lo = thmin + U(g) * (thmax - thmin), w = i % 5 == 0 ? 0.0 : std::pow(10.0, E(g)), hi = lo + w;
+        int upto = i % 3 == 0 ? -1 : 1 + (int)(U(g) * 60);
+        dragon_state_t *ds = dragon_state_alloc(cs.model.benches);
+        BOOST_REQUIRE_EQUAL(dragon_chain_solve(&cs.model, 0.5 * (lo + hi), -1, ds), DRAGON_OK);
+        std::vector<fast::Iv> ft, fx, fy;
+        std::vector<CornerIv> civ;
+        std::vector<CornerMV> mv;
+        bool ok = fast::chain_handles(fm, lo, hi, ds->theta, upto, ft, fx, fy, why) &&
+                  fast::chain_corners(fm, lo, hi, ds->theta, upto, civ, mv, why);
+        if (!ok) {
+            if (fails) (*fails)++;
+            BOOST_TEST_MESSAGE("chain " << i << " not enclosed at the double level: " << why);
+        } else {
+            for (double h : {lo, hi, lo + U(g) * w}) {
+                if (h > hi) h = hi;
+                Ball H;
+                arb_set_d(H.v, h);
+                BallState st;
+                BOOST_REQUIRE_MESSAGE(ball_chain(bm, H.v, ds->theta, st, why, nullptr, upto), why);
+                for (size_t k = 0; k < ft.size(); ++k) {
+                    if (checked) (*checked)++;
+                    if (!inside(st.theta[k].v, ft[k]) || !inside(st.x[k].v, fx[k]) || !inside(st.y[k].v, fy[k])) bad++;
+                }
+                for (size_t k = 0; k + 1 < ft.size(); ++k) {
+                    Ball cx[4], cy[4];
+                    arb_ptr px[4], py[4];
+                    for (int j = 0; j < 4; ++j) { px[j] = cx[j].v; py[j] = cy[j].v; }
+                    ball_corners(bm, st, (int)k, px, py);
+                    for (int j = 0; j < 4; ++j)
+                        if (!inside(cx[j].v, {civ[k].x0[j], civ[k].x1[j]}) || !inside(cy[j].v, {civ[k].y0[j], civ[k].y1[j]})) bad++;
+                    // the mean-value form holds at this point too: corner in C + D t, |t| <= r
+                    if (mv[k].ok)
+                        for (int j = 0; j < 4; ++j) {
+                            const CornerMV &f = mv[k];
+                            auto up = [](double v) { return std::nextafter(v, INFINITY); };
+                            double sx = up(up(std::max(std::fabs(f.dx0[j]), std::fabs(f.dx1[j]))) * f.r);
+                            double sy = up(up(std::max(std::fabs(f.dy0[j]), std::fabs(f.dy1[j]))) * f.r);
+                            fast::Iv X{-up(sx - f.x0[j]), up(f.x1[j] + sx)}, Y{-up(sy - f.y0[j]), up(f.y1[j] + sy)};
+                            if (!inside(cx[j].v, X) || !inside(cy[j].v, Y)) bad++;
+                        }
+                }
+            }
+        }
+        dragon_state_free(ds);
+        dragon_case_free(&cs);
+    }
+    return bad;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(sin_and_cos_contain_arbs_on_100k_arguments)
+{
+    long loose = 0;
+    BOOST_CHECK_EQUAL(sin_cos_violations(100000, 1, &loose), 0);
+    BOOST_CHECK_EQUAL(loose, 0);  // and they are tight: a point's enclosure within 1e-14
+}
+
+BOOST_AUTO_TEST_CASE(link_roots_contain_arbs_on_100k_boxes)
+{
+    long fails = 0, tried = 0;
+    BOOST_CHECK_EQUAL(link_violations(100000, 2, &fails, &tried), 0);
+    BOOST_TEST_MESSAGE(tried << " link boxes, " << fails << " not decided at the double level");
+    BOOST_CHECK_GT(tried, 90000);
+    BOOST_CHECK_LE(fails, tried / 1000);  // it decides what Arb decides, but for a few
+}
+
+BOOST_AUTO_TEST_CASE(whole_chains_and_corners_contain_arbs_on_200_boxes)
+{
+    long fails = 0, checked = 0;
+    BOOST_CHECK_EQUAL(chain_violations(200, 3, &fails, &checked), 0);
+    BOOST_TEST_MESSAGE(checked << " handles checked, " << fails << " chains not enclosed");
+    BOOST_CHECK_LE(fails, 2);
+    BOOST_CHECK_GT(checked, 20000);
+}
+
+BOOST_AUTO_TEST_CASE(a_level_rounded_to_nearest_is_caught)
+{
+    Mutation on(true);
+    BOOST_CHECK_GT(sin_cos_violations(2000, 4), 0);
+    BOOST_CHECK_GT(link_violations(2000, 5), 0);
+    BOOST_CHECK_GT(chain_violations(10, 6), 0);
+}
+
+BOOST_AUTO_TEST_CASE(a_sweep_decides_as_arb_alone_does)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+    struct R { double t0, t1; Sweep expect; };
+    for (R r : {R{300.0, 310.0, Sweep::SAFE}, R{412.4738, 412.474, Sweep::COLLISION}}) {
+        double lo = head_theta_at(c.model, r.t1), hi = head_theta_at(c.model, r.t0);
+        fast::enabled = false;
+        SweepOut a = sweep_head_angles(bm, lo, hi, 120, 1);
+        fast::enabled = true;
+        SweepOut b = sweep_head_angles(bm, lo, hi, 120, 1);
+        BOOST_TEST_INFO("t in [" << r.t0 << ", " << r.t1 << "]: " << a.why << " / " << b.why);
+        BOOST_CHECK(a.result == r.expect);
+        BOOST_CHECK(b.result == r.expect);
+        BOOST_CHECK_EQUAL(a.boxes, b.boxes);
+        BOOST_CHECK_EQUAL(a.splits, b.splits);
+        BOOST_CHECK_EQUAL(a.k, b.k);
+        BOOST_CHECK_EQUAL(a.m, b.m);
+        BOOST_CHECK_EQUAL(a.box_lo, b.box_lo);
+    }
+    dragon_case_free(&c);
+}

@@ -1,0 +1,77 @@
+// fast.h - the double level of the two-level arithmetic: the spiral chain, its
+// corners and their mean-value forms in outward-rounded double intervals.
+//
+// Guarantee: every interval this module returns contains the true value for every
+// parameter of the box it was given (head angles [lo, hi], and the model's pitch
+// box), exactly as the Arb enclosures of ball.h do; it only has fewer digits (about
+// 15 instead of 38). A box the double level cannot decide goes to Arb (boxes.cpp),
+// so a verdict never rests on fewer digits than it needs; it never rests on a double
+// either:
+// - + - * / sqrt are CGAL::Interval_nt<false> (exact-rounded outward) under a
+//   CGAL::Protect_FPU_rounding<true> guard, which sets the rounding mode upward for
+//   the whole evaluation and restores it (no hand-rolled rounding modes). The
+//   library is compiled with -frounding-math (CGAL's CMake target), so the compiler
+//   folds no floating-point expression under the wrong mode.
+// - sin and cos are not libm's (glibc documents its errors only as measured): they
+//   are Taylor polynomials evaluated in that interval arithmetic after an interval
+//   argument reduction by pi/2 = P1 + [P2] (P1 a 33-bit double, so k P1 is exact;
+//   [P2] encloses the rest), plus the Lagrange remainder |r|^(M+1)/(M+1)!, the
+//   coefficients and remainders enclosed once in Arb at 128 bits and rounded outward.
+// - No libm call, and no double computed outside the interval arithmetic, is part of
+//   an enclosure: the solver's doubles are only Newton's starting points, and the
+//   midpoints of boxes are exact doubles inside them.
+// Tested against Arb on 100k random arguments, links and boxes (tests/test_fast.cpp),
+// and the same level with round-to-nearest in place of the guard (the mutation
+// mutate_rounding) is caught by that test.
+#ifndef DRAGON_VERIFY_FAST_H
+#define DRAGON_VERIFY_FAST_H
+#include <string>
+#include <vector>
+#include "ball.h"
+#include "boxes.h"
+
+namespace dv {
+namespace fast {
+
+/// A closed interval of doubles [lo, hi] (plain data: no CGAL in this header).
+struct Iv { double lo, hi; };
+
+/// The model's lengths as double intervals, rounded outward from its balls.
+struct Model {
+    bool ok = false;  ///< false when a length is not finite or the model is not the spiral
+    int N = 0;
+    Iv b, pi, inset;
+    std::vector<int> cls;
+    std::vector<Iv> d, D2, halfw;  ///< per class
+};
+Model model_from(const BallModel &m);
+
+/// Whether the sweeps use the double level (default true; dragon-verify
+/// --arb-only turns it off, for comparison).
+extern bool enabled;
+
+/// Tests only: a wrongly rounded double level (round-to-nearest instead of upward),
+/// which tests/test_fast.cpp must catch. Never set outside that test.
+extern bool mutate_rounding;
+
+/// The troupe over head angles [lo, hi] (exact doubles, lo <= hi): corner intervals
+/// (civ) and mean-value forms (mv) of benches 0 .. upto-1 (every bench when upto <
+/// 0). hints: the solver's angles (size N+1), starting points only. False, with
+/// why, when an enclosure cannot be proven at this level (then ask Arb).
+bool chain_corners(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<CornerIv> &civ,
+                   std::vector<CornerMV> &mv, std::string &why);
+
+/// The same chain's handle angles and positions (for tests; false as above).
+bool chain_handles(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<Iv> &theta,
+                   std::vector<Iv> &x, std::vector<Iv> &y, std::string &why);
+
+/// Enclosures of sin x and cos x for every x in [lo, hi] (for tests).
+void sin_cos(double lo, double hi, Iv &s, Iv &c);
+
+/// delta = theta_{k+1} - theta_k over theta_k in Th, D2 in [D2]: the root in (0, pi)
+/// of the spiral link (ball.h's spiral_link_delta, at this level; for tests).
+bool link_delta(const Model &m, Iv Th, Iv D2, double hint, Iv &X, std::string &why);
+
+}  // namespace fast
+}  // namespace dv
+#endif
