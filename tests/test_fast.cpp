@@ -8,7 +8,9 @@
 // the double level only takes work off Arb, it never changes what is proven.
 #define BOOST_TEST_MODULE fast
 #include <boost/test/unit_test.hpp>
+#include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <string>
 #include "ball.h"
@@ -221,4 +223,30 @@ BOOST_AUTO_TEST_CASE(a_sweep_decides_as_arb_alone_does)
         BOOST_CHECK_EQUAL(a.box_lo, b.box_lo);
     }
     dragon_case_free(&c);
+}
+
+BOOST_AUTO_TEST_CASE(ulp_up_and_down_move_at_least_one_ulp_outward)
+{
+    // the projections' error bounds (boxes.cpp) in place of nextafter: at least as far
+    std::mt19937_64 g(7);
+    std::uniform_int_distribution<uint64_t> bits;
+    long n = 0;
+    auto check = [&](double v) {
+        if (!std::isfinite(v)) return;
+        ++n;
+        BOOST_CHECK_GE(ulp_up(v), std::nextafter(v, INFINITY));
+        BOOST_CHECK_LE(ulp_dn(v), std::nextafter(v, -INFINITY));
+    };
+    for (double v : {0.0, -0.0, 1.0, -1.0, 0x1p-1074, -0x1p-1074, 0x1p-1022, 0x1.fffffffffffffp-1023, DBL_MAX, -DBL_MAX, 0.5, 2.0})
+        check(v);
+    for (int i = 0; i < 200000; ++i) {
+        uint64_t b = bits(g);
+        double v;
+        std::memcpy(&v, &b, sizeof v);  // every exponent, subnormals included
+        check(v);
+        check(std::ldexp(1.0, (int)(b % 2098) - 1074));  // powers of two: the ulp below is half
+    }
+    BOOST_CHECK_GT(n, 300000);
+    BOOST_CHECK(std::isnan(ulp_dn(INFINITY)) || ulp_dn(INFINITY) == INFINITY);  // never a finite wrong bound
+    BOOST_CHECK(std::isnan(ulp_up(-INFINITY)) || ulp_up(-INFINITY) == -INFINITY);
 }

@@ -70,7 +70,7 @@ template <class F> bool for_separating_normals(const double P[4][2], const doubl
         for (int e = 0; e < 4; ++e) {
             const double(*Q)[2] = who ? S : P, (*R)[2] = who ? P : S;
             double nx = Q[(e + 1) & 3][1] - Q[e][1], ny = Q[e][0] - Q[(e + 1) & 3][0];
-            double L = std::hypot(nx, ny);
+            double L = std::sqrt(nx * nx + ny * ny);  // a direction only: any is sound
             if (!(L > 0)) continue;
             nx /= L;
             ny /= L;
@@ -97,12 +97,12 @@ bool best_direction(const double P[4][2], const double S[4][2], double bn[2])
 }
 
 // Rigorous bounds of n . (x, y) for x in [x0, x1], y in [y0, y1], n exact
-// doubles: each product and sum is rounded to nearest, then moved one ulp
-// outward, which contains the exact result of that operation (the rounding
+// doubles: each product and sum is rounded to nearest, then moved at least one ulp
+// outward (ulp_up, ulp_dn), which contains the exact result of that operation (the rounding
 // error is at most half an ulp). Infinite or NaN inputs give useless (never
 // wrong) bounds: comparisons with NaN are false.
-inline double up(double v) { return std::nextafter(v, INFINITY); }
-inline double dn(double v) { return std::nextafter(v, -INFINITY); }
+inline double up(double v) { return ulp_up(v); }
+inline double dn(double v) { return ulp_dn(v); }
 inline double proj_hi(double nx, double ny, double x0, double x1, double y0, double y1)
 {
     return up(up(nx * (nx > 0 ? x1 : x0)) + up(ny * (ny > 0 ? y1 : y0)));
@@ -389,6 +389,28 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
                 out.pruned = subset ? 0 : (only_k >= 0 ? 1 : (long)N * (N - 1) / 2 - (N - 1)) - candidates;
                 if (fast_failed.empty()) {
                     out.r = BoxResult::SAFE;
+                    return out;
+                }
+                // Arb could decide these pairs no better when the box is wide and
+                // each pair has a bench with corners wider than SWEEP_EXACT_WIDTH: its
+                // 38 digits matter only where the double level's rounding (about 1e-15
+                // relative) compares with the box's own width, and its exact test runs
+                // only on narrower corners. The pairs are then left undecided at once
+                // for the caller to refine or split. Only speed depends on this choice:
+                // whatever is proven is proven by one level or the other.
+                auto cw = [&](int k) {
+                    double w = 0;
+                    for (int i = 0; i < 4; ++i) w = std::max(w, std::max(civ[k].x1[i] - civ[k].x0[i], civ[k].y1[i] - civ[k].y0[i]));
+                    return w;
+                };
+                bool arb_useless = hi - lo > ARB_MIN_BOX;
+                for (const PairKM &q : fast_failed)
+                    arb_useless = arb_useless && std::max(cw(q.k), cw(q.m)) > SWEEP_EXACT_WIDTH;
+                if (arb_useless) {
+                    out.k = fast_failed[0].k;
+                    out.m = fast_failed[0].m;
+                    out.detail = "the enclosures do not separate the pair over this box";
+                    if (failed) *failed = fast_failed;
                     return out;
                 }
                 subset = &fast_failed;  // Arb decides what is left

@@ -43,6 +43,15 @@ struct SweepOut {
     std::string reused_from; ///< that claim's id, or ""
 };
 
+/// At least one ulp above (below) v, for v computed in round-to-nearest: |v| 2^-52 is
+/// at least ulp(v) for a normal v and 2^-1074 is the ulp of a subnormal, and rounding
+/// is monotone, so v + (|v| 2^-52 + 2^-1074) rounds to a double >= the next one above v.
+/// Three flops instead of nextafter's library call (tested against it in
+/// tests/test_fast.cpp). An infinite or NaN v gives an infinity or NaN, never a finite
+/// wrong bound: callers check finiteness.
+inline double ulp_up(double v) { return v + (std::fabs(v) * 0x1p-52 + 0x1p-1074); }
+inline double ulp_dn(double v) { return v - (std::fabs(v) * 0x1p-52 + 0x1p-1074); }
+
 /// A bench's corners as double intervals (corner i in [x0, x1] x [y0, y1]), rounded
 /// outward from an enclosure (the Arb balls, or the double level of fast.h).
 struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
@@ -100,6 +109,10 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
 /// wide boxes the exact test, rational arithmetic, costs much and decides nothing
 /// the projections did not.
 const double SWEEP_EXACT_WIDTH = 1e-6;
+/// Boxes of head angles wider than this (rad) are not handed to Arb for the pairs
+/// the double level (fast.h) leaves undecided, unless the exact test could apply
+/// (boxes.cpp): there 128 bits decide nothing that 53 did not.
+const double ARB_MIN_BOX = 1e-9;
 /// The widest sub-box of head angles (rad) handed to the tangency lemma: its
 /// second-derivative enclosure is still tight there, and wider boxes are decided
 /// by the projections anyway (any width would be sound).

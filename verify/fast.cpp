@@ -231,14 +231,6 @@ inline void point(const FModel &fm, const I &th, I &x, I &y)
     x = r * c;
     y = r * s;
 }
-inline void dpoint(const FModel &fm, const I &th, I &dx, I &dy)
-{
-    I s, c;
-    sc(th, s, c);
-    dx = fm.b * (c - th * s);
-    dy = fm.b * (s + th * c);
-}
-
 // ball.cpp's corners_from, at this level (the map is linear: derivative inputs give derivatives)
 void corners_from(const FModel &fm, int k, const I &Fx, const I &Fy, const I &Bx, const I &By, I cx[4], I cy[4])
 {
@@ -255,7 +247,14 @@ void corners_from(const FModel &fm, int k, const I &Fx, const I &Fy, const I &Bx
 
 struct Chain {
     std::vector<I> th, x, y, tc, phic, dphi;
+    std::vector<I> sn, cs, pcx, pcy;  // sin and cos of th, and the point at th's centre tc
     std::vector<char> form;  // link k has its mean-value form (tc, phic, dphi)
+    // P'(th_k) from the cached sin and cos
+    void dpoint(const FModel &fm, int k, I &dx, I &dy) const
+    {
+        dx = fm.b * (cs[k] - th[k] * sn[k]);
+        dy = fm.b * (sn[k] + th[k] * cs[k]);
+    }
 };
 
 // ball.cpp's ball_chain, at this level: handles 0 .. n-1
@@ -305,15 +304,23 @@ bool chain(const FModel &fm, double lo, double hi, const double *hints, int n, C
         }
         if (!finite(ch.th[k + 1])) { why = "handle " + std::to_string(k + 1) + ": angle not finite"; return false; }
     }
+    ch.sn.assign(n, I(0));
+    ch.cs.assign(n, I(0));
+    ch.pcx.assign(n, I(0));
+    ch.pcy.assign(n, I(0));
     for (int k = 0; k < n; ++k) {
         const I &Th = ch.th[k];
-        point(fm, Th, ch.x[k], ch.y[k]);
+        sc(Th, ch.sn[k], ch.cs[k]);
+        const I r = fm.b * Th;
+        ch.x[k] = r * ch.cs[k];
+        ch.y[k] = r * ch.sn[k];
         if (is_point(Th)) continue;
-        const I cc(mid(Th)), dv2 = Th - cc;
-        I px, py, dx, dy;
-        point(fm, cc, px, py);
-        dpoint(fm, Th, dx, dy);
-        if (!meet(ch.x[k], px + dx * dv2) || !meet(ch.y[k], py + dy * dv2)) {
+        // the centre: the link's tc when the link was solved from this very angle
+        const I cc = k + 1 < n ? ch.tc[k] : I(mid(Th)), dv2 = Th - cc;
+        I dx, dy;
+        point(fm, cc, ch.pcx[k], ch.pcy[k]);
+        ch.dpoint(fm, k, dx, dy);
+        if (!meet(ch.x[k], ch.pcx[k] + dx * dv2) || !meet(ch.y[k], ch.pcy[k] + dy * dv2)) {
             why = "handle " + std::to_string(k) + ": two enclosures of its position are disjoint";
             return false;
         }
@@ -393,11 +400,11 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
         corners_from(fm, k, ch.x[k], ch.y[k], ch.x[k + 1], ch.y[k + 1], cx, cy);
         if (ch.form[k] && !is_point(ch.th[k])) {
             // the mean-value form over theta_k (ball.cpp's ball_corners)
-            I fx, fy, bx, by, dfx, dfy, dbx, dby;
-            point(fm, ch.tc[k], fx, fy);
+            I bx, by, dfx, dfy, dbx, dby;
+            const I &fx = ch.pcx[k], &fy = ch.pcy[k];  // P(tc_k)
             point(fm, ch.phic[k], bx, by);
-            dpoint(fm, ch.th[k], dfx, dfy);
-            dpoint(fm, ch.th[k + 1], dbx, dby);
+            ch.dpoint(fm, k, dfx, dfy);
+            ch.dpoint(fm, k + 1, dbx, dby);
             dbx = dbx * ch.dphi[k];
             dby = dby * ch.dphi[k];
             I dev = ch.th[k] - ch.tc[k];
