@@ -17,6 +17,9 @@
 #include "boxes.h"
 #include "fast.h"
 #include "case_util.h"
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 using namespace dv;
 
@@ -110,9 +113,22 @@ long chain_violations(int n, unsigned seed, long *fails = nullptr, long *checked
         char text[256];
         snprintf(text, sizeof text, R"({"id":"x","model":{"pitch":%.17g},"claim":{"kind":"safe_until","time":1}})", p);
         dragon_case_t cs = load(text);
+        // every fourth model a box of pitches, as the min_pitch covers have: the Arb
+        // chains at its two ends must lie inside the double level's enclosure of it
+        const bool pbox = i % 4 == 1;
+        char plo[40], phi[40];
+        snprintf(plo, sizeof plo, "%.17g", p);
+        snprintf(phi, sizeof phi, "%.17g", p * (1 + 1e-7 * U(g)));
         BallModel bm;
         std::string why;
-        BOOST_REQUIRE(ball_model_init(bm, cs, 128, why));
+        BOOST_REQUIRE(ball_model_init(bm, cs, 128, why, pbox ? plo : nullptr, pbox ? phi : nullptr));
+        std::vector<BallModel> refs(pbox ? 2 : 1);
+        if (pbox) {
+            BOOST_REQUIRE(ball_model_init(refs[0], cs, 128, why, plo, plo));
+            BOOST_REQUIRE(ball_model_init(refs[1], cs, 128, why, phi, phi));
+        } else {
+            refs[0] = bm;
+        }
         fast::Model fm = fast::model_from(bm);
         BOOST_REQUIRE(fm.ok);
         const double thmax = 32 * M_PI, thmin = 2 * M_PI * 4.5 / p;
@@ -129,12 +145,14 @@ long chain_violations(int n, unsigned seed, long *fails = nullptr, long *checked
             if (fails) (*fails)++;
             BOOST_TEST_MESSAGE("chain " << i << " not enclosed at the double level: " << why);
         } else {
-            for (double h : {lo, hi, lo + U(g) * w}) {
+            for (int q = 0; q < 3 * (int)refs.size(); ++q) {
+                const BallModel &rm = refs[(size_t)q % refs.size()];
+                double h = q / (int)refs.size() == 0 ? lo : q / (int)refs.size() == 1 ? hi : lo + U(g) * w;
                 if (h > hi) h = hi;
                 Ball H;
                 arb_set_d(H.v, h);
                 BallState st;
-                BOOST_REQUIRE_MESSAGE(ball_chain(bm, H.v, ds->theta, st, why, nullptr, upto), why);
+                BOOST_REQUIRE_MESSAGE(ball_chain(rm, H.v, ds->theta, st, why, nullptr, upto), why);
                 for (size_t k = 0; k < ft.size(); ++k) {
                     if (checked) (*checked)++;
                     if (!inside(st.theta[k].v, ft[k]) || !inside(st.x[k].v, fx[k]) || !inside(st.y[k].v, fy[k])) bad++;
@@ -143,7 +161,7 @@ long chain_violations(int n, unsigned seed, long *fails = nullptr, long *checked
                     Ball cx[4], cy[4];
                     arb_ptr px[4], py[4];
                     for (int j = 0; j < 4; ++j) { px[j] = cx[j].v; py[j] = cy[j].v; }
-                    ball_corners(bm, st, (int)k, px, py);
+                    ball_corners(rm, st, (int)k, px, py);
                     for (int j = 0; j < 4; ++j)
                         if (!inside(cx[j].v, {civ[k].x0[j], civ[k].x1[j]}) || !inside(cy[j].v, {civ[k].y0[j], civ[k].y1[j]})) bad++;
                     // the mean-value form holds at this point too: corner in C + D t, |t| <= r
@@ -249,4 +267,44 @@ BOOST_AUTO_TEST_CASE(ulp_up_and_down_move_at_least_one_ulp_outward)
     BOOST_CHECK_GT(n, 300000);
     BOOST_CHECK(std::isnan(ulp_dn(INFINITY)) || ulp_dn(INFINITY) == INFINITY);  // never a finite wrong bound
     BOOST_CHECK(std::isnan(ulp_up(-INFINITY)) || ulp_up(-INFINITY) == -INFINITY);
+}
+
+BOOST_AUTO_TEST_CASE(the_double_level_declines_what_it_cannot_prove)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+    fast::Model fm = fast::model_from(bm);
+    BOOST_REQUIRE(fm.ok);
+    fast::Iv X;
+    // a negative angle: the first-root argument does not hold, at either level
+    BOOST_CHECK(!fast::link_delta(fm, {-0.5, 0.5}, fm.D2[0], 0.3, X, why));
+    BOOST_CHECK_MESSAGE(why.find("non-negative") != std::string::npos, why);
+    Ball th, d2, B;
+    arb_set_d(th.v, -0.25);
+    arb_set_d(d2.v, fm.D2[0].lo);
+    BOOST_CHECK(!detail::spiral_link_delta(th.v, d2.v, bm.pi.v, 0.3, B.v, 128, why));
+#if defined(__SSE__) || defined(__x86_64__)
+    // flush-to-zero set by someone else: the level declines (the box goes to Arb)
+    dragon_state_t *ds = dragon_state_alloc(c.model.benches);
+    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, 80.0, -1, ds), DRAGON_OK);
+    std::vector<CornerIv> civ;
+    std::vector<CornerMV> mv;
+    BOOST_CHECK(fast::chain_corners(fm, 80.0, 80.0 + 1e-6, ds->theta, -1, civ, mv, why));
+    unsigned csr = _mm_getcsr();
+    _mm_setcsr(csr | 0x8000);
+    bool ok = fast::chain_corners(fm, 80.0, 80.0 + 1e-6, ds->theta, -1, civ, mv, why);
+    _mm_setcsr(csr);
+    BOOST_CHECK(!ok);
+    BOOST_CHECK_MESSAGE(why.find("FTZ") != std::string::npos, why);
+    dragon_state_free(ds);
+#endif
+    // a path model has no double level (its covers are Arb's)
+    dragon_case_t pc = load(R"({"id":"p","model":{"path":{"pieces":[{"line":{"length":600}}],"head":430}},"claim":{"kind":"safe_until","time":1}})");
+    BallModel pm;
+    BOOST_REQUIRE(ball_model_init(pm, pc, 128, why));
+    BOOST_CHECK(!fast::model_from(pm).ok);
+    dragon_case_free(&pc);
+    dragon_case_free(&c);
 }

@@ -306,6 +306,8 @@ void spiral_dpoint(arb_t dx, arb_t dy, const arb_t b, const arb_t th, slong prec
 // (0, pi] and hence the first behind.
 bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hint, arb_t X, slong prec, std::string &why)
 {
+    // g_delta > 0 on (0, pi] (the first-root argument below) needs theta (theta + delta) >= 0
+    if (!arb_is_nonnegative(Th)) { why = "the handle's angle is not certainly non-negative"; return false; }
     Ball c, dev, gc, gth;
     arb_get_mid_arb(c.v, Th);
     arb_sub(dev.v, Th, c.v, prec);

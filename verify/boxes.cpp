@@ -139,7 +139,7 @@ bool iv_separated(const CornerIv &A, const CornerIv &B)
         double bx = nx * (nx > 0 ? B.x0[i] : B.x1[i]), by = ny * (ny > 0 ? B.y0[i] : B.y1[i]);
         minB = std::min(minB, bx + by - E * (std::fabs(bx) + std::fabs(by)) - DBL_MIN);
     }
-    return maxA < minB;
+    return std::isfinite(maxA) && std::isfinite(minB) && maxA < minB;  // a NaN direction drops out of max/min
 }
 
 }  // namespace
@@ -177,9 +177,10 @@ bool mv_separated(const CornerMV &A, const CornerMV &B)
     // (two benches end to end on one turn), where the spread is largest.
     return for_separating_normals(P, S, [&](double nx, double ny, double) {
         auto spread = [&](const CornerMV &F, int i) {  // >= max |n . D_i| r
-            double q = std::max(std::fabs(proj_lo(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])),
-                                std::fabs(proj_hi(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])));
-            return up(q * F.r);
+            double a = std::fabs(proj_lo(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i])),
+                   b = std::fabs(proj_hi(nx, ny, F.dx0[i], F.dx1[i], F.dy0[i], F.dy1[i]));
+            if (!std::isfinite(a) || !std::isfinite(b)) return (double)INFINITY;  // std::max would drop a NaN
+            return up(std::max(a, b) * F.r);
         };
         double maxA = -INFINITY, minB = INFINITY;
         bool finite = true;  // std::max drops a NaN: every bound is checked instead

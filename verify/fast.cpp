@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 namespace dv {
 namespace fast {
@@ -26,6 +29,22 @@ struct Guard {
     std::optional<CGAL::Protect_FPU_rounding<true>> p;
     Guard() { if (!mutate_rounding) p.emplace(CGAL_FE_UPWARD); }
 };
+
+// The guard sets the rounding bits only. Flush-to-zero or denormals-are-zero (set by
+// nothing in this program, but a library built with -ffast-math could) would flush a
+// tiny upper bound to 0 and read 2^-1074 as 0: then the double level declines and the
+// box goes to Arb.
+bool flushing(std::string &why)
+{
+#if defined(__SSE__) || defined(__x86_64__)
+    if (_mm_getcsr() & 0x8040) {
+        why = "the floating-point unit flushes subnormals (FTZ/DAZ): no double level";
+        return true;
+    }
+#endif
+    (void)why;
+    return false;
+}
 
 const int MAXDEG = 40;
 struct Row { double t; int M; double E; };  // |r| <= t: degree M, remainder <= E
@@ -200,6 +219,8 @@ template <class F, class DF> bool newton(const F &f, const DF &df, double x0, do
 // delta for every theta in Th (see ball.cpp's spiral_link_delta for the argument)
 bool link_root(const FModel &fm, const I &Th, const I &D2, double hint, I &X, std::string &why)
 {
+    // g_delta > 0 on (0, pi] (the first-root argument) needs theta (theta + delta) >= 0
+    if (!(Th.inf() >= 0)) { why = "the handle's angle is not certainly non-negative"; return false; }
     const double c = mid(Th);
     const I C(c), dev = Th - C;
     auto F = [&](double x) {
@@ -288,7 +309,10 @@ bool chain(const FModel &fm, double lo, double hi, const double *hints, int n, C
             I Y(yv);
             I gy = g(C, Y, trig(Y), D2), gd = g_delta(C, Xc, trig(Xc));
             if (!finite(gy) || !finite(gd) || has_zero(gd)) { ok_c = false; break; }
-            ok_c = meet(Xc, Y - gy / gd);
+            if (!meet(Xc, Y - gy / gd)) {  // both hold delta(c): disjoint means a broken enclosure
+                why = "handle " + std::to_string(k + 1) + ": the centre root left its enclosure";
+                return false;
+            }
         }
         if (!ok_c || !finite(Xc)) continue;
         LinkTrig t = trig(X);
@@ -369,6 +393,7 @@ bool chain_handles(const Model &m, double lo, double hi, const double *hints, in
     if (!m.ok) { why = "the model has no double level"; return false; }
     if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { why = "no box"; return false; }
     consts();
+    if (flushing(why)) return false;
     int n = (upto >= 0 && upto < m.N ? upto : m.N) + 1;
     Guard guard;
     Scope sc(m);
@@ -387,6 +412,7 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
     if (!m.ok) { why = "the model has no double level"; return false; }
     if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { why = "no box"; return false; }
     consts();
+    if (flushing(why)) return false;
     const int benches = upto >= 0 && upto < m.N ? upto : m.N;
     civ.resize(m.N);
     mv.assign(m.N, CornerMV());
@@ -450,6 +476,7 @@ bool link_delta(const Model &m, Iv Th, Iv D2, double hint, Iv &X, std::string &w
 {
     if (!m.ok) { why = "the model has no double level"; return false; }
     consts();
+    if (flushing(why)) return false;
     Guard guard;
     Scope sc(m);
     I x;

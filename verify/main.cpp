@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <vector>
 #include "claims.h"
+#include "fast.h"
 #include "exact.h"
 #include "progress.h"
 #include "workbook.h"
@@ -26,7 +27,7 @@ void usage(FILE *f)
 {
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
-                 "                     [--progress | --no-progress] [--no-reuse] FILE...\n"
+                 "                     [--progress | --no-progress] [--no-reuse] [--arb-only] FILE...\n"
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] [--first]\n"
                  "                     [--max-wrong N|all] [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
                  "       dragon-verify --audit N [--seed S] [--kinds K,...] [--paths random] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
@@ -39,6 +40,8 @@ void usage(FILE *f)
                  "than 1e-12 (13 decimals) around a high-precision candidate and print the certified digits.\n"
                  "--no-reuse: decide every claim on its own (by default a range that an earlier claim of the\n"
                  "run proved about the same model -- a sweep, a cover -- is not proven again).\n"
+                 "--arb-only: decide every box of a spiral sweep in Arb alone, without the double-interval\n"
+                 "level first (slower; the same verdicts: for comparison and benchmarks).\n"
                  "--progress: one live line on stderr per running claim (share of the range proven,\n"
                  "boxes, pairs, elapsed, time left); the default on a terminal without --json.\n"
                  "--workbook: check contest workbooks (result1, result4; result2 with --time T) cell by cell:\n"
@@ -225,6 +228,7 @@ int main(int argc, char **argv)
         }
         else if (a == "--no-progress") progress_flag = 0;
         else if (a == "--no-reuse") no_reuse = true;
+        else if (a == "--arb-only") dv::fast::enabled = false;
         else if (a == "--tighten") tighten = true;
         else if (a == "--certificates") {
             if (!v) { std::fprintf(stderr, "dragon-verify: error: --certificates needs a folder\n"); return 2; }

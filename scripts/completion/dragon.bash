@@ -63,7 +63,7 @@ _dragon_verify()
         --budget|--max-prec|--time|--tolerance|--audit|--seed|--pitch|--speed|--benches|--start-turn|--radius|--ratio) return ;;
     esac
     if [[ $cur == -* ]]; then
-        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --no-reuse
+        COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --no-reuse --arb-only
                                  --workbook --time --tolerance --report --first --max-wrong --pitch --speed --benches --start-turn
                                  --radius --ratio --audit --seed --kinds --paths --out --help --version" -- "$cur"))
     else
