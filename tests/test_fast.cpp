@@ -16,6 +16,7 @@
 #include "ball.h"
 #include "boxes.h"
 #include "fast.h"
+#include "cover.h"
 #include "case_util.h"
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
@@ -307,4 +308,75 @@ BOOST_AUTO_TEST_CASE(the_double_level_declines_what_it_cannot_prove)
     BOOST_CHECK(!fast::model_from(pm).ok);
     dragon_case_free(&pc);
     dragon_case_free(&c);
+}
+
+// The U-turn's shortcut (cover.h, path_fast_corners and path_fast_ratios): the chain
+// in Arb up to the first handle on the in-spiral, the double level's spiral troupe
+// behind it. At points of random boxes of head positions over the contest's window,
+// Arb's path chain (every link proven on the path, no shortcut) puts every corner
+// inside the shortcut's corner intervals and mean-value forms, and every speed ratio
+// inside its enclosure. (Starting the shortcut on the out-spiral, piece 3, fails here.)
+static long uturn_violations(const char *pitch, const char *radius, const char *ratio, int n, unsigned seed, long &applied,
+                      long &checked)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"max_head_speed","speed":1.2,"tolerance":0.1}})");
+    BallPath p;
+    BallModel m;
+    std::string why;
+    BOOST_REQUIRE(ball_path_init(p, pitch, radius, ratio, 64, why));
+    BOOST_REQUIRE(ball_model_init(m, c, 64, why, pitch, pitch));
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> S(-100.0, 100.0), U(0, 1), E(-8, -1);
+    long bad = 0;
+    for (int i = 0; i < n; ++i) {
+        double lo = S(g), w = i % 5 == 0 ? 0.0 : std::pow(10.0, E(g)), hi = lo + w;
+        Ball S0, a, b;
+        arb_set_d(a.v, lo);
+        arb_set_d(b.v, hi);
+        arb_union(S0.v, a.v, b.v, 64);
+        std::vector<CornerIv> civ;
+        std::vector<CornerMV> mv;
+        std::vector<fast::Iv> R;
+        int ks = -1, ks2 = -1;
+        if (!path_fast_corners(m, p, S0.v, civ, mv, ks, why)) continue;
+        BOOST_REQUIRE_MESSAGE(path_fast_ratios(m, p, S0.v, R, ks2, why), why);
+        BOOST_CHECK_EQUAL(ks, ks2);
+        applied++;
+        for (double s : {lo, hi, lo + U(g) * w}) {
+            if (s > hi) s = hi;
+            PathChain q;
+            BOOST_REQUIRE_MESSAGE(path_chain_at(m, p, s, q, why), why);
+            for (int k = 0; k <= m.N; ++k)  // the speed ratios R_k = ds_k / ds0
+                if (!inside(q.ratio[(size_t)k].v, R[(size_t)k])) bad++;
+            for (int k = 0; k < m.N; ++k) {
+                Ball cx[4], cy[4];
+                arb_ptr px[4], py[4];
+                for (int j = 0; j < 4; ++j) { px[j] = cx[j].v; py[j] = cy[j].v; }
+                path_corners(m, q, nullptr, nullptr, k, px, py);
+                checked++;
+                for (int j = 0; j < 4; ++j) {
+                    if (!inside(cx[j].v, {civ[k].x0[j], civ[k].x1[j]}) || !inside(cy[j].v, {civ[k].y0[j], civ[k].y1[j]})) bad++;
+                    if (!mv[k].ok) continue;
+                    const CornerMV &f = mv[k];
+                    auto up = [](double v) { return std::nextafter(v, INFINITY); };
+                    double sx = up(up(std::max(std::fabs(f.dx0[j]), std::fabs(f.dx1[j]))) * f.r);
+                    double sy = up(up(std::max(std::fabs(f.dy0[j]), std::fabs(f.dy1[j]))) * f.r);
+                    if (!inside(cx[j].v, {-up(sx - f.x0[j]), up(f.x1[j] + sx)}) || !inside(cy[j].v, {-up(sy - f.y0[j]), up(f.y1[j] + sy)}))
+                        bad++;
+                }
+            }
+        }
+    }
+    dragon_case_free(&c);
+    return bad;
+}
+
+BOOST_AUTO_TEST_CASE(uturn_corners_by_the_shortcut_contain_the_path_chains)
+{
+    long applied = 0, checked = 0;
+    BOOST_CHECK_EQUAL(uturn_violations("1.7", "4.5", "2", 60, 8, applied, checked), 0);
+    BOOST_CHECK_EQUAL(uturn_violations("1.9614", "5.43", "2.91", 30, 9, applied, checked), 0);
+    BOOST_TEST_MESSAGE(applied << " U-turn boxes by the shortcut, " << checked << " benches checked");
+    BOOST_CHECK_GT(applied, 80);  // it applies on both sides of the turn
+    BOOST_CHECK_GT(checked, 50000);
 }

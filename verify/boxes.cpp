@@ -311,6 +311,49 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
     return out;
 }
 
+FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<CornerMV> &mv, int ex_k, int ex_m,
+                     int only_k, int only_m, const std::vector<PairKM> *subset)
+{
+    FastPairs out;
+    auto test = [&](int k, int mm) -> int {
+        if (iv_separated(civ[k], civ[mm]) || mv_separated(mv[k], mv[mm])) { out.pairs++; return 0; }
+        out.failed.push_back({k, mm});
+        return 2;
+    };
+    auto finite = [&](int k) {
+        bool f = true;
+        for (int i = 0; i < 4; ++i)
+            f = f && std::isfinite(civ[k].x0[i]) && std::isfinite(civ[k].x1[i]) && std::isfinite(civ[k].y0[i]) &&
+                std::isfinite(civ[k].y1[i]);
+        return f;
+    };
+    if (subset) {
+        for (const PairKM &q : *subset) {
+            int k = std::min(q.k, q.m), mm = std::max(q.k, q.m);
+            if (mm - k < 2 || mm >= N || k < 0) continue;
+            if (!finite(k) || !finite(mm)) { out.finite = false; return out; }
+            test(k, mm);
+        }
+        return out;
+    }
+    std::vector<Aabb> box;
+    for (int k = 0; k < N; ++k) {
+        if (!finite(k)) { out.finite = false; return out; }
+        Aabb q{INFINITY, -INFINITY, INFINITY, -INFINITY, k};
+        for (int i = 0; i < 4; ++i) {
+            q.x0 = std::min(q.x0, civ[k].x0[i]);
+            q.x1 = std::max(q.x1, civ[k].x1[i]);
+            q.y0 = std::min(q.y0, civ[k].y0[i]);
+            q.y1 = std::max(q.y1, civ[k].y1[i]);
+        }
+        box.push_back(q);
+    }
+    long candidates = 0;
+    sweep_pairs(box, ex_k, ex_m, only_k, only_m, true, test, candidates);
+    out.pruned = (only_k >= 0 ? 1 : (long)N * (N - 1) / 2 - (N - 1)) - candidates;
+    return out;
+}
+
 namespace {
 
 // Decide one box of head angles [lo, hi] (exact doubles): every pair, or only
@@ -353,41 +396,11 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
         std::vector<CornerIv> civ;
         std::vector<CornerMV> fmv;
         if (fm.ok && fast::chain_corners(fm, lo, hi, ds->theta, upto, civ, fmv, why)) {
-            long pairs = 0;
-            auto test = [&](int k, int mm) -> int {
-                if (iv_separated(civ[k], civ[mm]) || mv_separated(fmv[k], fmv[mm])) { pairs++; return 0; }
-                fast_failed.push_back({k, mm});
-                return 2;
-            };
-            std::vector<Aabb> box;
-            bool finite = true;
-            for (int k = 0; k < (subset ? upto : N) && finite; ++k) {
-                if (subset && !need[k]) continue;
-                Aabb q{INFINITY, -INFINITY, INFINITY, -INFINITY, k};
-                for (int i = 0; i < 4; ++i) {
-                    finite = finite && std::isfinite(civ[k].x0[i]) && std::isfinite(civ[k].x1[i]) &&
-                             std::isfinite(civ[k].y0[i]) && std::isfinite(civ[k].y1[i]);
-                    q.x0 = std::min(q.x0, civ[k].x0[i]);
-                    q.x1 = std::max(q.x1, civ[k].x1[i]);
-                    q.y0 = std::min(q.y0, civ[k].y0[i]);
-                    q.y1 = std::max(q.y1, civ[k].y1[i]);
-                }
-                box.push_back(q);
-            }
-            if (finite) {
-                long candidates = 0;
-                if (subset) {
-                    for (const PairKM &q : *subset) {
-                        int k = std::min(q.k, q.m), mm = std::max(q.k, q.m);
-                        if (mm - k < 2 || mm >= N || k < 0) continue;
-                        ++candidates;
-                        test(k, mm);
-                    }
-                } else {
-                    sweep_pairs(box, ex_k, ex_m, only_k, only_m, true, test, candidates);
-                }
-                out.pairs = pairs;
-                out.pruned = subset ? 0 : (only_k >= 0 ? 1 : (long)N * (N - 1) / 2 - (N - 1)) - candidates;
+            FastPairs fp = fast_pairs(N, civ, fmv, ex_k, ex_m, only_k, only_m, subset);
+            if (fp.finite) {
+                fast_failed = fp.failed;
+                out.pairs = fp.pairs;
+                out.pruned = fp.pruned;
                 if (fast_failed.empty()) {
                     out.r = BoxResult::SAFE;
                     return out;

@@ -103,6 +103,18 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
                          int only_k = -1, int only_m = -1, const std::vector<CornerMV> *mv = nullptr,
                          const std::vector<PairKM> *subset = nullptr, std::vector<PairKM> *failed = nullptr,
                          double exact_width = INFINITY);
+/// The double level's pair tests (fast.h): iv_separated, then mv_separated, on corner
+/// intervals and forms of N benches, every non-adjacent pair whose bounding boxes
+/// meet (filtered as decide_pairs does) or only the pairs of subset (then only their
+/// benches are read). failed: the pairs neither test proves apart (it never proves an
+/// overlap); finite is false, and nothing is proven, when a bench read is not finite.
+struct FastPairs {
+    long pairs = 0, pruned = 0;
+    bool finite = true;
+    std::vector<PairKM> failed;
+};
+FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<CornerMV> &mv, int ex_k, int ex_m,
+                     int only_k, int only_m, const std::vector<PairKM> *subset = nullptr);
 /// exact_width: the exact CGAL test is tried only on pairs whose corner
 /// intervals are all at most this wide (m); wider pairs stay undecided (never
 /// a wrong verdict: the box is split). The sweeps use SWEEP_EXACT_WIDTH: over

@@ -2,6 +2,7 @@
 #include "cover.h"
 #include "progress.h"
 #include "boxes.h"
+#include "fast.h"
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -11,7 +12,108 @@ namespace dv {
 using namespace detail;
 
 namespace {
+// What path_fast_corners and path_fast_ratios share: the chain in Arb up to handle
+// ks, the first on the in-spiral over the whole box, and the start of the double
+// level's spiral troupe there.
+struct FastStart {
+    PathChain pc, box;
+    int ks = -1;
+    fast::Model fm;
+    double lo = 0, hi = 0;   // handle ks's angle, every head position of the box
+    std::vector<double> h;   // hints for handles ks .. N (starting points only)
+};
+bool fast_start(const BallModel &m, const BallPath &p, const arb_t S0, FastStart &f, std::string &why)
+{
+    if (p.pc.empty()) { why = "no path"; return false; }
+    const BallPiece &q = p.pc[0];
+    if (q.kind != DRAGON_SPIRAL || !q.open0 || q.dir != -1 || q.mirror != 1 || !arb_is_one(q.rot[0].v) ||
+        !arb_is_zero(q.rot[1].v) || !arb_is_zero(q.off[0].v) || !arb_is_zero(q.off[1].v)) {
+        why = "the path does not start with a plain inward spiral";
+        return false;
+    }
+    const int N = m.N;
+    f.fm = fast::model_from(m, q.b.v);  // the piece's b: the troupe's pitch is not used on a path
+    if (!f.fm.ok) { why = "the model has no double level"; return false; }
+    f.ks = N;
+    if (!path_chain_centred_until(m, p, S0, 0, f.pc, f.box, f.ks, why)) return false;
+    if (f.ks >= N) { why = "no handle on the in-spiral"; return false; }
+    const arb_struct *th = f.box.pt[f.ks].theta.v;
+    f.lo = ball_lo(th);
+    f.hi = ball_hi(th);
+    if (!(f.lo > 0) || !(f.lo <= f.hi) || !std::isfinite(f.hi)) { why = "the in-spiral angle is not enclosed"; return false; }
+    f.h.assign((size_t)(N - f.ks) + 1, 0.0);
+    f.h[0] = 0.5 * (f.lo + f.hi);
+    for (int j = 0; j < N - f.ks; ++j) {
+        double d = dragon_model_spacing(&m.dbl, f.ks + j), del;
+        if (dragon_chain_link(q.bd, f.h[j], d, d / (q.bd * std::sqrt(1 + f.h[j] * f.h[j])), &del) != DRAGON_OK) {
+            why = "no hint";
+            return false;
+        }
+        f.h[(size_t)j + 1] = f.h[j] + del;
+    }
+    return true;
+}
+}  // namespace
+
+bool path_fast_corners(const BallModel &m, const BallPath &p, const arb_t S0, std::vector<CornerIv> &civ,
+                       std::vector<CornerMV> &mv, int &ks, std::string &why)
+{
+    FastStart f;
+    if (!fast_start(m, p, S0, f, why)) return false;
+    const int N = m.N;
+    ks = f.ks;
+    civ.assign(N, CornerIv());
+    mv.assign(N, CornerMV());
+    const slong prec = p.prec;
+    Ball mid, dev;
+    arb_get_mid_arb(mid.v, S0);
+    arb_sub(dev.v, S0, mid.v, prec);
+    for (int k = 0; k < ks; ++k) {
+        Ball cx[4], cy[4];
+        arb_ptr px[4], py[4];
+        for (int i = 0; i < 4; ++i) { px[i] = cx[i].v; py[i] = cy[i].v; }
+        path_corners(m, f.box, &f.pc, dev.v, k, px, py, &mv[k]);
+        for (int i = 0; i < 4; ++i) {
+            civ[k].x0[i] = ball_lo(cx[i].v);
+            civ[k].x1[i] = ball_hi(cx[i].v);
+            civ[k].y0[i] = ball_lo(cy[i].v);
+            civ[k].y1[i] = ball_hi(cy[i].v);
+        }
+    }
+    std::vector<CornerIv> fc;
+    std::vector<CornerMV> fmv;
+    if (!fast::chain_corners(f.fm, f.lo, f.hi, f.h.data(), -1, fc, fmv, why, ks)) return false;
+    for (int j = 0; j < N - ks; ++j) {
+        civ[(size_t)(ks + j)] = fc[(size_t)j];
+        mv[(size_t)(ks + j)] = fmv[(size_t)j];
+    }
+    return true;
+}
+
+bool path_fast_ratios(const BallModel &m, const BallPath &p, const arb_t S0, std::vector<fast::Iv> &R, int &ks,
+                      std::string &why)
+{
+    FastStart f;
+    if (!fast_start(m, p, S0, f, why)) return false;
+    ks = f.ks;
+    const int N = m.N;
+    R.assign((size_t)N + 1, fast::Iv{0, 0});
+    for (int k = 0; k <= ks; ++k) {
+        R[(size_t)k] = {ball_lo(f.box.ratio[k].v), ball_hi(f.box.ratio[k].v)};
+        if (!std::isfinite(R[(size_t)k].lo) || !std::isfinite(R[(size_t)k].hi)) { why = "a speed ratio is not enclosed"; return false; }
+    }
+    std::vector<fast::Iv> Rs;
+    if (!fast::chain_ratios(f.fm, f.lo, f.hi, f.h.data(), ks, R[(size_t)ks], Rs, why)) return false;
+    for (int j = 1; j <= N - ks; ++j) R[(size_t)(ks + j)] = Rs[(size_t)j];
+    return true;
+}
+
+namespace {
 typedef std::chrono::steady_clock Clock;
+
+// Boxes of head positions wider than this (m) that the double level's enclosures
+// leave undecided are split without asking Arb (see in_spiral_fast).
+const double FAST_SPLIT_WIDTH = 1e-6;
 
 struct CoverShared {
     Clock::time_point start;
@@ -21,6 +123,45 @@ struct CoverShared {
     PairFilter filter;
     double total = 1;
 };
+
+// The double level on the U-turn (path_fast_corners, cover.h), its pairs decided by
+// the double level's tests: PROVEN when every pair is proven apart; LEFT when every
+// enclosure held but some pair is not proven (left names the first); NO otherwise.
+enum class Fast { NO, PROVEN, LEFT };
+Fast in_spiral_fast(const BallModel &m, const BallPath &p, const arb_t S0, const PairFilter &f, long &pairs, PairKM &left)
+{
+    std::vector<CornerIv> civ;
+    std::vector<CornerMV> mv;
+    int ks;
+    std::string why;
+    if (!fast::enabled || !path_fast_corners(m, p, S0, civ, mv, ks, why)) return Fast::NO;
+    FastPairs fp = fast_pairs(m.N, civ, mv, f.ex_k, f.ex_m, f.only_k, f.only_m);
+    if (!fp.finite) return Fast::NO;
+    pairs = fp.pairs;
+    if (!fp.failed.empty()) {
+        left = fp.failed[0];
+        return Fast::LEFT;
+    }
+    return Fast::PROVEN;
+}
+
+// The ratio cover's test on the same split: PROVEN when every |R_k| < tau (up: the
+// largest upper bound of |R_k|), LEFT when some is not proven below, NO otherwise.
+Fast ratios_fast(const BallModel &m, const BallPath &p, const arb_t S0, const arb_t tau, double &up)
+{
+    std::vector<fast::Iv> R;
+    int ks;
+    std::string why;
+    if (!fast::enabled || !path_fast_ratios(m, p, S0, R, ks, why)) return Fast::NO;
+    const double t = ball_lo(tau);  // |R| <= hi < t <= tau: comparisons of doubles are exact
+    up = 0;
+    for (const fast::Iv &r : R) {
+        double a = std::max(-r.lo, r.hi);
+        if (!(a < t)) return Fast::LEFT;
+        up = std::fmax(up, a);
+    }
+    return Fast::PROVEN;
+}
 
 // one chunk [a, b] of head positions, boxes of about 0.1 m split where needed; with
 // tau: every ratio < tau; without (nullptr): no two non-adjacent benches touch
@@ -66,6 +207,34 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
         // the centre chain at the exact midpoint of S0 (the mean-value forms need it)
         Ball mid;
         arb_get_mid_arb(mid.v, S0.v);
+        long fpairs = 0;
+        PairKM left{-1, -1};
+        double fup = 0;
+        Fast fr = tau ? ratios_fast(m, p, S0.v, tau, fup) : in_spiral_fast(m, p, S0.v, sh.filter, fpairs, left);
+        if (fr == Fast::PROVEN && tau) {
+            if (bx.fresh) w *= 1.5;
+            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
+            ++o.boxes;
+            o.max_upper = std::fmax(o.max_upper, fup);
+            o.bounds.push_back({bx.a, bx.b, fup});
+            continue;
+        }
+        if (fr == Fast::PROVEN) {
+            o.pair_certs += fpairs;
+            ++o.boxes;
+            if (bx.fresh) w *= 1.5;
+            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, fpairs);
+            continue;
+        }
+        if (fr == Fast::LEFT && bx.b - bx.a > FAST_SPLIT_WIDTH) {
+            // as in the spiral sweeps (boxes.h, ARB_MIN_BOX): on a wide box Arb's digits
+            // decide no more; split at once (only speed depends on this choice)
+            ++o.splits;
+            if (bx.fresh) w = 0.5 * (bx.b - bx.a);
+            stack.push_back({c, bx.b, false});
+            stack.push_back({bx.a, c, false});
+            continue;
+        }
         bool ok = path_chain_centred(m, p, S0.v, pc, box, why);
         bool proven = ok;
         double up = 0;

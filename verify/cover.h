@@ -5,6 +5,8 @@
 #define DRAGON_VERIFY_COVER_H
 #include <array>
 #include "links.h"
+#include "boxes.h"
+#include "fast.h"
 
 namespace dv {
 
@@ -16,6 +18,27 @@ struct PairFilter {
     int ex_k = -1, ex_m = -1, only_k = -1, only_m = -1;
     bool active() const { return ex_k >= 0 || only_k >= 0; }
 };
+
+/// The double level (fast.h) on the U-turn, for the handles on its in-spiral. Piece 0
+/// is an inward spiral of the plain form b theta (cos, sin), open behind: once a handle
+/// lies on it, every handle behind does too (behind it on a piece with no start), and
+/// each of their links is the spiral link of ball.h -- the closed form links.cpp proves
+/// there (in_link, by the same first-root lemma). So the chain is solved in Arb from
+/// the head only up to the first handle ks >= 1 proven on piece 0 over the whole box
+/// S0, and from there on it is the spiral troupe of benches ks .. N-1 with handle ks's
+/// angle in its Arb enclosure, which the spiral sweep's double level encloses. civ and
+/// mv (N benches): benches before ks from Arb (path_corners, forms in the head's arc
+/// length), the rest from the double level (forms in each bench's own angle: the
+/// separation tests hold for every value of each parameter). False, with why, when the
+/// path has no such piece, the model has no double level, or an enclosure fails.
+bool path_fast_corners(const BallModel &m, const BallPath &p, const arb_t S0, std::vector<CornerIv> &civ,
+                       std::vector<CornerMV> &mv, int &ks, std::string &why);
+
+/// The same split for the speed ratios: R[k] (k = 0 .. N) encloses R_k = ds_k / ds0 for
+/// every head position of S0, from Arb (the path chain's best enclosure) up to ks and
+/// from the double level (fast::chain_ratios) behind it.
+bool path_fast_ratios(const BallModel &m, const BallPath &p, const arb_t S0, std::vector<fast::Iv> &R, int &ks,
+                      std::string &why);
 
 /// Cover head positions [lo, hi] (arc lengths; exact dyadic ends) with boxes and
 /// prove every ratio v_k / v_0 < tau on each, splitting where needed.

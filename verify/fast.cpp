@@ -155,9 +155,10 @@ void sc(const I &x, I &s, I &c)
 struct FModel {
     I b, pi, inset;
     const Model *m;
-    I D2(int k) const { return iv(m->D2[m->cls[k]]); }
-    I d(int k) const { return iv(m->d[m->cls[k]]); }
-    I halfw(int k) const { return iv(m->halfw[m->cls[k]]); }
+    int first = 0;  // bench k of a chain here is the troupe's bench first + k
+    I D2(int k) const { return iv(m->D2[m->cls[first + k]]); }
+    I d(int k) const { return iv(m->d[m->cls[first + k]]); }
+    I halfw(int k) const { return iv(m->halfw[m->cls[first + k]]); }
 };
 
 // the spiral link g(th, delta) = delta^2 + 4 th (th + delta) s^2 - D2 (s = sin(delta/2))
@@ -267,7 +268,7 @@ void corners_from(const FModel &fm, int k, const I &Fx, const I &Fy, const I &Bx
 }
 
 struct Chain {
-    std::vector<I> th, x, y, tc, phic, dphi;
+    std::vector<I> th, x, y, tc, phic, dphi, delta;
     std::vector<I> sn, cs, pcx, pcy;  // sin and cos of th, and the point at th's centre tc
     std::vector<char> form;  // link k has its mean-value form (tc, phic, dphi)
     // P'(th_k) from the cached sin and cos
@@ -288,6 +289,7 @@ bool chain(const FModel &fm, double lo, double hi, const double *hints, int n, C
     ch.phic.assign(n, I(0));
     ch.dphi.assign(n, I(0));
     ch.form.assign(n, 0);
+    ch.delta.assign(n, I(0));
     ch.th[0] = I(lo, hi);
     for (int k = 0; k + 1 < n; ++k) {
         const I Th = ch.th[k], D2 = fm.D2(k);
@@ -299,6 +301,7 @@ bool chain(const FModel &fm, double lo, double hi, const double *hints, int n, C
             return false;
         }
         ch.th[k + 1] = Th + X;
+        ch.delta[k] = X;
         ch.tc[k] = C;
         if (is_point(Th)) continue;  // a point box: the direct enclosure is the form
         // the root at the exact centre: two Newton steps from X keep delta(c) (ball.cpp)
@@ -365,6 +368,25 @@ struct Scope {  // the model and its guard, for one public call
 
 }  // namespace
 
+Model model_from(const BallModel &bm, const arb_t b)
+{
+    Model m = model_from(bm);
+    if (!m.ok) return m;
+    // the spiral's own b, and (d / b)^2 from it: every length an enclosure of the true one
+    Ball q;
+    m.b.lo = ball_lo(b);
+    m.b.hi = ball_hi(b);
+    m.ok = std::isfinite(m.b.lo) && std::isfinite(m.b.hi) && m.b.lo > 0;
+    for (size_t j = 0; j < bm.dc.size() && m.ok; ++j) {
+        arb_div(q.v, bm.dc[j].v, b, 128);
+        arb_sqr(q.v, q.v, 128);
+        m.D2[j].lo = ball_lo(q.v);
+        m.D2[j].hi = ball_hi(q.v);
+        m.ok = std::isfinite(m.D2[j].lo) && std::isfinite(m.D2[j].hi);
+    }
+    return m;
+}
+
 Model model_from(const BallModel &bm)
 {
     consts();
@@ -407,17 +429,19 @@ bool chain_handles(const Model &m, double lo, double hi, const double *hints, in
 }
 
 bool chain_corners(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<CornerIv> &civ,
-                   std::vector<CornerMV> &mv, std::string &why)
+                   std::vector<CornerMV> &mv, std::string &why, int first)
 {
     if (!m.ok) { why = "the model has no double level"; return false; }
     if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { why = "no box"; return false; }
+    if (first < 0 || first >= m.N) { why = "no bench to start from"; return false; }
     consts();
     if (flushing(why)) return false;
-    const int benches = upto >= 0 && upto < m.N ? upto : m.N;
-    civ.resize(m.N);
-    mv.assign(m.N, CornerMV());
+    const int left = m.N - first, benches = upto >= 0 && upto < left ? upto : left;
+    civ.resize(left);
+    mv.assign(left, CornerMV());
     Guard guard;
     Scope sc(m);
+    sc.fm.first = first;
     const FModel &fm = sc.fm;
     Chain ch;
     if (!chain(fm, lo, hi, hints, benches + 1, ch, why)) return false;
@@ -458,6 +482,45 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
             civ[k].x0[i] = cx[i].inf(); civ[k].x1[i] = cx[i].sup();
             civ[k].y0[i] = cy[i].inf(); civ[k].y1[i] = cy[i].sup();
         }
+    }
+    return true;
+}
+
+bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int first, Iv R0, std::vector<Iv> &R,
+                  std::string &why)
+{
+    if (!m.ok) { why = "the model has no double level"; return false; }
+    if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi) || !(R0.lo <= R0.hi) || !std::isfinite(R0.lo) ||
+        !std::isfinite(R0.hi)) { why = "no box"; return false; }
+    if (first < 0 || first >= m.N) { why = "no bench to start from"; return false; }
+    consts();
+    if (flushing(why)) return false;
+    const int n = m.N - first + 1;
+    Guard guard;
+    Scope sc(m);
+    sc.fm.first = first;
+    const FModel &fm = sc.fm;
+    Chain ch;
+    if (!chain(fm, lo, hi, hints, n, ch, why)) return false;
+    R.resize(n);
+    I r(R0.lo, R0.hi);
+    R[0] = R0;
+    for (int k = 0; k + 1 < n; ++k) {
+        // links.cpp's spiral_link_rho: rho = phi' sqrt((1 + theta_{k+1}^2) / (1 + theta_k^2)),
+        // phi' = 1 - g_theta / g_delta over (Theta_k, X_k), each proven positive
+        const I &Th = ch.th[k], &X = ch.delta[k], &Ph = ch.th[k + 1];
+        LinkTrig t = trig(X);
+        I gd = g_delta(Th, X, t);
+        if (!(gd.inf() > 0)) { why = "handle " + std::to_string(first + k + 1) + ": g_delta not certainly positive"; return false; }
+        I dp = 1 - g_th(Th, X, t) / gd;
+        I rho = dp * CGAL::sqrt((1 + CGAL::square(Ph)) / (1 + CGAL::square(Th)));
+        if (!(dp.inf() > 0) || !(rho.inf() > 0) || !finite(rho)) {
+            why = "handle " + std::to_string(first + k + 1) + ": speed ratio not certainly positive";
+            return false;
+        }
+        r = r * rho;
+        if (!finite(r)) { why = "handle " + std::to_string(first + k + 1) + ": speed ratio not finite"; return false; }
+        R[(size_t)k + 1] = out(r);
     }
     return true;
 }

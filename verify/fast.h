@@ -45,6 +45,8 @@ struct Model {
     std::vector<Iv> d, D2, halfw;  ///< per class
 };
 Model model_from(const BallModel &m);
+/// The same troupe on a spiral of its own b (a path's piece): b, and (d / b)^2 from it.
+Model model_from(const BallModel &m, const arb_t b);
 
 /// Whether the sweeps use the double level (default true; dragon-verify
 /// --arb-only turns it off, for comparison).
@@ -58,8 +60,19 @@ extern bool mutate_rounding;
 /// (civ) and mean-value forms (mv) of benches 0 .. upto-1 (every bench when upto <
 /// 0). hints: the solver's angles (size N+1), starting points only. False, with
 /// why, when an enclosure cannot be proven at this level (then ask Arb).
+/// first: the chain starts at handle `first` (its angle in [lo, hi]) and encloses
+/// benches first .. N-1, civ[j] and mv[j] being bench first + j's (hints[j] is handle
+/// first + j's angle; upto counts from there).
 bool chain_corners(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<CornerIv> &civ,
-                   std::vector<CornerMV> &mv, std::string &why);
+                   std::vector<CornerMV> &mv, std::string &why, int first = 0);
+
+/// The signed speed ratios R = ds / ds0 of handles first .. N on an inward spiral
+/// (R[j] for handle first + j), from R[0] in R0 (handle first's, every head position
+/// of the box) by R_{k+1} = R_k rho_k, rho_k = phi'_k sqrt((1 + theta_{k+1}^2) /
+/// (1 + theta_k^2)) (the implicit function theorem on the spiral link: links.cpp's
+/// spiral_link_rho), each factor proven positive. Handle first's angle in [lo, hi].
+bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int first, Iv R0, std::vector<Iv> &R,
+                  std::string &why);
 
 /// The same chain's handle angles and positions (for tests; false as above).
 bool chain_handles(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<Iv> &theta,

@@ -828,6 +828,28 @@ bool path_chain_centred(const BallModel &m, const BallPath &p, const arb_t S0, P
     return true;
 }
 
+bool path_chain_centred_until(const BallModel &m, const BallPath &p, const arb_t S0, int piece, PathChain &center,
+                              PathChain &box, int &k_end, std::string &why)
+{
+    Hints st(nullptr, dragon_state_free);
+    Ball mid, none, dev;
+    arb_get_mid_arb(mid.v, S0);
+    k_end = m.N;
+    if (!chain_hints(m, p, ball_mid(S0), st, why) || !chain_start(m, p, mid.v, false, center, none, why) ||
+        !chain_start(m, p, S0, true, box, dev, why))
+        return false;
+    for (int k = 0; k < m.N; ++k) {
+        if (!chain_link(m, p, st.get(), k, nullptr, none.v, center, why) ||
+            !chain_link(m, p, st.get(), k, &center, dev.v, box, why))
+            return false;
+        if (box.pt[k + 1].piece == piece && arb_is_finite(box.pt[k + 1].theta.v)) {
+            k_end = k + 1;
+            return true;
+        }
+    }
+    return true;
+}
+
 bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why)
 {
     Ball S;

@@ -46,6 +46,12 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
 bool path_chain_centred(const BallModel &m, const BallPath &p, const arb_t S0, PathChain &center, PathChain &box,
                         std::string &why);
 
+/// path_chain_centred up to the first handle k_end >= 1 that lies, over the whole box,
+/// on the given piece with a finite spiral angle (k_end = N when none does): handles
+/// 0 .. k_end of both chains hold, the rest are unset.
+bool path_chain_centred_until(const BallModel &m, const BallPath &p, const arb_t S0, int piece, PathChain &center,
+                              PathChain &box, int &k_end, std::string &why);
+
 /// The chain at one exact head position s0 (a double, exact as a dyadic).
 bool path_chain_at(const BallModel &m, const BallPath &p, double s0, PathChain &out, std::string &why);
 
