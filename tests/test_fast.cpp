@@ -380,3 +380,84 @@ BOOST_AUTO_TEST_CASE(uturn_corners_by_the_shortcut_contain_the_path_chains)
     BOOST_CHECK_GT(applied, 80);  // it applies on both sides of the turn
     BOOST_CHECK_GT(checked, 50000);
 }
+
+// The pitch boxes' forms at the double level (fast::pitch_forms, used by
+// overlap_over_pitch_box): at pitches of random boxes, the corners that Arb's chain
+// gives at that very pitch lie in c0 + c1 (p - pc), the double level's form.
+BOOST_AUTO_TEST_CASE(pitch_forms_contain_arbs_corners_at_pitches_of_the_box)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"min_pitch","pitch":0.45,"tolerance":0.01,"radius":4.5}})");
+    std::mt19937_64 g(10);
+    std::uniform_real_distribution<double> U(0, 1), E(-12, -3), Pd(0.32, 0.6);
+    long checked = 0, bad = 0, applied = 0;
+    auto ball = [](arb_t b, const fast::Iv &v) {
+        Ball a, e;
+        arb_set_d(a.v, v.lo);
+        arb_set_d(e.v, v.hi);
+        arb_union(b, a.v, e.v, 128);
+    };
+    for (int i = 0; i < 80; ++i) {
+        double plo = Pd(g), phi = plo * (1 + std::pow(10.0, E(g)));
+        BallModel base;
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(base, c, 128, why));
+        Ball P, a, b, pc;
+        arb_set_d(a.v, plo);
+        arb_set_d(b.v, phi);
+        arb_union(P.v, a.v, b.v, 128);
+        arb_get_mid_arb(pc.v, P.v);
+        BallModel mc = base, mb = base;
+        ball_model_set_pitch(mc, pc.v);
+        ball_model_set_pitch(mb, P.v);
+        const int K = 2 + (int)(U(g) * 30), bench[2] = {0, K - 1};
+        mc.N = mb.N = K;
+        dragon_model_t md = c.model;
+        md.pitch = 0.5 * (plo + phi);
+        const double th0 = 2 * M_PI * 4.6 / plo + U(g) * (32 * M_PI - 2 * M_PI * 4.6 / plo);
+        dragon_state_t *hs = dragon_state_alloc(md.benches);
+        BOOST_REQUIRE_EQUAL(dragon_chain_solve(&md, th0, -1.0, hs), DRAGON_OK);
+        fast::PitchFormIv G[2];
+        if (!fast::pitch_forms(fast::model_from(mc), fast::model_from(mb), {plo, phi}, {th0, th0}, hs->theta, 2, bench, G, why)) {
+            dragon_state_free(hs);
+            continue;
+        }
+        applied++;
+        for (double p : {plo, phi, plo + U(g) * (phi - plo)}) {
+            if (p > phi) p = phi;
+            BallModel ref = base;
+            Ball pp, T, dp;
+            arb_set_d(pp.v, p);
+            ball_model_set_pitch(ref, pp.v);
+            ref.N = K;
+            arb_set_d(T.v, th0);
+            BallState st;
+            BOOST_REQUIRE_MESSAGE(ball_chain(ref, T.v, hs->theta, st, why), why);
+            arb_sub(dp.v, pp.v, pc.v, 128);
+            for (int q = 0; q < 2; ++q) {
+                const int k = bench[q];
+                Ball cx[4], cy[4];
+                arb_ptr px[4], py[4];
+                for (int j = 0; j < 4; ++j) { px[j] = cx[j].v; py[j] = cy[j].v; }
+                ball_corners(ref, st, k, px, py);
+                for (int j = 0; j < 4; ++j) {
+                    Ball fx, fy, t;
+                    ball(fx.v, G[q].c1x[j]);
+                    arb_mul(fx.v, fx.v, dp.v, 128);
+                    ball(t.v, G[q].c0x[j]);
+                    arb_add(fx.v, fx.v, t.v, 128);
+                    ball(fy.v, G[q].c1y[j]);
+                    arb_mul(fy.v, fy.v, dp.v, 128);
+                    ball(t.v, G[q].c0y[j]);
+                    arb_add(fy.v, fy.v, t.v, 128);
+                    checked++;
+                    if (!arb_contains(fx.v, cx[j].v) || !arb_contains(fy.v, cy[j].v)) bad++;
+                }
+            }
+        }
+        dragon_state_free(hs);
+    }
+    BOOST_TEST_MESSAGE(applied << " pitch boxes, " << checked << " corners checked");
+    BOOST_CHECK_EQUAL(bad, 0);
+    BOOST_CHECK_GT(applied, 70);
+    dragon_case_free(&c);
+}

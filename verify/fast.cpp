@@ -525,6 +525,62 @@ bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int
     return true;
 }
 
+bool pitch_forms(const Model &mc, const Model &mb, Iv pitch, Iv theta0, const double *hints, int n_benches,
+                 const int *benches, PitchFormIv *out, std::string &why)
+{
+    if (!mc.ok || !mb.ok || mc.N != mb.N) { why = "the model has no double level"; return false; }
+    if (!(theta0.lo <= theta0.hi) || !std::isfinite(theta0.lo) || !std::isfinite(theta0.hi) || !(pitch.lo > 0) ||
+        !(pitch.lo <= pitch.hi) || !std::isfinite(pitch.hi)) { why = "no box"; return false; }
+    int K = 0;
+    for (int i = 0; i < n_benches; ++i) {
+        if (benches[i] < 0 || benches[i] >= mb.N) { why = "no such bench"; return false; }
+        K = std::max(K, benches[i] + 1);
+    }
+    const Consts &KC = consts();
+    if (flushing(why)) return false;
+    Guard guard;
+    Scope sc(mc), sb(mb);
+    Chain cc, cb;
+    if (!chain(sc.fm, theta0.lo, theta0.hi, hints, K + 1, cc, why) || !chain(sb.fm, theta0.lo, theta0.hi, hints, K + 1, cb, why))
+        return false;
+    // pitch_jet.cpp's recurrence: theta_0' = 0,
+    // theta_{j+1}' = theta_j' (1 - g_theta / g_delta) + D2' / g_delta, D2' = -2 D2 / p
+    const I P(pitch.lo, pitch.hi), inv2pi = I(1) / (2 * I(KC.pilo, KC.pihi));
+    std::vector<I> dth((size_t)K + 1, I(0));
+    for (int j = 0; j < K; ++j) {
+        const I &Th = cb.th[j], &X = cb.delta[j];
+        LinkTrig t = trig(X);
+        I gd = g_delta(Th, X, t);
+        if (!(gd.inf() > 0)) { why = "g_delta not proven positive over the pitch box"; return false; }
+        dth[(size_t)j + 1] = dth[j] * (1 - g_th(Th, X, t) / gd) + (-2 * sb.fm.D2(j) / P) / gd;
+    }
+    // P_j' = theta_j (cos, sin) / (2 pi) + P'(Theta_j) theta_j'
+    std::vector<I> dx((size_t)K + 1), dy((size_t)K + 1);
+    for (int j = 0; j <= K; ++j) {
+        I px, py;
+        cb.dpoint(sb.fm, j, px, py);
+        dx[j] = cb.th[j] * cb.cs[j] * inv2pi + px * dth[j];
+        dy[j] = cb.th[j] * cb.sn[j] * inv2pi + py * dth[j];
+    }
+    for (int q = 0; q < n_benches; ++q) {
+        const int b = benches[q];
+        I c0x[4], c0y[4], c1x[4], c1y[4];
+        corners_from(sc.fm, b, cc.x[b], cc.y[b], cc.x[b + 1], cc.y[b + 1], c0x, c0y);
+        corners_from(sb.fm, b, dx[b], dy[b], dx[b + 1], dy[b + 1], c1x, c1y);
+        for (int i = 0; i < 4; ++i) {
+            if (!finite(c0x[i]) || !finite(c0y[i]) || !finite(c1x[i]) || !finite(c1y[i])) {
+                why = "bench " + std::to_string(b) + ": a pitch form is not finite";
+                return false;
+            }
+            out[q].c0x[i] = fast::out(c0x[i]);
+            out[q].c0y[i] = fast::out(c0y[i]);
+            out[q].c1x[i] = fast::out(c1x[i]);
+            out[q].c1y[i] = fast::out(c1y[i]);
+        }
+    }
+    return true;
+}
+
 void sin_cos(double lo, double hi, Iv &s, Iv &c)
 {
     consts();

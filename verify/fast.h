@@ -78,6 +78,14 @@ bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int
 bool chain_handles(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<Iv> &theta,
                    std::vector<Iv> &x, std::vector<Iv> &y, std::string &why);
 
+/// pitch_jet.h's pitch_forms at this level: the corners of the listed benches at the
+/// exact centre pitch (c0, from mc, the model at that pitch) and their derivatives in
+/// the pitch over the box (c1, from mb, the model over the pitch box `pitch`), the head
+/// at every angle of theta0. Every corner C(p) then lies in c0 + c1 (p - pc).
+struct PitchFormIv { Iv c0x[4], c0y[4], c1x[4], c1y[4]; };
+bool pitch_forms(const Model &mc, const Model &mb, Iv pitch, Iv theta0, const double *hints, int n_benches,
+                 const int *benches, PitchFormIv *out, std::string &why);
+
 /// Enclosures of sin x and cos x for every x in [lo, hi] (for tests).
 void sin_cos(double lo, double hi, Iv &s, Iv &c);
 

@@ -1,6 +1,7 @@
 // pitch_jet.cpp - overlap over a pitch box in coordinates moving with the benches
 // (the lemma and the certificate are in pitch_jet.h).
 #include "pitch_jet.h"
+#include "fast.h"
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -151,6 +152,8 @@ GeoResult corner_inside_over_pitch_box(const PitchForm F[2], int k, int m, slong
     return g;
 }
 
+GeoResult certify_forms(const PitchForm *F, int k, int m, slong prec, std::string &why);
+
 GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const arb_t theta0, const double *hints, int k,
                                  int m, std::string &why, bool whole_chain)
 {
@@ -161,7 +164,59 @@ GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const
     // from the head; a cross-check of that shortcut)
     const int bench[3] = {k, m, base.N - 1};
     PitchForm F[3];
+    // The double level first (fast.h): forms in outward-rounded double intervals, put
+    // into balls exactly (a double interval is a ball with dyadic ends) and certified
+    // by the same steps below. When they do not certify a wide box, the 64- to 256-bit
+    // forms would not either (the box's width, not the precision, sets their radii):
+    // nothing is proven, and the caller tries another box. On a narrow box Arb's
+    // forms are tried next. Only speed depends on this choice.
+    if (fast::enabled) {
+        Ball pcb;
+        arb_get_mid_arb(pcb.v, pitch);
+        BallModel mc = base, mb = base;
+        ball_model_set_pitch(mc, pcb.v);
+        ball_model_set_pitch(mb, pitch);
+        fast::Model fc = fast::model_from(mc), fb = fast::model_from(mb);
+        fast::PitchFormIv G[3];
+        std::string w;
+        if (fc.ok && fb.ok &&
+            fast::pitch_forms(fc, fb, {ball_lo(pitch), ball_hi(pitch)}, {ball_lo(theta0), ball_hi(theta0)}, hints,
+                              whole_chain ? 3 : 2, bench, G, w)) {
+            auto ball = [](arb_t b, const fast::Iv &v) {
+                arf_t a, c;
+                arf_init(a);
+                arf_init(c);
+                arf_set_d(a, v.lo);
+                arf_set_d(c, v.hi);
+                arb_set_interval_arf(b, a, c, 64);  // rounds outward
+                arf_clear(a);
+                arf_clear(c);
+            };
+            PitchForm H[2];
+            for (int q = 0; q < 2; ++q) {
+                arb_set(H[q].pc.v, pcb.v);
+                arb_sub(H[q].dev.v, pitch, pcb.v, prec);
+                for (int i = 0; i < 4; ++i) {
+                    ball(H[q].c0x[i].v, G[q].c0x[i]);
+                    ball(H[q].c0y[i].v, G[q].c0y[i]);
+                    ball(H[q].c1x[i].v, G[q].c1x[i]);
+                    ball(H[q].c1y[i].v, G[q].c1y[i]);
+                }
+            }
+            std::string w2;
+            GeoResult g = certify_forms(H, k, m, prec, w2);
+            if (g.verdict == Geo::OVERLAP) return g;
+            if (mag_cmp_2exp_si(arb_radref(pitch), -40) > 0) { why = w2; return g; }
+        }
+    }
     if (!pitch_forms(base, pitch, theta0, hints, whole_chain ? 3 : 2, bench, F, why)) return none;
+    return certify_forms(F, k, m, prec, why);
+}
+
+// The two certificates of pitch_jet.h on the forms of benches k and m (F[0], F[1]).
+GeoResult certify_forms(const PitchForm *F, int k, int m, slong prec, std::string &why)
+{
+    GeoResult none;
     Ball c0x[2][4], c0y[2][4], c1x[2][4], c1y[2][4], dev, pc, t;
     arb_set(dev.v, F[0].dev.v);
     arb_set(pc.v, F[0].pc.v);
