@@ -26,8 +26,10 @@ bool fast_start(const BallModel &m, const BallPath &p, const arb_t S0, FastStart
 {
     if (p.pc.empty()) { why = "no path"; return false; }
     const BallPiece &q = p.pc[0];
-    if (q.kind != DRAGON_SPIRAL || !q.open0 || q.dir != -1 || q.mirror != 1 || !arb_is_one(q.rot[0].v) ||
-        !arb_is_zero(q.rot[1].v) || !arb_is_zero(q.off[0].v) || !arb_is_zero(q.off[1].v)) {
+    // the lemma's hypotheses, each checked: open behind (as a piece, in its angle and as
+    // the path's start), inward, and the plain form b theta (cos, sin)
+    if (q.kind != DRAGON_SPIRAL || !q.open0 || !q.th_hi_open || !p.open_lo || q.dir != -1 || q.mirror != 1 ||
+        !arb_is_one(q.rot[0].v) || !arb_is_zero(q.rot[1].v) || !arb_is_zero(q.off[0].v) || !arb_is_zero(q.off[1].v)) {
         why = "the path does not start with a plain inward spiral";
         return false;
     }
@@ -36,7 +38,7 @@ bool fast_start(const BallModel &m, const BallPath &p, const arb_t S0, FastStart
     if (!f.fm.ok) { why = "the model has no double level"; return false; }
     f.ks = N;
     if (!path_chain_centred_until(m, p, S0, 0, f.pc, f.box, f.ks, why)) return false;
-    if (f.ks >= N) { why = "no handle on the in-spiral"; return false; }
+    if (f.ks >= N) { why = "no handle on the in-spiral"; return false; }  // then nothing to gain: Arb's chain is whole
     const arb_struct *th = f.box.pt[f.ks].theta.v;
     f.lo = ball_lo(th);
     f.hi = ball_hi(th);
@@ -62,7 +64,10 @@ bool path_fast_corners(const BallModel &m, const BallPath &p, const arb_t S0, st
     if (!fast_start(m, p, S0, f, why)) return false;
     const int N = m.N;
     ks = f.ks;
-    civ.assign(N, CornerIv());
+    // every bench is filled below; NaN until then, so that one left unfilled fails fast_pairs
+    CornerIv nan;
+    for (int i = 0; i < 4; ++i) nan.x0[i] = nan.x1[i] = nan.y0[i] = nan.y1[i] = NAN;
+    civ.assign(N, nan);
     mv.assign(N, CornerMV());
     const slong prec = p.prec;
     Ball mid, dev;
