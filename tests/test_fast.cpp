@@ -28,6 +28,21 @@ namespace {
 
 bool inside(const arb_t a, const fast::Iv &I) { return I.lo <= ball_lo(a) && ball_hi(a) <= I.hi; }
 
+// the contest's troupe on its spiral, as balls and at the double level
+struct Contest {
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    fast::Model fm;
+    Contest()
+    {
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+        fm = fast::model_from(bm);
+        BOOST_REQUIRE(fm.ok);
+    }
+    ~Contest() { dragon_case_free(&c); }
+};
+
 struct Mutation {  // the mutated level for one scope
     explicit Mutation(bool on) { fast::mutate_rounding = on; }
     ~Mutation() { fast::mutate_rounding = false; }
@@ -64,12 +79,10 @@ long link_violations(int n, unsigned seed, long *fails = nullptr, long *tried = 
 {
     std::mt19937_64 g(seed);
     std::uniform_real_distribution<double> T(1.0, 120.0), U(0, 1), E(-15, -4), P(0.3, 1.8), Dd(0.5, 3.5);
-    dragon_case_t cs = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
-    BallModel bm;
+    Contest ct;
+    const BallModel &bm = ct.bm;
+    const fast::Model &fm = ct.fm;
     std::string why;
-    BOOST_REQUIRE(ball_model_init(bm, cs, 128, why));
-    fast::Model fm = fast::model_from(bm);
-    BOOST_REQUIRE(fm.ok);
     long bad = 0;
     Ball th, d2, X;
     for (int i = 0; i < n; ++i) {
@@ -98,7 +111,6 @@ long link_violations(int n, unsigned seed, long *fails = nullptr, long *tried = 
         }
         if (!ok && arb_all && fails) (*fails)++;
     }
-    dragon_case_free(&cs);
     return bad;
 }
 
@@ -272,12 +284,11 @@ BOOST_AUTO_TEST_CASE(ulp_up_and_down_move_at_least_one_ulp_outward)
 
 BOOST_AUTO_TEST_CASE(the_double_level_declines_what_it_cannot_prove)
 {
-    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
-    BallModel bm;
+    Contest ct;
+    const dragon_case_t &c = ct.c;
+    const BallModel &bm = ct.bm;
+    const fast::Model &fm = ct.fm;
     std::string why;
-    BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
-    fast::Model fm = fast::model_from(bm);
-    BOOST_REQUIRE(fm.ok);
     fast::Iv X;
     // a negative angle: the first-root argument does not hold, at either level
     BOOST_CHECK(!fast::link_delta(fm, {-0.5, 0.5}, fm.D2[0], 0.3, X, why));
@@ -307,7 +318,6 @@ BOOST_AUTO_TEST_CASE(the_double_level_declines_what_it_cannot_prove)
     BOOST_REQUIRE(ball_model_init(pm, pc, 128, why));
     BOOST_CHECK(!fast::model_from(pm).ok);
     dragon_case_free(&pc);
-    dragon_case_free(&c);
 }
 
 // The U-turn's shortcut (cover.h, path_fast_corners and path_fast_ratios): the chain

@@ -182,6 +182,21 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
     std::vector<Box> stack;
     double pos = a, w = 0.25;  // a chunk is a few metres: a first box near the usual width saves the ramp
     if (a == b) stack.push_back({a, a, false});  // a window of one point is that point's box, never no box
+    // what a proven box records: it counts, the walk widens after a fresh one, progress
+    auto box_proven = [&](const Box &bx, long pairs) {
+        ++o.boxes;
+        if (bx.fresh) w *= 1.5;
+        if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, pairs);
+    };
+    auto collision_box_proven = [&](const Box &bx, long pairs) {
+        o.pair_certs += pairs;
+        box_proven(bx, pairs);
+    };
+    auto ratio_box_proven = [&](const Box &bx, double up) {  // and its bound, for reuse.h
+        box_proven(bx, 0);
+        o.max_upper = std::fmax(o.max_upper, up);
+        o.bounds.push_back({bx.a, bx.b, up});
+    };
     while (pos < b || !stack.empty()) {
         if (stack.empty()) {
             double e = pos + w;
@@ -216,19 +231,9 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
         PairKM left{-1, -1};
         double fup = 0;
         Fast fr = tau ? ratios_fast(m, p, S0.v, tau, fup) : in_spiral_fast(m, p, S0.v, sh.filter, fpairs, left);
-        if (fr == Fast::PROVEN && tau) {
-            if (bx.fresh) w *= 1.5;
-            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
-            ++o.boxes;
-            o.max_upper = std::fmax(o.max_upper, fup);
-            o.bounds.push_back({bx.a, bx.b, fup});
-            continue;
-        }
         if (fr == Fast::PROVEN) {
-            o.pair_certs += fpairs;
-            ++o.boxes;
-            if (bx.fresh) w *= 1.5;
-            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, fpairs);
+            if (tau) ratio_box_proven(bx, fup);
+            else collision_box_proven(bx, fpairs);
             continue;
         }
         if (fr == Fast::LEFT && bx.b - bx.a > FAST_SPLIT_WIDTH) {
@@ -258,9 +263,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             PairsResult pr = decide_pairs(N, cx, cy, sh.filter.ex_k, sh.filter.ex_m, sh.filter.only_k, sh.filter.only_m, &mv);
             o.pair_certs += pr.pairs;
             if (pr.r == PairsResult::SAFE) {
-                ++o.boxes;
-                if (bx.fresh) w *= 1.5;
-                if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, pr.pairs);
+                collision_box_proven(bx, 0);  // pair_certs counted above
                 continue;
             }
             if (pr.r == PairsResult::COLLISION) {
@@ -314,11 +317,7 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
             }
         }
         if (proven) {
-            if (bx.fresh) w *= 1.5;
-            if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, 0);
-            ++o.boxes;
-            o.max_upper = std::fmax(o.max_upper, up);
-            o.bounds.push_back({bx.a, bx.b, up});
+            ratio_box_proven(bx, up);
             continue;
         }
         // a proven excess at the centre? The centre need not be a double: the witness is
