@@ -118,16 +118,18 @@ if(DRAGON_VERIFY)
   target_link_libraries(dragon-verify PRIVATE dragon_verify_core)
 endif()
 
-# ---- benchmarks (not tests) ---------------------------------------------
-add_executable(dragon-bench bench/bench.c)
-target_link_libraries(dragon-bench PRIVATE dragon::dragon)
+# ---- benchmarks (not tests; not in the sanitizer build, which only runs tests) ----
+if(NOT DRAGON_SANITIZE)
+  add_executable(dragon-bench bench/bench.c)
+  target_link_libraries(dragon-bench PRIVATE dragon::dragon)
+endif()
 
 # ---- tests -------------------------------------------------------------------
 if(DRAGON_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(DRAGON_VERIFY)
+if(DRAGON_VERIFY AND NOT DRAGON_SANITIZE)
   add_executable(dragon-verify-bench bench/bench_verify.cpp)
   target_link_libraries(dragon-verify-bench PRIVATE dragon_verify_core)
 endif()

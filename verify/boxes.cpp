@@ -31,6 +31,20 @@ struct BoxEval {
 
 struct Aabb { double x0, x1, y0, y1; int k; };
 
+// bench k's bounding box from its corner intervals (std::min and std::max drop a
+// NaN: callers check the corners' finiteness themselves)
+Aabb aabb_of(const CornerIv &c, int k)
+{
+    Aabb q{INFINITY, -INFINITY, INFINITY, -INFINITY, k};
+    for (int i = 0; i < 4; ++i) {
+        q.x0 = std::min(q.x0, c.x0[i]);
+        q.x1 = std::max(q.x1, c.x1[i]);
+        q.y0 = std::min(q.y0, c.y0[i]);
+        q.y1 = std::max(q.y1, c.y1[i]);
+    }
+    return q;
+}
+
 // The sort-and-sweep on x shared by both levels: test(k, m) (k < m) is called for
 // every non-adjacent pair, not excluded, whose rigorous bounding boxes meet (pairs
 // whose boxes are apart cannot touch: the bounds are rounded outward, and comparing
@@ -144,6 +158,18 @@ bool iv_separated(const CornerIv &A, const CornerIv &B)
 
 }  // namespace
 
+CornerIv corner_iv(arb_srcptr cx[4], arb_srcptr cy[4])
+{
+    CornerIv c;
+    for (int i = 0; i < 4; ++i) {
+        c.x0[i] = ball_lo(cx[i]);
+        c.x1[i] = ball_hi(cx[i]);
+        c.y0[i] = ball_lo(cy[i]);
+        c.y1[i] = ball_hi(cy[i]);
+    }
+    return c;
+}
+
 void corner_mv_set(CornerMV &f, arb_srcptr c0x[4], arb_srcptr c0y[4], arb_srcptr c1x[4], arb_srcptr c1y[4], const arb_t dev)
 {
     f.ok = false;
@@ -211,20 +237,9 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
         have[k] = 1;
         arb_srcptr px[4], py[4];
         for (int i = 0; i < 4; ++i) { px[i] = cx[4 * k + i].v; py[i] = cy[4 * k + i].v; }
+        civ[k] = corner_iv(px, py);
         Aabb &q = box[k];
-        q.k = k;
-        q.x0 = q.y0 = INFINITY;
-        q.x1 = q.y1 = -INFINITY;
-        for (int i = 0; i < 4; ++i) {
-            civ[k].x0[i] = ball_lo(px[i]);
-            civ[k].x1[i] = ball_hi(px[i]);
-            civ[k].y0[i] = ball_lo(py[i]);
-            civ[k].y1[i] = ball_hi(py[i]);
-            q.x0 = std::min(q.x0, civ[k].x0[i]);
-            q.x1 = std::max(q.x1, civ[k].x1[i]);
-            q.y0 = std::min(q.y0, civ[k].y0[i]);
-            q.y1 = std::max(q.y1, civ[k].y1[i]);
-        }
+        q = aabb_of(civ[k], k);
         // every bound, not just the box's (std::min and std::max drop a NaN argument)
         bool finite = true;
         for (int i = 0; i < 4; ++i)
@@ -339,14 +354,7 @@ FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<
     std::vector<Aabb> box;
     for (int k = 0; k < N; ++k) {
         if (!finite(k)) { out.finite = false; return out; }
-        Aabb q{INFINITY, -INFINITY, INFINITY, -INFINITY, k};
-        for (int i = 0; i < 4; ++i) {
-            q.x0 = std::min(q.x0, civ[k].x0[i]);
-            q.x1 = std::max(q.x1, civ[k].x1[i]);
-            q.y0 = std::min(q.y0, civ[k].y0[i]);
-            q.y1 = std::max(q.y1, civ[k].y1[i]);
-        }
-        box.push_back(q);
+        box.push_back(aabb_of(civ[k], k));
     }
     long candidates = 0;
     sweep_pairs(box, ex_k, ex_m, only_k, only_m, true, test, candidates);

@@ -55,6 +55,8 @@ inline double ulp_dn(double v) { return v - (std::fabs(v) * 0x1p-52 + 0x1p-1074)
 /// A bench's corners as double intervals (corner i in [x0, x1] x [y0, y1]), rounded
 /// outward from an enclosure (the Arb balls, or the double level of fast.h).
 struct CornerIv { double x0[4], x1[4], y0[4], y1[4]; };
+/// The corner intervals of four corner balls, rounded outward.
+CornerIv corner_iv(arb_srcptr cx[4], arb_srcptr cy[4]);
 
 /// A bench's corners as a mean-value form in one parameter u (its own head angle
 /// theta_k on the spiral, the head's arc length on the U-turn): for every

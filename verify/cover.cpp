@@ -78,12 +78,8 @@ bool path_fast_corners(const BallModel &m, const BallPath &p, const arb_t S0, st
         arb_ptr px[4], py[4];
         for (int i = 0; i < 4; ++i) { px[i] = cx[i].v; py[i] = cy[i].v; }
         path_corners(m, f.box, &f.pc, dev.v, k, px, py, &mv[k]);
-        for (int i = 0; i < 4; ++i) {
-            civ[k].x0[i] = ball_lo(cx[i].v);
-            civ[k].x1[i] = ball_hi(cx[i].v);
-            civ[k].y0[i] = ball_lo(cy[i].v);
-            civ[k].y1[i] = ball_hi(cy[i].v);
-        }
+        arb_srcptr qx[4] = {px[0], px[1], px[2], px[3]}, qy[4] = {py[0], py[1], py[2], py[3]};
+        civ[k] = corner_iv(qx, qy);
     }
     std::vector<CornerIv> fc;
     std::vector<CornerMV> fmv;
