@@ -8,6 +8,11 @@ function(dragon_test name)
     return()
   endif()
   add_executable(${name} ${T_SOURCES})
+  # The test programs' own code is Boost.Test's macros around calls into the
+  # libraries, which keep their optimisation: -Og -g1 compiles a test file
+  # 3-5 times faster than -O2 -g (49 s -> 11 s for test_shortcuts.cpp under
+  # ASan) and costs the runs nothing measurable.
+  target_compile_options(${name} PRIVATE -Og -g1)
   target_link_libraries(${name} PRIVATE ${T_LIBS} Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
     DRAGON_BIN="$<TARGET_FILE:dragon>" DRAGON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
