@@ -18,6 +18,7 @@
 #include "fast.h"
 #include "cover.h"
 #include "case_util.h"
+#include "claims_common.h"
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
 #endif
@@ -469,5 +470,80 @@ BOOST_AUTO_TEST_CASE(pitch_forms_contain_arbs_corners_at_pitches_of_the_box)
     BOOST_TEST_MESSAGE(applied << " pitch boxes, " << checked << " corners checked");
     BOOST_CHECK_EQUAL(bad, 0);
     BOOST_CHECK_GT(applied, 70);
+    dragon_case_free(&c);
+}
+
+// State claims at the double level (claims_state.cpp fast_state): at random instants
+// of two spirals, every handle's position and speed ball of the double level contains
+// Arb's 128-bit enclosure, and the values of a claim (the solver's, some moved out of
+// the tolerance) are decided alike by both levels, the double level deciding them.
+BOOST_AUTO_TEST_CASE(state_claims_at_the_double_level_contain_arbs_and_decide_alike)
+{
+    std::mt19937_64 g(11);
+    std::uniform_real_distribution<double> T(0.0, 400.0);
+    long checked = 0, outside_cells = 0;
+    for (const char *model : {"", R"("model":{"pitch":0.6},)"}) {
+        for (int n = 0; n < 30; ++n) {
+            char tt[32];
+            snprintf(tt, sizeof tt, "%.6f", T(g));
+            std::string head = std::string(R"({"id":"x",)") + model + R"("claim":{"kind":"state","time":)" + tt +
+                               R"(,"tolerance":1e-6,"handles":[)";
+            dragon_case_t c0 = load(head + R"({"index":0,"x":0}]}})");
+            dragon_state_t *ds = dragon_state_alloc(c0.model.benches);
+            BOOST_REQUIRE(ds);
+            BOOST_REQUIRE_EQUAL(dragon_state_at_time(&c0.model, std::strtod(tt, nullptr), ds), DRAGON_OK);
+            std::string hs;
+            for (int k = 0; k <= c0.model.benches; k += 7) {
+                bool off = (k / 7) % 5 == 3;  // moved out of the tolerance
+                char b[160];
+                snprintf(b, sizeof b, R"(%s{"index":%d,"x":%.9f,"y":%.9f,"speed":%.9f})", hs.empty() ? "" : ",", k,
+                         ds->x[k] + (off ? 3e-6 : 0.0), ds->y[k], ds->speed[k]);
+                hs += b;
+                outside_cells += off;
+            }
+            dragon_state_free(ds);
+            dragon_case_free(&c0);
+            dragon_case_t c = load(head + hs + "]}}");
+            BallState fs, as;
+            std::string why;
+            BOOST_REQUIRE_MESSAGE(cl::fast_state(c, fs, why), "t = " << tt << ": " << why);
+            BOOST_REQUIRE(cl::enclose_state(c, 128, as, why));
+            for (int k = 0; k <= c.model.benches; ++k) {
+                BOOST_TEST_INFO("t = " << tt << " handle " << k);
+                BOOST_CHECK(arb_contains(fs.x[k].v, as.x[k].v));
+                BOOST_CHECK(arb_contains(fs.y[k].v, as.y[k].v));
+                if (k == 0)  // the head's speed is the model's exactly at the double level (R_0 = 1)
+                    BOOST_CHECK(arb_contains(as.speed[0].v, fs.speed[0].v));
+                else
+                    BOOST_CHECK(arb_contains(fs.speed[k].v, as.speed[k].v));
+                BOOST_CHECK_LT(mag_get_d(arb_radref(fs.x[k].v)), 1e-9);
+                ++checked;
+            }
+            std::vector<cl::ValueCheck> a = cl::check_state_values(c, 512, why);
+            fast::enabled = false;
+            std::vector<cl::ValueCheck> b = cl::check_state_values(c, 512, why);
+            fast::enabled = true;
+            BOOST_REQUIRE_EQUAL(a.size(), b.size());
+            for (size_t i = 0; i < a.size(); ++i) {
+                BOOST_TEST_INFO("t = " << tt << " value " << i);
+                BOOST_CHECK(a[i].result == b[i].result);
+                BOOST_CHECK(a[i].result != cl::ValueCheck::UNDECIDED);
+                BOOST_CHECK_EQUAL(a[i].prec, 53);
+                BOOST_CHECK_EQUAL(b[i].prec, 128);
+            }
+            dragon_case_free(&c);
+        }
+    }
+    BOOST_CHECK_EQUAL(checked, 2 * 30 * 224);
+    BOOST_CHECK_GT(outside_cells, 0);
+}
+
+// On a path the double level declines: Arb decides (the path chain has no double level).
+BOOST_AUTO_TEST_CASE(state_claims_on_a_path_are_left_to_arb)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"state","path":"uturn","time":10,"tolerance":1e-6,"handles":[{"index":0,"x":0}]}})");
+    BallState fs;
+    std::string why;
+    BOOST_CHECK(!cl::fast_state(c, fs, why));
     dragon_case_free(&c);
 }

@@ -167,6 +167,10 @@ bool ball_state_of_case(const dragon_case_t &c, const BallModel &bm, const char 
 /// Every handle of a state claim enclosed at prec bits (spiral, or the claim's path:
 /// the model's, or the U-turn when c.uturn_path): positions and speeds.
 bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::string &why);
+/// The same at the double level (fast.h) on the spiral, as balls holding its
+/// outward-rounded intervals; false (Arb decides) on a path, with --arb-only, or when
+/// the double level proves no enclosure. Every ball contains the true value.
+bool fast_state(const dragon_case_t &c, BallState &st, std::string &why);
 
 /// One claimed value of a state claim, decided on its own.
 struct ValueCheck {
@@ -177,8 +181,9 @@ struct ValueCheck {
     double distance = 0;        ///< a lower bound of |true - claimed| (rounded down)
     long prec = 0;
 };
-/// Every value of the state claim c against its tolerance, escalating precision
-/// for the ones on the boundary up to max_prec; why says what stayed open.
+/// Every value of the state claim c against its tolerance: first at the double level
+/// (fast_state, prec 53), then escalating Arb's precision for the ones it leaves on
+/// the boundary, up to max_prec; why says what stayed open.
 std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec, std::string &why);
 
 /// The deciders, one per kind (claims_*.cpp).

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 #include "uturn.h"
+#include "fast.h"
 
 namespace dv {
 namespace cl {
@@ -23,6 +24,58 @@ bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::strin
         if (!on_path(c)) why = "could not enclose the state at t = " + std::string(c.time.text) + " s: " + why;
         return false;
     }
+    return true;
+}
+
+// The state at the claim's instant at the double level (fast.h), on the spiral: the
+// head angle proven in Arb (ball_head_theta, from the exact decimal time), the chain's
+// positions and speed ratios in outward-rounded double intervals from every angle of
+// its enclosure, each put into a ball that holds the interval (arb_set_interval_arf
+// rounds outward), the speeds |R_k| v in Arb. False when the claim is on a path, the
+// double level is off (--arb-only) or cannot prove an enclosure: then Arb decides.
+// Its enclosures are called 53-bit (precision_bits 53) in sentences and witnesses.
+bool fast_state(const dragon_case_t &c, BallState &st, std::string &why)
+{
+    if (!fast::enabled || on_path(c)) return false;
+    BallModel bm;
+    if (!ball_model_init(bm, c, 128, why)) return false;
+    fast::Model fm = fast::model_from(bm);
+    if (!fm.ok) return false;
+    Ball t, th0;
+    if (!ball_from_decimal(t.v, c.time.text, bm.prec)) return false;
+    dragon_state_t *ds = dragon_state_alloc(bm.N);
+    if (!ds) return false;
+    bool ok = dragon_state_at_time(&bm.dbl, std::strtod(c.time.text, nullptr), ds) == DRAGON_OK &&
+              ball_head_theta(bm, t.v, ds->theta[0], th0.v, why);
+    std::vector<fast::Iv> th, x, y, R;
+    std::string w2;
+    double lo = ok ? ball_lo(th0.v) : 0, hi = ok ? ball_hi(th0.v) : 0;
+    ok = ok && fast::chain_handles(fm, lo, hi, ds->theta, -1, th, x, y, w2) &&
+         fast::chain_ratios(fm, lo, hi, ds->theta, 0, fast::Iv{1.0, 1.0}, R, w2);
+    dragon_state_free(ds);
+    const size_t n = (size_t)bm.N + 1;
+    if (!ok || x.size() != n || y.size() != n || R.size() != n) return false;
+    st = BallState();
+    st.x.assign(n, Ball());
+    st.y.assign(n, Ball());
+    st.speed.assign(n, Ball());
+    arf_t a, b;
+    arf_init(a);
+    arf_init(b);
+    auto put = [&](arb_t out, const fast::Iv &iv) {
+        arf_set_d(a, iv.lo);
+        arf_set_d(b, iv.hi);
+        arb_set_interval_arf(out, a, b, bm.prec);
+    };
+    for (size_t k = 0; k < n; ++k) {
+        put(st.x[k].v, x[k]);
+        put(st.y[k].v, y[k]);
+        put(st.speed[k].v, R[k]);
+        arb_abs(st.speed[k].v, st.speed[k].v);  // a speed is |R_k| v_0
+        arb_mul(st.speed[k].v, st.speed[k].v, bm.v.v, bm.prec);
+    }
+    arf_clear(a);
+    arf_clear(b);
     return true;
 }
 
@@ -42,11 +95,17 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             }
     }
     size_t open = out.size();
-    for (long prec = 128; prec <= max_prec && open > 0; prec *= 2) {
+    // first the double level (prec 53: fast_state), then Arb at 128, 256, ... bits
+    // for the values it leaves
+    for (long prec = 53; prec <= max_prec && open > 0; prec = prec == 53 ? 128 : prec * 2) {
         BallState st;
-        if (!enclose_state(c, prec, st, why)) return out;  // the undecided ones say so
+        if (prec == 53) {
+            std::string ignored;
+            if (!fast_state(c, st, ignored)) continue;
+        } else if (!enclose_state(c, prec, st, why)) return out;  // the undecided ones say so
+        const long ap = std::max(prec, 128L);  // the comparisons' precision (balls: any is sound)
         Ball tol, claimed, diff, ad;
-        need_decimal(tol.v, c.tolerance, "claim.tolerance", prec);
+        need_decimal(tol.v, c.tolerance, "claim.tolerance", ap);
         open = 0;
         for (ValueCheck &v : out) {
             if (v.result != ValueCheck::UNDECIDED) continue;
@@ -54,8 +113,8 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             const dragon_number_t &n = v.quantity == 'x' ? h.x : v.quantity == 'y' ? h.y : h.speed;
             const arb_struct *val = (v.quantity == 'x' ? st.x : v.quantity == 'y' ? st.y : st.speed)[h.index].v;
             std::string field = "claim.handles[" + std::to_string(v.entry) + "]." + (v.quantity == 's' ? "speed" : std::string(1, v.quantity));
-            need_decimal(claimed.v, n, field.c_str(), prec);
-            arb_sub(diff.v, val, claimed.v, prec);
+            need_decimal(claimed.v, n, field.c_str(), ap);
+            arb_sub(diff.v, val, claimed.v, ap);
             arb_abs(ad.v, diff.v);
             v.enclosure = ball_str(val, 17);
             v.distance = std::fmax(0.0, ball_lo(ad.v));
@@ -75,11 +134,17 @@ Outcome decide_state(Ctx &X)
     const dragon_case_t &c = X.c;
     Outcome o;
     std::string why;
-    for (long prec = 128; prec <= X.opt.max_prec; prec *= 2) {
+    // first the double level (fast_state: 53-bit enclosures), then Arb at 128, 256, ...
+    // bits; the double level decides only when it decides every value
+    for (long prec = 53; prec <= X.opt.max_prec; prec = prec == 53 ? 128 : prec * 2) {
         BallState st;
-        if (!enclose_state(c, prec, st, why)) { o.sentence = why; return o; }
+        if (prec == 53) {
+            std::string ignored;
+            if (!fast_state(c, st, ignored)) continue;
+        } else if (!enclose_state(c, prec, st, why)) { o.sentence = why; return o; }
+        const long ap = std::max(prec, 128L);  // the comparisons' precision (balls: any is sound)
         Ball tol, claimed, diff, ad;
-        need_decimal(tol.v, c.tolerance, "claim.tolerance", prec);
+        need_decimal(tol.v, c.tolerance, "claim.tolerance", ap);
         int within = 0, far = 0, unknown = 0, total = 0;
         std::ostringstream wit;
         std::string first_far, first_unknown;
@@ -94,8 +159,8 @@ Outcome decide_state(Ctx &X)
                 if (!e.n->present) continue;
                 ++total;
                 std::string field = "claim.handles[" + std::to_string(i) + "]." + e.name;
-                need_decimal(claimed.v, *e.n, field.c_str(), prec);
-                arb_sub(diff.v, e.v, claimed.v, prec);
+                need_decimal(claimed.v, *e.n, field.c_str(), ap);
+                arb_sub(diff.v, e.v, claimed.v, ap);
                 arb_abs(ad.v, diff.v);
                 const char *res;
                 if (arb_le(ad.v, tol.v)) { ++within; res = "within"; }
@@ -122,6 +187,7 @@ Outcome decide_state(Ctx &X)
             }
         }
         wit << "]}";
+        if (prec == 53 && unknown > 0) continue;  // Arb decides them all again
         o.prec_used = prec;
         o.witness_json = wit.str();
         if (far > 0) {
@@ -133,7 +199,8 @@ Outcome decide_state(Ctx &X)
         if (unknown == 0) {
             o.verdict = Verdict::CERTIFIED;
             o.sentence = "all " + std::to_string(total) + " values at t = " + std::string(c.time.text) +
-                         " s are proven within " + c.tolerance.text + " of the claim (" + std::to_string(prec) + "-bit enclosures)";
+                         " s are proven within " + c.tolerance.text + " of the claim (" +
+                         (prec == 53 ? std::string("double-interval") : std::to_string(prec) + "-bit") + " enclosures)";
             return o;
         }
         if (prec * 2 > X.opt.max_prec) {
