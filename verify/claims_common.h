@@ -177,7 +177,7 @@ struct ValueCheck {
     enum R { UNDECIDED, WITHIN, OUTSIDE } result = UNDECIDED;
     int entry = 0, handle = 0;  ///< index in c.handles, and the handle
     char quantity = 'x';        ///< 'x', 'y' or 's' (speed)
-    std::string enclosure;      ///< the proven value (an Arb ball, 17 digits)
+    std::string enclosure;      ///< the proven value (an Arb ball, 17 digits); empty when WITHIN
     double distance = 0;        ///< a lower bound of |true - claimed| (rounded down)
     long prec = 0;
 };

@@ -116,12 +116,14 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             need_decimal(claimed.v, n, field.c_str(), ap);
             arb_sub(diff.v, val, claimed.v, ap);
             arb_abs(ad.v, diff.v);
-            v.enclosure = ball_str(val, 17);
             v.distance = std::fmax(0.0, ball_lo(ad.v));
             v.prec = prec;
             if (arb_le(ad.v, tol.v)) v.result = ValueCheck::WITHIN;
             else if (arb_gt(ad.v, tol.v)) v.result = ValueCheck::OUTSIDE;
             else ++open;
+            // the text only where a report shows it (arb_get_str was a seventh of a
+            // workbook check)
+            v.enclosure = v.result == ValueCheck::WITHIN ? std::string() : ball_str(val, 17);
         }
     }
     if (open) why = std::to_string(open) + " values sit on the tolerance boundary at every precision tried (up to " +

@@ -3,6 +3,10 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include <zip.h>
+#include <algorithm>
+#include <atomic>
+#include <deque>
+#include <thread>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -322,16 +326,28 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     for (xmlNodePtr n = xmlDocGetRootElement(wd.d)->children; n; n = n->next)
         if (is(n, "sheets")) sheets = n;
     if (!sheets) { err = path + ": xl/workbook.xml lists no sheets"; return false; }
+    // the sheets' parts are read from the zip one after the other (a zip_t is not
+    // shared between threads), then parsed in parallel (libxml2 parses separate
+    // documents in separate threads once xmlInitParser has run in this one)
+    xmlInitParser();
+    std::deque<std::string> xmls;
+    std::vector<std::string> parts;
     for (xmlNodePtr s = sheets->children; s; s = s->next) {
         if (!is(s, "sheet")) continue;
         Sheet sh;
         sh.name = attr(s, "name");
-        std::string rid = attr(s, "id"), xml;
+        std::string rid = attr(s, "id"), &xml = xmls.emplace_back();
         auto it = target.find(rid);
         if (it == target.end()) { err = path + ": sheet " + sh.name + ": its relationship " + rid + " is missing"; return false; }
         if (!part(z.z, it->second, xml)) { err = path + ": sheet " + sh.name + ": its part " + it->second + " is missing"; return false; }
+        parts.push_back(it->second);
+        out.sheets.push_back(std::move(sh));
+    }
+    auto fill = [&](size_t si, std::string &err) -> bool {
+        Sheet &sh = out.sheets[si];
+        const std::string &xml = xmls[si];
         Doc d;
-        if (!parse_xml(xml, path + ": sheet " + sh.name + " (" + it->second + ")", d, err)) return false;
+        if (!parse_xml(xml, path + ": sheet " + sh.name + " (" + parts[si] + ")", d, err)) return false;
         xmlNodePtr data = nullptr;
         for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next)
             if (is(n, "sheetData")) data = n;
@@ -395,8 +411,24 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
                 sh.cols = std::max(sh.cols, cl);
             }
         }
-        out.sheets.push_back(std::move(sh));
+
+        return true;
+    };
+    std::vector<std::string> errs(out.sheets.size());
+    std::vector<char> ok(out.sheets.size(), 0);
+    {
+        std::vector<std::thread> pool;
+        std::atomic<size_t> next{0};
+        auto worker = [&] {
+            for (size_t i; (i = next.fetch_add(1)) < out.sheets.size();) ok[i] = fill(i, errs[i]);
+        };
+        unsigned nt = std::min<size_t>(out.sheets.size(), std::max(1u, std::min(4u, std::thread::hardware_concurrency())));
+        for (unsigned t = 1; t < nt; ++t) pool.emplace_back(worker);
+        worker();
+        for (auto &th : pool) th.join();
     }
+    for (size_t i = 0; i < out.sheets.size(); ++i)
+        if (!ok[i]) { err = errs[i]; return false; }  // the first sheet's error, as when read in order
     if (out.sheets.empty()) { err = path + ": the workbook has no sheets"; return false; }
     return true;
 }
