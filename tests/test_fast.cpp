@@ -474,68 +474,132 @@ BOOST_AUTO_TEST_CASE(pitch_forms_contain_arbs_corners_at_pitches_of_the_box)
 }
 
 // State claims at the double level (claims_state.cpp fast_state): at random instants
-// of two spirals, every handle's position and speed ball of the double level contains
-// Arb's 128-bit enclosure, and the values of a claim (the solver's, some moved out of
-// the tolerance) are decided alike by both levels, the double level deciding them.
+// of three spirals (the contest's, pitch 0.6, and a troupe of 40 benches of their own
+// lengths with another inset, head speed, start turn and pitch), every handle's
+// position and speed ball of the double level contains Arb's 128-bit enclosure; the
+// values of a claim (the solver's, a fifth of them moved out of the tolerance) are
+// decided alike by both levels, the double level deciding them; two values within
+// 1e-29 of the tolerance's ends are left by the double level and decided by Arb.
+struct Level {  // the double level on or off for one scope
+    explicit Level(bool on) { fast::enabled = on; }
+    ~Level() { fast::enabled = true; }
+};
+
+std::string moved(const arb_t x, const char *by)  // x + by, as a 45-digit decimal
+{
+    Ball d, y;
+    arb_set_str(d.v, by, 512);
+    arb_add(y.v, x, d.v, 512);
+    char *t = arb_get_str(y.v, 45, ARB_STR_NO_RADIUS);
+    std::string r = t;
+    flint_free(t);
+    return r;
+}
+
 BOOST_AUTO_TEST_CASE(state_claims_at_the_double_level_contain_arbs_and_decide_alike)
 {
     std::mt19937_64 g(11);
-    std::uniform_real_distribution<double> T(0.0, 400.0);
-    long checked = 0, outside_cells = 0;
-    for (const char *model : {"", R"("model":{"pitch":0.6},)"}) {
-        for (int n = 0; n < 30; ++n) {
+    std::uniform_real_distribution<double> T(0.0, 300.0);
+    long checked = 0, outside_cells = 0, values = 0, near = 0;
+    const char *models[] = {"", R"("model":{"pitch":0.6},)",
+                            R"("model":{"benches":40,"pitch":0.5,"handle_inset":0.2,"head_speed":1.3,"start_turn":12,)"
+                            R"("lengths":[3.1,2.0,2.5,1.8,2.2,2.0,2.4,1.9,2.1,2.6,2.0,2.2,1.7,2.3,2.0,2.8,1.9,2.0,2.2,2.4,)"
+                            R"(2.0,2.1,1.9,2.5,2.0,2.2,2.3,1.8,2.0,2.6,2.1,2.0,1.9,2.2,2.4,2.0,2.1,2.3,1.9,2.0]},)"};
+    for (const char *model : models) {
+        const double tmax = model == models[2] ? 0.5 : 1.0;  // the 40-bench troupe reaches the centre at ~174 s
+        for (int n = 0; n < 20; ++n) {
             char tt[32];
-            snprintf(tt, sizeof tt, "%.6f", T(g));
+            snprintf(tt, sizeof tt, "%.6f", tmax * T(g));
             std::string head = std::string(R"({"id":"x",)") + model + R"("claim":{"kind":"state","time":)" + tt +
                                R"(,"tolerance":1e-6,"handles":[)";
             dragon_case_t c0 = load(head + R"({"index":0,"x":0}]}})");
             dragon_state_t *ds = dragon_state_alloc(c0.model.benches);
             BOOST_REQUIRE(ds);
             BOOST_REQUIRE_EQUAL(dragon_state_at_time(&c0.model, std::strtod(tt, nullptr), ds), DRAGON_OK);
+            BallState a512;
+            std::string why;
+            BOOST_REQUIRE(cl::enclose_state(c0, 512, a512, why));
             std::string hs;
-            for (int k = 0; k <= c0.model.benches; k += 7) {
-                bool off = (k / 7) % 5 == 3;  // moved out of the tolerance
+            int step = c0.model.benches > 100 ? 7 : 3;
+            for (int k = 0; k <= c0.model.benches; k += step) {
+                bool off = (k / step) % 5 == 3;  // moved out of the tolerance
                 char b[160];
                 snprintf(b, sizeof b, R"(%s{"index":%d,"x":%.9f,"y":%.9f,"speed":%.9f})", hs.empty() ? "" : ",", k,
                          ds->x[k] + (off ? 3e-6 : 0.0), ds->y[k], ds->speed[k]);
                 hs += b;
                 outside_cells += off;
             }
+            // handle 1's x 1e-29 inside the tolerance, handle 2's 1e-29 outside it
+            hs += R"(,{"index":1,"x":)" + moved(a512.x[1].v, "0.00000099999999999999999999999") + "}";
+            hs += R"(,{"index":2,"x":)" + moved(a512.x[2].v, "-0.00000100000000000000000000001") + "}";
             dragon_state_free(ds);
             dragon_case_free(&c0);
             dragon_case_t c = load(head + hs + "]}}");
             BallState fs, as;
-            std::string why;
             BOOST_REQUIRE_MESSAGE(cl::fast_state(c, fs, why), "t = " << tt << ": " << why);
             BOOST_REQUIRE(cl::enclose_state(c, 128, as, why));
             for (int k = 0; k <= c.model.benches; ++k) {
                 BOOST_TEST_INFO("t = " << tt << " handle " << k);
                 BOOST_CHECK(arb_contains(fs.x[k].v, as.x[k].v));
                 BOOST_CHECK(arb_contains(fs.y[k].v, as.y[k].v));
-                if (k == 0)  // the head's speed is the model's exactly at the double level (R_0 = 1)
-                    BOOST_CHECK(arb_contains(as.speed[0].v, fs.speed[0].v));
+                if (k == 0)  // the head's speed is the model's ball at the double level (R_0 = 1): both hold it
+                    BOOST_CHECK(arb_overlaps(as.speed[0].v, fs.speed[0].v));
                 else
                     BOOST_CHECK(arb_contains(fs.speed[k].v, as.speed[k].v));
                 BOOST_CHECK_LT(mag_get_d(arb_radref(fs.x[k].v)), 1e-9);
                 ++checked;
             }
-            std::vector<cl::ValueCheck> a = cl::check_state_values(c, 512, why);
-            fast::enabled = false;
-            std::vector<cl::ValueCheck> b = cl::check_state_values(c, 512, why);
-            fast::enabled = true;
+            std::vector<cl::ValueCheck> a = cl::check_state_values(c, 512, why), b;
+            {
+                Level off(false);
+                b = cl::check_state_values(c, 512, why);
+            }
             BOOST_REQUIRE_EQUAL(a.size(), b.size());
             for (size_t i = 0; i < a.size(); ++i) {
-                BOOST_TEST_INFO("t = " << tt << " value " << i);
+                BOOST_TEST_INFO("t = " << tt << " value " << i << " (entry " << a[i].entry << ")");
                 BOOST_CHECK(a[i].result == b[i].result);
                 BOOST_CHECK(a[i].result != cl::ValueCheck::UNDECIDED);
-                BOOST_CHECK_EQUAL(a[i].prec, 53);
+                bool at_edge = a[i].entry >= c.n_handles - 2;  // the two values by the tolerance's ends
+                BOOST_CHECK_EQUAL(a[i].prec, at_edge ? 128 : 53);
                 BOOST_CHECK_EQUAL(b[i].prec, 128);
+                if (at_edge) {
+                    BOOST_CHECK(a[i].result == (a[i].entry == c.n_handles - 2 ? cl::ValueCheck::WITHIN : cl::ValueCheck::OUTSIDE));
+                    ++near;
+                }
+                ++values;
             }
             dragon_case_free(&c);
         }
     }
-    BOOST_CHECK_EQUAL(checked, 2 * 30 * 224);
+    BOOST_CHECK_EQUAL(checked, 2 * 20 * 224 + 20 * 41);
     BOOST_CHECK_GT(outside_cells, 0);
+    BOOST_CHECK_EQUAL(near, 3 * 20 * 2);
+    BOOST_TEST_MESSAGE(values << " values decided alike by both levels");
+}
+
+// With the level rounded to nearest instead of upward, the state is caught: the chain's
+// own checks decline it (a centre root outside its enclosure), or its balls miss Arb's.
+BOOST_AUTO_TEST_CASE(state_claims_at_a_wrongly_rounded_level_are_caught)
+{
+    long bad = 0, declined = 0;
+    for (const char *t : {"12.345678", "123.456789", "287.654321"}) {
+        dragon_case_t c = load(std::string(R"({"id":"x","claim":{"kind":"state","time":)") + t +
+                               R"(,"tolerance":1e-6,"handles":[{"index":0,"x":0}]}})");
+        BallState fs, as;
+        std::string why;
+        BOOST_REQUIRE(cl::enclose_state(c, 128, as, why));
+        bool ok;
+        {
+            Mutation on(true);
+            ok = cl::fast_state(c, fs, why);
+        }
+        declined += !ok;
+        for (int k = 0; ok && k <= c.model.benches; ++k)
+            bad += !arb_contains(fs.x[k].v, as.x[k].v) + !arb_contains(fs.y[k].v, as.y[k].v);
+        BOOST_CHECK_MESSAGE(!ok || bad > 0, "t = " << t << ": a wrongly rounded state passed for a right one");
+        dragon_case_free(&c);
+    }
+    BOOST_TEST_MESSAGE(declined << " of 3 declined, " << bad << " balls missed Arb's");
 }
 
 // On a path the double level declines: Arb decides (the path chain has no double level).

@@ -33,7 +33,8 @@ bool enclose_state(const dragon_case_t &c, slong prec, BallState &st, std::strin
 // its enclosure, each put into a ball that holds the interval (arb_set_interval_arf
 // rounds outward), the speeds |R_k| v in Arb. False when the claim is on a path, the
 // double level is off (--arb-only) or cannot prove an enclosure: then Arb decides.
-// Its enclosures are called 53-bit (precision_bits 53) in sentences and witnesses.
+// Its verdicts say "double-interval enclosures"; their witnesses "level":"double" and
+// precision_bits 53 (the head angle, the speeds and the comparisons are Arb's at 128).
 bool fast_state(const dragon_case_t &c, BallState &st, std::string &why)
 {
     if (!fast::enabled || on_path(c)) return false;
@@ -53,6 +54,7 @@ bool fast_state(const dragon_case_t &c, BallState &st, std::string &why)
     ok = ok && fast::chain_handles(fm, lo, hi, ds->theta, -1, th, x, y, w2) &&
          fast::chain_ratios(fm, lo, hi, ds->theta, 0, fast::Iv{1.0, 1.0}, R, w2);
     dragon_state_free(ds);
+    if (!ok && why.empty()) why = w2;
     const size_t n = (size_t)bm.N + 1;
     if (!ok || x.size() != n || y.size() != n || R.size() != n) return false;
     st = BallState();
@@ -126,8 +128,12 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             v.enclosure = v.result == ValueCheck::WITHIN ? std::string() : ball_str(val, 17);
         }
     }
-    if (open) why = std::to_string(open) + " values sit on the tolerance boundary at every precision tried (up to " +
-                    std::to_string(max_prec) + " bits)";
+    if (open && max_prec < 128)
+        why = std::to_string(open) + " values sit on the tolerance boundary at the double level, and a maximum precision of " +
+              std::to_string(max_prec) + " bits allows no Arb precision (128 bits or more) to decide them";
+    else if (open)
+        why = std::to_string(open) + " values sit on the tolerance boundary at every precision tried (up to " +
+              std::to_string(max_prec) + " bits)";
     return out;
 }
 
@@ -151,7 +157,7 @@ Outcome decide_state(Ctx &X)
         std::ostringstream wit;
         std::string first_far, first_unknown;
         double worst_far = -1;
-        wit << "{\"time\":\"" << c.time.text << "\",\"tolerance\":\"" << c.tolerance.text << "\",\"precision_bits\":" << prec
+        wit << "{\"time\":\"" << c.time.text << "\",\"tolerance\":\"" << c.tolerance.text << "\",\"precision_bits\":" << prec << (prec == 53 ? ",\"level\":\"double\"" : "")
             << ",\"values\":[";
         for (int i = 0; i < c.n_handles; ++i) {
             const dragon_handle_claim_t &h = c.handles[i];
@@ -211,6 +217,9 @@ Outcome decide_state(Ctx &X)
             return o;
         }
     }
+    if (o.sentence.empty())  // the double level left values open and --max-prec is below 128
+        o.sentence = "values sit on the tolerance boundary at the double level, and --max-prec " +
+                     std::to_string(X.opt.max_prec) + " allows no Arb precision (128 bits or more) to decide them";
     return o;
 }
 

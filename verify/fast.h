@@ -48,8 +48,8 @@ Model model_from(const BallModel &m);
 /// The same troupe on a spiral of its own b (a path's piece): b, and (d / b)^2 from it.
 Model model_from(const BallModel &m, const arb_t b);
 
-/// Whether the sweeps use the double level (default true; dragon-verify
-/// --arb-only turns it off, for comparison).
+/// Whether the sweeps, the state claims and the workbook cells use the double level
+/// (default true; dragon-verify --arb-only turns it off, for comparison).
 extern bool enabled;
 
 /// Tests only: a wrongly rounded double level (round-to-nearest instead of upward),
@@ -74,7 +74,8 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
 bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int first, Iv R0, std::vector<Iv> &R,
                   std::string &why);
 
-/// The same chain's handle angles and positions (for tests; false as above).
+/// The same chain's handle angles and positions (state claims: claims_state.cpp
+/// fast_state; false as above).
 bool chain_handles(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<Iv> &theta,
                    std::vector<Iv> &x, std::vector<Iv> &y, std::string &why);
 
