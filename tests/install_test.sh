@@ -48,9 +48,11 @@ done
 # dragon-verify(1) is current: it names every option of dragon-verify --help
 page=$(LC_ALL=C.UTF-8 MANWIDTH=200 man -l "$P/share/man/man1/dragon-verify.1.gz" 2>/dev/null)
 for o in $("$P/bin/dragon-verify" --help | grep -oE '(^|[][ ,])--[a-z][a-z-]*\b' | sed 's/^[][ ,]//' | sort -u); do
-  printf '%s\n' "$page" | grep -q -- "$o" || { echo "dragon-verify(1) does not mention $o"; exit 1; }
+  # a here-string, not a pipe: under pipefail, grep -q leaving at its first match made
+  # printf fail with SIGPIPE now and then (a check that failed at random)
+  grep -q -- "$o" <<<"$page" || { echo "dragon-verify(1) does not mention $o"; exit 1; }
 done
-printf '%s\n' "$page" | grep -q "dragon $("$P/bin/dragon" --version | cut -d' ' -f2)" || { echo "dragon-verify(1) is not of this version"; exit 1; }
+grep -q "dragon $("$P/bin/dragon" --version | cut -d' ' -f2)" <<<"$page" || { echo "dragon-verify(1) is not of this version"; exit 1; }
 echo "dragon-verify(1): every option of --help, this version"
 # bash completion loads and completes the subcommands
 out=$(bash -c "source '$P/share/bash-completion/completions/dragon'; COMP_WORDS=(dragon tr); COMP_CWORD=1; _dragon; echo \${COMPREPLY[*]}")
