@@ -571,20 +571,24 @@ void ball_corners(const BallModel &m, const BallState &st, int k, arb_ptr cx[4],
     }
 }
 
-bool ball_state_at_time(const BallModel &m, const char *t_text, BallState &st, std::string &why)
+bool ball_head_at_time(const BallModel &m, const char *t_text, dragon_state_t *ds, arb_t th0, std::string &why)
 {
-    Ball t, th0, thd0, q;
+    Ball t;
     if (!ball_from_decimal(t.v, t_text, m.prec)) { why = "time is not a decimal number"; return false; }
-    // hints from the double solver
-    dragon_state_t *ds = dragon_state_alloc(m.N);
-    if (!ds) { why = "out of memory"; return false; }
     dragon_status s = dragon_state_at_time(&m.dbl, std::strtod(t_text, nullptr), ds);
     if (s != DRAGON_OK) {
-        dragon_state_free(ds);
         why = std::string("the solver found no state to start from: ") + dragon_strerror(s);
         return false;
     }
-    bool ok = ball_head_theta(m, t.v, ds->theta[0], th0.v, why);
+    return ball_head_theta(m, t.v, ds->theta[0], th0, why);
+}
+
+bool ball_state_at_time(const BallModel &m, const char *t_text, BallState &st, std::string &why)
+{
+    Ball th0, thd0, q;
+    dragon_state_t *ds = dragon_state_alloc(m.N);
+    if (!ds) { why = "out of memory"; return false; }
+    bool ok = ball_head_at_time(m, t_text, ds, th0.v, why);
     if (ok) {
         // thetadot0 = -v / (b sqrt(1 + theta0^2))
         arb_sqr(q.v, th0.v, m.prec);

@@ -68,6 +68,9 @@ struct BallState {
 /// Newton on the monotone arc length: existence and uniqueness of the root in
 /// the returned ball. hint: the solver's double.
 bool ball_head_theta(const BallModel &m, const arb_t t, double hint, arb_t out, std::string &why);
+/// The same at the decimal instant t_text (exact), hinted by the double solver's
+/// state there, which is left in ds (N + 1 handles: the chain's starting points).
+bool ball_head_at_time(const BallModel &m, const char *t_text, dragon_state_t *ds, arb_t th0, std::string &why);
 
 /// The whole chain from a head angle ball. Each link is the unique root in
 /// (0, pi] of g(delta) = delta^2 + 4 theta (theta + delta) sin^2(delta/2) - (d/b)^2,

@@ -4,6 +4,7 @@
 #include "exact.h"
 #include "tangency.h"
 #include "fast.h"
+#include "parallel.h"
 #include <flint/flint.h>
 #include <algorithm>
 #include <atomic>
@@ -31,8 +32,18 @@ struct BoxEval {
 
 struct Aabb { double x0, x1, y0, y1; int k; };
 
+// every bound of a bench's corner intervals finite (checked bound by bound: the
+// bounding box alone would not do, std::min and std::max drop a NaN argument)
+bool corners_finite(const CornerIv &c)
+{
+    bool f = true;
+    for (int i = 0; i < 4; ++i)
+        f = f && std::isfinite(c.x0[i]) && std::isfinite(c.x1[i]) && std::isfinite(c.y0[i]) && std::isfinite(c.y1[i]);
+    return f;
+}
+
 // bench k's bounding box from its corner intervals (std::min and std::max drop a
-// NaN: callers check the corners' finiteness themselves)
+// NaN: callers check the corners' finiteness themselves, corners_finite)
 Aabb aabb_of(const CornerIv &c, int k)
 {
     Aabb q{INFINITY, -INFINITY, INFINITY, -INFINITY, k};
@@ -240,11 +251,7 @@ PairsResult decide_pairs(int N, const std::vector<Ball> &cx, const std::vector<B
         civ[k] = corner_iv(px, py);
         Aabb &q = box[k];
         q = aabb_of(civ[k], k);
-        // every bound, not just the box's (std::min and std::max drop a NaN argument)
-        bool finite = true;
-        for (int i = 0; i < 4; ++i)
-            finite = finite && std::isfinite(civ[k].x0[i]) && std::isfinite(civ[k].x1[i]) && std::isfinite(civ[k].y0[i]) &&
-                     std::isfinite(civ[k].y1[i]);
+        bool finite = corners_finite(civ[k]);
         if (!finite) q.x0 = NAN;  // remembered for a second call
         return finite && std::isfinite(q.x0 + q.x1 + q.y0 + q.y1);
     };
@@ -335,13 +342,7 @@ FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<
         out.failed.push_back({k, mm});
         return 2;
     };
-    auto finite = [&](int k) {
-        bool f = true;
-        for (int i = 0; i < 4; ++i)
-            f = f && std::isfinite(civ[k].x0[i]) && std::isfinite(civ[k].x1[i]) && std::isfinite(civ[k].y0[i]) &&
-                std::isfinite(civ[k].y1[i]);
-        return f;
-    };
+    auto finite = [&](int k) { return corners_finite(civ[k]); };
     if (subset) {
         for (const PairKM &q : *subset) {
             int k = std::min(q.k, q.m), mm = std::max(q.k, q.m);
@@ -715,17 +716,10 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
     cut[0] = lo;
     cut[n_chunks] = hi;
     std::vector<SweepOut> parts(n_chunks);
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-        pool.emplace_back([&] {
-            for (int i; (i = next.fetch_add(1)) < n_chunks;) {
-                sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, sh, parts[i]);
-                if (parts[i].result != Sweep::SAFE) sh.stop.store(true);
-            }
-            flint_cleanup();  // free this thread's FLINT/Arb caches (pi, ...)
-        });
-    for (auto &t : pool) t.join();
+    parallel_for(n_chunks, threads, [&](int i) {
+        sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, sh, parts[i]);
+        if (parts[i].result != Sweep::SAFE) sh.stop.store(true);
+    });
     total.result = Sweep::SAFE;
     bool all_done = true;
     for (int i = 0; i < n_chunks; ++i) {

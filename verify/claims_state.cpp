@@ -42,17 +42,14 @@ bool fast_state(const dragon_case_t &c, BallState &st, std::string &why)
     if (!ball_model_init(bm, c, 128, why)) return false;
     fast::Model fm = fast::model_from(bm);
     if (!fm.ok) return false;
-    Ball t, th0;
-    if (!ball_from_decimal(t.v, c.time.text, bm.prec)) return false;
+    Ball th0;
     dragon_state_t *ds = dragon_state_alloc(bm.N);
     if (!ds) return false;
-    bool ok = dragon_state_at_time(&bm.dbl, std::strtod(c.time.text, nullptr), ds) == DRAGON_OK &&
-              ball_head_theta(bm, t.v, ds->theta[0], th0.v, why);
     std::vector<fast::Iv> th, x, y, R;
     std::string w2;
-    double lo = ok ? ball_lo(th0.v) : 0, hi = ok ? ball_hi(th0.v) : 0;
-    ok = ok && fast::chain_handles(fm, lo, hi, ds->theta, -1, th, x, y, w2) &&
-         fast::chain_ratios(fm, lo, hi, ds->theta, 0, fast::Iv{1.0, 1.0}, R, w2);
+    bool ok = ball_head_at_time(bm, c.time.text, ds, th0.v, why);
+    const fast::Iv h0 = ok ? fast::iv_of(th0.v) : fast::Iv{0, 0};
+    ok = ok && fast::chain_handles(fm, h0.lo, h0.hi, ds->theta, -1, th, x, y, w2, &R);
     dragon_state_free(ds);
     if (!ok && why.empty()) why = w2;
     const size_t n = (size_t)bm.N + 1;
@@ -61,25 +58,47 @@ bool fast_state(const dragon_case_t &c, BallState &st, std::string &why)
     st.x.assign(n, Ball());
     st.y.assign(n, Ball());
     st.speed.assign(n, Ball());
-    arf_t a, b;
-    arf_init(a);
-    arf_init(b);
-    auto put = [&](arb_t out, const fast::Iv &iv) {
-        arf_set_d(a, iv.lo);
-        arf_set_d(b, iv.hi);
-        arb_set_interval_arf(out, a, b, bm.prec);
-    };
     for (size_t k = 0; k < n; ++k) {
-        put(st.x[k].v, x[k]);
-        put(st.y[k].v, y[k]);
-        put(st.speed[k].v, R[k]);
+        fast::ball_of(st.x[k].v, x[k], bm.prec);
+        fast::ball_of(st.y[k].v, y[k], bm.prec);
+        fast::ball_of(st.speed[k].v, R[k], bm.prec);
         arb_abs(st.speed[k].v, st.speed[k].v);  // a speed is |R_k| v_0
         arb_mul(st.speed[k].v, st.speed[k].v, bm.v.v, bm.prec);
     }
-    arf_clear(a);
-    arf_clear(b);
     return true;
 }
+
+namespace {
+// The state claim's enclosures level by level: the double level (fast_state, called
+// 53-bit) when it applies, then Arb at 128, 256, ... bits up to max_prec; each(prec,
+// st) returns true when it is done. False, with why, when Arb cannot enclose the state.
+template <class F> bool for_each_level(const dragon_case_t &c, long max_prec, std::string &why, F &&each)
+{
+    BallState st;
+    std::string ignored;
+    if (53 <= max_prec && fast_state(c, st, ignored) && each(53L, st)) return true;
+    for (long prec = 128; prec <= max_prec; prec *= 2) {
+        if (!enclose_state(c, prec, st, why)) return false;
+        if (each(prec, st)) return true;
+    }
+    return true;
+}
+
+// One value against its claim: ad = |val - claimed| with the claimed decimal put into
+// a ball at ap bits, then within or outside the tolerance ball tol, or undecided.
+ValueCheck::R against(const arb_t val, const dragon_number_t &n, const std::string &field, const arb_t tol, long ap,
+                      arb_t ad)
+{
+    Ball claimed;
+    need_decimal(claimed.v, n, field.c_str(), ap);
+    arb_sub(ad, val, claimed.v, ap);
+    arb_abs(ad, ad);
+    return arb_le(ad, tol) ? ValueCheck::WITHIN : arb_gt(ad, tol) ? ValueCheck::OUTSIDE : ValueCheck::UNDECIDED;
+}
+
+// the comparisons' precision at a level: 128 bits at least (balls: any is sound)
+long compare_prec(long prec) { return std::max(prec, 128L); }
+}  // namespace
 
 std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec, std::string &why)
 {
@@ -97,16 +116,11 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             }
     }
     size_t open = out.size();
-    // first the double level (prec 53: fast_state), then Arb at 128, 256, ... bits
-    // for the values it leaves
-    for (long prec = 53; prec <= max_prec && open > 0; prec = prec == 53 ? 128 : prec * 2) {
-        BallState st;
-        if (prec == 53) {
-            std::string ignored;
-            if (!fast_state(c, st, ignored)) continue;
-        } else if (!enclose_state(c, prec, st, why)) return out;  // the undecided ones say so
-        const long ap = std::max(prec, 128L);  // the comparisons' precision (balls: any is sound)
-        Ball tol, claimed, diff, ad;
+    if (open == 0) return out;
+    // each level decides the values the levels before it left
+    bool enclosed = for_each_level(c, max_prec, why, [&](long prec, const BallState &st) {
+        const long ap = compare_prec(prec);
+        Ball tol, ad;
         need_decimal(tol.v, c.tolerance, "claim.tolerance", ap);
         open = 0;
         for (ValueCheck &v : out) {
@@ -115,19 +129,17 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             const dragon_number_t &n = v.quantity == 'x' ? h.x : v.quantity == 'y' ? h.y : h.speed;
             const arb_struct *val = (v.quantity == 'x' ? st.x : v.quantity == 'y' ? st.y : st.speed)[h.index].v;
             std::string field = "claim.handles[" + std::to_string(v.entry) + "]." + (v.quantity == 's' ? "speed" : std::string(1, v.quantity));
-            need_decimal(claimed.v, n, field.c_str(), ap);
-            arb_sub(diff.v, val, claimed.v, ap);
-            arb_abs(ad.v, diff.v);
+            v.result = against(val, n, field, tol.v, ap, ad.v);
             v.distance = std::fmax(0.0, ball_lo(ad.v));
             v.prec = prec;
-            if (arb_le(ad.v, tol.v)) v.result = ValueCheck::WITHIN;
-            else if (arb_gt(ad.v, tol.v)) v.result = ValueCheck::OUTSIDE;
-            else ++open;
+            open += v.result == ValueCheck::UNDECIDED;
             // the text only where a report shows it (arb_get_str was a seventh of a
             // workbook check)
             v.enclosure = v.result == ValueCheck::WITHIN ? std::string() : ball_str(val, 17);
         }
-    }
+        return open == 0;
+    });
+    if (!enclosed) return out;  // the undecided ones say so
     if (open && max_prec < 128)
         why = std::to_string(open) + " values sit on the tolerance boundary at the double level, and a maximum precision of " +
               std::to_string(max_prec) + " bits allows no Arb precision (128 bits or more) to decide them";
@@ -142,16 +154,10 @@ Outcome decide_state(Ctx &X)
     const dragon_case_t &c = X.c;
     Outcome o;
     std::string why;
-    // first the double level (fast_state: 53-bit enclosures), then Arb at 128, 256, ...
-    // bits; the double level decides only when it decides every value
-    for (long prec = 53; prec <= X.opt.max_prec; prec = prec == 53 ? 128 : prec * 2) {
-        BallState st;
-        if (prec == 53) {
-            std::string ignored;
-            if (!fast_state(c, st, ignored)) continue;
-        } else if (!enclose_state(c, prec, st, why)) { o.sentence = why; return o; }
-        const long ap = std::max(prec, 128L);  // the comparisons' precision (balls: any is sound)
-        Ball tol, claimed, diff, ad;
+    // every value at one level; the double level decides only when it decides them all
+    bool enclosed = for_each_level(c, X.opt.max_prec, why, [&](long prec, const BallState &st) {
+        const long ap = compare_prec(prec);
+        Ball tol, ad;
         need_decimal(tol.v, c.tolerance, "claim.tolerance", ap);
         int within = 0, far = 0, unknown = 0, total = 0;
         std::ostringstream wit;
@@ -167,12 +173,10 @@ Outcome decide_state(Ctx &X)
                 if (!e.n->present) continue;
                 ++total;
                 std::string field = "claim.handles[" + std::to_string(i) + "]." + e.name;
-                need_decimal(claimed.v, *e.n, field.c_str(), ap);
-                arb_sub(diff.v, e.v, claimed.v, ap);
-                arb_abs(ad.v, diff.v);
+                ValueCheck::R r = against(e.v, *e.n, field, tol.v, ap, ad.v);
                 const char *res;
-                if (arb_le(ad.v, tol.v)) { ++within; res = "within"; }
-                else if (arb_gt(ad.v, tol.v)) {
+                if (r == ValueCheck::WITHIN) { ++within; res = "within"; }
+                else if (r == ValueCheck::OUTSIDE) {
                     ++far;
                     res = "outside";
                     double dev = ball_lo(ad.v);
@@ -195,29 +199,31 @@ Outcome decide_state(Ctx &X)
             }
         }
         wit << "]}";
-        if (prec == 53 && unknown > 0) continue;  // Arb decides them all again
+        if (prec == 53 && unknown > 0) return false;  // Arb decides them all again
         o.prec_used = prec;
         o.witness_json = wit.str();
         if (far > 0) {
             o.verdict = Verdict::REFUTED;
             o.sentence = std::to_string(far) + " of " + std::to_string(total) + " values are proven outside the tolerance " +
                          c.tolerance.text + " at t = " + c.time.text + " s; the worst: " + first_far;
-            return o;
+            return true;
         }
         if (unknown == 0) {
             o.verdict = Verdict::CERTIFIED;
             o.sentence = "all " + std::to_string(total) + " values at t = " + std::string(c.time.text) +
                          " s are proven within " + c.tolerance.text + " of the claim (" +
                          (prec == 53 ? std::string("double-interval") : std::to_string(prec) + "-bit") + " enclosures)";
-            return o;
+            return true;
         }
         if (prec * 2 > X.opt.max_prec) {
             o.sentence = std::to_string(unknown) + " values sit on the tolerance boundary even at " + std::to_string(prec) +
                          " bits (e.g. " + first_unknown + "); a different tolerance would decide it";
-            return o;
+            return true;
         }
-    }
-    if (o.sentence.empty())  // the double level left values open and --max-prec is below 128
+        return false;
+    });
+    if (!enclosed) o.sentence = why;
+    else if (o.sentence.empty())  // the double level left values open and --max-prec is below 128
         o.sentence = "values sit on the tolerance boundary at the double level, and --max-prec " +
                      std::to_string(X.opt.max_prec) + " allows no Arb precision (128 bits or more) to decide them";
     return o;

@@ -3,6 +3,7 @@
 #include "progress.h"
 #include "boxes.h"
 #include "fast.h"
+#include "parallel.h"
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -100,7 +101,7 @@ bool path_fast_ratios(const BallModel &m, const BallPath &p, const arb_t S0, std
     const int N = m.N;
     R.assign((size_t)N + 1, fast::Iv{0, 0});
     for (int k = 0; k <= ks; ++k) {
-        R[(size_t)k] = {ball_lo(f.box.ratio[k].v), ball_hi(f.box.ratio[k].v)};
+        R[(size_t)k] = fast::iv_of(f.box.ratio[k].v);
         if (!std::isfinite(R[(size_t)k].lo) || !std::isfinite(R[(size_t)k].hi)) { why = "a speed ratio is not enclosed"; return false; }
     }
     std::vector<fast::Iv> Rs;
@@ -381,17 +382,10 @@ CoverOut cover_path(const BallModel &m, const BallPath &p, const arf_t lo, const
     std::vector<double> cut(n_chunks + 1);
     for (int i = 0; i <= n_chunks; ++i) cut[i] = i == 0 ? a : i == n_chunks ? b : a + (b - a) * i / n_chunks;
     std::vector<CoverOut> parts(n_chunks);
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(1, threads); ++t)
-        pool.emplace_back([&] {
-            for (int i; (i = next.fetch_add(1)) < n_chunks;) {
-                cover_range(m, p, cut[i], cut[i + 1], tau, sh, parts[i]);
-                if (parts[i].result != CoverOut::PROVEN) sh.stop.store(true);
-            }
-            flint_cleanup();  // this thread's FLINT/Arb caches
-        });
-    for (auto &t : pool) t.join();
+    parallel_for(n_chunks, threads, [&](int i) {
+        cover_range(m, p, cut[i], cut[i + 1], tau, sh, parts[i]);
+        if (parts[i].result != CoverOut::PROVEN) sh.stop.store(true);
+    });
     CoverOut o;
     o.result = CoverOut::PROVEN;
     for (auto &q : parts) {

@@ -409,8 +409,51 @@ Model model_from(const BallModel &bm)
     return m;
 }
 
+namespace {
+// The speed ratios of handles first .. first + n - 1 of a solved chain (chain_ratios),
+// R[0] = R0; in the caller's guard.
+bool ratios_of(const Chain &ch, int first, int n, Iv R0, std::vector<Iv> &R, std::string &why)
+{
+    R.resize(n);
+    I r(R0.lo, R0.hi);
+    R[0] = R0;
+    for (int k = 0; k + 1 < n; ++k) {
+        // links.cpp's spiral_link_rho: rho = phi' sqrt((1 + theta_{k+1}^2) / (1 + theta_k^2)),
+        // phi' = 1 - g_theta / g_delta over (Theta_k, X_k), each proven positive
+        const I &Th = ch.th[k], &X = ch.delta[k], &Ph = ch.th[k + 1];
+        LinkTrig t = trig(X);
+        I gd = g_delta(Th, X, t);
+        if (!(gd.inf() > 0)) { why = "handle " + std::to_string(first + k + 1) + ": g_delta not certainly positive"; return false; }
+        I dp = 1 - g_th(Th, X, t) / gd;
+        I rho = dp * CGAL::sqrt((1 + CGAL::square(Ph)) / (1 + CGAL::square(Th)));
+        if (!(dp.inf() > 0) || !(rho.inf() > 0) || !finite(rho)) {
+            why = "handle " + std::to_string(first + k + 1) + ": speed ratio not certainly positive";
+            return false;
+        }
+        r = r * rho;
+        if (!finite(r)) { why = "handle " + std::to_string(first + k + 1) + ": speed ratio not finite"; return false; }
+        R[(size_t)k + 1] = out(r);
+    }
+    return true;
+}
+}  // namespace
+
+Iv iv_of(const arb_t b) { return Iv{ball_lo(b), ball_hi(b)}; }
+
+void ball_of(arb_t out, const Iv &v, slong prec)
+{
+    arf_t a, c;
+    arf_init(a);
+    arf_init(c);
+    arf_set_d(a, v.lo);
+    arf_set_d(c, v.hi);
+    arb_set_interval_arf(out, a, c, prec);
+    arf_clear(a);
+    arf_clear(c);
+}
+
 bool chain_handles(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<Iv> &theta,
-                   std::vector<Iv> &x, std::vector<Iv> &y, std::string &why)
+                   std::vector<Iv> &x, std::vector<Iv> &y, std::string &why, std::vector<Iv> *R)
 {
     if (!m.ok) { why = "the model has no double level"; return false; }
     if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { why = "no box"; return false; }
@@ -425,7 +468,8 @@ bool chain_handles(const Model &m, double lo, double hi, const double *hints, in
     x.resize(n);
     y.resize(n);
     for (int k = 0; k < n; ++k) { theta[k] = out(ch.th[k]); x[k] = out(ch.x[k]); y[k] = out(ch.y[k]); }
-    return true;
+    if (R && upto >= 0 && upto < m.N) { why = "speed ratios of the whole chain only"; return false; }
+    return !R || ratios_of(ch, 0, n, Iv{1.0, 1.0}, *R, why);
 }
 
 bool chain_corners(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<CornerIv> &civ,
@@ -501,28 +545,7 @@ bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int
     sc.fm.first = first;
     const FModel &fm = sc.fm;
     Chain ch;
-    if (!chain(fm, lo, hi, hints, n, ch, why)) return false;
-    R.resize(n);
-    I r(R0.lo, R0.hi);
-    R[0] = R0;
-    for (int k = 0; k + 1 < n; ++k) {
-        // links.cpp's spiral_link_rho: rho = phi' sqrt((1 + theta_{k+1}^2) / (1 + theta_k^2)),
-        // phi' = 1 - g_theta / g_delta over (Theta_k, X_k), each proven positive
-        const I &Th = ch.th[k], &X = ch.delta[k], &Ph = ch.th[k + 1];
-        LinkTrig t = trig(X);
-        I gd = g_delta(Th, X, t);
-        if (!(gd.inf() > 0)) { why = "handle " + std::to_string(first + k + 1) + ": g_delta not certainly positive"; return false; }
-        I dp = 1 - g_th(Th, X, t) / gd;
-        I rho = dp * CGAL::sqrt((1 + CGAL::square(Ph)) / (1 + CGAL::square(Th)));
-        if (!(dp.inf() > 0) || !(rho.inf() > 0) || !finite(rho)) {
-            why = "handle " + std::to_string(first + k + 1) + ": speed ratio not certainly positive";
-            return false;
-        }
-        r = r * rho;
-        if (!finite(r)) { why = "handle " + std::to_string(first + k + 1) + ": speed ratio not finite"; return false; }
-        R[(size_t)k + 1] = out(r);
-    }
-    return true;
+    return chain(fm, lo, hi, hints, n, ch, why) && ratios_of(ch, first, n, R0, R, why);
 }
 
 bool pitch_forms(const Model &mc, const Model &mb, Iv pitch, Iv theta0, const double *hints, int n_benches,

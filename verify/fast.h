@@ -35,6 +35,11 @@ namespace fast {
 
 /// A closed interval of doubles [lo, hi] (plain data: no CGAL in this header).
 struct Iv { double lo, hi; };
+/// A ball's ends as doubles rounded outward (ball_lo, ball_hi): the interval holds it.
+Iv iv_of(const arb_t b);
+/// A ball holding the interval (its ends are exact dyadics; arb_set_interval_arf rounds
+/// the radius outward at prec bits).
+void ball_of(arb_t out, const Iv &v, slong prec);
 
 /// The model's lengths as double intervals, rounded outward from its balls.
 struct Model {
@@ -74,10 +79,11 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
 bool chain_ratios(const Model &m, double lo, double hi, const double *hints, int first, Iv R0, std::vector<Iv> &R,
                   std::string &why);
 
-/// The same chain's handle angles and positions (state claims: claims_state.cpp
-/// fast_state; false as above).
+/// The same chain's handle angles and positions (false as above), and when R is given,
+/// from the same chain, every handle's speed ratio as chain_ratios gives it from
+/// R_0 = 1 (upto < 0 only); state claims (claims_state.cpp fast_state) use both.
 bool chain_handles(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<Iv> &theta,
-                   std::vector<Iv> &x, std::vector<Iv> &y, std::string &why);
+                   std::vector<Iv> &x, std::vector<Iv> &y, std::string &why, std::vector<Iv> *R = nullptr);
 
 /// pitch_jet.h's pitch_forms at this level: the corners of the listed benches at the
 /// exact centre pitch (c0, from mc, the model at that pitch) and their derivatives in

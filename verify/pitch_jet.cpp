@@ -180,18 +180,8 @@ GeoResult overlap_over_pitch_box(const BallModel &base, const arb_t pitch, const
         fast::PitchFormIv G[3];
         std::string w;
         if (fc.ok && fb.ok &&
-            fast::pitch_forms(fc, fb, {ball_lo(pitch), ball_hi(pitch)}, {ball_lo(theta0), ball_hi(theta0)}, hints,
-                              whole_chain ? 3 : 2, bench, G, w)) {
-            auto ball = [](arb_t b, const fast::Iv &v) {
-                arf_t a, c;
-                arf_init(a);
-                arf_init(c);
-                arf_set_d(a, v.lo);
-                arf_set_d(c, v.hi);
-                arb_set_interval_arf(b, a, c, 64);  // rounds outward
-                arf_clear(a);
-                arf_clear(c);
-            };
+            fast::pitch_forms(fc, fb, fast::iv_of(pitch), fast::iv_of(theta0), hints, whole_chain ? 3 : 2, bench, G, w)) {
+            auto ball = [](arb_t b, const fast::Iv &v) { fast::ball_of(b, v, 64); };
             PitchForm H[2];
             for (int q = 0; q < 2; ++q) {
                 arb_set(H[q].pc.v, pcb.v);

@@ -4,9 +4,9 @@
 #include <libxml/tree.h>
 #include <zip.h>
 #include <algorithm>
-#include <atomic>
 #include <deque>
 #include <thread>
+#include "parallel.h"
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -416,17 +416,9 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     };
     std::vector<std::string> errs(out.sheets.size());
     std::vector<char> ok(out.sheets.size(), 0);
-    {
-        std::vector<std::thread> pool;
-        std::atomic<size_t> next{0};
-        auto worker = [&] {
-            for (size_t i; (i = next.fetch_add(1)) < out.sheets.size();) ok[i] = fill(i, errs[i]);
-        };
-        unsigned nt = std::min<size_t>(out.sheets.size(), std::max(1u, std::min(4u, std::thread::hardware_concurrency())));
-        for (unsigned t = 1; t < nt; ++t) pool.emplace_back(worker);
-        worker();
-        for (auto &th : pool) th.join();
-    }
+    const int ns = (int)out.sheets.size();
+    parallel_for(ns, std::min(ns, (int)std::max(1u, std::min(4u, std::thread::hardware_concurrency()))),
+                 [&](int i) { ok[(size_t)i] = fill((size_t)i, errs[(size_t)i]); });
     for (size_t i = 0; i < out.sheets.size(); ++i)
         if (!ok[i]) { err = errs[i]; return false; }  // the first sheet's error, as when read in order
     if (out.sheets.empty()) { err = path + ": the workbook has no sheets"; return false; }

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include "parallel.h"
 
 extern "C" const char dragon_report_html[];  // verify/report.html, embedded at build time
 
@@ -393,88 +394,81 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
         by_time[w.time].push_back(i);
     }
     std::vector<std::pair<std::string, std::vector<size_t>>> jobs(by_time.begin(), by_time.end());
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-        for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
-            const std::string t = jobs[j].first;
-            std::vector<size_t> idx = jobs[j].second;
-          retry:  // at most once: without the cells that no claim can hold
-            // one state claim: the cells of this instant, exact texts as written
-            std::map<int, std::map<char, size_t>> per;
-            for (size_t i : idx) per[want[i].handle][want[i].what] = i;
-            std::ostringstream js;
-            js << "{\"id\":\"wb\"," << (opt.model_json.empty() ? "" : "\"model\":{" + opt.model_json + "},")
-               << "\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
-               << (uturn ? ",\"path\":\"uturn\"" + (opt.path_json.empty() ? "" : "," + opt.path_json) : std::string()) << ",\"handles\":[";
-            bool first = true;
-            for (auto &h : per) {
-                js << (first ? "" : ",") << "{\"index\":" << h.first;
-                for (auto &q : h.second) js << ",\"" << (q.first == 's' ? "speed" : std::string(1, q.first)) << "\":" << rep.cells[q.second].claimed;
-                js << "}";
-                first = false;
-            }
-            js << "]}}";
-            std::string text = js.str();
-            dragon_case_t c;
-            dragon_error_t e;
-            std::string why;
-            if (dragon_case_load_string(text.data(), text.size(), "workbook", &c, &e) != DRAGON_OK) {
-                // some cell's value is out of any claim's range (a negative speed, 1e400):
-                // find which, by one claim per cell, so that it alone is marked and the
-                // rest of the instant is still decided
-                std::vector<size_t> good;
-                for (size_t i : idx) {
-                    const Want &w = want[i];
-                    std::ostringstream one;
-                    one << "{\"id\":\"wb\"," << (opt.model_json.empty() ? "" : "\"model\":{" + opt.model_json + "},")
-                        << "\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
-                        << (uturn ? ",\"path\":\"uturn\"" + (opt.path_json.empty() ? "" : "," + opt.path_json) : std::string())
-                        << ",\"handles\":[{\"index\":" << w.handle << ",\""
-                        << (w.what == 's' ? "speed" : std::string(1, w.what)) << "\":" << rep.cells[i].claimed << "}]}}";
-                    std::string ot = one.str();
-                    dragon_case_t oc;
-                    if (dragon_case_load_string(ot.data(), ot.size(), "cell", &oc, &e) != DRAGON_OK) {
-                        char b[1024];
-                        rep.cells[i].why = std::string("not a possible value: ") + e.text;
-                        (void)b;
-                        continue;  // MISSING: never a verdict from it
-                    }
-                    dragon_case_free(&oc);
-                    good.push_back(i);
-                }
-                if (good.size() == idx.size()) {  // the claim as a whole fails for another reason
-                    char b[1024];
-                    why = std::string("cannot form the claim: ") + dragon_error_format(&e, b, sizeof b);
-                    for (size_t i : idx) { rep.cells[i].result = CellResult::UNDECIDED; rep.cells[i].why = why; }
-                    continue;
-                }
-                idx = good;  // decided again without the impossible cells
-                goto retry;
-            }
-            std::vector<cl::ValueCheck> vs;
-            try {
-                vs = cl::check_state_values(c, opt.max_prec, why);
-            } catch (const DecimalError &ex) {
-                why = ex.what();
-            }
-            for (const cl::ValueCheck &v : vs) {
-                size_t i = per.at(v.handle).at(v.quantity);
-                CellResult &r = rep.cells[i];
-                r.proven = v.enclosure;
-                r.result = v.result == cl::ValueCheck::WITHIN ? CellResult::CERTIFIED
-                           : v.result == cl::ValueCheck::OUTSIDE ? CellResult::REFUTED : CellResult::UNDECIDED;
-                r.distance = v.distance;
-                if (r.result == CellResult::UNDECIDED) r.why = why.empty() ? "on the tolerance's boundary" : why;
-            }
-            if (vs.empty())
-                for (size_t i : idx) { rep.cells[i].result = CellResult::UNDECIDED; rep.cells[i].why = why; }
-            dragon_case_free(&c);
+    // one job per instant, on two threads (parallel.h)
+    parallel_for((int)jobs.size(), 2, [&](int jj) {
+        const size_t j = (size_t)jj;
+        const std::string t = jobs[j].first;
+        std::vector<size_t> idx = jobs[j].second;
+      retry:  // at most once: without the cells that no claim can hold
+        // one state claim: the cells of this instant, exact texts as written
+        std::map<int, std::map<char, size_t>> per;
+        for (size_t i : idx) per[want[i].handle][want[i].what] = i;
+        std::ostringstream js;
+        js << "{\"id\":\"wb\"," << (opt.model_json.empty() ? "" : "\"model\":{" + opt.model_json + "},")
+           << "\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
+           << (uturn ? ",\"path\":\"uturn\"" + (opt.path_json.empty() ? "" : "," + opt.path_json) : std::string()) << ",\"handles\":[";
+        bool first = true;
+        for (auto &h : per) {
+            js << (first ? "" : ",") << "{\"index\":" << h.first;
+            for (auto &q : h.second) js << ",\"" << (q.first == 's' ? "speed" : std::string(1, q.first)) << "\":" << rep.cells[q.second].claimed;
+            js << "}";
+            first = false;
         }
-        flint_cleanup();
-    };
-    std::thread th(work);
-    work();
-    th.join();
+        js << "]}}";
+        std::string text = js.str();
+        dragon_case_t c;
+        dragon_error_t e;
+        std::string why;
+        if (dragon_case_load_string(text.data(), text.size(), "workbook", &c, &e) != DRAGON_OK) {
+            // some cell's value is out of any claim's range (a negative speed, 1e400):
+            // find which, by one claim per cell, so that it alone is marked and the
+            // rest of the instant is still decided
+            std::vector<size_t> good;
+            for (size_t i : idx) {
+                const Want &w = want[i];
+                std::ostringstream one;
+                one << "{\"id\":\"wb\"," << (opt.model_json.empty() ? "" : "\"model\":{" + opt.model_json + "},")
+                    << "\"claim\":{\"kind\":\"state\",\"time\":" << t << ",\"tolerance\":" << opt.tolerance
+                    << (uturn ? ",\"path\":\"uturn\"" + (opt.path_json.empty() ? "" : "," + opt.path_json) : std::string())
+                    << ",\"handles\":[{\"index\":" << w.handle << ",\""
+                    << (w.what == 's' ? "speed" : std::string(1, w.what)) << "\":" << rep.cells[i].claimed << "}]}}";
+                std::string ot = one.str();
+                dragon_case_t oc;
+                if (dragon_case_load_string(ot.data(), ot.size(), "cell", &oc, &e) != DRAGON_OK) {
+                    rep.cells[i].why = std::string("not a possible value: ") + e.text;
+                    continue;  // MISSING: never a verdict from it
+                }
+                dragon_case_free(&oc);
+                good.push_back(i);
+            }
+            if (good.size() == idx.size()) {  // the claim as a whole fails for another reason
+                char b[1024];
+                why = std::string("cannot form the claim: ") + dragon_error_format(&e, b, sizeof b);
+                for (size_t i : idx) { rep.cells[i].result = CellResult::UNDECIDED; rep.cells[i].why = why; }
+                return;
+            }
+            idx = good;  // decided again without the impossible cells
+            goto retry;
+        }
+        std::vector<cl::ValueCheck> vs;
+        try {
+            vs = cl::check_state_values(c, opt.max_prec, why);
+        } catch (const DecimalError &ex) {
+            why = ex.what();
+        }
+        for (const cl::ValueCheck &v : vs) {
+            size_t i = per.at(v.handle).at(v.quantity);
+            CellResult &r = rep.cells[i];
+            r.proven = v.enclosure;
+            r.result = v.result == cl::ValueCheck::WITHIN ? CellResult::CERTIFIED
+                       : v.result == cl::ValueCheck::OUTSIDE ? CellResult::REFUTED : CellResult::UNDECIDED;
+            r.distance = v.distance;
+            if (r.result == CellResult::UNDECIDED) r.why = why.empty() ? "on the tolerance's boundary" : why;
+        }
+        if (vs.empty())
+            for (size_t i : idx) { rep.cells[i].result = CellResult::UNDECIDED; rep.cells[i].why = why; }
+        dragon_case_free(&c);
+    });
     for (size_t s = 0; s < book.sheets.size(); ++s) {
         SheetSummary sm;
         sm.name = book.sheets[s].name;
