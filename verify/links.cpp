@@ -815,17 +815,8 @@ bool path_chain(const BallModel &m, const BallPath &p, const arb_t S0, const Pat
 bool path_chain_centred(const BallModel &m, const BallPath &p, const arb_t S0, PathChain &center, PathChain &box,
                         std::string &why)
 {
-    Hints st(nullptr, dragon_state_free);
-    Ball mid, none, dev;
-    arb_get_mid_arb(mid.v, S0);
-    if (!chain_hints(m, p, ball_mid(S0), st, why) || !chain_start(m, p, mid.v, false, center, none, why) ||
-        !chain_start(m, p, S0, true, box, dev, why))
-        return false;
-    for (int k = 0; k < m.N; ++k)
-        if (!chain_link(m, p, st.get(), k, nullptr, none.v, center, why) ||
-            !chain_link(m, p, st.get(), k, &center, dev.v, box, why))
-            return false;
-    return true;
+    int k_end;
+    return path_chain_centred_until(m, p, S0, -1, center, box, k_end, why);  // no piece -1: the whole chain
 }
 
 bool path_chain_centred_until(const BallModel &m, const BallPath &p, const arb_t S0, int piece, PathChain &center,

@@ -47,8 +47,8 @@ bool path_chain_centred(const BallModel &m, const BallPath &p, const arb_t S0, P
                         std::string &why);
 
 /// path_chain_centred up to the first handle k_end >= 1 that lies, over the whole box,
-/// on the given piece with a finite spiral angle (k_end = N when none does): handles
-/// 0 .. k_end of both chains hold, the rest are unset.
+/// on the given piece with a finite spiral angle (k_end = N when none does, and always
+/// for piece -1): handles 0 .. k_end of both chains hold, the rest are unset.
 bool path_chain_centred_until(const BallModel &m, const BallPath &p, const arb_t S0, int piece, PathChain &center,
                               PathChain &box, int &k_end, std::string &why);
 
