@@ -112,11 +112,12 @@ if(DRAGON_VERIFY)
   add_library(dragon_verify_core STATIC ${CMAKE_CURRENT_BINARY_DIR}/report_html.c
     verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/fast.cpp verify/exact.cpp verify/boxes.cpp verify/path.cpp verify/links.cpp verify/cover.cpp
     verify/claims.cpp verify/claims_common.cpp verify/claims_state.cpp verify/claims_collision.cpp
-    verify/claims_pitch.cpp verify/claims_path.cpp verify/workbook.cpp verify/workbook_check.cpp verify/pitch_jet.cpp verify/tangency.cpp verify/reuse.cpp verify/audit.cpp)
+    verify/claims_pitch.cpp verify/claims_path.cpp verify/workbook.cpp verify/workbook_check.cpp verify/pitch_jet.cpp verify/tangency.cpp verify/reuse.cpp verify/audit.cpp
+    verify/atlas.cpp verify/atlas_draw.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})
   target_compile_options(dragon_verify_core PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB} Threads::Threads
-    PkgConfig::LIBZIP PkgConfig::LIBXML2)
+    PkgConfig::LIBZIP PkgConfig::LIBXML2 PkgConfig::JANSSON PkgConfig::CAIRO)
   add_executable(dragon-verify verify/main.cpp)
   target_compile_options(dragon-verify PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon-verify PRIVATE dragon_verify_core)

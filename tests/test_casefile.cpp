@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_give_their_messages)
          "case.json:1:13: error: malformed JSON: duplicate object key near '\"id\"'"},
         {"[1, 2]", "case.json:1:1: error: the case must be a JSON object"},
         {"{\"id\": \"a\", \"claim\": {\"kind\": \"safe_until\", \"time\": 1}, \"colour\": 3}",
-         "case.json:1:57: error: colour: unknown field in a case (allowed: id, source, model, claim, expect, note)"},
+         "case.json:1:57: error: colour: unknown field in a case (allowed: id, source, model, claim, expect, note, atlas)"},
         {"{\"claim\": {\"kind\": \"safe_until\", \"time\": 1}}",
          "case.json:1:1: error: id: required but missing (a short name for the case)"},
         {"{\"id\": \"a\"}", "case.json:1:1: error: claim: required but missing"},

@@ -105,30 +105,63 @@ void set_number(dragon_number_t &n, const std::string &text)
 }
 }  // namespace
 
-Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *interval)
+namespace {
+// The tightened claim's width: half = 0.3 tol, its ends rounded outward at j
+// decimals with 10^-j <= tol / 10, so that hi - lo <= 0.6 tol + 0.2 tol < tol
+// (checked exactly after rounding). tol 1e-12 gives the 13 decimals of --tighten.
+int bracket_decimals(double tol)
 {
+    int j = (int)std::ceil(-std::log10(tol) - 1e-9) + 1;
+    return std::max(1, std::min(40, j));
+}
+}  // namespace
+
+Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *interval, TightenInfo *info)
+{
+    TightenInfo local;
+    TightenInfo &I = info ? *info : local;
     Outcome o;
+    o.witness_json = "null";
     dragon_case_t c = c0;  // shallow copy: handles are not used by these kinds
     std::string lo, hi;
-    // the bracket: the high-precision candidate (tangency.h) +- 3e-13, rounded
-    // outward to 13 decimals (no wider than 1e-12); the solver's own bracket at
-    // 9 or 10 decimals when there is no candidate
+    const std::string tol_text = I.tolerance.empty() ? "1e-12" : I.tolerance;
+    const double tol = std::strtod(tol_text.c_str(), nullptr);
+    if (!(tol > 0 && tol <= 1) || decimal_canonical(tol_text.c_str()).empty()) {
+        o.sentence = "the bracket's tolerance '" + tol_text + "' is not a decimal in (0, 1]";
+        return o;
+    }
+    const int digits = bracket_decimals(tol);
+    // the bracket: the high-precision candidate (tangency.h) +- 0.3 tol, rounded
+    // outward at `digits` decimals; the solver's own bracket at 9 or 10 decimals when
+    // there is no candidate (then it may be wider than tol: said below)
     auto around = [&](const arb_t x) {
         Ball a, h;
-        arb_set_d(h.v, 3e-13);
+        arb_set_d(h.v, 0.3 * tol);
         arb_sub(a.v, x, h.v, 192);
-        lo = decimal_round(a.v, 13, -1);
+        lo = decimal_round(a.v, digits, -1);
         arb_add(a.v, x, h.v, 192);
-        hi = decimal_round(a.v, 13, +1);
+        hi = decimal_round(a.v, digits, +1);
     };
     if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) {
         dragon_collision_t hit;
-        double b = dragon_model_b(&c.model);
-        double to = 0.999 * dragon_spiral_arclength(b, dragon_model_theta_start(&c.model)) / c.model.head_speed;
-        if (dragon_collide_first(&c.model, 0, to, 1e-10, &hit) != DRAGON_OK) {
-            o.sentence = "the solver finds no collision to tighten around";
+        double to = 0;
+        if (c.model.path) dragon_model_time_range(&c.model, nullptr, &to);
+        else to = 0.999 * dragon_spiral_arclength(dragon_model_b(&c.model), dragon_model_theta_start(&c.model)) / c.model.head_speed;
+        dragon_status st = dragon_collide_first(&c.model, 0, to, 1e-10, &hit);
+        if (st != DRAGON_OK) {
+            char b[160];
+            std::snprintf(b, sizeof b, "%.6g s", to);
+            I.no_answer = st == DRAGON_E_NOTFOUND || st == DRAGON_E_DOMAIN;
+            o.sentence = st == DRAGON_E_NOTFOUND ? std::string("no collision: the solver finds none before the head leaves the model at t = ") + b +
+                                                       " (a solver's finding, not proven; a safe_until claim to that instant would prove it)"
+                         : st == DRAGON_E_DOMAIN ? std::string("no collision in the model: the chain leaves the spiral model before any "
+                                                               "collision (a bench would span more than half a turn near the centre; a solver's finding, not proven)")
+                                                 : std::string("the solver fails: ") + dragon_strerror(st);
             return o;
         }
+        I.solver = 0.5 * (hit.t_lo + hit.t_hi);
+        I.pair[0] = hit.k;
+        I.pair[1] = hit.m;
         Ball tc;
         if (contact_instant_candidate(c, hit.t_lo, hit.k, hit.m, tc.v) && ball_mid(tc.v) > hit.t_lo - 1e-9 &&
             ball_mid(tc.v) < hit.t_hi + 1e-9)
@@ -141,11 +174,30 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
         c.pair[0] = hit.k;
         c.pair[1] = hit.m;
     } else if (c.kind == DRAGON_CLAIM_MIN_PITCH) {
+        // the range: the claim's, else [0.35, 0.55] from where the head starts on the circle
+        double plo = c.range[0].present ? c.range[0].value : std::max(0.35, dragon_pitch_domain_lo(&c.model, c.radius.value));
+        double phi = c.range[1].present ? c.range[1].value : 0.55;
+        plo = std::max(plo, c.model.width * (1 + 1e-12));
         dragon_pitch_result_t r;
-        if (dragon_pitch_min(&c.model, c.radius.value, 0.35, 0.55, 21, 1e-10, &r) != DRAGON_OK || r.lo_feasible) {
-            o.sentence = "the solver finds no minimum pitch in [0.35, 0.55] to tighten around";
+        char rb[96];
+        std::snprintf(rb, sizeof rb, "[%.10g, %.10g]", plo, phi);
+        if (!(plo < phi)) {
+            I.no_answer = true;
+            o.sentence = std::string("no minimum pitch: for every pitch of the range ") + rb +
+                         " the head starts inside the circle (its start radius is pitch x start_turn)";
             return o;
         }
+        dragon_status st = dragon_pitch_min(&c.model, c.radius.value, plo, phi, 21, 1e-10, &r);
+        if (st != DRAGON_OK || r.lo_feasible) {
+            I.no_answer = st == DRAGON_E_NOTFOUND || (st == DRAGON_OK && r.lo_feasible);
+            o.sentence = st == DRAGON_E_NOTFOUND ? std::string("no minimum pitch in ") + rb + ": the solver finds no feasible pitch there (give the claim a wider \"range\")"
+                         : st == DRAGON_OK ? std::string("no minimum pitch in ") + rb + ": its low end is already feasible (give the claim a \"range\" that starts lower)"
+                                           : std::string("the solver fails: ") + dragon_strerror(st);
+            return o;
+        }
+        I.solver = 0.5 * (r.pitch_lo + r.pitch_hi);
+        I.pair[0] = r.k;
+        I.pair[1] = r.m;
         Ctx X{c, opt, Clock::now()};
         Ball ps;
         std::string why;
@@ -157,16 +209,50 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
             hi = round_decimal(r.pitch_hi, 10, +1);
         }
         c.range[0].present = 0;
+        c.range[1].present = 0;
     } else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED) {
-        Ball vs;
+        // the solver's limit: the speed whose window the candidate searches (the claim's
+        // own speed when it gives one)
+        PathCtx x;
         std::string why;
+        if (!path_ctx(c, c.pitch.text, 64, x, why)) { o.sentence = why; return o; }
+        dragon_model_t dm = c.model;
+        if (!x.own) dm.pitch = c.pitch.value;
+        dm.head_speed = 1;
+        dragon_maxspeed_t pk;
+        const double sh = x.own ? c.path_text.head.value : 0;
+        if (dragon_path_speed_limit(&dm, &x.p.dpath, sh, c.window[0].value, c.window[1].value, 0.05, c.limit.value, &pk) == DRAGON_OK) {
+            I.solver = 0.5 * (pk.speed_lo + pk.speed_hi);
+            I.pair[0] = pk.handle;
+        }
+        if (!c.speed.present) {
+            if (!(I.solver > 0)) {
+                I.no_answer = true;
+                o.sentence = "no speed limit: the solver finds no speed peak over the window";
+                return o;
+            }
+            char b[40];
+            std::snprintf(b, sizeof b, "%.17g", I.solver);
+            set_number(c.speed, b);
+            set_number(c.tolerance, tol_text);
+        }
+        Ball vs;
         if (!speed_limit_candidate(c, vs.v, why)) {
             o.sentence = "no speed limit to tighten around: " + why;
             return o;
         }
         around(vs.v);
+    } else if (c.kind == DRAGON_CLAIM_UTURN) {
+        // a closed form: its enclosure at 192 bits is the candidate; r1 and r2 are not claimed
+        BallPath p;
+        std::string why;
+        if (!ball_path_init(p, c.pitch.text, c.radius.text, c.ratio.text, 192, why)) { o.sentence = why; return o; }
+        dragon_uturn_t u;
+        if (dragon_uturn_init(c.pitch.value, c.radius.value, c.ratio.value, &u) == DRAGON_OK) I.solver = u.length;
+        around(p.length.v);
+        c.r1.present = c.r2.present = 0;
     } else {
-        o.sentence = "--tighten applies to first_collision, min_pitch and max_head_speed cases";
+        o.sentence = "--tighten applies to first_collision, min_pitch, max_head_speed and uturn cases";
         return o;
     }
     // claim: the midpoint +- half the width, both exact decimals
@@ -177,13 +263,17 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
     }
     if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) set_number(c.time, mid);
     else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED) set_number(c.speed, mid);
+    else if (c.kind == DRAGON_CLAIM_UTURN) set_number(c.length, mid);
     else set_number(c.pitch, mid);
     set_number(c.tolerance, half);
     o = decide_case(c, opt);
     if (o.verdict == Verdict::CERTIFIED) {
         if (interval) *interval = "[" + lo + ", " + hi + "]";
-        o.bracket_lo = lo;  // the same values as decide_case's, in the 13 decimals of the sentence
+        o.bracket_lo = lo;  // the same values as decide_case's, in the decimals of the sentence
         o.bracket_hi = hi;
+        bool ok = false;
+        const std::string width = decimal_add(hi.c_str(), lo.c_str(), -1);
+        I.within = decimal_cmp_scaled(width.c_str(), 1, tol_text.c_str(), &ok) <= 0 && ok;
     }
     return o;
 }

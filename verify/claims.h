@@ -2,6 +2,7 @@
 // or UNDECIDED (with the reason and what would decide it).
 #ifndef DRAGON_VERIFY_CLAIMS_H
 #define DRAGON_VERIFY_CLAIMS_H
+#include <cmath>
 #include <string>
 #include <dragon.h>
 
@@ -33,12 +34,25 @@ struct Outcome {
 
 Outcome decide_case(const dragon_case_t &c, const Options &opt);
 
-/// --tighten: for a first_collision or min_pitch case, replace the claim by the
-/// tightest one the solver's bracket suggests (its ends rounded outward at 9
-/// decimals for first_collision, 10 for min_pitch), decide that, and report the certified interval. The case's model
-/// is kept; its claimed numbers are not used. *interval receives "[a, b]" when
-/// certified.
-Outcome tighten_case(const dragon_case_t &c, const Options &opt, std::string *interval);
+/// --tighten and each point of an atlas: what the bracket must achieve, and what the
+/// solver said besides the verdict.
+struct TightenInfo {
+    std::string tolerance = "1e-12";  ///< in: the bracket's largest width (a decimal in (0, 1])
+    bool no_answer = false;           ///< out: the question has no answer at this model (why: the sentence)
+    bool within = false;              ///< out: CERTIFIED and hi - lo <= tolerance, exactly
+    double solver = NAN;              ///< out: libdragon's double answer (its bracket's midpoint); NaN if none
+    int pair[2] = {-1, -1};           ///< out: the solver's colliding pair; for max_head_speed pair[0] is the limiting handle
+};
+
+/// --tighten: for a first_collision, min_pitch, max_head_speed or uturn case, replace the
+/// claim by one of width at most info->tolerance (default 1e-12) around a high-precision
+/// candidate (the solver's bracket, rounded outward at 9 or 10 decimals, when there is
+/// none), decide that, and report the certified interval. The case's model is kept; its
+/// claimed value is not used and may be absent (an atlas point). *interval receives
+/// "[a, b]" when certified. A question without an answer at the model (no collision
+/// before the head leaves it, no feasible pitch in the range) is UNDECIDED with
+/// info->no_answer set.
+Outcome tighten_case(const dragon_case_t &c, const Options &opt, std::string *interval, TightenInfo *info = nullptr);
 
 std::string json_escape(const std::string &s);
 

@@ -15,6 +15,7 @@
 #include "workbook.h"
 #include "workbook_check.h"
 #include "audit.h"
+#include "atlas.h"
 #include "reuse.h"
 #include <unistd.h>
 #include <chrono>
@@ -31,6 +32,9 @@ void usage(FILE *f)
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] [--first]\n"
                  "                     [--max-wrong N|all] [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
                  "       dragon-verify --audit N [--seed S] [--kinds K,...] [--paths random] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
+                 "       dragon-verify --atlas KIND --vary FIELD=LO:HI:STEP [--vary ...] [--set FIELD=V ...] [--case FILE]\n"
+                 "                     [--tolerance 1e-12] [-j N] [--emit] [--json] -o DIR\n"
+                 "       dragon-verify --resume DIR [-j N]   |   dragon-verify --atlas-merge DIR RESULTS.jsonl...\n"
                  "       dragon-verify --version\n"
                  "Certifies or refutes the claim in each case file (docs/design.md §3) with Arb ball\n"
                  "enclosures and exact CGAL predicates. Verdicts: CERTIFIED, REFUTED (with a proven\n"
@@ -55,7 +59,16 @@ void usage(FILE *f)
                  "precision and decide them; kinds: state, collision_at, first_collision, min_pitch, uturn_state,\n"
                  "max_head_speed (taken in turn). --paths random: random troupes on random paths of lines, arcs\n"
                  "and spirals instead (kinds state, collision_at, first_collision, max_head_speed).\n"
-                 "A refuted claim is written to --out (default audit-refuted) and the run exits 1. Ends with 'audit: N claims, C certified, R refuted, U undecided in T s (seed S)'.\n");
+                 "A refuted claim is written to --out (default audit-refuted) and the run exits 1. Ends with 'audit: N claims, C certified, R refuted, U undecided in T s (seed S)'.\n"
+                 "--atlas KIND (first_collision, min_pitch, max_head_speed, uturn): certify the answer at every point of\n"
+                 "a grid of models, each to a bracket no wider than --tolerance (default 1e-12); FIELD is pitch,\n"
+                 "head_speed, start_turn, benches, head_length, body_length, tail_length, width, handle_inset, radius,\n"
+                 "ratio or limit (those that apply to KIND); two --vary make a grid; --set fixes a field; --case FILE\n"
+                 "takes its model and claim setting as the base. Writes DIR/atlas.csv, atlas.jsonl (appended per point:\n"
+                 "--resume DIR continues an interrupted atlas), atlas.svg and atlas.png. -j N: points at once.\n"
+                 "--emit: write DIR/manifest.json and one case file per point (DIR/points/) instead; decide them anywhere\n"
+                 "(dragon-verify --jsonl DIR/points/*.json, GNU parallel, a job array) and --atlas-merge DIR the results.\n"
+                 "--jsonl: one JSON line per case (or per workbook) instead of a JSON array.\n");
 }
 
 void print_version()
@@ -144,12 +157,47 @@ int main(int argc, char **argv)
     bool audit = false, paths_given = false;
     dv::AuditOptions aopt;
     bool aopt_budget_default = true;  // --audit's budget per claim: 60 s unless --budget says
+    dv::atlas::Spec aspec;
+    dv::atlas::RunOptions aro;
+    bool atlas = false, atlas_merge = false, tolerance_given = false;
+    std::string merge_dir;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
         if (a == "--help" || a == "-h") { usage(stdout); return 0; }
         if (a == "--version") { print_version(); return 0; }
         if (a == "--json") json = true;
+        else if (a == "--atlas" || a == "--vary" || a == "--set" || a == "--case" || a == "-o" || a == "--resume" ||
+                 a == "--atlas-merge") {
+            if (!v) { std::fprintf(stderr, "dragon-verify: error: %s needs a value\n", a.c_str()); return 2; }
+            std::string why;
+            if (a == "--atlas") { atlas = true; aspec.kind = v; }
+            else if (a == "--vary") {
+                dv::atlas::Vary va;
+                if (!dv::atlas::parse_vary(v, va, why)) { std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str()); return 2; }
+                aspec.vary.push_back(va);
+            } else if (a == "--set") {
+                std::string kv = v;
+                size_t eq = kv.find('=');
+                if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size()) {
+                    std::fprintf(stderr, "dragon-verify: error: --set needs FIELD=DECIMAL (got '%s')\n", v);
+                    return 2;
+                }
+                aspec.set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+            } else if (a == "--case") aspec.base_file = v;
+            else if (a == "-o") aro.dir = v;
+            else if (a == "--resume") { aro.resume = true; aro.dir = v; }
+            else { atlas_merge = true; merge_dir = v; }
+            ++i;
+        } else if (a == "-j") {
+            double d;
+            if (!parse_num(v, 1, 256, d) || d != std::floor(d)) {
+                std::fprintf(stderr, "dragon-verify: error: -j needs a whole number from 1 to 256 (got '%s')\n", v ? v : "");
+                return 2;
+            }
+            aro.threads = (int)d;
+            ++i;
+        } else if (a == "--emit") aro.emit = true;
         else if (a == "--audit" || a == "--seed") {
             double d;
             if (!v || !parse_num(v, a == "--audit" ? 1 : 0, 1e15, d) || d != std::floor(d)) {
@@ -191,6 +239,7 @@ int main(int argc, char **argv)
                 return 2;
             }
             (a == "--time" ? wopt.time : wopt.tolerance) = dv::xlsx::as_decimal(v);
+            if (a == "--tolerance") tolerance_given = true;
             ++i;
         } else if (a == "--pitch" || a == "--speed" || a == "--benches" || a == "--start-turn" || a == "--radius" ||
                    a == "--ratio") {
@@ -257,6 +306,36 @@ int main(int argc, char **argv)
             return 2;
         } else files.push_back(a);
     }
+    if (atlas_merge) {
+        if (atlas || aro.resume || audit || workbook) {
+            std::fprintf(stderr, "dragon-verify: error: --atlas-merge DIR RESULTS... takes no other mode\n");
+            return 2;
+        }
+        return dv::atlas::merge(merge_dir, files);
+    }
+    if (atlas || aro.resume || aro.emit || !aspec.vary.empty() || !aspec.set.empty() || !aspec.base_file.empty() || !aro.dir.empty()) {
+        std::string why;
+        if (aro.resume && atlas) {
+            std::fprintf(stderr, "dragon-verify: error: --resume DIR takes the atlas from DIR/manifest.json: give no --atlas\n");
+            return 2;
+        }
+        if (aro.resume) {
+            if (!dv::atlas::read_manifest(aro.dir, aspec, why)) { std::fprintf(stderr, "dragon-verify: error: --resume: %s\n", why.c_str()); return 2; }
+        } else {
+            if (!atlas) { std::fprintf(stderr, "dragon-verify: error: --vary, --set, --case, -o and --emit go with --atlas KIND\n"); return 2; }
+            if (aro.dir.empty()) { std::fprintf(stderr, "dragon-verify: error: --atlas needs -o DIR (where the atlas goes)\n"); return 2; }
+            if (tolerance_given) aspec.tolerance = wopt.tolerance;
+            if (!dv::atlas::check_spec(aspec, why)) { std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str()); return 2; }
+        }
+        if (!files.empty() || audit || workbook || tighten) {
+            std::fprintf(stderr, "dragon-verify: error: --atlas takes no files, --audit, --workbook or --tighten\n");
+            return 2;
+        }
+        dragon_output_cleanup_on_signals();
+        aro.json = json || jsonl;
+        aro.progress = progress_flag == 1 || (progress_flag < 0 && !aro.json && isatty(STDERR_FILENO));
+        return dv::atlas::run(aspec, aro, opt);
+    }
     if (paths_given && !audit) {
         std::fprintf(stderr, "dragon-verify: error: --paths applies to --audit only\n");
         return 2;
@@ -274,13 +353,14 @@ int main(int argc, char **argv)
     if (files.empty()) { usage(stderr); return 2; }
     wopt.max_prec = opt.max_prec;
     if (workbook) return check_workbooks(files, wopt, json, jsonl, report_dir, max_wrong_text, max_wrong_json);
-    if (jsonl || !report_dir.empty() || model_opts || !wopt.time.empty()) {
-        std::fprintf(stderr, "dragon-verify: error: --jsonl, --time, --report, --first, --max-wrong and the model options go with --workbook\n");
+    if (!report_dir.empty() || model_opts || !wopt.time.empty()) {
+        std::fprintf(stderr, "dragon-verify: error: --time, --report, --first, --max-wrong and the model options go with --workbook\n");
         return 2;
     }
     dragon_output_cleanup_on_signals();
     dv::reuse_enable(!no_reuse);  // claims on the same model share what they proved (reuse.h)
-    const bool show_progress = progress_flag == 1 || (progress_flag < 0 && !json && isatty(STDERR_FILENO));
+    const bool show_progress = progress_flag == 1 || (progress_flag < 0 && !json && !jsonl && isatty(STDERR_FILENO));
+    if (jsonl) json = false;  // one line per case instead of the array
     bool bad = false, mismatch = false;
     std::string report = "[";
     int n_json = 0;
@@ -291,6 +371,23 @@ int main(int argc, char **argv)
             char buf[1024];
             std::fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
             bad = true;
+            continue;
+        }
+        if (c.atlas) {
+            // a point of an atlas (--emit): the row that --atlas-merge reads
+            dv::Options popt = opt;
+            dv::atlas::Row r = dv::atlas::decide_point(c, popt);
+            const bool ok = r.verdict == "CERTIFIED" || r.verdict == "NO_ANSWER";
+            if (!ok) mismatch = true;
+            if (jsonl || json) {
+                const std::string line = dv::atlas::row_json(r);
+                if (jsonl) std::printf("%s\n", line.c_str());
+                else report += std::string(n_json++ ? "," : "") + "\n" + line;
+            } else
+                std::printf("%-10s %s  %s: %s%s%s (%.2f s)\n", r.verdict.c_str(), f.c_str(), c.id,
+                            r.lo.empty() ? "" : ("certified [" + r.lo + ", " + r.hi + "]; ").c_str(), r.reason.c_str(), "", r.seconds);
+            std::fflush(stdout);
+            dragon_case_free(&c);
             continue;
         }
         std::string interval;
@@ -309,22 +406,26 @@ int main(int argc, char **argv)
         if (tighten && !interval.empty())
             o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in "
                                      : c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? "certified digits: the largest head speed in "
+                                     : c.kind == DRAGON_CLAIM_UTURN          ? "certified digits: the S-curve's length in "
                                                                              : "certified digits: minimum pitch in ") +
                          interval + (c.kind == DRAGON_CLAIM_FIRST_COLLISION ? " s" : c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? " m/s" : " m") +
                          "; " + o.sentence;
+        if (o.witness_json.empty()) o.witness_json = "null";
         dv::Verdict want = tighten ? dv::Verdict::CERTIFIED : expected_verdict(c.expect);
         bool ok = o.verdict == want;
         if (!ok) mismatch = true;
-        if (json) {
+        if (json || jsonl) {
             char sec[32];
             std::snprintf(sec, sizeof sec, "%.3f", o.seconds);
-            report += std::string(n_json++ ? "," : "") + "\n{\"file\":\"" + dv::json_escape(f) + "\",\"id\":\"" +
+            const std::string rec = "{\"file\":\"" + dv::json_escape(f) + "\",\"id\":\"" +
                       dv::json_escape(c.id) + "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
                       dv::verdict_name(o.verdict) + "\",\"expect\":\"" + dv::verdict_name(want) + "\",\"matches\":" +
                       (ok ? "true" : "false") + ",\"reason\":\"" + dv::json_escape(o.sentence) + "\",\"seconds\":" + sec +
                       (o.bracket_lo.empty() ? "" : ",\"bracket\":[\"" + o.bracket_lo + "\",\"" + o.bracket_hi + "\"]") +
                       (o.reused_from.empty() ? "" : ",\"reused_from\":\"" + dv::json_escape(o.reused_from) + "\"") +
                       ",\"witness\":" + o.witness_json + "}";
+            if (jsonl) { std::printf("%s\n", rec.c_str()); std::fflush(stdout); }
+            else report += std::string(n_json++ ? "," : "") + "\n" + rec;
         } else {
             std::printf("%-10s %s  %s: %s (%.2f s)%s\n", dv::verdict_name(o.verdict), f.c_str(), c.id, o.sentence.c_str(),
                         o.seconds, ok ? "" : (std::string("  [expected ") + dv::verdict_name(want) + "]").c_str());

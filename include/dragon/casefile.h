@@ -91,6 +91,10 @@ typedef struct dragon_case_t {
     int n_handles;
     dragon_handle_claim_t *handles;
     dragon_expect expect;
+    /** An atlas point (dragon-verify --atlas --emit): the case's "atlas" object as compact
+     * JSON text (manifest, point, values), owned; NULL otherwise. Such a case asks for its
+     * claim's value: time, pitch, speed or length may be absent (present == 0). */
+    char *atlas;
 } dragon_case_t;
 
 const char *dragon_claim_kind_name(dragon_claim_kind k);

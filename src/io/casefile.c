@@ -724,6 +724,39 @@ static dragon_status read_path(ctx *X, json_t *cl, dragon_case_t *c, const char 
     return DRAGON_OK;
 }
 
+/* "atlas": the point of an atlas this case is (dragon-verify --atlas --emit): the
+ * manifest's id, the point's index and its varied fields as decimal texts. Kept as
+ * compact JSON text; such a case asks for its claim's value (time, pitch, speed,
+ * length), so that value may be absent. */
+static dragon_status read_atlas(ctx *X, json_t *at, dragon_case_t *c)
+{
+    if (!at) return DRAGON_OK;
+    if (!json_is_object(at)) return errf(X, "atlas", "must be an object, not %s", type_name(at));
+    static const char *const allowed[] = {"manifest", "point", "values", NULL};
+    dragon_status s = check_keys(X, at, "atlas", allowed, "an atlas point");
+    if (s) return s;
+    json_t *m = json_object_get(at, "manifest"), *pt = json_object_get(at, "point"), *vs = json_object_get(at, "values");
+    if (!m) return errf(X, "atlas.manifest", "required but missing (the id of the atlas's manifest.json)");
+    if (!json_is_string(m) || json_string_length(m) == 0 || json_string_length(m) > 64)
+        return errf(X, "atlas.manifest", "must be a non-empty string of at most 64 bytes");
+    if (!pt) return errf(X, "atlas.point", "required but missing (the point's index in the manifest)");
+    if (!json_is_integer(pt) || json_integer_value(pt) < 0 || json_integer_value(pt) > 9999)
+        return errf(X, "atlas.point", "must be an integer from 0 to 9999");
+    if (!vs) return errf(X, "atlas.values", "required but missing (the varied fields, as decimal texts)");
+    if (!json_is_object(vs)) return errf(X, "atlas.values", "must be an object of field: \"decimal\"");
+    const char *k;
+    json_t *v;
+    json_object_foreach(vs, k, v) {
+        char p[128];
+        snprintf(p, sizeof p, "atlas.values.%.100s", k);
+        if (!json_is_string(v) || json_string_length(v) == 0 || json_string_length(v) > 60)
+            return errf(X, p, "must be a decimal text such as \"0.45\"");
+    }
+    c->atlas = json_dumps(at, JSON_COMPACT | JSON_PRESERVE_ORDER);
+    if (!c->atlas) return errf(X, "atlas", "out of memory");
+    return DRAGON_OK;
+}
+
 static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
 {
     if (!cl) return errf(X, "claim", "required but missing");
@@ -742,6 +775,9 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
                     json_string_value(k));
     c->kind = (dragon_claim_kind)kind;
     const char *kn = KIND_NAMES[kind];
+    if (c->atlas && kind != DRAGON_CLAIM_FIRST_COLLISION && kind != DRAGON_CLAIM_MIN_PITCH && kind != DRAGON_CLAIM_UTURN &&
+        kind != DRAGON_CLAIM_MAX_HEAD_SPEED)
+        return errf(X, "claim.kind", "an atlas point asks for first_collision, min_pitch, uturn or max_head_speed, not \"%s\"", kn);
     static const char *const a_state[] = {"kind", "time", "handles", "tolerance", "path", "radius", "ratio", NULL};
     static const char *const a_coll[] = {"kind", "time", "pair", "collides", NULL};
     static const char *const a_safe[] = {"kind", "time", "path", "radius", "ratio", "from", NULL};
@@ -754,7 +790,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
     snprintf(what, sizeof what, "a \"%s\" claim", kn);
     dragon_status s = check_keys(X, cl, "claim", allowed[kind], what);
     if (s) return s;
-    int needs_time = kind <= DRAGON_CLAIM_FIRST_COLLISION;
+    int needs_time = kind < DRAGON_CLAIM_FIRST_COLLISION || (kind == DRAGON_CLAIM_FIRST_COLLISION && !c->atlas);
     int needs_tol = kind == DRAGON_CLAIM_STATE || kind == DRAGON_CLAIM_FIRST_COLLISION || kind >= DRAGON_CLAIM_MIN_PITCH;
     if ((s = read_num(X, cl, "claim", "time", needs_time, NULL, &c->time, kn))) return s;
     if ((s = read_num(X, cl, "claim", "tolerance", needs_tol, NULL, &c->tolerance, kn))) return s;
@@ -817,13 +853,14 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         if (c->model.path)
             return errf(X, "claim.kind", "\"min_pitch\" is a question about the spiral's pitch: it does not apply to a model "
                         "with a \"path\" (give the model without one)");
-        if ((s = read_num(X, cl, "claim", "pitch", 1, NULL, &c->pitch, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "pitch", !c->atlas, NULL, &c->pitch, kn))) return s;
         if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
         if ((s = read_pair(X, cl, "claim", "range", c->range, NULL, NULL, 1))) return s;
+        const int has_p = c->pitch.present;  /* an atlas point asks for the pitch */
         char why[400];
         snprintf(why, sizeof why, "must exceed the bench width %.17g m (the benches cannot fit otherwise) and be <= 100 m", c->model.width);
         NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, why);
-        NEED(c->pitch.value - c->tolerance.value > c->model.width, "claim.tolerance", &c->tolerance,
+        NEED(!has_p || c->pitch.value - c->tolerance.value > c->model.width, "claim.tolerance", &c->tolerance,
              "pitch - tolerance must stay above the bench width (the benches cannot fit otherwise)");
         NEED(c->radius.value > 0 && c->radius.value <= 1e3, "claim.radius", &c->radius, "must be > 0 and <= 1000 m");
         NEED(c->range[0].value > c->model.width, "claim.range[0]", &c->range[0], why);
@@ -836,14 +873,14 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
                  "(it starts at radius pitch x start_turn), so the question has no answer there",
                  rk, c->radius.text);
         NEED(c->range[0].value >= rk - rslack, "claim.range[0]", &c->range[0], why);
-        NEED(c->pitch.value - c->tolerance.value >= rk - rslack || c->range[0].present, "claim.tolerance", &c->tolerance,
+        NEED(!has_p || c->pitch.value - c->tolerance.value >= rk - rslack || c->range[0].present, "claim.tolerance", &c->tolerance,
              "pitch - tolerance is below radius / start_turn: for smaller pitches the head starts inside the circle");
         /* in doubles, with a little slack so that exactly valid claims (0.66 = 0.7 - 0.04)
          * are not refused by rounding: dragon-verify checks both on the exact decimals */
         double slack = 1e-12 * (1 + fabs(c->pitch.value));
-        if (c->range[0].present && !(c->range[0].value <= c->pitch.value - c->tolerance.value + slack))
+        if (has_p && c->range[0].present && !(c->range[0].value <= c->pitch.value - c->tolerance.value + slack))
             return errf(X, "claim.range", "range must start at or below pitch - tolerance");
-        if (c->range[1].present && !(c->range[1].value >= c->pitch.value + c->tolerance.value - slack))
+        if (has_p && c->range[1].present && !(c->range[1].value >= c->pitch.value + c->tolerance.value - slack))
             return errf(X, "claim.range", "range must end at or above pitch + tolerance");
         return DRAGON_OK;
     }
@@ -854,7 +891,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         if ((s = read_num(X, cl, "claim", "pitch", 0, "1.7", &c->pitch, kn))) return s;
         if ((s = read_num(X, cl, "claim", "radius", 0, "4.5", &c->radius, kn))) return s;
         if ((s = read_num(X, cl, "claim", "ratio", 0, "2", &c->ratio, kn))) return s;
-        if ((s = read_num(X, cl, "claim", "length", 1, NULL, &c->length, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "length", !c->atlas, NULL, &c->length, kn))) return s;
         if ((s = read_num(X, cl, "claim", "r1", 0, NULL, &c->r1, kn))) return s;
         if ((s = read_num(X, cl, "claim", "r2", 0, NULL, &c->r2, kn))) return s;
         NEED(c->pitch.value > c->model.width && c->pitch.value <= 100, "claim.pitch", &c->pitch, "must exceed the bench width and be <= 100 m");
@@ -865,7 +902,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         NEED(c->r2.value > 0 && c->r2.value <= 1e3, "claim.r2", &c->r2, "must be > 0 and <= 1000 m");
         return DRAGON_OK;
     case DRAGON_CLAIM_MAX_HEAD_SPEED:
-        if ((s = read_num(X, cl, "claim", "speed", 1, NULL, &c->speed, kn))) return s;
+        if ((s = read_num(X, cl, "claim", "speed", !c->atlas, NULL, &c->speed, kn))) return s;
         if (c->model.path) {  /* on the model's path: its pieces, and a window the claim must give */
             const char *extra = json_object_get(cl, "pitch") ? "claim.pitch" : json_object_get(cl, "radius") ? "claim.radius" :
                                 json_object_get(cl, "ratio") ? "claim.ratio" : NULL;
@@ -883,7 +920,7 @@ static dragon_status read_claim(ctx *X, json_t *cl, dragon_case_t *c)
         if ((s = read_num(X, cl, "claim", "limit", 0, "2", &c->limit, kn))) return s;
         if ((s = read_pair(X, cl, "claim", "window", c->window, "-100", "100", 1))) return s;
         NEED(c->speed.value > 0 && c->speed.value <= 1e3, "claim.speed", &c->speed, "must be > 0 and <= 1000 m/s");
-        NEED(c->speed.value - c->tolerance.value > 0, "claim.tolerance", &c->tolerance, "speed - tolerance must stay > 0");
+        NEED(!c->speed.present || c->speed.value - c->tolerance.value > 0, "claim.tolerance", &c->tolerance, "speed - tolerance must stay > 0");
         NEED(c->limit.value > 0 && c->limit.value <= 1e3, "claim.limit", &c->limit, "must be > 0 and <= 1000 m/s");
         NEED(fabs(c->window[0].value) <= 1e5, "claim.window[0]", &c->window[0], "must be within +-100000 s");
         NEED(fabs(c->window[1].value) <= 1e5, "claim.window[1]", &c->window[1], "must be within +-100000 s");
@@ -943,7 +980,7 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
     scan_value(&X.L, "");
     loc_index(&X.L);
     dragon_status s = DRAGON_OK;
-    static const char *const top[] = {"id", "source", "model", "claim", "expect", "note", NULL};
+    static const char *const top[] = {"id", "source", "model", "claim", "expect", "note", "atlas", NULL};
     if (!json_is_object(root)) { s = errf(&X, "", "the case must be a JSON object"); goto out; }
     if ((s = check_keys(&X, root, "", top, "a case"))) goto out;
     json_t *id = json_object_get(root, "id");
@@ -969,6 +1006,7 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
         else if (v && strcmp(v, "undecided") == 0) c->expect = DRAGON_EXPECT_UNDECIDED;
         else { s = errf(&X, "expect", "must be \"certified\", \"refuted\" or \"undecided\""); goto out; }
     }
+    if ((s = read_atlas(&X, json_object_get(root, "atlas"), c))) goto out;
     if ((s = read_model(&X, json_object_get(root, "model"), c))) goto out;
     if ((s = read_claim(&X, json_object_get(root, "claim"), c))) goto out;
 out:
@@ -1038,6 +1076,8 @@ void dragon_case_free(dragon_case_t *c)
     if (!c) return;
     free(c->handles);
     c->handles = NULL;
+    free(c->atlas);
+    c->atlas = NULL;
     c->n_handles = 0;
     free(c->lengths);
     free(c->widths);
