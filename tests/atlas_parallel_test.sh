@@ -39,4 +39,26 @@ msg=$("$dv" --atlas-merge "$tmp/other" "$tmp/one.jsonl" 2>&1); rc=$?
 set -e
 [ "$rc" = 2 ] || { echo "$msg"; echo "FAIL: another atlas's result merged (rc $rc)"; exit 1; }
 grep -q "one.jsonl:1: manifest: a result of the atlas" <<< "$msg" || { echo "$msg"; echo "FAIL: message"; exit 1; }
+# bad input on the command line: exit 2, the option and field named, nothing written
+bad() {
+  local want=$1; shift
+  set +e
+  local m; m=$("$dv" "$@" 2>&1); local rc=$?
+  set -e
+  [ "$rc" = 2 ] || { echo "$m"; echo "FAIL: $* exited $rc, not 2"; exit 1; }
+  grep -qF -- "$want" <<< "$m" || { echo "$m"; echo "FAIL: '$want' not in the message of $*"; exit 1; }
+}
+bad "LO 2 is above HI 1" --atlas first_collision --vary pitch=2:1:0.1 -o "$tmp/x"
+bad "STEP 0 must be > 0" --atlas first_collision --vary pitch=1:2:0 -o "$tmp/x"
+bad "more than 10000 points" --atlas first_collision --vary pitch=0:1:0.00001 -o "$tmp/x"
+bad "unknown field 'colour'" --atlas first_collision --vary colour=1:2:1 -o "$tmp/x"
+bad "'radius' does not apply to first_collision" --atlas first_collision --vary radius=4:5:1 -o "$tmp/x"
+bad "unknown kind 'speed'" --atlas speed --vary radius=4:5:1 -o "$tmp/x"
+bad "--atlas needs -o DIR" --atlas uturn --vary radius=4:5:1
+bad "go with --atlas KIND" --vary radius=4:5:1 -o "$tmp/x"
+bad "-j needs a whole number" --atlas uturn --vary radius=4:5:1 -j 0 -o "$tmp/x"
+bad "already holds this atlas" "${args[@]}" -o "$tmp/single"
+bad "no manifest.json" --resume "$tmp/nowhere"
+bad "not from --pitch" --atlas uturn --vary radius=4:5:1 --pitch 0.5 -o "$tmp/x"
+[ ! -e "$tmp/x" ] || { echo "FAIL: bad input created $tmp/x"; exit 1; }
 echo "atlas parallel test: all checks passed"

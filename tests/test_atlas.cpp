@@ -267,6 +267,7 @@ BOOST_AUTO_TEST_CASE(rows_round_trip_and_merge_refuses_other_atlases)
         r.seconds = 0.25;
         r.boxes = 7;
         r.reason = "a \"quoted\" reason";
+        r.digest = point_digest(s, i);
         rows.push_back(r);
     }
     Row back;
@@ -293,8 +294,15 @@ BOOST_AUTO_TEST_CASE(rows_round_trip_and_merge_refuses_other_atlases)
     far.point = 3;
     Row moved = rows[0];
     moved.values = {"4.25"};
+    Row edited = rows[0];  // decided on a point file changed after --emit
+    edited.digest = point_digest(s, 1);
+    Row wide = rows[0];    // a "certified" bracket wider than the atlas's tolerance
+    wide.hi = "13.6212449068228";
+    Row inverted = rows[0];
+    std::swap(inverted.lo, inverted.hi);
+    BOOST_TEST(point_digest(s, 0) != point_digest(s, 1));
     for (const std::string &bad : {row_json(other), std::string("{\"id\":\"x\",\"verdict\":\"CERTIFIED\"}"), std::string("{oops"),
-                                   row_json(far), row_json(moved)}) {
+                                   row_json(far), row_json(moved), row_json(edited), row_json(wide), row_json(inverted)}) {
         std::ofstream(dir + "/bad.jsonl") << row_json(rows[1]) << "\n" << bad << "\n";
         BOOST_TEST(merge(dir, {dir + "/bad.jsonl"}) == 2, bad);
     }
@@ -362,8 +370,8 @@ BOOST_AUTO_TEST_CASE(a_uturn_atlas_runs_and_resumes)
 }
 
 // the bounded atlas of the default tests: the first collision at three pitches, each
-// T* certified to 1e-9 with its pair; and a point with no answer (the head starts
-// inside a 9 m circle for every pitch of the range)
+// T* certified to 1e-9 with its pair; points the solver finds no answer at; and a
+// minimum pitch above the solver's first range (width 0.45 m: p* ~ 0.595 m)
 BOOST_AUTO_TEST_CASE(a_first_collision_atlas_of_three_points)
 {
     Spec s = spec("first_collision", {"pitch=0.55:0.57:0.01"}, "1e-9");
@@ -390,11 +398,26 @@ BOOST_AUTO_TEST_CASE(a_first_collision_atlas_of_three_points)
     }
     BOOST_TEST(n == 3);
     BOOST_TEST(file_exists(ro.dir + "/atlas.png"));
-    Spec none = spec("min_pitch", {"radius=9:9.5:0.5"});
+    // past pitch 0.63 the head reaches the centre before any collision: the solver's
+    // finding, said so, and not a pass (exit 1)
+    Spec none = spec("first_collision", {"pitch=0.64:0.65:0.01"});
     ro.dir = dir + "/none";
-    BOOST_TEST(run(none, ro, opt) == 0);
+    BOOST_TEST(run(none, ro, opt) == 1);
     const std::string jl = slurp(ro.dir + "/atlas.jsonl");
     BOOST_TEST(jl.find("\"verdict\":\"NO_ANSWER\"") != std::string::npos, jl);
-    BOOST_TEST(jl.find("the head starts inside the circle") != std::string::npos, jl);
+    BOOST_TEST(jl.find("the chain leaves the spiral model before any collision") != std::string::npos, jl);
+    BOOST_TEST(jl.find("not proven") != std::string::npos, jl);
+    // the minimum pitch always has an answer: with 0.45 m wide benches it lies above the
+    // solver's first range [0.45, 0.55], which is widened to find it (never NO_ANSWER)
+    Spec wide = spec("min_pitch", {"width=0.45:0.45:1"}, "1e-9");
+    wide.set.emplace_back("benches", "40");
+    std::string why;
+    BOOST_REQUIRE(check_spec(wide, why));
+    ro.dir = dir + "/wide";
+    BOOST_TEST(run(wide, ro, opt) == 0);
+    Row w;
+    BOOST_REQUIRE(parse_row(slurp(ro.dir + "/atlas.jsonl"), w, why));
+    BOOST_TEST(w.verdict == "CERTIFIED", w.reason);
+    BOOST_TEST(cmp(w.lo, "0.55") > 0);
     std::system(("rm -rf " + dir).c_str());
 }

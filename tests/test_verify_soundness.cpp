@@ -5,6 +5,9 @@
 #include <boost/test/unit_test.hpp>
 #include <jansson.h>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -237,6 +240,41 @@ BOOST_AUTO_TEST_CASE(pitch_box_shortcuts_never_change_a_proof)
     arb_set_str(box.v, "0.45 +/- 1e-9", 256);
     cl::PitchBoxProof p;
     BOOST_CHECK(!cl::try_candidate(X, box.v, cl::Cand{-1.0, 90.0, 0, 19}, p));
+    dragon_case_free(&c);
+}
+
+// A contact at the head's arrival at the circle (R = 3.05 m, head and body 11, found by
+// the p*(R) atlas): just below the minimum pitch the pair overlaps only within ~1e-12 rad
+// after the arrival. A witness angle a few ulps past the arrival is proven; the same
+// overlap a few ulps before it (the head already inside the circle) proves nothing.
+BOOST_AUTO_TEST_CASE(a_contact_at_the_arrival_is_proven_only_on_the_approach)
+{
+    Options opt;
+    dragon_case_t c = load(R"({"id":"p","claim":{"kind":"min_pitch","pitch":0.5112,"tolerance":1e-3,"radius":3.05}})");
+    cl::Ctx X{c, opt, cl::Clock::now()};
+    const double q = 0.5112405282753;  // the low end of the certified bracket, 3.5e-13 m below the minimum pitch
+    Ball box;
+    arb_set_str(box.v, "0.5112405282753", 256);
+    dragon_model_t md = c.model;
+    md.pitch = q;
+    const double thR = 2 * M_PI * 3.05 / q;
+    cl::Cand ref;
+    BOOST_REQUIRE(cl::refine_candidate(md, 3.05, cl::Cand{0, thR + 0.01, 0, 11}, ref, q));
+    BOOST_TEST(ref.theta > thR);
+    BOOST_TEST(ref.theta < thR * (1 + 1e-12));  // at the arrival, not at the pair's closest approach inside the circle
+    cl::PitchBoxProof p;
+    BOOST_CHECK(cl::try_candidate(X, box.v, ref, p));
+    BOOST_TEST(std::stod(p.theta) == ref.theta);  // the angle proven is the candidate's, to the last digit
+    // mirrored before the arrival: the pair overlaps there too, but the head is inside the circle
+    cl::Cand inside = ref;
+    inside.theta = thR - (ref.theta - thR) - 8 * std::numeric_limits<double>::epsilon() * thR;
+    BOOST_CHECK(!cl::try_candidate(X, box.v, inside, p));
+    // the window of provable angles is ~2.7e-11 rad wide, narrower than the 1e-10 rad
+    // between 12-digit texts (as candidates were written before): 5e-11 rad past the
+    // arrival the pair is already proven apart or undecided, so 12 digits hit it by chance
+    cl::Cand past = ref;
+    past.theta = thR + 5e-11;
+    BOOST_CHECK(!cl::try_candidate(X, box.v, past, p));
     dragon_case_free(&c);
 }
 

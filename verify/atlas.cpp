@@ -204,6 +204,36 @@ bool get_pair(json_t *p, int out[2])
     return true;
 }
 
+// What a point asks, as the loader read it: kind, model, path and claim numbers as their
+// exact texts. Equal for the same question however the file is laid out; a point file
+// edited after --emit (keeping its "atlas" object) gives another digest.
+std::string case_digest(const dragon_case_t &c)
+{
+    std::string d = std::string(dragon_claim_kind_name(c.kind)) + "|" + std::to_string(c.model.benches) + "|" +
+                    std::to_string(c.model.start_turn) + "|" + std::to_string(c.uturn_path);
+    auto num = [&](const dragon_number_t &n) { d += "|" + (n.present ? decimal_canonical(n.text) : std::string("-")); };
+    const dragon_model_text_t &t = c.model_text;
+    for (const dragon_number_t *n : {&t.pitch, &t.head_speed, &t.head_length, &t.body_length, &t.width, &t.handle_inset, &t.tail_length}) num(*n);
+    for (int k = 0; k < c.model.benches; ++k) {
+        if (t.lengths) num(t.lengths[k]);
+        if (t.widths) num(t.widths[k]);
+    }
+    for (int k = 0; k < c.path_text.n; ++k) {
+        const dragon_piece_text_t &q = c.path_text.text[k];
+        d += "|piece" + std::to_string(c.path_text.specs[k].kind);
+        for (const dragon_number_t *n : {&q.length, &q.radius, &q.sweep, &q.pitch, &q.from, &q.to}) num(*n);
+    }
+    if (c.path_text.n)
+        for (const dragon_number_t *n : {&c.path_text.start[0], &c.path_text.start[1], &c.path_text.heading, &c.path_text.head}) num(*n);
+    for (const dragon_number_t *n : {&c.time, &c.tolerance, &c.pitch, &c.radius, &c.ratio, &c.length, &c.speed, &c.limit, &c.r1, &c.r2,
+                                     &c.range[0], &c.range[1], &c.window[0], &c.window[1], &c.from})
+        num(*n);
+    d += "|pair" + (c.has_pair ? std::to_string(c.pair[0]) + "," + std::to_string(c.pair[1]) : std::string("-"));
+    char b[24];
+    std::snprintf(b, sizeof b, "%016llx", fnv1a(d));
+    return b;
+}
+
 }  // namespace
 
 bool parse_vary(const std::string &arg, Vary &v, std::string &why)
@@ -461,6 +491,17 @@ std::string point_case(const Spec &s, long i)
     return j;
 }
 
+std::string point_digest(const Spec &s, long i)
+{
+    const std::string text = point_case(s, i);
+    dragon_case_t c;
+    dragon_error_t e;
+    if (dragon_case_load_string(text.data(), text.size(), "point", &c, &e) != DRAGON_OK) return "";
+    const std::string d = case_digest(c);
+    dragon_case_free(&c);
+    return d;
+}
+
 Row decide_point(const dragon_case_t &c, const Options &opt)
 {
     Row r;
@@ -476,6 +517,7 @@ Row decide_point(const dragon_case_t &c, const Options &opt)
         r.values.push_back(json_string_value(v));
     }
     json_decref(at);
+    r.digest = case_digest(c);
     TightenInfo I;
     I.tolerance = c.tolerance.present ? c.tolerance.text : "1e-12";
     const auto t0 = std::chrono::steady_clock::now();
@@ -491,9 +533,12 @@ Row decide_point(const dragon_case_t &c, const Options &opt)
         if (!I.within) {
             r.verdict = "UNDECIDED";
             r.reason = "only [" + r.lo + ", " + r.hi + "] is certified, wider than the tolerance " + I.tolerance +
-                       " (no high-precision candidate; the solver's bracket was claimed): " + o.sentence;
+                       " (the candidate was the solver's bracket, or its enclosure was wider): " + o.sentence;
         }
     }
+    if (o.verdict == Verdict::REFUTED)
+        r.reason = "the candidate is refuted -- the solver's answer is proven wrong here, and the point's answer is not "
+                   "known: " + o.sentence;
     json_t *w = json_loads(o.witness_json.c_str(), 0, &je);
     if (w) {
         long b = find_boxes(w);
@@ -502,7 +547,10 @@ Row decide_point(const dragon_case_t &c, const Options &opt)
             if (r.kind == "first_collision") get_pair(json_object_get(json_object_get(w, "collision"), "pair"), r.pair);
             else if (r.kind == "min_pitch") get_pair(json_object_get(json_array_get(json_object_get(w, "infeasible_boxes"), 0), "pair"), r.pair);
             else if (r.kind == "max_head_speed") {
-                json_t *h = json_object_get(json_object_get(w, "peak"), "handle");
+                // the handle proven above the limit at speed + tolerance: the cover's excess
+                // when it witnessed the upper end, else the solver's peak
+                json_t *h = json_object_get(json_object_get(w, "upper_witness"), "handle");
+                if (!json_is_integer(h)) h = json_object_get(json_object_get(w, "peak"), "handle");
                 if (json_is_integer(h)) r.pair[0] = (int)json_integer_value(h);
             }
         }
@@ -525,6 +573,7 @@ std::string row_json(const Row &r)
     if (std::isfinite(r.solver)) { std::snprintf(b, sizeof b, ",\"solver\":%.17g", r.solver); j += b; }
     std::snprintf(b, sizeof b, ",\"seconds\":%.3f,\"boxes\":%ld", r.seconds, r.boxes);
     j += b;
+    if (!r.digest.empty()) j += ",\"digest\":" + jstr(r.digest);
     j += ",\"reason\":" + jstr(r.reason) + "}";
     return j;
 }
@@ -560,6 +609,7 @@ bool parse_row(const std::string &line, Row &r, std::string &why)
     r.lo = str("lo");
     r.hi = str("hi");
     r.reason = str("reason");
+    r.digest = str("digest");
     get_pair(json_object_get(j, "pair"), r.pair);
     if (json_is_integer(json_object_get(j, "handle"))) r.pair[0] = (int)json_integer_value(json_object_get(j, "handle"));
     json_t *sv = json_object_get(j, "solver");
@@ -595,9 +645,37 @@ bool write_outputs(const std::string &dir, const Spec &s, std::vector<Row> rows,
 
 namespace {
 
-// the rows of atlas.jsonl that belong to manifest id (a torn last line is skipped, said on stderr)
-bool read_rows(const std::string &path, const std::string &id, long n, std::map<long, Row> &rows, std::string &why)
+// A row of another run checked against the manifest before it is kept: its point asked
+// the manifest's question (the digest of point_case), and a CERTIFIED bracket is no wider
+// than the atlas's tolerance (exactly). The field named in why.
+bool check_row(const Spec &s, const Row &r, std::string &why)
 {
+    const std::string d = point_digest(s, r.point);
+    if (r.digest != d) {
+        why = "digest: point " + std::to_string(r.point) + " was decided on another question than the manifest's (" +
+              (r.digest.empty() ? std::string("no digest") : r.digest) + ", not " + d + "): its case file was changed after --emit";
+        return false;
+    }
+    if (r.verdict == "CERTIFIED") {
+        bool ok = false;
+        const std::string w = decimal_add(r.hi.c_str(), r.lo.c_str(), -1);
+        if (w.empty() || decimal_cmp_scaled(w.c_str(), 1, s.tolerance.c_str(), &ok) > 0 || !ok ||
+            decimal_cmp_scaled(r.lo.c_str(), 1, r.hi.c_str(), &ok) > 0 || !ok) {
+            why = "lo: point " + std::to_string(r.point) + "'s bracket [" + r.lo + ", " + r.hi + "] is not a bracket no wider than the tolerance " + s.tolerance;
+            return false;
+        }
+    } else if (r.verdict != "REFUTED" && r.verdict != "UNDECIDED" && r.verdict != "NO_ANSWER") {
+        why = "verdict: '" + r.verdict + "' is not CERTIFIED, REFUTED, UNDECIDED or NO_ANSWER";
+        return false;
+    }
+    return true;
+}
+
+// the rows of atlas.jsonl that belong to manifest id (a torn last line is skipped, said on stderr)
+bool read_rows(const std::string &path, const Spec &s, std::map<long, Row> &rows, std::string &why)
+{
+    const std::string id = manifest_id(s);
+    const long n = n_points(s);
     std::ifstream f(path);
     std::string line;
     long no = 0;
@@ -620,6 +698,11 @@ bool read_rows(const std::string &path, const std::string &id, long n, std::map<
         }
         if (r.point < 0 || r.point >= n) {
             why = path + ":" + std::to_string(no) + ": point " + std::to_string(r.point) + " is not in the manifest (0 to " + std::to_string(n - 1) + ")";
+            return false;
+        }
+        std::string w2;
+        if (!check_row(s, r, w2)) {
+            why = path + ":" + std::to_string(no) + ": " + w2;
             return false;
         }
         rows.emplace(r.point, r);
@@ -737,7 +820,7 @@ int run(const Spec &s, const RunOptions &ro, const Options &opt)
     std::map<long, Row> done;
     if (ro.resume && exists(jpath)) {
         std::string why;
-        if (!read_rows(jpath, id, n, done, why)) { std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str()); free_all(); return 2; }
+        if (!read_rows(jpath, s, done, why)) { std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str()); free_all(); return 2; }
     }
     std::vector<long> todo;
     for (long i = 0; i < n; ++i)
@@ -768,7 +851,7 @@ int run(const Spec &s, const RunOptions &ro, const Options &opt)
             std::lock_guard<std::mutex> g(mu);
             if (write(fd, l.data(), l.size()) != (ssize_t)l.size() || fsync(fd) != 0) io_error = true;
             ++finished;
-            if (r.verdict != "CERTIFIED" && r.verdict != "NO_ANSWER") ++not_cert;
+            if (r.verdict != "CERTIFIED") ++not_cert;
             pg.add(1.0 / (double)std::max<size_t>(1, todo.size()), r.boxes, 0);
             pg.set_detail(std::to_string(finished) + "/" + std::to_string(todo.size()) + " points" +
                           (not_cert ? ", " + std::to_string(not_cert) + " not certified" : ""));
@@ -793,7 +876,7 @@ int run(const Spec &s, const RunOptions &ro, const Options &opt)
     std::fprintf(ro.json ? stderr : stdout,
                  "atlas: %ld points, %ld certified, %ld refuted, %ld undecided, %ld no answer in %.1f s; %s/atlas.csv, atlas.jsonl, atlas.svg, atlas.png\n",
                  n, cert, ref, und, none, secs, ro.dir.c_str());
-    return ref || und ? 1 : 0;
+    return ref || und || none ? 1 : 0;
 }
 
 int merge(const std::string &dir, const std::vector<std::string> &results)
@@ -833,6 +916,7 @@ int merge(const std::string &dir, const std::vector<std::string> &results)
                 std::fprintf(stderr, "%s:%ld: values: point %ld's values differ from the manifest's\n", f.c_str(), no, r.point);
                 return 2;
             }
+            if (!check_row(s, r, why)) { std::fprintf(stderr, "%s:%ld: %s\n", f.c_str(), no, why.c_str()); return 2; }
             auto it = rows.find(r.point);
             if (it != rows.end() && (it->second.verdict != r.verdict || it->second.lo != r.lo || it->second.hi != r.hi))
                 std::fprintf(stderr, "dragon-verify: %s:%ld: point %ld was decided twice with different results; the first is kept\n",
@@ -848,7 +932,7 @@ int merge(const std::string &dir, const std::vector<std::string> &results)
     for (long i = 0; i < n; ++i)
         if (!rows.count(i) && n_missing++ < 20) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
     long bad = 0;
-    for (auto &r : all) bad += r.verdict != "CERTIFIED" && r.verdict != "NO_ANSWER";
+    for (auto &r : all) bad += r.verdict != "CERTIFIED";
     std::printf("atlas-merge: %zu of %ld points merged into %s (manifest %s)%s%s\n", all.size(), n, dir.c_str(), id.c_str(),
                 n_missing ? "; missing points: " : "", (missing + (n_missing > 20 ? ", ..." : "")).c_str());
     return n_missing || bad ? 1 : 0;

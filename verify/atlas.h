@@ -57,8 +57,10 @@ std::string manifest_json(const Spec &s);
 std::string manifest_id(const Spec &s);
 /// Read a manifest written by manifest_json back (for --resume and --atlas-merge).
 bool read_manifest(const std::string &dir, Spec &s, std::string &why);
-/// The case file of point i.
+/// The case file of point i, and the digest of what it asks (the loader's exact texts of
+/// its kind, model, path and claim; "" if it does not load).
 std::string point_case(const Spec &s, long i);
+std::string point_digest(const Spec &s, long i);
 
 /// A decided point.
 struct Row {
@@ -66,12 +68,13 @@ struct Row {
     long point = -1;
     std::vector<std::string> fields, values;
     std::string verdict;    ///< CERTIFIED, REFUTED, UNDECIDED or NO_ANSWER
-    std::string lo, hi;     ///< the certified bracket (CERTIFIED only)
+    std::string lo, hi;     ///< the certified bracket (CERTIFIED; also UNDECIDED when proven but wider than the tolerance)
     int pair[2] = {-1, -1}; ///< the proven colliding pair (first_collision, min_pitch) or handle (pair[0], max_head_speed)
     double solver = 0;      ///< libdragon's double answer (NaN if none)
     double seconds = 0;
     long boxes = 0;
     std::string reason;
+    std::string digest;     ///< what the point asked, as loaded (case_digest): a merged row must match its manifest's point
 };
 /// Decide an atlas point (a loaded case with c.atlas set).
 Row decide_point(const dragon_case_t &c, const Options &opt);
@@ -87,7 +90,8 @@ struct RunOptions {
     bool progress = false;  ///< the live line on stderr
     bool json = false;      ///< rows on stdout as JSONL instead of text
 };
-/// --atlas: exit status 0 (every point CERTIFIED or NO_ANSWER), 1 (some not), 2 (bad input).
+/// --atlas: exit status 0 (every point CERTIFIED), 1 (some not: REFUTED -- the solver's candidate proven
+/// wrong --, UNDECIDED, or NO_ANSWER -- the solver finds no answer, not proven), 2 (bad input).
 int run(const Spec &s, const RunOptions &ro, const Options &opt);
 /// --atlas-merge DIR RESULTS...: the same outputs from rows decided elsewhere.
 int merge(const std::string &dir, const std::vector<std::string> &results);

@@ -30,13 +30,27 @@ struct Pt {
     size_t series;
 };
 
+// the k-th pair's colour: ten distinct ones, then hues a golden angle apart
 void rgb(cairo_t *cr, int k)
 {
     static const double pal[][3] = {{0.12, 0.47, 0.71}, {0.84, 0.15, 0.16}, {0.17, 0.63, 0.17}, {1.0, 0.5, 0.05},
                                     {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.09, 0.75, 0.81},
                                     {0.74, 0.74, 0.13}, {0.3, 0.3, 0.3}};
-    const double *c = pal[k % 10];
-    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    if (k < 10) {
+        cairo_set_source_rgb(cr, pal[k][0], pal[k][1], pal[k][2]);
+        return;
+    }
+    const double h = std::fmod(k * 0.618033988749895, 1.0) * 6, x = 1 - std::fabs(std::fmod(h, 2) - 1), v = 0.75, c = 0.6;
+    double r = 0, g = 0, b = 0;
+    switch ((int)h) {
+    case 0: r = c, g = c * x; break;
+    case 1: r = c * x, g = c; break;
+    case 2: g = c, b = c * x; break;
+    case 3: g = c * x, b = c; break;
+    case 4: r = c * x, b = c; break;
+    default: r = c, b = c * x; break;
+    }
+    cairo_set_source_rgb(cr, r + v - c, g + v - c, b + v - c);
 }
 
 void text(cairo_t *cr, double x, double y, const std::string &s, double size = 12, double align = 0)
@@ -168,8 +182,14 @@ void paint(cairo_t *cr, const Spec &s, const std::vector<Row> &rows)
                 cairo_move_to(cr, xm, T1), cairo_line_to(cr, xm, B1);
                 cairo_stroke(cr);
                 cairo_set_dash(cr, nullptr, 0, 0);
+                // the change written up the line, at the panel's foot
                 cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-                text(cr, xm + 3, T1 + 14 + 13 * (n_jump++ % 4), prev->pair + " \u2192 " + p.pair, 10);
+                cairo_save(cr);
+                cairo_translate(cr, xm - 2, B1 - 4);
+                cairo_rotate(cr, -M_PI / 2);
+                text(cr, 0, 0, prev->pair + " \u2192 " + p.pair, 9);
+                cairo_restore(cr);
+                ++n_jump;
             }
             prev = &p;
         }
@@ -223,6 +243,17 @@ void paint(cairo_t *cr, const Spec &s, const std::vector<Row> &rows)
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
     text(cr, W - R + 30, ly, "no answer", 11);
+    if (n_jump) {
+        ly += 20;
+        const double dash[] = {4, 3};
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
+        cairo_move_to(cr, W - R + 20, ly - 10), cairo_line_to(cr, W - R + 20, ly + 2);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text(cr, W - R + 30, ly, "the pair changes (" + std::to_string(n_jump) + ")", 11);
+    }
     // the log panel
     double e0 = INFINITY, e1 = -INFINITY;
     const double tol = std::strtod(s.tolerance.c_str(), nullptr);

@@ -97,11 +97,14 @@ std::string round_decimal(double v, int j, int dir)
     snprintf(b, sizeof b, "%.*f", j, n / sc);
     return b;
 }
-void set_number(dragon_number_t &n, const std::string &text)
+// false when the text does not fit (it would be cut: a different number)
+bool set_number(dragon_number_t &n, const std::string &text)
 {
+    if (text.size() >= sizeof n.text) return false;
     n.present = 1;
     snprintf(n.text, sizeof n.text, "%s", text.c_str());
     n.value = std::strtod(n.text, nullptr);
+    return true;
 }
 }  // namespace
 
@@ -126,7 +129,11 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
     std::string lo, hi;
     const std::string tol_text = I.tolerance.empty() ? "1e-12" : I.tolerance;
     const double tol = std::strtod(tol_text.c_str(), nullptr);
-    if (!(tol > 0 && tol <= 1) || decimal_canonical(tol_text.c_str()).empty()) {
+    bool tol_ok = false;
+    // in (0, 1], exactly: 0 < tol and tol - 1 <= 0 on the decimal text
+    const bool in_range = decimal_cmp_scaled(tol_text.c_str(), 1, "0", &tol_ok) > 0 && tol_ok &&
+                          decimal_cmp_scaled(tol_text.c_str(), 1, "1", &tol_ok) <= 0 && tol_ok;
+    if (!in_range || !(tol > 0)) {
         o.sentence = "the bracket's tolerance '" + tol_text + "' is not a decimal in (0, 1]";
         return o;
     }
@@ -174,25 +181,29 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
         c.pair[0] = hit.k;
         c.pair[1] = hit.m;
     } else if (c.kind == DRAGON_CLAIM_MIN_PITCH) {
-        // the range: the claim's, else [0.35, 0.55] from where the head starts on the circle
+        // the solver's range: the claim's, else [0.35, 0.55] from where the head starts on
+        // the circle and above the bench width, widened once to [lo, max(1, 2 lo)] when no
+        // pitch there is feasible. The question always has an answer (the least feasible
+        // pitch of [max(width, R / start_turn), 100]): a range that misses it is UNDECIDED.
+        const bool given = c.range[0].present || c.range[1].present;
         double plo = c.range[0].present ? c.range[0].value : std::max(0.35, dragon_pitch_domain_lo(&c.model, c.radius.value));
         double phi = c.range[1].present ? c.range[1].value : 0.55;
         plo = std::max(plo, c.model.width * (1 + 1e-12));
+        if (!given && !(plo < phi)) phi = std::max(1.0, 2 * plo);
         dragon_pitch_result_t r;
         char rb[96];
-        std::snprintf(rb, sizeof rb, "[%.10g, %.10g]", plo, phi);
-        if (!(plo < phi)) {
-            I.no_answer = true;
-            o.sentence = std::string("no minimum pitch: for every pitch of the range ") + rb +
-                         " the head starts inside the circle (its start radius is pitch x start_turn)";
-            return o;
+        dragon_status st = DRAGON_E_INVAL;
+        for (int round = 0; round < 2; ++round) {
+            std::snprintf(rb, sizeof rb, "[%.10g, %.10g]", plo, phi);
+            st = plo < phi ? dragon_pitch_min(&c.model, c.radius.value, plo, phi, 21, 1e-10, &r) : DRAGON_E_INVAL;
+            if (st != DRAGON_E_NOTFOUND || given || phi >= std::max(1.0, 2 * plo)) break;
+            phi = std::max(1.0, 2 * plo);
         }
-        dragon_status st = dragon_pitch_min(&c.model, c.radius.value, plo, phi, 21, 1e-10, &r);
         if (st != DRAGON_OK || r.lo_feasible) {
-            I.no_answer = st == DRAGON_E_NOTFOUND || (st == DRAGON_OK && r.lo_feasible);
-            o.sentence = st == DRAGON_E_NOTFOUND ? std::string("no minimum pitch in ") + rb + ": the solver finds no feasible pitch there (give the claim a wider \"range\")"
-                         : st == DRAGON_OK ? std::string("no minimum pitch in ") + rb + ": its low end is already feasible (give the claim a \"range\" that starts lower)"
-                                           : std::string("the solver fails: ") + dragon_strerror(st);
+            o.sentence = st == DRAGON_E_NOTFOUND ? std::string("the solver finds no feasible pitch in ") + rb + " (give the claim a \"range\" that reaches higher)"
+                         : st == DRAGON_OK ? std::string("the low end of the solver's range ") + rb + " is already feasible: the least feasible pitch "
+                                             "is that end or below it (give the claim a \"range\" that starts lower)"
+                                           : std::string("the solver fails on ") + rb + ": " + dragon_strerror(st);
             return o;
         }
         I.solver = 0.5 * (r.pitch_lo + r.pitch_hi);
@@ -208,8 +219,7 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
             lo = round_decimal(r.pitch_lo, 10, -1);
             hi = round_decimal(r.pitch_hi, 10, +1);
         }
-        c.range[0].present = 0;
-        c.range[1].present = 0;
+        // the claim's own range stays (it holds the bracket: the solver searched inside it)
     } else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED) {
         // the solver's limit: the speed whose window the candidate searches (the claim's
         // own speed when it gives one)
@@ -221,20 +231,23 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
         dm.head_speed = 1;
         dragon_maxspeed_t pk;
         const double sh = x.own ? c.path_text.head.value : 0;
-        if (dragon_path_speed_limit(&dm, &x.p.dpath, sh, c.window[0].value, c.window[1].value, 0.05, c.limit.value, &pk) == DRAGON_OK) {
+        const dragon_status st = dragon_path_speed_limit(&dm, &x.p.dpath, sh, c.window[0].value, c.window[1].value, 0.05,
+                                                         c.limit.value, &pk);
+        if (st == DRAGON_OK) {
             I.solver = 0.5 * (pk.speed_lo + pk.speed_hi);
             I.pair[0] = pk.handle;
         }
         if (!c.speed.present) {
-            if (!(I.solver > 0)) {
-                I.no_answer = true;
-                o.sentence = "no speed limit: the solver finds no speed peak over the window";
+            if (st != DRAGON_OK || !(I.solver > 0)) {
+                I.no_answer = st == DRAGON_E_NOTFOUND;
+                o.sentence = I.no_answer ? "no speed limit: the solver finds no speed peak over the window (a solver's finding, not proven)"
+                                         : std::string("the solver fails: ") + dragon_strerror(st);
                 return o;
             }
             char b[40];
             std::snprintf(b, sizeof b, "%.17g", I.solver);
             set_number(c.speed, b);
-            set_number(c.tolerance, tol_text);
+            if (!set_number(c.tolerance, tol_text)) { o.sentence = "the tolerance's text is too long"; return o; }
         }
         Ball vs;
         if (!speed_limit_candidate(c, vs.v, why)) {
@@ -261,11 +274,12 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
         o.sentence = "the solver's bracket [" + lo + ", " + hi + "] is not a pair of decimals";
         return o;
     }
-    if (c.kind == DRAGON_CLAIM_FIRST_COLLISION) set_number(c.time, mid);
-    else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED) set_number(c.speed, mid);
-    else if (c.kind == DRAGON_CLAIM_UTURN) set_number(c.length, mid);
-    else set_number(c.pitch, mid);
-    set_number(c.tolerance, half);
+    dragon_number_t &value = c.kind == DRAGON_CLAIM_FIRST_COLLISION ? c.time : c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? c.speed
+                           : c.kind == DRAGON_CLAIM_UTURN ? c.length : c.pitch;
+    if (!set_number(value, mid) || !set_number(c.tolerance, half)) {
+        o.sentence = "the bracket [" + lo + ", " + hi + "] has more digits than a claim's number holds (63): ask for a larger tolerance";
+        return o;
+    }
     o = decide_case(c, opt);
     if (o.verdict == Verdict::CERTIFIED) {
         if (interval) *interval = "[" + lo + ", " + hi + "]";

@@ -38,7 +38,8 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt);
 /// solver said besides the verdict.
 struct TightenInfo {
     std::string tolerance = "1e-12";  ///< in: the bracket's largest width (a decimal in (0, 1])
-    bool no_answer = false;           ///< out: the question has no answer at this model (why: the sentence)
+    bool no_answer = false;           ///< out: the solver finds no answer at this model (no collision before the head
+                                      ///< leaves the model, no speed peak): its finding, not proven (why: the sentence)
     bool within = false;              ///< out: CERTIFIED and hi - lo <= tolerance, exactly
     double solver = NAN;              ///< out: libdragon's double answer (its bracket's midpoint); NaN if none
     int pair[2] = {-1, -1};           ///< out: the solver's colliding pair; for max_head_speed pair[0] is the limiting handle
@@ -49,9 +50,9 @@ struct TightenInfo {
 /// candidate (the solver's bracket, rounded outward at 9 or 10 decimals, when there is
 /// none), decide that, and report the certified interval. The case's model is kept; its
 /// claimed value is not used and may be absent (an atlas point). *interval receives
-/// "[a, b]" when certified. A question without an answer at the model (no collision
-/// before the head leaves it, no feasible pitch in the range) is UNDECIDED with
-/// info->no_answer set.
+/// "[a, b]" when certified. When the solver finds no answer at the model (no collision
+/// before the head leaves it, no speed peak) the outcome is UNDECIDED with
+/// info->no_answer set; a solver range that misses the minimum pitch is UNDECIDED.
 Outcome tighten_case(const dragon_case_t &c, const Options &opt, std::string *interval, TightenInfo *info = nullptr);
 
 std::string json_escape(const std::string &s);

@@ -142,7 +142,9 @@ bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::stri
 /// for a max_head_speed case whose speed is near it.
 bool speed_limit_candidate(const dragon_case_t &c, arb_t v, std::string &why);
 /// The same pair's deepest overlap near cd.theta at md.pitch (a hint, by the solver).
-bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out);
+/// p_lo > 0: the lowest pitch of the box the candidate is for (the search starts at the
+/// head's arrival there, and prefers it when the overlap is deepest at the arrival).
+bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out, double p_lo = 0);
 
 /// The path a claim's troupe moves on -- the model's own (c.model.path), or the
 /// U-turn of the claim (its radius and ratio; pitch: uturn_pitch) -- with the troupe

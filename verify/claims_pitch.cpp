@@ -97,9 +97,39 @@ std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
     Ball p, th, f;
     arb_set_d(p.v, pm);
     ball_model_set_pitch(bm, p.v);
+    // the head's arrival at R at this pitch: a pass whose deepest point lies inside the
+    // circle overlaps, if at all, at the range's end (a contact at the moment of arrival)
+    Ball R, thA;
+    arb_set_d(R.v, 0);
+    const bool have_R = ball_from_decimal(R.v, c.radius.text, 128);
+    arb_div(thA.v, R.v, bm.b.v, 128);
+    {  // theta_R is proportional to 1 / pitch: at the box's lowest pitch
+        Ball pl, pmb;
+        arb_set_d(pl.v, ball_lo(box));
+        arb_set_d(pmb.v, pm);
+        arb_mul(thA.v, thA.v, pmb.v, 128);
+        arb_div(thA.v, thA.v, pl.v, 128);
+    }
     for (const Cand &cd : lower) {
-        if (!closest_approach(bm, cd.theta - 0.05, cd.theta + 0.05, cd.theta, cd.k, cd.m, th.v, f.v)) continue;
-        if (ball_mid(f.v) < 0) cands.push_back({ball_mid(f.v), ball_mid(th.v), cd.k, cd.m});
+        const bool near = closest_approach(bm, cd.theta - 0.05, cd.theta + 0.05, cd.theta, cd.k, cd.m, th.v, f.v);
+        if (near && ball_mid(f.v) < 0 && ball_mid(th.v) >= ball_mid(thA.v)) {
+            cands.push_back({ball_mid(f.v), ball_mid(th.v), cd.k, cd.m});
+            continue;
+        }
+        if (!have_R) continue;
+        // just after the start of the range: theta_R (1 + eps), eps from 2^-50 (a few
+        // ulps) to 2^-20, the deepest overlap in balls (try_candidate proves it, and
+        // that the angle is on the approach)
+        Cand best{0, 0, cd.k, cd.m};
+        for (int e = 50; e >= 20; e -= 2) {
+            Ball t, fe;
+            arb_mul_2exp_si(t.v, thA.v, -e);
+            arb_add(t.v, thA.v, t.v, 128);
+            arb_get_mid_arb(t.v, t.v);
+            if (!clearance_at(bm, t.v, cd.k, cd.m, fe.v)) continue;
+            if (ball_mid(fe.v) < best.margin) best = {ball_mid(fe.v), ball_mid(t.v), cd.k, cd.m};
+        }
+        if (best.margin < 0) cands.push_back(best);
     }
     if (!cands.empty()) why.clear();
     else why = "the solver finds pitch " + fmt(pm, 12) + " feasible, and no pass of the pairs it sees overlapping just below "
@@ -114,9 +144,19 @@ bool critical_pitch_candidate(Ctx &X, double plo, double phi, arb_t p, std::stri
     std::vector<Cand> cands = pitch_candidates(X, box.v, why);
     BallModel bm;
     if (cands.empty() || !ball_model_init(bm, X.c, 192, why)) return false;
-    Ball th;
-    for (const Cand &cd : cands)
-        if (critical_pitch(bm, cd.theta, plo, phi, cd.k, cd.m, p, th.v, why)) return true;
+    Ball th, R, thR;
+    const bool have_R = ball_from_decimal(R.v, X.c.radius.text, 192);
+    for (const Cand &cd : cands) {
+        if (critical_pitch(bm, cd.theta, plo, phi, cd.k, cd.m, p, th.v, why)) {
+            // a tangency inside the circle (after the head's arrival) does not bound the
+            // pitch: there the pair touches at the arrival itself (arrival_pitch)
+            BallModel at = bm;
+            ball_model_set_pitch(at, p);
+            arb_div(thR.v, R.v, at.b.v, 192);
+            if (!have_R || ball_mid(th.v) >= ball_mid(thR.v)) return true;
+        }
+        if (have_R && arrival_pitch(bm, R.v, plo, phi, cd.k, cd.m, p, why)) return true;
+    }
     return false;
 }
 
@@ -132,8 +172,10 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
     // only benches at least two apart can collide (adjacent ones share a hinge):
     // checked here, not left to the solver's pair filter
     if (cd.k < 0 || cd.m < 0 || cd.k >= c.model.benches || cd.m >= c.model.benches || std::abs(cd.k - cd.m) < 2) return false;
+    // the candidate's angle to 17 digits (its double): a contact at the head's arrival at R
+    // overlaps only within ~3e-11 rad after theta_R, finer than 12 digits (1e-10 rad)
     char th[64];
-    snprintf(th, sizeof th, "%.12g", cd.theta);
+    snprintf(th, sizeof th, "%.17g", cd.theta);
     dragon_model_t md = c.model;
     md.pitch = ball_mid(box);
     // a box of pitches is decided by its width, not the precision: 64-bit balls
@@ -207,7 +249,7 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
 // (golden-section search on the solver's margin; a hint only, proven by
 // try_candidate). Far cheaper than a fresh pitch_candidates scan, and the contact
 // drifts only slowly with the pitch.
-bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out)
+bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, Cand &out, double p_lo)
 {
     if (cd.at_start) {  // the start does not move with the pitch
         out = cd;
@@ -217,7 +259,11 @@ bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, C
     m.benches = std::max(cd.k, cd.m) + 1;  // the benches behind do not move these two
     dragon_state_t *st = dragon_state_alloc(m.benches);
     if (!st) return false;
+    // from the head's arrival at R for the lowest pitch of the box (p_lo, else the
+    // model's), a few ulps inside: a contact at the moment of arrival overlaps only there
+    const double th_arrive = 2 * M_PI * radius / (p_lo > 0 ? p_lo : m.pitch) * (1 + 0x1p-48);
     double th_lo = 2 * M_PI * radius / m.pitch * (1 + 1e-9), th_hi = dragon_model_theta_start(&m);
+    if (p_lo > 0) th_lo = th_arrive;
     auto margin = [&](double th) {
         if (dragon_chain_solve(&m, th, -1.0, st) != DRAGON_OK) return (double)INFINITY;
         dragon_rect_t a, b;
@@ -235,6 +281,10 @@ bool refine_candidate(const dragon_model_t &md, double radius, const Cand &cd, C
             else { a = x1; x1 = x2; f1 = f2; x2 = a + g * (b - a); f2 = margin(x2); }
         }
         double th = 0.5 * (a + b), f = margin(th);
+        if (p_lo > 0) {  // deepest at the range's end: a contact at the arrival
+            const double fe = margin(th_arrive);
+            if (fe < 0 && fe <= f) th = th_arrive, f = fe;
+        }
         if (f < 0) {
             out = {f, th, cd.k, cd.m};
             ok = true;
@@ -279,7 +329,7 @@ bool cover_range(Ctx &X, const arb_t lo, const arb_t hi, const PitchFloor &floor
             md.pitch = ball_mid(box.v);
             for (size_t i = 0; i < last.size() && i < 2 && !ok; ++i) {
                 Cand r;
-                if (refine_candidate(md, X.c.radius.value, last[i], r) && (ok = try_candidate(X, box.v, r, pb, false, &floor)))
+                if (refine_candidate(md, X.c.radius.value, last[i], r, ball_lo(box.v)) && (ok = try_candidate(X, box.v, r, pb, false, &floor)))
                     last.insert(last.begin(), r);
             }
         }

@@ -331,6 +331,11 @@ int main(int argc, char **argv)
             std::fprintf(stderr, "dragon-verify: error: --atlas takes no files, --audit, --workbook or --tighten\n");
             return 2;
         }
+        if (model_opts || !wopt.time.empty() || !report_dir.empty()) {
+            std::fprintf(stderr, "dragon-verify: error: --atlas takes the model from --set FIELD=V and --case FILE, not from "
+                                 "--pitch, --speed, ... (those, --time and --report go with --workbook)\n");
+            return 2;
+        }
         dragon_output_cleanup_on_signals();
         aro.json = json || jsonl;
         aro.progress = progress_flag == 1 || (progress_flag < 0 && !aro.json && isatty(STDERR_FILENO));
@@ -377,7 +382,7 @@ int main(int argc, char **argv)
             // a point of an atlas (--emit): the row that --atlas-merge reads
             dv::Options popt = opt;
             dv::atlas::Row r = dv::atlas::decide_point(c, popt);
-            const bool ok = r.verdict == "CERTIFIED" || r.verdict == "NO_ANSWER";
+            const bool ok = r.verdict == "CERTIFIED";  // NO_ANSWER is the solver's finding, not a proof
             if (!ok) mismatch = true;
             if (jsonl || json) {
                 const std::string line = dv::atlas::row_json(r);

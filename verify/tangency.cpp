@@ -468,6 +468,72 @@ bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1,
     return true;
 }
 
+bool clearance_at(const BallModel &m, const arb_t th, int k, int mm, arb_t f_out)
+{
+    if (k < 0 || mm < 0 || std::abs(k - mm) < 2 || std::max(k, mm) >= m.N) return false;
+    StateGuard ds(m.dbl.benches);
+    if (!ds.p) return false;
+    std::string why;
+    BenchJets J[2];
+    if (!pair_jets(m, th, ball_mid(th), k, mm, J, ds.p, why)) return false;
+    EdgeChoice ch = choose_edge(J);
+    if (ch.owner < 0) return false;
+    Jet f;
+    edge_function(J, ch.owner, ch.edge, ch.corner, f, m.prec);
+    arb_set(f_out, f.v.v);
+    return true;
+}
+
+bool arrival_pitch(const BallModel &base, const arb_t R, double p0, double p1, int k, int mm, arb_t p_out, std::string &why)
+{
+    const slong prec = base.prec;
+    if (k < 0 || mm < 0 || std::abs(k - mm) < 2 || std::max(k, mm) >= base.N) { why = "not a pair two apart"; return false; }
+    BallModel m = base;
+    StateGuard ds(m.dbl.benches);
+    if (!ds.p) { why = "out of memory"; return false; }
+    Ball pa, pb, fa, fb, th, t, num;
+    EdgeChoice ch;
+    bool chosen = false;
+    // f at the head's arrival, theta_R = R / b, for one edge and corner throughout
+    auto g = [&](const arb_t p, arb_t f) {
+        ball_model_set_pitch(m, p);
+        arb_div(th.v, R, m.b.v, prec);
+        BenchJets J[2];
+        if (!pair_jets(m, th.v, ball_mid(th.v), k, mm, J, ds.p, why)) return false;
+        if (!chosen) {
+            ch = choose_edge(J);
+            if (ch.owner < 0) { why = "no edge to follow"; return false; }
+            chosen = true;
+        }
+        Jet e;
+        edge_function(J, ch.owner, ch.edge, ch.corner, e, prec);
+        arb_set(f, e.v.v);
+        return true;
+    };
+    arb_set_d(pa.v, p0);
+    arb_set_d(pb.v, p1);
+    if (!g(pa.v, fa.v) || !g(pb.v, fb.v)) return false;
+    for (int it = 0; it < 40; ++it) {
+        arb_get_mid_arb(fa.v, fa.v);
+        arb_get_mid_arb(fb.v, fb.v);
+        arb_sub(t.v, fb.v, fa.v, prec);
+        if (!arb_is_nonzero(t.v)) break;
+        arb_sub(num.v, pb.v, pa.v, prec);
+        arb_mul(num.v, num.v, fb.v, prec);
+        arb_div(num.v, num.v, t.v, prec);
+        arb_get_mid_arb(num.v, num.v);
+        arb_swap(pa.v, pb.v);
+        arb_swap(fa.v, fb.v);
+        arb_sub(pb.v, pa.v, num.v, prec);
+        arb_get_mid_arb(pb.v, pb.v);
+        if (!(std::fabs(ball_mid(pb.v) - 0.5 * (p0 + p1)) < 1e-4)) { why = "the secant left the solver's bracket"; return false; }
+        if (!g(pb.v, fb.v)) return false;
+        if (arb_is_zero(num.v) || arf_cmpabs_2exp_si(arb_midref(num.v), -(prec - 12)) < 0) break;
+    }
+    arb_set(p_out, pb.v);
+    return true;
+}
+
 bool contact_instant(const BallModel &m, double th_hint, int k, int mm, arb_t t_out, arb_t th_out, std::string &why)
 {
     const slong prec = m.prec;

@@ -138,6 +138,16 @@ bool closest_approach(const BallModel &m, double lo, double hi, double th0, int 
 /// solver's bracket [p0, p1]; at base.prec bits. p_out, th_out: midpoints.
 bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1, int k, int mm, arb_t p_out, arb_t th_out,
                     std::string &why);
+/// The critical pitch of a contact at the moment of arrival: the pitch at which benches
+/// k and mm touch exactly when the head reaches the circle, f(theta_R(p), p) = 0 with
+/// theta_R(p) = 2 pi R / p -- the minimum pitch when the pair's closest approach lies
+/// inside the circle (after arrival), so that feasibility is lost at the range's end
+/// and not at a tangency. The secant method on the pitch from [p0, p1], the edge and
+/// corner chosen once at p0; at base.prec bits. p_out: a midpoint (a candidate).
+bool arrival_pitch(const BallModel &base, const arb_t R, double p0, double p1, int k, int mm, arb_t p_out, std::string &why);
+/// f of benches k and mm at the head angle th (the edge and corner choose_edge picks
+/// there): negative when a corner of one is inside the other's edge line. A hint.
+bool clearance_at(const BallModel &m, const arb_t th, int k, int mm, arb_t f_out);
 /// The instant benches k and mm first touch near head angle th_hint (a head angle
 /// on the safe side of the contact, where the edge and corner are chosen by
 /// choose_edge): Newton on f = 0 converges to the contact itself, then

@@ -56,7 +56,11 @@ _dragon_verify()
     cur=${COMP_WORDS[COMP_CWORD]}
     prev=${COMP_WORDS[COMP_CWORD-1]}
     case $prev in
-        --certificates|--report|--out) COMPREPLY=($(compgen -d -- "$cur")); return ;;  # folders (created when missing)
+        --certificates|--report|--out|-o|--resume|--atlas-merge) COMPREPLY=($(compgen -d -- "$cur")); return ;;  # folders (created when missing)
+        --atlas) COMPREPLY=($(compgen -W "first_collision min_pitch max_head_speed uturn" -- "$cur")); return ;;
+        --vary|--set) COMPREPLY=($(compgen -W "pitch= head_speed= start_turn= benches= head_length= body_length= tail_length= width= handle_inset= radius= ratio= limit=" -- "$cur")); compopt -o nospace 2>/dev/null; return ;;
+        --case) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
+        -j) return ;;
         --kinds) COMPREPLY=($(compgen -W "state collision_at first_collision min_pitch uturn_state max_head_speed" -- "$cur")); return ;;
         --paths) COMPREPLY=($(compgen -W "random" -- "$cur")); return ;;
         --max-wrong) COMPREPLY=($(compgen -W "all 20 100 1000" -- "$cur")); return ;;
@@ -65,7 +69,8 @@ _dragon_verify()
     if [[ $cur == -* ]]; then
         COMPREPLY=($(compgen -W "--json --jsonl --tighten --certificates --budget --max-prec --progress --no-progress --no-reuse --arb-only
                                  --workbook --time --tolerance --report --first --max-wrong --pitch --speed --benches --start-turn
-                                 --radius --ratio --audit --seed --kinds --paths --out --help --version" -- "$cur"))
+                                 --radius --ratio --audit --seed --kinds --paths --out --atlas --vary --set --case -j -o --emit
+                                 --resume --atlas-merge --help --version" -- "$cur"))
     else
         COMPREPLY=($(compgen -f -X '!*.@(json|xlsx)' -- "$cur") $(compgen -d -- "$cur"))
     fi
