@@ -129,23 +129,6 @@ struct Scan {
 
 std::string jstr(const std::string &s) { return "\"" + json_escape(s) + "\""; }
 
-// m * 10^e as a decimal text with `frac` fraction digits (frac >= -e)
-std::string mpz_decimal(const mpz_t m, long e)
-{
-    char *d = mpz_get_str(nullptr, 10, m);
-    std::string t = d;
-    free(d);
-    bool neg = !t.empty() && t[0] == '-';
-    if (neg) t.erase(0, 1);
-    if (e >= 0) t += std::string((size_t)e, '0');
-    else {
-        size_t f = (size_t)-e;
-        if (t.size() <= f) t = std::string(f - t.size() + 1, '0') + t;
-        t.insert(t.size() - f, ".");
-    }
-    return (neg ? "-" : "") + t;
-}
-
 unsigned long long fnv1a(const std::string &s)
 {
     unsigned long long h = 1469598103934665603ull;
@@ -284,7 +267,7 @@ bool parse_vary(const std::string &arg, Vary &v, std::string &why)
                 for (long i = 0; i < n; ++i) {
                     mpz_mul_si(t, S, i);
                     mpz_add(t, t, L);
-                    v.values.push_back(mpz_decimal(t, E));
+                    v.values.push_back(decimal_text(t, E, false));  // E fraction digits: 3.00, 3.05, ...
                 }
             }
         }
@@ -537,8 +520,8 @@ Row decide_point(const dragon_case_t &c, const Options &opt)
         }
     }
     if (o.verdict == Verdict::REFUTED)
-        r.reason = "the candidate is refuted -- the solver's answer is proven wrong here, and the point's answer is not "
-                   "known: " + o.sentence;
+        r.reason = "the candidate bracket is refuted (the point's answer is not known; the candidate came from the solver's "
+                   "answer): " + o.sentence;
     json_t *w = json_loads(o.witness_json.c_str(), 0, &je);
     if (w) {
         long b = find_boxes(w);

@@ -252,7 +252,7 @@ void paint(cairo_t *cr, const Spec &s, const std::vector<Row> &rows)
         cairo_stroke(cr);
         cairo_set_dash(cr, nullptr, 0, 0);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text(cr, W - R + 30, ly, "the pair changes (" + std::to_string(n_jump) + ")", 11);
+        text(cr, W - R + 30, ly, std::string(s.kind == "max_head_speed" ? "the handle changes (" : "the pair changes (") + std::to_string(n_jump) + ")", 11);
     }
     // the log panel
     double e0 = INFINITY, e1 = -INFINITY;

@@ -418,11 +418,82 @@ bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why
         return false;
     }
     const double s_star = sh + 0.5 * (pk.t_lo + pk.t_hi);  // at head speed 1, s = s_head + t
+    // the chain at the peak: which handle peaks (not needed at the window's end, where a
+    // spike's top may be too near a singular configuration for the chain to be proven)
     PathChain at;
-    if (!path_chain_at(m, p, s_star, at, why)) return false;
+    const bool at_ok = path_chain_at(m, p, s_star, at, why);
     int kb = 0;
-    for (size_t k = 1; k < at.R.size(); ++k)
+    for (size_t k = 1; at_ok && k < at.R.size(); ++k)
         if (std::fabs(ball_mid(at.R[k].v)) > std::fabs(ball_mid(at.R[kb].v))) kb = (int)k;
+    // The peak at the window's end (found by the atlas: a U-turn whose speed ratio spikes
+    // just outside the window, ratio 2.2 and up, circles of 4.0-4.2 m): the limit is then
+    // where the end of the window, moving with the speed, meets the spike's flank,
+    // v max_k |R_k(s_head + w v)| = limit, not a maximum of R. The secant method on v, in balls
+    // (a candidate: the claim it seeds is proven).
+    for (int side = 1; side >= 0; --side) {
+        const double w = c.window[side].value, edge = sh + w * v;
+        if (w == 0) continue;
+        // the solver's peak within its scan step (0.05 m) of the end, or the ratio at the end
+        // itself near limit / v (a spike's flank the scan stepped over)
+        bool at_edge = std::fabs(s_star - edge) < 0.06;
+        if (!at_edge) {  // a finer scan of the last and next 6 cm (step 1 mm, zoomed to 5e-7 m)
+            dragon_maxspeed_t pe;
+            at_edge = dragon_path_max_ratio(&dm, &p.dpath, sh, edge - 0.06 - sh, edge + 0.06 - sh, 0.001, c.limit.value, &pe) == DRAGON_OK &&
+                      v * pe.ratio_hi >= 0.9 * c.limit.value;
+        }
+        if (!at_edge) continue;
+        Ball L, W, SH, va, vb, Fa, Fb, num, den, sv;
+        need_decimal(L.v, c.limit, "claim.limit", 192);
+        need_decimal(W.v, c.window[side], side ? "claim.window[1]" : "claim.window[0]", 192);
+        arb_set(SH.v, x.s_head.v);
+        auto F = [&](const arb_t vv, arb_t out) {
+            arb_mul(sv.v, W.v, vv, 192);
+            arb_add(sv.v, sv.v, SH.v, 192);
+            PathChain ch;
+            if (!path_chain(m, p, sv.v, nullptr, ch, why) || ch.R.empty()) return false;
+            // the largest ratio of any handle there (by midpoints: a hint)
+            size_t kmax = 0;
+            for (size_t k = 1; k < ch.R.size(); ++k)
+                if (std::fabs(ball_mid(ch.R[k].v)) > std::fabs(ball_mid(ch.R[kmax].v))) kmax = k;
+            arb_abs(out, ch.R[kmax].v);
+            arb_mul(out, out, vv, 192);
+            arb_sub(out, out, L.v, 192);
+            return true;
+        };
+        // bisection, not the secant: past a spike's top F falls again, and the limit is the
+        // first crossing (the rising flank). A bracket [va, vb] with F(va) < 0 < F(vb) around
+        // the solver's limit, then 160 halvings on midpoints.
+        // where the chain cannot be proven the bench is at the spike's singular top: past
+        // the crossing (a hint either way)
+        auto sign = [&](double vv, int &sg) {
+            Ball t, f;
+            arb_set_d(t.v, vv);
+            sg = !F(t.v, f.v) || ball_mid(f.v) > 0 ? 1 : -1;
+            return true;
+        };
+        double lo = v, hi = v;
+        int sl = 0, sh_ = 0;
+        if (!sign(hi, sh_)) return false;
+        for (double d = 1e-13; sh_ < 0 && d < 1e-3; d *= 2)
+            if (!sign(hi = v * (1 + d), sh_)) return false;
+        if (!sign(lo, sl)) return false;
+        for (double d = 1e-13; sl > 0 && d < 1e-3; d *= 2)
+            if (!sign(lo = v * (1 - d), sl)) return false;
+        if (!(sl < 0 && sh_ > 0)) { why = "no crossing of the limit at the window's end near the solver's limit"; return false; }
+        arb_set_d(va.v, lo);
+        arb_set_d(vb.v, hi);
+        for (int it = 0; it < 160; ++it) {
+            arb_add(num.v, va.v, vb.v, 192);
+            arb_mul_2exp_si(num.v, num.v, -1);
+            if (!F(num.v, Fa.v) || ball_mid(Fa.v) > 0) arb_set(vb.v, num.v);
+            else arb_set(va.v, num.v);
+        }
+        (void)Fb;
+        (void)den;
+        arb_set(v_out, vb.v);
+        return true;
+    }
+    if (!at_ok) return false;
     Ball S0, S1, f0, f1, R, num, den;
     auto slope = [&](const arb_t s, arb_t f) {
         PathChain ch;

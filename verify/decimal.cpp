@@ -50,10 +50,6 @@ bool parse_decimal(const char *s, mpz_t m, long &e)
     return true;
 }
 
-namespace {
-// The text of m * 10^e (exact): digits, a point before the last -e of them;
-// trim: drop trailing zeros of the fraction (and a bare point). The one place a
-// decimal text is written.
 std::string decimal_text(const mpz_t m, long e, bool trim)
 {
     mpz_t a;
@@ -78,7 +74,6 @@ std::string decimal_text(const mpz_t m, long e, bool trim)
     bool zero = out.find_first_not_of("0.") == std::string::npos;
     return neg && !zero ? "-" + out : out;
 }
-}  // namespace
 
 // Claims are decimals, so their sums and differences are decimals too.
 std::string decimal_add(const char *a, const char *b, int sign)

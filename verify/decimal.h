@@ -27,6 +27,11 @@ bool ball_from_decimal(arb_t out, const char *text, slong prec);
 /// exponent is beyond +-100000 (such a text is refused, not rounded).
 bool parse_decimal(const char *s, mpz_t m, long &e);
 
+/// The text of m * 10^e (exact): digits, a point before the last -e of them; trim:
+/// drop trailing zeros of the fraction (and a bare point). The one place a decimal
+/// text is written.
+std::string decimal_text(const mpz_t m, long e, bool trim);
+
 /// Exact a + sign * b of two decimal texts, as a decimal text; "" if either is
 /// not a plain decimal.
 std::string decimal_add(const char *a, const char *b, int sign);
