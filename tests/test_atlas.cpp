@@ -245,6 +245,35 @@ BOOST_AUTO_TEST_CASE(manifests_name_an_atlas)
     BOOST_TEST(!read_manifest(dir + "/nowhere", r, why));
     BOOST_TEST(why.find("no manifest.json") != std::string::npos, why);
     std::system(("rm -rf " + dir).c_str());
+    // the digest tells what a point asks: equal texts as lengths or as widths differ
+    Spec L = spec("first_collision", {"pitch=0.55:0.56:0.01"}), Wd = L;
+    L.base_model = "\"lengths\": [0.4, 0.4, 0.4], \"handle_inset\": 0.1";
+    Wd.base_model = "\"widths\": [0.4, 0.4, 0.4], \"handle_inset\": 0.1";
+    BOOST_TEST(!point_digest(L, 0).empty());
+    BOOST_TEST(!point_digest(Wd, 0).empty());
+    BOOST_TEST(point_digest(L, 0) != point_digest(Wd, 0));
+}
+
+// a row for a point that does not load (a pitch below the bench width) is refused,
+// whatever it claims: there is no question it could answer
+BOOST_AUTO_TEST_CASE(merge_refuses_rows_of_points_that_do_not_load)
+{
+    Spec s = spec("first_collision", {"pitch=0.1:0.2:0.1"});
+    BOOST_TEST(point_digest(s, 0).empty());
+    const std::string dir = tmpdir();
+    std::ofstream(dir + "/manifest.json") << manifest_json(s);
+    Row r;
+    r.manifest = manifest_id(s);
+    r.kind = "first_collision";
+    r.point = 0;
+    r.fields = {"pitch"};
+    r.values = point_values(s, 0);
+    r.verdict = "CERTIFIED";
+    r.lo = "1";
+    r.hi = "1";
+    std::ofstream(dir + "/r.jsonl") << row_json(r) << "\n";
+    BOOST_TEST(merge(dir, {dir + "/r.jsonl"}) == 2);
+    std::system(("rm -rf " + dir).c_str());
 }
 
 BOOST_AUTO_TEST_CASE(rows_round_trip_and_merge_refuses_other_atlases)

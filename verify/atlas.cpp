@@ -192,18 +192,19 @@ bool get_pair(json_t *p, int out[2])
 // edited after --emit (keeping its "atlas" object) gives another digest.
 std::string case_digest(const dragon_case_t &c)
 {
-    std::string d = std::string(dragon_claim_kind_name(c.kind)) + "|" + std::to_string(c.model.benches) + "|" +
+    std::string d = std::string("v1|") + dragon_claim_kind_name(c.kind) + "|" + std::to_string(c.model.benches) + "|" +
                     std::to_string(c.model.start_turn) + "|" + std::to_string(c.uturn_path);
     auto num = [&](const dragon_number_t &n) { d += "|" + (n.present ? decimal_canonical(n.text) : std::string("-")); };
     const dragon_model_text_t &t = c.model_text;
     for (const dragon_number_t *n : {&t.pitch, &t.head_speed, &t.head_length, &t.body_length, &t.width, &t.handle_inset, &t.tail_length}) num(*n);
-    for (int k = 0; k < c.model.benches; ++k) {
-        if (t.lengths) num(t.lengths[k]);
-        if (t.widths) num(t.widths[k]);
-    }
+    // the per-bench lists tagged, so that lengths and widths of equal texts differ
+    d += t.lengths ? "|L" : "|-L";
+    for (int k = 0; t.lengths && k < c.model.benches; ++k) num(t.lengths[k]);
+    d += t.widths ? "|W" : "|-W";
+    for (int k = 0; t.widths && k < c.model.benches; ++k) num(t.widths[k]);
     for (int k = 0; k < c.path_text.n; ++k) {
         const dragon_piece_text_t &q = c.path_text.text[k];
-        d += "|piece" + std::to_string(c.path_text.specs[k].kind);
+        d += "|piece" + std::to_string(c.path_text.specs[k].kind) + (c.path_text.specs[k].mirror ? "m" : "");
         for (const dragon_number_t *n : {&q.length, &q.radius, &q.sweep, &q.pitch, &q.from, &q.to}) num(*n);
     }
     if (c.path_text.n)
@@ -634,6 +635,10 @@ namespace {
 bool check_row(const Spec &s, const Row &r, std::string &why)
 {
     const std::string d = point_digest(s, r.point);
+    if (d.empty()) {
+        why = "point: the manifest's point " + std::to_string(r.point) + " does not load in this version (a manifest of another version?)";
+        return false;
+    }
     if (r.digest != d) {
         why = "digest: point " + std::to_string(r.point) + " was decided on another question than the manifest's (" +
               (r.digest.empty() ? std::string("no digest") : r.digest) + ", not " + d + "): its case file was changed after --emit";
@@ -650,7 +655,20 @@ bool check_row(const Spec &s, const Row &r, std::string &why)
     } else if (r.verdict != "REFUTED" && r.verdict != "UNDECIDED" && r.verdict != "NO_ANSWER") {
         why = "verdict: '" + r.verdict + "' is not CERTIFIED, REFUTED, UNDECIDED or NO_ANSWER";
         return false;
+    } else if (!r.lo.empty() || !r.hi.empty()) {
+        // a bracket only where one was proven: CERTIFIED, or UNDECIDED when wider than the tolerance
+        bool ok = false;
+        if (r.verdict != "UNDECIDED" || decimal_cmp_scaled(r.lo.c_str(), 1, r.hi.c_str(), &ok) > 0 || !ok) {
+            why = "lo: point " + std::to_string(r.point) + " (" + r.verdict + ") has no proven bracket to give";
+            return false;
+        }
     }
+    // the texts as this version writes them (canonical decimals: no spaces, no stray exponent forms)
+    for (const std::string *t : {&r.lo, &r.hi})
+        if (!t->empty() && t->find_first_not_of("0123456789.-") != std::string::npos) {
+            why = "lo: '" + *t + "' is not a plain decimal";
+            return false;
+        }
     return true;
 }
 
@@ -901,6 +919,16 @@ int merge(const std::string &dir, const std::vector<std::string> &results)
             }
             if (!check_row(s, r, why)) { std::fprintf(stderr, "%s:%ld: %s\n", f.c_str(), no, why.c_str()); return 2; }
             auto it = rows.find(r.point);
+            if (it != rows.end() && it->second.verdict == "CERTIFIED" && r.verdict == "CERTIFIED") {
+                // two proofs of one point must agree: disjoint brackets mean one row is false
+                bool ok1 = false, ok2 = false;
+                if (decimal_cmp_scaled(it->second.hi.c_str(), 1, r.lo.c_str(), &ok1) < 0 ||
+                    decimal_cmp_scaled(r.hi.c_str(), 1, it->second.lo.c_str(), &ok2) < 0 || !ok1 || !ok2) {
+                    std::fprintf(stderr, "%s:%ld: lo: point %ld was certified twice in disjoint brackets ([%s, %s] and [%s, %s]): one row is false\n",
+                                 f.c_str(), no, r.point, it->second.lo.c_str(), it->second.hi.c_str(), r.lo.c_str(), r.hi.c_str());
+                    return 2;
+                }
+            }
             if (it != rows.end() && (it->second.verdict != r.verdict || it->second.lo != r.lo || it->second.hi != r.hi))
                 std::fprintf(stderr, "dragon-verify: %s:%ld: point %ld was decided twice with different results; the first is kept\n",
                              f.c_str(), no, r.point);

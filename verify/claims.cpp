@@ -119,10 +119,26 @@ int bracket_decimals(double tol)
 }
 }  // namespace
 
+namespace {
+Outcome tighten_inner(const dragon_case_t &c0, const Options &opt, std::string *interval, TightenInfo &I);
+}
+
 Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *interval, TightenInfo *info)
 {
     TightenInfo local;
-    TightenInfo &I = info ? *info : local;
+    try {
+        return tighten_inner(c0, opt, interval, info ? *info : local);
+    } catch (const DecimalError &e) {  // a number the candidate search needs could not be read exactly
+        Outcome o;
+        o.witness_json = "null";
+        o.sentence = std::string("cannot read a number exactly: ") + e.what();
+        return o;
+    }
+}
+
+namespace {
+Outcome tighten_inner(const dragon_case_t &c0, const Options &opt, std::string *interval, TightenInfo &I)
+{
     Outcome o;
     o.witness_json = "null";
     dragon_case_t c = c0;  // shallow copy: handles are not used by these kinds
@@ -291,5 +307,6 @@ Outcome tighten_case(const dragon_case_t &c0, const Options &opt, std::string *i
     }
     return o;
 }
+}  // namespace
 
 }  // namespace dv

@@ -428,8 +428,11 @@ bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why
     // The peak at the window's end (found by the atlas: a U-turn whose speed ratio spikes
     // just outside the window, ratio 2.2 and up, circles of 4.0-4.2 m): the limit is then
     // where the end of the window, moving with the speed, meets the spike's flank,
-    // v max_k |R_k(s_head + w v)| = limit, not a maximum of R. The secant method on v, in balls
-    // (a candidate: the claim it seeds is proven).
+    // v max_k |R_k(s_head + w v)| = limit, not a maximum of R: bisection on v, in balls (a
+    // candidate: the claim it seeds is proven). The limit is the first constraint crossed:
+    // the smaller of this and the interior peak's candidate below.
+    Ball ve;
+    bool have_edge = false;
     for (int side = 1; side >= 0; --side) {
         const double w = c.window[side].value, edge = sh + w * v;
         if (w == 0) continue;
@@ -442,7 +445,7 @@ bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why
                       v * pe.ratio_hi >= 0.9 * c.limit.value;
         }
         if (!at_edge) continue;
-        Ball L, W, SH, va, vb, Fa, Fb, num, den, sv;
+        Ball L, W, SH, va, vb, Fa, num, sv;
         need_decimal(L.v, c.limit, "claim.limit", 192);
         need_decimal(W.v, c.window[side], side ? "claim.window[1]" : "claim.window[0]", 192);
         arb_set(SH.v, x.s_head.v);
@@ -465,21 +468,16 @@ bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why
         // the solver's limit, then 160 halvings on midpoints.
         // where the chain cannot be proven the bench is at the spike's singular top: past
         // the crossing (a hint either way)
-        auto sign = [&](double vv, int &sg) {
+        auto sign = [&](double vv) {
             Ball t, f;
             arb_set_d(t.v, vv);
-            sg = !F(t.v, f.v) || ball_mid(f.v) > 0 ? 1 : -1;
-            return true;
+            return !F(t.v, f.v) || ball_mid(f.v) > 0 ? 1 : -1;
         };
         double lo = v, hi = v;
-        int sl = 0, sh_ = 0;
-        if (!sign(hi, sh_)) return false;
-        for (double d = 1e-13; sh_ < 0 && d < 1e-3; d *= 2)
-            if (!sign(hi = v * (1 + d), sh_)) return false;
-        if (!sign(lo, sl)) return false;
-        for (double d = 1e-13; sl > 0 && d < 1e-3; d *= 2)
-            if (!sign(lo = v * (1 - d), sl)) return false;
-        if (!(sl < 0 && sh_ > 0)) { why = "no crossing of the limit at the window's end near the solver's limit"; return false; }
+        int sh_ = sign(hi), sl = sign(lo);
+        for (double d = 1e-13; sh_ < 0 && d < 1e-3; d *= 2) sh_ = sign(hi = v * (1 + d));
+        for (double d = 1e-13; sl > 0 && d < 1e-3; d *= 2) sl = sign(lo = v * (1 - d));
+        if (!(sl < 0 && sh_ > 0)) continue;  // no crossing at this end near the solver's limit
         arb_set_d(va.v, lo);
         arb_set_d(vb.v, hi);
         for (int it = 0; it < 160; ++it) {
@@ -488,45 +486,53 @@ bool speed_limit_candidate(const dragon_case_t &c, arb_t v_out, std::string &why
             if (!F(num.v, Fa.v) || ball_mid(Fa.v) > 0) arb_set(vb.v, num.v);
             else arb_set(va.v, num.v);
         }
-        (void)Fb;
-        (void)den;
-        arb_set(v_out, vb.v);
-        return true;
+        arb_set(ve.v, vb.v);
+        have_edge = true;
+        break;
     }
-    if (!at_ok) return false;
-    Ball S0, S1, f0, f1, R, num, den;
-    auto slope = [&](const arb_t s, arb_t f) {
-        PathChain ch;
-        if (!path_chain(m, p, s, nullptr, ch, why) || kb >= (int)ch.R.size()) return false;
-        arb_set(R.v, ch.R[kb].v);
-        arb_set(f, ch.dR[kb].v);
-        if (arb_is_negative(R.v)) { arb_neg(R.v, R.v); arb_neg(f, f); }  // the speed ratio is |R|
+    // the interior peak: the secant on dR/ds0 = 0 for its handle, limit / R there
+    auto interior = [&]() -> bool {
+        Ball S0, S1, f0, f1, R, num, den;
+        auto slope = [&](const arb_t s, arb_t f) {
+            PathChain ch;
+            if (!path_chain(m, p, s, nullptr, ch, why) || kb >= (int)ch.R.size()) return false;
+            arb_set(R.v, ch.R[kb].v);
+            arb_set(f, ch.dR[kb].v);
+            if (arb_is_negative(R.v)) { arb_neg(R.v, R.v); arb_neg(f, f); }  // the speed ratio is |R|
+            return true;
+        };
+        arb_set_d(S0.v, s_star);
+        arb_set_d(S1.v, s_star + 1e-6);
+        if (!slope(S0.v, f0.v) || !slope(S1.v, f1.v)) return false;
+        for (int it = 0; it < 40; ++it) {
+            arb_get_mid_arb(f0.v, f0.v);
+            arb_get_mid_arb(f1.v, f1.v);
+            arb_sub(den.v, f1.v, f0.v, 192);
+            if (!arb_is_nonzero(den.v)) break;
+            arb_sub(num.v, S1.v, S0.v, 192);
+            arb_mul(num.v, num.v, f1.v, 192);
+            arb_div(num.v, num.v, den.v, 192);
+            arb_get_mid_arb(num.v, num.v);
+            arb_swap(S0.v, S1.v);
+            arb_swap(f0.v, f1.v);
+            arb_sub(S1.v, S0.v, num.v, 192);
+            arb_get_mid_arb(S1.v, S1.v);
+            if (!(std::fabs(ball_mid(S1.v) - s_star) < 0.05)) { why = "the secant left the solver's peak"; return false; }
+            if (!slope(S1.v, f1.v)) return false;
+            if (arb_is_zero(num.v) || arf_cmpabs_2exp_si(arb_midref(num.v), -170) < 0) break;
+        }
+        Ball L;
+        need_decimal(L.v, c.limit, "claim.limit", 192);
+        arb_div(v_out, L.v, R.v, 192);
+        arb_get_mid_arb(v_out, v_out);
         return true;
     };
-    arb_set_d(S0.v, s_star);
-    arb_set_d(S1.v, s_star + 1e-6);
-    if (!slope(S0.v, f0.v) || !slope(S1.v, f1.v)) return false;
-    for (int it = 0; it < 40; ++it) {
-        arb_get_mid_arb(f0.v, f0.v);
-        arb_get_mid_arb(f1.v, f1.v);
-        arb_sub(den.v, f1.v, f0.v, 192);
-        if (!arb_is_nonzero(den.v)) break;
-        arb_sub(num.v, S1.v, S0.v, 192);
-        arb_mul(num.v, num.v, f1.v, 192);
-        arb_div(num.v, num.v, den.v, 192);
-        arb_get_mid_arb(num.v, num.v);
-        arb_swap(S0.v, S1.v);
-        arb_swap(f0.v, f1.v);
-        arb_sub(S1.v, S0.v, num.v, 192);
-        arb_get_mid_arb(S1.v, S1.v);
-        if (!(std::fabs(ball_mid(S1.v) - s_star) < 0.05)) { why = "the secant left the solver's peak"; return false; }
-        if (!slope(S1.v, f1.v)) return false;
-        if (arb_is_zero(num.v) || arf_cmpabs_2exp_si(arb_midref(num.v), -170) < 0) break;
+    if (!at_ok || !interior()) {
+        if (!have_edge) return false;
+        arb_set(v_out, ve.v);
+        return true;
     }
-    Ball L;
-    need_decimal(L.v, c.limit, "claim.limit", 192);
-    arb_div(v_out, L.v, R.v, 192);
-    arb_get_mid_arb(v_out, v_out);
+    if (have_edge && arf_cmp(arb_midref(ve.v), arb_midref(v_out)) < 0) arb_set(v_out, ve.v);
     return true;
 }
 
