@@ -431,22 +431,14 @@ EdgeLemma tangency_separate(const BallModel &m, double lo, double hi, int k, int
     return out;
 }
 
-bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1, int k, int mm, arb_t p_out, arb_t th_out,
-                    std::string &why)
+namespace {
+// The secant method on midpoints (a candidate only): from pa, pb with f(pa) = fa and
+// f(pb) = fb, pb <- pb - fb (pb - pa) / (fb - fa) until the step is below 2^-(prec - 12),
+// or 40 steps, or fb = fa. f(p, out) false, or keep(pb) false, stops it with false.
+template <class F, class K> bool secant_mid(Ball &pa, Ball &pb, Ball &fa, Ball &fb, slong prec, F &&f, K &&keep)
 {
-    const slong prec = base.prec;
-    BallModel m = base;
-    Ball pa, pb, fa, fb, th, t, num;
-    auto fmin = [&](const arb_t p, arb_t f) {
-        ball_model_set_pitch(m, p);
-        return closest_approach(m, th_hint - 0.5, th_hint + 0.5, th_hint, k, mm, th.v, f);
-    };
-    arb_set_d(pa.v, p0);
-    arb_set_d(pb.v, p1);
-    if (!fmin(pa.v, fa.v) || !fmin(pb.v, fb.v)) { why = "the closest approach was not found at the bracket's ends"; return false; }
-    th_hint = ball_mid(th.v);
+    Ball t, num;
     for (int it = 0; it < 40; ++it) {
-        // secant: p = pb - fb (pb - pa) / (fb - fa), on midpoints
         arb_get_mid_arb(fa.v, fa.v);
         arb_get_mid_arb(fb.v, fb.v);
         arb_sub(t.v, fb.v, fa.v, prec);
@@ -459,9 +451,35 @@ bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1,
         arb_swap(fa.v, fb.v);
         arb_sub(pb.v, pa.v, num.v, prec);
         arb_get_mid_arb(pb.v, pb.v);
-        if (!fmin(pb.v, fb.v)) { why = "the closest approach was lost during the secant iteration"; return false; }
-        th_hint = ball_mid(th.v);
+        if (!keep(pb) || !f(pb.v, fb.v)) return false;
         if (arb_is_zero(num.v) || arf_cmpabs_2exp_si(arb_midref(num.v), -(prec - 12)) < 0) break;
+    }
+    return true;
+}
+}  // namespace
+
+bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1, int k, int mm, arb_t p_out, arb_t th_out,
+                    std::string &why)
+{
+    const slong prec = base.prec;
+    BallModel m = base;
+    Ball pa, pb, fa, fb, th;
+    auto fmin = [&](const arb_t p, arb_t f) {
+        ball_model_set_pitch(m, p);
+        return closest_approach(m, th_hint - 0.5, th_hint + 0.5, th_hint, k, mm, th.v, f);
+    };
+    arb_set_d(pa.v, p0);
+    arb_set_d(pb.v, p1);
+    if (!fmin(pa.v, fa.v) || !fmin(pb.v, fb.v)) { why = "the closest approach was not found at the bracket's ends"; return false; }
+    th_hint = ball_mid(th.v);
+    auto step = [&](const arb_t p, arb_t f) {  // each step's closest approach starts at the last one's
+        if (!fmin(p, f)) return false;
+        th_hint = ball_mid(th.v);
+        return true;
+    };
+    if (!secant_mid(pa, pb, fa, fb, prec, step, [](const Ball &) { return true; })) {
+        why = "the closest approach was lost during the secant iteration";
+        return false;
     }
     arb_set(p_out, pb.v);
     arb_set(th_out, th.v);
@@ -491,7 +509,7 @@ bool arrival_pitch(const BallModel &base, const arb_t R, double p0, double p1, i
     BallModel m = base;
     StateGuard ds(m.dbl.benches);
     if (!ds.p) { why = "out of memory"; return false; }
-    Ball pa, pb, fa, fb, th, t, num;
+    Ball pa, pb, fa, fb, th;
     EdgeChoice ch;
     bool chosen = false;
     // f at the head's arrival, theta_R = R / b, for one edge and corner throughout
@@ -513,23 +531,12 @@ bool arrival_pitch(const BallModel &base, const arb_t R, double p0, double p1, i
     arb_set_d(pa.v, p0);
     arb_set_d(pb.v, p1);
     if (!g(pa.v, fa.v) || !g(pb.v, fb.v)) return false;
-    for (int it = 0; it < 40; ++it) {
-        arb_get_mid_arb(fa.v, fa.v);
-        arb_get_mid_arb(fb.v, fb.v);
-        arb_sub(t.v, fb.v, fa.v, prec);
-        if (!arb_is_nonzero(t.v)) break;
-        arb_sub(num.v, pb.v, pa.v, prec);
-        arb_mul(num.v, num.v, fb.v, prec);
-        arb_div(num.v, num.v, t.v, prec);
-        arb_get_mid_arb(num.v, num.v);
-        arb_swap(pa.v, pb.v);
-        arb_swap(fa.v, fb.v);
-        arb_sub(pb.v, pa.v, num.v, prec);
-        arb_get_mid_arb(pb.v, pb.v);
-        if (!(std::fabs(ball_mid(pb.v) - 0.5 * (p0 + p1)) < 1e-4)) { why = "the secant left the solver's bracket"; return false; }
-        if (!g(pb.v, fb.v)) return false;
-        if (arb_is_zero(num.v) || arf_cmpabs_2exp_si(arb_midref(num.v), -(prec - 12)) < 0) break;
-    }
+    auto near = [&](const Ball &q) {
+        if (std::fabs(ball_mid(q.v) - 0.5 * (p0 + p1)) < 1e-4) return true;
+        why = "the secant left the solver's bracket";
+        return false;
+    };
+    if (!secant_mid(pa, pb, fa, fb, prec, g, near)) return false;
     arb_set(p_out, pb.v);
     return true;
 }
