@@ -151,12 +151,6 @@ bool exists(const std::string &p)
     return stat(p.c_str(), &st) == 0;
 }
 
-std::string pair_text(const Row &r)
-{
-    if (r.pair[0] < 0) return "";
-    if (r.kind == "max_head_speed") return std::to_string(r.pair[0]);
-    return std::to_string(r.pair[0]) + "-" + std::to_string(r.pair[1]);
-}
 
 // the first integer "boxes" anywhere in a witness (depth first): the sweep's or cover's boxes
 long find_boxes(json_t *j)
@@ -219,6 +213,13 @@ std::string case_digest(const dragon_case_t &c)
 }
 
 }  // namespace
+
+std::string pair_text(const Row &r)
+{
+    if (r.pair[0] < 0) return "";
+    if (r.kind == "max_head_speed") return std::to_string(r.pair[0]);
+    return std::to_string(r.pair[0]) + "-" + std::to_string(r.pair[1]);
+}
 
 bool parse_vary(const std::string &arg, Vary &v, std::string &why)
 {
@@ -630,11 +631,10 @@ bool write_outputs(const std::string &dir, const Spec &s, std::vector<Row> rows,
 namespace {
 
 // A row of another run checked against the manifest before it is kept: its point asked
-// the manifest's question (the digest of point_case), and a CERTIFIED bracket is no wider
+// the manifest's question (d: the digest of point_case, "" when it does not load), and a CERTIFIED bracket is no wider
 // than the atlas's tolerance (exactly). The field named in why.
-bool check_row(const Spec &s, const Row &r, std::string &why)
+bool check_row(const Spec &s, const Row &r, const std::string &d, std::string &why)
 {
-    const std::string d = point_digest(s, r.point);
     if (d.empty()) {
         why = "point: the manifest's point " + std::to_string(r.point) + " does not load in this version (a manifest of another version?)";
         return false;
@@ -673,7 +673,8 @@ bool check_row(const Spec &s, const Row &r, std::string &why)
 }
 
 // the rows of atlas.jsonl that belong to manifest id (a torn last line is skipped, said on stderr)
-bool read_rows(const std::string &path, const Spec &s, std::map<long, Row> &rows, std::string &why)
+bool read_rows(const std::string &path, const Spec &s, const std::vector<std::string> &digests, std::map<long, Row> &rows,
+               std::string &why)
 {
     const std::string id = manifest_id(s);
     const long n = n_points(s);
@@ -702,7 +703,7 @@ bool read_rows(const std::string &path, const Spec &s, std::map<long, Row> &rows
             return false;
         }
         std::string w2;
-        if (!check_row(s, r, w2)) {
+        if (!check_row(s, r, digests[(size_t)r.point], w2)) {
             why = path + ":" + std::to_string(no) + ": " + w2;
             return false;
         }
@@ -711,21 +712,26 @@ bool read_rows(const std::string &path, const Spec &s, std::map<long, Row> &rows
     return true;
 }
 
-std::string row_text(const Row &r, const Spec &s)
+}  // namespace
+
+std::string row_text(const Row &r)
 {
+    const std::string &kind = r.kind;
     std::string t;
     char b[64];
     std::snprintf(b, sizeof b, "%-10s", r.verdict.c_str());
     t = b;
     for (size_t k = 0; k < r.fields.size(); ++k) t += " " + r.fields[k] + "=" + r.values[k];
-    const char *unit = s.kind == "first_collision" ? " s" : s.kind == "max_head_speed" ? " m/s" : " m";
-    const char *what = s.kind == "first_collision" ? "T*" : s.kind == "min_pitch" ? "p*" : s.kind == "max_head_speed" ? "v*" : "length";
+    const char *unit = kind == "first_collision" ? " s" : kind == "max_head_speed" ? " m/s" : " m";
+    const char *what = kind == "first_collision" ? "T*" : kind == "min_pitch" ? "p*" : kind == "max_head_speed" ? "v*" : "length";
     if (!r.lo.empty()) t += std::string("  ") + what + " in [" + r.lo + ", " + r.hi + "]" + unit;
-    if (r.pair[0] >= 0) t += (s.kind == "max_head_speed" ? "  handle " : "  pair ") + pair_text(r);
+    if (r.pair[0] >= 0) t += (kind == "max_head_speed" ? "  handle " : "  pair ") + pair_text(r);
     if (r.lo.empty() || r.verdict != "CERTIFIED") t += "  (" + r.reason.substr(0, 200) + ")";
     std::snprintf(b, sizeof b, "  %.2f s", r.seconds);
     return t + b + "\n";
 }
+
+namespace {
 
 bool load_point(const Spec &s, long i, const std::string &name, dragon_case_t &c, std::string &why)
 {
@@ -821,7 +827,9 @@ int run(const Spec &s, const RunOptions &ro, const Options &opt)
     std::map<long, Row> done;
     if (ro.resume && exists(jpath)) {
         std::string why;
-        if (!read_rows(jpath, s, done, why)) { std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str()); free_all(); return 2; }
+        std::vector<std::string> digests;  // of the points loaded above: not loaded again per row
+        for (const dragon_case_t &c : cases) digests.push_back(case_digest(c));
+        if (!read_rows(jpath, s, digests, done, why)) { std::fprintf(stderr, "dragon-verify: error: %s\n", why.c_str()); free_all(); return 2; }
     }
     std::vector<long> todo;
     for (long i = 0; i < n; ++i)
@@ -857,7 +865,7 @@ int run(const Spec &s, const RunOptions &ro, const Options &opt)
             pg.set_detail(std::to_string(finished) + "/" + std::to_string(todo.size()) + " points" +
                           (not_cert ? ", " + std::to_string(not_cert) + " not certified" : ""));
             if (ro.json) line.print(stdout, l);
-            else line.print(stdout, row_text(r, s));
+            else line.print(stdout, row_text(r));
             done.emplace(i, r);
         });
     }
@@ -917,7 +925,7 @@ int merge(const std::string &dir, const std::vector<std::string> &results)
                 std::fprintf(stderr, "%s:%ld: values: point %ld's values differ from the manifest's\n", f.c_str(), no, r.point);
                 return 2;
             }
-            if (!check_row(s, r, why)) { std::fprintf(stderr, "%s:%ld: %s\n", f.c_str(), no, why.c_str()); return 2; }
+            if (!check_row(s, r, point_digest(s, r.point), why)) { std::fprintf(stderr, "%s:%ld: %s\n", f.c_str(), no, why.c_str()); return 2; }
             auto it = rows.find(r.point);
             if (it != rows.end() && it->second.verdict == "CERTIFIED" && r.verdict == "CERTIFIED") {
                 // two proofs of one point must agree: disjoint brackets mean one row is false

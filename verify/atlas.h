@@ -78,6 +78,10 @@ struct Row {
 };
 /// Decide an atlas point (a loaded case with c.atlas set).
 Row decide_point(const dragon_case_t &c, const Options &opt);
+/// The row's pair as the CSV writes it ("0-8"; the handle "3" for max_head_speed; "" for none),
+/// and the row as one line of text (verdict, values, bracket, pair, reason when not certified).
+std::string pair_text(const Row &r);
+std::string row_text(const Row &r);
 /// One JSONL line (no newline) for a row; and back (false with why: not a row).
 std::string row_json(const Row &r);
 bool parse_row(const std::string &line, Row &r, std::string &why);

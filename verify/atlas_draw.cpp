@@ -97,8 +97,8 @@ void paint(cairo_t *cr, const Spec &s, const std::vector<Row> &rows)
         p.y = p.cert ? 0.5 * (lo + hi) : r.solver;
         p.width = p.cert ? hi - lo : NAN;
         p.err = p.cert && std::isfinite(r.solver) ? std::fabs(r.solver - p.y) : NAN;
-        p.pair = r.pair[0] < 0 ? "" : s.kind == "max_head_speed" ? "handle " + std::to_string(r.pair[0])
-                                                                : std::to_string(r.pair[0]) + "-" + std::to_string(r.pair[1]);
+        p.pair = pair_text(r);
+        if (!p.pair.empty() && s.kind == "max_head_speed") p.pair = "handle " + p.pair;
         if (!p.pair.empty() && std::find(pairs.begin(), pairs.end(), p.pair) == pairs.end()) pairs.push_back(p.pair);
         const std::string sname = v.size() > 1 ? s.vary[1].field + " = " + v[1] : "";
         auto it = std::find(series.begin(), series.end(), sname);

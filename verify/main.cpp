@@ -389,8 +389,7 @@ int main(int argc, char **argv)
                 if (jsonl) std::printf("%s\n", line.c_str());
                 else report += std::string(n_json++ ? "," : "") + "\n" + line;
             } else
-                std::printf("%-10s %s  %s: %s%s%s (%.2f s)\n", r.verdict.c_str(), f.c_str(), c.id,
-                            r.lo.empty() ? "" : ("certified [" + r.lo + ", " + r.hi + "]; ").c_str(), r.reason.c_str(), "", r.seconds);
+                std::printf("%s: %s", f.c_str(), dv::atlas::row_text(r).c_str());  // the line --atlas prints
             std::fflush(stdout);
             dragon_case_free(&c);
             continue;
