@@ -156,10 +156,12 @@ BOOST_AUTO_TEST_CASE(progress_line_on_request_and_quiet_otherwise)
 // shows "0.0%" or "?", and the line is erased at the end and on SIGINT.
 BOOST_AUTO_TEST_CASE(progress_line_fits_the_terminal_and_is_cleared)
 {
-    // two widths: 100 columns from COLUMNS here, 72 from the terminal below
+    // two widths: 100 columns from COLUMNS here, 72 from the terminal below. --arb-only:
+    // the double level decides this claim in ~0.5 s, about one redraw (every 0.5 s), so the
+    // test asked for two updates by luck; Arb alone takes ~3 s, several updates
     for (int w : {100}) {
         Run r = run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && COLUMNS=" + std::to_string(w) + " " + DRAGON_VERIFY_BIN +
-                          " --progress cases/dragon-safe-until-300.json");
+                          " --progress --arb-only cases/dragon-safe-until-300.json");
         std::vector<std::string> u = updates(r.err);
         BOOST_TEST_INFO("COLUMNS=" << w << ": " << r.err);
         BOOST_REQUIRE_GE(u.size(), 2u);
@@ -176,14 +178,14 @@ BOOST_AUTO_TEST_CASE(progress_line_fits_the_terminal_and_is_cleared)
     }
     // a real terminal of 72 columns: script(1) gives the command a pty, stty sets its width
     Run p = run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && COLUMNS= script -qfec 'stty cols 72; " + DRAGON_VERIFY_BIN +
-                      " cases/dragon-safe-until-300.json' /dev/null");
+                      " --arb-only cases/dragon-safe-until-300.json' /dev/null");
     std::vector<std::string> u = updates(p.out);
     BOOST_TEST_INFO(p.out);
     BOOST_CHECK_GE(u.size(), 2u);  // on a terminal the line is the default
     for (size_t i = 0; i + 1 < u.size(); ++i) BOOST_CHECK_LE(columns(u[i]), 71u);  // the last holds the verdict's line
     // SIGINT while the line is drawn: erased before the process dies of it
     Run s = run_shell(std::string("{ cd ") + DRAGON_SOURCE_DIR + " && timeout -s INT 1.5 " + DRAGON_VERIFY_BIN +
-                      " --progress cases/dragon-min-pitch.json; echo \"status $?\"; }");
+                      " --progress --arb-only cases/dragon-min-pitch.json; echo \"status $?\"; }");  // ~1.8 s with the double level: too near the 1.5 s
     BOOST_TEST_INFO(s.err << s.out);
     BOOST_CHECK(s.out.find("status 124") != std::string::npos || s.out.find("status 130") != std::string::npos);
     BOOST_REQUIRE_GE(s.err.size(), 4u);
