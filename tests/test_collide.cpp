@@ -163,6 +163,56 @@ BOOST_AUTO_TEST_CASE(pitch_bracket_ends_are_infeasible_and_feasible)
     BOOST_CHECK_CLOSE(r.head_radius, f.head_radius, 1e-3);
 }
 
+// The bracket is narrowed by Brent's method on the margin of the pair that
+// collides at the infeasible end, handed on to the next pair when another one
+// collides first at the feasible end (R = 4: head and body 15, then 17; R = 6:
+// four pairs). The contract holds whatever steered it: width <= tol, the lower
+// end infeasible and the upper feasible by a run of the whole troupe, both
+// inside the scan's bracket; and the scan's flips, run on several threads, are
+// those of the samples decided one after the other.
+BOOST_AUTO_TEST_CASE(pitch_bracket_steered_by_pair_margins_keeps_its_contract)
+{
+    struct row { double R, lo, hi; int k, m; } rows[] = {{3.05, 0.49, 0.53, 0, 11}, {4.0, 0.44, 0.48, 0, 17}, {6.0, 0.40, 0.44, 0, 25}};
+    for (const row &w : rows) {
+        dragon_model_t m = dragon_model_default();
+        dragon_pitch_result_t r;
+        const int n = 5;
+        const double tol = 1e-10;
+        BOOST_TEST_INFO("R = " << w.R);
+        BOOST_REQUIRE_EQUAL(dragon_pitch_min(&m, w.R, w.lo, w.hi, n, tol, &r), DRAGON_OK);
+        BOOST_CHECK_LE(r.pitch_hi - r.pitch_lo, tol);
+        BOOST_CHECK_LT(r.pitch_lo, r.pitch_hi);
+        BOOST_CHECK_EQUAL(r.k, w.k);
+        BOOST_CHECK_EQUAL(r.m, w.m);
+        std::vector<int> feas;
+        for (int i = 0; i < n; ++i) {
+            dragon_model_t q = m;
+            q.pitch = w.lo + (w.hi - w.lo) * i / (n - 1);
+            dragon_feasibility_t f;
+            BOOST_REQUIRE_EQUAL(dragon_pitch_feasible(&q, w.R, 1e-6, &f), DRAGON_OK);
+            feas.push_back(f.feasible);
+        }
+        std::vector<double> flips;
+        int first = -1;
+        for (int i = 0; i < n; ++i) {
+            if (i > 0 && feas[i] != feas[i - 1]) flips.push_back(0.5 * ((w.lo + (w.hi - w.lo) * i / (n - 1)) + (w.lo + (w.hi - w.lo) * (i - 1) / (n - 1))));
+            if (feas[i] && first < 0) first = i;
+        }
+        BOOST_REQUIRE_EQUAL(r.n_flips, (int)flips.size());
+        for (size_t i = 0; i < flips.size(); ++i) BOOST_CHECK_EQUAL(r.flips[i], flips[i]);
+        BOOST_REQUIRE_GT(first, 0);
+        BOOST_CHECK_GE(r.pitch_lo, w.lo + (w.hi - w.lo) * (first - 1) / (n - 1));
+        BOOST_CHECK_LE(r.pitch_hi, w.lo + (w.hi - w.lo) * first / (n - 1));
+        dragon_feasibility_t f;
+        m.pitch = r.pitch_hi;
+        BOOST_REQUIRE_EQUAL(dragon_pitch_feasible(&m, w.R, 1e-6, &f), DRAGON_OK);
+        BOOST_CHECK_EQUAL(f.feasible, 1);
+        m.pitch = r.pitch_lo;
+        BOOST_REQUIRE_EQUAL(dragon_pitch_feasible(&m, w.R, 1e-6, &f), DRAGON_OK);
+        BOOST_CHECK_EQUAL(f.feasible, 0);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(pitch_range_already_feasible_or_never)
 {
     dragon_model_t m = dragon_model_default();

@@ -293,8 +293,15 @@ struct pair_memory {
     float until; /* the end of the step its bound allowed then */
     float rate;  /* its separation's rate then */
 };
+/* One bench as the sweep reads it: centre, circumradius, speed bound
+   (|v| + |omega| reach), front handle's velocity, |omega| reach, index. */
+struct swept {
+    double cx, cy, R, s, vx, vy, w;
+    int k;
+};
 typedef struct stepper {
     int n;
+    struct swept *sw; /* the benches in x order */
     bench_info *bi;
     bench_motion *bm;
     int *order;     /* benches sorted by centre x, kept from step to step */
@@ -308,7 +315,8 @@ static int stepper_init(stepper *sp, int n)
     sp->bi = malloc(sizeof *sp->bi * (size_t)n);
     sp->bm = malloc(sizeof *sp->bm * (size_t)n);
     sp->order = malloc(sizeof *sp->order * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order) return 0;
+    sp->sw = malloc(sizeof *sp->sw * (size_t)n);
+    if (!sp->bi || !sp->bm || !sp->order || !sp->sw) return 0;
     for (int k = 0; k < n; ++k) sp->order[k] = k;
     if (n <= STEP_MEMORY_MAX) {
         size_t nn = (size_t)n * (size_t)n;
@@ -324,6 +332,7 @@ static void stepper_free(stepper *sp)
     free(sp->bi);
     free(sp->bm);
     free(sp->order);
+    free(sp->sw);
     free(sp->mem);
 }
 
@@ -370,24 +379,34 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         order[b + 1] = k;
     }
     if (!isfinite(smax)) return 0.0;
+    /* the sweep's data in x order, one cache line a bench, read in sequence */
+    struct swept *sw = sp->sw;
+    for (int a = 0; a < N; ++a) {
+        int k = order[a];
+        sw[a] = (struct swept){bi[k].cx, bi[k].cy, bi[k].R, bm[k].speed + bm[k].w, bm[k].vx, bm[k].vy, bm[k].w, k};
+    }
     double h = hmax;
     for (int a = 0; a < N; ++a) {
-        int i = order[a];
-        double si = bm[i].speed + bm[i].w;
+        const struct swept *p = &sw[a];
+        int i = p->k;
+        double si = p->s;
         for (int b = a + 1; b < N; ++b) {
-            int j = order[b];
-            double dx = bi[j].cx - bi[i].cx;
-            if (dx > bi[i].R + Rmax + 2 * h * (si + smax)) break;
+            const struct swept *o = &sw[b];
+            double dx = o->cx - p->cx;
+            if (dx > p->R + Rmax + 2 * h * (si + smax)) break;
+            int j = o->k;
             if (abs(i - j) < 2) continue;
-            double dy = bi[j].cy - bi[i].cy;
-            double reach = bi[i].R + bi[j].R + 2 * h * (si + smax);
-            if (dx * dx + dy * dy > reach * reach) continue;
+            double dy = o->cy - p->cy, d2 = dx * dx + dy * dy;
+            double reach = p->R + o->R + 2 * h * (si + smax);
+            if (d2 > reach * reach) continue;
+            /* the distance test before the memory's: most pairs are far, and their
+               memory is the one cache miss of the loop */
+            double ux = p->vx - o->vx, uy = p->vy - o->vy;
+            double L = sqrt(ux * ux + uy * uy) + p->w + o->w;
+            double lb = sqrt(d2) - p->R - o->R;
+            if (lb >= 2 * h * L) continue;
             size_t q = i < j ? (size_t)i * (size_t)N + (size_t)j : (size_t)j * (size_t)N + (size_t)i;
             if (sp->mem && sp->mem[q].until >= t + h) continue;
-            double ux = bm[i].vx - bm[j].vx, uy = bm[i].vy - bm[j].vy;
-            double L = sqrt(ux * ux + uy * uy) + bm[i].w + bm[j].w;
-            double lb = sqrt(dx * dx + dy * dy) - bi[i].R - bi[j].R;
-            if (lb >= 2 * h * L) continue;
             double rate, g = sat_rate(bi, bm, i, j, &rate);
             if (!(g > 0)) return 0.0;
             if (g < *gmin) *gmin = g;

@@ -2,7 +2,11 @@
 #include "dragon/pitch.h"
 #include "dragon/spiral.h"
 #include <math.h>
+#include <stdatomic.h>
+#include <stdlib.h>
 #include <string.h>
+#include <threads.h>
+#include <unistd.h>
 
 dragon_status dragon_pitch_feasible(const dragon_model_t *m, double R, double tol_t, dragon_feasibility_t *out)
 {
@@ -35,6 +39,176 @@ static dragon_status feasible_at(const dragon_model_t *base, double p, double R,
 #define SCAN_TOL_T 1e-6
 #define MAX_SCAN 4096
 
+/* The scan's samples are independent runs: they are spread over the machine's
+   cores (C11 threads, each taking the next sample), and read in order after, so
+   the result is the same as one after the other. */
+#define SCAN_THREADS_MAX 16
+typedef struct scan_job {
+    const dragon_model_t *m;
+    double R, lo, hi;
+    int n;
+    atomic_int next;
+    signed char *feasible;
+    dragon_status *status;
+} scan_job;
+
+static double scan_pitch(double lo, double hi, int n, int i)
+{
+    return lo + (hi - lo) * (double)i / (double)(n - 1);
+}
+
+static int scan_worker(void *arg)
+{
+    scan_job *j = arg;
+    for (;;) {
+        int i = atomic_fetch_add(&j->next, 1);
+        if (i >= j->n) return 0;
+        dragon_feasibility_t f;
+        j->status[i] = feasible_at(j->m, scan_pitch(j->lo, j->hi, j->n, i), j->R, SCAN_TOL_T, &f);
+        j->feasible[i] = (signed char)(j->status[i] == DRAGON_OK && f.feasible);
+    }
+}
+
+static void run_scan(scan_job *job)
+{
+    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+    int nt = cpus > 1 ? (int)(cpus < SCAN_THREADS_MAX ? cpus : SCAN_THREADS_MAX) : 1;
+    if (nt > job->n) nt = job->n;
+    thrd_t th[SCAN_THREADS_MAX];
+    int started = 0;
+    while (started + 1 < nt && thrd_create(&th[started], scan_worker, job) == thrd_success) ++started;
+    scan_worker(job); /* this thread too; a thread that could not start leaves its share here */
+    for (int i = 0; i < started; ++i) thrd_join(th[i], NULL);
+}
+
+/* The smallest margin of benches k and km over the approach at pitch p, looked for
+   in the last @p window seconds before the head reaches R: the window sampled
+   every PAIR_SAMPLE s, the least sample refined by golden section to 1e-9 s (the
+   margin near its minimum in time is smooth, or has a kink where the closest
+   features switch or at the arrival, and golden section finds either). A double
+   estimate that steers the search; the bracket's ends are decided by
+   dragon_pitch_feasible. */
+#define PAIR_SAMPLE 0.25
+static dragon_status pair_min_margin(const dragon_model_t *base, double p, double R, int k, int km, double window,
+                                     dragon_state_t *st, double *F)
+{
+    dragon_model_t m = *base;
+    m.pitch = p;
+    if (dragon_model_check(&m, NULL, 0, NULL, 0) != DRAGON_OK) return DRAGON_E_INVAL;
+    double tR;
+    dragon_status s = dragon_head_time_at_radius(&m, R, &tR);
+    if (s != DRAGON_OK) return s;
+    double t0 = fmax(0.0, tR - window);
+    dragon_rect_t rk, rm;
+#define PAIR_AT(t, g)                                                            \
+    do {                                                                         \
+        s = dragon_state_at_time(&m, (t), st);                                   \
+        if (s != DRAGON_OK) return s;                                            \
+        dragon_bench_rect(&m, st, k, &rk);                                       \
+        dragon_bench_rect(&m, st, km, &rm);                                      \
+        (g) = dragon_rect_margin(&rk, &rm, NULL);                                \
+    } while (0)
+    int n = (int)ceil((tR - t0) / PAIR_SAMPLE);
+    if (n < 1) n = 1;
+    double best = INFINITY, tb = tR;
+    for (int i = 0; i <= n; ++i) {
+        double t = i == n ? tR : t0 + (tR - t0) * (double)i / (double)n, g;
+        PAIR_AT(t, g);
+        if (g < best) { best = g; tb = t; }
+    }
+    double step = (tR - t0) / (double)n;
+    double lo = fmax(t0, tb - step), hi = fmin(tR, tb + step);
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
+    double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1, g2;
+    PAIR_AT(x1, g1);
+    PAIR_AT(x2, g2);
+    while (hi - lo > 1e-9) {
+        if (g1 <= g2) { hi = x2; x2 = x1; g2 = g1; x1 = hi - gr * (hi - lo); PAIR_AT(x1, g1); }
+        else { lo = x1; x1 = x2; g1 = g2; x2 = lo + gr * (hi - lo); PAIR_AT(x2, g2); }
+    }
+#undef PAIR_AT
+    *F = fmin(best, fmin(g1, g2));
+    return DRAGON_OK;
+}
+
+/* Brent-Dekker on F(p), the smallest margin of benches k and km over the
+   approach (pair_min_margin), from F(*a) < 0 < F(*b) to a bracket of width
+   <= tol: F = 0 where that pair starts to collide, so a graze or a contact at
+   the arrival is found in a few steps where bisection takes 27. Returns 0 when
+   F does not change sign on [*a, *b] (then nothing is narrowed). */
+static int brent_pair(const dragon_model_t *m, double R, int k, int km, double window, double tol,
+                      dragon_state_t *st, double *a, double *b)
+{
+    double xa = *a, xb = *b, fa = 0, fb = 0;
+    if (pair_min_margin(m, xa, R, k, km, window, st, &fa) != DRAGON_OK ||
+        pair_min_margin(m, xb, R, k, km, window, st, &fb) != DRAGON_OK || !(fa < 0) || !(fb > 0))
+        return 0;
+    /* xb the best estimate, xc the other end of the bracket */
+    double xc = xa, fc = fa, d = xb - xa, e = d;
+    for (int it = 0; it < 100; ++it) {
+        if ((fb > 0) == (fc > 0)) { xc = xa; fc = fa; d = e = xb - xa; }
+        if (fabs(fc) < fabs(fb)) { xa = xb; xb = xc; xc = xa; fa = fb; fb = fc; fc = fa; }
+        double tol1 = 0.25 * tol, xm = 0.5 * (xc - xb);
+        if (fabs(xc - xb) <= tol || fb == 0) break;
+        if (fabs(e) >= tol1 && fabs(fa) > fabs(fb)) {
+            double sr = fb / fa, pp, q;
+            if (xa == xc) { pp = 2 * xm * sr; q = 1 - sr; }
+            else {
+                double qq = fa / fc, r = fb / fc;
+                pp = sr * (2 * xm * qq * (qq - r) - (xb - xa) * (r - 1));
+                q = (qq - 1) * (r - 1) * (sr - 1);
+            }
+            if (pp > 0) q = -q;
+            pp = fabs(pp);
+            if (2 * pp < fmin(3 * xm * q - fabs(tol1 * q), fabs(e * q))) { e = d; d = pp / q; }
+            else { d = xm; e = d; }
+        } else { d = xm; e = d; }
+        xa = xb;
+        fa = fb;
+        xb += fabs(d) > tol1 ? d : (xm > 0 ? tol1 : -tol1);
+        if (pair_min_margin(m, xb, R, k, km, window, st, &fb) != DRAGON_OK) return 0;
+    }
+    double lo_p = fb > 0 ? xc : xb, hi_p = fb > 0 ? xb : xc;
+    if (lo_p > hi_p) { double t = lo_p; lo_p = hi_p; hi_p = t; }
+    if (!(lo_p >= *a && hi_p <= *b && lo_p < hi_p)) return 0;
+    *a = lo_p;
+    *b = hi_p;
+    return 1;
+}
+
+/* Narrows [*a, *b] (*a infeasible, *b feasible; @p fa the run at *a) towards
+   width tol before the bisection. The pair that collides at *a steers
+   (brent_pair); the bracket it gives is checked by a run of the whole troupe
+   at each end. When another pair collides first at the feasible end, that end
+   is the new infeasible one and its pair steers next, up to PAIR_ROUNDS
+   pairs. An end that does not hold leaves the last ends that held to the
+   bisection. */
+#define PAIR_ROUNDS 6
+static dragon_status refine(const dragon_model_t *m, double R, const dragon_feasibility_t *fa, double tol, double *a,
+                            double *b)
+{
+    dragon_state_t *st = dragon_state_alloc(m->benches);
+    if (!st) return DRAGON_E_NOMEM;
+    dragon_feasibility_t f = *fa;
+    dragon_status s = DRAGON_OK;
+    for (int round = 0; round < PAIR_ROUNDS && *b - *a > tol && f.hit.k >= 0 && f.hit.m >= 0; ++round) {
+        double lo_p = *a, hi_p = *b;
+        double window = fmax(f.t_reach - f.hit.t_hi, 0.0) + 10.0;
+        if (!brent_pair(m, R, f.hit.k, f.hit.m, window, tol, st, &lo_p, &hi_p)) break;
+        s = feasible_at(m, hi_p, R, SCAN_TOL_T, &f);
+        if (s != DRAGON_OK) break;
+        if (!f.feasible) { *a = hi_p; continue; } /* another pair first: it steers above hi_p */
+        *b = hi_p;
+        s = feasible_at(m, lo_p, R, SCAN_TOL_T, &f);
+        if (s != DRAGON_OK) break;
+        if (f.feasible) *b = lo_p; /* the pair's margin was out: bisect below */
+        else *a = lo_p;
+        break;
+    }
+    dragon_state_free(st);
+    return s;
+}
+
 double dragon_pitch_domain_lo(const dragon_model_t *m, double R)
 {
     if (!m || !(R > 0) || !isfinite(R) || m->start_turn < 1) return NAN;
@@ -55,18 +229,27 @@ dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, dou
     int prev = -1, first_feasible = -1;
     double prev_p = lo;
     dragon_feasibility_t f;
+    scan_job job = {m, R, lo, hi, n_scan, 0, malloc((size_t)n_scan), malloc(sizeof(dragon_status) * (size_t)n_scan)};
+    if (!job.feasible || !job.status) { free(job.feasible); free(job.status); return DRAGON_E_NOMEM; }
+    run_scan(&job);
     for (int i = 0; i < n_scan; ++i) {
-        double p = lo + (hi - lo) * (double)i / (double)(n_scan - 1);
-        dragon_status s = feasible_at(m, p, R, SCAN_TOL_T, &f);
-        if (s != DRAGON_OK) return s;
-        if (prev >= 0 && f.feasible != prev) {
+        double p = scan_pitch(lo, hi, n_scan, i);
+        if (job.status[i] != DRAGON_OK) {
+            dragon_status s = job.status[i];
+            free(job.feasible);
+            free(job.status);
+            return s;
+        }
+        if (prev >= 0 && job.feasible[i] != prev) {
             if (out->n_flips < DRAGON_PITCH_MAX_FLIPS) out->flips[out->n_flips] = 0.5 * (p + prev_p);
             out->n_flips++;
         }
-        if (f.feasible && first_feasible < 0) first_feasible = i;
-        prev = f.feasible;
+        if (job.feasible[i] && first_feasible < 0) first_feasible = i;
+        prev = job.feasible[i];
         prev_p = p;
     }
+    free(job.feasible);
+    free(job.status);
     out->nonmonotone = out->n_flips > 1;
     if (first_feasible < 0) return DRAGON_E_NOTFOUND;
     if (first_feasible == 0) {
@@ -74,16 +257,20 @@ dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, dou
         out->pitch_lo = out->pitch_hi = lo;
         return DRAGON_OK;
     }
-    double a = lo + (hi - lo) * (double)(first_feasible - 1) / (double)(n_scan - 1);
-    double b = lo + (hi - lo) * (double)first_feasible / (double)(n_scan - 1);
-    while (b - a > tol) {
+    double a = scan_pitch(lo, hi, n_scan, first_feasible - 1), b = scan_pitch(lo, hi, n_scan, first_feasible);
+    dragon_status s = feasible_at(m, a, R, SCAN_TOL_T, &f);
+    if (s != DRAGON_OK) return s;
+    if (f.feasible) return DRAGON_E_NOCONV; /* the scan saw it infeasible */
+    s = refine(m, R, &f, tol, &a, &b);
+    if (s != DRAGON_OK) return s;
+    while (b - a > tol) { /* bisection: where the pair's margin does not lead to the answer */
         double mid = 0.5 * (a + b);
         if (mid <= a || mid >= b) break;
-        dragon_status s = feasible_at(m, mid, R, SCAN_TOL_T, &f);
+        s = feasible_at(m, mid, R, SCAN_TOL_T, &f);
         if (s != DRAGON_OK) return s;
         if (f.feasible) b = mid; else a = mid;
     }
-    dragon_status s = feasible_at(m, a, R, 1e-9, &f);
+    s = feasible_at(m, a, R, 1e-9, &f);
     if (s != DRAGON_OK) return s;
     if (f.feasible) return DRAGON_E_NOCONV; /* the scan's infeasible end turned feasible: cannot happen */
     out->pitch_lo = a;
