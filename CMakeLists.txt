@@ -54,6 +54,10 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
 set(DRAGON_IO_SOURCES src/io/casefile.c src/io/xlsx.c src/io/draw.c src/io/output.c src/io/view.c ${CMAKE_CURRENT_BINARY_DIR}/view_html.c)
 set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# the step control's pre-filter is a loop of plain double arithmetic that GCC's -O2
+# leaves scalar under its "very cheap" cost model (collide.c, safe_step); vector code
+# computes the same numbers (no reassociation without -ffast-math)
+set_source_files_properties(src/core/collide.c PROPERTIES COMPILE_OPTIONS "$<$<C_COMPILER_ID:GNU>:-fvect-cost-model=cheap>")
 add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
 add_library(dragon_io_obj OBJECT ${DRAGON_IO_SOURCES})
 foreach(t dragon_core_obj dragon_io_obj)

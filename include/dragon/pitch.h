@@ -48,8 +48,15 @@ double dragon_pitch_domain_lo(const dragon_model_t *m, double R);
 /**
  * Least feasible pitch in [@p lo, @p hi]: scan with @p n_scan uniform samples
  * (>= 2), recording every change of feasibility (non-monotonicity is reported,
- * never assumed away), take the lowest infeasible->feasible change, and bisect
- * it to width <= @p tol. The bracket is only as good as the scan: a feasible
+ * never assumed away), take the lowest infeasible->feasible change, and narrow
+ * it to width <= @p tol. The samples are independent runs, spread over the
+ * machine's cores (C11 threads; the result does not depend on how many). The
+ * narrowing: Brent's method on the smallest margin, over the approach, of the
+ * pair that collides at the infeasible end (a continuous function of the pitch
+ * that crosses zero where that pair starts to collide), handed to the next pair
+ * when another one collides first; the bracket's ends are always decided by
+ * dragon_pitch_feasible runs of the whole troupe, and bisection finishes what
+ * the pair margins do not. The bracket is only as good as the scan: a feasible
  * island narrower than the scan step below the reported bracket is not seen.
  * DRAGON_E_NOTFOUND if no sample in the range is feasible; DRAGON_E_INVAL if
  * @p lo is below dragon_pitch_domain_lo (the head would start inside the circle).

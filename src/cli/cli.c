@@ -216,8 +216,10 @@ int dragon_cli_pitch(int argc, char **argv)
                "Least pitch in [LO, HI] (default [0.35, 0.55]) for which the troupe, started as in\n"
                "the model, brings the head to radius R (default 4.5) with no collision on the way.\n"
                "The range is scanned with N samples (default 21) and every change of feasibility\n"
-               "is reported; the lowest infeasible->feasible change is bisected to width DP\n"
-               "(default 1e-8 m). Heuristic (the collision search samples time); dragon-verify proves.\n%s",
+               "is reported (the samples run on all cores); the lowest infeasible->feasible change\n"
+               "is narrowed to width DP (default 1e-8 m) by Brent's method on the colliding pair's\n"
+               "smallest margin, each end decided by a run of the whole troupe. Heuristic (the\n"
+               "collision search samples time); dragon-verify proves.\n%s",
                CLI_MODEL_HELP);
         return 0;
     }

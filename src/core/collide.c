@@ -302,6 +302,8 @@ struct swept {
 typedef struct stepper {
     int n;
     struct swept *sw; /* the benches in x order */
+    double *soa;         /* the same, one array of n a quantity (x, y, R, vx, vy, w) */
+    double *gap;         /* the pre-filter's verdict, per place in x order: through when <= 0 */
     bench_info *bi;
     bench_motion *bm;
     int *order;     /* benches sorted by centre x, kept from step to step */
@@ -316,7 +318,9 @@ static int stepper_init(stepper *sp, int n)
     sp->bm = malloc(sizeof *sp->bm * (size_t)n);
     sp->order = malloc(sizeof *sp->order * (size_t)n);
     sp->sw = malloc(sizeof *sp->sw * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order || !sp->sw) return 0;
+    sp->soa = malloc(sizeof *sp->soa * (size_t)n * 6);
+    sp->gap = malloc(sizeof *sp->gap * (size_t)n);
+    if (!sp->bi || !sp->bm || !sp->order || !sp->sw || !sp->soa || !sp->gap) return 0;
     for (int k = 0; k < n; ++k) sp->order[k] = k;
     if (n <= STEP_MEMORY_MAX) {
         size_t nn = (size_t)n * (size_t)n;
@@ -333,6 +337,8 @@ static void stepper_free(stepper *sp)
     free(sp->bm);
     free(sp->order);
     free(sp->sw);
+    free(sp->soa);
+    free(sp->gap);
     free(sp->mem);
 }
 
@@ -379,18 +385,51 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         order[b + 1] = k;
     }
     if (!isfinite(smax)) return 0.0;
-    /* the sweep's data in x order, one cache line a bench, read in sequence */
+    /* the sweep's data in x order: one array a quantity for the pre-filter's
+       vector loop, one record a bench for the pairs it lets through */
     struct swept *sw = sp->sw;
+    double *restrict X = sp->soa, *restrict Y = X + N, *restrict Rr = Y + N, *restrict VX = Rr + N,
+                     *restrict VY = VX + N, *restrict W = VY + N;
+    double *restrict gap = sp->gap;
     for (int a = 0; a < N; ++a) {
         int k = order[a];
         sw[a] = (struct swept){bi[k].cx, bi[k].cy, bi[k].R, bm[k].speed + bm[k].w, bm[k].vx, bm[k].vy, bm[k].w, k};
+        X[a] = bi[k].cx;
+        Y[a] = bi[k].cy;
+        Rr[a] = bi[k].R;
+        VX[a] = bm[k].vx;
+        VY[a] = bm[k].vy;
+        W[a] = bm[k].w;
     }
     double h = hmax;
     for (int a = 0; a < N; ++a) {
         const struct swept *p = &sw[a];
         int i = p->k;
         double si = p->s;
-        for (int b = a + 1; b < N; ++b) {
+        /* Pre-filter, with the step h0 = h as this row starts (h only falls in
+           the row, and every test below only lets fewer pairs through as it
+           falls): the end of the row in x, then for each pair a necessary
+           condition of lb < 2 h L without square roots. With A = R_i + R_j +
+           2 h0 (w_i + w_j) and u = |v_i - v_j|, lb < 2 h0 L says |c_i - c_j| <
+           A + 2 h0 u, so d^2 < A^2 + 4 h0^2 u^2 + 4 h0 A u <= A^2 + 4 h0^2 u^2 +
+           2 h0 A (u^2 + 1) (u <= (u^2 + 1) / 2), with room for rounding. The
+           pairs it lets through go through the exact tests in the same order as
+           if there were no pre-filter, so the steps are the same. */
+        const double h0 = h, xa = p->cx, ya = p->cy, ra = p->R, wa = p->w, vxa = p->vx, vya = p->vy;
+        int lo = a + 1, hi = N; /* the first b with X[b] - xa > its bound: X is sorted */
+        while (lo < hi) {
+            int mid = lo + (hi - lo) / 2;
+            if (X[mid] - xa > ra + Rmax + 2 * h0 * (si + smax)) hi = mid; else lo = mid + 1;
+        }
+        const int bend = lo;
+        for (int b = a + 1; b < bend; ++b) {
+            double dx = X[b] - xa, dy = Y[b] - ya, ux = vxa - VX[b], uy = vya - VY[b];
+            double u2 = ux * ux + uy * uy, A = ra + Rr[b] + 2 * h0 * (wa + W[b]);
+            double rhs = A * A + 4 * h0 * h0 * u2 + 2 * h0 * A * (u2 + 1);
+            gap[b] = dx * dx + dy * dy - (rhs * (1 + 1e-9) + 1e-12);
+        }
+        for (int b = a + 1; b < bend; ++b) {
+            if (gap[b] > 0) continue;
             const struct swept *o = &sw[b];
             double dx = o->cx - p->cx;
             if (dx > p->R + Rmax + 2 * h * (si + smax)) break;
