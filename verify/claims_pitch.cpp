@@ -42,7 +42,8 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
 // A configuration to try: head at angle theta (decimal), benches k and m.
 
 // Candidates from the solver at the box's middle pitch: the deepest overlaps (any
-// pair) it sees between the first contact and the head's arrival at R.
+// pair) it sees between a contact and the head's arrival at R.
+constexpr double CANDIDATE_WINDOW = 30.0;
 std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
 {
     const dragon_case_t &c = X.c;
@@ -54,8 +55,19 @@ std::vector<Cand> pitch_candidates(Ctx &X, const arb_t box, std::string &why)
         dragon_model_t md = c.model;
         md.pitch = p;
         if (dragon_model_check(&md, nullptr, 0, nullptr, 0) != DRAGON_OK) { why = "pitch outside the model"; return out; }
-        dragon_feasibility_t f;
-        if (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) != DRAGON_OK || f.feasible) {
+        // Any overlap on the approach is a witness, not only the first: the search
+        // looks first at the last CANDIDATE_WINDOW s before the arrival (where the
+        // deepest overlaps of a pitch near the critical one are, and a fraction of a
+        // run from t = 0), then, if it sees none there, at the whole approach.
+        dragon_feasibility_t f{};
+        double t_reach = 0;
+        bool seen = false;
+        if (dragon_head_time_at_radius(&md, c.radius.value, &t_reach) == DRAGON_OK && t_reach > CANDIDATE_WINDOW &&
+            dragon_collide_first(&md, t_reach - CANDIDATE_WINDOW, t_reach, 1e-6, &f.hit) == DRAGON_OK) {
+            f.t_reach = t_reach;
+            seen = true;
+        }
+        if (!seen && (dragon_pitch_feasible(&md, c.radius.value, 1e-6, &f) != DRAGON_OK || f.feasible)) {
             why = "the solver finds pitch " + fmt(md.pitch, 12) + " feasible";
             return out;
         }
@@ -528,10 +540,19 @@ Outcome decide_min_pitch(Ctx &X)
         o.witness_json = "{" + stats_json + "}";
         return o;
     }
-    // p - tol infeasible?
+    // p - tol infeasible? Where the solver sees it feasible, its feasibility is tried
+    // first (a claim whose lower end is feasible is refuted without a candidate search
+    // for overlaps that are not there); both are proofs, so the order is only speed.
+    dragon_model_t ml = c.model;
+    ml.pitch = ball_mid(lo.v);
+    dragon_feasibility_t fl;
+    const bool lo_looks_feasible = dragon_model_check(&ml, nullptr, 0, nullptr, 0) == DRAGON_OK &&
+                                   dragon_pitch_feasible(&ml, c.radius.value, 1e-6, &fl) == DRAGON_OK && fl.feasible;
+    SweepOut sl;
+    if (lo_looks_feasible) sl = sweep_pitch(X, lo.v);
     std::vector<PitchBoxProof> proofs;
-    if (!cover_infeasible(X, lo.v, lo.v, floor_lo, proofs, why)) {
-        SweepOut sl = sweep_pitch(X, lo.v);
+    if ((lo_looks_feasible && sl.result == Sweep::SAFE) || !cover_infeasible(X, lo.v, lo.v, floor_lo, proofs, why)) {
+        if (!lo_looks_feasible) sl = sweep_pitch(X, lo.v);
         if (sl.result == Sweep::SAFE) {
             o.verdict = Verdict::REFUTED;
             o.sentence = "pitch - tolerance is itself feasible (" + sweep_stats(sl) + "): the minimum lies lower";

@@ -304,6 +304,7 @@ typedef struct stepper {
     struct swept *sw; /* the benches in x order */
     double *soa;         /* the same, one array of n a quantity (x, y, R, vx, vy, w) */
     double *gap;         /* the pre-filter's verdict, per place in x order: through when <= 0 */
+    int *through;        /* the places it lets through, in order */
     bench_info *bi;
     bench_motion *bm;
     int *order;     /* benches sorted by centre x, kept from step to step */
@@ -320,7 +321,8 @@ static int stepper_init(stepper *sp, int n)
     sp->sw = malloc(sizeof *sp->sw * (size_t)n);
     sp->soa = malloc(sizeof *sp->soa * (size_t)n * 6);
     sp->gap = malloc(sizeof *sp->gap * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order || !sp->sw || !sp->soa || !sp->gap) return 0;
+    sp->through = malloc(sizeof *sp->through * (size_t)n);
+    if (!sp->bi || !sp->bm || !sp->order || !sp->sw || !sp->soa || !sp->gap || !sp->through) return 0;
     for (int k = 0; k < n; ++k) sp->order[k] = k;
     if (n <= STEP_MEMORY_MAX) {
         size_t nn = (size_t)n * (size_t)n;
@@ -339,6 +341,7 @@ static void stepper_free(stepper *sp)
     free(sp->sw);
     free(sp->soa);
     free(sp->gap);
+    free(sp->through);
     free(sp->mem);
 }
 
@@ -428,8 +431,13 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
             double rhs = A * A + 4 * h0 * h0 * u2 + 2 * h0 * A * (u2 + 1);
             gap[b] = dx * dx + dy * dy - (rhs * (1 + 1e-9) + 1e-12);
         }
-        for (int b = a + 1; b < bend; ++b) {
-            if (gap[b] > 0) continue;
+        int *through = sp->through, n_through = 0;
+        for (int b = a + 1; b < bend; ++b) { /* without branches: most are not through */
+            through[n_through] = b;
+            n_through += gap[b] <= 0;
+        }
+        for (int c = 0; c < n_through; ++c) {
+            const int b = through[c];
             const struct swept *o = &sw[b];
             double dx = o->cx - p->cx;
             if (dx > p->R + Rmax + 2 * h * (si + smax)) break;
