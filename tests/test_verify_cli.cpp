@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <regex>
@@ -214,6 +215,14 @@ BOOST_AUTO_TEST_CASE(audit_runs_seeded_and_refuses_bad_options)
     BOOST_CHECK(!claims(j1.out).empty());
     BOOST_CHECK_EQUAL(claims(j1.out), claims(j2.out));
     BOOST_CHECK(j1.err.find("audit: 6 claims") != std::string::npos);  // with --json the summary goes to stderr
+    // claims are decided by two threads while the next are drawn, and reported in
+    // their order: ids audit-9-0-..., audit-9-1-..., with no empty first element
+    std::vector<int> order;
+    for (size_t p = 0; (p = j1.out.find("\"id\":\"audit-9-", p)) != std::string::npos; ++p)
+        order.push_back(std::atoi(j1.out.c_str() + p + std::strlen("\"id\":\"audit-9-")));
+    BOOST_REQUIRE_EQUAL(order.size(), 6u);
+    for (int i = 0; i < 6; ++i) BOOST_CHECK_EQUAL(order[i], i);
+    BOOST_CHECK(j1.out.find("[,") == std::string::npos);
     for (const char *bad : {"--audit 0", "--audit x", "--audit 5 --kinds nope", "--audit 5 cases/dragon-state-t0.json",
                             "--audit 5 --seed -1", "--audit 5 --kinds"}) {
         Run r = run(bad);

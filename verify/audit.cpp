@@ -6,11 +6,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <deque>
 #include <memory>
 #include <random>
 #include <sstream>
 #include <sys/stat.h>
+#include <mutex>
+#include <thread>
+#include <flint/flint.h>
 
 namespace dv {
 
@@ -30,6 +35,8 @@ const std::vector<std::string> &audit_path_kinds()
 namespace {
 
 typedef std::chrono::steady_clock Clock;
+/// Claims decided at once while the next are drawn (audit.cpp, run_audit).
+constexpr int AUDIT_WORKERS = 2;
 
 std::string num(double x)
 {
@@ -446,57 +453,126 @@ int run_audit(const AuditOptions &o, FILE *out)
     pg.begin_phase(std::to_string(o.n) + " claims (seed " + std::to_string((unsigned long long)o.seed) + ")");
     ProgressLine line(o.progress ? &pg : nullptr, stderr);
     auto say = [&](const std::string &t) { line.print(out, t); };
+    // Drawing is sequential (one generator; whether a draw is declined depends on the
+    // solver, and the next draw on how many were), deciding is not: the claims drawn
+    // are decided by AUDIT_WORKERS threads while the next are drawn, and reported in
+    // their order, so the claims, the verdicts and the output are those of one claim
+    // after the other.
+    struct Job {
+        long i = 0;
+        std::string kind, id, text, early;  // early: the draw's own UNDECIDED line, when it failed
+        Outcome oc;
+        bool loaded = false, done = false;
+    };
+    std::vector<std::unique_ptr<Job>> jobs((size_t)std::max(0L, o.n));
+    std::mutex mu;
+    std::condition_variable cv;
+    std::deque<long> queue;
+    bool drawing_done = false;
+    long next_report = 0, n_js = 0;
+    // under mu: report every finished claim that is next in order
+    auto report_ready = [&] {
+        while (next_report < o.n && jobs[(size_t)next_report] && jobs[(size_t)next_report]->done) {
+            Job &j = *jobs[(size_t)next_report];
+            const long i = j.i;
+            if (!j.early.empty()) {
+                ++und;
+                say(j.early);
+                pg.add(1.0 / (double)o.n, 0, 0);
+            } else {
+                const Outcome &oc = j.oc;
+                if (oc.verdict == Verdict::CERTIFIED) ++cert;
+                else if (oc.verdict == Verdict::UNDECIDED) {
+                    ++und;
+                    say("UNDECIDED  " + j.id + ": " + oc.sentence + "\n");
+                } else {
+                    ++ref;
+                    if (!made_dir) {
+                        mkdir(o.out_dir.c_str(), 0777);  // an existing folder is fine; a failure shows at the write
+                        made_dir = true;
+                    }
+                    std::string path = o.out_dir + "/" + j.id + ".json";
+                    std::string body = j.text.substr(0, j.text.size() - 1) + ",\"expect\":\"certified\"}\n";
+                    char why[256] = "";
+                    bool wrote = dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) == DRAGON_OK;
+                    say("REFUTED    " + j.id + ": " + oc.sentence + " [" + (wrote ? path : std::string("not written: ") + why) + "]\n");
+                }
+                pg.add(1.0 / (double)o.n, 0, 0);
+                pg.set_detail(std::to_string(i + 1) + "/" + std::to_string(o.n) + " claims, " + std::to_string(ref) + " refuted, " +
+                              std::to_string(und) + " undecided");
+                if (o.json) {
+                    js += std::string(n_js++ ? "," : "") + "\n{\"claim\":" + j.text + ",\"verdict\":\"" + verdict_name(oc.verdict) +
+                          "\",\"reason\":" + jstr(oc.sentence) + ",\"seconds\":" + fixed(oc.seconds, 3) + "}";
+                }
+            }
+            jobs[(size_t)next_report].reset();
+            ++next_report;
+        }
+    };
+    auto worker = [&] {
+        for (;;) {
+            long i;
+            {
+                std::unique_lock<std::mutex> g(mu);
+                cv.wait(g, [&] { return !queue.empty() || drawing_done; });
+                if (queue.empty()) break;
+                i = queue.front();
+                queue.pop_front();
+            }
+            cv.notify_all();  // the drawing thread may be waiting for room
+            Job &j = *jobs[(size_t)i];
+            dragon_case_t c;
+            dragon_error_t e;
+            if (dragon_case_load_string(j.text.data(), j.text.size(), j.id.c_str(), &c, &e) != DRAGON_OK) {
+                // the generator wrote something the loader refuses: a bug of the audit itself
+                char buf[800];
+                j.early = "UNDECIDED  " + j.id + ": the loader refused the drawn claim: " + dragon_error_format(&e, buf, sizeof buf) + "\n";
+            } else {
+                j.oc = decide_case(c, opt);
+                dragon_case_free(&c);
+            }
+            std::lock_guard<std::mutex> g(mu);
+            j.done = true;
+            report_ready();
+        }
+        flint_cleanup();
+    };
+    const int n_workers = std::max(1, std::min(AUDIT_WORKERS, (int)std::thread::hardware_concurrency()));
+    std::vector<std::thread> pool;
+    for (int w = 0; w < n_workers; ++w) pool.emplace_back(worker);
     for (long i = 0; i < o.n; ++i) {
-        const std::string &kind = kinds[i % kinds.size()];
+        auto job = std::make_unique<Job>();
+        job->i = i;
+        job->kind = kinds[(size_t)i % kinds.size()];
         Draw d;
         bool ok = false;
         const int max_tries = on_paths ? 400 : 50;  // random paths collide less often than spirals
-        for (int tries = 0; tries < max_tries && !(ok = on_paths ? g.draw_path(kind, d) : g.draw(kind, d)); ++tries) ++declined;
+        for (int tries = 0; tries < max_tries && !(ok = on_paths ? g.draw_path(job->kind, d) : g.draw(job->kind, d)); ++tries) ++declined;
         if (!ok) {
-            ++und;
-            say("UNDECIDED  audit " + std::to_string(i) + " (" + kind + "): the solver declined " + std::to_string(max_tries) +
-                " draws in a row\n");
-            continue;
-        }
-        std::string id = "audit-" + std::to_string(o.seed) + "-" + std::to_string(i) + "-" + kind;
-        std::string text = "{\"id\":" + jstr(id) + ",\"source\":" + jstr("dragon-verify --audit, seed " + std::to_string(o.seed) +
-                           ", claim " + std::to_string(i) + ": " + d.source) + ",\"model\":" + d.model_json +
-                           ",\"claim\":" + d.claim_json + "}";
-        dragon_case_t c;
-        dragon_error_t e;
-        if (dragon_case_load_string(text.data(), text.size(), id.c_str(), &c, &e) != DRAGON_OK) {
-            // the generator wrote something the loader refuses: a bug of the audit itself
-            ++und;
-            char buf[800];
-            say("UNDECIDED  " + id + ": the loader refused the drawn claim: " + dragon_error_format(&e, buf, sizeof buf) + "\n");
-            continue;
-        }
-        Outcome oc = decide_case(c, opt);
-        dragon_case_free(&c);
-        if (oc.verdict == Verdict::CERTIFIED) ++cert;
-        else if (oc.verdict == Verdict::UNDECIDED) {
-            ++und;
-            say("UNDECIDED  " + id + ": " + oc.sentence + "\n");
+            job->early = "UNDECIDED  audit " + std::to_string(i) + " (" + job->kind + "): the solver declined " +
+                         std::to_string(max_tries) + " draws in a row\n";
         } else {
-            ++ref;
-            if (!made_dir) {
-                mkdir(o.out_dir.c_str(), 0777);  // an existing folder is fine; a failure shows at the write
-                made_dir = true;
-            }
-            std::string path = o.out_dir + "/" + id + ".json";
-            std::string body = text.substr(0, text.size() - 1) + ",\"expect\":\"certified\"}\n";
-            char why[256] = "";
-            bool wrote = dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) == DRAGON_OK;
-            say("REFUTED    " + id + ": " + oc.sentence + " [" + (wrote ? path : std::string("not written: ") + why) + "]\n");
+            job->id = "audit-" + std::to_string(o.seed) + "-" + std::to_string(i) + "-" + job->kind;
+            job->text = "{\"id\":" + jstr(job->id) + ",\"source\":" +
+                        jstr("dragon-verify --audit, seed " + std::to_string(o.seed) + ", claim " + std::to_string(i) + ": " + d.source) +
+                        ",\"model\":" + d.model_json + ",\"claim\":" + d.claim_json + "}";
         }
-        pg.add(1.0 / (double)o.n, 0, 0);
-        pg.set_detail(std::to_string(i + 1) + "/" + std::to_string(o.n) + " claims, " + std::to_string(ref) + " refuted, " +
-                      std::to_string(und) + " undecided");
-        if (o.json) {
-            js += std::string(i ? "," : "") + "\n{\"claim\":" + text + ",\"verdict\":\"" + verdict_name(oc.verdict) +
-                  "\",\"reason\":" + jstr(oc.sentence) + ",\"seconds\":" + fixed(oc.seconds, 3) + "}";
-        }
+        std::unique_lock<std::mutex> gl(mu);
+        cv.wait(gl, [&] { return queue.size() < (size_t)(2 * n_workers); });  // a few drawn ahead, not all of them
+        const bool decide = job->early.empty();
+        job->done = !decide;
+        jobs[(size_t)i] = std::move(job);
+        if (decide) queue.push_back(i);
+        else report_ready();
+        gl.unlock();
+        cv.notify_all();
     }
+    {
+        std::lock_guard<std::mutex> gl(mu);
+        drawing_done = true;
+    }
+    cv.notify_all();
+    for (std::thread &t : pool) t.join();
     double T = std::chrono::duration<double>(Clock::now() - t0).count();
     if (o.json) line.print(out, js + "\n]\n");
     char sum[256];
