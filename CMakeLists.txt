@@ -29,12 +29,16 @@ if(DRAGON_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
+# the core's C11 threads (dragon_pitch_min's scan); in libc from glibc 2.34, in
+# libpthread before
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(XLSX REQUIRED IMPORTED_TARGET xlsxwriter)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # ---- libdragon -----------------------------------------------------------
-# The kinematics core (C11 and libm only) and the I/O modules (case files,
+# The kinematics core (C11, libm and C11 threads only) and the I/O modules (case files,
 # workbooks, pictures, output files: jansson, libxlsxwriter, cairo) are
 # compiled apart, so the core links without the I/O libraries (dragon_core,
 # checked by tests/core_only.c). libdragon is both: static for the commands
@@ -42,7 +46,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 include(GNUInstallDirs)
 # dragon/version.h: DRAGON_VERSION_STRING and friends, generated into the build tree
 configure_file(scripts/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/dragon/version.h @ONLY)
-# src/core: the kinematics (C11 and libm only); src/io: files, pictures, the viewer's
+# src/core: the kinematics (C11, libm and C11 threads only); src/io: files, pictures, the viewer's
 # page; src/cli: the dragon command
 set(DRAGON_CORE_SOURCES src/core/status.c src/core/model.c src/core/spiral.c src/core/chain.c src/core/geom.c
     src/core/collide.c src/core/pitch.c src/core/uturn.c src/core/path.c)
@@ -66,13 +70,14 @@ foreach(t dragon_core_obj dragon_io_obj)
   target_compile_options(${t} PRIVATE ${DRAGON_WARN_C})
 endforeach()
 target_link_libraries(dragon_io_obj PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO)
+target_link_libraries(dragon_core_obj PRIVATE Threads::Threads)  # its compile flags (-pthread)
 target_include_directories(dragon_io_obj PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)  # why.h, internal to libdragon
 
 # libm by name, never by an absolute path: the exported CMake package must work on
 # any machine (the linker finds libm where the system keeps it)
 add_library(dragon_core STATIC $<TARGET_OBJECTS:dragon_core_obj>)
 target_include_directories(dragon_core PUBLIC ${DRAGON_INCLUDE})
-target_link_libraries(dragon_core PUBLIC m)
+target_link_libraries(dragon_core PUBLIC m Threads::Threads)
 
 add_library(dragon_lib STATIC $<TARGET_OBJECTS:dragon_core_obj> $<TARGET_OBJECTS:dragon_io_obj>)
 add_library(dragon::dragon ALIAS dragon_lib)
@@ -82,14 +87,14 @@ target_include_directories(dragon_lib PUBLIC ${DRAGON_INCLUDE})
 # consumer's linker finds them; libdragon-dev depends on their -dev packages)
 target_link_libraries(dragon_lib PUBLIC
   $<BUILD_INTERFACE:PkgConfig::JANSSON> $<BUILD_INTERFACE:PkgConfig::XLSX> $<BUILD_INTERFACE:PkgConfig::CAIRO>
-  $<INSTALL_INTERFACE:jansson> $<INSTALL_INTERFACE:xlsxwriter> $<INSTALL_INTERFACE:cairo> m)
+  $<INSTALL_INTERFACE:jansson> $<INSTALL_INTERFACE:xlsxwriter> $<INSTALL_INTERFACE:cairo> m Threads::Threads)
 
 add_library(dragon_shared SHARED $<TARGET_OBJECTS:dragon_core_obj> $<TARGET_OBJECTS:dragon_io_obj>)
 set_target_properties(dragon_shared PROPERTIES OUTPUT_NAME dragon EXPORT_NAME dragon
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(dragon_shared PUBLIC ${DRAGON_INCLUDE})
 # the headers use none of the I/O libraries' types: they stay private to the .so
-target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC m)
+target_link_libraries(dragon_shared PRIVATE PkgConfig::JANSSON PkgConfig::XLSX PkgConfig::CAIRO PUBLIC m Threads::Threads)
 
 add_executable(dragon src/cli/main.c src/cli/cli.c src/cli/cli_common.c src/cli/cli_uturn.c src/cli/cli_draw.c src/cli/cli_view.c)
 target_compile_options(dragon PRIVATE ${DRAGON_WARN_C})
@@ -104,7 +109,6 @@ if(DRAGON_VERIFY)
   find_library(MPFR_LIB mpfr REQUIRED)
   find_library(GMP_LIB gmp REQUIRED)
   find_library(GMPXX_LIB gmpxx REQUIRED)
-  find_package(Threads REQUIRED)
   pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
   pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
   # The verifier core is a library so that the tests can reach it; only

@@ -456,8 +456,9 @@ int run_audit(const AuditOptions &o, FILE *out)
     // Drawing is sequential (one generator; whether a draw is declined depends on the
     // solver, and the next draw on how many were), deciding is not: the claims drawn
     // are decided by AUDIT_WORKERS threads while the next are drawn, and reported in
-    // their order, so the claims, the verdicts and the output are those of one claim
-    // after the other.
+    // their order. The claims and the order of the output are those of one claim after
+    // the other; so are the verdicts unless --budget binds (a claim's budget is wall
+    // time, and it now shares the cores with another claim and the drawing).
     struct Job {
         long i = 0;
         std::string kind, id, text, early;  // early: the draw's own UNDECIDED line, when it failed
@@ -539,6 +540,22 @@ int run_audit(const AuditOptions &o, FILE *out)
     };
     const int n_workers = std::max(1, std::min(AUDIT_WORKERS, (int)std::thread::hardware_concurrency()));
     std::vector<std::thread> pool;
+    struct JoinGuard {  // an exception while drawing still ends and joins the workers
+        std::vector<std::thread> &pool;
+        std::mutex &mu;
+        std::condition_variable &cv;
+        bool &drawing_done;
+        ~JoinGuard()
+        {
+            {
+                std::lock_guard<std::mutex> gl(mu);
+                drawing_done = true;
+            }
+            cv.notify_all();
+            for (std::thread &t : pool)
+                if (t.joinable()) t.join();
+        }
+    } join_guard{pool, mu, cv, drawing_done};
     for (int w = 0; w < n_workers; ++w) pool.emplace_back(worker);
     for (long i = 0; i < o.n; ++i) {
         auto job = std::make_unique<Job>();
@@ -572,7 +589,7 @@ int run_audit(const AuditOptions &o, FILE *out)
         drawing_done = true;
     }
     cv.notify_all();
-    for (std::thread &t : pool) t.join();
+    for (std::thread &t : pool) t.join();  // (the guard then has nothing left to join)
     double T = std::chrono::duration<double>(Clock::now() - t0).count();
     if (o.json) line.print(out, js + "\n]\n");
     char sum[256];

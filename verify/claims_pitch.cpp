@@ -540,14 +540,18 @@ Outcome decide_min_pitch(Ctx &X)
         o.witness_json = "{" + stats_json + "}";
         return o;
     }
-    // p - tol infeasible? Where the solver sees it feasible, its feasibility is tried
-    // first (a claim whose lower end is feasible is refuted without a candidate search
-    // for overlaps that are not there); both are proofs, so the order is only speed.
+    // p - tol infeasible? Where the solver sees it clearly feasible (its smallest margin
+    // sampled above 1e-6 m), its feasibility is tried first: a claim whose lower end is
+    // feasible is refuted without a candidate search for overlaps that are not there.
+    // Both are proofs; the order changes only what the budget is spent on first, so a
+    // lower end near a tangency (where the solver misses overlaps of ~1e-13 m and sees
+    // it feasible) keeps the search for infeasible boxes first.
     dragon_model_t ml = c.model;
     ml.pitch = ball_mid(lo.v);
     dragon_feasibility_t fl;
     const bool lo_looks_feasible = dragon_model_check(&ml, nullptr, 0, nullptr, 0) == DRAGON_OK &&
-                                   dragon_pitch_feasible(&ml, c.radius.value, 1e-6, &fl) == DRAGON_OK && fl.feasible;
+                                   dragon_pitch_feasible(&ml, c.radius.value, 1e-6, &fl) == DRAGON_OK && fl.feasible &&
+                                   fl.hit.margin_lo > 1e-6;
     SweepOut sl;
     if (lo_looks_feasible) sl = sweep_pitch(X, lo.v);
     std::vector<PitchBoxProof> proofs;

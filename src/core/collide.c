@@ -434,7 +434,7 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         int *through = sp->through, n_through = 0;
         for (int b = a + 1; b < bend; ++b) { /* without branches: most are not through */
             through[n_through] = b;
-            n_through += gap[b] <= 0;
+            n_through += !(gap[b] > 0); /* NaN too: the exact tests decide it */
         }
         for (int c = 0; c < n_through; ++c) {
             const int b = through[c];

@@ -1,12 +1,15 @@
 /* pitch.c - feasibility of a pitch for the U-turn circle, and the minimum pitch. */
 #include "dragon/pitch.h"
 #include "dragon/spiral.h"
+#include <float.h>
 #include <math.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
 #include <unistd.h>
+#ifndef __STDC_NO_THREADS__
+#include <stdatomic.h>
+#include <threads.h>
+#endif
 
 dragon_status dragon_pitch_feasible(const dragon_model_t *m, double R, double tol_t, dragon_feasibility_t *out)
 {
@@ -40,14 +43,19 @@ static dragon_status feasible_at(const dragon_model_t *base, double p, double R,
 #define MAX_SCAN 4096
 
 /* The scan's samples are independent runs: they are spread over the machine's
-   cores (C11 threads, each taking the next sample), and read in order after, so
-   the result is the same as one after the other. */
+   cores (C11 threads, each taking the next sample; one after the other where the C
+   library has no <threads.h>), and read in order after, so the result is the same
+   as one after the other. */
 #define SCAN_THREADS_MAX 16
 typedef struct scan_job {
     const dragon_model_t *m;
     double R, lo, hi;
     int n;
+#ifndef __STDC_NO_THREADS__
     atomic_int next;
+#else
+    int next;
+#endif
     signed char *feasible;
     dragon_status *status;
 } scan_job;
@@ -61,7 +69,11 @@ static int scan_worker(void *arg)
 {
     scan_job *j = arg;
     for (;;) {
+#ifndef __STDC_NO_THREADS__
         int i = atomic_fetch_add(&j->next, 1);
+#else
+        int i = j->next++;
+#endif
         if (i >= j->n) return 0;
         dragon_feasibility_t f;
         j->status[i] = feasible_at(j->m, scan_pitch(j->lo, j->hi, j->n, i), j->R, SCAN_TOL_T, &f);
@@ -71,6 +83,7 @@ static int scan_worker(void *arg)
 
 static void run_scan(scan_job *job)
 {
+#ifndef __STDC_NO_THREADS__
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     int nt = cpus > 1 ? (int)(cpus < SCAN_THREADS_MAX ? cpus : SCAN_THREADS_MAX) : 1;
     if (nt > job->n) nt = job->n;
@@ -79,6 +92,9 @@ static void run_scan(scan_job *job)
     while (started + 1 < nt && thrd_create(&th[started], scan_worker, job) == thrd_success) ++started;
     scan_worker(job); /* this thread too; a thread that could not start leaves its share here */
     for (int i = 0; i < started; ++i) thrd_join(th[i], NULL);
+#else
+    scan_worker(job); /* no C11 threads: one sample after the other */
+#endif
 }
 
 /* The smallest margin of benches k and km over the approach at pitch p, looked for
@@ -89,6 +105,7 @@ static void run_scan(scan_job *job)
    estimate that steers the search; the bracket's ends are decided by
    dragon_pitch_feasible. */
 #define PAIR_SAMPLE 0.25
+#define PAIR_SAMPLES_MAX 4096
 static dragon_status pair_min_margin(const dragon_model_t *base, double p, double R, int k, int km, double window,
                                      dragon_state_t *st, double *F)
 {
@@ -108,8 +125,8 @@ static dragon_status pair_min_margin(const dragon_model_t *base, double p, doubl
         dragon_bench_rect(&m, st, km, &rm);                                      \
         (g) = dragon_rect_margin(&rk, &rm, NULL);                                \
     } while (0)
-    int n = (int)ceil((tR - t0) / PAIR_SAMPLE);
-    if (n < 1) n = 1;
+    double nd = ceil((tR - t0) / PAIR_SAMPLE); /* at most PAIR_SAMPLES_MAX samples, however long the window */
+    int n = nd < 1 ? 1 : nd > PAIR_SAMPLES_MAX ? PAIR_SAMPLES_MAX : (int)nd;
     double best = INFINITY, tb = tR;
     for (int i = 0; i <= n; ++i) {
         double t = i == n ? tR : t0 + (tR - t0) * (double)i / (double)n, g;
@@ -122,7 +139,9 @@ static dragon_status pair_min_margin(const dragon_model_t *base, double p, doubl
     double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1, g2;
     PAIR_AT(x1, g1);
     PAIR_AT(x2, g2);
-    while (hi - lo > 1e-9) {
+    /* to 1e-9 s, or to a few ulps of the time where doubles are coarser (a slow head
+       arrives after 1e7 s), and at most 200 steps */
+    for (int it = 0; it < 200 && hi - lo > fmax(1e-9, 8 * DBL_EPSILON * fabs(hi)); ++it) {
         if (g1 <= g2) { hi = x2; x2 = x1; g2 = g1; x1 = hi - gr * (hi - lo); PAIR_AT(x1, g1); }
         else { lo = x1; x1 = x2; g1 = g2; x2 = lo + gr * (hi - lo); PAIR_AT(x2, g2); }
     }
@@ -167,6 +186,7 @@ static int brent_pair(const dragon_model_t *m, double R, int k, int km, double w
         fa = fb;
         xb += fabs(d) > tol1 ? d : (xm > 0 ? tol1 : -tol1);
         if (pair_min_margin(m, xb, R, k, km, window, st, &fb) != DRAGON_OK) return 0;
+        if (it == 99) return 0; /* not converged: the newest point is not paired with its other end */
     }
     double lo_p = fb > 0 ? xc : xb, hi_p = fb > 0 ? xb : xc;
     if (lo_p > hi_p) { double t = lo_p; lo_p = hi_p; hi_p = t; }
