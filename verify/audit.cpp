@@ -353,6 +353,15 @@ struct Gen {
     {
         if (!model(d, 12)) return false;
         double R = std::round(u(2, 8) * 100) / 100;
+        // declined when the range's lowest pitch is already feasible (or its run fails):
+        // that run is the scan's first sample, so it decides alone what the whole scan
+        // would (dragon_pitch_min returns lo_feasible, or that sample's error)
+        dragon_model_t m0 = d.m;
+        m0.pitch = 0.31;
+        dragon_feasibility_t f0;
+        if (dragon_model_check(&m0, nullptr, 0, nullptr, 0) != DRAGON_OK || dragon_pitch_feasible(&m0, R, 1e-6, &f0) != DRAGON_OK ||
+            f0.feasible)
+            return false;
         dragon_pitch_result_t pr;
         if (dragon_pitch_min(&d.m, R, 0.31, 1.5, 24, 1e-5, &pr) != DRAGON_OK || pr.lo_feasible) return false;
         double lo = std::max(0.31, std::floor((pr.pitch_lo - 0.02) * 1e4) / 1e4);
