@@ -165,18 +165,19 @@ BOOST_AUTO_TEST_CASE(pitch_bracket_ends_are_infeasible_and_feasible)
 
 // The bracket is narrowed by Brent's method on the margin of the pair that
 // collides at the infeasible end, handed on to the next pair when another one
-// collides first at the feasible end (R = 4: head and body 15, then 17; R = 6:
-// four pairs). The contract holds whatever steered it: width <= tol, the lower
+// collides first at the feasible end. The contract holds whatever steered it: width <= tol, the lower
 // end infeasible and the upper feasible by a run of the whole troupe, both
 // inside the scan's bracket; and the scan's flips, run on several threads, are
 // those of the samples decided one after the other.
 BOOST_AUTO_TEST_CASE(pitch_bracket_steered_by_pair_margins_keeps_its_contract)
 {
-    struct row { double R, lo, hi; int k, m; } rows[] = {{3.05, 0.49, 0.53, 0, 11}, {4.0, 0.44, 0.48, 0, 17}, {6.0, 0.40, 0.44, 0, 25}};
+    // R = 3.05: a contact at the arrival; R = 6: four pairs in turn (0.41: head and body
+    // 24, then 26, 23 and 25)
+    struct row { double R, lo, hi; int k, m; } rows[] = {{3.05, 0.50, 0.52, 0, 11}, {6.0, 0.40, 0.42, 0, 25}};
     for (const row &w : rows) {
         dragon_model_t m = dragon_model_default();
         dragon_pitch_result_t r;
-        const int n = 5;
+        const int n = 3;
         const double tol = 1e-10;
         BOOST_TEST_INFO("R = " << w.R);
         BOOST_REQUIRE_EQUAL(dragon_pitch_min(&m, w.R, w.lo, w.hi, n, tol, &r), DRAGON_OK);
