@@ -107,20 +107,23 @@ static void run_scan(scan_job *job)
 #define PAIR_SAMPLE 0.25
 #define PAIR_SAMPLES_MAX 4096
 static dragon_status pair_min_margin(const dragon_model_t *base, double p, double R, int k, int km, double window,
-                                     dragon_state_t *st, double *F)
+                                     double *F)
 {
     dragon_model_t m = *base;
     m.pitch = p;
     if (dragon_model_check(&m, NULL, 0, NULL, 0) != DRAGON_OK) return DRAGON_E_INVAL;
+    m.benches = (k > km ? k : km) + 1; /* the benches behind do not move these two: the same handles, fewer links */
     double tR;
     dragon_status s = dragon_head_time_at_radius(&m, R, &tR);
     if (s != DRAGON_OK) return s;
     double t0 = fmax(0.0, tR - window);
     dragon_rect_t rk, rm;
+    dragon_state_t *st = dragon_state_alloc(m.benches);
+    if (!st) return DRAGON_E_NOMEM;
 #define PAIR_AT(t, g)                                                            \
     do {                                                                         \
         s = dragon_state_at_time(&m, (t), st);                                   \
-        if (s != DRAGON_OK) return s;                                            \
+        if (s != DRAGON_OK) { dragon_state_free(st); return s; }                 \
         dragon_bench_rect(&m, st, k, &rk);                                       \
         dragon_bench_rect(&m, st, km, &rm);                                      \
         (g) = dragon_rect_margin(&rk, &rm, NULL);                                \
@@ -146,6 +149,7 @@ static dragon_status pair_min_margin(const dragon_model_t *base, double p, doubl
         else { lo = x1; x1 = x2; g1 = g2; x2 = lo + gr * (hi - lo); PAIR_AT(x2, g2); }
     }
 #undef PAIR_AT
+    dragon_state_free(st);
     *F = fmin(best, fmin(g1, g2));
     return DRAGON_OK;
 }
@@ -155,12 +159,12 @@ static dragon_status pair_min_margin(const dragon_model_t *base, double p, doubl
    <= tol: F = 0 where that pair starts to collide, so a graze or a contact at
    the arrival is found in a few steps where bisection takes 27. Returns 0 when
    F does not change sign on [*a, *b] (then nothing is narrowed). */
-static int brent_pair(const dragon_model_t *m, double R, int k, int km, double window, double tol,
-                      dragon_state_t *st, double *a, double *b)
+static int brent_pair(const dragon_model_t *m, double R, int k, int km, double window, double tol, double *a,
+                      double *b)
 {
     double xa = *a, xb = *b, fa = 0, fb = 0;
-    if (pair_min_margin(m, xa, R, k, km, window, st, &fa) != DRAGON_OK ||
-        pair_min_margin(m, xb, R, k, km, window, st, &fb) != DRAGON_OK || !(fa < 0) || !(fb > 0))
+    if (pair_min_margin(m, xa, R, k, km, window, &fa) != DRAGON_OK ||
+        pair_min_margin(m, xb, R, k, km, window, &fb) != DRAGON_OK || !(fa < 0) || !(fb > 0))
         return 0;
     /* xb the best estimate, xc the other end of the bracket */
     double xc = xa, fc = fa, d = xb - xa, e = d;
@@ -185,7 +189,7 @@ static int brent_pair(const dragon_model_t *m, double R, int k, int km, double w
         xa = xb;
         fa = fb;
         xb += fabs(d) > tol1 ? d : (xm > 0 ? tol1 : -tol1);
-        if (pair_min_margin(m, xb, R, k, km, window, st, &fb) != DRAGON_OK) return 0;
+        if (pair_min_margin(m, xb, R, k, km, window, &fb) != DRAGON_OK) return 0;
         if (it == 99) return 0; /* not converged: the newest point is not paired with its other end */
     }
     double lo_p = fb > 0 ? xc : xb, hi_p = fb > 0 ? xb : xc;
@@ -207,14 +211,12 @@ static int brent_pair(const dragon_model_t *m, double R, int k, int km, double w
 static dragon_status refine(const dragon_model_t *m, double R, const dragon_feasibility_t *fa, double tol, double *a,
                             double *b)
 {
-    dragon_state_t *st = dragon_state_alloc(m->benches);
-    if (!st) return DRAGON_E_NOMEM;
     dragon_feasibility_t f = *fa;
     dragon_status s = DRAGON_OK;
     for (int round = 0; round < PAIR_ROUNDS && *b - *a > tol && f.hit.k >= 0 && f.hit.m >= 0; ++round) {
         double lo_p = *a, hi_p = *b;
         double window = fmax(f.t_reach - f.hit.t_hi, 0.0) + 10.0;
-        if (!brent_pair(m, R, f.hit.k, f.hit.m, window, tol, st, &lo_p, &hi_p)) break;
+        if (!brent_pair(m, R, f.hit.k, f.hit.m, window, tol, &lo_p, &hi_p)) break;
         s = feasible_at(m, hi_p, R, SCAN_TOL_T, &f);
         if (s != DRAGON_OK) break;
         if (!f.feasible) { *a = hi_p; continue; } /* another pair first: it steers above hi_p */
@@ -225,7 +227,6 @@ static dragon_status refine(const dragon_model_t *m, double R, const dragon_feas
         else *a = lo_p;
         break;
     }
-    dragon_state_free(st);
     return s;
 }
 
