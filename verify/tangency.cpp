@@ -486,20 +486,35 @@ bool critical_pitch(const BallModel &base, double th_hint, double p0, double p1,
     return true;
 }
 
+namespace {
+// The signed clearance of corner ch.corner to edge ch.edge (the feature pair chosen by
+// choose_edge at the first call, when *chosen is false, and kept after) at head angle th.
+bool edge_clearance(const BallModel &m, const arb_t th, int k, int mm, dragon_state_t *ds, EdgeChoice &ch, bool &chosen,
+                    arb_t f_out, std::string &why)
+{
+    BenchJets J[2];
+    if (!pair_jets(m, th, ball_mid(th), k, mm, J, ds, why)) return false;
+    if (!chosen) {
+        ch = choose_edge(J);
+        if (ch.owner < 0) { why = "no edge to follow"; return false; }
+        chosen = true;
+    }
+    Jet e;
+    edge_function(J, ch.owner, ch.edge, ch.corner, e, m.prec);
+    arb_set(f_out, e.v.v);
+    return true;
+}
+}  // namespace
+
 bool clearance_at(const BallModel &m, const arb_t th, int k, int mm, arb_t f_out)
 {
     if (k < 0 || mm < 0 || std::abs(k - mm) < 2 || std::max(k, mm) >= m.N) return false;
     StateGuard ds(m.dbl.benches);
     if (!ds.p) return false;
     std::string why;
-    BenchJets J[2];
-    if (!pair_jets(m, th, ball_mid(th), k, mm, J, ds.p, why)) return false;
-    EdgeChoice ch = choose_edge(J);
-    if (ch.owner < 0) return false;
-    Jet f;
-    edge_function(J, ch.owner, ch.edge, ch.corner, f, m.prec);
-    arb_set(f_out, f.v.v);
-    return true;
+    EdgeChoice ch;
+    bool chosen = false;
+    return edge_clearance(m, th, k, mm, ds.p, ch, chosen, f_out, why);
 }
 
 bool arrival_pitch(const BallModel &base, const arb_t R, double p0, double p1, int k, int mm, arb_t p_out, std::string &why)
@@ -516,17 +531,7 @@ bool arrival_pitch(const BallModel &base, const arb_t R, double p0, double p1, i
     auto g = [&](const arb_t p, arb_t f) {
         ball_model_set_pitch(m, p);
         arb_div(th.v, R, m.b.v, prec);
-        BenchJets J[2];
-        if (!pair_jets(m, th.v, ball_mid(th.v), k, mm, J, ds.p, why)) return false;
-        if (!chosen) {
-            ch = choose_edge(J);
-            if (ch.owner < 0) { why = "no edge to follow"; return false; }
-            chosen = true;
-        }
-        Jet e;
-        edge_function(J, ch.owner, ch.edge, ch.corner, e, prec);
-        arb_set(f, e.v.v);
-        return true;
+        return edge_clearance(m, th.v, k, mm, ds.p, ch, chosen, f, why);
     };
     arb_set_d(pa.v, p0);
     arb_set_d(pb.v, p1);

@@ -293,16 +293,11 @@ struct pair_memory {
     float until; /* the end of the step its bound allowed then */
     float rate;  /* its separation's rate then */
 };
-/* One bench as the sweep reads it: centre, circumradius, speed bound
-   (|v| + |omega| reach), front handle's velocity, |omega| reach, index. */
-struct swept {
-    double cx, cy, R, s, vx, vy, w;
-    int k;
-};
 typedef struct stepper {
     int n;
-    struct swept *sw; /* the benches in x order */
-    double *soa;         /* the same, one array of n a quantity (x, y, R, vx, vy, w) */
+    double *soa;         /* the benches in x order, one array of n a quantity: centre x, y,
+                            circumradius, front handle's vx, vy, |omega| reach, speed bound */
+    int *idx;            /* the bench at each place in x order */
     double *gap;         /* the pre-filter's verdict, per place in x order: through when <= 0 */
     int *through;        /* the places it lets through, in order */
     bench_info *bi;
@@ -318,11 +313,11 @@ static int stepper_init(stepper *sp, int n)
     sp->bi = malloc(sizeof *sp->bi * (size_t)n);
     sp->bm = malloc(sizeof *sp->bm * (size_t)n);
     sp->order = malloc(sizeof *sp->order * (size_t)n);
-    sp->sw = malloc(sizeof *sp->sw * (size_t)n);
-    sp->soa = malloc(sizeof *sp->soa * (size_t)n * 6);
+    sp->idx = malloc(sizeof *sp->idx * (size_t)n);
+    sp->soa = malloc(sizeof *sp->soa * (size_t)n * 7);
     sp->gap = malloc(sizeof *sp->gap * (size_t)n);
     sp->through = malloc(sizeof *sp->through * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order || !sp->sw || !sp->soa || !sp->gap || !sp->through) return 0;
+    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->gap || !sp->through) return 0;
     for (int k = 0; k < n; ++k) sp->order[k] = k;
     if (n <= STEP_MEMORY_MAX) {
         size_t nn = (size_t)n * (size_t)n;
@@ -338,7 +333,7 @@ static void stepper_free(stepper *sp)
     free(sp->bi);
     free(sp->bm);
     free(sp->order);
-    free(sp->sw);
+    free(sp->idx);
     free(sp->soa);
     free(sp->gap);
     free(sp->through);
@@ -388,15 +383,16 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         order[b + 1] = k;
     }
     if (!isfinite(smax)) return 0.0;
-    /* the sweep's data in x order: one array a quantity for the pre-filter's
-       vector loop, one record a bench for the pairs it lets through */
-    struct swept *sw = sp->sw;
+    /* the sweep's data in x order, one array a quantity (the pre-filter's vector loop
+       and the exact tests read the same arrays) */
     double *restrict X = sp->soa, *restrict Y = X + N, *restrict Rr = Y + N, *restrict VX = Rr + N,
-                     *restrict VY = VX + N, *restrict W = VY + N;
+                     *restrict VY = VX + N, *restrict W = VY + N, *restrict S = W + N;
     double *restrict gap = sp->gap;
+    int *idx = sp->idx;
     for (int a = 0; a < N; ++a) {
         int k = order[a];
-        sw[a] = (struct swept){bi[k].cx, bi[k].cy, bi[k].R, bm[k].speed + bm[k].w, bm[k].vx, bm[k].vy, bm[k].w, k};
+        idx[a] = k;
+        S[a] = bm[k].speed + bm[k].w;
         X[a] = bi[k].cx;
         Y[a] = bi[k].cy;
         Rr[a] = bi[k].R;
@@ -406,9 +402,8 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
     }
     double h = hmax;
     for (int a = 0; a < N; ++a) {
-        const struct swept *p = &sw[a];
-        int i = p->k;
-        double si = p->s;
+        const int i = idx[a];
+        const double si = S[a];
         /* Pre-filter, with the step h0 = h as this row starts (h only falls in
            the row, and every test below only lets fewer pairs through as it
            falls): the end of the row in x, then for each pair a necessary
@@ -418,7 +413,7 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
            2 h0 A (u^2 + 1) (u <= (u^2 + 1) / 2), with room for rounding. The
            pairs it lets through go through the exact tests in the same order as
            if there were no pre-filter, so the steps are the same. */
-        const double h0 = h, xa = p->cx, ya = p->cy, ra = p->R, wa = p->w, vxa = p->vx, vya = p->vy;
+        const double h0 = h, xa = X[a], ya = Y[a], ra = Rr[a], wa = W[a], vxa = VX[a], vya = VY[a];
         int lo = a + 1, hi = N; /* the first b with X[b] - xa > its bound: X is sorted */
         while (lo < hi) {
             int mid = lo + (hi - lo) / 2;
@@ -438,19 +433,18 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         }
         for (int c = 0; c < n_through; ++c) {
             const int b = through[c];
-            const struct swept *o = &sw[b];
-            double dx = o->cx - p->cx;
-            if (dx > p->R + Rmax + 2 * h * (si + smax)) break;
-            int j = o->k;
+            double dx = X[b] - xa;
+            if (dx > ra + Rmax + 2 * h * (si + smax)) break;
+            int j = idx[b];
             if (abs(i - j) < 2) continue;
-            double dy = o->cy - p->cy, d2 = dx * dx + dy * dy;
-            double reach = p->R + o->R + 2 * h * (si + smax);
+            double dy = Y[b] - ya, d2 = dx * dx + dy * dy;
+            double reach = ra + Rr[b] + 2 * h * (si + smax);
             if (d2 > reach * reach) continue;
-            /* the distance test before the memory's: most pairs are far, and their
-               memory is the one cache miss of the loop */
-            double ux = p->vx - o->vx, uy = p->vy - o->vy;
-            double L = sqrt(ux * ux + uy * uy) + p->w + o->w;
-            double lb = sqrt(d2) - p->R - o->R;
+            /* the distance test, then the memory's (each only skips a pair, so their
+               order does not change the step; the memory is the cache miss) */
+            double ux = vxa - VX[b], uy = vya - VY[b];
+            double L = sqrt(ux * ux + uy * uy) + wa + W[b];
+            double lb = sqrt(d2) - ra - Rr[b];
             if (lb >= 2 * h * L) continue;
             size_t q = i < j ? (size_t)i * (size_t)N + (size_t)j : (size_t)j * (size_t)N + (size_t)i;
             if (sp->mem && sp->mem[q].until >= t + h) continue;

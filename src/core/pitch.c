@@ -56,7 +56,7 @@ typedef struct scan_job {
 #else
     int next;
 #endif
-    signed char *feasible;
+    dragon_feasibility_t *res; /* each sample's run (its collision steers the narrowing) */
     dragon_status *status;
 } scan_job;
 
@@ -75,9 +75,7 @@ static int scan_worker(void *arg)
         int i = j->next++;
 #endif
         if (i >= j->n) return 0;
-        dragon_feasibility_t f;
-        j->status[i] = feasible_at(j->m, scan_pitch(j->lo, j->hi, j->n, i), j->R, SCAN_TOL_T, &f);
-        j->feasible[i] = (signed char)(j->status[i] == DRAGON_OK && f.feasible);
+        j->status[i] = feasible_at(j->m, scan_pitch(j->lo, j->hi, j->n, i), j->R, SCAN_TOL_T, &j->res[i]);
     }
 }
 
@@ -250,26 +248,29 @@ dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, dou
     int prev = -1, first_feasible = -1;
     double prev_p = lo;
     dragon_feasibility_t f;
-    scan_job job = {m, R, lo, hi, n_scan, 0, malloc((size_t)n_scan), malloc(sizeof(dragon_status) * (size_t)n_scan)};
-    if (!job.feasible || !job.status) { free(job.feasible); free(job.status); return DRAGON_E_NOMEM; }
+    scan_job job = {m, R, lo, hi, n_scan, 0, malloc(sizeof(dragon_feasibility_t) * (size_t)n_scan),
+                    malloc(sizeof(dragon_status) * (size_t)n_scan)};
+    if (!job.res || !job.status) { free(job.res); free(job.status); return DRAGON_E_NOMEM; }
     run_scan(&job);
     for (int i = 0; i < n_scan; ++i) {
         double p = scan_pitch(lo, hi, n_scan, i);
         if (job.status[i] != DRAGON_OK) {
             dragon_status s = job.status[i];
-            free(job.feasible);
+            free(job.res);
             free(job.status);
             return s;
         }
-        if (prev >= 0 && job.feasible[i] != prev) {
+        const int feasible = job.res[i].feasible;
+        if (prev >= 0 && feasible != prev) {
             if (out->n_flips < DRAGON_PITCH_MAX_FLIPS) out->flips[out->n_flips] = 0.5 * (p + prev_p);
             out->n_flips++;
         }
-        if (job.feasible[i] && first_feasible < 0) first_feasible = i;
-        prev = job.feasible[i];
+        if (feasible && first_feasible < 0) first_feasible = i;
+        prev = feasible;
         prev_p = p;
     }
-    free(job.feasible);
+    if (first_feasible > 0) f = job.res[first_feasible - 1]; /* the infeasible end's run */
+    free(job.res);
     free(job.status);
     out->nonmonotone = out->n_flips > 1;
     if (first_feasible < 0) return DRAGON_E_NOTFOUND;
@@ -279,10 +280,7 @@ dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, dou
         return DRAGON_OK;
     }
     double a = scan_pitch(lo, hi, n_scan, first_feasible - 1), b = scan_pitch(lo, hi, n_scan, first_feasible);
-    dragon_status s = feasible_at(m, a, R, SCAN_TOL_T, &f);
-    if (s != DRAGON_OK) return s;
-    if (f.feasible) return DRAGON_E_NOCONV; /* the scan saw it infeasible */
-    s = refine(m, R, &f, tol, &a, &b);
+    dragon_status s = refine(m, R, &f, tol, &a, &b);
     if (s != DRAGON_OK) return s;
     while (b - a > tol) { /* bisection: where the pair's margin does not lead to the answer */
         double mid = 0.5 * (a + b);
