@@ -663,3 +663,51 @@ BOOST_AUTO_TEST_CASE(meet_keeps_the_intersection_and_reports_disjoint_balls)
     BOOST_CHECK_GT(partial, 1000);
     BOOST_CHECK_GT(apart, 1000);
 }
+
+// ball_from_decimal builds m 10^e from the digits itself (no arb_set_str): on random
+// decimals the ball holds the exact rational, is at most about 2^-prec wide relative to it,
+// and meets arb_set_str's ball; texts that are not decimals are refused.
+#include <flint/fmpq.h>
+#include "decimal.h"
+BOOST_AUTO_TEST_CASE(decimals_become_balls_holding_the_exact_rational)
+{
+    std::mt19937_64 rng(28);
+    for (int i = 0; i < 20000; ++i) {
+        std::string t = (rng() & 1) ? "-" : "";
+        const int ni = (int)(rng() % 6), nf = (int)(rng() % 20);
+        t += ni ? std::to_string(1 + rng() % 9) : "0";
+        for (int k = 1; k < ni; ++k) t += char('0' + rng() % 10);
+        if (nf) t += ".";
+        for (int k = 0; k < nf; ++k) t += char('0' + rng() % 10);
+        if (rng() % 4 == 0) t += "e" + std::to_string((long)(rng() % 81) - 40);
+        const slong prec = (rng() & 1) ? 64 : 128 + (slong)(rng() % 200);
+        Ball b, s;
+        BOOST_TEST_INFO(t << " at " << prec << " bits");
+        BOOST_REQUIRE(ball_from_decimal(b.v, t.c_str(), prec));
+        // the exact rational m 10^e
+        mpz_t m;
+        mpz_init(m);
+        long e;
+        BOOST_REQUIRE(parse_decimal(t.c_str(), m, e));
+        fmpq_t q;
+        fmpq_init(q);
+        fmpz_t p10;
+        fmpz_init(p10);
+        fmpz_ui_pow_ui(p10, 10, (ulong)std::labs(e));
+        fmpz_set_mpz(fmpq_numref(q), m);
+        if (e >= 0) fmpz_mul(fmpq_numref(q), fmpq_numref(q), p10);
+        else fmpz_set(fmpq_denref(q), p10);
+        fmpq_canonicalise(q);
+        BOOST_CHECK(arb_contains_fmpq(b.v, q));
+        if (!fmpq_is_zero(q)) BOOST_CHECK_GE(arb_rel_accuracy_bits(b.v), prec - 2);  // or exact
+        else BOOST_CHECK(arb_is_zero(b.v));
+        BOOST_REQUIRE_EQUAL(arb_set_str(s.v, t.c_str(), prec), 0);
+        BOOST_CHECK(arb_overlaps(b.v, s.v));
+        fmpz_clear(p10);
+        fmpq_clear(q);
+        mpz_clear(m);
+    }
+    Ball b;
+    for (const char *bad : {"", "-", ".", "1.2.3", "1e", "1e+", "0x10", "1,5", "nan", "inf", "1e100001", " 1"})
+        BOOST_CHECK_MESSAGE(!ball_from_decimal(b.v, bad, 128), bad);
+}

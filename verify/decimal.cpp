@@ -16,8 +16,24 @@ bool ball_from_decimal(arb_t out, const char *text, slong prec)
     mpz_init(m);
     bool ok = parse_decimal(text, m, e);
     if (ok) {
-        // arb_set_str rounds the decimal into a ball that contains it
-        ok = arb_set_str(out, text, prec) == 0 && arb_is_finite(out);
+        // the decimal is the rational m 10^e exactly: m 10^e (an integer, rounded once)
+        // or m / 10^-e (Arb's quotient of two exact integers), a ball that contains it.
+        // (arb_set_str gives such a ball too, by a power of ten in balls: a workbook's
+        // 200k values made it a tenth of the check.)
+        fmpz_t M, P;
+        fmpz_init(M);
+        fmpz_init(P);
+        fmpz_set_mpz(M, m);
+        fmpz_ui_pow_ui(P, 10, (ulong)(e < 0 ? -e : e));
+        if (e >= 0) {
+            fmpz_mul(M, M, P);
+            arb_set_round_fmpz(out, M, prec);
+        } else {
+            arb_fmpz_div_fmpz(out, M, P, prec);
+        }
+        fmpz_clear(M);
+        fmpz_clear(P);
+        ok = arb_is_finite(out);
     }
     mpz_clear(m);
     return ok;

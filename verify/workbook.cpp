@@ -1,7 +1,9 @@
 // workbook.cpp - .xlsx reading with libzip and libxml2 (workbook.h).
 #include "workbook.h"
 #include <libxml/parser.h>
+#include <libxml/parserInternals.h>
 #include <libxml/tree.h>
+#include <set>
 #include <zip.h>
 #include <algorithm>
 #include <deque>
@@ -17,8 +19,10 @@ namespace xlsx {
 
 const Cell *Sheet::at(int r, int c) const
 {
-    auto it = cells.find({r, c});
-    return it == cells.end() ? nullptr : &it->second;
+    const std::pair<int, int> key(r, c);
+    auto it = std::lower_bound(cells.begin(), cells.end(), key,
+                               [](const std::pair<std::pair<int, int>, Cell> &e, const std::pair<int, int> &k) { return e.first < k; });
+    return it == cells.end() || it->first != key ? nullptr : &it->second;
 }
 
 std::string cell_ref(int row, int col)
@@ -89,26 +93,131 @@ std::string attr(xmlNodePtr n, const char *name)
     return s;
 }
 
-// the text of every <t> below n, in order, except phonetic runs (<rPh>)
-void texts(xmlNodePtr n, std::string &out)
+// ---- the streaming parts: sheets and shared strings, by SAX2 --------------------
+// A sheet of the contest's size (5 MB of XML, 135k cells) costs ~0.5 s as a DOM
+// (parse and free) against ~0.07 s by SAX, and a DOM of both sheets held ~300 MB.
+// The small parts (relationships, styles, the workbook) stay DOMs.
+//
+// What the handlers below see is what the DOM walk saw: elements by local name (a
+// namespace prefix dropped, as xmlNode's name), attributes by local name (the first
+// of that name, as xmlGetProp; namespace declarations are not attributes in either),
+// and the text of text and CDATA nodes, blanks included (the DOM kept blank nodes).
+// Two differences, both closed: SAX hands a '&' in an attribute value on as "&#38;"
+// (for the DOM builder to decode: decoded in attr_of), and it does not expand
+// entities declared in a DTD, which the DOM's content did -- a part with a DTD is
+// refused instead (no .xlsx part has one; OPC forbids them).
+struct Sax {
+    virtual ~Sax() = default;
+    int depth = 0;     // the depth of the element being started or ended (the root's is 0)
+    bool dtd = false;  // the part declares a DTD
+    virtual void start(const char *name, int nattr, const xmlChar **attrs) = 0;
+    virtual void end() = 0;
+    virtual void text(const char *s, int len) = 0;
+};
+
+void sax_start(void *u, const xmlChar *local, const xmlChar *, const xmlChar *, int, const xmlChar **, int nattr, int,
+               const xmlChar **attrs)
 {
-    for (xmlNodePtr c = n->children; c; c = c->next) {
-        if (is(c, "rPh")) continue;
-        if (is(c, "t")) {
-            xmlChar *v = xmlNodeGetContent(c);
-            if (v) out += (const char *)v;
-            xmlFree(v);
-        } else if (c->type == XML_ELEMENT_NODE) texts(c, out);
-    }
+    Sax *h = static_cast<Sax *>(u);
+    h->start((const char *)local, nattr, attrs);
+    ++h->depth;
+}
+void sax_end(void *u, const xmlChar *, const xmlChar *, const xmlChar *)
+{
+    Sax *h = static_cast<Sax *>(u);
+    --h->depth;
+    h->end();
+}
+void sax_text(void *u, const xmlChar *s, int len) { static_cast<Sax *>(u)->text((const char *)s, len); }
+void sax_dtd(void *u, const xmlChar *, const xmlChar *, const xmlChar *) { static_cast<Sax *>(u)->dtd = true; }
+
+// an attribute's value by local name ("" when absent), from SAX2's (localname,
+// prefix, URI, value, end) tuples
+std::string attr_of(int nattr, const xmlChar **a, const char *name)
+{
+    for (int i = 0; i < nattr; ++i)
+        if (!strcmp((const char *)a[5 * i], name)) {
+            std::string v((const char *)a[5 * i + 3], (size_t)(a[5 * i + 4] - a[5 * i + 3]));
+            for (size_t k = v.find("&#38;"); k != std::string::npos; k = v.find("&#38;", k + 1)) v.replace(k, 5, "&");
+            return v;
+        }
+    return "";
 }
 
-std::string content(xmlNodePtr n)
+bool parse_sax(const std::string &text, const std::string &what, Sax &h, std::string &err)
 {
-    xmlChar *v = xmlNodeGetContent(n);
-    std::string s = v ? (const char *)v : "";
-    xmlFree(v);
-    return s;
+    xmlSAXHandler sax;
+    memset(&sax, 0, sizeof sax);
+    sax.initialized = XML_SAX2_MAGIC;
+    sax.startElementNs = sax_start;
+    sax.endElementNs = sax_end;
+    sax.characters = sax_text;
+    sax.cdataBlock = sax_text;
+    sax.ignorableWhitespace = sax_text;
+    sax.internalSubset = sax_dtd;
+    if (text.size() > (size_t)INT32_MAX) { err = what + ": too large"; return false; }
+    xmlParserCtxtPtr c = xmlCreateMemoryParserCtxt(text.data(), (int)text.size());
+    if (!c) { err = what + ": malformed XML (cannot start the parser)"; return false; }
+    // the context's own handler replaced by ours, as xmlSAXUserParseMemory does
+    if (c->sax != (xmlSAXHandlerPtr)&xmlDefaultSAXHandler) xmlFree(c->sax);
+    c->sax = &sax;
+    c->userData = &h;
+    xmlCtxtUseOptions(c, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
+    xmlParseDocument(c);
+    const bool ok = c->wellFormed;
+    std::string msg = c->lastError.message ? trim(c->lastError.message) : "";
+    const int line = c->lastError.line;
+    c->sax = nullptr;  // ours, on the stack
+    xmlFreeParserCtxt(c);
+    // a DTD first: its entities are not declared (the handler takes none), so using one
+    // also makes the part malformed
+    if (h.dtd) { err = what + ": holds a DTD (<!DOCTYPE ...>), which no .xlsx part may"; return false; }
+    if (!ok) {
+        err = what + ": malformed XML" + (msg.empty() ? "" : " (" + msg + ", line " + std::to_string(line) + ")");
+        return false;
+    }
+    return true;
 }
+
+// The text of every <t> below an element, in order, except phonetic runs (<rPh>),
+// fed the events below that element: a <t>'s whole text counts, and nothing of an
+// <rPh> outside a <t> (the shared strings' <si> and the inline strings' <is>).
+struct Runs {
+    int t = -1, skip = -1;  // the depths of the open <t> and <rPh> (-1: none)
+    std::string out;
+    void start(const char *name, int d)
+    {
+        if (t >= 0 || skip >= 0) return;
+        if (!strcmp(name, "rPh")) skip = d;
+        else if (!strcmp(name, "t")) t = d;
+    }
+    void end(int d)
+    {
+        if (d == t) t = -1;
+        if (d == skip) skip = -1;
+    }
+    void text(const char *s, int n) { if (t >= 0) out.append(s, (size_t)n); }
+};
+
+// xl/sharedStrings.xml: each <si> below the root, its runs
+struct StringsSax : Sax {
+    std::vector<std::string> &out;
+    bool in_si = false;
+    Runs runs;
+    explicit StringsSax(std::vector<std::string> &o) : out(o) {}
+    void start(const char *name, int, const xmlChar **) override
+    {
+        if (depth == 1 && !strcmp(name, "si")) { in_si = true; runs = Runs(); }
+        else if (in_si) runs.start(name, depth);
+    }
+    void end() override
+    {
+        if (!in_si) return;
+        if (depth == 1) { out.push_back(runs.out); in_si = false; }
+        else runs.end(depth);
+    }
+    void text(const char *s, int n) override { if (in_si) runs.text(s, n); }
+};
 
 // "B12" -> (12, 2); false if malformed
 bool parse_ref(const std::string &r, int &row, int &col)
@@ -129,6 +238,140 @@ bool parse_ref(const std::string &r, int &row, int &col)
     }
     return row > 0;
 }
+
+// A worksheet: the cells of <c> elements in <row>s of the root's <sheetData> (the last
+// one, as the DOM walk took it), each read as before: its <v>, <is> and <f> children
+// (the last of each), its r, t and s attributes. A problem ends the reading of that
+// sheetData (err); a later sheetData starts afresh.
+struct SheetSax : Sax {
+    Sheet &sh;
+    const std::string where;  // "FILE: sheet NAME"
+    const std::vector<std::string> &strings;
+    const std::vector<bool> &date_style;
+    bool saw_data = false, in_data = false, in_row = false, in_cell = false;
+    std::string err;
+    int row = 0, col = 0;
+    // the cell being read
+    int rw = 0, cl = 0;
+    std::string t, st;
+    char child = 0;  // the open child of <c>: 'v', 'i' (<is>), 'f', 'o' (another), 0 none
+    bool has_v = false, has_is = false, has_f = false;
+    std::string buf, v, is_text, f;
+    Runs runs;
+    bool ordered = true;                // the cells so far came in (row, column) order
+    std::set<std::pair<int, int>> seen;  // their places, kept only once they did not
+    SheetSax(Sheet &s, std::string w, const std::vector<std::string> &str, const std::vector<bool> &ds)
+        : sh(s), where(std::move(w)), strings(str), date_style(ds) {}
+
+    void start(const char *name, int nattr, const xmlChar **a) override
+    {
+        if (depth == 1 && !strcmp(name, "sheetData")) {
+            saw_data = in_data = true;
+            sh.cells.clear();
+            sh.rows = sh.cols = 0;
+            err.clear();
+            row = 0;
+            ordered = true;
+            seen.clear();
+        } else if (depth == 2 && in_data && !strcmp(name, "row")) {
+            in_row = true;
+            if (!err.empty()) return;
+            std::string rr = attr_of(nattr, a, "r");
+            row = rr.empty() ? row + 1 : std::atoi(rr.c_str());
+            if (row < 1 || row > 1048576) err = where + ": bad row number '" + rr + "'";
+            col = 0;
+        } else if (depth == 3 && in_row && !strcmp(name, "c")) {
+            in_cell = true;
+            child = 0;
+            has_v = has_is = has_f = false;
+            if (!err.empty()) return;
+            std::string ref = attr_of(nattr, a, "r");
+            t = attr_of(nattr, a, "t");
+            st = attr_of(nattr, a, "s");
+            rw = row;
+            cl = col + 1;
+            if (!ref.empty() && !parse_ref(ref, rw, cl)) err = where + ": bad cell reference '" + ref + "'";
+            col = cl;
+        } else if (depth == 4 && in_cell) {
+            child = !strcmp(name, "v") ? 'v' : !strcmp(name, "is") ? 'i' : !strcmp(name, "f") ? 'f' : 'o';
+            buf.clear();
+            runs = Runs();
+        } else if (depth >= 5 && in_cell && child == 'i') {
+            runs.start(name, depth);
+        }
+    }
+    void end() override
+    {
+        if (depth >= 5 && in_cell && child == 'i') runs.end(depth);
+        else if (depth == 4 && in_cell) {
+            if (child == 'v') { v = buf; has_v = true; }
+            if (child == 'i') { is_text = runs.out; has_is = true; }
+            if (child == 'f') { f = buf; has_f = true; }
+            child = 0;
+        } else if (depth == 3 && in_cell) {
+            in_cell = false;
+            if (err.empty()) cell();
+        } else if (depth == 2 && in_row) in_row = false;
+        else if (depth == 1 && in_data) in_data = false;
+    }
+    void text(const char *s, int n) override
+    {
+        if (!in_cell) return;
+        if (child == 'v' || child == 'f') buf.append(s, (size_t)n);
+        else if (child == 'i') runs.text(s, n);
+    }
+    void cell()
+    {
+        Cell c;
+        if (has_f && !has_v && t != "inlineStr") {  // a formula the saving program did not compute
+            c.kind = Cell::FORMULA;
+            c.formula = f;
+        } else if (t == "s") {
+            if (!has_v) return;
+            char *e;
+            long i = std::strtol(v.c_str(), &e, 10);
+            if (v.empty() || *e || i < 0 || (size_t)i >= strings.size()) {
+                err = where + ", cell " + cell_ref(rw, cl) + ": shared string " + v + " does not exist";
+                return;
+            }
+            c.text = strings[(size_t)i];
+        } else if (t == "inlineStr") {
+            if (has_is) c.text = is_text;
+        } else if (t == "str" || t == "b" || t == "e" || t == "d") {
+            if (has_v) c.text = v;
+            c.kind = t == "str" ? Cell::TEXT : t == "b" ? Cell::BOOLEAN : t == "e" ? Cell::ERROR : Cell::DATE;
+        } else {  // a number (t="n" or none)
+            if (!has_v) return;
+            c.text = v;
+            size_t si = st.empty() ? 0 : (size_t)std::atol(st.c_str());
+            c.kind = si < date_style.size() && date_style[si] ? Cell::DATE : Cell::NUMBER;
+        }
+        c.text = trim(c.text);
+        if (c.text.empty() && c.kind != Cell::FORMULA) return;  // an empty cell is an absent one
+        const std::pair<int, int> key(rw, cl);
+        if (ordered && !sh.cells.empty() && !(sh.cells.back().first < key)) {
+            ordered = false;
+            for (const auto &e : sh.cells) seen.insert(e.first);
+        }
+        if (!ordered && !seen.insert(key).second) {
+            err = where + ": the cell " + cell_ref(rw, cl) + " appears twice";
+            return;
+        }
+        sh.cells.emplace_back(key, std::move(c));
+        sh.rows = std::max(sh.rows, rw);
+        sh.cols = std::max(sh.cols, cl);
+    }
+    // after the parse: the sheet's cells in order, or the first problem
+    bool finish(std::string &e)
+    {
+        if (!saw_data) { e = where + ": no sheetData"; return false; }
+        if (!err.empty()) { e = err; return false; }
+        if (!ordered)
+            std::sort(sh.cells.begin(), sh.cells.end(),
+                      [](const std::pair<std::pair<int, int>, Cell> &x, const std::pair<std::pair<int, int>, Cell> &y) { return x.first < y.first; });
+        return true;
+    }
+};
 
 // the target of a relationship, relative to the folder of the part that owns it
 std::string resolve(const std::string &base_dir, const std::string &target)
@@ -311,14 +554,8 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     }
     std::vector<std::string> strings;
     if (part(z.z, "xl/sharedStrings.xml", sst)) {
-        Doc d;
-        if (!parse_xml(sst, path + ": xl/sharedStrings.xml", d, err)) return false;
-        for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next)
-            if (is(n, "si")) {
-                std::string t;
-                texts(n, t);
-                strings.push_back(t);
-            }
+        StringsSax h(strings);
+        if (!parse_sax(sst, path + ": xl/sharedStrings.xml", h, err)) return false;
     }
     Doc wd;
     if (!parse_xml(wbx, path + ": xl/workbook.xml", wd, err)) return false;
@@ -345,74 +582,8 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     }
     auto fill = [&](size_t si, std::string &err) -> bool {
         Sheet &sh = out.sheets[si];
-        const std::string &xml = xmls[si];
-        Doc d;
-        if (!parse_xml(xml, path + ": sheet " + sh.name + " (" + parts[si] + ")", d, err)) return false;
-        xmlNodePtr data = nullptr;
-        for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next)
-            if (is(n, "sheetData")) data = n;
-        if (!data) { err = path + ": sheet " + sh.name + ": no sheetData"; return false; }
-        int row = 0;
-        for (xmlNodePtr r = data->children; r; r = r->next) {
-            if (!is(r, "row")) continue;
-            std::string rr = attr(r, "r");
-            row = rr.empty() ? row + 1 : std::atoi(rr.c_str());
-            if (row < 1 || row > 1048576) { err = path + ": sheet " + sh.name + ": bad row number '" + rr + "'"; return false; }
-            int col = 0;
-            for (xmlNodePtr c = r->children; c; c = c->next) {
-                if (!is(c, "c")) continue;
-                std::string ref = attr(c, "r"), t = attr(c, "t");
-                int rw = row, cl = col + 1;
-                if (!ref.empty() && !parse_ref(ref, rw, cl)) {
-                    err = path + ": sheet " + sh.name + ": bad cell reference '" + ref + "'";
-                    return false;
-                }
-                col = cl;
-                Cell cell;
-                xmlNodePtr v = nullptr, isn = nullptr, fn = nullptr;
-                for (xmlNodePtr q = c->children; q; q = q->next) {
-                    if (is(q, "v")) v = q;
-                    if (is(q, "is")) isn = q;
-                    if (is(q, "f")) fn = q;
-                }
-                if (fn && !v && t != "inlineStr") {  // a formula the saving program did not compute
-                    cell.kind = Cell::FORMULA;
-                    cell.formula = content(fn);
-                } else if (t == "s") {
-                    if (!v) continue;
-                    const std::string vs = content(v);  // kept alive: end points into it
-                    char *end;
-                    long i = std::strtol(vs.c_str(), &end, 10);
-                    if (vs.empty() || *end || i < 0 || (size_t)i >= strings.size()) {
-                        err = path + ": sheet " + sh.name + ", cell " + cell_ref(rw, cl) + ": shared string " + vs + " does not exist";
-                        return false;
-                    }
-                    cell.text = strings[(size_t)i];
-                } else if (t == "inlineStr") {
-                    if (isn) texts(isn, cell.text);
-                } else if (t == "str" || t == "b" || t == "e" || t == "d") {
-                    if (v) cell.text = content(v);
-                    cell.kind = t == "str" ? Cell::TEXT : t == "b" ? Cell::BOOLEAN : t == "e" ? Cell::ERROR : Cell::DATE;
-                } else {  // a number (t="n" or none)
-                    if (!v) continue;
-                    cell.text = content(v);
-                    std::string si = attr(c, "s");
-                    size_t st = si.empty() ? 0 : (size_t)std::atol(si.c_str());
-                    cell.kind = st < date_style.size() && date_style[st] ? Cell::DATE : Cell::NUMBER;
-                }
-                cell.text = trim(cell.text);
-                if (cell.text.empty() && cell.kind != Cell::FORMULA) continue;  // an empty cell is an absent one
-                if (sh.cells.count({rw, cl})) {
-                    err = path + ": sheet " + sh.name + ": the cell " + cell_ref(rw, cl) + " appears twice";
-                    return false;
-                }
-                sh.cells[{rw, cl}] = cell;
-                sh.rows = std::max(sh.rows, rw);
-                sh.cols = std::max(sh.cols, cl);
-            }
-        }
-
-        return true;
+        SheetSax h(sh, path + ": sheet " + sh.name, strings, date_style);
+        return parse_sax(xmls[si], path + ": sheet " + sh.name + " (" + parts[si] + ")", h, err) && h.finish(err);
     };
     std::vector<std::string> errs(out.sheets.size());
     std::vector<char> ok(out.sheets.size(), 0);

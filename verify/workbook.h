@@ -31,9 +31,10 @@ struct Cell {
 
 struct Sheet {
     std::string name;
-    std::map<std::pair<int, int>, Cell> cells;  ///< (row, column), both from 1
-    int rows = 0, cols = 0;                     ///< the largest row and column holding a cell
-    const Cell *at(int r, int c) const;         ///< nullptr when absent
+    /// ((row, column), cell), both from 1, sorted by row then column, each place once
+    std::vector<std::pair<std::pair<int, int>, Cell>> cells;
+    int rows = 0, cols = 0;              ///< the largest row and column holding a cell
+    const Cell *at(int r, int c) const;  ///< nullptr when absent (a binary search)
 };
 
 struct Book {

@@ -74,8 +74,7 @@ std::string parse_time_label(const std::string &label)
 struct Want {  // one cell the layout calls for
     int sheet, row, col, handle;
     char what;
-    std::string time;  // the layout's instant (canonical exact decimal)
-    int row_index, time_index;
+    int row_index, time_index;  // time_index: the layout's instant, rep.instants[time_index]
     int grid_row, grid_col;
 };
 
@@ -183,7 +182,8 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
     rep.file = path;
     xlsx::Book book;
     std::string err;
-    if (!xlsx::read_book(path, book, err)) {
+    bool rb = xlsx::read_book(path, book, err);
+    if (!rb) {
         rep.bad_input = true;
         rep.error = err;
         return rep;
@@ -295,8 +295,7 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                     for (size_t ti = 0; ti < rep.instants.size(); ++ti) {
                         auto ct = by_time.find(rep.instants[ti]);
                         int col = ct == by_time.end() ? -1 : ct->second;
-                        want.push_back({s, it == rows.end() || col < 0 ? 0 : it->second, col, k, what, rep.instants[ti], ri, (int)ti, ri,
-                                        (int)ti});
+                        want.push_back({s, it == rows.end() || col < 0 ? 0 : it->second, col, k, what, ri, (int)ti, ri, (int)ti});
                     }
                     ++ri;
                 }
@@ -355,9 +354,9 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
             if (rows.empty()) return bad("sheet " + sh.name + ": no row labelled with a handle (like \"龙头\") in column A");
             for (int k = 0; k <= N; ++k) {
                 int r = rows.count(k) ? rows[k] : 0;
-                want.push_back({snap, r, cq[0], k, 'x', tk, 3 * k, 0, k, 0});
-                want.push_back({snap, r, cq[1], k, 'y', tk, 3 * k + 1, 0, k, 1});
-                want.push_back({snap, r, cq[2], k, 's', tk, 3 * k + 2, 0, k, 2});
+                want.push_back({snap, r, cq[0], k, 'x', 3 * k, 0, k, 0});
+                want.push_back({snap, r, cq[1], k, 'y', 3 * k + 1, 0, k, 1});
+                want.push_back({snap, r, cq[2], k, 's', 3 * k + 2, 0, k, 2});
             }
         }
         if (snap < 0)
@@ -365,35 +364,51 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
                        "columns 横坐标x (m), 纵坐标y (m), 速度 (m/s) (result2)");
         rep.layout = "result2";
     }
-    // group the wanted cells by instant: each instant is one state claim
-    std::map<std::string, std::vector<size_t>> by_time;
+    // every wanted cell's result, the labels made once per handle and per instant (200k
+    // cells formatted one by one were a fifth of a workbook check), in two halves on
+    // two threads; then the cells to decide, grouped by instant: each instant is one
+    // state claim
+    std::map<std::pair<int, char>, std::string> row_labels;
+    for (const Want &w : want)
+        if (!row_labels.count({w.handle, w.what})) row_labels[{w.handle, w.what}] = handle_row_label(w.handle, N, w.what);
+    std::vector<std::string> col_labels;
+    for (const std::string &t : rep.instants) col_labels.push_back(t + " s");
     rep.cells.resize(want.size());
-    for (size_t i = 0; i < want.size(); ++i) {
-        const Want &w = want[i];
-        const xlsx::Sheet &sh = book.sheets[(size_t)w.sheet];
-        CellResult &c = rep.cells[i];
-        c.sheet = sh.name;
-        c.row = w.row;
-        c.col = w.col;
-        c.row_label = handle_row_label(w.handle, N, w.what);
-        c.col_label = w.time + " s";
-        c.row_index = w.row_index;
-        c.time_index = w.time_index;
-        c.grid_row = w.grid_row;
-        c.grid_col = w.grid_col;
-        if (w.col < 0) { c.ref = "(no column)"; c.why = "no column is labelled " + c.col_label; continue; }
-        c.ref = w.row ? xlsx::cell_ref(w.row, w.col) : "(no row)";
-        const xlsx::Cell *x = w.row ? sh.at(w.row, w.col) : nullptr;
-        if (!w.row) { c.why = "the row " + c.row_label + " is missing"; continue; }
-        if (!x) { c.why = "empty"; continue; }
-        c.claimed = x->kind == xlsx::Cell::FORMULA ? "=" + x->formula : x->text;
-        std::string d;
-        std::string why = not_a_number(*x, d);
-        if (!why.empty()) { c.why = why; continue; }
-        c.claimed = d;
-        by_time[w.time].push_back(i);
-    }
-    std::vector<std::pair<std::string, std::vector<size_t>>> jobs(by_time.begin(), by_time.end());
+    std::vector<char> to_decide(want.size(), 0);
+    parallel_for(2, 2, [&](int half) {
+        const size_t from = half ? want.size() / 2 : 0, to = half ? want.size() : want.size() / 2;
+        for (size_t i = from; i < to; ++i) {
+            const Want &w = want[i];
+            const xlsx::Sheet &sh = book.sheets[(size_t)w.sheet];
+            CellResult &c = rep.cells[i];
+            c.sheet = sh.name;
+            c.row = w.row;
+            c.col = w.col;
+            c.row_label = row_labels.at({w.handle, w.what});
+            c.col_label = col_labels[(size_t)w.time_index];
+            c.row_index = w.row_index;
+            c.time_index = w.time_index;
+            c.grid_row = w.grid_row;
+            c.grid_col = w.grid_col;
+            if (w.col < 0) { c.ref = "(no column)"; c.why = "no column is labelled " + c.col_label; continue; }
+            c.ref = w.row ? xlsx::cell_ref(w.row, w.col) : "(no row)";
+            const xlsx::Cell *x = w.row ? sh.at(w.row, w.col) : nullptr;
+            if (!w.row) { c.why = "the row " + c.row_label + " is missing"; continue; }
+            if (!x) { c.why = "empty"; continue; }
+            c.claimed = x->kind == xlsx::Cell::FORMULA ? "=" + x->formula : x->text;
+            std::string d;
+            std::string why = not_a_number(*x, d);
+            if (!why.empty()) { c.why = why; continue; }
+            c.claimed = d;
+            to_decide[i] = 1;
+        }
+    });
+    std::vector<std::vector<size_t>> by_time(rep.instants.size());
+    for (size_t i = 0; i < want.size(); ++i)
+        if (to_decide[i]) by_time[(size_t)want[i].time_index].push_back(i);
+    std::vector<std::pair<std::string, std::vector<size_t>>> jobs;
+    for (size_t ti = 0; ti < by_time.size(); ++ti)
+        if (!by_time[ti].empty()) jobs.emplace_back(rep.instants[ti], std::move(by_time[ti]));
     // one job per instant, on two threads (parallel.h)
     parallel_for((int)jobs.size(), 2, [&](int jj) {
         const size_t j = (size_t)jj;

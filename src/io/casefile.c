@@ -53,7 +53,10 @@ static void record(locator *L, const char *path, int line, int col, const char *
         L->cap = nc;
     }
     loc_entry *e = &L->e[L->ne++];
-    snprintf(e->path, sizeof e->path, "%s", path);
+    size_t pl = strlen(path);
+    if (pl >= sizeof e->path) pl = sizeof e->path - 1;
+    memcpy(e->path, path, pl);
+    e->path[pl] = 0;
     e->line = line;
     e->col = col;
     if (rawlen >= sizeof e->raw) rawlen = sizeof e->raw - 1;
@@ -136,6 +139,17 @@ static void scan_string(locator *L, char *buf, size_t len)
     if (len) buf[k < len ? k : len - 1] = 0;
 }
 
+/* out = a + b + c, cut to len - 1 bytes (what snprintf("%s%s%s") gives: the
+   locator's paths are joined once per value, and snprintf was a tenth of a
+   workbook check's case loads) */
+static void join3(char *out, size_t len, const char *a, const char *b, const char *c)
+{
+    size_t k = 0;
+    for (const char *p[3] = {a, b, c}, **q = p; q < p + 3; ++q)
+        for (const char *s = *q; *s && k + 1 < len; ++s) out[k++] = *s;
+    out[k] = 0;
+}
+
 static void scan_value(locator *L, const char *path)
 {
     if (++L->depth > 4096) return;
@@ -155,9 +169,8 @@ static void scan_value(locator *L, const char *path)
             scan_string(L, key, sizeof key);
             skip_ws(L);
             adv(L); /* ':' */
-            if (path[0]) snprintf(sub, sizeof sub, "%s.%s", path, key);
-            else snprintf(sub, sizeof sub, "%s", key);
-            snprintf(at, sizeof at, "@%s", sub); /* where the key itself stands */
+            join3(sub, sizeof sub, path, path[0] ? "." : "", key);
+            join3(at, sizeof at, "@", sub, ""); /* where the key itself stands */
             record(L, at, kl, kc, "", 0);
             scan_value(L, sub);
             skip_ws(L);
@@ -171,7 +184,9 @@ static void scan_value(locator *L, const char *path)
         skip_ws(L);
         int idx = 0;
         while (L->i < L->n && L->s[L->i] != ']') {
-            snprintf(sub, sizeof sub, "%s[%d]", path, idx++);
+            char ix[24];
+            snprintf(ix, sizeof ix, "[%d]", idx++);
+            join3(sub, sizeof sub, path, ix, "");
             scan_value(L, sub);
             skip_ws(L);
             if (L->i < L->n && L->s[L->i] == ',') adv(L);
@@ -241,13 +256,13 @@ static dragon_status verrf(ctx *X, int at_key, const char *path, const char *fmt
     dragon_error_t *e = X->err;
     if (!e) return DRAGON_E_PARSE;
     memset(e, 0, sizeof *e);
-    snprintf(e->source, sizeof e->source, "%s", X->source);
-    snprintf(e->field, sizeof e->field, "%s", path);
+    join3(e->source, sizeof e->source, X->source, "", "");
+    join3(e->field, sizeof e->field, path, "", "");
     /* the key (for unknown fields) or the value itself, else its nearest enclosing container */
     char p[130];
-    snprintf(p, sizeof p, "@%s", path);
+    join3(p, sizeof p, "@", path, "");
     const loc_entry *ke = at_key ? loc_find(&X->L, p) : NULL;
-    snprintf(p, sizeof p, "%s", path);
+    join3(p, sizeof p, path, "", "");
     for (;;) {
         if (ke) { e->line = ke->line; e->column = ke->col; break; }
         const loc_entry *le = loc_find(&X->L, p);
@@ -333,7 +348,7 @@ static dragon_status check_keys(ctx *X, json_t *obj, const char *path, const cha
             if (strcmp(*a, key) == 0) ok = 1;
         if (!ok) {
             char p[128], list[256] = "";
-            snprintf(p, sizeof p, "%s%s%s", path, path[0] ? "." : "", key);
+            join3(p, sizeof p, path, path[0] ? "." : "", key);
             for (const char *const *a = allowed; *a; ++a) {
                 strncat(list, *a, sizeof list - strlen(list) - 1);
                 if (a[1]) strncat(list, ", ", sizeof list - strlen(list) - 1);
@@ -348,7 +363,7 @@ static void set_default(dragon_number_t *n, const char *text)
 {
     n->present = 0;
     n->value = strtod(text, NULL);
-    snprintf(n->text, sizeof n->text, "%s", text);
+    join3(n->text, sizeof n->text, text, "", "");
     n->line = n->column = 0;
 }
 
@@ -366,7 +381,7 @@ static dragon_status take_num(ctx *X, json_t *v, const char *p, dragon_number_t 
         return errf(X, p, "the exact text of this number could not be located in the file (please report this)");
     /* the locator keeps 63 characters: a longer text was cut, and must not be read as its prefix */
     if (strlen(le->raw) > 60) return errf(X, p, "has too many digits (at most 60)");
-    snprintf(out->text, sizeof out->text, "%s", le->raw);
+    join3(out->text, sizeof out->text, le->raw, "", "");
     out->line = le->line;
     out->column = le->col;
     if (!isfinite(out->value)) return errf(X, p, "must be a finite number (got %s)", out->text);
@@ -388,7 +403,7 @@ static dragon_status read_num(ctx *X, json_t *obj, const char *objpath, const ch
                               const char *def, dragon_number_t *out, const char *kindname)
 {
     char p[128];
-    snprintf(p, sizeof p, "%s%s%s", objpath, objpath[0] ? "." : "", key);
+    join3(p, sizeof p, objpath, objpath[0] ? "." : "", key);
     json_t *v = json_object_get(obj, key);
     if (!v) {
         if (required) {
@@ -415,7 +430,7 @@ static dragon_status range_err(ctx *X, const char *path, const dragon_number_t *
 static dragon_status read_int(ctx *X, json_t *obj, const char *objpath, const char *key, int lo, int hi, int *out)
 {
     char p[128];
-    snprintf(p, sizeof p, "%s%s%s", objpath, objpath[0] ? "." : "", key);
+    join3(p, sizeof p, objpath, objpath[0] ? "." : "", key);
     json_t *v = json_object_get(obj, key);
     if (!v) return DRAGON_OK;
     if (!json_is_integer(v)) {
@@ -434,7 +449,7 @@ static dragon_status read_pair(ctx *X, json_t *obj, const char *objpath, const c
                                const char *d0, const char *d1, int ordered)
 {
     char p[128], q[160];
-    snprintf(p, sizeof p, "%s.%s", objpath, key);
+    join3(p, sizeof p, objpath, ".", key);
     json_t *v = json_object_get(obj, key);
     if (!v) {
         if (d0) { set_default(&out[0], d0); set_default(&out[1], d1); }
@@ -457,7 +472,7 @@ static dragon_status read_pair(ctx *X, json_t *obj, const char *objpath, const c
 static dragon_status read_bench_list(ctx *X, json_t *v, const char *key, int n, double **vals, dragon_number_t **texts)
 {
     char p[64];
-    snprintf(p, sizeof p, "model.%s", key);
+    join3(p, sizeof p, "model.", key, "");
     if (!json_is_array(v) || json_array_size(v) == 0) return errf(X, p, "must be an array of numbers, one per bench");
     if (json_array_size(v) != (size_t)n)
         return errf(X, p, "has %zu entries but the troupe has %d benches: give one per bench", json_array_size(v), n);
@@ -506,7 +521,7 @@ static dragon_status read_model_path(ctx *X, json_t *pa, dragon_case_t *c)
             return errf(X, p, "must be an object with one key: line, arc or spiral");
         const char *kind = json_object_iter_key(json_object_iter(pc));
         json_t *body = json_object_iter_value(json_object_iter(pc));
-        snprintf(q, sizeof q, "%s.%s", p, kind);
+        join3(q, sizeof q, p, ".", kind);
         dragon_piece_spec_t *sp = &pt->specs[i];
         dragon_piece_text_t *tx = &pt->text[i];
         if (!json_is_object(body)) return errf(X, q, "must be an object, not %s", type_name(body));
@@ -533,7 +548,7 @@ static dragon_status read_model_path(ctx *X, json_t *pa, dragon_case_t *c)
             json_t *mi = json_object_get(body, "mirror");
             if (mi && !json_is_boolean(mi)) {
                 char r[150];
-                snprintf(r, sizeof r, "%s.mirror", q);
+                join3(r, sizeof r, q, ".mirror", "");
                 return errf(X, r, "must be true or false, not %s", type_name(mi));
             }
             sp->kind = DRAGON_SPIRAL;
@@ -547,7 +562,7 @@ static dragon_status read_model_path(ctx *X, json_t *pa, dragon_case_t *c)
         char why[200], r[160];
         const char *bad = dragon_piece_spec_check(sp, why, sizeof why);
         if (bad) {
-            snprintf(r, sizeof r, "%s.%s", q, bad);
+            join3(r, sizeof r, q, ".", bad);
             return errf(X, r, "%s", why);
         }
     }
@@ -617,7 +632,7 @@ static dragon_status read_model(ctx *X, json_t *mo, dragon_case_t *c)
         for (int i = 0; i < 3; ++i)
             if (json_object_get(mo, scalar[i])) {
                 char p[64];
-                snprintf(p, sizeof p, "model.%s", scalar[i]);
+                join3(p, sizeof p, "model.", scalar[i], "");
                 return errf_key(X, p, "not with \"lengths\": the list gives every bench's length");
             }
         if ((s = read_bench_list(X, ls, "lengths", m->benches, &c->lengths, &t->lengths))) return s;
@@ -633,14 +648,14 @@ static dragon_status read_model(ctx *X, json_t *mo, dragon_case_t *c)
         for (int i = 0; i < 2; ++i)
             if (json_object_get(mo, spiral_only[i])) {
                 char p[64];
-                snprintf(p, sizeof p, "model.%s", spiral_only[i]);
+                join3(p, sizeof p, "model.", spiral_only[i], "");
                 return errf_key(X, p, "does not apply with a \"path\" (the path's pieces say where the troupe goes)");
             }
         if ((s = read_model_path(X, pa, c))) return s;
     }
     char field[64], why[256], p[96];
     if (dragon_model_check(m, field, sizeof field, why, sizeof why) != DRAGON_OK) {
-        snprintf(p, sizeof p, "model.%s", field);
+        join3(p, sizeof p, "model.", field, "");
         return errf(X, p, "%s", why);
     }
     return DRAGON_OK;
@@ -670,7 +685,7 @@ static dragon_status read_handles(ctx *X, json_t *cl, dragon_case_t *c)
         hc->line = le ? le->line : 0;
         hc->column = le ? le->col : 0;
         char q[128];
-        snprintf(q, sizeof q, "%s.index", p);
+        join3(q, sizeof q, p, ".index", "");
         if (!json_object_get(h, "index")) return errf(X, q, "required but missing");
         hc->index = -1;
         if ((s = read_int(X, h, p, "index", 0, c->model.benches, &hc->index))) return s;
@@ -679,11 +694,11 @@ static dragon_status read_handles(ctx *X, json_t *cl, dragon_case_t *c)
         if ((s = read_num(X, h, p, "speed", 0, NULL, &hc->speed, NULL))) return s;
         if (!hc->x.present && !hc->y.present && !hc->speed.present)
             return errf(X, p, "claims nothing: give at least one of x, y, speed");
-        snprintf(q, sizeof q, "%s.x", p);
+        join3(q, sizeof q, p, ".x", "");
         NEED(fabs(hc->x.value) <= 1e4, q, &hc->x, "must be within 10 km of the centre");
-        snprintf(q, sizeof q, "%s.y", p);
+        join3(q, sizeof q, p, ".y", "");
         NEED(fabs(hc->y.value) <= 1e4, q, &hc->y, "must be within 10 km of the centre");
-        snprintf(q, sizeof q, "%s.speed", p);
+        join3(q, sizeof q, p, ".speed", "");
         NEED(hc->speed.value >= 0 && hc->speed.value <= 1e3, q, &hc->speed, "must be >= 0 and <= 1000 m/s");
     }
     return DRAGON_OK;
@@ -952,7 +967,7 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
     if (!root) {
         if (err) {
             memset(err, 0, sizeof *err);
-            snprintf(err->source, sizeof err->source, "%s", X.source);
+            join3(err->source, sizeof err->source, X.source, "", "");
             err->line = je.line > 0 ? je.line : 1;
             err->column = je.column > 0 ? je.column : 1;
             /* jansson points at the last character of the token it names
@@ -989,11 +1004,11 @@ dragon_status dragon_case_load_string(const char *text, size_t len, const char *
         s = errf(&X, "id", "must be a non-empty string of at most %zu bytes", sizeof c->id - 1);
         goto out;
     }
-    snprintf(c->id, sizeof c->id, "%s", json_string_value(id));
+    join3(c->id, sizeof c->id, json_string_value(id), "", "");
     json_t *src = json_object_get(root, "source");
     if (src) {
         if (!json_is_string(src)) { s = errf(&X, "source", "must be a string, not %s", type_name(src)); goto out; }
-        snprintf(c->source, sizeof c->source, "%s", json_string_value(src));
+        join3(c->source, sizeof c->source, json_string_value(src), "", "");
     }
     json_t *note = json_object_get(root, "note");
     if (note && !json_is_string(note)) { s = errf(&X, "note", "must be a string, not %s", type_name(note)); goto out; }
@@ -1028,7 +1043,7 @@ dragon_status dragon_case_load_file(const char *path, dragon_case_t *c, dragon_e
     if (!f) {
         if (err) {
             memset(err, 0, sizeof *err);
-            snprintf(err->source, sizeof err->source, "%s", path);
+            join3(err->source, sizeof err->source, path, "", "");
             snprintf(err->text, sizeof err->text, "cannot open the file");
         }
         return DRAGON_E_IO;
@@ -1045,7 +1060,7 @@ dragon_status dragon_case_load_file(const char *path, dragon_case_t *c, dragon_e
             fclose(f);
             if (err) {
                 memset(err, 0, sizeof *err);
-                snprintf(err->source, sizeof err->source, "%s", path);
+                join3(err->source, sizeof err->source, path, "", "");
                 snprintf(err->text, sizeof err->text, "file larger than 16 MiB: not a case file");
             }
             return DRAGON_E_PARSE;
@@ -1061,7 +1076,7 @@ dragon_status dragon_case_load_file(const char *path, dragon_case_t *c, dragon_e
         free(buf);
         if (err) {
             memset(err, 0, sizeof *err);
-            snprintf(err->source, sizeof err->source, "%s", path);
+            join3(err->source, sizeof err->source, path, "", "");
             snprintf(err->text, sizeof err->text, "read error (is it a directory?)");
         }
         return DRAGON_E_IO;
