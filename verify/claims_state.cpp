@@ -86,11 +86,12 @@ template <class F> bool for_each_level(const dragon_case_t &c, long max_prec, st
 
 // One value against its claim: ad = |val - claimed| with the claimed decimal put into
 // a ball at ap bits, then within or outside the tolerance ball tol, or undecided.
-ValueCheck::R against(const arb_t val, const dragon_number_t &n, const std::string &field, const arb_t tol, long ap,
-                      arb_t ad)
+// field() names the value for need_decimal's error, made only when it throws.
+template <class Field>
+ValueCheck::R against(const arb_t val, const dragon_number_t &n, const Field &field, const arb_t tol, long ap, arb_t ad)
 {
     Ball claimed;
-    need_decimal(claimed.v, n, field.c_str(), ap);
+    if (!n.text[0] || !ball_from_decimal(claimed.v, n.text, ap)) need_decimal(claimed.v, n, field().c_str(), ap);
     arb_sub(ad, val, claimed.v, ap);
     arb_abs(ad, ad);
     return arb_le(ad, tol) ? ValueCheck::WITHIN : arb_gt(ad, tol) ? ValueCheck::OUTSIDE : ValueCheck::UNDECIDED;
@@ -128,7 +129,7 @@ std::vector<ValueCheck> check_state_values(const dragon_case_t &c, long max_prec
             const dragon_handle_claim_t &h = c.handles[v.entry];
             const dragon_number_t &n = v.quantity == 'x' ? h.x : v.quantity == 'y' ? h.y : h.speed;
             const arb_struct *val = (v.quantity == 'x' ? st.x : v.quantity == 'y' ? st.y : st.speed)[h.index].v;
-            std::string field = "claim.handles[" + std::to_string(v.entry) + "]." + (v.quantity == 's' ? "speed" : std::string(1, v.quantity));
+            auto field = [&] { return "claim.handles[" + std::to_string(v.entry) + "]." + (v.quantity == 's' ? "speed" : std::string(1, v.quantity)); };
             v.result = against(val, n, field, tol.v, ap, ad.v);
             v.distance = std::fmax(0.0, ball_lo(ad.v));
             v.prec = prec;
@@ -172,7 +173,7 @@ Outcome decide_state(Ctx &X)
             for (auto &e : q) {
                 if (!e.n->present) continue;
                 ++total;
-                std::string field = "claim.handles[" + std::to_string(i) + "]." + e.name;
+                auto field = [&] { return "claim.handles[" + std::to_string(i) + "]." + e.name; };
                 ValueCheck::R r = against(e.v, *e.n, field, tol.v, ap, ad.v);
                 const char *res;
                 if (r == ValueCheck::WITHIN) { ++within; res = "within"; }
