@@ -180,13 +180,13 @@ bool at_precision(const arb_t X, slong prec)
 // F is strictly monotone on X, while N(X) subset of X gives existence (Brouwer).
 // The later iterations X <- N(X) intersect X keep the root.
 bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
-                     double x0, double h0, arb_t X, slong prec, std::string &why)
+                     double x0, double h0, arb_t X, slong prec, std::string &why, int tries)
 {
     Ball m, fm, dfx, N, tmp;
     arb_set_d(X, x0);
     mag_set_d(arb_radref(X), h0);
     bool ok = false;
-    for (int it = 0; it < 60; ++it) {
+    for (int it = 0; it < 60 && (ok || it < tries); ++it) {
         arb_get_mid_arb(m.v, X);
         F(fm.v, m.v);
         dF(dfx.v, X);
@@ -334,7 +334,8 @@ bool spiral_link_delta(const arb_t Th, const arb_t D2, const arb_t pi, double hi
 
 // theta with S(theta) = U for every U in the ball, by interval Newton on the
 // strictly increasing S (S' = b sqrt(1 + theta^2) > 0), from hint +- h0.
-bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why)
+bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why,
+                        int tries)
 {
     auto F = [&](arb_t o, const arb_t x) {
         arclength(o, b, x, prec);
@@ -347,7 +348,7 @@ bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, ar
         arb_sqrt(q.v, q.v, prec);
         arb_mul(o, q.v, b, prec);
     };
-    return interval_newton(F, dF, hint, h0, out, prec, why);
+    return interval_newton(F, dF, hint, h0, out, prec, why, tries);
 }
 
 }  // namespace detail

@@ -108,11 +108,22 @@ void arclength(arb_t out, const arb_t b, const arb_t th, slong prec);
 /// Interval Newton with epsilon-inflation from x0 +- h0: F(out, m) encloses F at
 /// the exact point m for every parameter in the boxes, dF(out, X) encloses F' over
 /// X. On success X holds an enclosure of the unique root of F in X (0 is not in
-/// F'(X), and N(X) subset of X proves existence).
+/// F'(X), and N(X) subset of X proves existence). tries: the steps allowed before that
+/// proof (inflations and halvings), at most 60 steps in all.
 bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std::function<void(arb_t, const arb_t)> &dF,
-                     double x0, double h0, arb_t X, slong prec, std::string &why);
+                     double x0, double h0, arb_t X, slong prec, std::string &why, int tries = 60);
+/// The tries of an interval Newton over a box of parameters whose caller splits the
+/// box when it fails (a path link, a point of a path over a ball of arc lengths): its
+/// starting box already spans the root's spread over the parameters, so what the
+/// steps before the proof do -- double the box, or halve it where F' is not proven
+/// apart from 0 -- rarely helps after a few. On the U-turn's covers the first 60 such
+/// steps of the failing links and points were half the CPU: halves of the box, each
+/// far narrower, are proven sooner. A failure proves nothing, so this changes only
+/// which boxes are split, never a verdict's soundness.
+constexpr int BOX_NEWTON_TRIES = 12;
 /// theta with S(theta) = U for every U in the ball (interval Newton from hint +- h0).
-bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why);
+bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why,
+                        int tries = 60);
 /// The spiral link g(delta) = delta^2 + 4 th (th+delta) sin^2(delta/2) - D2 and its partials.
 void link_g(arb_t out, const arb_t th, const arb_t delta, const arb_t D2, slong prec);
 void link_g_th(arb_t out, const arb_t th, const arb_t delta, slong prec);

@@ -82,7 +82,9 @@ bool spiral_theta(const BallPiece &q, const arb_t U, arb_t th, slong prec, std::
     }
     double w = ball_hi(U) - ball_lo(U);
     double h0 = 1e-12 * (1 + hint) + 2.0 * w / (q.bd * std::sqrt(1 + hint * hint));
-    return theta_of_arclength(q.b.v, U, hint, h0, th, prec, why);
+    // over a ball of arc lengths, a failure fails the link or box that asked, which is
+    // then split (BOX_NEWTON_TRIES); a point keeps every try
+    return theta_of_arclength(q.b.v, U, hint, h0, th, prec, why, arb_is_exact(U) ? 60 : BOX_NEWTON_TRIES);
 }
 
 void arc_pt(const BallPiece &q, int j, const arb_t s, PathPt &o, slong prec)
