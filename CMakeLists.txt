@@ -49,7 +49,7 @@ configure_file(scripts/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/dragon/v
 # src/core: the kinematics (C11, libm and C11 threads only); src/io: files, pictures, the viewer's
 # page; src/cli: the dragon command
 set(DRAGON_CORE_SOURCES src/core/status.c src/core/model.c src/core/spiral.c src/core/chain.c src/core/geom.c
-    src/core/collide.c src/core/pitch.c src/core/uturn.c src/core/path.c)
+    src/core/collide.c src/core/pitch.c src/core/uturn.c src/core/path.c src/core/par.c)
 # the viewer's page, embedded as a C string at build time
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/io/view.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/view_html.c

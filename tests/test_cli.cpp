@@ -223,6 +223,15 @@ BOOST_AUTO_TEST_CASE(uturn_commands)
     BOOST_REQUIRE_EQUAL(r.status, 0);
     for (const char *k : {"\"speed_lo\":1.24626635", "\"speed_hi\":1.24626635", "\"handle\":3", "\"piece\":\"arc 1\"", "\"t_lo\":14.47"})
         BOOST_CHECK_MESSAGE(r.out.find(k) != std::string::npos, "maxspeed --json lacks " << k);
+    // the scans spread over the cores (src/core/par.h) give the same answer, to the
+    // last digit, on one core
+    if (run_shell("taskset -c 0 true").status == 0) {
+        for (const char *a : {"maxspeed --json", "pitch --json"}) {
+            Run one = run_shell("taskset -c 0 " + std::string(DRAGON_BIN) + " " + a), all = run(a);
+            BOOST_REQUIRE_EQUAL(one.status, 0);
+            BOOST_CHECK_EQUAL(one.out, all.out);
+        }
+    }
     r = run("trace --path uturn --step 50");
     BOOST_REQUIRE_EQUAL(r.status, 0);
     std::istringstream in(r.out);

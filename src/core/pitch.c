@@ -5,11 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
-#ifndef __STDC_NO_THREADS__
-#include <stdatomic.h>
-#include <threads.h>
-#endif
+#include "par.h"
 
 dragon_status dragon_pitch_feasible(const dragon_model_t *m, double R, double tol_t, dragon_feasibility_t *out)
 {
@@ -43,19 +39,12 @@ static dragon_status feasible_at(const dragon_model_t *base, double p, double R,
 #define MAX_SCAN 4096
 
 /* The scan's samples are independent runs: they are spread over the machine's
-   cores (C11 threads, each taking the next sample; one after the other where the C
-   library has no <threads.h>), and read in order after, so the result is the same
-   as one after the other. */
-#define SCAN_THREADS_MAX 16
+   cores (par.h), and read in order after, so the result is the same as one after
+   the other. */
 typedef struct scan_job {
     const dragon_model_t *m;
     double R, lo, hi;
     int n;
-#ifndef __STDC_NO_THREADS__
-    atomic_int next;
-#else
-    int next;
-#endif
     dragon_feasibility_t *res; /* each sample's run (its collision steers the narrowing) */
     dragon_status *status;
 } scan_job;
@@ -65,34 +54,10 @@ static double scan_pitch(double lo, double hi, int n, int i)
     return lo + (hi - lo) * (double)i / (double)(n - 1);
 }
 
-static int scan_worker(void *arg)
+static void scan_sample(void *arg, int i)
 {
     scan_job *j = arg;
-    for (;;) {
-#ifndef __STDC_NO_THREADS__
-        int i = atomic_fetch_add(&j->next, 1);
-#else
-        int i = j->next++;
-#endif
-        if (i >= j->n) return 0;
-        j->status[i] = feasible_at(j->m, scan_pitch(j->lo, j->hi, j->n, i), j->R, SCAN_TOL_T, &j->res[i]);
-    }
-}
-
-static void run_scan(scan_job *job)
-{
-#ifndef __STDC_NO_THREADS__
-    long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-    int nt = cpus > 1 ? (int)(cpus < SCAN_THREADS_MAX ? cpus : SCAN_THREADS_MAX) : 1;
-    if (nt > job->n) nt = job->n;
-    thrd_t th[SCAN_THREADS_MAX];
-    int started = 0;
-    while (started + 1 < nt && thrd_create(&th[started], scan_worker, job) == thrd_success) ++started;
-    scan_worker(job); /* this thread too; a thread that could not start leaves its share here */
-    for (int i = 0; i < started; ++i) thrd_join(th[i], NULL);
-#else
-    scan_worker(job); /* no C11 threads: one sample after the other */
-#endif
+    j->status[i] = feasible_at(j->m, scan_pitch(j->lo, j->hi, j->n, i), j->R, SCAN_TOL_T, &j->res[i]);
 }
 
 /* The smallest margin of benches k and km over the approach at pitch p, looked for
@@ -248,10 +213,10 @@ dragon_status dragon_pitch_min(const dragon_model_t *m, double R, double lo, dou
     int prev = -1, first_feasible = -1;
     double prev_p = lo;
     dragon_feasibility_t f;
-    scan_job job = {m, R, lo, hi, n_scan, 0, malloc(sizeof(dragon_feasibility_t) * (size_t)n_scan),
+    scan_job job = {m, R, lo, hi, n_scan, malloc(sizeof(dragon_feasibility_t) * (size_t)n_scan),
                     malloc(sizeof(dragon_status) * (size_t)n_scan)};
     if (!job.res || !job.status) { free(job.res); free(job.status); return DRAGON_E_NOMEM; }
-    run_scan(&job);
+    dragon_par_for(n_scan, scan_sample, &job);
     for (int i = 0; i < n_scan; ++i) {
         double p = scan_pitch(lo, hi, n_scan, i);
         if (job.status[i] != DRAGON_OK) {

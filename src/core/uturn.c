@@ -1,5 +1,6 @@
 /* uturn.c - the U-turn path, the chain on it and the head-speed limit (dragon/uturn.h). */
 #include "dragon/uturn.h"
+#include "par.h"
 #include "dragon/spiral.h"
 #include <float.h>
 #include <math.h>
@@ -305,6 +306,78 @@ static dragon_status least_cos(const dragon_model_t *m, const dragon_path_t *u, 
    smallest cosine over -100..100 s is 0.31). */
 #define DIP_COS 0.25
 
+/* The scan and the candidates' zooms are independent pieces of work, spread over the
+   machine's cores (par.h): the scan in SCAN_CHUNKS runs of consecutive samples, each
+   chain warm-started from the one before it in its run and the run's first cold; each
+   candidate's zoom from a cold chain. The results are read in order after, so they do
+   not depend on the number of cores (a chain's warm start changes only its last bits). */
+#define SCAN_CHUNKS 8
+typedef struct ratio_job {
+    const dragon_model_t *m;
+    const dragon_path_t *u;
+    double u0, t0, t1, step;
+    int ns;
+    double *g, *c;
+    dragon_status *sst; /* per sample */
+    /* the candidates */
+    const sample *peaks, *dips;
+    int np, nd;
+    struct cand { dragon_status s; int used, evals; double gm, tm, a, b; } *cand;
+} ratio_job;
+
+static void scan_chunk(void *arg, int q)
+{
+    ratio_job *j = arg;
+    const int from = (int)((long)j->ns * q / SCAN_CHUNKS), to = (int)((long)j->ns * (q + 1) / SCAN_CHUNKS);
+    dragon_state_t *st = to > from ? dragon_state_alloc(j->m->benches) : NULL;
+    for (int i = from; i < to; ++i) {
+        double t = i + 1 == j->ns ? j->t1 : j->t0 + i * j->step;
+        j->sst[i] = st ? dragon_path_ratio_at(j->m, j->u, j->u0 + j->m->head_speed * t, st, &j->g[i], NULL) : DRAGON_E_NOMEM;
+        if (j->sst[i] == DRAGON_OK) j->c[i] = min_rear_cos(st);
+    }
+    dragon_state_free(st);
+}
+
+static void zoom_candidate(void *arg, int jc)
+{
+    ratio_job *j = arg;
+    struct cand *o = &j->cand[jc];
+    int dip = jc >= PEAK_CANDIDATES, jj = dip ? jc - PEAK_CANDIDATES : jc;
+    o->used = 0;
+    o->evals = 0;
+    o->s = DRAGON_OK;
+    if (jj >= (dip ? j->nd : j->np)) return;
+    o->used = 1;
+    const dragon_model_t *m = j->m;
+    const dragon_path_t *u = j->u;
+    const double u0 = j->u0, t0 = j->t0, t1 = j->t1, step = j->step, v = m->head_speed;
+    const int ns = j->ns;
+    dragon_state_t *st = dragon_state_alloc(m->benches);
+    if (!st) { o->s = DRAGON_E_NOMEM; return; }
+    dragon_status s = DRAGON_OK;
+    int i = (int)(dip ? j->dips[jj].t : j->peaks[jj].t);
+    double ta = i == 0 ? t0 : t0 + (i - 1) * step, tb = i + 1 >= ns ? t1 : fmin(t1, t0 + (i + 1) * step);
+    if (dip) {
+        /* the spike sits where the cosine is least; its width is about where
+           the cosine has doubled: cos ~ c0 + c2 (t - tc)^2 / 2 */
+        double tc, c0, e = 0, r;
+        s = least_cos(m, u, u0, st, ta, tb, &tc, &c0, &o->evals);
+        double w = 1e-6 * step;
+        for (int z = 0; z < 40 && s == DRAGON_OK; ++z, w *= 2) {
+            if (tc - w < ta && tc + w > tb) break;
+            s = dragon_path_ratio_at(m, u, u0 + v * fmin(tb, tc + w), st, &r, NULL);
+            ++o->evals;
+            e = min_rear_cos(st);
+            if (e > 2 * c0 + 1e-12) break;
+        }
+        ta = fmax(ta, tc - 2 * w);
+        tb = fmin(tb, tc + 2 * w);
+    }
+    if (s == DRAGON_OK) s = zoom_peak(m, u, u0, st, ta, tb, &o->gm, &o->tm, &o->a, &o->b, &o->evals);
+    o->s = s;
+    dragon_state_free(st);
+}
+
 dragon_status dragon_path_max_ratio(const dragon_model_t *m, const dragon_path_t *u, double u0, double t0, double t1,
                                     double step, double limit, dragon_maxspeed_t *out)
 {
@@ -317,16 +390,17 @@ dragon_status dragon_path_max_ratio(const dragon_model_t *m, const dragon_path_t
     int ns = (int)ceil((t1 - t0) / step) + 1;
     double *g = malloc(sizeof(double) * (size_t)ns);
     double *c = malloc(sizeof(double) * (size_t)ns);
+    dragon_status *sst = malloc(sizeof(dragon_status) * (size_t)ns);
     sample *peaks = malloc(sizeof(sample) * (size_t)ns);
     sample *dips = malloc(sizeof(sample) * (size_t)ns);
-    dragon_status s = (!g || !c || !peaks || !dips) ? DRAGON_E_NOMEM : DRAGON_OK;
+    struct cand cand[2 * PEAK_CANDIDATES];
+    dragon_status s = (!g || !c || !sst || !peaks || !dips) ? DRAGON_E_NOMEM : DRAGON_OK;
     double v = m->head_speed;
     int evals = 0;
-    for (int i = 0; i < ns && s == DRAGON_OK; ++i, ++evals) {
-        double t = i + 1 == ns ? t1 : t0 + i * step;
-        s = dragon_path_ratio_at(m, u, u0 + v * t, st, &g[i], NULL);
-        if (s == DRAGON_OK) c[i] = min_rear_cos(st);
-    }
+    ratio_job job = {m, u, u0, t0, t1, step, ns, g, c, sst, peaks, dips, 0, 0, cand};
+    if (s == DRAGON_OK) dragon_par_for(SCAN_CHUNKS, scan_chunk, &job);
+    /* as one after the other: the first sample that failed ends the scan */
+    for (int i = 0; i < ns && s == DRAGON_OK; ++i, ++evals) s = sst[i];
     /* candidates: the scan's local maxima of the ratio, and its local minima of
        min_rear_cos (a spike narrower than the scan step shows there first) */
     int np = 0, nd = 0;
@@ -339,40 +413,25 @@ dragon_status dragon_path_max_ratio(const dragon_model_t *m, const dragon_path_t
     if (s == DRAGON_OK) {
         qsort(peaks, (size_t)np, sizeof *peaks, by_g_desc);
         qsort(dips, (size_t)nd, sizeof *dips, by_g_desc); /* the smallest cosines first */
+        job.np = np;
+        job.nd = nd;
+        dragon_par_for(2 * PEAK_CANDIDATES, zoom_candidate, &job);
     }
     double best = -1, bt = 0, blo = 0, bhi = 0, lip = 0;
     for (int j = 0; j < 2 * PEAK_CANDIDATES && s == DRAGON_OK; ++j) {
+        if (!cand[j].used) continue;
+        evals += cand[j].evals;
+        s = cand[j].s;
+        if (s != DRAGON_OK) break;
         int dip = j >= PEAK_CANDIDATES, jj = dip ? j - PEAK_CANDIDATES : j;
-        if (jj >= (dip ? nd : np)) continue;
         int i = (int)(dip ? dips[jj].t : peaks[jj].t);
-        double ta = i == 0 ? t0 : t0 + (i - 1) * step, tb = i + 1 >= ns ? t1 : fmin(t1, t0 + (i + 1) * step);
-        if (dip) {
-            /* the spike sits where the cosine is least; its width is about where
-               the cosine has doubled: cos ~ c0 + c2 (t - tc)^2 / 2 */
-            double tc, c0, e = 0, r;
-            s = least_cos(m, u, u0, st, ta, tb, &tc, &c0, &evals);
-            if (s != DRAGON_OK) break;
-            double w = 1e-6 * step;
-            for (int z = 0; z < 40 && s == DRAGON_OK; ++z, w *= 2) {
-                if (tc - w < ta && tc + w > tb) break;
-                s = dragon_path_ratio_at(m, u, u0 + v * fmin(tb, tc + w), st, &r, NULL);
-                ++evals;
-                e = min_rear_cos(st);
-                if (e > 2 * c0 + 1e-12) break;
-            }
-            if (s != DRAGON_OK) break;
-            ta = fmax(ta, tc - 2 * w);
-            tb = fmin(tb, tc + 2 * w);
-        }
-        double gm, tm, a, b;
-        s = zoom_peak(m, u, u0, st, ta, tb, &gm, &tm, &a, &b, &evals);
-        if (s == DRAGON_OK && gm > best) {
-            best = gm;
-            bt = tm;
-            blo = a;
-            bhi = b;
+        if (cand[j].gm > best) {
+            best = cand[j].gm;
+            bt = cand[j].tm;
+            blo = cand[j].a;
+            bhi = cand[j].b;
             double ga = i > 0 ? g[i - 1] : g[i], gb = i + 1 < ns ? g[i + 1] : g[i];
-            lip = fmax(fabs(gm - ga), fabs(gm - gb)) / step;
+            lip = fmax(fabs(best - ga), fabs(best - gb)) / step;
         }
     }
     if (s == DRAGON_OK && best > 0) {
@@ -395,6 +454,7 @@ dragon_status dragon_path_max_ratio(const dragon_model_t *m, const dragon_path_t
     out->samples = evals;
     free(g);
     free(c);
+    free(sst);
     free(peaks);
     free(dips);
     dragon_state_free(st);
