@@ -708,6 +708,31 @@ BOOST_AUTO_TEST_CASE(decimals_become_balls_holding_the_exact_rational)
         mpz_clear(m);
     }
     Ball b;
-    for (const char *bad : {"", "-", ".", "1.2.3", "1e", "1e+", "0x10", "1,5", "nan", "inf", "1e100001", " 1"})
+    for (const char *bad : {"", "-", ".", "1.2.3", "1e", "1e+", "0x10", "1,5", "nan", "inf", "1e100001", " 1", "1e 5", "1e+ 5", "1e-"})
         BOOST_CHECK_MESSAGE(!ball_from_decimal(b.v, bad, 128), bad);
+}
+
+// BOX_NEWTON_TRIES: an interval Newton allowed fewer steps before its proof only fails
+// sooner -- it returns false and claims nothing -- and with every try it proves the
+// same root. Here F(x) = x - 1 and F' is enclosed by [-1, 1] (true, and useless) until
+// the box is narrower than 2^-20: the proof needs ~20 halvings first.
+BOOST_AUTO_TEST_CASE(newton_with_fewer_tries_fails_rather_than_proves_less)
+{
+    auto F = [](arb_t o, const arb_t x) { arb_sub_ui(o, x, 1, 128); };
+    auto dF = [](arb_t o, const arb_t X) {
+        if (mag_cmp_2exp_si(arb_radref(X), -20) > 0) { arb_zero(o); mag_one(arb_radref(o)); }  // [-1, 1]: holds F' = 1
+        else arb_one(o);
+    };
+    Ball X, Y, r;
+    arb_one(r.v);
+    std::string why;
+    BOOST_CHECK(!detail::interval_newton(F, dF, 1.0 + 1e-9, 1.0, X.v, 128, why, detail::BOX_NEWTON_TRIES));
+    BOOST_CHECK(why.find("did not contract") != std::string::npos);
+    BOOST_REQUIRE(detail::interval_newton(F, dF, 1.0 + 1e-9, 1.0, X.v, 128, why));
+    BOOST_CHECK(arb_contains(X.v, r.v));
+    // where the proof comes early, both prove the same ball
+    BOOST_REQUIRE(detail::interval_newton(F, dF, 1.0 + 1e-9, 1e-7, X.v, 128, why, detail::BOX_NEWTON_TRIES));
+    BOOST_REQUIRE(detail::interval_newton(F, dF, 1.0 + 1e-9, 1e-7, Y.v, 128, why));
+    BOOST_CHECK(arb_equal(X.v, Y.v));
+    BOOST_CHECK(arb_contains(X.v, r.v));
 }

@@ -55,6 +55,10 @@ bool parse_decimal(const char *s, mpz_t m, long &e)
     }
     if (!any) return false;
     if (*p) {
+        // an exponent is digits after an optional sign ("1e 5" is no number: strtol
+        // would skip the space)
+        const char *d = p + 1 + (p[1] == '+' || p[1] == '-');
+        if (*d < '0' || *d > '9') return false;
         char *end;
         errno = 0;
         ex = std::strtol(p + 1, &end, 10);

@@ -110,25 +110,43 @@ struct Sax {
     virtual ~Sax() = default;
     int depth = 0;     // the depth of the element being started or ended (the root's is 0)
     bool dtd = false;  // the part declares a DTD
+    bool failed = false;              // a handler threw (out of memory): the parse was stopped
+    xmlParserCtxtPtr ctxt = nullptr;  // for xmlStopParser
     virtual void start(const char *name, int nattr, const xmlChar **attrs) = 0;
     virtual void end() = 0;
     virtual void text(const char *s, int len) = 0;
 };
 
+// No exception may unwind through libxml2's C frames: a handler's (bad_alloc) stops
+// the parse instead, and parse_sax reports it.
+template <class F> void guarded(Sax *h, F &&f)
+{
+    if (h->failed) return;
+    try {
+        f();
+    } catch (...) {
+        h->failed = true;
+        xmlStopParser(h->ctxt);
+    }
+}
 void sax_start(void *u, const xmlChar *local, const xmlChar *, const xmlChar *, int, const xmlChar **, int nattr, int,
                const xmlChar **attrs)
 {
     Sax *h = static_cast<Sax *>(u);
-    h->start((const char *)local, nattr, attrs);
+    guarded(h, [&] { h->start((const char *)local, nattr, attrs); });
     ++h->depth;
 }
 void sax_end(void *u, const xmlChar *, const xmlChar *, const xmlChar *)
 {
     Sax *h = static_cast<Sax *>(u);
     --h->depth;
-    h->end();
+    guarded(h, [&] { h->end(); });
 }
-void sax_text(void *u, const xmlChar *s, int len) { static_cast<Sax *>(u)->text((const char *)s, len); }
+void sax_text(void *u, const xmlChar *s, int len)
+{
+    Sax *h = static_cast<Sax *>(u);
+    guarded(h, [&] { h->text((const char *)s, len); });
+}
 void sax_dtd(void *u, const xmlChar *, const xmlChar *, const xmlChar *) { static_cast<Sax *>(u)->dtd = true; }
 
 // an attribute's value by local name ("" when absent), from SAX2's (localname,
@@ -162,6 +180,7 @@ bool parse_sax(const std::string &text, const std::string &what, Sax &h, std::st
     if (c->sax != (xmlSAXHandlerPtr)&xmlDefaultSAXHandler) xmlFree(c->sax);
     c->sax = &sax;
     c->userData = &h;
+    h.ctxt = c;
     xmlCtxtUseOptions(c, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
     xmlParseDocument(c);
     const bool ok = c->wellFormed;
@@ -169,6 +188,8 @@ bool parse_sax(const std::string &text, const std::string &what, Sax &h, std::st
     const int line = c->lastError.line;
     c->sax = nullptr;  // ours, on the stack
     xmlFreeParserCtxt(c);
+    h.ctxt = nullptr;
+    if (h.failed) { err = what + ": out of memory while reading it"; return false; }
     // a DTD first: its entities are not declared (the handler takes none), so using one
     // also makes the part malformed
     if (h.dtd) { err = what + ": holds a DTD (<!DOCTYPE ...>), which no .xlsx part may"; return false; }
