@@ -118,9 +118,12 @@ bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std
 /// steps before the proof do -- double the box, or halve it where F' is not proven
 /// apart from 0 -- rarely helps after a few. On the U-turn's covers the first 60 such
 /// steps of the failing links and points were half the CPU: halves of the box, each
-/// far narrower, are proven sooner. A failure proves nothing, so this changes only
+/// far narrower, are proven sooner. Of the ~33k box runs that do prove their root on
+/// the U-turn's safe_until, all but ~40 do so within 6 steps; with 6 tries the cover
+/// does 16 % fewer Newton steps and 23 % fewer path evaluations than with 12 (and
+/// splits 750 boxes instead of 762). A failure proves nothing, so this changes only
 /// which boxes are split, never a verdict's soundness.
-constexpr int BOX_NEWTON_TRIES = 12;
+constexpr int BOX_NEWTON_TRIES = 6;
 /// theta with S(theta) = U for every U in the ball (interval Newton from hint +- h0).
 bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why,
                         int tries = 60);
