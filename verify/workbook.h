@@ -6,9 +6,11 @@
 // inline string's characters), never a value re-printed from a double, so the
 // verifier can read it as the exact decimal written. read_book fails (false, with
 // the file, the part or sheet, and what is wrong) on anything that is not a
-// readable workbook: not a zip, a missing part, malformed XML, a cell reference
-// that cannot be parsed. Layout problems (missing labels, wrong shape) are the
-// caller's to report, with sheet and cell.
+// readable workbook: not a zip, a missing part, malformed XML, a part with a DTD
+// (which OPC forbids; their entities are not expanded), a cell reference that cannot
+// be parsed. Layout problems (missing labels, wrong shape) are the caller's to
+// report, with sheet and cell. Sheets and shared strings are read by SAX (libxml2),
+// the small parts as trees.
 #ifndef DRAGON_VERIFY_WORKBOOK_H
 #define DRAGON_VERIFY_WORKBOOK_H
 #include <map>
