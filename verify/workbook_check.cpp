@@ -182,8 +182,7 @@ WorkbookReport check_workbook(const std::string &path, const WorkbookOptions &op
     rep.file = path;
     xlsx::Book book;
     std::string err;
-    bool rb = xlsx::read_book(path, book, err);
-    if (!rb) {
+    if (!xlsx::read_book(path, book, err)) {
         rep.bad_input = true;
         rep.error = err;
         return rep;

@@ -112,7 +112,9 @@ typedef struct dragon_maxspeed_t {
  * point of [t_lo, t_hi], ratio_hi adds |g'| (t_hi - t_lo) with |g'| estimated
  * from the scan. A heuristic: a peak narrower than step/2048, or a twenty-first
  * local maximum, could be missed (the audit's max_head_speed claims measure how
- * often); dragon-verify's max_head_speed claim proves the digits.
+ * often); dragon-verify's max_head_speed claim proves the digits. The scan and
+ * the zooms run on the machine's cores (C11 threads; the result does not depend
+ * on how many).
  */
 dragon_status dragon_uturn_max_ratio(const dragon_model_t *m, const dragon_uturn_t *u, double t0, double t1,
                                      double step, double limit, dragon_maxspeed_t *out);
