@@ -718,6 +718,7 @@ BOOST_AUTO_TEST_CASE(decimals_become_balls_holding_the_exact_rational)
 // the box is narrower than 2^-20: the proof needs ~20 halvings first.
 BOOST_AUTO_TEST_CASE(newton_with_fewer_tries_fails_rather_than_proves_less)
 {
+    static_assert(detail::BOX_NEWTON_TRIES < 20, "the case below needs ~20 halvings before its proof");
     auto F = [](arb_t o, const arb_t x) { arb_sub_ui(o, x, 1, 128); };
     auto dF = [](arb_t o, const arb_t X) {
         if (mag_cmp_2exp_si(arb_radref(X), -20) > 0) { arb_zero(o); mag_one(arb_radref(o)); }  // [-1, 1]: holds F' = 1
@@ -735,4 +736,13 @@ BOOST_AUTO_TEST_CASE(newton_with_fewer_tries_fails_rather_than_proves_less)
     BOOST_REQUIRE(detail::interval_newton(F, dF, 1.0 + 1e-9, 1e-7, Y.v, 128, why));
     BOOST_CHECK(arb_equal(X.v, Y.v));
     BOOST_CHECK(arb_contains(X.v, r.v));
+    // the rule: a box gets the cap; a point and a ball narrower than 2^-30 of itself do not
+    Ball box, narrow;
+    arb_set_d(box.v, 14.0);
+    mag_set_d(arb_radref(box.v), 0.1);
+    arb_set_d(narrow.v, 14.0);
+    mag_set_d(arb_radref(narrow.v), 1e-15);
+    BOOST_CHECK_EQUAL(detail::newton_tries(box.v), detail::BOX_NEWTON_TRIES);
+    BOOST_CHECK_EQUAL(detail::newton_tries(narrow.v), 60);
+    BOOST_CHECK_EQUAL(detail::newton_tries(r.v), 60);
 }

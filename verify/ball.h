@@ -124,6 +124,13 @@ bool interval_newton(const std::function<void(arb_t, const arb_t)> &F, const std
 /// splits 750 boxes instead of 762). A failure proves nothing, so this changes only
 /// which boxes are split, never a verdict's soundness.
 constexpr int BOX_NEWTON_TRIES = 6;
+/// The tries for a Newton whose parameter is this ball: BOX_NEWTON_TRIES for a box, 60
+/// for a point or a ball narrower than 2^-30 of its size (a follower of a point head
+/// is such a ball: no one splits it, and narrow problems gain nothing from the cap).
+inline int newton_tries(const arb_t param)
+{
+    return arb_is_exact(param) || arb_rel_accuracy_bits(param) > 30 ? 60 : BOX_NEWTON_TRIES;
+}
 /// theta with S(theta) = U for every U in the ball (interval Newton from hint +- h0).
 bool theta_of_arclength(const arb_t b, const arb_t U, double hint, double h0, arb_t out, slong prec, std::string &why,
                         int tries = 60);

@@ -452,8 +452,8 @@ bool path_link_one(const BallPath &p, const PathPt &lead, const arb_t Sk, const 
         arb_mul_2exp_si(o, o, 1);
     };
     double h0 = 1e-10 + (ball_hi(Sk) - ball_lo(Sk));  // the follower moves about as far as its leader
-    // a box of leaders: path_link splits it when this fails (BOX_NEWTON_TRIES)
-    if (!interval_newton(F, dF, hint, h0, out, prec, why, arb_is_exact(Sk) ? 60 : BOX_NEWTON_TRIES)) return false;
+    // a box of leaders: path_link splits it when this fails (newton_tries)
+    if (!interval_newton(F, dF, hint, h0, out, prec, why, newton_tries(Sk))) return false;
     // behind the leader: a hint pointing ahead must not yield a root there
     if (!arb_lt(out, Sk)) {
         why = "the link root is not proven behind its leader";

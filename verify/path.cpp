@@ -73,9 +73,9 @@ void spiral_raw(const BallPiece &q, const arb_t th, Ball X[2], Ball T[2], slong 
 }
 
 // theta with S(theta) = U (U a ball) by interval Newton on the increasing S
-// point: the arc length asked for is one number (U itself is not exact: S_min is an
-// enclosure)
-bool spiral_theta(const BallPiece &q, const arb_t U, bool point, arb_t th, slong prec, std::string &why)
+// tries: newton_tries of the arc length asked for (U itself is never exact: S_min is
+// an enclosure)
+bool spiral_theta(const BallPiece &q, const arb_t U, int tries, arb_t th, slong prec, std::string &why)
 {
     double um = ball_mid(U), hint;
     if (dragon_spiral_theta_of_arclength(q.bd, um, &hint, nullptr) != DRAGON_OK) {
@@ -84,9 +84,9 @@ bool spiral_theta(const BallPiece &q, const arb_t U, bool point, arb_t th, slong
     }
     double w = ball_hi(U) - ball_lo(U);
     double h0 = 1e-12 * (1 + hint) + 2.0 * w / (q.bd * std::sqrt(1 + hint * hint));
-    // over a ball of arc lengths, a failure fails the link or box that asked, which is
-    // then split (BOX_NEWTON_TRIES); a point keeps every try
-    return theta_of_arclength(q.b.v, U, hint, h0, th, prec, why, point ? 60 : BOX_NEWTON_TRIES);
+    // over a box of arc lengths, a failure fails the link or box that asked, which is
+    // then split (BOX_NEWTON_TRIES); a point or a narrow ball keeps every try
+    return theta_of_arclength(q.b.v, U, hint, h0, th, prec, why, tries);
 }
 
 void arc_pt(const BallPiece &q, int j, const arb_t s, PathPt &o, slong prec)
@@ -133,7 +133,7 @@ bool piece_eval(const BallPath &p, int j, const arb_t s, PathPt &o, std::string 
         arb_sub(u.v, s, q.s_min.v, prec);
         if (q.dir < 0) arb_neg(u.v, u.v);
         arb_add(u.v, u.v, q.S_min.v, prec);
-        if (!spiral_theta(q, u.v, arb_is_exact(s), th.v, prec, why)) return false;
+        if (!spiral_theta(q, u.v, newton_tries(s), th.v, prec, why)) return false;
         spiral_pt(q, j, th.v, o, prec);
         return true;
     }
