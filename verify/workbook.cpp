@@ -2,11 +2,11 @@
 #include "workbook.h"
 #include <libxml/parser.h>
 #include <libxml/parserInternals.h>
-#include <libxml/tree.h>
 #include <set>
 #include <zip.h>
 #include <algorithm>
 #include <deque>
+#include <functional>
 #include <thread>
 #include "parallel.h"
 #include <cctype>
@@ -61,42 +61,11 @@ bool part(zip_t *z, const std::string &name, std::string &out)
     return r == (zip_int64_t)st.size;
 }
 
-struct Doc {
-    xmlDocPtr d = nullptr;
-    ~Doc() { if (d) xmlFreeDoc(d); }
-};
-
-bool parse_xml(const std::string &text, const std::string &what, Doc &doc, std::string &err)
-{
-    doc.d = xmlReadMemory(text.data(), (int)text.size(), what.c_str(), nullptr,
-                          XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-    if (!doc.d || !xmlDocGetRootElement(doc.d)) {
-        const xmlError *e = xmlGetLastError();
-        err = what + ": malformed XML" + (e && e->message ? std::string(" (") + trim(e->message) + ", line " + std::to_string(e->line) + ")" : "");
-        return false;
-    }
-    return true;
-}
-
-bool is(xmlNodePtr n, const char *local) { return n && n->type == XML_ELEMENT_NODE && !strcmp((const char *)n->name, local); }
-
-std::string attr(xmlNodePtr n, const char *name)
-{
-    xmlChar *v = xmlGetProp(n, (const xmlChar *)name);
-    if (!v) {
-        // r:id and other prefixed attributes: match the local name in any namespace
-        for (xmlAttrPtr a = n->properties; a; a = a->next)
-            if (!strcmp((const char *)a->name, name)) { v = xmlNodeGetContent((xmlNodePtr)a); break; }
-    }
-    std::string s = v ? (const char *)v : "";
-    xmlFree(v);
-    return s;
-}
-
-// ---- the streaming parts: sheets and shared strings, by SAX2 --------------------
+// ---- every part by SAX2 ----------------------------------------------------------
 // A sheet of the contest's size (5 MB of XML, 135k cells) costs ~0.5 s as a DOM
-// (parse and free) against ~0.07 s by SAX, and a DOM of both sheets held ~300 MB.
-// The small parts (relationships, styles, the workbook) stay DOMs.
+// (parse and free) against ~0.07 s by SAX, and a DOM of both sheets held ~300 MB. The
+// small parts (relationships, styles, the workbook) are read the same way, so there
+// is one XML reader.
 //
 // What the handlers below see is what the DOM walk saw: elements by local name (a
 // namespace prefix dropped, as xmlNode's name), attributes by local name (the first
@@ -199,6 +168,20 @@ bool parse_sax(const std::string &text, const std::string &what, Sax &h, std::st
     }
     return true;
 }
+
+// A small part's elements in document order, each with its local name, its parent's
+// and its attributes (depth: how many are open around it).
+struct ElemsSax : Sax {
+    std::function<void(const char *name, const std::string &parent, int nattr, const xmlChar **a)> on;
+    std::vector<std::string> open;  // the local names of the open elements
+    void start(const char *name, int nattr, const xmlChar **a) override
+    {
+        on(name, open.empty() ? std::string() : open.back(), nattr, a);
+        open.push_back(name);
+    }
+    void end() override { open.pop_back(); }
+    void text(const char *, int) override {}
+};
 
 // The text of every <t> below an element, in order, except phonetic runs (<rPh>),
 // fed the events below that element: a <t>'s whole text counts, and nothing of an
@@ -541,14 +524,14 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     std::map<std::string, std::string> target;
     std::string styles_part = "xl/styles.xml";
     {
-        Doc d;
-        if (!parse_xml(rels, path + ": xl/_rels/workbook.xml.rels", d, err)) return false;
-        for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next)
-            if (is(n, "Relationship")) {
-                target[attr(n, "Id")] = resolve("xl/", attr(n, "Target"));
-                std::string ty = attr(n, "Type");
-                if (ty.size() >= 7 && ty.compare(ty.size() - 7, 7, "/styles") == 0) styles_part = resolve("xl/", attr(n, "Target"));
-            }
+        ElemsSax h;
+        h.on = [&](const char *name, const std::string &, int na, const xmlChar **a) {
+            if (h.depth != 1 || strcmp(name, "Relationship")) return;
+            target[attr_of(na, a, "Id")] = resolve("xl/", attr_of(na, a, "Target"));
+            std::string ty = attr_of(na, a, "Type");
+            if (ty.size() >= 7 && ty.compare(ty.size() - 7, 7, "/styles") == 0) styles_part = resolve("xl/", attr_of(na, a, "Target"));
+        };
+        if (!parse_sax(rels, path + ": xl/_rels/workbook.xml.rels", h, err)) return false;
     }
     // the cell styles whose number format shows a date or a time: such a number is a
     // date (a serial day count), not a value in metres or m/s
@@ -556,21 +539,19 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
     {
         std::string sx;
         if (part(z.z, styles_part, sx)) {
-            Doc d;
-            if (!parse_xml(sx, path + ": " + styles_part, d, err)) return false;
             std::map<int, std::string> custom;
-            for (xmlNodePtr n = xmlDocGetRootElement(d.d)->children; n; n = n->next) {
-                if (is(n, "numFmts"))
-                    for (xmlNodePtr f = n->children; f; f = f->next)
-                        if (is(f, "numFmt")) custom[std::atoi(attr(f, "numFmtId").c_str())] = attr(f, "formatCode");
-                if (is(n, "cellXfs"))
-                    for (xmlNodePtr x = n->children; x; x = x->next)
-                        if (is(x, "xf")) {
-                            int id = std::atoi(attr(x, "numFmtId").c_str());
-                            auto c = custom.find(id);
-                            date_style.push_back(c != custom.end() ? is_date_format(c->second) : is_date_format_id(id));
-                        }
-            }
+            ElemsSax h;
+            h.on = [&](const char *name, const std::string &parent, int na, const xmlChar **a) {
+                if (h.depth != 2) return;
+                if (parent == "numFmts" && !strcmp(name, "numFmt"))
+                    custom[std::atoi(attr_of(na, a, "numFmtId").c_str())] = attr_of(na, a, "formatCode");
+                if (parent == "cellXfs" && !strcmp(name, "xf")) {
+                    int id = std::atoi(attr_of(na, a, "numFmtId").c_str());
+                    auto c = custom.find(id);
+                    date_style.push_back(c != custom.end() ? is_date_format(c->second) : is_date_format_id(id));
+                }
+            };
+            if (!parse_sax(sx, path + ": " + styles_part, h, err)) return false;
         }
     }
     std::vector<std::string> strings;
@@ -578,23 +559,30 @@ bool read_zip(Zip &z, const std::string &path, Book &out, std::string &err)
         StringsSax h(strings);
         if (!parse_sax(sst, path + ": xl/sharedStrings.xml", h, err)) return false;
     }
-    Doc wd;
-    if (!parse_xml(wbx, path + ": xl/workbook.xml", wd, err)) return false;
-    xmlNodePtr sheets = nullptr;
-    for (xmlNodePtr n = xmlDocGetRootElement(wd.d)->children; n; n = n->next)
-        if (is(n, "sheets")) sheets = n;
-    if (!sheets) { err = path + ": xl/workbook.xml lists no sheets"; return false; }
+    // the sheets in the root's <sheets> (the last one, as the DOM walk took it): name and
+    // relationship id of each
+    std::vector<std::pair<std::string, std::string>> listed;
+    bool have_sheets = false;
+    {
+        ElemsSax h;
+        h.on = [&](const char *name, const std::string &parent, int na, const xmlChar **a) {
+            if (h.depth == 1 && !strcmp(name, "sheets")) { have_sheets = true; listed.clear(); }
+            if (h.depth == 2 && parent == "sheets" && !strcmp(name, "sheet")) listed.emplace_back(attr_of(na, a, "name"), attr_of(na, a, "id"));
+        };
+        if (!parse_sax(wbx, path + ": xl/workbook.xml", h, err)) return false;
+    }
+    if (!have_sheets) { err = path + ": xl/workbook.xml lists no sheets"; return false; }
     // the sheets' parts are read from the zip one after the other (a zip_t is not
     // shared between threads), then parsed in parallel (libxml2 parses separate
     // documents in separate threads once xmlInitParser has run in this one)
     xmlInitParser();
     std::deque<std::string> xmls;
     std::vector<std::string> parts;
-    for (xmlNodePtr s = sheets->children; s; s = s->next) {
-        if (!is(s, "sheet")) continue;
+    for (const auto &ls : listed) {
         Sheet sh;
-        sh.name = attr(s, "name");
-        std::string rid = attr(s, "id"), &xml = xmls.emplace_back();
+        sh.name = ls.first;
+        const std::string &rid = ls.second;
+        std::string &xml = xmls.emplace_back();
         auto it = target.find(rid);
         if (it == target.end()) { err = path + ": sheet " + sh.name + ": its relationship " + rid + " is missing"; return false; }
         if (!part(z.z, it->second, xml)) { err = path + ": sheet " + sh.name + ": its part " + it->second + " is missing"; return false; }

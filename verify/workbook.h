@@ -9,8 +9,7 @@
 // readable workbook: not a zip, a missing part, malformed XML, a part with a DTD
 // (which OPC forbids; their entities are not expanded), a cell reference that cannot
 // be parsed. Layout problems (missing labels, wrong shape) are the caller's to
-// report, with sheet and cell. Sheets and shared strings are read by SAX (libxml2),
-// the small parts as trees.
+// report, with sheet and cell. Every part is read by SAX (libxml2), one reader.
 #ifndef DRAGON_VERIFY_WORKBOOK_H
 #define DRAGON_VERIFY_WORKBOOK_H
 #include <map>
