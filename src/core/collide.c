@@ -76,16 +76,18 @@ static void consider(const bench_info *bi, int i, int j, double cutoff, dragon_p
    against every bench. */
 #define GRID_GAP 0.5
 
-static dragon_status evaluate(const dragon_model_t *m, const dragon_state_t *st, double cutoff, int hk, int hm,
-                              dragon_pair_margin_t *out)
+/* @p given: the benches of @p st already filled (fill_bench), or NULL */
+static dragon_status evaluate_with(const dragon_model_t *m, const dragon_state_t *st, const bench_info *given,
+                                   double cutoff, int hk, int hm, dragon_pair_margin_t *out)
 {
     int N = m->benches;
-    bench_info *bi = malloc(sizeof *bi * (size_t)N);
+    bench_info *own = given ? NULL : malloc(sizeof *own * (size_t)N);
     int *cell = malloc(sizeof(int) * (size_t)(2 * N + 2));
-    if (!bi || !cell) { free(bi); free(cell); return DRAGON_E_NOMEM; }
+    if ((!given && !own) || !cell) { free(own); free(cell); return DRAGON_E_NOMEM; }
+    const bench_info *bi = given ? given : own;
     double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY, Rb = 0;
     for (int k = 0; k < N; ++k) {
-        fill_bench(m, st, k, &bi[k]);
+        if (own) fill_bench(m, st, k, &own[k]);
         if (k > 0) {
             xmin = fmin(xmin, bi[k].cx); xmax = fmax(xmax, bi[k].cx);
             ymin = fmin(ymin, bi[k].cy); ymax = fmax(ymax, bi[k].cy);
@@ -104,7 +106,7 @@ static dragon_status evaluate(const dragon_model_t *m, const dragon_state_t *st,
         int *start = calloc((size_t)ncell + 1, sizeof(int));
         int *items = cell; /* N entries */
         int *cid = cell + N;
-        if (!start) { free(bi); free(cell); return DRAGON_E_NOMEM; }
+        if (!start) { free(own); free(cell); return DRAGON_E_NOMEM; }
         for (int k = 1; k < N; ++k) {
             int gx = (int)((bi[k].cx - xmin) / cs), gy = (int)((bi[k].cy - ymin) / cs);
             if (gx >= nx) gx = nx - 1;
@@ -114,7 +116,7 @@ static dragon_status evaluate(const dragon_model_t *m, const dragon_state_t *st,
         }
         for (long c = 0; c < ncell; ++c) start[c + 1] += start[c];
         int *fillp = malloc(sizeof(int) * (size_t)ncell);
-        if (!fillp) { free(start); free(bi); free(cell); return DRAGON_E_NOMEM; }
+        if (!fillp) { free(start); free(own); free(cell); return DRAGON_E_NOMEM; }
         for (long c = 0; c < ncell; ++c) fillp[c] = start[c];
         for (int k = 1; k < N; ++k) items[fillp[cid[k]]++] = k;
         free(fillp);
@@ -136,10 +138,16 @@ static dragon_status evaluate(const dragon_model_t *m, const dragon_state_t *st,
     if (!grid_ok)
         for (int i = 1; i < N; ++i)
             for (int j = i + 2; j < N; ++j) consider(bi, i, j, cutoff, &best);
-    free(bi);
+    free(own);
     free(cell);
     *out = best;
     return DRAGON_OK;
+}
+
+static dragon_status evaluate(const dragon_model_t *m, const dragon_state_t *st, double cutoff, int hk, int hm,
+                              dragon_pair_margin_t *out)
+{
+    return evaluate_with(m, st, NULL, cutoff, hk, hm, out);
 }
 
 dragon_status dragon_state_min_margin(const dragon_model_t *m, const dragon_state_t *st, double cutoff,
@@ -282,7 +290,8 @@ static double sat_rate(const bench_info *bi, const bench_motion *bm, int i, int 
 /* The step controller's memory: per-bench data and, for each pair looked
    at, when it was last looked at, its separation's rate then, and the time up
    to which its own step bound held (pairs are remembered for troupes of up to
-   STEP_MEMORY_MAX benches: N^2 entries of 12 bytes, the upper triangle used). */
+   STEP_MEMORY_MAX benches: N^2 entries of 12 bytes, a pair's two entries (i, j)
+   and (j, i) kept equal, so that a row of the sweep reads one row). */
 #define STEP_MEMORY_MAX 1000
 /* A rate older than this (s) is not used to estimate how fast it changes. */
 #define STEP_MEMORY_AGE 10.0
@@ -362,6 +371,18 @@ static void stepper_free(stepper *sp)
    Returns 0 if some pair looked at has separation <= 0 (the benches touch or
    overlap: the separating-axis bound is exact in its sign for two
    rectangles). *gmin: the smallest separation of the pairs looked at. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+/* built twice, for AVX2 and for the baseline, picked when the program loads: the
+   pre-filter's vector loop runs 4 doubles wide where the processor can. The same
+   IEEE operations in the same order (GCC contracts to FMA only for an FMA target,
+   and AVX2 alone is none), so the same steps either way: a build without the
+   clones gave byte-identical `dragon collide --json` and `dragon pitch --json` on
+   the 17 runs of bench/solver_identity.sh. */
+#define SAFE_STEP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SAFE_STEP_CLONES
+#endif
+SAFE_STEP_CLONES
 static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepper *sp, double t,
                         double hmax, double *gmin)
 {
@@ -440,20 +461,20 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
             double dy = Y[b] - ya, d2 = dx * dx + dy * dy;
             double reach = ra + Rr[b] + 2 * h * (si + smax);
             if (d2 > reach * reach) continue;
-            /* the distance test, then the memory's (each only skips a pair, so their
-               order does not change the step; the memory is the cache miss) */
+            /* the memory's test, then the distance test (each only skips a pair, so
+               their order does not change the step; the memory is read along bench
+               i's row, which stays in cache, and saves the two square roots) */
+            struct pair_memory *pm = sp->mem ? &sp->mem[(size_t)i * (size_t)N + (size_t)j] : NULL;
+            if (pm && pm->until >= t + h) continue;
             double ux = vxa - VX[b], uy = vya - VY[b];
             double L = sqrt(ux * ux + uy * uy) + wa + W[b];
             double lb = sqrt(d2) - ra - Rr[b];
             if (lb >= 2 * h * L) continue;
-            size_t q = i < j ? (size_t)i * (size_t)N + (size_t)j : (size_t)j * (size_t)N + (size_t)i;
-            if (sp->mem && sp->mem[q].until >= t + h) continue;
             double rate, g = sat_rate(bi, bm, i, j, &rate);
             if (!(g > 0)) return 0.0;
             if (g < *gmin) *gmin = g;
             double hp = L > 0 ? g / (2 * L) : INFINITY;
             double A = (fabs(bm[i].omega) + fabs(bm[j].omega)) * (L + bm[i].speed + bm[j].speed);
-            struct pair_memory *pm = sp->mem ? &sp->mem[q] : NULL;
             if (pm) {
                 double dt = t - pm->seen;
                 if (dt > 0 && dt <= STEP_MEMORY_AGE)
@@ -467,6 +488,7 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
             if (pm) {
                 float u = (float)(t + hp);
                 pm->until = (double)u > t + hp ? nextafterf(u, -INFINITY) : u;
+                sp->mem[(size_t)j * (size_t)N + (size_t)i] = *pm; /* the pair's two entries alike */
             }
             if (hp < h) h = hp;
         }
@@ -534,7 +556,8 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
                pairs the step bound must look at stay few */
             double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h), &gmin);
             if (hn == 0.0 || gmin < gseen) {
-                s = evaluate(m, tr.st, INFINITY, tr.last.k, tr.last.m, &tr.last);
+                /* safe_step filled the benches of this state */
+                s = evaluate_with(m, tr.st, sp.bi, INFINITY, tr.last.k, tr.last.m, &tr.last);
                 if (s != DRAGON_OK) goto done;
                 if (tr.last.margin <= 0) { hi = tn; break; }
                 if (tr.last.margin < smallest) smallest = tr.last.margin;

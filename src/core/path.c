@@ -481,6 +481,10 @@ dragon_status dragon_path_chain_from(const dragon_model_t *m, const dragon_path_
         return DRAGON_E_INVAL;
     int n = st->n_handles, warm = st->valid;
     st->valid = 0;
+    /* the warm start: the last chain's link offsets (local[k+1] - local[k]) change
+       slowly, its angles move with the head; the hint keeps the offset */
+    int old_piece = st->piece[0];
+    double old_local = st->local[0];
     st->piece[0] = piece;
     st->local[0] = local;
     /* the spiral model (one spiral piece, no rigid move): its closed form with one
@@ -508,6 +512,9 @@ dragon_status dragon_path_chain_from(const dragon_model_t *m, const dragon_path_
         if (k + 1 == n) break;
         int hp = warm ? st->piece[k + 1] : -1;
         double hq = warm ? st->local[k + 1] : 0.0;
+        if (warm && hp == old_piece && old_piece == st->piece[k]) hq += st->local[k] - old_local;
+        old_piece = warm ? st->piece[k + 1] : -1;
+        old_local = st->local[k + 1];
         dragon_status s = link_behind(p, st->piece[k], st->local[k], xy, dragon_model_spacing(m, k), hp, hq, &st->piece[k + 1],
                                       &st->local[k + 1]);
         if (s != DRAGON_OK) return s;
