@@ -110,6 +110,43 @@ BOOST_AUTO_TEST_CASE(json_report_and_certificates)
     std::system(("chmod 700 " + dir + "/r; rm -rf " + dir).c_str());
 }
 
+// Cases are decided two at once (-j 2, the default) and reported in the files'
+// order with what one after the other gives: a claim that can reuse an earlier
+// claim's proof of its model waits for it (b reuses a although the state claim
+// between them lets a second thread start b at once), the others run beside.
+BOOST_AUTO_TEST_CASE(cases_at_once_keep_order_verdicts_and_reuse)
+{
+    std::string a = write_tmp(R"({"id":"a","claim":{"kind":"safe_until","time":60}})");
+    std::string s = write_tmp(R"({"id":"s","claim":{"kind":"collision_at","time":413,"pair":[0,8],"collides":true}})");
+    std::string b = write_tmp(R"({"id":"b","claim":{"kind":"safe_until","time":50}})");
+    std::string other = write_tmp(R"({"id":"o","model":{"pitch":0.6},"claim":{"kind":"safe_until","time":40}})");
+    const std::string files = a + " " + s + " " + b + " " + other + " cases/paper-min-pitch.json";
+    Run one = run("--json -j 1 " + files), two = run("--json -j 2 " + files), dflt = run(files);
+    BOOST_TEST_INFO(one.out << two.out << two.err);
+    BOOST_CHECK_EQUAL(one.status, 0);  // every verdict as expected (paper-min-pitch: REFUTED)
+    BOOST_CHECK_EQUAL(two.status, one.status);
+    // the same records but for the seconds taken (and the witness's own timings)
+    auto strip = [](const std::string &t) {
+        return std::regex_replace(std::regex_replace(t, std::regex("\"seconds\":[0-9.e+-]+"), "\"seconds\":_"),
+                                  std::regex("[0-9.]+ s\\b"), "_ s");
+    };
+    BOOST_CHECK_EQUAL(strip(one.out), strip(two.out));
+    BOOST_CHECK_NE(two.out.find("\"id\":\"b\""), std::string::npos);
+    const size_t pb = two.out.find("\"id\":\"b\"");
+    BOOST_CHECK_NE(two.out.find("\"reused_from\":\"a\"", pb), std::string::npos);
+    // in the files' order, in text too
+    size_t last = 0;
+    for (const std::string &f : {a, s, b, other, std::string("cases/paper-min-pitch.json")}) {
+        size_t at = dflt.out.find(f, last);
+        BOOST_CHECK_MESSAGE(at != std::string::npos, f << " in order in " << dflt.out);
+        if (at != std::string::npos) last = at;
+    }
+    Run bad = run("-j 0 " + a);
+    BOOST_CHECK_EQUAL(bad.status, 2);
+    BOOST_CHECK_NE(bad.err.find("-j needs a whole number from 1 to 256"), std::string::npos);
+    for (const std::string &f : {a, s, b, other}) std::remove(f.c_str());
+}
+
 // The updates of a progress line: the texts between the erases ("\r" ESC[K).
 std::vector<std::string> updates(const std::string &err)
 {

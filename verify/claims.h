@@ -16,6 +16,9 @@ struct Options {
     double budget_seconds = 600;  ///< per case
     long max_prec = 1024;         ///< precision escalation stops here (bits)
     Progress *progress = nullptr; ///< where the sweeps report how far they got (progress.h); none if null
+    /// Read and add to the run's store of proven ranges (reuse.h, when the program
+    /// turned it on); false: this claim is proven on its own, whatever ran before it.
+    bool reuse = true;
 };
 
 struct Outcome {

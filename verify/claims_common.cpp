@@ -350,7 +350,7 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
     const double lo = ball_lo(th.v);
     double todo_hi = top;
     std::string note, owner;
-    if (reuse_spiral(key, lo, top, todo_hi, &note, &owner)) {
+    if (X.opt.reuse && reuse_spiral(key, lo, top, todo_hi, &note, &owner)) {
         o.result = Sweep::SAFE;
         o.reused = note;
         o.reused_from = owner;
@@ -362,7 +362,7 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
     o.reused = note;
     o.reused_from = owner;
     if (!owner.empty()) X.reused.push_back(owner);
-    if (o.result == Sweep::SAFE) reuse_spiral_store(key, lo, top, X.c.id);
+    if (o.result == Sweep::SAFE && X.opt.reuse) reuse_spiral_store(key, lo, top, X.c.id);
     // the sweep covers the range rounded outward; a collision box must meet the exact range
     witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
     return o;

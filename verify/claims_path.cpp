@@ -79,10 +79,10 @@ CoverOut cover_shared(Ctx &X, const std::string &key, const BallModel &m, const 
     const double ilo = arf_get_d(lo, ARF_RND_CEIL), ihi = arf_get_d(hi, ARF_RND_FLOOR);  // inside it
     double a = 0, b = 0, mu = 0;
     std::string owner;
-    if (!reuse_uturn(key, tau, qlo, qhi, a, b, mu, &owner))
+    if (!X.opt.reuse || !reuse_uturn(key, tau, qlo, qhi, a, b, mu, &owner))
     {
         CoverOut cv = cover_path(m, p, lo, hi, tau, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
-        if (cv.result == CoverOut::PROVEN) reuse_uturn_store(key, tau, ilo, ihi, cv.bounds, X.c.id);
+        if (cv.result == CoverOut::PROVEN && X.opt.reuse) reuse_uturn_store(key, tau, ilo, ihi, cv.bounds, X.c.id);
         return cv;
     }
     // [a, b] (doubles, exact) is proven; cover [lo, a] and [b, hi] where they are not empty

@@ -18,9 +18,15 @@
 #include "atlas.h"
 #include "reuse.h"
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <flint/flint.h>
 
 namespace {
 
@@ -28,7 +34,7 @@ void usage(FILE *f)
 {
     std::fprintf(f,
                  "usage: dragon-verify [--json] [--tighten] [--certificates DIR] [--budget SECONDS] [--max-prec BITS]\n"
-                 "                     [--progress | --no-progress] [--no-reuse] [--arb-only] FILE...\n"
+                 "                     [--progress | --no-progress] [--no-reuse] [--arb-only] [-j N] FILE...\n"
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] [--first]\n"
                  "                     [--max-wrong N|all] [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
                  "       dragon-verify --audit N [--seed S] [--kinds K,...] [--paths random] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
@@ -44,6 +50,8 @@ void usage(FILE *f)
                  "than 1e-12 (13 decimals) around a high-precision candidate and print the certified digits.\n"
                  "--no-reuse: decide every claim on its own (by default a range that an earlier claim of the\n"
                  "run proved about the same model -- a sweep, a cover -- is not proven again).\n"
+                 "-j N: claims decided at once (default 2, at most the cores); reported in the files' order,\n"
+                 "with the same verdicts as one after the other.\n"
                  "--arb-only: decide every box of a spiral sweep, every state claim and workbook cell in Arb\n"
                  "alone, without the double-interval level first (slower; the same verdicts: for\n"
                  "comparison and benchmarks).\n"
@@ -160,6 +168,7 @@ int main(int argc, char **argv)
     dv::atlas::Spec aspec;
     dv::atlas::RunOptions aro;
     bool atlas = false, atlas_merge = false, tolerance_given = false;
+    bool jobs_given = false;  // -j N: atlas points, or case files, at once
     std::string merge_dir;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -196,6 +205,7 @@ int main(int argc, char **argv)
                 return 2;
             }
             aro.threads = (int)d;
+            jobs_given = true;
             ++i;
         } else if (a == "--emit") aro.emit = true;
         else if (a == "--audit" || a == "--seed") {
@@ -366,46 +376,69 @@ int main(int argc, char **argv)
     dv::reuse_enable(!no_reuse);  // claims on the same model share what they proved (reuse.h)
     const bool show_progress = progress_flag == 1 || (progress_flag < 0 && !json && !jsonl && isatty(STDERR_FILENO));
     if (jsonl) json = false;  // one line per case instead of the array
-    bool bad = false, mismatch = false;
-    std::string report = "[";
-    int n_json = 0;
-    for (const std::string &f : files) {
-        dragon_case_t c;
-        dragon_error_t e;
-        if (dragon_case_load_file(f.c_str(), &c, &e) != DRAGON_OK) {
-            char buf[1024];
-            std::fprintf(stderr, "%s\n", dragon_error_format(&e, buf, sizeof buf));
-            bad = true;
-            continue;
+    // The cases are decided by a few threads at once and reported in the files'
+    // order. What one claim may take from an earlier one is the run's store of proven
+    // ranges (reuse.h), keyed by the model: a claim that may read it waits until
+    // every earlier case of its model is decided, so it sees what it would see one
+    // after the other, and proves the same. The kinds that never read it (state,
+    // collision_at, min_pitch) are decided without it, beside the others.
+    struct Item {
+        std::string file;
+        dragon_case_t c{};
+        bool loaded = false;
+        std::string load_error;
+        int prev_same = -1;  // the last earlier case this one waits for (-1: none)
+        bool own = false;    // decided without the store
+        bool started = false, done = false;
+        dv::Progress pg;
+        std::string text, record;  // what is printed (text or JSON), made by the worker
+        bool ok = true;
+        std::string cert_body, cert_id;
+    };
+    std::vector<Item> items(files.size());
+    {
+        std::vector<std::pair<std::string, int>> last;  // model key -> the last case with it
+        for (size_t i = 0; i < files.size(); ++i) {
+            Item &it = items[i];
+            it.file = files[i];
+            dragon_error_t e;
+            if (dragon_case_load_file(files[i].c_str(), &it.c, &e) != DRAGON_OK) {
+                char buf[1024];
+                it.load_error = dragon_error_format(&e, buf, sizeof buf);
+                it.done = it.started = true;
+                continue;
+            }
+            it.loaded = true;
+            it.pg.label = it.c.id;
+            it.pg.begin_phase(std::string(tighten ? "tightening the " : "deciding the ") + dragon_claim_kind_name(it.c.kind) +
+                              " claim");
+            const dragon_claim_kind k = it.c.kind;
+            it.own = !it.c.atlas && (k == DRAGON_CLAIM_STATE || k == DRAGON_CLAIM_COLLISION_AT || k == DRAGON_CLAIM_MIN_PITCH);
+            if (it.own || no_reuse) continue;
+            const std::string key = dv::reuse_key(it.c);
+            auto f = std::find_if(last.begin(), last.end(), [&](const std::pair<std::string, int> &q) { return q.first == key; });
+            if (f == last.end()) last.emplace_back(key, (int)i);
+            else { it.prev_same = f->second; f->second = (int)i; }
         }
+    }
+    auto decide_item = [&](Item &it) {
+        dragon_case_t &c = it.c;
+        const std::string &f = it.file;
         if (c.atlas) {
             // a point of an atlas (--emit): the row that --atlas-merge reads
             dv::Options popt = opt;
             dv::atlas::Row r = dv::atlas::decide_point(c, popt);
-            const bool ok = r.verdict == "CERTIFIED";  // NO_ANSWER is the solver's finding, not a proof
-            if (!ok) mismatch = true;
-            if (jsonl || json) {
-                const std::string line = dv::atlas::row_json(r);
-                if (jsonl) std::printf("%s\n", line.c_str());
-                else report += std::string(n_json++ ? "," : "") + "\n" + line;
-            } else
-                std::printf("%s: %s", f.c_str(), dv::atlas::row_text(r).c_str());  // the line --atlas prints
-            std::fflush(stdout);
-            dragon_case_free(&c);
-            continue;
+            it.ok = r.verdict == "CERTIFIED";  // NO_ANSWER is the solver's finding, not a proof
+            if (jsonl || json) it.record = dv::atlas::row_json(r);
+            else it.text = f + ": " + dv::atlas::row_text(r);  // the line --atlas prints
+            return;
         }
         std::string interval;
-        dv::Progress pg;
-        pg.label = c.id;
-        pg.begin_phase(std::string(tighten ? "tightening the " : "deciding the ") + dragon_claim_kind_name(c.kind) + " claim");
         dv::Options copt = opt;
-        if (show_progress) copt.progress = &pg;
-        dv::Outcome o;
+        copt.reuse = !it.own;
+        if (show_progress) copt.progress = &it.pg;
         auto t0 = std::chrono::steady_clock::now();
-        {
-            dv::ProgressLine line(copt.progress, stderr);  // erased before the verdict is printed
-            o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);
-        }
+        dv::Outcome o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);
         o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // the whole claim's wall time
         if (tighten && !interval.empty())
             o.sentence = std::string(c.kind == DRAGON_CLAIM_FIRST_COLLISION ? "certified digits: T* in "
@@ -416,38 +449,122 @@ int main(int argc, char **argv)
                          "; " + o.sentence;
         if (o.witness_json.empty()) o.witness_json = "null";
         dv::Verdict want = tighten ? dv::Verdict::CERTIFIED : expected_verdict(c.expect);
-        bool ok = o.verdict == want;
-        if (!ok) mismatch = true;
+        it.ok = o.verdict == want;
         if (json || jsonl) {
             char sec[32];
             std::snprintf(sec, sizeof sec, "%.3f", o.seconds);
-            const std::string rec = "{\"file\":\"" + dv::json_escape(f) + "\",\"id\":\"" +
+            it.record = "{\"file\":\"" + dv::json_escape(f) + "\",\"id\":\"" +
                       dv::json_escape(c.id) + "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
                       dv::verdict_name(o.verdict) + "\",\"expect\":\"" + dv::verdict_name(want) + "\",\"matches\":" +
-                      (ok ? "true" : "false") + ",\"reason\":\"" + dv::json_escape(o.sentence) + "\",\"seconds\":" + sec +
+                      (it.ok ? "true" : "false") + ",\"reason\":\"" + dv::json_escape(o.sentence) + "\",\"seconds\":" + sec +
                       (o.bracket_lo.empty() ? "" : ",\"bracket\":[\"" + o.bracket_lo + "\",\"" + o.bracket_hi + "\"]") +
                       (o.reused_from.empty() ? "" : ",\"reused_from\":\"" + dv::json_escape(o.reused_from) + "\"") +
                       ",\"witness\":" + o.witness_json + "}";
-            if (jsonl) { std::printf("%s\n", rec.c_str()); std::fflush(stdout); }
-            else report += std::string(n_json++ ? "," : "") + "\n" + rec;
         } else {
-            std::printf("%-10s %s  %s: %s (%.2f s)%s\n", dv::verdict_name(o.verdict), f.c_str(), c.id, o.sentence.c_str(),
-                        o.seconds, ok ? "" : (std::string("  [expected ") + dv::verdict_name(want) + "]").c_str());
-            std::fflush(stdout);
+            char tail[160];
+            std::snprintf(tail, sizeof tail, " (%.2f s)%s\n", o.seconds,
+                          it.ok ? "" : (std::string("  [expected ") + dv::verdict_name(want) + "]").c_str());
+            char head[16];
+            std::snprintf(head, sizeof head, "%-10s ", dv::verdict_name(o.verdict));
+            it.text = head + f + "  " + c.id + ": " + o.sentence + tail;
         }
         if (!cert_dir.empty()) {
-            std::string body = std::string("{\"id\":\"") + dv::json_escape(c.id) + "\",\"file\":\"" + dv::json_escape(f) +
-                               "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
-                               dv::verdict_name(o.verdict) + "\",\"reason\":\"" + dv::json_escape(o.sentence) +
-                               "\",\"witness\":" + o.witness_json + "}\n";
-            std::string path = cert_dir + "/" + c.id + ".json";
-            char why[512];
-            if (dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) != DRAGON_OK) {
-                std::fprintf(stderr, "dragon-verify: error: %s\n", why);
-                bad = true;
-            }
+            it.cert_id = c.id;
+            it.cert_body = std::string("{\"id\":\"") + dv::json_escape(c.id) + "\",\"file\":\"" + dv::json_escape(f) +
+                           "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
+                           dv::verdict_name(o.verdict) + "\",\"reason\":\"" + dv::json_escape(o.sentence) +
+                           "\",\"witness\":" + o.witness_json + "}\n";
         }
-        dragon_case_free(&c);
+    };
+    std::mutex mu;
+    std::condition_variable cv;
+    auto worker = [&] {
+        for (;;) {
+            Item *it = nullptr;
+            {
+                std::unique_lock<std::mutex> g(mu);
+                for (;;) {
+                    bool left = false;
+                    for (Item &q : items) {
+                        if (q.started) continue;
+                        left = true;
+                        if (q.prev_same < 0 || items[(size_t)q.prev_same].done) { it = &q; break; }
+                    }
+                    if (it || !left) break;
+                    cv.wait(g);
+                }
+                if (!it) break;
+                it->pg.start_clock();
+                it->started = true;
+            }
+            cv.notify_all();  // the live line waits for the first claim to start
+            decide_item(*it);
+            {
+                std::lock_guard<std::mutex> g(mu);
+                it->done = true;
+            }
+            cv.notify_all();
+        }
+        flint_cleanup();
+    };
+    bool bad = false, mismatch = false;
+    std::string report = "[";
+    int n_json = 0;
+    {
+        // the live line: the claims being decided, side by side
+        std::function<std::string(int)> live;
+        if (show_progress)
+            live = [&](int width) {
+                std::vector<dv::Progress *> run;
+                {
+                    std::lock_guard<std::mutex> g(mu);
+                    for (Item &q : items)
+                        if (q.started && !q.done && q.loaded && !q.c.atlas) run.push_back(&q.pg);
+                }
+                std::string l;
+                const int n = (int)run.size();
+                for (int k = 0; k < n; ++k) {
+                    const int w = (width - 3 * (n - 1)) / n;
+                    l += (k ? " | " : "") + run[(size_t)k]->line(std::max(w, 8));
+                }
+                return l;
+            };
+        const int n_workers = std::max(1, std::min(jobs_given ? aro.threads : 2, (int)std::max(1u, std::thread::hardware_concurrency())));
+        std::vector<std::thread> pool;
+        for (int t = 0; t < std::min(n_workers, (int)items.size()); ++t) pool.emplace_back(worker);
+        if (show_progress) {  // the line's first drawing names a claim and its phase
+            std::unique_lock<std::mutex> g(mu);
+            cv.wait(g, [&] {
+                return std::all_of(items.begin(), items.end(), [](const Item &q) { return q.started; }) ||
+                       std::any_of(items.begin(), items.end(), [](const Item &q) { return q.started && !q.done && q.loaded && !q.c.atlas; });
+            });
+        }
+        dv::ProgressLine line(live, stderr);
+        for (Item &it : items) {
+            {
+                std::unique_lock<std::mutex> g(mu);
+                cv.wait(g, [&] { return it.done; });
+            }
+            if (!it.load_error.empty()) {
+                line.print(stderr, it.load_error + "\n");
+                bad = true;
+                continue;
+            }
+            if (!it.ok) mismatch = true;
+            if (jsonl) line.print(stdout, it.record + "\n");
+            else if (json) report += std::string(n_json++ ? "," : "") + "\n" + it.record;
+            else line.print(stdout, it.text);
+            if (!it.cert_body.empty()) {
+                std::string path = cert_dir + "/" + it.cert_id + ".json";
+                char why[512];
+                if (dragon_output_write_all(path.c_str(), it.cert_body.data(), it.cert_body.size(), why, sizeof why) != DRAGON_OK) {
+                    line.print(stderr, std::string("dragon-verify: error: ") + why + "\n");
+                    bad = true;
+                }
+            }
+            dragon_case_free(&it.c);
+        }
+        for (std::thread &t : pool) t.join();
     }
     if (json) std::printf("%s\n]\n", report.c_str());
     return bad ? 2 : mismatch ? 1 : 0;

@@ -100,6 +100,12 @@ std::string cut(const std::string &s, int w)
 }
 }  // namespace
 
+void Progress::start_clock()
+{
+    std::lock_guard<std::mutex> g(mu_);
+    t0_ = phase_t0_ = std::chrono::steady_clock::now();
+}
+
 std::string Progress::line(int width) const
 {
     std::lock_guard<std::mutex> g(mu_);
@@ -181,15 +187,23 @@ void install()
 
 void ProgressLine::draw_locked()
 {
-    std::string l = p_->line(terminal_width(f_) - 1);  // the last column would wrap on some terminals
+    std::string l = line_(terminal_width(f_) - 1);  // the last column would wrap on some terminals
     std::fprintf(f_, "\r\033[K%s", l.c_str());
     std::fflush(f_);
     g_fd.store(fileno(f_));
 }
 
-ProgressLine::ProgressLine(Progress *p, FILE *f) : p_(p), f_(f)
+ProgressLine::ProgressLine(Progress *p, FILE *f) : f_(f)
 {
-    if (!p_) return;
+    if (p) line_ = [p](int width) { return p->line(width); };
+    start();
+}
+
+ProgressLine::ProgressLine(std::function<std::string(int)> line, FILE *f) : line_(std::move(line)), f_(f) { start(); }
+
+void ProgressLine::start()
+{
+    if (!line_) return;
     install();
     {
         std::lock_guard<std::mutex> g(mu_);
@@ -206,7 +220,7 @@ ProgressLine::ProgressLine(Progress *p, FILE *f) : p_(p), f_(f)
 
 void ProgressLine::print(FILE *out, const std::string &text)
 {
-    if (!p_) {
+    if (!line_) {
         std::fputs(text.c_str(), out);
         std::fflush(out);
         return;
@@ -221,7 +235,7 @@ void ProgressLine::print(FILE *out, const std::string &text)
 
 ProgressLine::~ProgressLine()
 {
-    if (!p_) return;
+    if (!line_) return;
     {
         std::lock_guard<std::mutex> g(mu_);
         stop_ = true;

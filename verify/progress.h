@@ -18,6 +18,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -26,6 +27,8 @@ namespace dv {
 
 struct Progress {
     std::string label;  ///< the case's id (or "audit")
+    /// The claim starts now: the time shown counts from here.
+    void start_clock();
     /// Start a phase ("safety up to 412.47 s", "pitch boxes below 0.45033"): its range restarts at 0 %.
     void begin_phase(const std::string &name);
     /// Add a share of the current phase's range (0..1) proven, and what proving it took.
@@ -52,14 +55,17 @@ int display_width(const std::string &s);
 class ProgressLine {
 public:
     ProgressLine(Progress *p, FILE *f);
+    /// The same for a line made by @p line(width) (several claims at once); none if empty.
+    ProgressLine(std::function<std::string(int)> line, FILE *f);
     ~ProgressLine();
     ProgressLine(const ProgressLine &) = delete;
     ProgressLine &operator=(const ProgressLine &) = delete;
     /// Print @p text (whole lines) on @p out above the live line: erased, printed, drawn again.
     void print(FILE *out, const std::string &text);
 private:
+    void start();
     void draw_locked();
-    Progress *p_;
+    std::function<std::string(int)> line_;  ///< empty: no line
     FILE *f_;
     bool stop_ = false;
     std::mutex mu_;
