@@ -121,7 +121,7 @@ if(DRAGON_VERIFY)
     verify/decimal.cpp verify/progress.cpp verify/ball.cpp verify/fast.cpp verify/exact.cpp verify/boxes.cpp verify/path.cpp verify/links.cpp verify/cover.cpp
     verify/claims.cpp verify/claims_common.cpp verify/claims_state.cpp verify/claims_collision.cpp
     verify/claims_pitch.cpp verify/claims_path.cpp verify/workbook.cpp verify/workbook_check.cpp verify/pitch_jet.cpp verify/tangency.cpp verify/reuse.cpp verify/audit.cpp
-    verify/atlas.cpp verify/atlas_draw.cpp)
+    verify/atlas.cpp verify/atlas_draw.cpp verify/certificate.cpp)
   target_include_directories(dragon_verify_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/verify ${ARB_INCLUDE_DIR})
   target_compile_options(dragon_verify_core PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon_verify_core PUBLIC dragon::dragon CGAL::CGAL ${ARB_LIB} ${FLINT_LIB} ${MPFR_LIB} ${GMPXX_LIB} ${GMP_LIB} Threads::Threads
@@ -129,6 +129,14 @@ if(DRAGON_VERIFY)
   add_executable(dragon-verify verify/main.cpp)
   target_compile_options(dragon-verify PRIVATE ${DRAGON_WARN_CXX})
   target_link_libraries(dragon-verify PRIVATE dragon_verify_core)
+  # the independent checker: C11 on MPFI (intervals over MPFR) and libdragon's case
+  # loader; nothing of verify/ (check/check.h)
+  find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
+  find_library(MPFI_LIB mpfi REQUIRED)
+  add_executable(dragon-check check/main.c check/state.c)
+  target_include_directories(dragon-check PRIVATE ${MPFI_INCLUDE_DIR})
+  target_compile_options(dragon-check PRIVATE ${DRAGON_WARN_C})
+  target_link_libraries(dragon-check PRIVATE dragon::dragon ${MPFI_LIB} ${MPFR_LIB} ${GMP_LIB} PkgConfig::JANSSON m)
 endif()
 
 # ---- benchmarks (not tests; not in the sanitizer build, which only runs tests) ----
@@ -156,7 +164,7 @@ set(DRAGON_MAINTAINER "Dragon maintainers <maintainers@users.noreply.h-se
     "the Maintainer of the Debian packages")
 install(TARGETS dragon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bin)
 if(DRAGON_VERIFY)
-  install(TARGETS dragon-verify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bin)
+  install(TARGETS dragon-verify dragon-check RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bin)
 endif()
 install(TARGETS dragon_shared EXPORT dragonTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT lib NAMELINK_COMPONENT dev
@@ -176,7 +184,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dragonConfig.cmake ${CMAKE_CURRENT_BIN
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dragon COMPONENT dev)
 # man pages, written in docs/man, installed compressed (gzip -n: reproducible)
 find_program(GZIP gzip REQUIRED)
-foreach(page dragon.1 dragon-verify.1)
+foreach(page dragon.1 dragon-verify.1 dragon-check.1)
   configure_file(docs/man/${page} ${CMAKE_CURRENT_BINARY_DIR}/man/${page} @ONLY)  # the version
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz
     COMMAND ${GZIP} -9 -n -c ${CMAKE_CURRENT_BINARY_DIR}/man/${page} > ${CMAKE_CURRENT_BINARY_DIR}/${page}.gz

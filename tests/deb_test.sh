@@ -52,7 +52,7 @@ done
 # the CMake package names no file of the build machine
 ! grep -rqE '/usr/lib/x86_64-linux-gnu/lib[a-z]+\.so|/work/|/tmp/' "$T/devroot/usr/lib/cmake" || fail "the CMake package names absolute library or build paths"
 # dragon: the commands and what goes with them
-for f in 'usr/bin/dragon$' 'usr/bin/dragon-verify$' 'man1/dragon\.1\.gz$' 'man1/dragon-verify\.1\.gz$' 'completions/dragon$' \
+for f in 'usr/bin/dragon$' 'usr/bin/dragon-verify$' 'usr/bin/dragon-check$' 'man1/dragon-check\.1\.gz$' 'man1/dragon\.1\.gz$' 'man1/dragon-verify\.1\.gz$' 'completions/dragon$' \
          'completions/dragon-verify$' 'cases/paper-safe-time\.json$' 'doc/dragon/copyright$' 'doc/dragon/NEWS\.md$'; do
   has "$bin" "$f"
 done

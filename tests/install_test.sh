@@ -11,7 +11,7 @@ trap 'rm -rf "$T"' EXIT
 P=$T/prefix
 cmake --install "$BUILD" --prefix "$P" >"$T/install.log"
 echo "installed into a temporary prefix: $(find "$P" -type f | wc -l) files"
-for f in bin/dragon bin/dragon-verify include/dragon.h include/dragon/output.h include/dragon/version.h share/man/man1/dragon.1.gz \
+for f in bin/dragon bin/dragon-verify bin/dragon-check share/man/man1/dragon-check.1.gz include/dragon.h include/dragon/output.h include/dragon/version.h share/man/man1/dragon.1.gz \
          share/man/man1/dragon-verify.1.gz share/bash-completion/completions/dragon \
          share/bash-completion/completions/dragon-verify share/dragon/cases/paper-safe-time.json \
          share/doc/dragon/design.md share/doc/dragon/NEWS.md share/doc/dragon/LICENSE share/doc/dragon/copyright; do
@@ -40,7 +40,7 @@ cmake --build "$T/cmake-consumer" >>"$T/consumer.log"
 echo "CMake consumer (dragon::dragon): $("$T/cmake-consumer/consumer")"
 echo "CMake consumer (dragon::dragon_static): $("$T/cmake-consumer/consumer_static")"
 # man pages render without warnings
-for page in dragon dragon-verify; do
+for page in dragon dragon-verify dragon-check; do
   w=$(LC_ALL=C.UTF-8 MANWIDTH=80 man --warnings -E UTF-8 -l "$P/share/man/man1/$page.1.gz" 2>&1 >/dev/null || true)
   [ -z "$w" ] || { echo "man $page: $w"; exit 1; }
   echo "man $page: $(LC_ALL=C.UTF-8 MANWIDTH=80 man -l "$P/share/man/man1/$page.1.gz" 2>/dev/null | wc -l) lines, no warnings"

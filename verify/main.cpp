@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <vector>
 #include "claims.h"
+#include "certificate.h"
 #include "fast.h"
 #include "exact.h"
 #include "progress.h"
@@ -24,6 +25,7 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <fstream>
 #include <sstream>
 #include <thread>
 #include <flint/flint.h>
@@ -468,12 +470,13 @@ int main(int argc, char **argv)
             std::snprintf(head, sizeof head, "%-10s ", dv::verdict_name(o.verdict));
             it.text = head + f + "  " + c.id + ": " + o.sentence + tail;
         }
-        if (!cert_dir.empty()) {
+        if (!cert_dir.empty() && (o.verdict == dv::Verdict::CERTIFIED || o.verdict == dv::Verdict::REFUTED)) {
+            // a proof to re-check: an UNDECIDED verdict has none (its reason is in the report)
             it.cert_id = c.id;
-            it.cert_body = std::string("{\"id\":\"") + dv::json_escape(c.id) + "\",\"file\":\"" + dv::json_escape(f) +
-                           "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" +
-                           dv::verdict_name(o.verdict) + "\",\"reason\":\"" + dv::json_escape(o.sentence) +
-                           "\",\"witness\":" + o.witness_json + "}\n";
+            std::ifstream in(f, std::ios::binary);
+            std::stringstream text;
+            text << in.rdbuf();
+            it.cert_body = dv::certificate_json(c, f, text.str(), o);
         }
     };
     std::mutex mu;

@@ -1,0 +1,426 @@
+/* state.c - the state of the troupe on the spiral at an instant, in MPFI, and a
+ * state claim checked against it (check.h).
+ *
+ * The model (docs/design.md, section 1): the spiral r = b theta, b = pitch / 2 pi;
+ * the head's front handle starts at theta_s = 2 pi start_turn and moves inward at
+ * the head speed v along the arc, S(theta) = b/2 (theta sqrt(1 + theta^2) +
+ * asinh theta), so at time t its angle theta_0 solves S(theta_s) - S(theta_0) = v t.
+ * Handle k+1 is the first point behind handle k on the spiral (larger theta) at the
+ * spacing d_k = length_k - 2 inset: theta_{k+1} = theta_k + delta with delta the root
+ * in (0, pi) of g(delta) = delta^2 + 4 theta (theta + delta) sin^2(delta / 2) - (d_k / b)^2
+ * (|P(theta + delta) - P(theta)|^2 / b^2 - (d_k / b)^2). g(0) < 0 and
+ * g'(delta) = 2 delta + 4 theta sin^2(delta / 2) + 2 theta (theta + delta) sin(delta) >= 2 delta > 0
+ * on (0, pi), so a root proven in a subinterval of (0, pi) is the first one behind.
+ * Speeds: a bench is rigid, D . (v_{k+1} - v_k) = 0 with D = P_{k+1} - P_k and
+ * v_k = thetadot_k P'(theta_k), so thetadot_{k+1} = thetadot_k (D . P'_k) / (D . P'_{k+1}),
+ * and the speed is |thetadot_k| b sqrt(1 + theta_k^2).
+ *
+ * Roots by interval Newton: for X with 0 not in F'(X) and N(X) = m - F(m) / F'(X)
+ * inside X, X holds exactly one root, and it lies in N(X) (also when F depends on
+ * interval parameters: then for every parameter value).
+ */
+#include "check.h"
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <stdlib.h>
+
+int check_decimal(mpfi_t x, const char *s)
+{
+    /* a decimal: digits with one optional point, an optional sign and exponent */
+    const char *p = s;
+    if (*p == '-' || *p == '+') ++p;
+    int digits = 0, point = 0;
+    for (; *p; ++p) {
+        if (*p >= '0' && *p <= '9') digits++;
+        else if (*p == '.' && !point) point = 1;
+        else break;
+    }
+    if (!digits) return 0;
+    if (*p == 'e' || *p == 'E') {
+        ++p;
+        if (*p == '-' || *p == '+') ++p;
+        if (!(*p >= '0' && *p <= '9')) return 0;
+        while (*p >= '0' && *p <= '9') ++p;
+    }
+    if (*p) return 0;
+    /* MPFI sets the smallest interval of precision-bit ends holding the number */
+    return mpfi_set_str(x, s, 10) == 0;
+}
+
+/* a scratch interval at the working precision */
+#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
+
+typedef struct model {
+    mpfi_t b, pi, v, ths, S_s;
+    int n; /* benches */
+    mpfi_t *d2b2; /* (d_k / b)^2 per bench */
+} model;
+
+static void arclength(mpfi_t S, const mpfi_t th, const mpfi_t b)
+{
+    IV(t); IV(u);
+    mpfi_sqr(t, th);
+    mpfi_add_ui(t, t, 1);
+    mpfi_sqrt(t, t);
+    mpfi_mul(t, t, th);
+    mpfi_asinh(u, th);
+    mpfi_add(t, t, u);
+    mpfi_mul(t, t, b);
+    mpfi_div_ui(S, t, 2);
+    mpfi_clear(t); mpfi_clear(u);
+}
+
+/* the one-dimensional functions whose roots are proven */
+typedef struct fn {
+    int kind;          /* 0: the head's angle; 1: a spiral link */
+    const model *m;
+    mpfi_srcptr th;    /* link: the leader's angle */
+    mpfi_srcptr D2;    /* link: (d / b)^2 */
+    mpfi_srcptr rhs;   /* head: S(theta_s) - v t */
+} fn;
+
+static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
+{
+    if (f->kind == 0) {
+        if (!deriv) { /* S(x) - (S(theta_s) - v t) */
+            arclength(out, x, f->m->b);
+            mpfi_sub(out, out, f->rhs);
+        } else { /* S'(x) = b sqrt(1 + x^2) */
+            mpfi_sqr(out, x);
+            mpfi_add_ui(out, out, 1);
+            mpfi_sqrt(out, out);
+            mpfi_mul(out, out, f->m->b);
+        }
+        return;
+    }
+    IV(h); IV(s); IV(t); IV(u);
+    mpfi_div_ui(h, x, 2);
+    mpfi_sin(s, h);
+    mpfi_sqr(s, s);              /* sin^2(x / 2) */
+    mpfi_add(t, f->th, x);       /* theta + x */
+    if (!deriv) {
+        mpfi_mul(t, t, f->th);
+        mpfi_mul(t, t, s);
+        mpfi_mul_ui(t, t, 4);
+        mpfi_sqr(u, x);
+        mpfi_add(out, u, t);
+        mpfi_sub(out, out, f->D2);
+    } else {
+        mpfi_mul(t, t, f->th);
+        mpfi_sin(u, x);
+        mpfi_mul(t, t, u);
+        mpfi_mul_ui(t, t, 2);    /* 2 theta (theta + x) sin x */
+        mpfi_mul(u, f->th, s);
+        mpfi_mul_ui(u, u, 4);    /* 4 theta sin^2(x / 2) */
+        mpfi_add(out, t, u);
+        mpfi_mul_ui(u, x, 2);
+        mpfi_add(out, out, u);
+    }
+    mpfi_clear(h); mpfi_clear(s); mpfi_clear(t); mpfi_clear(u);
+}
+
+/* Interval Newton from the hint: 1 with root holding the unique root of f in a
+   trial interval (and root inside it); 0 if no trial interval contracted. */
+static int newton(const fn *f, double hint, mpfi_t root)
+{
+    if (!isfinite(hint)) return 0;
+    IV(X); IV(N); IV(m); IV(fm); IV(dfx);
+    mpfr_t mid;
+    mpfr_init2(mid, CHECK_PREC);
+    int proven = 0;
+    double r = 1e-12 * (1 + fabs(hint));
+    for (int trial = 0; trial < 12 && !proven; ++trial, r *= 16) {
+        mpfi_set_d(X, hint);
+        mpfi_set_d(N, r);
+        mpfi_neg(m, N);
+        mpfi_put(N, m);          /* [-r, r] */
+        mpfi_add(X, X, N);
+        for (int it = 0; it < 8; ++it) {
+            mpfi_mid(mid, X);
+            mpfi_set_fr(m, mid);
+            fn_eval(f, fm, m, 0);
+            fn_eval(f, dfx, X, 1);
+            if (mpfi_has_zero(dfx) || !mpfi_bounded_p(dfx) || !mpfi_bounded_p(fm)) break;
+            mpfi_div(N, fm, dfx);
+            mpfi_sub(N, m, N);
+            if (mpfi_is_strictly_inside(N, X)) {
+                proven = 1;
+                mpfi_set(X, N);
+                continue;        /* narrower: N(N) lies in N too */
+            }
+            if (proven) break;
+            /* not yet: widen round the new estimate (epsilon inflation) */
+            mpfi_union(X, X, N);
+            mpfi_blow(X, X, 0.25);
+        }
+    }
+    if (proven) mpfi_set(root, X);
+    mpfi_clear(X); mpfi_clear(N); mpfi_clear(m); mpfi_clear(fm); mpfi_clear(dfx);
+    mpfr_clear(mid);
+    return proven;
+}
+
+static const char *bench_length_text(const dragon_case_t *c, int k)
+{
+    const dragon_model_text_t *t = &c->model_text;
+    if (t->lengths) return t->lengths[k].text;
+    if (k == 0) return t->head_length.text;
+    return k == c->model.benches - 1 ? t->tail_length.text : t->body_length.text;
+}
+
+static int model_init(model *m, const dragon_case_t *c, char *why, size_t nwhy)
+{
+    const dragon_model_text_t *t = &c->model_text;
+    m->n = c->model.benches;
+    mpfi_init2(m->b, CHECK_PREC); mpfi_init2(m->pi, CHECK_PREC); mpfi_init2(m->v, CHECK_PREC);
+    mpfi_init2(m->ths, CHECK_PREC); mpfi_init2(m->S_s, CHECK_PREC);
+    m->d2b2 = malloc(sizeof(mpfi_t) * (size_t)(m->n > 0 ? m->n : 1));
+    if (!m->d2b2) { snprintf(why, nwhy, "out of memory"); return 0; }
+    for (int k = 0; k < m->n; ++k) mpfi_init2(m->d2b2[k], CHECK_PREC);
+    IV(inset); IV(p);
+    int ok = check_decimal(p, t->pitch.text) && check_decimal(m->v, t->head_speed.text) &&
+             check_decimal(inset, t->handle_inset.text);
+    if (!ok) snprintf(why, nwhy, "the model's pitch, head speed or handle inset is not a decimal");
+    mpfi_const_pi(m->pi);
+    mpfi_div(m->b, p, m->pi);
+    mpfi_div_ui(m->b, m->b, 2);
+    mpfi_mul_ui(m->ths, m->pi, 2);
+    mpfi_mul_ui(m->ths, m->ths, (unsigned long)c->model.start_turn);
+    arclength(m->S_s, m->ths, m->b);
+    for (int k = 0; ok && k < m->n; ++k) {
+        if (!check_decimal(p, bench_length_text(c, k))) {
+            snprintf(why, nwhy, "bench %d's length is not a decimal", k);
+            ok = 0;
+            break;
+        }
+        mpfi_mul_ui(m->d2b2[k], inset, 2);
+        mpfi_sub(m->d2b2[k], p, m->d2b2[k]);  /* d_k */
+        if (!mpfi_is_strictly_pos(m->d2b2[k])) {
+            snprintf(why, nwhy, "bench %d's handle spacing is not positive", k);
+            ok = 0;
+            break;
+        }
+        mpfi_div(m->d2b2[k], m->d2b2[k], m->b);
+        mpfi_sqr(m->d2b2[k], m->d2b2[k]);
+    }
+    mpfi_clear(inset); mpfi_clear(p);
+    return ok;
+}
+
+static void model_clear(model *m)
+{
+    mpfi_clear(m->b); mpfi_clear(m->pi); mpfi_clear(m->v); mpfi_clear(m->ths); mpfi_clear(m->S_s);
+    for (int k = 0; k < m->n; ++k) mpfi_clear(m->d2b2[k]);
+    free(m->d2b2);
+}
+
+/* x, y, speed of every handle at the claim's time; hints: theta per handle */
+typedef struct state {
+    int n; /* handles */
+    mpfi_t *th, *x, *y, *sp;
+} state;
+
+static int hint_at(const json_t *hints, int k, double *h)
+{
+    const json_t *e = json_array_get(hints, (size_t)k);
+    const char *s = json_string_value(e);
+    if (!s) return 0;
+    char *end;
+    *h = strtod(s, &end);
+    return *end == 0 && isfinite(*h);
+}
+
+static int enclose(const model *m, const dragon_case_t *c, const json_t *hints, state *st, char *why, size_t nwhy)
+{
+    const int n = m->n + 1;
+    if ((int)json_array_size(hints) != n) {
+        snprintf(why, nwhy, "hints.theta has %zu angles for %d handles", json_array_size(hints), n);
+        return 0;
+    }
+    IV(t); IV(rhs); IV(a); IV(q);
+    int ok = check_decimal(t, c->time.text);
+    if (!ok) snprintf(why, nwhy, "claim.time is not a decimal");
+    mpfi_mul(rhs, m->v, t);
+    mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
+    double h;
+    fn f = {0, m, NULL, NULL, rhs};
+    for (int k = 0; ok && k < n; ++k)
+        if (!hint_at(hints, k, &h)) {
+            snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
+            ok = 0;
+        }
+    if (ok && (!hint_at(hints, 0, &h) || !newton(&f, h, st->th[0]))) {
+        snprintf(why, nwhy, "handle 0: no interval Newton step from the hint contracted onto the head's angle");
+        ok = 0;
+    }
+    if (ok && !mpfi_is_strictly_pos(st->th[0])) {
+        snprintf(why, nwhy, "handle 0: the head's angle is not proven positive (past the spiral's centre)");
+        ok = 0;
+    }
+    for (int k = 0; ok && k + 1 < n; ++k) {
+        fn g = {1, m, st->th[k], m->d2b2[k], NULL};
+        double hk1, hk;
+        ok = hint_at(hints, k + 1, &hk1) && hint_at(hints, k, &hk);
+        if (ok) ok = newton(&g, hk1 - hk, a);
+        if (!ok) {
+            snprintf(why, nwhy, "handle %d: no interval Newton step from the hint contracted onto the link's root", k + 1);
+            break;
+        }
+        if (!(mpfi_is_strictly_pos(a) && mpfi_cmp(a, m->pi) < 0)) {
+            snprintf(why, nwhy, "handle %d: the link's root is not proven inside (0, pi): it may not be the first behind", k + 1);
+            ok = 0;
+            break;
+        }
+        mpfi_add(st->th[k + 1], st->th[k], a);
+    }
+    /* positions, and speeds by the rigid-bench relation */
+    IV(td); IV(num); IV(den); IV(cs); IV(sn); IV(dx); IV(dy); IV(px); IV(py); IV(qx); IV(qy);
+    for (int k = 0; ok && k < n; ++k) {
+        mpfi_cos(cs, st->th[k]);
+        mpfi_sin(sn, st->th[k]);
+        mpfi_mul(a, m->b, st->th[k]);
+        mpfi_mul(st->x[k], a, cs);
+        mpfi_mul(st->y[k], a, sn);
+    }
+    if (ok) { /* thetadot_0 = -v / (b sqrt(1 + theta_0^2)) */
+        mpfi_sqr(q, st->th[0]);
+        mpfi_add_ui(q, q, 1);
+        mpfi_sqrt(q, q);
+        mpfi_mul(q, q, m->b);
+        mpfi_div(td, m->v, q);
+        mpfi_neg(td, td);
+    }
+    for (int k = 0; ok && k < n; ++k) {
+        /* the speed |thetadot_k| b sqrt(1 + theta_k^2) */
+        mpfi_sqr(q, st->th[k]);
+        mpfi_add_ui(q, q, 1);
+        mpfi_sqrt(q, q);
+        mpfi_mul(q, q, m->b);
+        mpfi_abs(a, td);
+        mpfi_mul(st->sp[k], a, q);
+        if (k + 1 == n) break;
+        /* P'(theta) / b = (cos - theta sin, sin + theta cos), at k and k + 1 */
+        mpfi_sub(dx, st->x[k + 1], st->x[k]);
+        mpfi_sub(dy, st->y[k + 1], st->y[k]);
+        for (int j = 0; j < 2; ++j) {
+            mpfi_srcptr th = st->th[k + j];
+            mpfi_cos(cs, th);
+            mpfi_sin(sn, th);
+            mpfi_mul(a, th, sn);
+            mpfi_sub(j ? qx : px, cs, a);
+            mpfi_mul(a, th, cs);
+            mpfi_add(j ? qy : py, sn, a);
+        }
+        mpfi_mul(num, dx, px);
+        mpfi_mul(a, dy, py);
+        mpfi_add(num, num, a);
+        mpfi_mul(den, dx, qx);
+        mpfi_mul(a, dy, qy);
+        mpfi_add(den, den, a);
+        if (mpfi_has_zero(den)) {
+            snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero", k + 1);
+            ok = 0;
+            break;
+        }
+        mpfi_mul(td, td, num);
+        mpfi_div(td, td, den);
+    }
+    mpfi_clear(td); mpfi_clear(num); mpfi_clear(den); mpfi_clear(cs); mpfi_clear(sn); mpfi_clear(dx); mpfi_clear(dy);
+    mpfi_clear(px); mpfi_clear(py); mpfi_clear(qx); mpfi_clear(qy);
+    mpfi_clear(t); mpfi_clear(rhs); mpfi_clear(a); mpfi_clear(q);
+    return ok;
+}
+
+/* |val - claimed| against the tolerance: 1 proven within, -1 proven outside, 0 neither */
+static int compare(const mpfi_t val, const char *claimed, const mpfi_t tol, int *bad)
+{
+    IV(c); IV(d);
+    int r = 0;
+    if (!check_decimal(c, claimed)) *bad = 1;
+    else {
+        mpfi_sub(d, val, c);
+        mpfi_abs(d, d);
+        /* within: sup |d| <= inf tol; outside: inf |d| > sup tol */
+        mpfr_t a, b;
+        mpfr_init2(a, CHECK_PREC);
+        mpfr_init2(b, CHECK_PREC);
+        mpfi_get_right(a, d);
+        mpfi_get_left(b, tol);
+        if (mpfr_lessequal_p(a, b)) r = 1;
+        else {
+            mpfi_get_left(a, d);
+            mpfi_get_right(b, tol);
+            if (mpfr_greater_p(a, b)) r = -1;
+        }
+        mpfr_clear(a);
+        mpfr_clear(b);
+    }
+    mpfi_clear(c); mpfi_clear(d);
+    return r;
+}
+
+void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
+{
+    r->accepted = 0;
+    const char *verdict = json_string_value(json_object_get(cert, "verdict"));
+    const json_t *hints = json_object_get(json_object_get(cert, "hints"), "theta");
+    if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
+    model m;
+    if (!model_init(&m, c, r->why, sizeof r->why)) { model_clear(&m); return; }
+    state st;
+    st.n = m.n + 1;
+    st.th = malloc(sizeof(mpfi_t) * (size_t)st.n * 4);
+    if (!st.th) { snprintf(r->why, sizeof r->why, "out of memory"); model_clear(&m); return; }
+    st.x = st.th + st.n;
+    st.y = st.x + st.n;
+    st.sp = st.y + st.n;
+    for (int k = 0; k < 4 * st.n; ++k) mpfi_init2(st.th[k], CHECK_PREC);
+    IV(tol);
+    if (enclose(&m, c, hints, &st, r->why, sizeof r->why)) {
+        if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
+        else {
+            const json_t *w = json_object_get(cert, "refuted");
+            const int want_k = (int)json_integer_value(json_object_get(w, "handle"));
+            const char *want_q = json_string_value(json_object_get(w, "quantity"));
+            const int refuted = verdict && !strcmp(verdict, "REFUTED");
+            int within = 0, shown = 0, bad = 0;
+            for (int i = 0; i < c->n_handles && !bad; ++i) {
+                const dragon_handle_claim_t *h = &c->handles[i];
+                const dragon_number_t *v[3] = {&h->x, &h->y, &h->speed};
+                const char *qn[3] = {"x", "y", "speed"};
+                mpfi_ptr val[3] = {st.x[h->index], st.y[h->index], st.sp[h->index]};
+                for (int j = 0; j < 3 && !bad; ++j) {
+                    if (!v[j]->present) continue;
+                    int cmp = compare(val[j], v[j]->text, tol, &bad);
+                    if (bad) snprintf(r->why, sizeof r->why, "handle %d %s: the claimed value is not a decimal", h->index, qn[j]);
+                    else if (refuted) {
+                        if (h->index == want_k && want_q && !strcmp(want_q, qn[j]) && cmp < 0) shown = 1;
+                    } else if (cmp == 1) within++;
+                    else if (!shown) {
+                        snprintf(r->why, sizeof r->why, "handle %d %s: not proven within the tolerance %s of the claimed %s",
+                                 h->index, qn[j], c->tolerance.text, v[j]->text);
+                        shown = 1; /* the first that fails */
+                    }
+                }
+            }
+            if (!bad && refuted) {
+                if (shown) {
+                    r->accepted = 1;
+                    snprintf(r->why, sizeof r->why, "handle %d %s is proven farther than %s from its claimed value", want_k,
+                             want_q, c->tolerance.text);
+                } else
+                    snprintf(r->why, sizeof r->why, "the witness (handle %d %s) is not proven outside the tolerance %s",
+                             want_k, want_q ? want_q : "?", c->tolerance.text);
+            } else if (!bad && !shown) {
+                r->accepted = 1;
+                snprintf(r->why, sizeof r->why, "all %d claimed values proven within %s (%d handles enclosed at %d bits)",
+                         within, c->tolerance.text, st.n, CHECK_PREC);
+            }
+        }
+    }
+    mpfi_clear(tol);
+    for (int k = 0; k < 4 * st.n; ++k) mpfi_clear(st.th[k]);
+    free(st.th);
+    model_clear(&m);
+}

@@ -1,0 +1,170 @@
+// dragon-check (check/), the independent checker: every shipped state claim's
+// certificate on the spiral is ACCEPTED; mutated certificates are REJECTED for the
+// right reason; malformed ones exit 2 naming the place.
+#define BOOST_TEST_MODULE check
+#include <boost/test/unit_test.hpp>
+#include <jansson.h>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <unistd.h>
+#include "run_cmd.h"
+
+namespace {
+Run sh(const std::string &cmd) { return run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && " + cmd); }
+std::string slurp(const std::string &p)
+{
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+struct Dir {
+    std::string path;
+    Dir()
+    {
+        char t[] = "/tmp/dv_check_XXXXXX";
+        path = mkdtemp(t);
+    }
+    ~Dir() { std::system(("rm -rf " + path).c_str()); }
+};
+// a certificate changed by f, written to dir/name
+std::string mutate(const Dir &d, const std::string &from, const std::string &name, void (*f)(json_t *))
+{
+    json_error_t e;
+    json_t *j = json_load_file(from.c_str(), 0, &e);
+    BOOST_REQUIRE(j);
+    f(j);
+    std::string p = d.path + "/" + name;
+    BOOST_REQUIRE(json_dump_file(j, p.c_str(), JSON_COMPACT) == 0);
+    json_decref(j);
+    return p;
+}
+const std::string CHECK = DRAGON_CHECK_BIN;
+const std::string VERIFY = DRAGON_VERIFY_BIN;
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path +
+               " cases/dragon-state-t*.json cases/paper-table1-t*.json cases/paper-table2-t*.json cases/escaped-keys-state-t60.json");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    Run c = sh(CHECK + " " + d.path + "/*.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_EQUAL(c.out.find("REJECTED"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/dragon-state-t300.json: all 672 claimed values proven within"), std::string::npos);
+    // a refuted state claim: its witness value is proven outside the tolerance
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/dragon-state-t60-one-off.json: handle"), std::string::npos);
+    // a kind the checker does not check yet says so, and is not accepted
+    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/collide-head-body8-at-413.json");
+    Run c2 = sh(CHECK + " " + d.path + "/collide-head-body8-at-413.json");
+    BOOST_CHECK_EQUAL(c2.status, 1);
+    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check collision_at claims"), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/dragon-state-t300.json cases/dragon-state-t60-one-off.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    const std::string ok = d.path + "/dragon-state-t300.json", off = d.path + "/dragon-state-t60-one-off.json";
+    struct M { const char *name; void (*f)(json_t *); const char *reason; };
+    const M ms[] = {
+        // a hint on the other side of the spiral: no root near it
+        {"hint", [](json_t *j) {
+             json_t *th = json_object_get(json_object_get(j, "hints"), "theta");
+             json_array_set_new(th, 40, json_string("0.5"));
+         }, "handle 40: no interval Newton step from the hint contracted"},
+        // the head's hint half a turn off: its Newton still finds the one root (the arc
+        // length is monotone), but the first link's hint is the angles' difference
+        {"head", [](json_t *j) {
+             json_t *th = json_object_get(json_object_get(j, "hints"), "theta");
+             double h = std::atof(json_string_value(json_array_get(th, 0)));
+             json_array_set_new(th, 0, json_string(std::to_string(h + 3.14159).c_str()));
+         }, "handle 1: no interval Newton step from the hint contracted onto the link's root"},
+        // a hint that is no number
+        {"nan", [](json_t *j) { json_array_set_new(json_object_get(json_object_get(j, "hints"), "theta"), 0, json_string("nan")); },
+         "handle 0: the hint is not a finite number"},
+        // a hint dropped
+        {"short", [](json_t *j) { json_array_remove(json_object_get(json_object_get(j, "hints"), "theta"), 3); },
+         "hints.theta has 223 angles for 224 handles"},
+        // a claimed value moved out of the tolerance, in the case text
+        {"value", [](json_t *j) {
+             std::string t = json_string_value(json_object_get(j, "case"));
+             size_t p = t.find("4.420274");
+             BOOST_REQUIRE(p != std::string::npos);
+             t.replace(p, 8, "4.420284");
+             json_object_set_new(j, "case", json_string(t.c_str()));
+         }, "handle 0 x: not proven within the tolerance 5e-07 of the claimed 4.420284"},
+        // the verdict flipped: CERTIFIED claimed as REFUTED with a witness that is inside
+        {"flip", [](json_t *j) {
+             json_object_set_new(j, "verdict", json_string("REFUTED"));
+             json_object_set_new(j, "refuted", json_pack("{s:i,s:s}", "handle", 5, "quantity", "x"));
+         }, "the witness (handle 5 x) is not proven outside the tolerance"},
+    };
+    for (const M &m : ms) {
+        std::string p = mutate(d, ok, m.name, m.f);
+        Run c = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.name << ": " << c.out << c.err);
+        BOOST_CHECK_EQUAL(c.status, 1);
+        BOOST_CHECK_NE(c.out.find(std::string("REJECTED  ") + p + ": " + m.reason), std::string::npos);
+    }
+    // the refutation's witness moved to a value that is within
+    std::string p = mutate(d, off, "witness", [](json_t *j) {
+        json_object_set_new(j, "refuted", json_pack("{s:i,s:s}", "handle", 0, "quantity", "speed"));
+    });
+    Run c = sh(CHECK + " " + p);
+    BOOST_CHECK_EQUAL(c.status, 1);
+    BOOST_CHECK_NE(c.out.find("the witness (handle 0 speed) is not proven outside"), std::string::npos);
+    // a tolerance made tighter than the enclosures can hold (the values are rounded to 6 decimals)
+    p = mutate(d, ok, "tight", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        size_t q = t.find("5e-07");
+        BOOST_REQUIRE(q != std::string::npos);
+        t.replace(q, 5, "1e-09");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+    });
+    c = sh(CHECK + " " + p);
+    BOOST_CHECK_EQUAL(c.status, 1);
+    BOOST_CHECK_NE(c.out.find("not proven within the tolerance 1e-09"), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)
+{
+    Dir d;
+    auto put = [&](const std::string &name, const std::string &body) {
+        std::ofstream(d.path + "/" + name) << body;
+        return d.path + "/" + name;
+    };
+    struct B { std::string body, msg; };
+    const B bs[] = {
+        {"{\"format\":\"dragon-certificate\",\n \"version\":1,,}", ":2:14: error: string or '}' expected"},
+        {"[1,2]", "format: not a dragon certificate"},
+        {"{\"format\":\"dragon-certificate\",\"version\":2}", "version: this checker reads certificates of version 1"},
+        {"{\"format\":\"dragon-certificate\",\"version\":1,\"kind\":\"state\",\"verdict\":\"MAYBE\",\"case\":\"{}\"}",
+         "a kind and a verdict CERTIFIED or REFUTED are needed"},
+        {"{\"format\":\"dragon-certificate\",\"version\":1,\"kind\":\"state\",\"verdict\":\"CERTIFIED\"}", "case: the claim file's text is needed"},
+        {"{\"format\":\"dragon-certificate\",\"version\":1,\"kind\":\"state\",\"verdict\":\"CERTIFIED\",\"case\":\"{\\\"id\\\": 3}\"}",
+         "(its case):1:8: error: id"},
+        {"", ":1:0: error:"},
+    };
+    int i = 0;
+    for (const B &b : bs) {
+        std::string p = put("bad" + std::to_string(i++), b.body);
+        Run c = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(b.body << " -> " << c.err);
+        BOOST_CHECK_EQUAL(c.status, 2);
+        BOOST_CHECK_NE(c.err.find(b.msg), std::string::npos);
+    }
+    Run none = sh(CHECK);
+    BOOST_CHECK_EQUAL(none.status, 2);
+    Run missing = sh(CHECK + " /nonexistent.json");
+    BOOST_CHECK_EQUAL(missing.status, 2);
+    BOOST_CHECK_NE(missing.err.find("/nonexistent.json"), std::string::npos);
+}

@@ -1,0 +1,60 @@
+// certificate.cpp - the certificates of --certificates DIR (certificate.h).
+#include "certificate.h"
+#include <jansson.h>
+#include <cstdio>
+#include <memory>
+
+namespace dv {
+
+namespace {
+std::string num17(double x)
+{
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    return b;
+}
+bool state_on_spiral(const dragon_case_t &c) { return c.kind == DRAGON_CLAIM_STATE && !c.path && !c.uturn_path; }
+}  // namespace
+
+std::string certificate_json(const dragon_case_t &c, const std::string &file, const std::string &case_text,
+                             const Outcome &o)
+{
+    const char *verdict = verdict_name(o.verdict);
+    std::string extra;
+    bool checkable = false;
+    if (state_on_spiral(c) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
+        // the solver's angles: hints for the checker's interval Newton
+        std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(c.model.benches), dragon_state_free);
+        if (st && dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK) {
+            extra += ",\"hints\":{\"theta\":[";
+            for (int k = 0; k < st->n_handles; ++k) extra += (k ? ",\"" : "\"") + num17(st->theta[k]) + "\"";
+            extra += "]}";
+            checkable = true;
+        }
+        if (checkable && o.verdict == Verdict::REFUTED) {
+            // the first value the witness proves outside
+            checkable = false;
+            json_error_t e;
+            std::unique_ptr<json_t, void (*)(json_t *)> w(json_loads(o.witness_json.c_str(), 0, &e), json_decref);
+            const json_t *vals = w ? json_object_get(w.get(), "values") : nullptr;
+            for (size_t i = 0; vals && i < json_array_size(vals); ++i) {
+                const json_t *v = json_array_get(vals, i);
+                const char *res = json_string_value(json_object_get(v, "result"));
+                const char *q = json_string_value(json_object_get(v, "quantity"));
+                if (res && q && std::string(res) == "outside") {
+                    extra += ",\"refuted\":{\"handle\":" + std::to_string(json_integer_value(json_object_get(v, "handle"))) +
+                             ",\"quantity\":\"" + q + "\"}";
+                    checkable = true;
+                    break;
+                }
+            }
+        }
+    }
+    return std::string("{\"format\":\"dragon-certificate\",\"version\":1,\"id\":\"") + json_escape(c.id) + "\",\"file\":\"" +
+           json_escape(file) + "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" + verdict +
+           "\",\"checkable\":" + (checkable ? "true" : "false") + ",\"reason\":\"" + json_escape(o.sentence) +
+           "\",\"witness\":" + (o.witness_json.empty() ? "null" : o.witness_json) + extra + ",\"case\":\"" +
+           json_escape(case_text) + "\"}\n";
+}
+
+}  // namespace dv

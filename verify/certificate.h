@@ -1,0 +1,24 @@
+// certificate.h - what --certificates DIR writes per claim: the verdict, its witness,
+// and what dragon-check (check/) needs to re-check it without search.
+//
+// Format 1 (docs/design.md, "Certificates"): {"format": "dragon-certificate",
+// "version": 1, "id", "file", "kind", "verdict", "reason", "witness", "case": the
+// claim file's text, "checkable": whether dragon-check re-checks this kind yet} and
+// per kind:
+//   state on the spiral: "hints": {"theta": [every handle's angle, as the solver has
+//   it]}; when REFUTED, "refuted": {"handle", "quantity"} (a value proven outside).
+// Hints only steer the checker's root search: nothing in them is trusted.
+#ifndef DRAGON_VERIFY_CERTIFICATE_H
+#define DRAGON_VERIFY_CERTIFICATE_H
+#include <string>
+#include <dragon.h>
+#include "claims.h"
+
+namespace dv {
+
+/// The certificate's JSON text (one line and a newline). case_text: the claim file's text.
+std::string certificate_json(const dragon_case_t &c, const std::string &file, const std::string &case_text,
+                             const Outcome &o);
+
+}  // namespace dv
+#endif
