@@ -35,4 +35,23 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* set x to an interval holding the decimal text s; 0 if s is no decimal */
 int check_decimal(mpfi_t x, const char *s);
 
+/* The troupe on the spiral at the claim's instant (state.c): every handle's angle,
+   position and speed enclosed, from the hints' angles ("hints": {"theta": [...]}),
+   and the model's numbers the benches need. */
+typedef struct check_troupe {
+    int n;                 /* handles (benches + 1) */
+    mpfi_t *th, *x, *y, *sp;
+    mpfi_t inset;          /* the handle inset */
+    mpfi_t *half_len;      /* per bench: d_k / 2 + inset (half its length) */
+    mpfi_t *half_wid;      /* per bench: half its width */
+} check_troupe;
+/* 1 when enclosed; else 0 with why (the first step that failed). Clear it either way. */
+int check_troupe_at(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy);
+void check_troupe_clear(check_troupe *t);
+
+/* A collision_at claim on the spiral: benches k and m at the instant overlap (an
+   interior point of both, the witness's) or are apart (a separating axis among
+   their four edge normals), as the verdict says (collision.c). */
+void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result *r);
+
 #endif

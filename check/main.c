@@ -10,8 +10,8 @@ static const char *USAGE =
     "usage: dragon-check CERT...\n"
     "Re-checks certificates written by dragon-verify --certificates DIR, without its search and\n"
     "in its own arithmetic (MPFI intervals): ACCEPTED when the verdict follows, REJECTED with\n"
-    "the first step that does not hold. This version checks state claims on the spiral; a\n"
-    "certificate of another kind is REJECTED as not checked. Exit 0 all accepted, 1 some\n"
+    "the first step that does not hold. This version checks state and collision_at claims on\n"
+    "the spiral; a certificate of another kind is REJECTED as not checked. Exit 0 all accepted, 1 some\n"
     "rejected, 2 bad input.\n";
 
 /* 2: bad input (message printed), else r filled */
@@ -52,6 +52,8 @@ static int check_file(const char *path, check_result *r)
                          dragon_claim_kind_name(c.kind));
             else if (c.kind == DRAGON_CLAIM_STATE && !c.path && !c.uturn_path)
                 check_state(cert, &c, r);
+            else if (c.kind == DRAGON_CLAIM_COLLISION_AT && !c.path && !c.uturn_path)
+                check_collision_at(cert, &c, r);
             else
                 snprintf(r->why, sizeof r->why, "not checked: this checker does not yet check %s claims%s", kind,
                          c.path || c.uturn_path ? " on a path" : "");

@@ -211,15 +211,10 @@ static int model_init(model *m, const dragon_case_t *c, char *why, size_t nwhy)
 static void model_clear(model *m)
 {
     mpfi_clear(m->b); mpfi_clear(m->pi); mpfi_clear(m->v); mpfi_clear(m->ths); mpfi_clear(m->S_s);
-    for (int k = 0; k < m->n; ++k) mpfi_clear(m->d2b2[k]);
+    for (int k = 0; m->d2b2 && k < m->n; ++k) mpfi_clear(m->d2b2[k]);
     free(m->d2b2);
 }
 
-/* x, y, speed of every handle at the claim's time; hints: theta per handle */
-typedef struct state {
-    int n; /* handles */
-    mpfi_t *th, *x, *y, *sp;
-} state;
 
 static int hint_at(const json_t *hints, int k, double *h)
 {
@@ -231,7 +226,7 @@ static int hint_at(const json_t *hints, int k, double *h)
     return *end == 0 && isfinite(*h);
 }
 
-static int enclose(const model *m, const dragon_case_t *c, const json_t *hints, state *st, char *why, size_t nwhy)
+static int enclose(const model *m, const dragon_case_t *c, const json_t *hints, check_troupe *st, char *why, size_t nwhy)
 {
     const int n = m->n + 1;
     if ((int)json_array_size(hints) != n) {
@@ -332,6 +327,53 @@ static int enclose(const model *m, const dragon_case_t *c, const json_t *hints, 
     return ok;
 }
 
+static const char *bench_width_text(const dragon_case_t *c, int k)
+{
+    return c->model_text.widths ? c->model_text.widths[k].text : c->model_text.width.text;
+}
+
+int check_troupe_at(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy)
+{
+    memset(t, 0, sizeof *t);
+    const int nb = c->model.benches;
+    if (!(nb >= 1 && nb <= 100000)) { snprintf(why, nwhy, "the model's bench count is out of range"); return 0; }
+    t->n = nb + 1;
+    t->th = malloc(sizeof(mpfi_t) * ((size_t)t->n * 4 + (size_t)nb * 2));
+    if (!t->th) { t->n = 0; snprintf(why, nwhy, "out of memory"); return 0; }
+    t->x = t->th + t->n;
+    t->y = t->x + t->n;
+    t->sp = t->y + t->n;
+    t->half_len = t->sp + t->n;
+    t->half_wid = t->half_len + nb;
+    for (int k = 0; k < t->n * 4 + nb * 2; ++k) mpfi_init2(t->th[k], CHECK_PREC);
+    mpfi_init2(t->inset, CHECK_PREC);
+    model m;
+    int ok = model_init(&m, c, why, nwhy);
+    if (ok) ok = check_decimal(t->inset, c->model_text.handle_inset.text);
+    for (int k = 0; ok && k < nb; ++k) {
+        /* half the length: d_k / 2 + inset = length_k / 2; half the width */
+        if (!check_decimal(t->half_len[k], bench_length_text(c, k)) || !check_decimal(t->half_wid[k], bench_width_text(c, k))) {
+            snprintf(why, nwhy, "bench %d's length or width is not a decimal", k);
+            ok = 0;
+            break;
+        }
+        mpfi_div_ui(t->half_len[k], t->half_len[k], 2);
+        mpfi_div_ui(t->half_wid[k], t->half_wid[k], 2);
+    }
+    if (ok) ok = enclose(&m, c, hints, t, why, nwhy);
+    model_clear(&m);
+    return ok;
+}
+
+void check_troupe_clear(check_troupe *t)
+{
+    if (!t->th) return;
+    for (int k = 0; k < t->n * 4 + (t->n - 1) * 2; ++k) mpfi_clear(t->th[k]);
+    mpfi_clear(t->inset);
+    free(t->th);
+    t->th = NULL;
+}
+
 /* |val - claimed| against the tolerance: 1 proven within, -1 proven outside, 0 neither */
 static int compare(const mpfi_t val, const char *claimed, const mpfi_t tol, int *bad)
 {
@@ -366,18 +408,9 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
     const json_t *hints = json_object_get(json_object_get(cert, "hints"), "theta");
     if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
-    model m;
-    if (!model_init(&m, c, r->why, sizeof r->why)) { model_clear(&m); return; }
-    state st;
-    st.n = m.n + 1;
-    st.th = malloc(sizeof(mpfi_t) * (size_t)st.n * 4);
-    if (!st.th) { snprintf(r->why, sizeof r->why, "out of memory"); model_clear(&m); return; }
-    st.x = st.th + st.n;
-    st.y = st.x + st.n;
-    st.sp = st.y + st.n;
-    for (int k = 0; k < 4 * st.n; ++k) mpfi_init2(st.th[k], CHECK_PREC);
+    check_troupe st;
     IV(tol);
-    if (enclose(&m, c, hints, &st, r->why, sizeof r->why)) {
+    if (check_troupe_at(c, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {
             const json_t *w = json_object_get(cert, "refuted");
@@ -389,6 +422,7 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
                 const dragon_handle_claim_t *h = &c->handles[i];
                 const dragon_number_t *v[3] = {&h->x, &h->y, &h->speed};
                 const char *qn[3] = {"x", "y", "speed"};
+                if (h->index < 0 || h->index >= st.n) { bad = 1; snprintf(r->why, sizeof r->why, "handle %d is not in the troupe", h->index); break; }
                 mpfi_ptr val[3] = {st.x[h->index], st.y[h->index], st.sp[h->index]};
                 for (int j = 0; j < 3 && !bad; ++j) {
                     if (!v[j]->present) continue;
@@ -420,7 +454,5 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
         }
     }
     mpfi_clear(tol);
-    for (int k = 0; k < 4 * st.n; ++k) mpfi_clear(st.th[k]);
-    free(st.th);
-    model_clear(&m);
+    check_troupe_clear(&st);
 }

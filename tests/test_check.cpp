@@ -51,7 +51,8 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
 {
     Dir d;
     Run v = sh(VERIFY + " --no-progress --certificates " + d.path +
-               " cases/dragon-state-t*.json cases/paper-table1-t*.json cases/paper-table2-t*.json cases/escaped-keys-state-t60.json");
+               " cases/dragon-state-t*.json cases/paper-table1-t*.json cases/paper-table2-t*.json cases/escaped-keys-state-t60.json"
+               " cases/collide-*.json");
     BOOST_TEST_INFO(v.out << v.err);
     BOOST_REQUIRE_EQUAL(v.status, 0);
     Run c = sh(CHECK + " " + d.path + "/*.json");
@@ -61,11 +62,16 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/dragon-state-t300.json: all 672 claimed values proven within"), std::string::npos);
     // a refuted state claim: its witness value is proven outside the tolerance
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/dragon-state-t60-one-off.json: handle"), std::string::npos);
+    // collision_at: an overlap by its interior point (1e-13 m deep at 412.4738376821147 s),
+    // a separation by an edge normal, a refuted claim of an overlap
+    BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376821147.json: benches 0 and 8 overlap"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376.json: benches 0 and 8 are apart"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("collide-head-body9-claimed.json: benches 0 and 9 are apart"), std::string::npos);
     // a kind the checker does not check yet says so, and is not accepted
-    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/collide-head-body8-at-413.json");
-    Run c2 = sh(CHECK + " " + d.path + "/collide-head-body8-at-413.json");
+    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/dragon-safe-until-300.json");
+    Run c2 = sh(CHECK + " " + d.path + "/dragon-safe-until-300.json");
     BOOST_CHECK_EQUAL(c2.status, 1);
-    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check collision_at claims"), std::string::npos);
+    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check safe_until claims"), std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
@@ -133,6 +139,51 @@ BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
     c = sh(CHECK + " " + p);
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("not proven within the tolerance 1e-09"), std::string::npos);
+}
+
+// collision_at certificates changed: the overlap's point moved off a bench, the claim
+// turned round (collides false), a separation claimed where the benches overlap
+BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path +
+               " cases/collide-head-body8-at-413.json cases/collide-head-body8-at-412.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    const std::string over = d.path + "/collide-head-body8-at-413.json", apart = d.path + "/collide-head-body8-at-412.json";
+    std::string p = mutate(d, over, "off", [](json_t *j) {
+        json_t *pt = json_object_get(json_object_get(json_object_get(j, "witness"), "geometry"), "point");
+        json_array_set_new(pt, 0, json_string("0"));
+        json_array_set_new(pt, 1, json_string("0"));
+    });
+    Run c = sh(CHECK + " " + p);
+    BOOST_CHECK_EQUAL(c.status, 1);
+    BOOST_CHECK_NE(c.out.find("the witness point is not proven inside bench 0"), std::string::npos);
+    // the case now claims no collision, the verdict still CERTIFIED: a separation is needed
+    p = mutate(d, over, "turned", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        size_t q = t.find("\"collides\": true");
+        BOOST_REQUIRE(q != std::string::npos);
+        t.replace(q, 16, "\"collides\": false");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+    });
+    c = sh(CHECK + " " + p);
+    BOOST_CHECK_EQUAL(c.status, 1);
+    BOOST_CHECK_NE(c.out.find("no edge normal of benches 0 and 8 is proven to separate them at t = 413 s"), std::string::npos);
+    // apart at 412 s, claimed REFUTED with the 413 s witness point: not inside at 412 s
+    json_error_t e;
+    json_t *w = json_load_file(over.c_str(), 0, &e);
+    BOOST_REQUIRE(w);
+    static std::string point;
+    point = json_dumps(json_object_get(json_object_get(json_object_get(w, "witness"), "geometry"), "point"), JSON_COMPACT);
+    json_decref(w);
+    p = mutate(d, apart, "claimed-overlap", [](json_t *j) {
+        json_object_set_new(j, "verdict", json_string("REFUTED"));
+        json_error_t e2;
+        json_object_set_new(json_object_get(json_object_get(j, "witness"), "geometry"), "point", json_loads(point.c_str(), 0, &e2));
+    });
+    c = sh(CHECK + " " + p);
+    BOOST_CHECK_EQUAL(c.status, 1);
+    BOOST_CHECK_NE(c.out.find("the witness point is not proven inside bench"), std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)

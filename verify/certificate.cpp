@@ -13,7 +13,10 @@ std::string num17(double x)
     std::snprintf(b, sizeof b, "%.17g", x);
     return b;
 }
-bool state_on_spiral(const dragon_case_t &c) { return c.kind == DRAGON_CLAIM_STATE && !c.path && !c.uturn_path; }
+bool instant_on_spiral(const dragon_case_t &c)
+{
+    return (c.kind == DRAGON_CLAIM_STATE || c.kind == DRAGON_CLAIM_COLLISION_AT) && !c.path && !c.uturn_path;
+}
 }  // namespace
 
 std::string certificate_json(const dragon_case_t &c, const std::string &file, const std::string &case_text,
@@ -22,7 +25,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     const char *verdict = verdict_name(o.verdict);
     std::string extra;
     bool checkable = false;
-    if (state_on_spiral(c) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
+    if (instant_on_spiral(c) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
         // the solver's angles: hints for the checker's interval Newton
         std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(c.model.benches), dragon_state_free);
         if (st && dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK) {
@@ -31,7 +34,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
             extra += "]}";
             checkable = true;
         }
-        if (checkable && o.verdict == Verdict::REFUTED) {
+        if (checkable && o.verdict == Verdict::REFUTED && c.kind == DRAGON_CLAIM_STATE) {
             // the first value the witness proves outside
             checkable = false;
             json_error_t e;

@@ -5,8 +5,9 @@
 // "version": 1, "id", "file", "kind", "verdict", "reason", "witness", "case": the
 // claim file's text, "checkable": whether dragon-check re-checks this kind yet} and
 // per kind:
-//   state on the spiral: "hints": {"theta": [every handle's angle, as the solver has
-//   it]}; when REFUTED, "refuted": {"handle", "quantity"} (a value proven outside).
+//   state and collision_at on the spiral: "hints": {"theta": [every handle's angle,
+//   as the solver has it]}; a REFUTED state also "refuted": {"handle", "quantity"}
+//   (a value proven outside); collision_at's overlap point is the witness's.
 // Hints only steer the checker's root search: nothing in them is trusted.
 #ifndef DRAGON_VERIFY_CERTIFICATE_H
 #define DRAGON_VERIFY_CERTIFICATE_H
