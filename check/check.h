@@ -35,19 +35,50 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* set x to an interval holding the decimal text s; 0 if s is no decimal */
 int check_decimal(mpfi_t x, const char *s);
 
-/* The troupe on the spiral at the claim's instant (state.c): every handle's angle,
-   position and speed enclosed, from the hints' angles ("hints": {"theta": [...]}),
-   and the model's numbers the benches need. */
+/* The model's numbers in intervals (state.c): b = pitch / 2 pi, pi, the head speed,
+   the start angle theta_s and its arc length S(theta_s), and per bench (d_k / b)^2,
+   the spacing d_k, half the length and half the width. */
+typedef struct check_model {
+    int n; /* benches */
+    mpfi_t b, pi, v, ths, S_s, inset;
+    mpfi_t *d2b2, *d, *half_len, *half_wid;
+} check_model;
+int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t nwhy);
+void check_model_clear(check_model *m);
+/* the head's angle at the decimal time (interval Newton from the hint): 1 when proven */
+int check_head_angle(const check_model *m, const char *time_text, double hint, mpfi_t out);
+/* bench k's link from the leader's angle th (an interval): 1 with delta holding the
+   first root behind, proven in (0, pi); 0 no Newton step contracted; -1 not in (0, pi) */
+int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta);
+/* d delta / d theta over th, delta (intervals): -g_theta / g_delta */
+void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out);
+
+/* The troupe on the spiral at a decimal instant (or, for time_text "@ANGLE", with the
+   head at that angle, a double: exact in hexadecimal): every handle's angle, position
+   and speed enclosed, from hints (the certificate's "theta" array, or NULL: the
+   solver's angles, libdragon's chain in doubles, which are hints as well). */
 typedef struct check_troupe {
+    check_model m;
     int n;                 /* handles (benches + 1) */
     mpfi_t *th, *x, *y, *sp;
-    mpfi_t inset;          /* the handle inset */
-    mpfi_t *half_len;      /* per bench: d_k / 2 + inset (half its length) */
-    mpfi_t *half_wid;      /* per bench: half its width */
 } check_troupe;
 /* 1 when enclosed; else 0 with why (the first step that failed). Clear it either way. */
-int check_troupe_at(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy);
+int check_troupe_at(const dragon_case_t *c, const char *time_text, const json_t *hints, check_troupe *t, char *why,
+                    size_t nwhy);
 void check_troupe_clear(check_troupe *t);
+
+/* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
+   its "ex" pair left out or "only" that pair): 1 when every box is proven (sweep.c). */
+typedef struct check_sweep_stats { long boxes, pairs, halved; } check_sweep_stats;
+int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, check_sweep_stats *st, char *why, size_t nwhy);
+
+/* benches k and m overlap at the decimal instant: the point (two rationals "num/den")
+   is proven inside both (collision.c) */
+int check_overlap(const dragon_case_t *c, const char *time_text, int k, int m, const json_t *point, char *why, size_t nwhy);
+
+/* safe_until and first_collision claims on the spiral (safety.c) */
+void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
+void check_first_collision(const json_t *cert, const dragon_case_t *c, check_result *r);
 
 /* A collision_at claim on the spiral: benches k and m at the instant overlap (an
    interior point of both, the witness's) or are apart (a separating axis among

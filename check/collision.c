@@ -40,8 +40,8 @@ static void rect_init(rect *q, const check_troupe *t, int k)
     mpfi_sqrt(L, L);
     mpfi_div(q->ux, q->ux, L); /* an L holding 0 makes u unbounded, and every test below fail */
     mpfi_div(q->uy, q->uy, L);
-    mpfi_set(q->hl, t->half_len[k]);
-    mpfi_set(q->hw, t->half_wid[k]);
+    mpfi_set(q->hl, t->m.half_len[k]);
+    mpfi_set(q->hw, t->m.half_wid[k]);
     mpfi_clear(L); mpfi_clear(a);
 }
 
@@ -129,6 +129,34 @@ static int rational(mpfi_t x, const json_t *j)
     return ok;
 }
 
+int check_overlap(const dragon_case_t *c, const char *time_text, int k, int m, const json_t *point, char *why, size_t nwhy)
+{
+    if (!(k >= 0 && m > k + 1 && m < c->model.benches)) {
+        snprintf(why, nwhy, "the pair (%d, %d) is not two benches that are not neighbours", k, m);
+        return 0;
+    }
+    check_troupe t;
+    if (!check_troupe_at(c, time_text, NULL, &t, why, nwhy)) { check_troupe_clear(&t); return 0; }
+    rect A, B;
+    rect_init(&A, &t, k);
+    rect_init(&B, &t, m);
+    IV(px); IV(py);
+    int ok = 0;
+    if (!json_is_array(point) || json_array_size(point) != 2 || !rational(px, json_array_get(point, 0)) ||
+        !rational(py, json_array_get(point, 1)))
+        snprintf(why, nwhy, "the witness has no point (\"geometry\": {\"point\": [\"num/den\", \"num/den\"]}) for the overlap");
+    else if (!inside(&A, px, py))
+        snprintf(why, nwhy, "the witness point is not proven inside bench %d at t = %s s", k, time_text);
+    else if (!inside(&B, px, py))
+        snprintf(why, nwhy, "the witness point is not proven inside bench %d at t = %s s", m, time_text);
+    else ok = 1;
+    mpfi_clear(px); mpfi_clear(py);
+    rect_clear(&A);
+    rect_clear(&B);
+    check_troupe_clear(&t);
+    return ok;
+}
+
 void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result *r)
 {
     r->accepted = 0;
@@ -141,7 +169,7 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
         return;
     }
     check_troupe t;
-    if (!check_troupe_at(c, hints, &t, r->why, sizeof r->why)) { check_troupe_clear(&t); return; }
+    if (!check_troupe_at(c, c->time.text, hints, &t, r->why, sizeof r->why)) { check_troupe_clear(&t); return; }
     rect A, B;
     rect_init(&A, &t, k);
     rect_init(&B, &t, m);

@@ -51,12 +51,6 @@ int check_decimal(mpfi_t x, const char *s)
 /* a scratch interval at the working precision */
 #define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
-typedef struct model {
-    mpfi_t b, pi, v, ths, S_s;
-    int n; /* benches */
-    mpfi_t *d2b2; /* (d_k / b)^2 per bench */
-} model;
-
 static void arclength(mpfi_t S, const mpfi_t th, const mpfi_t b)
 {
     IV(t); IV(u);
@@ -74,7 +68,7 @@ static void arclength(mpfi_t S, const mpfi_t th, const mpfi_t b)
 /* the one-dimensional functions whose roots are proven */
 typedef struct fn {
     int kind;          /* 0: the head's angle; 1: a spiral link */
-    const model *m;
+    const check_model *m;
     mpfi_srcptr th;    /* link: the leader's angle */
     mpfi_srcptr D2;    /* link: (d / b)^2 */
     mpfi_srcptr rhs;   /* head: S(theta_s) - v t */
@@ -122,14 +116,17 @@ static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
 
 /* Interval Newton from the hint: 1 with root holding the unique root of f in a
    trial interval (and root inside it); 0 if no trial interval contracted. */
-static int newton(const fn *f, double hint, mpfi_t root)
+static int newton(const fn *f, double hint, double r0, mpfi_t root)
 {
     if (!isfinite(hint)) return 0;
     IV(X); IV(N); IV(m); IV(fm); IV(dfx);
-    mpfr_t mid;
+    mpfr_t mid, wx, wn;
     mpfr_init2(mid, CHECK_PREC);
+    mpfr_init2(wx, 53);
+    mpfr_init2(wn, 53);
     int proven = 0;
-    double r = 1e-12 * (1 + fabs(hint));
+    /* the first trial's radius: r0 (the spread the root may have), at least 1e-12 relative */
+    double r = fmax(r0, 1e-12 * (1 + fabs(hint)));
     for (int trial = 0; trial < 12 && !proven; ++trial, r *= 16) {
         mpfi_set_d(X, hint);
         mpfi_set_d(N, r);
@@ -140,13 +137,23 @@ static int newton(const fn *f, double hint, mpfi_t root)
             mpfi_mid(mid, X);
             mpfi_set_fr(m, mid);
             fn_eval(f, fm, m, 0);
-            fn_eval(f, dfx, X, 1);
+            /* once proven, X only shrinks: the derivative over the X that proved it
+               holds the derivative over every later X (a valid, slower, Newton step
+               that saves the derivative's two sines) */
+            if (!proven) fn_eval(f, dfx, X, 1);
             if (mpfi_has_zero(dfx) || !mpfi_bounded_p(dfx) || !mpfi_bounded_p(fm)) break;
             mpfi_div(N, fm, dfx);
             mpfi_sub(N, m, N);
             if (mpfi_is_strictly_inside(N, X)) {
+                /* proven; go on only while a step still halves the width (each costs
+                   the function's sines), and the width is above the precision's reach */
+                mpfi_diam_abs(wx, X);
+                mpfi_diam_abs(wn, N);
                 proven = 1;
                 mpfi_set(X, N);
+                if (mpfr_cmp_d(wn, 0.5 * mpfr_get_d(wx, MPFR_RNDU)) > 0 ||
+                    mpfr_cmp_d(wn, ldexp(1 + fabs(hint), 24 - CHECK_PREC)) < 0)
+                    break;
                 continue;        /* narrower: N(N) lies in N too */
             }
             if (proven) break;
@@ -158,6 +165,8 @@ static int newton(const fn *f, double hint, mpfi_t root)
     if (proven) mpfi_set(root, X);
     mpfi_clear(X); mpfi_clear(N); mpfi_clear(m); mpfi_clear(fm); mpfi_clear(dfx);
     mpfr_clear(mid);
+    mpfr_clear(wx);
+    mpfr_clear(wn);
     return proven;
 }
 
@@ -169,18 +178,23 @@ static const char *bench_length_text(const dragon_case_t *c, int k)
     return k == c->model.benches - 1 ? t->tail_length.text : t->body_length.text;
 }
 
-static int model_init(model *m, const dragon_case_t *c, char *why, size_t nwhy)
+int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t nwhy)
 {
     const dragon_model_text_t *t = &c->model_text;
+    memset(m, 0, sizeof *m);
     m->n = c->model.benches;
     mpfi_init2(m->b, CHECK_PREC); mpfi_init2(m->pi, CHECK_PREC); mpfi_init2(m->v, CHECK_PREC);
-    mpfi_init2(m->ths, CHECK_PREC); mpfi_init2(m->S_s, CHECK_PREC);
-    m->d2b2 = malloc(sizeof(mpfi_t) * (size_t)(m->n > 0 ? m->n : 1));
-    if (!m->d2b2) { snprintf(why, nwhy, "out of memory"); return 0; }
-    for (int k = 0; k < m->n; ++k) mpfi_init2(m->d2b2[k], CHECK_PREC);
-    IV(inset); IV(p);
+    mpfi_init2(m->ths, CHECK_PREC); mpfi_init2(m->S_s, CHECK_PREC); mpfi_init2(m->inset, CHECK_PREC);
+    if (!(m->n >= 1 && m->n <= 100000)) { m->n = 0; snprintf(why, nwhy, "the model's bench count is out of range"); return 0; }
+    m->d2b2 = malloc(sizeof(mpfi_t) * (size_t)m->n * 4);
+    if (!m->d2b2) { m->n = 0; snprintf(why, nwhy, "out of memory"); return 0; }
+    m->d = m->d2b2 + m->n;
+    m->half_len = m->d + m->n;
+    m->half_wid = m->half_len + m->n;
+    for (int k = 0; k < 4 * m->n; ++k) mpfi_init2(m->d2b2[k], CHECK_PREC);
+    IV(p);
     int ok = check_decimal(p, t->pitch.text) && check_decimal(m->v, t->head_speed.text) &&
-             check_decimal(inset, t->handle_inset.text);
+             check_decimal(m->inset, t->handle_inset.text);
     if (!ok) snprintf(why, nwhy, "the model's pitch, head speed or handle inset is not a decimal");
     mpfi_const_pi(m->pi);
     mpfi_div(m->b, p, m->pi);
@@ -189,30 +203,34 @@ static int model_init(model *m, const dragon_case_t *c, char *why, size_t nwhy)
     mpfi_mul_ui(m->ths, m->ths, (unsigned long)c->model.start_turn);
     arclength(m->S_s, m->ths, m->b);
     for (int k = 0; ok && k < m->n; ++k) {
-        if (!check_decimal(p, bench_length_text(c, k))) {
-            snprintf(why, nwhy, "bench %d's length is not a decimal", k);
+        const char *wt = t->widths ? t->widths[k].text : t->width.text;
+        if (!check_decimal(p, bench_length_text(c, k)) || !check_decimal(m->half_wid[k], wt)) {
+            snprintf(why, nwhy, "bench %d's length or width is not a decimal", k);
             ok = 0;
             break;
         }
-        mpfi_mul_ui(m->d2b2[k], inset, 2);
-        mpfi_sub(m->d2b2[k], p, m->d2b2[k]);  /* d_k */
-        if (!mpfi_is_strictly_pos(m->d2b2[k])) {
+        mpfi_div_ui(m->half_len[k], p, 2);     /* the handles sit the inset inside the ends */
+        mpfi_div_ui(m->half_wid[k], m->half_wid[k], 2);
+        mpfi_mul_ui(m->d[k], m->inset, 2);
+        mpfi_sub(m->d[k], p, m->d[k]);          /* d_k = length_k - 2 inset */
+        if (!mpfi_is_strictly_pos(m->d[k])) {
             snprintf(why, nwhy, "bench %d's handle spacing is not positive", k);
             ok = 0;
             break;
         }
-        mpfi_div(m->d2b2[k], m->d2b2[k], m->b);
+        mpfi_div(m->d2b2[k], m->d[k], m->b);
         mpfi_sqr(m->d2b2[k], m->d2b2[k]);
     }
-    mpfi_clear(inset); mpfi_clear(p);
+    mpfi_clear(p);
     return ok;
 }
 
-static void model_clear(model *m)
+void check_model_clear(check_model *m)
 {
-    mpfi_clear(m->b); mpfi_clear(m->pi); mpfi_clear(m->v); mpfi_clear(m->ths); mpfi_clear(m->S_s);
-    for (int k = 0; m->d2b2 && k < m->n; ++k) mpfi_clear(m->d2b2[k]);
+    mpfi_clear(m->b); mpfi_clear(m->pi); mpfi_clear(m->v); mpfi_clear(m->ths); mpfi_clear(m->S_s); mpfi_clear(m->inset);
+    for (int k = 0; m->d2b2 && k < 4 * m->n; ++k) mpfi_clear(m->d2b2[k]);
     free(m->d2b2);
+    m->d2b2 = NULL;
 }
 
 
@@ -226,44 +244,75 @@ static int hint_at(const json_t *hints, int k, double *h)
     return *end == 0 && isfinite(*h);
 }
 
-static int enclose(const model *m, const dragon_case_t *c, const json_t *hints, check_troupe *st, char *why, size_t nwhy)
+int check_head_angle(const check_model *m, const char *time_text, double hint, mpfi_t out)
 {
-    const int n = m->n + 1;
-    if ((int)json_array_size(hints) != n) {
-        snprintf(why, nwhy, "hints.theta has %zu angles for %d handles", json_array_size(hints), n);
-        return 0;
-    }
-    IV(t); IV(rhs); IV(a); IV(q);
-    int ok = check_decimal(t, c->time.text);
-    if (!ok) snprintf(why, nwhy, "claim.time is not a decimal");
+    IV(t); IV(rhs);
+    int ok = check_decimal(t, time_text);
     mpfi_mul(rhs, m->v, t);
     mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
-    double h;
     fn f = {0, m, NULL, NULL, rhs};
-    for (int k = 0; ok && k < n; ++k)
-        if (!hint_at(hints, k, &h)) {
-            snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
-            ok = 0;
-        }
-    if (ok && (!hint_at(hints, 0, &h) || !newton(&f, h, st->th[0]))) {
-        snprintf(why, nwhy, "handle 0: no interval Newton step from the hint contracted onto the head's angle");
-        ok = 0;
+    ok = ok && newton(&f, hint, 0.0, out);
+    mpfi_clear(t); mpfi_clear(rhs);
+    return ok;
+}
+
+int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta)
+{
+    fn g = {1, m, th, m->d2b2[k], NULL};
+    /* over a wide leader the root spreads by less than the leader's width (|delta'| < 1
+       where the benches are shorter than the turn) */
+    mpfr_t w;
+    mpfr_init2(w, 53);
+    mpfi_diam_abs(w, th);
+    const double r0 = mpfr_get_d(w, MPFR_RNDU);
+    mpfr_clear(w);
+    if (!newton(&g, hint, r0, delta)) return 0;
+    return mpfi_is_strictly_pos(delta) && mpfi_cmp(delta, m->pi) < 0 ? 1 : -1;
+}
+
+void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
+{
+    /* d delta / d theta = -g_theta / g_delta, g_theta = 4 (2 theta + delta) sin^2(delta / 2) */
+    fn g = {1, m, th, m->d2b2[k], NULL};
+    IV(gd); IV(s); IV(h);
+    fn_eval(&g, gd, delta, 1);
+    mpfi_div_ui(h, delta, 2);
+    mpfi_sin(s, h);
+    mpfi_sqr(s, s);
+    mpfi_mul_ui(h, th, 2);
+    mpfi_add(h, h, delta);
+    mpfi_mul(h, h, s);
+    mpfi_mul_ui(h, h, 4);
+    mpfi_div(out, h, gd);
+    mpfi_neg(out, out);
+    mpfi_clear(gd); mpfi_clear(s); mpfi_clear(h);
+}
+
+static int enclose(const check_model *m, const char *time_text, const double *h, check_troupe *st, char *why, size_t nwhy)
+{
+    const int n = m->n + 1;
+    IV(t); IV(a); IV(q);
+    int ok;
+    if (time_text[0] == '@') { /* "@ANGLE": the head at that angle (a double, exact in hexadecimal) */
+        mpfr_t ang;
+        mpfr_init2(ang, CHECK_PREC);
+        ok = mpfr_set_str(ang, time_text + 1, 0, MPFR_RNDN) == 0 && mpfr_number_p(ang);
+        if (ok) mpfi_set_fr(st->th[0], ang);
+        else snprintf(why, nwhy, "the head angle %s is not a number", time_text + 1);
+        mpfr_clear(ang);
+    } else {
+        ok = check_head_angle(m, time_text, h[0], st->th[0]);
+        if (!ok) snprintf(why, nwhy, "handle 0: no interval Newton step from the hint contracted onto the head's angle at t = %s s", time_text);
     }
     if (ok && !mpfi_is_strictly_pos(st->th[0])) {
         snprintf(why, nwhy, "handle 0: the head's angle is not proven positive (past the spiral's centre)");
         ok = 0;
     }
     for (int k = 0; ok && k + 1 < n; ++k) {
-        fn g = {1, m, st->th[k], m->d2b2[k], NULL};
-        double hk1, hk;
-        ok = hint_at(hints, k + 1, &hk1) && hint_at(hints, k, &hk);
-        if (ok) ok = newton(&g, hk1 - hk, a);
-        if (!ok) {
-            snprintf(why, nwhy, "handle %d: no interval Newton step from the hint contracted onto the link's root", k + 1);
-            break;
-        }
-        if (!(mpfi_is_strictly_pos(a) && mpfi_cmp(a, m->pi) < 0)) {
-            snprintf(why, nwhy, "handle %d: the link's root is not proven inside (0, pi): it may not be the first behind", k + 1);
+        int r = check_link(m, k, st->th[k], h[k + 1] - h[k], a);
+        if (r != 1) {
+            snprintf(why, nwhy, r == 0 ? "handle %d: no interval Newton step from the hint contracted onto the link's root"
+                                       : "handle %d: the link's root is not proven inside (0, pi): it may not be the first behind", k + 1);
             ok = 0;
             break;
         }
@@ -323,55 +372,78 @@ static int enclose(const model *m, const dragon_case_t *c, const json_t *hints, 
     }
     mpfi_clear(td); mpfi_clear(num); mpfi_clear(den); mpfi_clear(cs); mpfi_clear(sn); mpfi_clear(dx); mpfi_clear(dy);
     mpfi_clear(px); mpfi_clear(py); mpfi_clear(qx); mpfi_clear(qy);
-    mpfi_clear(t); mpfi_clear(rhs); mpfi_clear(a); mpfi_clear(q);
+    mpfi_clear(t); mpfi_clear(a); mpfi_clear(q);
     return ok;
 }
 
-static const char *bench_width_text(const dragon_case_t *c, int k)
+/* the solver's angles at time t (libdragon's chain, in doubles): hints only */
+static int solver_hints(const dragon_case_t *c, double t, double *h)
 {
-    return c->model_text.widths ? c->model_text.widths[k].text : c->model_text.width.text;
+    dragon_state_t *st = dragon_state_alloc(c->model.benches);
+    int ok = st && dragon_state_at_time(&c->model, t, st) == DRAGON_OK;
+    for (int k = 0; ok && k <= c->model.benches; ++k) h[k] = st->theta[k];
+    dragon_state_free(st);
+    return ok;
 }
 
-int check_troupe_at(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy)
+/* the solver's chain behind the head at angle th (doubles: hints only) */
+static int angle_hints(const dragon_case_t *c, double th, double *h)
+{
+    dragon_state_t *st = dragon_state_alloc(c->model.benches);
+    int ok = st && isfinite(th) && dragon_chain_solve(&c->model, th, -1.0, st) == DRAGON_OK;
+    for (int k = 0; ok && k <= c->model.benches; ++k) h[k] = st->theta[k];
+    dragon_state_free(st);
+    return ok;
+}
+
+int check_troupe_at(const dragon_case_t *c, const char *time_text, const json_t *hints, check_troupe *t, char *why,
+                    size_t nwhy)
 {
     memset(t, 0, sizeof *t);
-    const int nb = c->model.benches;
-    if (!(nb >= 1 && nb <= 100000)) { snprintf(why, nwhy, "the model's bench count is out of range"); return 0; }
+    int ok = check_model_init(&t->m, c, why, nwhy);
+    if (!ok) return 0;
+    const int nb = t->m.n;
     t->n = nb + 1;
-    t->th = malloc(sizeof(mpfi_t) * ((size_t)t->n * 4 + (size_t)nb * 2));
-    if (!t->th) { t->n = 0; snprintf(why, nwhy, "out of memory"); return 0; }
+    t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 4);
+    double *h = malloc(sizeof(double) * (size_t)t->n);
+    if (!t->th || !h) {
+        free(t->th);
+        free(h);
+        t->th = NULL;
+        snprintf(why, nwhy, "out of memory");
+        return 0;
+    }
     t->x = t->th + t->n;
     t->y = t->x + t->n;
     t->sp = t->y + t->n;
-    t->half_len = t->sp + t->n;
-    t->half_wid = t->half_len + nb;
-    for (int k = 0; k < t->n * 4 + nb * 2; ++k) mpfi_init2(t->th[k], CHECK_PREC);
-    mpfi_init2(t->inset, CHECK_PREC);
-    model m;
-    int ok = model_init(&m, c, why, nwhy);
-    if (ok) ok = check_decimal(t->inset, c->model_text.handle_inset.text);
-    for (int k = 0; ok && k < nb; ++k) {
-        /* half the length: d_k / 2 + inset = length_k / 2; half the width */
-        if (!check_decimal(t->half_len[k], bench_length_text(c, k)) || !check_decimal(t->half_wid[k], bench_width_text(c, k))) {
-            snprintf(why, nwhy, "bench %d's length or width is not a decimal", k);
+    for (int k = 0; k < t->n * 4; ++k) mpfi_init2(t->th[k], CHECK_PREC);
+    if (hints) {
+        if ((int)json_array_size(hints) != t->n) {
+            snprintf(why, nwhy, "hints.theta has %zu angles for %d handles", json_array_size(hints), t->n);
             ok = 0;
-            break;
         }
-        mpfi_div_ui(t->half_len[k], t->half_len[k], 2);
-        mpfi_div_ui(t->half_wid[k], t->half_wid[k], 2);
+        for (int k = 0; ok && k < t->n; ++k)
+            if (!hint_at(hints, k, &h[k])) {
+                snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
+                ok = 0;
+            }
+    } else if (time_text[0] == '@' ? !angle_hints(c, strtod(time_text + 1, NULL), h) : !solver_hints(c, strtod(time_text, NULL), h)) {
+        snprintf(why, nwhy, "the solver gives no chain at t = %s s to start from", time_text);
+        ok = 0;
     }
-    if (ok) ok = enclose(&m, c, hints, t, why, nwhy);
-    model_clear(&m);
+    if (ok) ok = enclose(&t->m, time_text, h, t, why, nwhy);
+    free(h);
     return ok;
 }
 
 void check_troupe_clear(check_troupe *t)
 {
-    if (!t->th) return;
-    for (int k = 0; k < t->n * 4 + (t->n - 1) * 2; ++k) mpfi_clear(t->th[k]);
-    mpfi_clear(t->inset);
-    free(t->th);
-    t->th = NULL;
+    if (t->th) {
+        for (int k = 0; k < t->n * 4; ++k) mpfi_clear(t->th[k]);
+        free(t->th);
+        t->th = NULL;
+    }
+    check_model_clear(&t->m);
 }
 
 /* |val - claimed| against the tolerance: 1 proven within, -1 proven outside, 0 neither */
@@ -410,7 +482,7 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
     if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
     check_troupe st;
     IV(tol);
-    if (check_troupe_at(c, hints, &st, r->why, sizeof r->why)) {
+    if (check_troupe_at(c, c->time.text, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {
             const json_t *w = json_object_get(cert, "refuted");

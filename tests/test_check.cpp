@@ -68,10 +68,10 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376.json: benches 0 and 8 are apart"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body9-claimed.json: benches 0 and 9 are apart"), std::string::npos);
     // a kind the checker does not check yet says so, and is not accepted
-    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/dragon-safe-until-300.json");
-    Run c2 = sh(CHECK + " " + d.path + "/dragon-safe-until-300.json");
+    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/dragon-uturn-state-t0.json");
+    Run c2 = sh(CHECK + " " + d.path + "/dragon-uturn-state-t0.json");
     BOOST_CHECK_EQUAL(c2.status, 1);
-    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check safe_until claims"), std::string::npos);
+    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check state claims on a path"), std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
@@ -184,6 +184,88 @@ BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
     c = sh(CHECK + " " + p);
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("the witness point is not proven inside bench"), std::string::npos);
+}
+
+// Sweeps: a safe_until and a first_collision certificate on a short troupe (20
+// benches: the same contact, head and body 8 at 412.47 s) are accepted; boxes dropped,
+// cut short or moved, a sweep to an earlier time and a late witness are rejected.
+BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_cut)
+{
+    Dir d;
+    auto put = [&](const std::string &name, const std::string &body) {
+        std::ofstream(d.path + "/" + name + ".case") << body;
+        return d.path + "/" + name + ".case";
+    };
+    const std::string model = R"("model":{"benches":20})";
+    std::string su = put("su", R"({"id":"su",)" + model + R"(,"claim":{"kind":"safe_until","time":400}})");
+    std::string fc = put("fc", R"({"id":"fc",)" + model + R"(,"claim":{"kind":"first_collision","time":412.47,"tolerance":0.02}})");
+    std::string sr = put("sr", R"({"id":"sr",)" + model + R"(,"claim":{"kind":"safe_until","time":420}})");
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + su + " " + fc + " " + sr + " || true");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_NE(v.out.find("REFUTED    " + sr), std::string::npos);
+    Run c = sh(CHECK + " " + d.path + "/su.json " + d.path + "/fc.json " + d.path + "/sr.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/su.json: no two benches touch for t in [0, 400] s:"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/fc.json: the first collision is in [time - tolerance, "), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/sr.json: benches 0 and 8 overlap at t = "), std::string::npos);
+    struct M { const char *name; void (*f)(json_t *); const char *reason; };
+    const M ms[] = {
+        {"gap", [](json_t *j) {
+             json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
+             json_array_remove(b, json_array_size(b) / 2);
+         }, "a gap between box"},
+        {"first", [](json_t *j) { json_array_remove(json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes"), 0); },
+         "the first box starts above the range's lower end"},
+        {"last", [](json_t *j) {
+             json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
+             json_array_remove(b, json_array_size(b) - 1);
+         }, "the last box ends below the range's upper end"},
+        {"until", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("399")); },
+         "no sweep in the certificate covers the span it needs"},
+        {"wide", [](json_t *j) {
+             // one box stretched over the contact at 412.47 s (head angle 26.15 rad) down to 20 rad
+             json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
+             json_array_insert_new(b, 0, json_pack("[s,s,i]", "0x1.4p+4", json_string_value(json_array_get(json_array_get(b, 0), 0)), 0));
+             json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("420"));
+             std::string t = json_string_value(json_object_get(j, "case"));
+             t.replace(t.find("400"), 3, "420");
+             json_object_set_new(j, "case", json_string(t.c_str()));
+         }, "box 0 [0x1.4p+4, "},
+    };
+    for (const M &m : ms) {
+        std::string p = mutate(d, d.path + "/su.json", m.name, m.f);
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+    }
+    // the first collision claimed for another pair than the one that overlaps
+    std::string q = mutate(d, d.path + "/fc.json", "pair", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        t.replace(t.find("\"tolerance\":0.02"), 16, "\"tolerance\":0.02,\"pair\":[0,9]");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+    });
+    Run rp = sh(CHECK + " " + q);
+    BOOST_TEST_INFO(rp.out << rp.err);
+    BOOST_CHECK_EQUAL(rp.status, 1);
+    BOOST_CHECK_NE(rp.out.find("the overlap is of benches 0 and 8, not of the claimed pair"), std::string::npos);
+    // an overlap before the start says nothing of [0, T]
+    q = mutate(d, d.path + "/sr.json", "early", [](json_t *j) {
+        json_object_set_new(json_object_get(j, "witness"), "time", json_string("-1"));
+    });
+    rp = sh(CHECK + " " + q);
+    BOOST_CHECK_EQUAL(rp.status, 1);
+    BOOST_CHECK_NE(rp.out.find("the overlap's instant -1 s is before the start"), std::string::npos);
+    // the refutation's overlap moved past the claimed time
+    std::string p = mutate(d, d.path + "/sr.json", "late", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        t.replace(t.find("420"), 3, "412");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+    });
+    Run r = sh(CHECK + " " + p);
+    BOOST_CHECK_EQUAL(r.status, 1);
+    BOOST_CHECK_NE(r.out.find("is not <= 412 s"), std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)

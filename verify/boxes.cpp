@@ -640,6 +640,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
         if (e.r == BoxResult::SAFE) {
             if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
             out.boxes++;
+            out.leaves.push_back({a, pos, 0});
             pos = a;
             w *= 1.5;
             continue;
@@ -659,6 +660,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
             if (r == 0) {
                 if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
                 out.boxes++;
+                out.leaves.push_back({a, pos, 1});
                 pos = a;
                 continue;
             }
@@ -669,6 +671,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
             if (r == 0) {
                 if (sh.pg) sh.pg->add((pos - a) / sh.total, 1 + out.refined - before, e.pairs);
                 out.boxes++;
+                out.leaves.push_back({a, pos, 2});
                 pos = a;
                 continue;  // the bulk decided this width: keep it
             }
@@ -731,6 +734,7 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
         total.splits += p.splits;
         total.refined += p.refined;
         total.lemma += p.lemma;
+        total.leaves.insert(total.leaves.end(), p.leaves.rbegin(), p.leaves.rend());  // each chunk swept downward
         // a chunk never started (stopped early) has result UNDECIDED with no reason
         if (p.result != Sweep::SAFE) all_done = false;
     }

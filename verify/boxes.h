@@ -41,6 +41,12 @@ struct SweepOut {
     std::string witness_json;
     std::string reused;      ///< what an earlier claim of this run proved of the range (reuse.h), or ""
     std::string reused_from; ///< that claim's id, or ""
+    /// SAFE: the proven boxes of head angles [lo, hi], ascending, tiling the swept
+    /// range (consecutive boxes share their end); how: 0 every pair by bounding boxes,
+    /// projections or mean-value forms (or the exact test), 1 some pairs by the
+    /// tangency lemma, 2 some pairs on sub-boxes. What --certificates writes.
+    struct Leaf { double lo, hi; int how; };
+    std::vector<Leaf> leaves;
 };
 
 /// At least one ulp above (below) v, for v computed in round-to-nearest: |v| 2^-52 is

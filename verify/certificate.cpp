@@ -53,6 +53,14 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
             }
         }
     }
+    const bool spiral = !c.path && !c.uturn_path;
+    if (spiral && !o.cert_json.empty() && (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION)) {
+        extra += "," + o.cert_json;
+        checkable = true;
+    }
+    if (spiral && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
+        (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION))
+        checkable = o.witness_json.find("\"geometry\"") != std::string::npos;  // an overlap at an instant
     return std::string("{\"format\":\"dragon-certificate\",\"version\":1,\"id\":\"") + json_escape(c.id) + "\",\"file\":\"" +
            json_escape(file) + "\",\"kind\":\"" + dragon_claim_kind_name(c.kind) + "\",\"verdict\":\"" + verdict +
            "\",\"checkable\":" + (checkable ? "true" : "false") + ",\"reason\":\"" + json_escape(o.sentence) +

@@ -8,6 +8,10 @@
 //   state and collision_at on the spiral: "hints": {"theta": [every handle's angle,
 //   as the solver has it]}; a REFUTED state also "refuted": {"handle", "quantity"}
 //   (a value proven outside); collision_at's overlap point is the witness's.
+//   safe_until and first_collision on the spiral: "sweeps": [{"until", "from", "ex",
+//   "only", "boxes": [[lo, hi, how], ...]}], the SAFE sweeps of the proof with their
+//   boxes of head angles (exact doubles in hexadecimal; Outcome::cert_json).
+// With --certificates no claim reuses another's proof (main.cpp): each holds all of it.
 // Hints only steer the checker's root search: nothing in them is trusted.
 #ifndef DRAGON_VERIFY_CERTIFICATE_H
 #define DRAGON_VERIFY_CERTIFICATE_H

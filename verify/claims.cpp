@@ -81,6 +81,11 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
                      "; write it as a plain decimal (digits, '.', exponent) to decide the claim";
     }
     if (o.witness_json.empty()) o.witness_json = "null";
+    if (!X.cert_sweeps.empty()) {
+        o.cert_json = "\"sweeps\":[";
+        for (size_t i = 0; i < X.cert_sweeps.size(); ++i) o.cert_json += (i ? "," : "") + X.cert_sweeps[i];
+        o.cert_json += "]";
+    }
     o.seconds = X.elapsed();
     for (const std::string &id : X.reused)
         if (("," + o.reused_from + ",").find("," + id + ",") == std::string::npos) o.reused_from += (o.reused_from.empty() ? "" : ",") + id;

@@ -33,6 +33,9 @@ struct Outcome {
     double seconds = 0;        ///< wall time of the whole claim (main sets it around --tighten too)
     std::string reused_from;   ///< ids of the earlier claims of this run whose proofs it used (reuse.h), comma-separated
     long prec_used = 0;
+    /// members the certificate adds (certificate.h): "sweeps":[...] when the verdict
+    /// rests on spiral sweeps; empty otherwise
+    std::string cert_json;
 };
 
 Outcome decide_case(const dragon_case_t &c, const Options &opt);

@@ -363,6 +363,22 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
     o.reused_from = owner;
     if (!owner.empty()) X.reused.push_back(owner);
     if (o.result == Sweep::SAFE && X.opt.reuse) reuse_spiral_store(key, lo, top, X.c.id);
+    if (o.result == Sweep::SAFE && owner.empty()) {
+        // the boxes, for a certificate (exact doubles in hexadecimal); a range partly
+        // proven by an earlier claim has none (--certificates turns reuse off)
+        std::string j = "{\"until\":\"" + std::string(T_text) + "\",\"from\":" +
+                        (T0_text ? "\"" + std::string(T0_text) + "\"" : std::string("null")) + ",\"ex\":" +
+                        (ex_k >= 0 ? "[" + std::to_string(ex_k) + "," + std::to_string(ex_m) + "]" : std::string("null")) +
+                        ",\"only\":" +
+                        (only_k >= 0 ? "[" + std::to_string(only_k) + "," + std::to_string(only_m) + "]" : std::string("null")) +
+                        ",\"boxes\":[";
+        char b[80];
+        for (size_t i = 0; i < o.leaves.size(); ++i) {
+            std::snprintf(b, sizeof b, "%s[\"%a\",\"%a\",%d]", i ? "," : "", o.leaves[i].lo, o.leaves[i].hi, o.leaves[i].how);
+            j += b;
+        }
+        X.cert_sweeps.push_back(j + "]}");
+    }
     // the sweep covers the range rounded outward; a collision box must meet the exact range
     witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
     return o;

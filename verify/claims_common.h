@@ -27,6 +27,8 @@ struct Ctx {
     const Options &opt;
     Clock::time_point start;
     std::vector<std::string> reused = {};  ///< ids of the earlier claims whose proofs this one used (reuse.h)
+    /// the SAFE spiral sweeps of this claim, as certificate objects (certificate.h)
+    std::vector<std::string> cert_sweeps = {};
     double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
     bool over_budget() const { return elapsed() > opt.budget_seconds; }
 };

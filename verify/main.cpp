@@ -437,7 +437,7 @@ int main(int argc, char **argv)
         }
         std::string interval;
         dv::Options copt = opt;
-        copt.reuse = !it.own;
+        copt.reuse = !it.own && cert_dir.empty();  // a certificate holds its whole proof: nothing reused
         if (show_progress) copt.progress = &it.pg;
         auto t0 = std::chrono::steady_clock::now();
         dv::Outcome o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);

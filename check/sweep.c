@@ -1,0 +1,528 @@
+/* sweep.c - no two benches touch for any head angle of a range: the boxes of a
+ * certificate, re-checked (check.h).
+ *
+ * The boxes [a, b] of head angles must tile the range (ascending, each starting
+ * where the last ended or before, the first at or below the range's lower end,
+ * the last at or above its upper end; exact comparisons of the boxes' doubles with
+ * the range's enclosures). Over one box, with c its midpoint and r its half width:
+ *   - the centre chain theta_k(c), each link by interval Newton (check_link);
+ *   - the box chain Theta_k (every angle handle k takes over the box) and J_k, an
+ *     enclosure of d theta_k / d theta_0 over the box: J_0 = 1, J_{k+1} = J_k (1 +
+ *     delta'_k) with delta'_k the link's slope over (Theta_k, Delta_k), Delta_k
+ *     the link's root over Theta_k (interval Newton with an interval leader), and
+ *     Theta_{k+1} = (theta_{k+1}(c) + J_{k+1} [-r, r]) meet (Theta_k + Delta_k);
+ *   - each corner as a mean-value form: corner(theta_0) = C + D t, |t| <= r, C its
+ *     enclosure at c and D of its derivative over the box (the corners are P_k -
+ *     e u +- w/2 n and P_{k+1} + e u +- w/2 n, u = (P_{k+1} - P_k) / d_k exactly,
+ *     n = u turned by a right angle, P(theta) = b theta (cos theta, sin theta),
+ *     so D = dP_k - e du +- w/2 dn, ... with dP_k = P'(Theta_k) J_k);
+ *   - a pair is apart over the box when their bounding boxes (over the box, in
+ *     doubles rounded outward) are disjoint, or when along one of four fixed
+ *     directions v (the benches' axes and normals at c, as doubles: any fixed v
+ *     will do) every corner of one projects below every corner of the other for
+ *     every t: max v.(C + D [-r, r]) of one < min of the other.
+ * A pair neither test decides is tried on the halves of the box (the halves' own
+ * chains, up to the pair's rear handle), down to 1/65536 of it; then the box fails.
+ */
+#include "check.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
+#define SPLIT_DEPTH 16
+#define BOX_SPLIT_DEPTH 6
+
+typedef struct bench_form {
+    mpfi_t C[4][2], D[4][2];  /* corners at the centre, their derivatives over the box */
+    mpfi_t uc[2], du[2];      /* the axis at the centre, its derivative over the box */
+    double bb[4];             /* bounding box over the box: x0, x1, y0, y1 (outward) */
+    double u[2], n[2];        /* axis and normal at the centre (doubles: directions only) */
+} bench_form;
+
+typedef struct box_eval {
+    int n;           /* handles computed (benches n - 1) */
+    mpfi_t *thc, *Th, *J;
+    bench_form *bf;  /* per bench */
+    mpfi_t r;        /* half width */
+} box_eval;
+
+static void box_init(box_eval *e, int n)
+{
+    e->n = n;
+    e->thc = malloc(sizeof(mpfi_t) * (size_t)n * 3);
+    e->Th = e->thc + n;
+    e->J = e->Th + n;
+    e->bf = malloc(sizeof(bench_form) * (size_t)(n - 1));
+    for (int k = 0; k < 3 * n; ++k) mpfi_init2(e->thc[k], CHECK_PREC);
+    for (int k = 0; k + 1 < n; ++k)
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 2; ++j) {
+                mpfi_init2(e->bf[k].C[i][j], CHECK_PREC);
+                mpfi_init2(e->bf[k].D[i][j], CHECK_PREC);
+                if (i == 0) { mpfi_init2(e->bf[k].uc[j], CHECK_PREC); mpfi_init2(e->bf[k].du[j], CHECK_PREC); }
+            }
+    mpfi_init2(e->r, CHECK_PREC);
+}
+
+static void box_clear(box_eval *e)
+{
+    for (int k = 0; k < 3 * e->n; ++k) mpfi_clear(e->thc[k]);
+    for (int k = 0; k + 1 < e->n; ++k)
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 2; ++j) {
+                mpfi_clear(e->bf[k].C[i][j]);
+                mpfi_clear(e->bf[k].D[i][j]);
+                if (i == 0) { mpfi_clear(e->bf[k].uc[j]); mpfi_clear(e->bf[k].du[j]); }
+            }
+    mpfi_clear(e->r);
+    free(e->thc);
+    free(e->bf);
+}
+
+/* P(theta) / b and P'(theta) / b */
+static void point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
+{
+    IV(c); IV(s);
+    mpfi_cos(c, th);
+    mpfi_sin(s, th);
+    mpfi_mul(x, th, c);
+    mpfi_mul(y, th, s);
+    mpfi_mul(x, x, m->b);
+    mpfi_mul(y, y, m->b);
+    mpfi_clear(c); mpfi_clear(s);
+}
+static void tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
+{
+    IV(c); IV(s); IV(t);
+    mpfi_cos(c, th);
+    mpfi_sin(s, th);
+    mpfi_mul(t, th, s);
+    mpfi_sub(x, c, t);
+    mpfi_mul(t, th, c);
+    mpfi_add(y, s, t);
+    mpfi_mul(x, x, m->b);
+    mpfi_mul(y, y, m->b);
+    mpfi_clear(c); mpfi_clear(s); mpfi_clear(t);
+}
+
+/* bench k's corners from its handles' points (front f, rear r): FL, FR, RR, RL */
+static void corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k)
+{
+    IV(ux); IV(uy); IV(t);
+    mpfi_sub(ux, rx, fx);
+    mpfi_sub(uy, ry, fy);
+    mpfi_div(ux, ux, m->d[k]);
+    mpfi_div(uy, uy, m->d[k]);
+    /* n = (-uy, ux); corners 0, 1: front +- n; 2, 3: rear +- n */
+    for (int i = 0; i < 4; ++i) {
+        const int rear = i >= 2, side = (i == 0 || i == 3) ? 1 : -1;
+        mpfi_srcptr px = rear ? rx : fx, py = rear ? ry : fy;
+        mpfi_mul(t, ux, m->inset);
+        if (rear) mpfi_add(out[i][0], px, t); else mpfi_sub(out[i][0], px, t);
+        mpfi_mul(t, uy, m->inset);
+        if (rear) mpfi_add(out[i][1], py, t); else mpfi_sub(out[i][1], py, t);
+        mpfi_mul(t, uy, m->half_wid[k]);  /* + side hw n: n_x = -uy, n_y = ux */
+        if (side > 0) mpfi_sub(out[i][0], out[i][0], t); else mpfi_add(out[i][0], out[i][0], t);
+        mpfi_mul(t, ux, m->half_wid[k]);
+        if (side > 0) mpfi_add(out[i][1], out[i][1], t); else mpfi_sub(out[i][1], out[i][1], t);
+    }
+    mpfi_clear(ux); mpfi_clear(uy); mpfi_clear(t);
+}
+
+static double lo_d(mpfi_srcptr x)
+{
+    mpfr_t v;
+    mpfr_init2(v, CHECK_PREC);
+    mpfi_get_left(v, x);
+    double d = mpfr_get_d(v, MPFR_RNDD);
+    mpfr_clear(v);
+    return d;
+}
+static double hi_d(mpfi_srcptr x)
+{
+    mpfr_t v;
+    mpfr_init2(v, CHECK_PREC);
+    mpfi_get_right(v, x);
+    double d = mpfr_get_d(v, MPFR_RNDU);
+    mpfr_clear(v);
+    return d;
+}
+
+/* The chain and the benches' forms over [a, b] for handles 0..n-1; 0 with why if an
+   enclosure fails. hints: the solver's angles at the centre (n of them). */
+static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const double *hint, box_eval *e, char *why,
+                    size_t nwhy)
+{
+    const int n = e->n;
+    mpfr_t cm;
+    mpfr_init2(cm, CHECK_PREC + 8);
+    mpfr_add(cm, a, b, MPFR_RNDN); /* exact: two doubles at 136 bits */
+    mpfr_div_2ui(cm, cm, 1, MPFR_RNDN);
+    IV(t); IV(u); IV(Dl);
+    mpfi_interv_fr(e->Th[0], a, b);
+    mpfi_set_fr(e->thc[0], cm);
+    mpfi_set_ui(e->J[0], 1);
+    mpfi_set_fr(t, b);
+    mpfi_sub_fr(e->r, t, a);
+    mpfi_div_ui(e->r, e->r, 2);  /* r, and the offsets t in [-r, r] */
+    IV(R);
+    mpfi_neg(u, e->r);
+    mpfi_set(R, e->r);
+    mpfi_put(R, u);
+    int ok = 1;
+    for (int k = 0; ok && k + 1 < n; ++k) {
+        const double hd = hint[k + 1] - hint[k];
+        int rc = check_link(m, k, e->thc[k], hd, Dl);
+        if (rc == 1) mpfi_add(e->thc[k + 1], e->thc[k], Dl);
+        int rb = rc == 1 ? check_link(m, k, e->Th[k], hd, Dl) : rc;
+        if (rb != 1) {
+            snprintf(why, nwhy, "handle %d: the link's root over the box is not proven%s", k + 1,
+                     rb < 0 ? " inside (0, pi)" : " (no interval Newton step contracted)");
+            ok = 0;
+            break;
+        }
+        check_link_slope(m, k, e->Th[k], Dl, t);
+        mpfi_add_ui(t, t, 1);
+        mpfi_mul(e->J[k + 1], e->J[k], t);
+        mpfi_mul(t, e->J[k + 1], R);
+        mpfi_add(t, t, e->thc[k + 1]);
+        mpfi_add(u, e->Th[k], Dl);
+        if (mpfi_intersect(e->Th[k + 1], t, u) != 0 || mpfi_is_empty(e->Th[k + 1])) {
+            snprintf(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
+            ok = 0;
+        }
+    }
+    /* the benches' forms, from each handle's point at the centre and derivative over
+       the box (computed once a handle: a bench's rear handle is the next one's front) */
+    IV(px); IV(py); IV(qx); IV(qy); IV(dpx); IV(dpy); IV(dqx); IV(dqy);
+    if (ok) {
+        point(qx, qy, e->thc[0], m);
+        tangent(dqx, dqy, e->Th[0], m);
+        mpfi_mul(dqx, dqx, e->J[0]);
+        mpfi_mul(dqy, dqy, e->J[0]);
+    }
+    for (int k = 0; ok && k + 1 < n; ++k) {
+        bench_form *f = &e->bf[k];
+        mpfi_swap(px, qx);
+        mpfi_swap(py, qy);
+        mpfi_swap(dpx, dqx);
+        mpfi_swap(dpy, dqy);
+        point(qx, qy, e->thc[k + 1], m);
+        corners(f->C, px, py, qx, qy, m, k);
+        tangent(dqx, dqy, e->Th[k + 1], m);
+        mpfi_mul(dqx, dqx, e->J[k + 1]);
+        mpfi_mul(dqy, dqy, e->J[k + 1]);
+        /* the corners are linear in (P_k, P_{k+1}) (u is their difference over d_k and
+           n is u turned), so their derivatives are the same map of the handles'
+           derivatives: dP_k - e du +- w/2 dn with du = (dP_{k+1} - dP_k) / d_k */
+        corners(f->D, dpx, dpy, dqx, dqy, m, k);
+        mpfi_sub(f->uc[0], qx, px);
+        mpfi_div(f->uc[0], f->uc[0], m->d[k]);
+        mpfi_sub(f->uc[1], qy, py);
+        mpfi_div(f->uc[1], f->uc[1], m->d[k]);
+        mpfi_sub(f->du[0], dqx, dpx);
+        mpfi_div(f->du[0], f->du[0], m->d[k]);
+        mpfi_sub(f->du[1], dqy, dpy);
+        mpfi_div(f->du[1], f->du[1], m->d[k]);
+        f->bb[0] = f->bb[2] = INFINITY;
+        f->bb[1] = f->bb[3] = -INFINITY;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 2; ++j) {
+                mpfi_mul(t, f->D[i][j], R);
+                mpfi_add(t, t, f->C[i][j]);
+                f->bb[2 * j] = fmin(f->bb[2 * j], lo_d(t));
+                f->bb[2 * j + 1] = fmax(f->bb[2 * j + 1], hi_d(t));
+            }
+        /* directions at the centre (any fixed vector is sound) */
+        mpfi_sub(t, qx, px);
+        mpfi_sub(u, qy, py);
+        double ux = mpfi_get_d(t), uy = mpfi_get_d(u), l = hypot(ux, uy);
+        f->u[0] = l > 0 ? ux / l : 1;
+        f->u[1] = l > 0 ? uy / l : 0;
+        f->n[0] = -f->u[1];
+        f->n[1] = f->u[0];
+    }
+    mpfi_clear(px); mpfi_clear(py); mpfi_clear(qx); mpfi_clear(qy);
+    mpfi_clear(dpx); mpfi_clear(dpy); mpfi_clear(dqx); mpfi_clear(dqy);
+    mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl); mpfi_clear(R);
+    mpfr_clear(cm);
+    return ok;
+}
+
+/* scratch for the projections (the program is one thread) */
+static mpfi_t P_p, P_q, P_dv, P_R;
+static mpfr_t P_l, P_h;
+static int P_ready;
+
+/* the range [lo, hi] of v . (C + D t), |t| <= r, over a bench's corners */
+static void project(const bench_form *f, const double v[2], mpfi_srcptr r, mpfr_t lo, mpfr_t hi)
+{
+    if (!P_ready) {
+        mpfi_init2(P_p, CHECK_PREC); mpfi_init2(P_q, CHECK_PREC); mpfi_init2(P_dv, CHECK_PREC); mpfi_init2(P_R, CHECK_PREC);
+        mpfr_init2(P_l, CHECK_PREC); mpfr_init2(P_h, CHECK_PREC);
+        P_ready = 1;
+    }
+    mpfi_neg(P_q, r);
+    mpfi_set(P_R, r);
+    mpfi_put(P_R, P_q);
+    for (int i = 0; i < 4; ++i) {
+        mpfi_mul_d(P_p, f->C[i][0], v[0]);
+        mpfi_mul_d(P_q, f->C[i][1], v[1]);
+        mpfi_add(P_p, P_p, P_q);  /* v . C */
+        mpfi_mul_d(P_dv, f->D[i][0], v[0]);
+        mpfi_mul_d(P_q, f->D[i][1], v[1]);
+        mpfi_add(P_dv, P_dv, P_q);  /* v . D */
+        mpfi_mul(P_dv, P_dv, P_R);
+        mpfi_add(P_p, P_p, P_dv);
+        mpfi_get_left(P_l, P_p);
+        mpfi_get_right(P_h, P_p);
+        if (i == 0 || mpfr_less_p(P_l, lo)) mpfr_set(lo, P_l, MPFR_RNDD);
+        if (i == 0 || mpfr_greater_p(P_h, hi)) mpfr_set(hi, P_h, MPFR_RNDU);
+    }
+}
+
+/* the same offset t moves both benches (both forms are in the head's angle): v.(B_j(t)
+   - A_i(t)) = v.(C_Bj - C_Ai) + v.(D_Bj - D_Ai) t; sign s: 1 when every corner pair
+   is proven positive for every t (B beyond A along v), -1 negative, 0 neither */
+static int corner_pairs(const bench_form *A, const bench_form *B, const double v[2], mpfi_srcptr r)
+{
+    mpfi_neg(P_q, r);
+    mpfi_set(P_R, r);
+    mpfi_put(P_R, P_q);  /* [-r, r] (project() made the scratch) */
+    int pos = 1, neg = 1;
+    for (int i = 0; i < 4 && (pos || neg); ++i)
+        for (int j = 0; j < 4 && (pos || neg); ++j) {
+            mpfi_sub(P_p, B->C[j][0], A->C[i][0]);
+            mpfi_mul_d(P_p, P_p, v[0]);
+            mpfi_sub(P_q, B->C[j][1], A->C[i][1]);
+            mpfi_mul_d(P_q, P_q, v[1]);
+            mpfi_add(P_p, P_p, P_q);
+            mpfi_sub(P_dv, B->D[j][0], A->D[i][0]);
+            mpfi_mul_d(P_dv, P_dv, v[0]);
+            mpfi_sub(P_q, B->D[j][1], A->D[i][1]);
+            mpfi_mul_d(P_q, P_q, v[1]);
+            mpfi_add(P_dv, P_dv, P_q);
+            mpfi_mul(P_dv, P_dv, P_R);
+            mpfi_add(P_p, P_p, P_dv);
+            pos = pos && mpfi_is_strictly_pos(P_p);
+            neg = neg && mpfi_is_strictly_neg(P_p);
+        }
+    return pos ? 1 : neg ? -1 : 0;
+}
+
+/* Every corner of A strictly outside edge e of B for every t, the edge's line turning
+   with B: e = 0, 1 the sides +n, -n (n = u turned left), 2 the rear, 3 the front;
+   o(t) its outward normal (n, -n, u, -u at t), E(t) a corner on it. The clearance
+   g_i(t) = o(t).(A_i(t) - E(t)) = g_i(0) + g_i'(xi) t with
+   g_i' = o'.(A_i - E) + o.(A_i' - E'), each over the box (o' from du). Then the
+   edge's line separates the two convex benches at every t. */
+static int outside_edge(const bench_form *A, const bench_form *B, int e)
+{
+    static mpfi_t oc[2], od[2], ob[2], g0, g1, t1, t2, xa, xe;
+    static int ready;
+    if (!ready) {
+        for (int j = 0; j < 2; ++j) { mpfi_init2(oc[j], CHECK_PREC); mpfi_init2(od[j], CHECK_PREC); mpfi_init2(ob[j], CHECK_PREC); }
+        mpfi_init2(g0, CHECK_PREC); mpfi_init2(g1, CHECK_PREC); mpfi_init2(t1, CHECK_PREC); mpfi_init2(t2, CHECK_PREC);
+        mpfi_init2(xa, CHECK_PREC); mpfi_init2(xe, CHECK_PREC);
+        ready = 1;
+    }
+    /* o = +-n = +-(-uy, ux) or +-u, at the centre and its derivative */
+    const int sg = (e == 1 || e == 3) ? -1 : 1;
+    if (e < 2) {
+        mpfi_neg(oc[0], B->uc[1]); mpfi_set(oc[1], B->uc[0]);
+        mpfi_neg(od[0], B->du[1]); mpfi_set(od[1], B->du[0]);
+    } else {
+        mpfi_set(oc[0], B->uc[0]); mpfi_set(oc[1], B->uc[1]);
+        mpfi_set(od[0], B->du[0]); mpfi_set(od[1], B->du[1]);
+    }
+    if (sg < 0)
+        for (int j = 0; j < 2; ++j) { mpfi_neg(oc[j], oc[j]); mpfi_neg(od[j], od[j]); }
+    for (int j = 0; j < 2; ++j) { /* o over the box: oc + od [-r, r] */
+        mpfi_mul(ob[j], od[j], P_R);
+        mpfi_add(ob[j], ob[j], oc[j]);
+    }
+    const int E = e == 1 ? 1 : e == 2 ? 2 : 0;
+    for (int i = 0; i < 4; ++i) {
+        mpfi_set_ui(g0, 0);
+        mpfi_set_ui(g1, 0);
+        for (int j = 0; j < 2; ++j) {
+            mpfi_sub(t1, A->C[i][j], B->C[E][j]);
+            mpfi_mul(t1, t1, oc[j]);
+            mpfi_add(g0, g0, t1);            /* o(0).(A_i(0) - E(0)) */
+            mpfi_mul(xa, A->D[i][j], P_R);
+            mpfi_add(xa, xa, A->C[i][j]);    /* A_i over the box */
+            mpfi_mul(xe, B->D[E][j], P_R);
+            mpfi_add(xe, xe, B->C[E][j]);    /* E over the box */
+            mpfi_sub(t1, xa, xe);
+            mpfi_mul(t1, t1, od[j]);
+            mpfi_sub(t2, A->D[i][j], B->D[E][j]);
+            mpfi_mul(t2, t2, ob[j]);
+            mpfi_add(g1, g1, t1);
+            mpfi_add(g1, g1, t2);            /* g_i' over the box */
+        }
+        mpfi_mul(g1, g1, P_R);
+        mpfi_add(g0, g0, g1);
+        if (!mpfi_is_strictly_pos(g0)) return 0;
+    }
+    return 1;
+}
+
+static int apart_over_box(const bench_form *A, const bench_form *B, mpfi_srcptr r)
+{
+    if (A->bb[1] < B->bb[0] || B->bb[1] < A->bb[0] || A->bb[3] < B->bb[2] || B->bb[3] < A->bb[2]) return 1;
+    const double *dirs[4] = {A->n, B->n, A->u, B->u};
+    mpfr_t al, ah, bl, bh;
+    mpfr_inits2(CHECK_PREC, al, ah, bl, bh, (mpfr_ptr)0);
+    int sep = 0;
+    /* each bench's corners projected alone, then the pairs of corners moving together */
+    for (int d = 0; d < 4 && !sep; ++d) {
+        project(A, dirs[d], r, al, ah);
+        project(B, dirs[d], r, bl, bh);
+        sep = mpfr_less_p(ah, bl) || mpfr_less_p(bh, al);
+    }
+    for (int d = 0; d < 4 && !sep; ++d) sep = corner_pairs(A, B, dirs[d], r) != 0;
+    /* the edges' lines turning with the benches (P_R holds [-r, r] from corner_pairs) */
+    for (int e = 0; e < 4 && !sep; ++e) sep = outside_edge(A, B, e) || outside_edge(B, A, e);
+    mpfr_clears(al, ah, bl, bh, (mpfr_ptr)0);
+    return sep;
+}
+
+static int pair_filtered(int k, int m, const int ex[2], const int only[2])
+{
+    if (only[0] >= 0) return !(k == only[0] && m == only[1]);
+    return ex[0] >= 0 && k == ex[0] && m == ex[1];
+}
+
+/* the solver's chain at head angle th (doubles: hints only) */
+static int hints_at(const dragon_case_t *c, double th, double *h, int n)
+{
+    dragon_state_t *st = dragon_state_alloc(c->model.benches);
+    int ok = st && dragon_chain_solve(&c->model, th, -1.0, st) == DRAGON_OK;
+    for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
+    dragon_state_free(st);
+    return ok;
+}
+
+/* pair (k, m) apart over [a, b], splitting at most depth more times */
+static int pair_by_halves(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr a, mpfr_srcptr b, int k, int m, int depth,
+                          char *why, size_t nwhy)
+{
+    box_eval e;
+    box_init(&e, m + 2);
+    double *h = malloc(sizeof(double) * (size_t)(m + 2));
+    mpfr_t mid;
+    mpfr_init2(mid, CHECK_PREC + 8);
+    mpfr_add(mid, a, b, MPFR_RNDN);
+    mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
+    int ok = h && hints_at(c, mpfr_get_d(mid, MPFR_RNDN), h, m + 2) && eval_box(mdl, a, b, h, &e, why, nwhy);
+    int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.r);
+    box_clear(&e);
+    free(h);
+    if (!res && ok && depth > 0)
+        res = pair_by_halves(c, mdl, a, mid, k, m, depth - 1, why, nwhy) && pair_by_halves(c, mdl, mid, b, k, m, depth - 1, why, nwhy);
+    mpfr_clear(mid);
+    return res;
+}
+
+/* Every pair (but the filtered ones) apart over [a, b]: the box's chain, then each
+   pair (on its own halves where the box does not decide it); where the chain itself
+   cannot be enclosed over the box (a wide box: the links' Newton with a wide leader),
+   the box's halves, at most depth times. */
+static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr a, mpfr_srcptr b, const int exk[2],
+                     const int onk[2], int depth, box_eval *e, double *h, check_sweep_stats *st, char *why, size_t nwhy)
+{
+    const int N = mdl->n;
+    mpfr_t mid;
+    mpfr_init2(mid, CHECK_PREC + 8);
+    mpfr_add(mid, a, b, MPFR_RNDN);
+    mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
+    int ok = hints_at(c, mpfr_get_d(mid, MPFR_RNDN), h, N + 1);
+    if (!ok) snprintf(why, nwhy, "the solver gives no chain to start from");
+    else if (!eval_box(mdl, a, b, h, e, why, nwhy)) {
+        ok = depth > 0 && check_box(c, mdl, a, mid, exk, onk, depth - 1, e, h, st, why, nwhy) &&
+             check_box(c, mdl, mid, b, exk, onk, depth - 1, e, h, st, why, nwhy);
+        mpfr_clear(mid);
+        return ok;
+    }
+    mpfr_clear(mid);
+    if (!ok) return 0;
+    st->boxes++;
+    char w2[512] = "";
+    for (int k = 0; ok && k < N; ++k)
+        for (int m = k + 2; ok && m < N; ++m) {
+            if (pair_filtered(k, m, exk, onk)) continue;
+            st->pairs++;
+            if (apart_over_box(&e->bf[k], &e->bf[m], e->r)) continue;
+            st->halved++;
+            if (!pair_by_halves(c, mdl, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2)) {
+                snprintf(why, nwhy, "benches %d and %d are not proven apart (down to 1/%d of the box)%s%s", k, m, 1 << SPLIT_DEPTH,
+                         w2[0] ? ": " : "", w2);
+                ok = 0;
+            }
+        }
+    return ok;
+}
+
+int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, check_sweep_stats *st, char *why, size_t nwhy)
+{
+    memset(st, 0, sizeof *st);
+    const json_t *boxes = json_object_get(sweep, "boxes");
+    const json_t *ex = json_object_get(sweep, "ex"), *only = json_object_get(sweep, "only");
+    int exk[2] = {-1, -1}, onk[2] = {-1, -1};
+    if (json_is_array(ex) && json_array_size(ex) == 2) {
+        exk[0] = (int)json_integer_value(json_array_get(ex, 0));
+        exk[1] = (int)json_integer_value(json_array_get(ex, 1));
+    }
+    if (json_is_array(only) && json_array_size(only) == 2) {
+        onk[0] = (int)json_integer_value(json_array_get(only, 0));
+        onk[1] = (int)json_integer_value(json_array_get(only, 1));
+    }
+    const size_t nb = json_array_size(boxes);
+    if (!json_is_array(boxes) || nb == 0) { snprintf(why, nwhy, "the sweep has no boxes"); return 0; }
+    check_model mdl;
+    if (!check_model_init(&mdl, c, why, nwhy)) { check_model_clear(&mdl); return 0; }
+    const int N = mdl.n, n = N + 1;
+    mpfr_t a, b, prev, lim;
+    mpfr_inits2(CHECK_PREC, a, b, prev, lim, (mpfr_ptr)0);
+    double *h = malloc(sizeof(double) * (size_t)n);
+    box_eval e;
+    box_init(&e, n);
+    int ok = h != NULL;
+    for (size_t i = 0; ok && i < nb; ++i) {
+        const json_t *bx = json_array_get(boxes, i);
+        const char *sa = json_string_value(json_array_get(bx, 0)), *sb = json_string_value(json_array_get(bx, 1));
+        if (!sa || !sb || mpfr_set_str(a, sa, 0, MPFR_RNDN) != 0 || mpfr_set_str(b, sb, 0, MPFR_RNDN) != 0 ||
+            !mpfr_number_p(a) || !mpfr_number_p(b) || !mpfr_less_p(a, b)) {
+            snprintf(why, nwhy, "box %zu is not two numbers lo < hi", i);
+            ok = 0;
+            break;
+        }
+        /* a double written in hexadecimal is exact; a decimal would be rounded: the
+           tiling is checked on these values, the boxes proven on these values */
+        if (i == 0) {
+            mpfi_get_left(lim, need);
+            if (mpfr_greater_p(a, lim)) { snprintf(why, nwhy, "the first box starts above the range's lower end"); ok = 0; break; }
+        } else if (mpfr_greater_p(a, prev)) {
+            snprintf(why, nwhy, "a gap between box %zu and box %zu", i - 1, i);
+            ok = 0;
+            break;
+        }
+        mpfr_set(prev, b, MPFR_RNDN);
+        char w2[700] = "";
+        if (!check_box(c, &mdl, a, b, exk, onk, BOX_SPLIT_DEPTH, &e, h, st, w2, sizeof w2)) {
+            snprintf(why, nwhy, "box %zu [%s, %s]: %s", i, sa, sb, w2);
+            ok = 0;
+        }
+    }
+    if (ok) {
+        mpfi_get_right(lim, need);
+        if (mpfr_less_p(prev, lim)) { snprintf(why, nwhy, "the last box ends below the range's upper end"); ok = 0; }
+    }
+    box_clear(&e);
+    free(h);
+    mpfr_clears(a, b, prev, lim, (mpfr_ptr)0);
+    check_model_clear(&mdl);
+    return ok;
+}
