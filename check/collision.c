@@ -129,30 +129,42 @@ static int rational(mpfi_t x, const json_t *j)
     return ok;
 }
 
-int check_overlap(const dragon_case_t *c, const char *time_text, int k, int m, const json_t *point, char *why, size_t nwhy)
+/* the witness point proven inside benches k and m of t */
+static int overlap_in(const check_troupe *t, int k, int m, const json_t *point, const char *time_text, char *why, size_t nwhy)
 {
-    if (!(k >= 0 && m > k + 1 && m < c->model.benches)) {
-        snprintf(why, nwhy, "the pair (%d, %d) is not two benches that are not neighbours", k, m);
-        return 0;
-    }
-    check_troupe t;
-    if (!check_troupe_at(c, time_text, NULL, &t, why, nwhy)) { check_troupe_clear(&t); return 0; }
     rect A, B;
-    rect_init(&A, &t, k);
-    rect_init(&B, &t, m);
+    rect_init(&A, t, k);
+    rect_init(&B, t, m);
     IV(px); IV(py);
     int ok = 0;
     if (!json_is_array(point) || json_array_size(point) != 2 || !rational(px, json_array_get(point, 0)) ||
         !rational(py, json_array_get(point, 1)))
         snprintf(why, nwhy, "the witness has no point (\"geometry\": {\"point\": [\"num/den\", \"num/den\"]}) for the overlap");
     else if (!inside(&A, px, py))
-        snprintf(why, nwhy, "the witness point is not proven inside bench %d at t = %s s", k, time_text);
+        snprintf(why, nwhy, "the witness point is not proven inside bench %d at %s", k, time_text);
     else if (!inside(&B, px, py))
-        snprintf(why, nwhy, "the witness point is not proven inside bench %d at t = %s s", m, time_text);
+        snprintf(why, nwhy, "the witness point is not proven inside bench %d at %s", m, time_text);
     else ok = 1;
     mpfi_clear(px); mpfi_clear(py);
     rect_clear(&A);
     rect_clear(&B);
+    return ok;
+}
+
+/* k < m - 1, both benches of the troupe */
+static int pair_ok(const dragon_case_t *c, int *k, int *m, char *why, size_t nwhy)
+{
+    if (*k > *m) { int q = *k; *k = *m; *m = q; }
+    if (*k >= 0 && *m > *k + 1 && *m < c->model.benches) return 1;
+    snprintf(why, nwhy, "the pair (%d, %d) is not two benches that are not neighbours", *k, *m);
+    return 0;
+}
+
+int check_overlap(const dragon_case_t *c, const char *time_text, int k, int m, const json_t *point, char *why, size_t nwhy)
+{
+    if (!pair_ok(c, &k, &m, why, nwhy)) return 0;
+    check_troupe t;
+    int ok = check_troupe_at(c, time_text, NULL, &t, why, nwhy) && overlap_in(&t, k, m, point, time_text, why, nwhy);
     check_troupe_clear(&t);
     return ok;
 }
@@ -163,34 +175,25 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
     const json_t *hints = json_object_get(json_object_get(cert, "hints"), "theta");
     if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
-    const int k = c->pair[0], m = c->pair[1];
-    if (!(k >= 0 && m > k + 1 && m < c->model.benches)) {
-        snprintf(r->why, sizeof r->why, "the claim's pair (%d, %d) is not two benches that are not neighbours", k, m);
-        return;
-    }
+    int k = c->pair[0], m = c->pair[1];
+    if (!pair_ok(c, &k, &m, r->why, sizeof r->why)) return;
     check_troupe t;
     if (!check_troupe_at(c, c->time.text, hints, &t, r->why, sizeof r->why)) { check_troupe_clear(&t); return; }
-    rect A, B;
-    rect_init(&A, &t, k);
-    rect_init(&B, &t, m);
     /* what the verdict says: the claim as stated holds (CERTIFIED) or not (REFUTED) */
     const int overlap_shown_needed = (c->collides != 0) == (verdict && !strcmp(verdict, "CERTIFIED"));
     if (overlap_shown_needed) {
-        const json_t *pt = json_object_get(json_object_get(json_object_get(cert, "witness"), "geometry"), "point");
-        IV(px); IV(py);
-        if (!json_is_array(pt) || json_array_size(pt) != 2 || !rational(px, json_array_get(pt, 0)) || !rational(py, json_array_get(pt, 1)))
-            snprintf(r->why, sizeof r->why, "the witness has no point (\"geometry\": {\"point\": [\"num/den\", \"num/den\"]}) for the overlap");
-        else if (!inside(&A, px, py))
-            snprintf(r->why, sizeof r->why, "the witness point is not proven inside bench %d", k);
-        else if (!inside(&B, px, py))
-            snprintf(r->why, sizeof r->why, "the witness point is not proven inside bench %d", m);
-        else {
+        char at[96];
+        snprintf(at, sizeof at, "t = %s s", c->time.text);
+        if (overlap_in(&t, k, m, json_object_get(json_object_get(json_object_get(cert, "witness"), "geometry"), "point"), at, r->why,
+                       sizeof r->why)) {
             r->accepted = 1;
             snprintf(r->why, sizeof r->why, "benches %d and %d overlap at t = %s s: the witness point lies inside both", k, m,
                      c->time.text);
         }
-        mpfi_clear(px); mpfi_clear(py);
     } else {
+        rect A, B;
+        rect_init(&A, &t, k);
+        rect_init(&B, &t, m);
         int axis = -1;
         if (apart(&A, &B, &axis)) {
             r->accepted = 1;
@@ -199,8 +202,8 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
         } else
             snprintf(r->why, sizeof r->why, "no edge normal of benches %d and %d is proven to separate them at t = %s s", k, m,
                      c->time.text);
+        rect_clear(&A);
+        rect_clear(&B);
     }
-    rect_clear(&A);
-    rect_clear(&B);
     check_troupe_clear(&t);
 }

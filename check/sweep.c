@@ -131,21 +131,13 @@ static void corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcpt
     mpfi_clear(ux); mpfi_clear(uy); mpfi_clear(t);
 }
 
-static double lo_d(mpfi_srcptr x)
+/* an end of x as a double rounded outward: the lower (upper = 0) or the upper */
+static double end_d(mpfi_srcptr x, int upper)
 {
     mpfr_t v;
     mpfr_init2(v, CHECK_PREC);
-    mpfi_get_left(v, x);
-    double d = mpfr_get_d(v, MPFR_RNDD);
-    mpfr_clear(v);
-    return d;
-}
-static double hi_d(mpfi_srcptr x)
-{
-    mpfr_t v;
-    mpfr_init2(v, CHECK_PREC);
-    mpfi_get_right(v, x);
-    double d = mpfr_get_d(v, MPFR_RNDU);
+    if (upper) mpfi_get_right(v, x); else mpfi_get_left(v, x);
+    double d = mpfr_get_d(v, upper ? MPFR_RNDU : MPFR_RNDD);
     mpfr_clear(v);
     return d;
 }
@@ -232,8 +224,8 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
             for (int j = 0; j < 2; ++j) {
                 mpfi_mul(t, f->D[i][j], R);
                 mpfi_add(t, t, f->C[i][j]);
-                f->bb[2 * j] = fmin(f->bb[2 * j], lo_d(t));
-                f->bb[2 * j + 1] = fmax(f->bb[2 * j + 1], hi_d(t));
+                f->bb[2 * j] = fmin(f->bb[2 * j], end_d(t, 0));
+                f->bb[2 * j + 1] = fmax(f->bb[2 * j + 1], end_d(t, 1));
             }
         /* directions at the centre (any fixed vector is sound) */
         mpfi_sub(t, qx, px);
