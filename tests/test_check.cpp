@@ -268,6 +268,81 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
     BOOST_CHECK_NE(r.out.find("is not <= 412 s"), std::string::npos);
 }
 
+namespace {
+// a random node of j (objects and arrays walked at random), replaced by a value of
+// another type, or removed
+void shake(json_t *j, unsigned &seed)
+{
+    auto rnd = [&seed](unsigned n) { seed = seed * 1103515245u + 12345u; return (seed >> 16) % n; };
+    json_t *parent = j;
+    const char *key = nullptr;
+    size_t index = 0;
+    for (int depth = 0; depth < 6; ++depth) {
+        json_t *cur = key ? json_object_get(parent, key) : (parent == j && depth == 0 ? j : json_array_get(parent, index));
+        if (json_is_object(cur) && json_object_size(cur) && rnd(4)) {
+            size_t n = rnd((unsigned)json_object_size(cur)), i = 0;
+            const char *k;
+            json_t *v;
+            json_object_foreach(cur, k, v) { if (i++ == n) { parent = cur; key = k; break; } }
+            (void)v;
+        } else if (json_is_array(cur) && json_array_size(cur) && rnd(4)) {
+            parent = cur;
+            key = nullptr;
+            index = rnd((unsigned)json_array_size(cur));
+        } else break;
+    }
+    if (parent == j && !key) return;
+    json_t *repl[] = {json_integer(-7), json_real(1e308), json_string("0x1p+2000"), json_string("nan"), json_null(),
+                      json_true(), json_array(), json_object(), json_string(""), json_integer(1000000)};
+    json_t *v = repl[rnd(10)];
+    for (json_t *r : repl)
+        if (r != v) json_decref(r);
+    if (key) {
+        if (rnd(5) == 0) json_object_del(parent, key);
+        else json_object_set_new(parent, key, v), v = nullptr;
+    } else {
+        if (rnd(5) == 0) json_array_remove(parent, index);
+        else json_array_set_new(parent, index, v), v = nullptr;
+    }
+    if (v) json_decref(v);
+}
+}  // namespace
+
+// The checker's own fuzzing: certificates with a random node replaced by another
+// type or removed, or cut short, never crash it (exit 0, 1 or 2; under ASan too).
+BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
+{
+    Dir d;
+    const std::string model = R"("model":{"benches":12})";
+    std::ofstream(d.path + "/s.case") << R"({"id":"s",)" + model + R"(,"claim":{"kind":"safe_until","time":30}})";
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path + "/s.case cases/dragon-state-t60.json"
+               " cases/collide-head-body8-at-413.json cases/paper-safe-time.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    unsigned seed = 12345;
+    int runs = 0;
+    for (const char *f : {"s", "dragon-state-t60", "collide-head-body8-at-413", "paper-safe-time"}) {
+        for (int i = 0; i < 40; ++i) {
+            json_error_t e;
+            json_t *j = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
+            BOOST_REQUIRE(j);
+            for (int q = 0; q <= i % 3; ++q) shake(j, seed);
+            std::string p = d.path + "/shaken.json";
+            char *text = json_dumps(j, JSON_COMPACT);
+            std::string t = text ? text : "";
+            free(text);
+            json_decref(j);
+            if (i % 8 == 7) t = t.substr(0, t.size() * (i % 5 + 1) / 7);  // cut short
+            std::ofstream(p, std::ios::trunc) << t;
+            Run c = sh("timeout 60 " + CHECK + " " + p + " > /dev/null 2>&1; echo rc=$?");
+            const bool clean = c.out.find("rc=0") != std::string::npos || c.out.find("rc=1") != std::string::npos ||
+                               c.out.find("rc=2") != std::string::npos;
+            BOOST_CHECK_MESSAGE(clean, f << " #" << i << ": " << c.out << " for " << t.substr(0, 300));
+            ++runs;
+        }
+    }
+    BOOST_CHECK_EQUAL(runs, 160);
+}
+
 BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)
 {
     Dir d;

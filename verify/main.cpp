@@ -54,6 +54,8 @@ void usage(FILE *f)
                  "run proved about the same model -- a sweep, a cover -- is not proven again).\n"
                  "-j N: claims decided at once (default 2, at most the cores); reported in the files' order,\n"
                  "with the same verdicts as one after the other.\n"
+                 "--certificates DIR: per CERTIFIED or REFUTED claim, DIR/ID.json with its witness, the claim's\n"
+                 "text and what dragon-check needs to re-check it (no claim then reuses another's proof).\n"
                  "--arb-only: decide every box of a spiral sweep, every state claim and workbook cell in Arb\n"
                  "alone, without the double-interval level first (slower; the same verdicts: for\n"
                  "comparison and benchmarks).\n"
