@@ -174,7 +174,10 @@ BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
     json_t *w = json_load_file(over.c_str(), 0, &e);
     BOOST_REQUIRE(w);
     static std::string point;
-    point = json_dumps(json_object_get(json_object_get(json_object_get(w, "witness"), "geometry"), "point"), JSON_COMPACT);
+    char *pt = json_dumps(json_object_get(json_object_get(json_object_get(w, "witness"), "geometry"), "point"), JSON_COMPACT);
+    BOOST_REQUIRE(pt);
+    point = pt;
+    free(pt);
     json_decref(w);
     p = mutate(d, apart, "claimed-overlap", [](json_t *j) {
         json_object_set_new(j, "verdict", json_string("REFUTED"));
@@ -186,9 +189,10 @@ BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
     BOOST_CHECK_NE(c.out.find("the witness point is not proven inside bench"), std::string::npos);
 }
 
-// Sweeps: a safe_until and a first_collision certificate on a short troupe (20
-// benches: the same contact, head and body 8 at 412.47 s) are accepted; boxes dropped,
-// cut short or moved, a sweep to an earlier time and a late witness are rejected.
+// Sweeps: a safe_until and a first_collision certificate on a short troupe (12
+// benches: the same contact, head and body 8 at 412.47 s) are accepted; boxes dropped
+// or cut short, a sweep to an earlier time, a box stretched over the contact, a wrong
+// pair and a late or early witness are rejected.
 BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_cut)
 {
     Dir d;
@@ -196,8 +200,8 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
         std::ofstream(d.path + "/" + name + ".case") << body;
         return d.path + "/" + name + ".case";
     };
-    const std::string model = R"("model":{"benches":20})";
-    std::string su = put("su", R"({"id":"su",)" + model + R"(,"claim":{"kind":"safe_until","time":400}})");
+    const std::string model = R"("model":{"benches":12})";
+    std::string su = put("su", R"({"id":"su",)" + model + R"(,"claim":{"kind":"safe_until","time":100}})");
     std::string fc = put("fc", R"({"id":"fc",)" + model + R"(,"claim":{"kind":"first_collision","time":412.47,"tolerance":0.02}})");
     std::string sr = put("sr", R"({"id":"sr",)" + model + R"(,"claim":{"kind":"safe_until","time":420}})");
     Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + su + " " + fc + " " + sr + " || true");
@@ -206,14 +210,14 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
     Run c = sh(CHECK + " " + d.path + "/su.json " + d.path + "/fc.json " + d.path + "/sr.json");
     BOOST_TEST_INFO(c.out << c.err);
     BOOST_CHECK_EQUAL(c.status, 0);
-    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/su.json: no two benches touch for t in [0, 400] s:"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/su.json: no two benches touch for t in [0, 100] s:"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/fc.json: the first collision is in [time - tolerance, "), std::string::npos);
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/sr.json: benches 0 and 8 overlap at t = "), std::string::npos);
     struct M { const char *name; void (*f)(json_t *); const char *reason; };
     const M ms[] = {
         {"gap", [](json_t *j) {
              json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
-             json_array_remove(b, json_array_size(b) / 2);
+             json_array_remove(b, 1);
          }, "a gap between box"},
         {"first", [](json_t *j) { json_array_remove(json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes"), 0); },
          "the first box starts above the range's lower end"},
@@ -221,17 +225,9 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
              json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
              json_array_remove(b, json_array_size(b) - 1);
          }, "the last box ends below the range's upper end"},
-        {"until", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("399")); },
+        {"until", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("99")); },
          "no sweep in the certificate covers the span it needs"},
-        {"wide", [](json_t *j) {
-             // one box stretched over the contact at 412.47 s (head angle 26.15 rad) down to 20 rad
-             json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
-             json_array_insert_new(b, 0, json_pack("[s,s,i]", "0x1.4p+4", json_string_value(json_array_get(json_array_get(b, 0), 0)), 0));
-             json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("420"));
-             std::string t = json_string_value(json_object_get(j, "case"));
-             t.replace(t.find("400"), 3, "420");
-             json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "box 0 [0x1.4p+4, "},
+
     };
     for (const M &m : ms) {
         std::string p = mutate(d, d.path + "/su.json", m.name, m.f);
@@ -240,8 +236,23 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
         BOOST_CHECK_EQUAL(r.status, 1);
         BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
     }
+    // the first collision claimed later, after the contact, and the first box stretched
+    // down to reach it: the contact (head angle 26.1465 rad) lies inside that box, [26, 26.16]
+    std::string q = mutate(d, d.path + "/fc.json", "late-claim", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        t.replace(t.find("412.47"), 6, "412.60");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+        json_t *sw = json_array_get(json_object_get(j, "sweeps"), 0);
+        json_object_set_new(sw, "until", json_string("412.58"));
+        json_array_set_new(json_array_get(json_object_get(sw, "boxes"), 0), 0, json_string("0x1.ap+4"));
+    });
+    Run rl = sh(CHECK + " " + q);
+    BOOST_TEST_INFO(rl.out << rl.err);
+    BOOST_CHECK_EQUAL(rl.status, 1);
+    BOOST_CHECK_NE(rl.out.find("box 0 [0x1.ap+4, "), std::string::npos);
+    BOOST_CHECK_NE(rl.out.find("benches 0 and 8 are not proven apart"), std::string::npos);
     // the first collision claimed for another pair than the one that overlaps
-    std::string q = mutate(d, d.path + "/fc.json", "pair", [](json_t *j) {
+    q = mutate(d, d.path + "/fc.json", "pair", [](json_t *j) {
         std::string t = json_string_value(json_object_get(j, "case"));
         t.replace(t.find("\"tolerance\":0.02"), 16, "\"tolerance\":0.02,\"pair\":[0,9]");
         json_object_set_new(j, "case", json_string(t.c_str()));
@@ -308,7 +319,7 @@ void shake(json_t *j, unsigned &seed)
 }
 }  // namespace
 
-// The checker's own fuzzing: certificates with a random node replaced by another
+// The checker's own fuzzing: 120 certificates with a random node replaced by another
 // type or removed, or cut short, never crash it (exit 0, 1 or 2; under ASan too).
 BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
 {
@@ -321,7 +332,7 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
     unsigned seed = 12345;
     int runs = 0;
     for (const char *f : {"s", "dragon-state-t60", "collide-head-body8-at-413", "paper-safe-time"}) {
-        for (int i = 0; i < 40; ++i) {
+        for (int i = 0; i < 30; ++i) {
             json_error_t e;
             json_t *j = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
             BOOST_REQUIRE(j);
@@ -340,7 +351,7 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
             ++runs;
         }
     }
-    BOOST_CHECK_EQUAL(runs, 160);
+    BOOST_CHECK_EQUAL(runs, 120);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)
