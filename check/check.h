@@ -53,18 +53,19 @@ int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t 
 /* d delta / d theta over th, delta (intervals): -g_theta / g_delta */
 void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out);
 
-/* The troupe on the spiral at a decimal instant (or, for time_text "@ANGLE", with the
-   head at that angle, a double: exact in hexadecimal): every handle's angle, position
-   and speed enclosed, from hints (the certificate's "theta" array, or NULL: the
-   solver's angles, libdragon's chain in doubles, which are hints as well). */
+/* The troupe on the spiral at a decimal instant (time_text), or with the head at
+   the angle *angle (a double; then time_text only names it in messages): every
+   handle's angle, position and speed enclosed, from hints (the certificate's "theta"
+   array, or NULL: the solver's angles, libdragon's chain in doubles, which are hints
+   as well). */
 typedef struct check_troupe {
     check_model m;
     int n;                 /* handles (benches + 1) */
     mpfi_t *th, *x, *y, *sp;
 } check_troupe;
 /* 1 when enclosed; else 0 with why (the first step that failed). Clear it either way. */
-int check_troupe_at(const dragon_case_t *c, const char *time_text, const json_t *hints, check_troupe *t, char *why,
-                    size_t nwhy);
+int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
+                    char *why, size_t nwhy);
 void check_troupe_clear(check_troupe *t);
 
 /* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
@@ -72,9 +73,14 @@ void check_troupe_clear(check_troupe *t);
 typedef struct check_sweep_stats { long boxes, pairs, halved; } check_sweep_stats;
 int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, check_sweep_stats *st, char *why, size_t nwhy);
 
-/* benches k and m overlap at the decimal instant: the point (two rationals "num/den")
-   is proven inside both (collision.c) */
-int check_overlap(const dragon_case_t *c, const char *time_text, int k, int m, const json_t *point, char *why, size_t nwhy);
+/* benches k and m overlap at the decimal instant (or with the head at *angle, as for
+   check_troupe_at): the point (two rationals "num/den") is proven inside both
+   (collision.c) */
+int check_overlap(const dragon_case_t *c, const char *time_text, const double *angle, int k, int m, const json_t *point,
+                  char *why, size_t nwhy);
+
+/* *out = the JSON integer j if it is one in [lo, hi]; else 0 (state.c) */
+int check_json_int(const json_t *j, int lo, int hi, int *out);
 
 /* safe_until and first_collision claims on the spiral (safety.c) */
 void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);

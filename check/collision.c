@@ -160,11 +160,12 @@ static int pair_ok(const dragon_case_t *c, int *k, int *m, char *why, size_t nwh
     return 0;
 }
 
-int check_overlap(const dragon_case_t *c, const char *time_text, int k, int m, const json_t *point, char *why, size_t nwhy)
+int check_overlap(const dragon_case_t *c, const char *time_text, const double *angle, int k, int m, const json_t *point,
+                  char *why, size_t nwhy)
 {
     if (!pair_ok(c, &k, &m, why, nwhy)) return 0;
     check_troupe t;
-    int ok = check_troupe_at(c, time_text, NULL, &t, why, nwhy) && overlap_in(&t, k, m, point, time_text, why, nwhy);
+    int ok = check_troupe_at(c, time_text, angle, NULL, &t, why, nwhy) && overlap_in(&t, k, m, point, time_text, why, nwhy);
     check_troupe_clear(&t);
     return ok;
 }
@@ -178,7 +179,7 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
     int k = c->pair[0], m = c->pair[1];
     if (!pair_ok(c, &k, &m, r->why, sizeof r->why)) return;
     check_troupe t;
-    if (!check_troupe_at(c, c->time.text, hints, &t, r->why, sizeof r->why)) { check_troupe_clear(&t); return; }
+    if (!check_troupe_at(c, c->time.text, NULL, hints, &t, r->why, sizeof r->why)) { check_troupe_clear(&t); return; }
     /* what the verdict says: the claim as stated holds (CERTIFIED) or not (REFUTED) */
     const int overlap_shown_needed = (c->collides != 0) == (verdict && !strcmp(verdict, "CERTIFIED"));
     if (overlap_shown_needed) {

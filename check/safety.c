@@ -97,13 +97,13 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
         const char *u = json_string_value(json_object_get(x, "until")), *f = json_string_value(json_object_get(x, "from"));
         const json_t *ex = json_object_get(x, "ex"), *only = json_object_get(x, "only");
         if (!u) continue;
-        if (exk < 0 ? json_is_array(ex)
-                    : !(json_array_size(ex) == 2 && json_integer_value(json_array_get(ex, 0)) == exk &&
-                        json_integer_value(json_array_get(ex, 1)) == exm))
+        if (exk < 0 ? !json_is_null(ex) && ex != NULL
+                    : !(json_array_size(ex) == 2 && json_is_integer(json_array_get(ex, 0)) && json_is_integer(json_array_get(ex, 1)) &&
+                        json_integer_value(json_array_get(ex, 0)) == exk && json_integer_value(json_array_get(ex, 1)) == exm))
             continue;
-        if (onk < 0 ? json_is_array(only)
-                    : !(json_array_size(only) == 2 && json_integer_value(json_array_get(only, 0)) == onk &&
-                        json_integer_value(json_array_get(only, 1)) == onm))
+        if (onk < 0 ? !json_is_null(only) && only != NULL
+                    : !(json_array_size(only) == 2 && json_is_integer(json_array_get(only, 0)) && json_is_integer(json_array_get(only, 1)) &&
+                        json_integer_value(json_array_get(only, 0)) == onk && json_integer_value(json_array_get(only, 1)) == onm))
             continue;
         mpq_t uq;
         mpq_init(uq);
@@ -125,6 +125,12 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
     if (ok && !from) mpfi_set(b, m.ths);
     if (ok) {
         mpfi_union(a, a, b);
+        if (!mpfi_is_strictly_pos(a)) { /* the chain's first-root-behind needs theta > 0 */
+            snprintf(why, nwhy, "the head's angle at %s s is not proven positive: past the spiral's centre", until);
+            ok = 0;
+        }
+    }
+    if (ok) {
         char w2[700];
         ok = check_sweep(c, s, a, st, w2, sizeof w2);
         if (!ok) snprintf(why, nwhy, "the sweep up to %s s: %s", until, w2);
@@ -134,26 +140,39 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
     return ok;
 }
 
-/* the overlap of a witness {time, pair, geometry.point}; its time in tw */
+/* the overlap of a witness {time, pair, geometry.point}; its time in tw (an exact
+   decimal >= 0), its pair in order k < m */
 static int witness_overlap(const dragon_case_t *c, const json_t *w, const char **tw, int *k, int *m, char *why, size_t nwhy)
 {
     *tw = json_string_value(json_object_get(w, "time"));
     const json_t *pair = json_object_get(w, "pair");
-    if (!*tw || json_array_size(pair) != 2) {
+    const int nb = c->model.benches;
+    if (!*tw || json_array_size(pair) != 2 || !check_json_int(json_array_get(pair, 0), 0, nb - 1, k) ||
+        !check_json_int(json_array_get(pair, 1), 0, nb - 1, m)) {
         snprintf(why, nwhy, "the witness has no instant and pair of an overlap");
         return 0;
     }
-    *k = (int)json_integer_value(json_array_get(pair, 0));
-    *m = (int)json_integer_value(json_array_get(pair, 1));
-    mpq_t zero;
-    mpq_init(zero);
-    const int before_start = q_le(*tw, zero, 1);
-    mpq_clear(zero);
+    if (*k > *m) { int q = *k; *k = *m; *m = q; }
+    mpq_t t, zero;
+    mpq_inits(t, zero, NULL);
+    const int decimal = decimal_q(t, *tw), before_start = decimal && mpq_cmp(t, zero) < 0;
+    mpq_clears(t, zero, NULL);
+    if (!decimal) { /* the one form of a time here: the comparisons read it exactly */
+        snprintf(why, nwhy, "the overlap's instant is not a plain decimal");
+        return 0;
+    }
     if (before_start) { /* the claims are about t >= 0 */
         snprintf(why, nwhy, "the overlap's instant %s s is before the start", *tw);
         return 0;
     }
-    return check_overlap(c, *tw, *k, *m, json_object_get(json_object_get(w, "geometry"), "point"), why, nwhy);
+    return check_overlap(c, *tw, NULL, *k, *m, json_object_get(json_object_get(w, "geometry"), "point"), why, nwhy);
+}
+
+/* the claimed pair in order */
+static void claimed_pair(const dragon_case_t *c, int *k, int *m)
+{
+    *k = c->pair[0] < c->pair[1] ? c->pair[0] : c->pair[1];
+    *m = c->pair[0] < c->pair[1] ? c->pair[1] : c->pair[0];
 }
 
 void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r)
@@ -178,18 +197,19 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
         check_model mdl;
         IV(thT);
         char at[64];
-        snprintf(at, sizeof at, "@%a", a);
-        const int k = (int)json_integer_value(json_array_get(pair, 0)), m = (int)json_integer_value(json_array_get(pair, 1));
+        snprintf(at, sizeof at, "head angle %.17g rad", a);
+        int k = -1, m = -1;
+        const int pair_ok = json_array_size(pair) == 2 && check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
+                            check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m);
         const int model_ok = check_model_init(&mdl, c, r->why, sizeof r->why);
-        if (!(json_array_size(ht) == 2 && isfinite(a) && a == b && json_array_size(pair) == 2))
+        if (!(json_array_size(ht) == 2 && json_is_number(json_array_get(ht, 0)) && isfinite(a) && a == b && pair_ok))
             snprintf(r->why, sizeof r->why, "the refutation's head angle is not one angle with a pair");
         else if (!model_ok || !head_at(c, &mdl, c->time.text, thT))
             snprintf(r->why, sizeof r->why, "the head's angle at %s s is not enclosed", c->time.text);
         else if (!(mpfi_cmp_d(thT, a) < 0 && mpfi_cmp_d(mdl.ths, a) > 0))  /* theta_0(T) < a < theta_s */
             snprintf(r->why, sizeof r->why, "the head angle %.17g rad is not proven between its angle at %s s and the start", a,
                      c->time.text);
-        else if (check_overlap(c, at, k, m, json_object_get(col, "geometry") ? json_object_get(json_object_get(col, "geometry"), "point") : NULL,
-                               r->why, sizeof r->why)) {
+        else if (check_overlap(c, at, &a, k, m, json_object_get(json_object_get(col, "geometry"), "point"), r->why, sizeof r->why)) {
             r->accepted = 1;
             snprintf(r->why, sizeof r->why, "benches %d and %d overlap with the head at %.17g rad, reached before %s s", k, m, a,
                      c->time.text);
@@ -234,10 +254,11 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
             snprintf(r->why, sizeof r->why, "the overlap's instant %s s is not <= time + tolerance", tw);
         } else if (mpq_cmp(lo, zero) > 0 && !safe_span(cert, c, lo, NULL, -1, -1, -1, -1, &st, r->why, sizeof r->why)) {
         } else if (c->has_pair) {
-            const int ck = c->pair[0] < c->pair[1] ? c->pair[0] : c->pair[1], cm = c->pair[0] < c->pair[1] ? c->pair[1] : c->pair[0];
+            int ck, cm;
+            claimed_pair(c, &ck, &cm);
             mpq_t twq;
             mpq_init(twq);
-            decimal_q(twq, tw);
+            decimal_q(twq, tw);  /* witness_overlap read it */
             if (ck != k || cm != m)
                 snprintf(r->why, sizeof r->why, "the overlap is of benches %d and %d, not of the claimed pair", k, m);
             else if (safe_span(cert, c, twq, lo, k, m, -1, -1, &st2, r->why, sizeof r->why)) {
@@ -254,11 +275,12 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
     } else if (json_object_get(w, "collision") && c->has_pair) {
         /* another pair overlaps at t_w while the claimed pair is apart on [0, t_w]: the
            first to touch is not the claimed pair */
-        const int ck = c->pair[0] < c->pair[1] ? c->pair[0] : c->pair[1], cm = c->pair[0] < c->pair[1] ? c->pair[1] : c->pair[0];
+        int ck, cm;
+        claimed_pair(c, &ck, &cm);
         if (witness_overlap(c, json_object_get(w, "collision"), &tw, &k, &m, r->why, sizeof r->why)) {
             mpq_t twq;
             mpq_init(twq);
-            decimal_q(twq, tw);
+            decimal_q(twq, tw);  /* witness_overlap read it */
             if (k == ck && m == cm) snprintf(r->why, sizeof r->why, "the overlap is of the claimed pair");
             else if (safe_span(cert, c, twq, NULL, -1, -1, ck, cm, &st, r->why, sizeof r->why)) {
                 r->accepted = 1;

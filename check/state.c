@@ -288,18 +288,16 @@ void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr d
     mpfi_clear(gd); mpfi_clear(s); mpfi_clear(h);
 }
 
-static int enclose(const check_model *m, const char *time_text, const double *h, check_troupe *st, char *why, size_t nwhy)
+static int enclose(const check_model *m, const char *time_text, const double *angle, const double *h, check_troupe *st, char *why,
+                   size_t nwhy)
 {
     const int n = m->n + 1;
     IV(t); IV(a); IV(q);
     int ok;
-    if (time_text[0] == '@') { /* "@ANGLE": the head at that angle (a double, exact in hexadecimal) */
-        mpfr_t ang;
-        mpfr_init2(ang, CHECK_PREC);
-        ok = mpfr_set_str(ang, time_text + 1, 0, MPFR_RNDN) == 0 && mpfr_number_p(ang);
-        if (ok) mpfi_set_fr(st->th[0], ang);
-        else snprintf(why, nwhy, "the head angle %s is not a number", time_text + 1);
-        mpfr_clear(ang);
+    if (angle) { /* the head at that angle (a double: exact) */
+        ok = isfinite(*angle);
+        if (ok) mpfi_set_d(st->th[0], *angle);
+        else snprintf(why, nwhy, "the head angle is not a finite number");
     } else {
         ok = check_head_angle(m, time_text, h[0], st->th[0]);
         if (!ok) snprintf(why, nwhy, "handle 0: no interval Newton step from the hint contracted onto the head's angle at t = %s s", time_text);
@@ -396,8 +394,8 @@ static int angle_hints(const dragon_case_t *c, double th, double *h)
     return ok;
 }
 
-int check_troupe_at(const dragon_case_t *c, const char *time_text, const json_t *hints, check_troupe *t, char *why,
-                    size_t nwhy)
+int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
+                    char *why, size_t nwhy)
 {
     memset(t, 0, sizeof *t);
     int ok = check_model_init(&t->m, c, why, nwhy);
@@ -427,11 +425,11 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const json_t 
                 snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
                 ok = 0;
             }
-    } else if (time_text[0] == '@' ? !angle_hints(c, strtod(time_text + 1, NULL), h) : !solver_hints(c, strtod(time_text, NULL), h)) {
+    } else if (angle ? !angle_hints(c, *angle, h) : !solver_hints(c, strtod(time_text, NULL), h)) {
         snprintf(why, nwhy, "the solver gives no chain at t = %s s to start from", time_text);
         ok = 0;
     }
-    if (ok) ok = enclose(&t->m, time_text, h, t, why, nwhy);
+    if (ok) ok = enclose(&t->m, time_text, angle, h, t, why, nwhy);
     free(h);
     return ok;
 }
@@ -444,6 +442,15 @@ void check_troupe_clear(check_troupe *t)
         t->th = NULL;
     }
     check_model_clear(&t->m);
+}
+
+int check_json_int(const json_t *j, int lo, int hi, int *out)
+{
+    if (!json_is_integer(j)) return 0;
+    const json_int_t v = json_integer_value(j);
+    if (v < lo || v > hi) return 0;
+    *out = (int)v;
+    return 1;
 }
 
 /* |val - claimed| against the tolerance: 1 proven within, -1 proven outside, 0 neither */
@@ -482,11 +489,12 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
     if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
     check_troupe st;
     IV(tol);
-    if (check_troupe_at(c, c->time.text, hints, &st, r->why, sizeof r->why)) {
+    if (check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {
             const json_t *w = json_object_get(cert, "refuted");
-            const int want_k = (int)json_integer_value(json_object_get(w, "handle"));
+            int want_k = -1;
+            check_json_int(json_object_get(w, "handle"), 0, st.n - 1, &want_k);
             const char *want_q = json_string_value(json_object_get(w, "quantity"));
             const int refuted = verdict && !strcmp(verdict, "REFUTED");
             int within = 0, shown = 0, bad = 0;

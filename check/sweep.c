@@ -45,7 +45,7 @@ typedef struct box_eval {
     int n;           /* handles computed (benches n - 1) */
     mpfi_t *thc, *Th, *J;
     bench_form *bf;  /* per bench */
-    mpfi_t r;        /* half width */
+    mpfi_t R;        /* every offset theta_0 - c over the box: [a, b] - c, outward */
 } box_eval;
 
 static void box_init(box_eval *e, int n)
@@ -63,7 +63,7 @@ static void box_init(box_eval *e, int n)
                 mpfi_init2(e->bf[k].D[i][j], CHECK_PREC);
                 if (i == 0) { mpfi_init2(e->bf[k].uc[j], CHECK_PREC); mpfi_init2(e->bf[k].du[j], CHECK_PREC); }
             }
-    mpfi_init2(e->r, CHECK_PREC);
+    mpfi_init2(e->R, CHECK_PREC);
 }
 
 static void box_clear(box_eval *e)
@@ -76,7 +76,7 @@ static void box_clear(box_eval *e)
                 mpfi_clear(e->bf[k].D[i][j]);
                 if (i == 0) { mpfi_clear(e->bf[k].uc[j]); mpfi_clear(e->bf[k].du[j]); }
             }
-    mpfi_clear(e->r);
+    mpfi_clear(e->R);
     free(e->thc);
     free(e->bf);
 }
@@ -139,7 +139,7 @@ static double end_d(mpfi_srcptr x, int upper)
     if (upper) mpfi_get_right(v, x); else mpfi_get_left(v, x);
     double d = mpfr_get_d(v, upper ? MPFR_RNDU : MPFR_RNDD);
     mpfr_clear(v);
-    return d;
+    return isnan(d) ? (upper ? INFINITY : -INFINITY) : d;  /* a NaN end bounds nothing */
 }
 
 /* The chain and the benches' forms over [a, b] for handles 0..n-1; 0 with why if an
@@ -154,16 +154,12 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
     mpfr_div_2ui(cm, cm, 1, MPFR_RNDN);
     IV(t); IV(u); IV(Dl);
     mpfi_interv_fr(e->Th[0], a, b);
-    mpfi_set_fr(e->thc[0], cm);
+    mpfi_set_fr(e->thc[0], cm);  /* the centre: any point of [a, b] (c rounded, if it was, stays inside) */
     mpfi_set_ui(e->J[0], 1);
-    mpfi_set_fr(t, b);
-    mpfi_sub_fr(e->r, t, a);
-    mpfi_div_ui(e->r, e->r, 2);  /* r, and the offsets t in [-r, r] */
-    IV(R);
-    mpfi_neg(u, e->r);
-    mpfi_set(R, e->r);
-    mpfi_put(R, u);
-    int ok = 1;
+    mpfi_sub_fr(e->R, e->Th[0], cm);  /* the offsets theta_0 - c, whatever c's rounding */
+    mpfi_srcptr R = e->R;
+    int ok = mpfr_sgn(a) > 0;  /* the first root behind is proven for theta > 0 */
+    if (!ok) snprintf(why, nwhy, "the box reaches the spiral's centre (head angles <= 0)");
     for (int k = 0; ok && k + 1 < n; ++k) {
         const double hd = hint[k + 1] - hint[k];
         int rc = check_link(m, k, e->thc[k], hd, Dl);
@@ -238,7 +234,7 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
     }
     mpfi_clear(px); mpfi_clear(py); mpfi_clear(qx); mpfi_clear(qy);
     mpfi_clear(dpx); mpfi_clear(dpy); mpfi_clear(dqx); mpfi_clear(dqy);
-    mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl); mpfi_clear(R);
+    mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl);
     mpfr_clear(cm);
     return ok;
 }
@@ -248,17 +244,21 @@ static mpfi_t P_p, P_q, P_dv, P_R;
 static mpfr_t P_l, P_h;
 static int P_ready;
 
-/* the range [lo, hi] of v . (C + D t), |t| <= r, over a bench's corners */
-static void project(const bench_form *f, const double v[2], mpfi_srcptr r, mpfr_t lo, mpfr_t hi)
+static void scratch(void)
 {
     if (!P_ready) {
         mpfi_init2(P_p, CHECK_PREC); mpfi_init2(P_q, CHECK_PREC); mpfi_init2(P_dv, CHECK_PREC); mpfi_init2(P_R, CHECK_PREC);
         mpfr_init2(P_l, CHECK_PREC); mpfr_init2(P_h, CHECK_PREC);
         P_ready = 1;
     }
-    mpfi_neg(P_q, r);
-    mpfi_set(P_R, r);
-    mpfi_put(P_R, P_q);
+}
+
+/* the range [lo, hi] of v . (C + D t), t in R, over a bench's corners (infinite where
+   an end is NaN: nothing is concluded from it) */
+static void project(const bench_form *f, const double v[2], mpfi_srcptr R, mpfr_t lo, mpfr_t hi)
+{
+    scratch();
+    mpfi_set(P_R, R);
     for (int i = 0; i < 4; ++i) {
         mpfi_mul_d(P_p, f->C[i][0], v[0]);
         mpfi_mul_d(P_q, f->C[i][1], v[1]);
@@ -270,6 +270,8 @@ static void project(const bench_form *f, const double v[2], mpfi_srcptr r, mpfr_
         mpfi_add(P_p, P_p, P_dv);
         mpfi_get_left(P_l, P_p);
         mpfi_get_right(P_h, P_p);
+        if (mpfr_nan_p(P_l)) mpfr_set_inf(P_l, -1);
+        if (mpfr_nan_p(P_h)) mpfr_set_inf(P_h, 1);
         if (i == 0 || mpfr_less_p(P_l, lo)) mpfr_set(lo, P_l, MPFR_RNDD);
         if (i == 0 || mpfr_greater_p(P_h, hi)) mpfr_set(hi, P_h, MPFR_RNDU);
     }
@@ -278,11 +280,10 @@ static void project(const bench_form *f, const double v[2], mpfi_srcptr r, mpfr_
 /* the same offset t moves both benches (both forms are in the head's angle): v.(B_j(t)
    - A_i(t)) = v.(C_Bj - C_Ai) + v.(D_Bj - D_Ai) t; sign s: 1 when every corner pair
    is proven positive for every t (B beyond A along v), -1 negative, 0 neither */
-static int corner_pairs(const bench_form *A, const bench_form *B, const double v[2], mpfi_srcptr r)
+static int corner_pairs(const bench_form *A, const bench_form *B, const double v[2], mpfi_srcptr R)
 {
-    mpfi_neg(P_q, r);
-    mpfi_set(P_R, r);
-    mpfi_put(P_R, P_q);  /* [-r, r] (project() made the scratch) */
+    scratch();
+    mpfi_set(P_R, R);
     int pos = 1, neg = 1;
     for (int i = 0; i < 4 && (pos || neg); ++i)
         for (int j = 0; j < 4 && (pos || neg); ++j) {
@@ -310,8 +311,10 @@ static int corner_pairs(const bench_form *A, const bench_form *B, const double v
    g_i(t) = o(t).(A_i(t) - E(t)) = g_i(0) + g_i'(xi) t with
    g_i' = o'.(A_i - E) + o.(A_i' - E'), each over the box (o' from du). Then the
    edge's line separates the two convex benches at every t. */
-static int outside_edge(const bench_form *A, const bench_form *B, int e)
+static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_srcptr R)
 {
+    scratch();
+    mpfi_set(P_R, R);
     static mpfi_t oc[2], od[2], ob[2], g0, g1, t1, t2, xa, xe;
     static int ready;
     if (!ready) {
@@ -361,7 +364,7 @@ static int outside_edge(const bench_form *A, const bench_form *B, int e)
     return 1;
 }
 
-static int apart_over_box(const bench_form *A, const bench_form *B, mpfi_srcptr r)
+static int apart_over_box(const bench_form *A, const bench_form *B, mpfi_srcptr R)
 {
     if (A->bb[1] < B->bb[0] || B->bb[1] < A->bb[0] || A->bb[3] < B->bb[2] || B->bb[3] < A->bb[2]) return 1;
     const double *dirs[4] = {A->n, B->n, A->u, B->u};
@@ -370,13 +373,13 @@ static int apart_over_box(const bench_form *A, const bench_form *B, mpfi_srcptr 
     int sep = 0;
     /* each bench's corners projected alone, then the pairs of corners moving together */
     for (int d = 0; d < 4 && !sep; ++d) {
-        project(A, dirs[d], r, al, ah);
-        project(B, dirs[d], r, bl, bh);
+        project(A, dirs[d], R, al, ah);
+        project(B, dirs[d], R, bl, bh);
         sep = mpfr_less_p(ah, bl) || mpfr_less_p(bh, al);
     }
-    for (int d = 0; d < 4 && !sep; ++d) sep = corner_pairs(A, B, dirs[d], r) != 0;
-    /* the edges' lines turning with the benches (P_R holds [-r, r] from corner_pairs) */
-    for (int e = 0; e < 4 && !sep; ++e) sep = outside_edge(A, B, e) || outside_edge(B, A, e);
+    for (int d = 0; d < 4 && !sep; ++d) sep = corner_pairs(A, B, dirs[d], R) != 0;
+    /* the edges' lines turning with the benches */
+    for (int e = 0; e < 4 && !sep; ++e) sep = outside_edge(A, B, e, R) || outside_edge(B, A, e, R);
     mpfr_clears(al, ah, bl, bh, (mpfr_ptr)0);
     return sep;
 }
@@ -409,7 +412,7 @@ static int pair_by_halves(const dragon_case_t *c, const check_model *mdl, mpfr_s
     mpfr_add(mid, a, b, MPFR_RNDN);
     mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
     int ok = h && hints_at(c, mpfr_get_d(mid, MPFR_RNDN), h, m + 2) && eval_box(mdl, a, b, h, &e, why, nwhy);
-    int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.r);
+    int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.R);
     box_clear(&e);
     free(h);
     if (!res && ok && depth > 0)
@@ -446,7 +449,7 @@ static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr
         for (int m = k + 2; ok && m < N; ++m) {
             if (pair_filtered(k, m, exk, onk)) continue;
             st->pairs++;
-            if (apart_over_box(&e->bf[k], &e->bf[m], e->r)) continue;
+            if (apart_over_box(&e->bf[k], &e->bf[m], e->R)) continue;
             st->halved++;
             if (!pair_by_halves(c, mdl, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2)) {
                 snprintf(why, nwhy, "benches %d and %d are not proven apart (down to 1/%d of the box)%s%s", k, m, 1 << SPLIT_DEPTH,
@@ -463,13 +466,13 @@ int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, c
     const json_t *boxes = json_object_get(sweep, "boxes");
     const json_t *ex = json_object_get(sweep, "ex"), *only = json_object_get(sweep, "only");
     int exk[2] = {-1, -1}, onk[2] = {-1, -1};
-    if (json_is_array(ex) && json_array_size(ex) == 2) {
-        exk[0] = (int)json_integer_value(json_array_get(ex, 0));
-        exk[1] = (int)json_integer_value(json_array_get(ex, 1));
-    }
-    if (json_is_array(only) && json_array_size(only) == 2) {
-        onk[0] = (int)json_integer_value(json_array_get(only, 0));
-        onk[1] = (int)json_integer_value(json_array_get(only, 1));
+    const int nbench = c->model.benches;
+    if ((ex && !json_is_null(ex) && !(json_array_size(ex) == 2 && check_json_int(json_array_get(ex, 0), 0, nbench - 1, &exk[0]) &&
+                                      check_json_int(json_array_get(ex, 1), 0, nbench - 1, &exk[1]))) ||
+        (only && !json_is_null(only) && !(json_array_size(only) == 2 && check_json_int(json_array_get(only, 0), 0, nbench - 1, &onk[0]) &&
+                                          check_json_int(json_array_get(only, 1), 0, nbench - 1, &onk[1])))) {
+        snprintf(why, nwhy, "the sweep's pair filter is not two benches");
+        return 0;
     }
     const size_t nb = json_array_size(boxes);
     if (!json_is_array(boxes) || nb == 0) { snprintf(why, nwhy, "the sweep has no boxes"); return 0; }

@@ -354,6 +354,40 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
     BOOST_CHECK_EQUAL(runs, 120);
 }
 
+// What the review of the checker found (issue #27): a witness time that is no plain
+// decimal (a "@angle" text, 130 digits) is refused before anything reads it; a sweep
+// whose span reaches past the spiral's centre (theta_0 < 0, where the links' first root
+// behind is not proven) is refused; a certificate's file name has no folder part.
+BOOST_AUTO_TEST_CASE(witness_times_are_plain_decimals_and_sweeps_stay_off_the_centre)
+{
+    Dir d;
+    std::ofstream(d.path + "/c.case") << R"({"id":"a/b","model":{"benches":3,"pitch":20,"start_turn":32},"claim":{"kind":"safe_until","time":1000}})";
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path + "/c.case cases/paper-safe-time.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    BOOST_REQUIRE(std::ifstream(d.path + "/a_b.json").good());  // the id's '/' is no folder
+    // the head reaches the centre at about 64350.157465359 s: a span past it
+    std::string p = mutate(d, d.path + "/a_b.json", "centre", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        t.replace(t.find("1000"), 4, "64350.1574653593155");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+        json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("64350.1574653593155"));
+    });
+    Run c = sh(CHECK + " " + p);
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 1);
+    BOOST_CHECK_NE(c.out.find("is not proven positive: past the spiral's centre"), std::string::npos);
+    for (const char *tw : {"@0x1.ap+4", "412.474000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001"}) {
+        static std::string t;
+        t = tw;
+        p = mutate(d, d.path + "/paper-safe-time.json", "time", [](json_t *j) {
+            json_object_set_new(json_object_get(j, "witness"), "time", json_string(t.c_str()));
+        });
+        c = sh(CHECK + " " + p);
+        BOOST_CHECK_EQUAL(c.status, 1);
+        BOOST_CHECK_NE(c.out.find("the overlap's instant is not a plain decimal"), std::string::npos);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)
 {
     Dir d;

@@ -53,7 +53,7 @@ void usage(FILE *f)
                  "--no-reuse: decide every claim on its own (by default a range that an earlier claim of the\n"
                  "run proved about the same model -- a sweep, a cover -- is not proven again).\n"
                  "-j N: claims decided at once (default 2, at most the cores); reported in the files' order,\n"
-                 "with the same verdicts as one after the other.\n"
+                 "with the verdicts of one after the other (but where a claim runs out of its wall-time --budget).\n"
                  "--certificates DIR: per CERTIFIED or REFUTED claim, DIR/ID.json with its witness, the claim's\n"
                  "text and what dragon-check needs to re-check it (no claim then reuses another's proof).\n"
                  "--arb-only: decide every box of a spiral sweep, every state claim and workbook cell in Arb\n"
@@ -398,6 +398,7 @@ int main(int argc, char **argv)
         std::string text, record;  // what is printed (text or JSON), made by the worker
         bool ok = true;
         std::string cert_body, cert_id;
+        std::string case_text;  // with --certificates: the file as read and decided
     };
     std::vector<Item> items(files.size());
     {
@@ -406,7 +407,21 @@ int main(int argc, char **argv)
             Item &it = items[i];
             it.file = files[i];
             dragon_error_t e;
-            if (dragon_case_load_file(files[i].c_str(), &it.c, &e) != DRAGON_OK) {
+            // the text read once: what is decided is what a certificate records
+            std::string text;
+            bool have_text = false;
+            if (!cert_dir.empty()) {
+                std::ifstream in(files[i], std::ios::binary);
+                std::stringstream ss;
+                if (in) ss << in.rdbuf();
+                have_text = in.good() || in.eof();
+                text = ss.str();
+                if (text.size() > (16u << 20)) have_text = false;  // the loader's own message says why
+            }
+            const dragon_status ls = have_text ? dragon_case_load_string(text.data(), text.size(), files[i].c_str(), &it.c, &e)
+                                               : dragon_case_load_file(files[i].c_str(), &it.c, &e);
+            if (have_text) it.case_text = std::move(text);
+            if (ls != DRAGON_OK) {
                 char buf[1024];
                 it.load_error = dragon_error_format(&e, buf, sizeof buf);
                 it.done = it.started = true;
@@ -474,11 +489,12 @@ int main(int argc, char **argv)
         }
         if (!cert_dir.empty() && (o.verdict == dv::Verdict::CERTIFIED || o.verdict == dv::Verdict::REFUTED)) {
             // a proof to re-check: an UNDECIDED verdict has none (its reason is in the report)
+            // the id as a file name: no folder part, no hidden or parent name
             it.cert_id = c.id;
-            std::ifstream in(f, std::ios::binary);
-            std::stringstream text;
-            text << in.rdbuf();
-            it.cert_body = dv::certificate_json(c, f, text.str(), o);
+            for (char &ch : it.cert_id)
+                if (ch == '/' || ch == '\\') ch = '_';
+            if (!it.cert_id.empty() && it.cert_id[0] == '.') it.cert_id[0] = '_';
+            it.cert_body = dv::certificate_json(c, f, it.case_text, o);
         }
     };
     std::mutex mu;
