@@ -96,7 +96,7 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
         const json_t *x = json_array_get(sw, i);
         const char *u = json_string_value(json_object_get(x, "until")), *f = json_string_value(json_object_get(x, "from"));
         const json_t *ex = json_object_get(x, "ex"), *only = json_object_get(x, "only");
-        if (!u) continue;
+        if (!u || (json_object_get(x, "from") && !json_is_null(json_object_get(x, "from")) && !f)) continue;  /* from: a text or null */
         if (exk < 0 ? !json_is_null(ex) && ex != NULL
                     : !(json_array_size(ex) == 2 && json_is_integer(json_array_get(ex, 0)) && json_is_integer(json_array_get(ex, 1)) &&
                         json_integer_value(json_array_get(ex, 0)) == exk && json_integer_value(json_array_get(ex, 1)) == exm))
@@ -202,11 +202,12 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
         const int pair_ok = json_array_size(pair) == 2 && check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
                             check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m);
         const int model_ok = check_model_init(&mdl, c, r->why, sizeof r->why);
-        if (!(json_array_size(ht) == 2 && json_is_number(json_array_get(ht, 0)) && isfinite(a) && a == b && pair_ok))
+        if (!(json_array_size(ht) == 2 && json_is_number(json_array_get(ht, 0)) && json_is_number(json_array_get(ht, 1)) && isfinite(a) &&
+              a == b && pair_ok))
             snprintf(r->why, sizeof r->why, "the refutation's head angle is not one angle with a pair");
         else if (!model_ok || !head_at(c, &mdl, c->time.text, thT))
             snprintf(r->why, sizeof r->why, "the head's angle at %s s is not enclosed", c->time.text);
-        else if (!(mpfi_cmp_d(thT, a) < 0 && mpfi_cmp_d(mdl.ths, a) > 0))  /* theta_0(T) < a < theta_s */
+        else if (mpfi_nan_p(thT) || mpfi_nan_p(mdl.ths) || !(mpfi_cmp_d(thT, a) < 0 && mpfi_cmp_d(mdl.ths, a) > 0))  /* theta_0(T) < a < theta_s */
             snprintf(r->why, sizeof r->why, "the head angle %.17g rad is not proven between its angle at %s s and the start", a,
                      c->time.text);
         else if (check_overlap(c, at, &a, k, m, json_object_get(json_object_get(col, "geometry"), "point"), r->why, sizeof r->why)) {

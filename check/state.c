@@ -360,7 +360,7 @@ static int enclose(const check_model *m, const char *time_text, const double *an
         mpfi_mul(den, dx, qx);
         mpfi_mul(a, dy, qy);
         mpfi_add(den, den, a);
-        if (mpfi_has_zero(den)) {
+        if (!(mpfi_is_strictly_pos(den) || mpfi_is_strictly_neg(den))) {  /* also NaN */
             snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero", k + 1);
             ok = 0;
             break;

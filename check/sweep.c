@@ -10,9 +10,10 @@
  *     enclosure of d theta_k / d theta_0 over the box: J_0 = 1, J_{k+1} = J_k (1 +
  *     delta'_k) with delta'_k the link's slope over (Theta_k, Delta_k), Delta_k
  *     the link's root over Theta_k (interval Newton with an interval leader), and
- *     Theta_{k+1} = (theta_{k+1}(c) + J_{k+1} [-r, r]) meet (Theta_k + Delta_k);
- *   - each corner as a mean-value form: corner(theta_0) = C + D t, |t| <= r, C its
- *     enclosure at c and D of its derivative over the box (the corners are P_k -
+ *     Theta_{k+1} = (theta_{k+1}(c) + J_{k+1} R) meet (Theta_k + Delta_k);
+ *   - each corner as a mean-value form: corner(theta_0) = C + D t, t in R = [a, b] - c
+ *     (MPFI: whatever c's rounding, R holds every offset), C its enclosure at c and D
+ *     of its derivative over the box (the corners are P_k -
  *     e u +- w/2 n and P_{k+1} + e u +- w/2 n, u = (P_{k+1} - P_k) / d_k exactly,
  *     n = u turned by a right angle, P(theta) = b theta (cos theta, sin theta),
  *     so D = dP_k - e du +- w/2 dn, ... with dP_k = P'(Theta_k) J_k);
@@ -20,7 +21,7 @@
  *     doubles rounded outward) are disjoint, or when along one of four fixed
  *     directions v (the benches' axes and normals at c, as doubles: any fixed v
  *     will do) every corner of one projects below every corner of the other for
- *     every t: max v.(C + D [-r, r]) of one < min of the other.
+ *     every t: max v.(C + D R) of one < min of the other.
  * A pair neither test decides is tried on the halves of the box (the halves' own
  * chains, up to the pair's rear handle), down to 1/65536 of it; then the box fails.
  */
@@ -150,7 +151,7 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
     const int n = e->n;
     mpfr_t cm;
     mpfr_init2(cm, CHECK_PREC + 8);
-    mpfr_add(cm, a, b, MPFR_RNDN); /* exact: two doubles at 136 bits */
+    mpfr_add(cm, a, b, MPFR_RNDN); /* a point of [a, b]: R below is taken from it */
     mpfr_div_2ui(cm, cm, 1, MPFR_RNDN);
     IV(t); IV(u); IV(Dl);
     mpfi_interv_fr(e->Th[0], a, b);
@@ -334,7 +335,7 @@ static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_sr
     }
     if (sg < 0)
         for (int j = 0; j < 2; ++j) { mpfi_neg(oc[j], oc[j]); mpfi_neg(od[j], od[j]); }
-    for (int j = 0; j < 2; ++j) { /* o over the box: oc + od [-r, r] */
+    for (int j = 0; j < 2; ++j) { /* o over the box: oc + od R */
         mpfi_mul(ob[j], od[j], P_R);
         mpfi_add(ob[j], ob[j], oc[j]);
     }
@@ -476,6 +477,7 @@ int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, c
     }
     const size_t nb = json_array_size(boxes);
     if (!json_is_array(boxes) || nb == 0) { snprintf(why, nwhy, "the sweep has no boxes"); return 0; }
+    if (mpfi_nan_p(need) || !mpfi_bounded_p(need)) { snprintf(why, nwhy, "the range to cover is not enclosed"); return 0; }
     check_model mdl;
     if (!check_model_init(&mdl, c, why, nwhy)) { check_model_clear(&mdl); return 0; }
     const int N = mdl.n, n = N + 1;

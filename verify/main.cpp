@@ -410,13 +410,14 @@ int main(int argc, char **argv)
             // the text read once: what is decided is what a certificate records
             std::string text;
             bool have_text = false;
-            if (!cert_dir.empty()) {
+            struct stat sb;
+            if (!cert_dir.empty() && stat(files[i].c_str(), &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_size <= (16 << 20)) {
+                // (anything else -- missing, a folder, too large -- the loader's own message says why)
                 std::ifstream in(files[i], std::ios::binary);
                 std::stringstream ss;
                 if (in) ss << in.rdbuf();
-                have_text = in.good() || in.eof();
+                have_text = !in.bad() && !ss.fail();
                 text = ss.str();
-                if (text.size() > (16u << 20)) have_text = false;  // the loader's own message says why
             }
             const dragon_status ls = have_text ? dragon_case_load_string(text.data(), text.size(), files[i].c_str(), &it.c, &e)
                                                : dragon_case_load_file(files[i].c_str(), &it.c, &e);
@@ -487,7 +488,9 @@ int main(int argc, char **argv)
             std::snprintf(head, sizeof head, "%-10s ", dv::verdict_name(o.verdict));
             it.text = head + f + "  " + c.id + ": " + o.sentence + tail;
         }
-        if (!cert_dir.empty() && (o.verdict == dv::Verdict::CERTIFIED || o.verdict == dv::Verdict::REFUTED)) {
+        if (!cert_dir.empty() && (o.verdict == dv::Verdict::CERTIFIED || o.verdict == dv::Verdict::REFUTED) && it.case_text.empty())
+            it.text += "  (no certificate: the case file could not be read again whole)\n";
+        if (!cert_dir.empty() && (o.verdict == dv::Verdict::CERTIFIED || o.verdict == dv::Verdict::REFUTED) && !it.case_text.empty()) {
             // a proof to re-check: an UNDECIDED verdict has none (its reason is in the report)
             // the id as a file name: no folder part, no hidden or parent name
             it.cert_id = c.id;
