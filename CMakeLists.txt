@@ -196,7 +196,7 @@ install(FILES ${DRAGON_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT b
 install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon COMPONENT bin)
 install(FILES scripts/completion/dragon.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dragon-verify COMPONENT bin)
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dragon/cases COMPONENT bin FILES_MATCHING PATTERN "*.json")
-install(FILES README.md NEWS.md LICENSE docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bin)
+install(FILES README.md NEWS.md LICENSE docs/design.md docs/schema/certificate-1.schema.json DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bin)
 # each package's copyright file, Debian's machine-readable format
 configure_file(scripts/debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/copyright @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/dragon COMPONENT bin)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -386,6 +387,73 @@ BOOST_AUTO_TEST_CASE(witness_times_are_plain_decimals_and_sweeps_stay_off_the_ce
         BOOST_CHECK_EQUAL(c.status, 1);
         BOOST_CHECK_NE(c.out.find("the overlap's instant is not a plain decimal"), std::string::npos);
     }
+}
+
+// The certificates follow their schema, docs/schema/certificate-1.schema.json: the
+// required members, the constants and enumerations, the sweeps' members and boxes
+// (the schema's own pattern of an exact double), read from the schema file itself.
+// (A full JSON Schema validator, python3-jsonschema, also accepts all 99 certificates
+// of the shipped cases; it is not among the project's packages.)
+BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
+{
+    Dir d;
+    std::ofstream(d.path + "/s.case") << R"({"id":"s","model":{"benches":12},"claim":{"kind":"safe_until","time":30}})";
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path +
+               "/s.case cases/dragon-state-t60-one-off.json cases/collide-head-body8-at-412.json cases/paper-safe-time.json"
+               " cases/paper-min-pitch.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    json_error_t e;
+    json_t *schema = json_load_file((std::string(DRAGON_SOURCE_DIR) + "/docs/schema/certificate-1.schema.json").c_str(), 0, &e);
+    BOOST_REQUIRE(schema);
+    const json_t *props = json_object_get(schema, "properties");
+    auto in_enum = [](const json_t *en, const json_t *v) {
+        for (size_t i = 0; i < json_array_size(en); ++i)
+            if (json_equal(json_array_get(en, i), v)) return true;
+        return false;
+    };
+    const std::regex hex(json_string_value(json_object_get(json_object_get(json_object_get(schema, "$defs"), "hexdouble"), "pattern")));
+    const json_t *sweep_item = json_object_get(json_object_get(props, "sweeps"), "items");
+    int n = 0, sweeps = 0;
+    for (const char *f : {"s", "dragon-state-t60-one-off", "collide-head-body8-at-412", "paper-safe-time", "paper-min-pitch"}) {
+        json_t *c = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
+        BOOST_REQUIRE_MESSAGE(c, f);
+        ++n;
+        const json_t *req = json_object_get(schema, "required");
+        for (size_t i = 0; i < json_array_size(req); ++i)
+            BOOST_CHECK_MESSAGE(json_object_get(c, json_string_value(json_array_get(req, i))), f << ": no " << json_string_value(json_array_get(req, i)));
+        BOOST_CHECK(json_equal(json_object_get(json_object_get(props, "format"), "const"), json_object_get(c, "format")));
+        BOOST_CHECK(json_equal(json_object_get(json_object_get(props, "version"), "const"), json_object_get(c, "version")));
+        BOOST_CHECK(in_enum(json_object_get(json_object_get(props, "kind"), "enum"), json_object_get(c, "kind")));
+        BOOST_CHECK(in_enum(json_object_get(json_object_get(props, "verdict"), "enum"), json_object_get(c, "verdict")));
+        BOOST_CHECK(json_is_boolean(json_object_get(c, "checkable")) && json_is_string(json_object_get(c, "case")));
+        const json_t *sw = json_object_get(c, "sweeps");
+        for (size_t i = 0; i < json_array_size(sw); ++i) {
+            const json_t *x = json_array_get(sw, i);
+            ++sweeps;
+            const json_t *sreq = json_object_get(sweep_item, "required");
+            for (size_t q = 0; q < json_array_size(sreq); ++q) BOOST_CHECK(json_object_get(x, json_string_value(json_array_get(sreq, q))));
+            const json_t *boxes = json_object_get(x, "boxes");
+            BOOST_CHECK_GE(json_array_size(boxes), 1u);
+            for (size_t b = 0; b < json_array_size(boxes); ++b) {
+                const json_t *bx = json_array_get(boxes, b);
+                BOOST_REQUIRE_EQUAL(json_array_size(bx), 3u);
+                BOOST_CHECK(std::regex_match(json_string_value(json_array_get(bx, 0)), hex));
+                BOOST_CHECK(std::regex_match(json_string_value(json_array_get(bx, 1)), hex));
+                BOOST_CHECK(json_is_integer(json_array_get(bx, 2)) && json_integer_value(json_array_get(bx, 2)) >= 0 &&
+                            json_integer_value(json_array_get(bx, 2)) <= 2);
+            }
+        }
+        const json_t *ref = json_object_get(c, "refuted");
+        if (ref) {
+            BOOST_CHECK(json_is_integer(json_object_get(ref, "handle")));
+            BOOST_CHECK(in_enum(json_object_get(json_object_get(json_object_get(json_object_get(props, "refuted"), "properties"), "quantity"), "enum"),
+                                json_object_get(ref, "quantity")));
+        }
+        json_decref(c);
+    }
+    BOOST_CHECK_EQUAL(n, 5);
+    BOOST_CHECK_GE(sweeps, 1);
+    json_decref(schema);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_certificates_exit_2_naming_the_place)
