@@ -32,8 +32,14 @@ typedef struct check_result {
    it (REFUTED). cert: the certificate object; c: its loaded case. */
 void check_state(const json_t *cert, const dragon_case_t *c, check_result *r);
 
-/* set x to an interval holding the decimal text s; 0 if s is no decimal */
+/* The one reading of decimal texts (state.c): digits with at most one point, an
+   optional sign and exponent, at most 127 digits. q: its exact value; x: the smallest
+   interval holding it. 0 if s is no such decimal. */
+int check_decimal_q(mpq_t q, const char *s);
 int check_decimal(mpfi_t x, const char *s);
+/* Hints (never trusted): the solver's angles of the first n handles (libdragon's
+   chain in doubles) at time at, or with the head at angle at (by_angle); 0 if none. */
+int check_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n);
 
 /* The model's numbers in intervals (state.c): b = pitch / 2 pi, pi, the head speed,
    the start angle theta_s and its arc length S(theta_s), and per bench (d_k / b)^2,

@@ -24,55 +24,12 @@
 
 #define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
-/* the exact value of a decimal text; 0 if it is none */
-static int decimal_q(mpq_t q, const char *s)
-{
-    if (!s) return 0;
-    const char *p = s;
-    int neg = 0;
-    if (*p == '-' || *p == '+') neg = *p++ == '-';
-    char mant[128];
-    size_t nm = 0;
-    long frac = 0;
-    int point = 0;
-    for (; (*p >= '0' && *p <= '9') || (*p == '.' && !point); ++p) {
-        if (*p == '.') { point = 1; continue; }
-        if (nm + 1 >= sizeof mant) return 0;
-        mant[nm++] = *p;
-        frac += point;
-    }
-    mant[nm] = 0;
-    long e10 = 0;
-    if (*p == 'e' || *p == 'E') {
-        char *end;
-        e10 = strtol(p + 1, &end, 10);
-        if (end == p + 1) return 0;
-        p = end;
-    }
-    if (*p || !nm || e10 > 1000 || e10 < -1000) return 0;
-    mpz_t num, pw;
-    mpz_inits(num, pw, NULL);
-    mpz_set_str(num, mant, 10);
-    if (neg) mpz_neg(num, num);
-    const long ex = e10 - frac;
-    mpz_ui_pow_ui(pw, 10, (unsigned long)(ex < 0 ? -ex : ex));
-    if (ex >= 0) {
-        mpz_mul(num, num, pw);
-        mpz_set_ui(pw, 1);
-    }
-    mpq_set_num(q, num);
-    mpq_set_den(q, pw);
-    mpq_canonicalize(q);
-    mpz_clears(num, pw, NULL);
-    return 1;
-}
-
 /* a <= b (strict = 0) or a < b (strict = 1), exactly; 0 also when either is no decimal */
 static int q_le(const char *a, mpq_srcptr b, int strict)
 {
     mpq_t x;
     mpq_init(x);
-    int ok = decimal_q(x, a) && (strict ? mpq_cmp(x, b) < 0 : mpq_cmp(x, b) <= 0);
+    int ok = check_decimal_q(x, a) && (strict ? mpq_cmp(x, b) < 0 : mpq_cmp(x, b) <= 0);
     mpq_clear(x);
     return ok;
 }
@@ -107,7 +64,7 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
             continue;
         mpq_t uq;
         mpq_init(uq);
-        int fits = decimal_q(uq, u) && mpq_cmp(uq, until_ge) >= 0;
+        int fits = check_decimal_q(uq, u) && mpq_cmp(uq, until_ge) >= 0;
         mpq_clear(uq);
         if (fits && (from_le ? f && q_le(f, from_le, 0) : f == NULL)) s = x;
     }
@@ -155,7 +112,7 @@ static int witness_overlap(const dragon_case_t *c, const json_t *w, const char *
     if (*k > *m) { int q = *k; *k = *m; *m = q; }
     mpq_t t, zero;
     mpq_inits(t, zero, NULL);
-    const int decimal = decimal_q(t, *tw), before_start = decimal && mpq_cmp(t, zero) < 0;
+    const int decimal = check_decimal_q(t, *tw), before_start = decimal && mpq_cmp(t, zero) < 0;
     mpq_clears(t, zero, NULL);
     if (!decimal) { /* the one form of a time here: the comparisons read it exactly */
         snprintf(why, nwhy, "the overlap's instant is not a plain decimal");
@@ -181,7 +138,7 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
     mpq_t T;
     mpq_init(T);
-    if (!decimal_q(T, c->time.text)) snprintf(r->why, sizeof r->why, "claim.time is not a decimal");
+    if (!check_decimal_q(T, c->time.text)) snprintf(r->why, sizeof r->why, "claim.time is not a decimal");
     else if (!strcmp(verdict, "CERTIFIED")) {
         check_sweep_stats st;
         if (safe_span(cert, c, T, NULL, -1, -1, -1, -1, &st, r->why, sizeof r->why)) {
@@ -238,7 +195,7 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
     const json_t *w = json_object_get(cert, "witness");
     mpq_t lo, hi, tol, zero;
     mpq_inits(lo, hi, tol, zero, NULL);
-    if (!decimal_q(lo, c->time.text) || !decimal_q(tol, c->tolerance.text)) {
+    if (!check_decimal_q(lo, c->time.text) || !check_decimal_q(tol, c->tolerance.text)) {
         snprintf(r->why, sizeof r->why, "claim.time or claim.tolerance is not a decimal");
         mpq_clears(lo, hi, tol, zero, NULL);
         return;
@@ -259,7 +216,7 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
             claimed_pair(c, &ck, &cm);
             mpq_t twq;
             mpq_init(twq);
-            decimal_q(twq, tw);  /* witness_overlap read it */
+            check_decimal_q(twq, tw);  /* witness_overlap read it */
             if (ck != k || cm != m)
                 snprintf(r->why, sizeof r->why, "the overlap is of benches %d and %d, not of the claimed pair", k, m);
             else if (safe_span(cert, c, twq, lo, k, m, -1, -1, &st2, r->why, sizeof r->why)) {
@@ -281,7 +238,7 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
         if (witness_overlap(c, json_object_get(w, "collision"), &tw, &k, &m, r->why, sizeof r->why)) {
             mpq_t twq;
             mpq_init(twq);
-            decimal_q(twq, tw);  /* witness_overlap read it */
+            check_decimal_q(twq, tw);  /* witness_overlap read it */
             if (k == ck && m == cm) snprintf(r->why, sizeof r->why, "the overlap is of the claimed pair");
             else if (safe_span(cert, c, twq, NULL, -1, -1, ck, cm, &st, r->why, sizeof r->why)) {
                 r->accepted = 1;

@@ -25,27 +25,56 @@
 #include <string.h>
 #include <stdlib.h>
 
+int check_decimal_q(mpq_t q, const char *s)
+{
+    if (!s) return 0;
+    const char *p = s;
+    int neg = 0;
+    if (*p == '-' || *p == '+') neg = *p++ == '-';
+    char mant[128];
+    size_t nm = 0;
+    long frac = 0;
+    int point = 0;
+    for (; (*p >= '0' && *p <= '9') || (*p == '.' && !point); ++p) {
+        if (*p == '.') { point = 1; continue; }
+        if (nm + 1 >= sizeof mant) return 0;
+        mant[nm++] = *p;
+        frac += point;
+    }
+    mant[nm] = 0;
+    long e10 = 0;
+    if (*p == 'e' || *p == 'E') {
+        char *end;
+        e10 = strtol(p + 1, &end, 10);
+        if (end == p + 1) return 0;
+        p = end;
+    }
+    if (*p || !nm || e10 > 1000 || e10 < -1000) return 0;
+    mpz_t num, pw;
+    mpz_inits(num, pw, NULL);
+    mpz_set_str(num, mant, 10);
+    if (neg) mpz_neg(num, num);
+    const long ex = e10 - frac;
+    mpz_ui_pow_ui(pw, 10, (unsigned long)(ex < 0 ? -ex : ex));
+    if (ex >= 0) {
+        mpz_mul(num, num, pw);
+        mpz_set_ui(pw, 1);
+    }
+    mpq_set_num(q, num);
+    mpq_set_den(q, pw);
+    mpq_canonicalize(q);
+    mpz_clears(num, pw, NULL);
+    return 1;
+}
+
 int check_decimal(mpfi_t x, const char *s)
 {
-    /* a decimal: digits with one optional point, an optional sign and exponent */
-    const char *p = s;
-    if (*p == '-' || *p == '+') ++p;
-    int digits = 0, point = 0;
-    for (; *p; ++p) {
-        if (*p >= '0' && *p <= '9') digits++;
-        else if (*p == '.' && !point) point = 1;
-        else break;
-    }
-    if (!digits) return 0;
-    if (*p == 'e' || *p == 'E') {
-        ++p;
-        if (*p == '-' || *p == '+') ++p;
-        if (!(*p >= '0' && *p <= '9')) return 0;
-        while (*p >= '0' && *p <= '9') ++p;
-    }
-    if (*p) return 0;
-    /* MPFI sets the smallest interval of precision-bit ends holding the number */
-    return mpfi_set_str(x, s, 10) == 0;
+    mpq_t q;
+    mpq_init(q);
+    const int ok = check_decimal_q(q, s);
+    if (ok) mpfi_set_q(x, q);  /* the smallest interval of precision-bit ends holding it */
+    mpq_clear(q);
+    return ok;
 }
 
 /* a scratch interval at the working precision */
@@ -374,22 +403,12 @@ static int enclose(const check_model *m, const char *time_text, const double *an
     return ok;
 }
 
-/* the solver's angles at time t (libdragon's chain, in doubles): hints only */
-static int solver_hints(const dragon_case_t *c, double t, double *h)
+int check_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
 {
     dragon_state_t *st = dragon_state_alloc(c->model.benches);
-    int ok = st && dragon_state_at_time(&c->model, t, st) == DRAGON_OK;
-    for (int k = 0; ok && k <= c->model.benches; ++k) h[k] = st->theta[k];
-    dragon_state_free(st);
-    return ok;
-}
-
-/* the solver's chain behind the head at angle th (doubles: hints only) */
-static int angle_hints(const dragon_case_t *c, double th, double *h)
-{
-    dragon_state_t *st = dragon_state_alloc(c->model.benches);
-    int ok = st && isfinite(th) && dragon_chain_solve(&c->model, th, -1.0, st) == DRAGON_OK;
-    for (int k = 0; ok && k <= c->model.benches; ++k) h[k] = st->theta[k];
+    int ok = st && isfinite(at) && n <= c->model.benches + 1 &&
+             (by_angle ? dragon_chain_solve(&c->model, at, -1.0, st) : dragon_state_at_time(&c->model, at, st)) == DRAGON_OK;
+    for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
     dragon_state_free(st);
     return ok;
 }
@@ -425,7 +444,7 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
                 snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
                 ok = 0;
             }
-    } else if (angle ? !angle_hints(c, *angle, h) : !solver_hints(c, strtod(time_text, NULL), h)) {
+    } else if (!check_hints(c, angle ? *angle : strtod(time_text, NULL), angle != NULL, h, t->n)) {
         snprintf(why, nwhy, "the solver gives no chain at t = %s s to start from", time_text);
         ok = 0;
     }

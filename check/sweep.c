@@ -391,16 +391,6 @@ static int pair_filtered(int k, int m, const int ex[2], const int only[2])
     return ex[0] >= 0 && k == ex[0] && m == ex[1];
 }
 
-/* the solver's chain at head angle th (doubles: hints only) */
-static int hints_at(const dragon_case_t *c, double th, double *h, int n)
-{
-    dragon_state_t *st = dragon_state_alloc(c->model.benches);
-    int ok = st && dragon_chain_solve(&c->model, th, -1.0, st) == DRAGON_OK;
-    for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
-    dragon_state_free(st);
-    return ok;
-}
-
 /* pair (k, m) apart over [a, b], splitting at most depth more times */
 static int pair_by_halves(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr a, mpfr_srcptr b, int k, int m, int depth,
                           char *why, size_t nwhy)
@@ -412,7 +402,7 @@ static int pair_by_halves(const dragon_case_t *c, const check_model *mdl, mpfr_s
     mpfr_init2(mid, CHECK_PREC + 8);
     mpfr_add(mid, a, b, MPFR_RNDN);
     mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
-    int ok = h && hints_at(c, mpfr_get_d(mid, MPFR_RNDN), h, m + 2) && eval_box(mdl, a, b, h, &e, why, nwhy);
+    int ok = h && check_hints(c, mpfr_get_d(mid, MPFR_RNDN), 1, h, m + 2) && eval_box(mdl, a, b, h, &e, why, nwhy);
     int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.R);
     box_clear(&e);
     free(h);
@@ -434,7 +424,7 @@ static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr
     mpfr_init2(mid, CHECK_PREC + 8);
     mpfr_add(mid, a, b, MPFR_RNDN);
     mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
-    int ok = hints_at(c, mpfr_get_d(mid, MPFR_RNDN), h, N + 1);
+    int ok = check_hints(c, mpfr_get_d(mid, MPFR_RNDN), 1, h, N + 1);
     if (!ok) snprintf(why, nwhy, "the solver gives no chain to start from");
     else if (!eval_box(mdl, a, b, h, e, why, nwhy)) {
         ok = depth > 0 && check_box(c, mdl, a, mid, exk, onk, depth - 1, e, h, st, why, nwhy) &&
