@@ -2,6 +2,7 @@
 #include "dragon/collide.h"
 #include "dragon/spiral.h"
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,19 +15,30 @@ typedef struct bench_info {
     double R;        /* circumradius */
 } bench_info;
 
-static void fill_bench(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
+/* The bench's fixed shape: half length, half width, circumradius. */
+static void fill_shape(const dragon_model_t *m, int k, bench_info *bi)
+{
+    bi->hl = 0.5 * dragon_model_spacing(m, k) + m->handle_inset;
+    bi->hw = 0.5 * dragon_model_bench_width(m, k);
+    bi->R = hypot(bi->hl, bi->hw);
+}
+
+/* The bench's place at @p st; its shape (fill_shape) already in @p bi. */
+static void fill_place(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
 {
     dragon_bench_rect(m, st, k, &bi->r);
-    double d = dragon_model_spacing(m, k), e = m->handle_inset, w = 0.5 * dragon_model_bench_width(m, k);
     double dx = st->x[k + 1] - st->x[k], dy = st->y[k + 1] - st->y[k];
     double L = hypot(dx, dy);
     bi->cx = 0.5 * (st->x[k] + st->x[k + 1]);
     bi->cy = 0.5 * (st->y[k] + st->y[k + 1]);
     bi->ux = dx / L;
     bi->uy = dy / L;
-    bi->hl = 0.5 * d + e;
-    bi->hw = w;
-    bi->R = hypot(bi->hl, w);
+}
+
+static void fill_bench(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
+{
+    fill_shape(m, k, bi);
+    fill_place(m, st, k, bi);
 }
 
 /* Separating-axis lower bound on the distance between two oriented boxes:
@@ -232,7 +244,8 @@ typedef struct bench_motion {
     double speed;    /* |v| of the front handle */
 } bench_motion;
 
-static void fill_motion(const dragon_model_t *m, const dragon_state_t *st, bench_motion *bm)
+/* @p reach: each bench's reach from its front handle, hypot(d + e, w / 2) */
+static void fill_motion(const dragon_model_t *m, const dragon_state_t *st, const double *reach, bench_motion *bm)
 {
     for (int k = 0; k < m->benches; ++k) {
         double d = dragon_model_spacing(m, k);
@@ -242,7 +255,7 @@ static void fill_motion(const dragon_model_t *m, const dragon_state_t *st, bench
         bm[k].cvx = 0.5 * (st->vx[k] + st->vx[k + 1]);
         bm[k].cvy = 0.5 * (st->vy[k] + st->vy[k + 1]);
         bm[k].omega = (ux * (st->vy[k + 1] - st->vy[k]) - uy * (st->vx[k + 1] - st->vx[k])) / d;
-        bm[k].w = fabs(bm[k].omega) * hypot(d + m->handle_inset, 0.5 * dragon_model_bench_width(m, k));
+        bm[k].w = fabs(bm[k].omega) * reach[k];
         bm[k].speed = st->speed[k];
     }
 }
@@ -256,35 +269,60 @@ static void fill_motion(const dragon_model_t *m, const dragon_state_t *st, bench
    u_Q_perp' = -omega_Q u_Q. */
 static double sat_rate(const bench_info *bi, const bench_motion *bm, int i, int j, double *rate)
 {
-    double best = -INFINITY, brate = 0.0;
+    /* the bound: the largest of the four axes' separations (the first of equals) */
+    double best = -INFINITY;
+    int bside = -1, bax = 0;
     for (int side = 0; side < 2; ++side) {
-        int P = side ? j : i, Q = side ? i : j;
-        const bench_info *p = &bi[P], *q = &bi[Q];
+        const bench_info *p = &bi[side ? j : i], *q = &bi[side ? i : j];
         double Dx = q->cx - p->cx, Dy = q->cy - p->cy;
-        double Dvx = bm[Q].cvx - bm[P].cvx, Dvy = bm[Q].cvy - bm[P].cvy;
-        double wp = bm[P].omega, wq = bm[Q].omega;
         for (int ax = 0; ax < 2; ++ax) {
             /* a = u_P (ax 0) or its perpendicular (-uy, ux) (ax 1) */
             double axx = ax ? -p->uy : p->ux, axy = ax ? p->ux : p->uy;
-            double apx = -axy, apy = axx; /* a_perp: a' = wp a_perp */
             double rp = ax ? p->hw : p->hl;
             double Da = Dx * axx + Dy * axy;
             double sg = Da < 0 ? -1.0 : 1.0;
             double ua = q->ux * axx + q->uy * axy;        /* u_Q.a */
             double upa = -q->uy * axx + q->ux * axy;      /* u_Q_perp.a */
             double f = sg * Da - rp - q->hl * fabs(ua) - q->hw * fabs(upa);
-            if (f > best) {
-                double dDa = Dvx * axx + Dvy * axy + wp * (Dx * apx + Dy * apy);
-                /* (u_Q.a)' = wq u_Q_perp.a + wp u_Q.a_perp; (u_Q_perp.a)' = -wq u_Q.a + wp u_Q_perp.a_perp */
-                double ua_p = q->ux * apx + q->uy * apy, upa_p = -q->uy * apx + q->ux * apy;
-                double dua = wq * upa + wp * ua_p, dupa = -wq * ua + wp * upa_p;
-                best = f;
-                brate = sg * dDa - q->hl * (ua < 0 ? -dua : dua) - q->hw * (upa < 0 ? -dupa : dupa);
-            }
+            if (f > best) { best = f; bside = side; bax = ax; }
         }
+    }
+    /* its rate, along the axis that gave it (the same numbers as above) */
+    double brate = 0.0;
+    if (bside >= 0) {
+        int P = bside ? j : i, Q = bside ? i : j;
+        const bench_info *p = &bi[P], *q = &bi[Q];
+        double Dx = q->cx - p->cx, Dy = q->cy - p->cy;
+        double Dvx = bm[Q].cvx - bm[P].cvx, Dvy = bm[Q].cvy - bm[P].cvy;
+        double wp = bm[P].omega, wq = bm[Q].omega;
+        double axx = bax ? -p->uy : p->ux, axy = bax ? p->ux : p->uy;
+        double apx = -axy, apy = axx; /* a_perp: a' = wp a_perp */
+        double Da = Dx * axx + Dy * axy;
+        double sg = Da < 0 ? -1.0 : 1.0;
+        double ua = q->ux * axx + q->uy * axy, upa = -q->uy * axx + q->ux * axy;
+        double dDa = Dvx * axx + Dvy * axy + wp * (Dx * apx + Dy * apy);
+        /* (u_Q.a)' = wq u_Q_perp.a + wp u_Q.a_perp; (u_Q_perp.a)' = -wq u_Q.a + wp u_Q_perp.a_perp */
+        double ua_p = q->ux * apx + q->uy * apy, upa_p = -q->uy * apx + q->ux * apy;
+        double dua = wq * upa + wp * ua_p, dupa = -wq * ua + wp * upa_p;
+        brate = sg * dDa - q->hl * (ua < 0 ? -dua : dua) - q->hw * (upa < 0 ? -dupa : dupa);
     }
     *rate = brate;
     return best;
+}
+
+/* The largest float at most @p x: nextafterf(x rounded, -INFINITY) where the
+   rounding went up, by the float's bits (one ulp toward -infinity). */
+static float float_below(double x)
+{
+    float u = (float)x;
+    if (!((double)u > x)) return u;
+    uint32_t b;
+    memcpy(&b, &u, sizeof b);
+    if (u > 0) b -= 1;          /* +inf gives FLT_MAX */
+    else if (u < 0) b += 1;
+    else b = 0x80000001u;       /* from +-0: the negative least subnormal */
+    memcpy(&u, &b, sizeof u);
+    return u;
 }
 
 /* The step controller's memory: per-bench data and, for each pair looked
@@ -311,12 +349,14 @@ typedef struct stepper {
     int *through;        /* the places it lets through, in order */
     bench_info *bi;
     bench_motion *bm;
+    double *reach;  /* each bench's reach from its front handle (fill_motion) */
     int *order;     /* benches sorted by centre x, kept from step to step */
     struct pair_memory *mem; /* n x n, NULL for larger troupes */
 } stepper;
 
-static int stepper_init(stepper *sp, int n)
+static int stepper_init(const dragon_model_t *m, stepper *sp)
 {
+    int n = m->benches;
     memset(sp, 0, sizeof *sp);
     sp->n = n;
     sp->bi = malloc(sizeof *sp->bi * (size_t)n);
@@ -326,8 +366,14 @@ static int stepper_init(stepper *sp, int n)
     sp->soa = malloc(sizeof *sp->soa * (size_t)n * 7);
     sp->gap = malloc(sizeof *sp->gap * (size_t)n);
     sp->through = malloc(sizeof *sp->through * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->gap || !sp->through) return 0;
-    for (int k = 0; k < n; ++k) sp->order[k] = k;
+    sp->reach = malloc(sizeof *sp->reach * (size_t)n);
+    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->gap || !sp->through || !sp->reach)
+        return 0;
+    for (int k = 0; k < n; ++k) {
+        sp->order[k] = k;
+        fill_shape(m, k, &sp->bi[k]);
+        sp->reach[k] = hypot(dragon_model_spacing(m, k) + m->handle_inset, 0.5 * dragon_model_bench_width(m, k));
+    }
     if (n <= STEP_MEMORY_MAX) {
         size_t nn = (size_t)n * (size_t)n;
         sp->mem = malloc(sizeof *sp->mem * nn);
@@ -346,6 +392,7 @@ static void stepper_free(stepper *sp)
     free(sp->soa);
     free(sp->gap);
     free(sp->through);
+    free(sp->reach);
     free(sp->mem);
 }
 
@@ -391,8 +438,8 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
     bench_motion *bm = sp->bm;
     int *order = sp->order;
     *gmin = INFINITY;
-    for (int k = 0; k < N; ++k) fill_bench(m, st, k, &bi[k]);
-    fill_motion(m, st, bm);
+    for (int k = 0; k < N; ++k) fill_place(m, st, k, &bi[k]); /* their shapes: stepper_init */
+    fill_motion(m, st, sp->reach, bm);
     double smax = 0.0, Rmax = 0.0;
     for (int k = 0; k < N; ++k) {
         smax = fmax(smax, bm[k].speed + bm[k].w);
@@ -486,8 +533,7 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
                               : rate < 0 ? 0.5 * g / -rate : INFINITY;
             if (hq > hp) hp = hq;
             if (pm) {
-                float u = (float)(t + hp);
-                pm->until = (double)u > t + hp ? nextafterf(u, -INFINITY) : u;
+                pm->until = float_below(t + hp);
                 sp->mem[(size_t)j * (size_t)N + (size_t)i] = *pm; /* the pair's two entries alike */
             }
             if (hp < h) h = hp;
@@ -529,7 +575,7 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
            STEP_MAX. (Extrapolating the rate at which the smallest margin fell,
            as this search once did, steps over a second pair that closes in
            while the closest one opens: audit seed 31 claim 22, cases/regress/.) */
-        if (!stepper_init(&sp, m->benches)) { s = DRAGON_E_NOMEM; goto done; }
+        if (!stepper_init(m, &sp)) { s = DRAGON_E_NOMEM; goto done; }
         /* A bracket whose safe end is not safe means the stepping went over an
            earlier, short contact (the step bound assumes speeds that change
            slowly; a bench swinging round a turn tighter than its spacing breaks
@@ -557,7 +603,10 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
             double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h), &gmin);
             if (hn == 0.0 || gmin < gseen) {
                 /* safe_step filled the benches of this state */
-                s = evaluate_with(m, tr.st, sp.bi, INFINITY, tr.last.k, tr.last.m, &tr.last);
+                /* only a margin below the smallest so far matters (a contact, or
+                   the report's smallest): pairs whose bounds exceed it are skipped,
+                   and `smallest` and the contact test come out as with no cutoff */
+                s = evaluate_with(m, tr.st, sp.bi, smallest, tr.last.k, tr.last.m, &tr.last);
                 if (s != DRAGON_OK) goto done;
                 if (tr.last.margin <= 0) { hi = tn; break; }
                 if (tr.last.margin < smallest) smallest = tr.last.margin;
@@ -593,7 +642,7 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
                 step_min /= 16;
                 stepper_free(&sp);
                 memset(&sp, 0, sizeof sp);
-                if (!stepper_init(&sp, m->benches)) { s = DRAGON_E_NOMEM; goto done; }
+                if (!stepper_init(m, &sp)) { s = DRAGON_E_NOMEM; goto done; }
                 goto restart;
             }
             s = DRAGON_E_NOCONV; /* no safe instant before the contact found: say so, no bracket */
