@@ -51,6 +51,8 @@ typedef struct check_model {
 } check_model;
 int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t nwhy);
 void check_model_clear(check_model *m);
+/* the model at the pitch p (an interval: then every number holds its values over it) */
+void check_model_set_pitch(check_model *m, mpfi_srcptr p);
 /* the head's angle at the decimal time (interval Newton from the hint): 1 when proven */
 int check_head_angle(const check_model *m, const char *time_text, double hint, mpfi_t out);
 /* bench k's link from the leader's angle th (an interval): 1 with delta holding the
@@ -58,6 +60,13 @@ int check_head_angle(const check_model *m, const char *time_text, double hint, m
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta);
 /* d delta / d theta over th, delta (intervals): -g_theta / g_delta */
 void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out);
+/* d delta / d b over th, delta and the model's b (intervals): -g_b / g_delta */
+void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out);
+/* the spiral's point b theta (cos, sin) and its derivative in theta (sweep.c), and bench
+   k's corners FL, FR, RR, RL from its handles' points (linear in them) */
+void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
+void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
+void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k);
 
 /* The troupe on the spiral at a decimal instant (time_text), or with the head at
    the angle *angle (a double; then time_text only names it in messages): every
@@ -75,9 +84,11 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
 void check_troupe_clear(check_troupe *t);
 
 /* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
-   its "ex" pair left out or "only" that pair): 1 when every box is proven (sweep.c). */
+   its "ex" pair left out or "only" that pair) at the model's pitch, or at pitch (not
+   NULL): 1 when every box is proven (sweep.c). */
 typedef struct check_sweep_stats { long boxes, pairs, halved; } check_sweep_stats;
-int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, check_sweep_stats *st, char *why, size_t nwhy);
+int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, check_sweep_stats *st, char *why,
+                size_t nwhy);
 
 /* benches k and m overlap at the decimal instant (or with the head at *angle, as for
    check_troupe_at): the point (two rationals "num/den") is proven inside both
@@ -91,6 +102,8 @@ int check_json_int(const json_t *j, int lo, int hi, int *out);
 /* safe_until and first_collision claims on the spiral (safety.c) */
 void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
 void check_first_collision(const json_t *cert, const dragon_case_t *c, check_result *r);
+/* min_pitch claims on the spiral (pitch.c) */
+void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r);
 
 /* A collision_at claim on the spiral: benches k and m at the instant overlap (an
    interior point of both, the witness's) or are apart (a separating axis among

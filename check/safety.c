@@ -89,7 +89,7 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
     }
     if (ok) {
         char w2[700];
-        ok = check_sweep(c, s, a, st, w2, sizeof w2);
+        ok = check_sweep(c, s, a, NULL, st, w2, sizeof w2);
         if (!ok) snprintf(why, nwhy, "the sweep up to %s s: %s", until, w2);
     }
     mpfi_clear(a); mpfi_clear(b);

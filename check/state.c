@@ -254,6 +254,17 @@ int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t n
     return ok;
 }
 
+void check_model_set_pitch(check_model *m, mpfi_srcptr p)
+{
+    mpfi_div(m->b, p, m->pi);
+    mpfi_div_ui(m->b, m->b, 2);
+    arclength(m->S_s, m->ths, m->b);
+    for (int k = 0; k < m->n; ++k) {
+        mpfi_div(m->d2b2[k], m->d[k], m->b);
+        mpfi_sqr(m->d2b2[k], m->d2b2[k]);
+    }
+}
+
 void check_model_clear(check_model *m)
 {
     mpfi_clear(m->b); mpfi_clear(m->pi); mpfi_clear(m->v); mpfi_clear(m->ths); mpfi_clear(m->S_s); mpfi_clear(m->inset);
@@ -315,6 +326,19 @@ void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr d
     mpfi_div(out, h, gd);
     mpfi_neg(out, out);
     mpfi_clear(gd); mpfi_clear(s); mpfi_clear(h);
+}
+
+void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
+{
+    /* d delta / d b = -g_b / g_delta, g_b = 2 (d / b)^2 / b (g's last term is -(d / b)^2) */
+    fn g = {1, m, th, m->d2b2[k], NULL};
+    IV(gd);
+    fn_eval(&g, gd, delta, 1);
+    mpfi_mul_ui(out, m->d2b2[k], 2);
+    mpfi_div(out, out, m->b);
+    mpfi_div(out, out, gd);
+    mpfi_neg(out, out);
+    mpfi_clear(gd);
 }
 
 static int enclose(const check_model *m, const char *time_text, const double *angle, const double *h, check_troupe *st, char *why,

@@ -82,8 +82,8 @@ static void box_clear(box_eval *e)
     free(e->bf);
 }
 
-/* P(theta) / b and P'(theta) / b */
-static void point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
+/* P(theta) and P'(theta) (check.h) */
+void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
 {
     IV(c); IV(s);
     mpfi_cos(c, th);
@@ -94,7 +94,7 @@ static void point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
     mpfi_mul(y, y, m->b);
     mpfi_clear(c); mpfi_clear(s);
 }
-static void tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
+void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
 {
     IV(c); IV(s); IV(t);
     mpfi_cos(c, th);
@@ -108,8 +108,8 @@ static void tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
     mpfi_clear(c); mpfi_clear(s); mpfi_clear(t);
 }
 
-/* bench k's corners from its handles' points (front f, rear r): FL, FR, RR, RL */
-static void corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k)
+/* bench k's corners from its handles' points (front f, rear r): FL, FR, RR, RL (check.h) */
+void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k)
 {
     IV(ux); IV(uy); IV(t);
     mpfi_sub(ux, rx, fx);
@@ -187,8 +187,8 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
        the box (computed once a handle: a bench's rear handle is the next one's front) */
     IV(px); IV(py); IV(qx); IV(qy); IV(dpx); IV(dpy); IV(dqx); IV(dqy);
     if (ok) {
-        point(qx, qy, e->thc[0], m);
-        tangent(dqx, dqy, e->Th[0], m);
+        check_point(qx, qy, e->thc[0], m);
+        check_tangent(dqx, dqy, e->Th[0], m);
         mpfi_mul(dqx, dqx, e->J[0]);
         mpfi_mul(dqy, dqy, e->J[0]);
     }
@@ -198,15 +198,15 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
         mpfi_swap(py, qy);
         mpfi_swap(dpx, dqx);
         mpfi_swap(dpy, dqy);
-        point(qx, qy, e->thc[k + 1], m);
-        corners(f->C, px, py, qx, qy, m, k);
-        tangent(dqx, dqy, e->Th[k + 1], m);
+        check_point(qx, qy, e->thc[k + 1], m);
+        check_corners(f->C, px, py, qx, qy, m, k);
+        check_tangent(dqx, dqy, e->Th[k + 1], m);
         mpfi_mul(dqx, dqx, e->J[k + 1]);
         mpfi_mul(dqy, dqy, e->J[k + 1]);
         /* the corners are linear in (P_k, P_{k+1}) (u is their difference over d_k and
            n is u turned), so their derivatives are the same map of the handles'
            derivatives: dP_k - e du +- w/2 dn with du = (dP_{k+1} - dP_k) / d_k */
-        corners(f->D, dpx, dpy, dqx, dqy, m, k);
+        check_corners(f->D, dpx, dpy, dqx, dqy, m, k);
         mpfi_sub(f->uc[0], qx, px);
         mpfi_div(f->uc[0], f->uc[0], m->d[k]);
         mpfi_sub(f->uc[1], qy, py);
@@ -451,8 +451,13 @@ static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr
     return ok;
 }
 
-int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, check_sweep_stats *st, char *why, size_t nwhy)
+int check_sweep(const dragon_case_t *c0, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, check_sweep_stats *st, char *why,
+                size_t nwhy)
 {
+    /* at another pitch: the model's numbers at it, the solver's hints too */
+    dragon_case_t cc = *c0;
+    if (pitch) cc.model.pitch = mpfi_get_d(pitch);
+    const dragon_case_t *c = &cc;
     memset(st, 0, sizeof *st);
     const json_t *boxes = json_object_get(sweep, "boxes");
     const json_t *ex = json_object_get(sweep, "ex"), *only = json_object_get(sweep, "only");
@@ -470,6 +475,7 @@ int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, c
     if (mpfi_nan_p(need) || !mpfi_bounded_p(need)) { snprintf(why, nwhy, "the range to cover is not enclosed"); return 0; }
     check_model mdl;
     if (!check_model_init(&mdl, c, why, nwhy)) { check_model_clear(&mdl); return 0; }
+    if (pitch) check_model_set_pitch(&mdl, pitch);
     const int N = mdl.n, n = N + 1;
     mpfr_t a, b, prev, lim;
     mpfr_inits2(CHECK_PREC, a, b, prev, lim, (mpfr_ptr)0);

@@ -124,6 +124,11 @@ if(DRAGON_VERIFY)
   dragon_test(test_check SOURCES test_check.cpp LIBS PkgConfig::JANSSON LABELS "verify;sanitize")
   add_dependencies(test_check dragon-verify dragon-check)
   target_compile_definitions(test_check PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>" DRAGON_CHECK_BIN="$<TARGET_FILE:dragon-check>")
+  # every shipped case's certificate re-checked (issue #27's "done when"; ~10 min on
+  # 2 cores: a sweep costs the checker 30-60 times its proof)
+  add_test(NAME shipped_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-certificates.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(shipped_certificates PROPERTIES LABELS "long" TIMEOUT 3600
+                       PASS_REGULAR_EXPRESSION "check-certificates: [0-9]+ certificates, [0-9]+ accepted, 0 rejected")
 endif()
 
 # the kinematics core links alone (no jansson, libxlsxwriter or cairo)

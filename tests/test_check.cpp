@@ -280,6 +280,84 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
     BOOST_CHECK_NE(r.out.find("is not <= 412 s"), std::string::npos);
 }
 
+// min_pitch on a short troupe (22 benches: head and body 19 touch at the critical
+// pitch, as for the contest's 223): the certified claim and a refutation by pitch boxes
+// are accepted; a pitch box dropped, widened past the critical pitch, with the head
+// inside the circle or another pair, the start below radius / start_turn, a tighter
+// tolerance, the verdict flipped and the feasibility sweep cut are rejected.
+BOOST_AUTO_TEST_CASE(min_pitch_certificates_are_accepted_and_their_boxes_checked)
+{
+    Dir d;
+    const std::string model = R"("model":{"benches":22})";
+    std::ofstream(d.path + "/mp.case") << R"({"id":"mp",)" + model +
+                                              R"(,"claim":{"kind":"min_pitch","pitch":0.45034,"tolerance":1e-5,"radius":4.5}})";
+    std::ofstream(d.path + "/lo.case") << R"({"id":"lo",)" + model +
+                                              R"(,"claim":{"kind":"min_pitch","pitch":0.450335,"tolerance":1e-6,"radius":4.5}})";
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path + "/mp.case " + d.path + "/lo.case || true");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_NE(v.out.find("CERTIFIED  " + d.path + "/mp.case"), std::string::npos);
+    BOOST_REQUIRE_NE(v.out.find("REFUTED    " + d.path + "/lo.case"), std::string::npos);
+    Run c = sh(CHECK + " " + d.path + "/mp.json " + d.path + "/lo.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/mp.json: the least feasible pitch from the range's start up is in (0.45034 - 1e-5, "
+                              "0.45034 + 1e-5]: every pitch below is infeasible ("),
+                   std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/lo.json: every pitch of [0.450335 - 1e-6, 0.450335 + 1e-6] is infeasible ("),
+                   std::string::npos);
+    // the pitch boxes' part comes before the sweep's: a mutation of a box fails in
+    // milliseconds, so the sweep is dropped from these (it is not reached)
+    struct M { const char *name; void (*f)(json_t *); const char *reason; };
+    const M ms[] = {
+        {"drop", [](json_t *j) { json_array_remove(json_object_get(j, "pitch_boxes"), 20); },
+         "the pitch boxes do not cover [range start, pitch - tolerance]"},
+        {"widen", [](json_t *j) {  // the last box, ending at pitch - tolerance, stretched past the critical pitch
+             json_t *b = json_object_get(j, "pitch_boxes");
+             json_t *last = nullptr;
+             for (size_t i = 0; i < json_array_size(b); ++i)
+                 if (std::string(json_string_value(json_object_get(json_array_get(b, i), "hi"))) > "0.45032") last = json_array_get(b, i);
+             json_object_set_new(last, "hi", json_string("0.4504"));
+         }, "no corner of benches 0 and 19 is proven inside the other"},
+        {"inside", [](json_t *j) {
+             json_object_set_new(json_array_get(json_object_get(j, "pitch_boxes"), 1), "theta", json_string("62"));
+         }, "the head is not proven outside the circle at theta = 62"},
+        {"pair", [](json_t *j) {
+             json_t *b = json_array_get(json_object_get(j, "pitch_boxes"), 1);
+             json_object_set_new(b, "pair", json_pack("[ii]", 0, 18));  // 0.05 m apart there (0 and 17 overlap too)
+         }, "(benches 0 and 18, head at 96."},
+        {"start", [](json_t *j) {
+             json_t *b = json_array_get(json_object_get(j, "pitch_boxes"), 1);
+             json_object_set_new(b, "theta", json_string("start"));
+             json_object_set_new(b, "lo", json_string("0.2"));
+             json_object_set_new(b, "hi", json_string("0.25"));
+         }, "the start is on the way in only for pitches >= radius / start_turn"},
+        {"tighter", [](json_t *j) {
+             std::string t = json_string_value(json_object_get(j, "case"));
+             t.replace(t.find("1e-5"), 4, "1e-6");
+             json_object_set_new(j, "case", json_string(t.c_str()));
+         }, "the pitch boxes do not cover [range start, pitch - tolerance]"},
+        {"flipped", [](json_t *j) { json_object_set_new(j, "verdict", json_string("REFUTED")); },
+         "neither is every pitch of [pitch - tolerance, pitch + tolerance] shown infeasible nor a pitch of the range below it shown feasible"},
+        {"cut", [](json_t *j) {
+             json_array_remove(json_object_get(json_array_get(json_object_get(j, "pitch_sweeps"), 0), "boxes"), 0);
+         }, "pitch + tolerance is not shown feasible: the pitch sweep at 0.45035: the first box starts above the range's lower end"},
+        // review: a pitch sweep with a pair filter would skip every pair
+        {"only", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "pitch_sweeps"), 0), "only", json_pack("[ii]", 0, 1)); },
+         "the pitch sweep at 0.45035 filters its pairs (\"ex\" or \"only\"): feasibility needs every pair"},
+        {"ex", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "pitch_sweeps"), 0), "ex", json_pack("[ii]", 0, 19)); },
+         "the pitch sweep at 0.45035 filters its pairs"},
+        {"nosweep", [](json_t *j) { json_object_del(j, "pitch_sweeps"); },
+         "pitch + tolerance is not shown feasible: the certificate has no pitch sweep at the pitch it needs"},
+    };
+    for (const M &m : ms) {
+        std::string p = mutate(d, d.path + "/mp.json", m.name, m.f);
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+    }
+}
+
 namespace {
 // a random node of j (objects and arrays walked at random), replaced by a value of
 // another type, or removed
@@ -413,7 +491,7 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
     };
     const std::regex hex(json_string_value(json_object_get(json_object_get(json_object_get(schema, "$defs"), "hexdouble"), "pattern")));
     const json_t *sweep_item = json_object_get(json_object_get(props, "sweeps"), "items");
-    int n = 0, sweeps = 0;
+    int n = 0, sweeps = 0, pitch_boxes = 0;
     for (const char *f : {"s", "dragon-state-t60-one-off", "collide-head-body8-at-412", "paper-safe-time", "paper-min-pitch"}) {
         json_t *c = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
         BOOST_REQUIRE_MESSAGE(c, f);
@@ -443,6 +521,19 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
                             json_integer_value(json_array_get(bx, 2)) <= 2);
             }
         }
+        const json_t *pb = json_object_get(c, "pitch_boxes");
+        const json_t *pbreq = json_object_get(json_object_get(json_object_get(props, "pitch_boxes"), "items"), "required");
+        const std::regex dec("^-?[0-9]+(\\.[0-9]+)?(e[-+]?[0-9]+)?$");
+        for (size_t i = 0; i < json_array_size(pb); ++i) {
+            const json_t *x = json_array_get(pb, i);
+            ++pitch_boxes;
+            for (size_t q = 0; q < json_array_size(pbreq); ++q) BOOST_CHECK(json_object_get(x, json_string_value(json_array_get(pbreq, q))));
+            BOOST_CHECK(std::regex_match(json_string_value(json_object_get(x, "lo")), dec));
+            BOOST_CHECK(std::regex_match(json_string_value(json_object_get(x, "hi")), dec));
+            const std::string th = json_string_value(json_object_get(x, "theta"));
+            BOOST_CHECK_MESSAGE(th == "start" || std::regex_match(th, dec), th);
+            BOOST_CHECK_EQUAL(json_array_size(json_object_get(x, "pair")), 2u);
+        }
         const json_t *ref = json_object_get(c, "refuted");
         if (ref) {
             BOOST_CHECK(json_is_integer(json_object_get(ref, "handle")));
@@ -453,6 +544,7 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
     }
     BOOST_CHECK_EQUAL(n, 5);
     BOOST_CHECK_GE(sweeps, 1);
+    BOOST_CHECK_GE(pitch_boxes, 1);  // paper-min-pitch: refuted by boxes
     json_decref(schema);
 }
 

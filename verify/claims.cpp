@@ -81,11 +81,15 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
                      "; write it as a plain decimal (digits, '.', exponent) to decide the claim";
     }
     if (o.witness_json.empty()) o.witness_json = "null";
-    if (!X.cert_sweeps.empty()) {
-        o.cert_json = "\"sweeps\":[";
-        for (size_t i = 0; i < X.cert_sweeps.size(); ++i) o.cert_json += (i ? "," : "") + X.cert_sweeps[i];
+    // the certificate's members: the decision's own (o.cert_json, e.g. pitch boxes), then the sweeps
+    auto members = [&o](const char *name, const std::vector<std::string> &items) {
+        if (items.empty()) return;
+        o.cert_json += std::string(o.cert_json.empty() ? "" : ",") + "\"" + name + "\":[";
+        for (size_t i = 0; i < items.size(); ++i) o.cert_json += (i ? "," : "") + items[i];
         o.cert_json += "]";
-    }
+    };
+    members("sweeps", X.cert_sweeps);
+    members("pitch_sweeps", X.cert_pitch_sweeps);
     o.seconds = X.elapsed();
     for (const std::string &id : X.reused)
         if (("," + o.reused_from + ",").find("," + id + ",") == std::string::npos) o.reused_from += (o.reused_from.empty() ? "" : ",") + id;

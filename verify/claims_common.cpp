@@ -371,17 +371,23 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
                         (ex_k >= 0 ? "[" + std::to_string(ex_k) + "," + std::to_string(ex_m) + "]" : std::string("null")) +
                         ",\"only\":" +
                         (only_k >= 0 ? "[" + std::to_string(only_k) + "," + std::to_string(only_m) + "]" : std::string("null")) +
-                        ",\"boxes\":[";
-        char b[80];
-        for (size_t i = 0; i < o.leaves.size(); ++i) {
-            std::snprintf(b, sizeof b, "%s[\"%a\",\"%a\",%d]", i ? "," : "", o.leaves[i].lo, o.leaves[i].hi, o.leaves[i].how);
-            j += b;
-        }
-        X.cert_sweeps.push_back(j + "]}");
+                        ",\"boxes\":" + sweep_boxes_json(o);
+        X.cert_sweeps.push_back(j + "}");
     }
     // the sweep covers the range rounded outward; a collision box must meet the exact range
     witness_in_range(o, th.v, T0_text ? th0.v : bm.theta0.v);
     return o;
+}
+
+std::string sweep_boxes_json(const SweepOut &o)
+{
+    std::string j = "[";
+    char b[80];
+    for (size_t i = 0; i < o.leaves.size(); ++i) {
+        std::snprintf(b, sizeof b, "%s[\"%a\",\"%a\",%d]", i ? "," : "", o.leaves[i].lo, o.leaves[i].hi, o.leaves[i].how);
+        j += b;
+    }
+    return j + "]";
 }
 
 bool box_meets(double a, double b, const arb_t lo, const arb_t hi)

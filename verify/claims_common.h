@@ -29,6 +29,8 @@ struct Ctx {
     std::vector<std::string> reused = {};  ///< ids of the earlier claims whose proofs this one used (reuse.h)
     /// the SAFE spiral sweeps of this claim, as certificate objects (certificate.h)
     std::vector<std::string> cert_sweeps = {};
+    /// the SAFE sweeps of a min_pitch claim at one pitch each, as certificate objects
+    std::vector<std::string> cert_pitch_sweeps = {};
     double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
     bool over_budget() const { return elapsed() > opt.budget_seconds; }
 };
@@ -110,11 +112,15 @@ std::string sweep_stats(const SweepOut &s);
 /// or "at head angle a rad" (17 digits: the exact double) for a single angle.
 std::string sweep_where(const SweepOut &s);
 std::string sweep_json(const SweepOut &s);
+/// A SAFE sweep's proven boxes for a certificate: "[[lo, hi, how], ...]", the head
+/// angles as exact doubles in hexadecimal (certificate.h).
+std::string sweep_boxes_json(const SweepOut &s);
 std::string sweep_undecided(const dragon_case_t &c, const SweepOut &s);
 
 /// min_pitch's pitch boxes (claims_pitch.cpp), declared here for the tests.
 struct PitchBoxProof {
     std::string lo, hi, theta;
+    std::string box_lo, box_hi;  ///< the box proven, its ends to 17 digits (a certificate's; lo may be the floor)
     PairProof p;
 };
 /// A configuration to try: head at angle theta (a hint), benches k and m, the solver's margin.

@@ -21,7 +21,8 @@ namespace cl {
 // Feasibility of every pitch in the ball: no collision for any head angle in
 // [R / b, theta_start], i.e. on the whole approach up to and including the
 // moment the head reaches radius R.
-SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
+// pitch_text: the pitch as the exact decimal the ball holds (for a certificate).
+SweepOut sweep_pitch(Ctx &X, const arb_t pitch, const std::string &pitch_text)
 {
     SweepOut o;
     std::string why;
@@ -36,6 +37,8 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch)
     o = sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads(), -1, -1,
                           -1, -1, X.opt.progress);
     witness_in_range(o, thR.v, bm.theta0.v);
+    if (o.result == Sweep::SAFE)  // the boxes, for a certificate (a pitch sweep is never reused)
+        X.cert_pitch_sweeps.push_back("{\"pitch\":\"" + json_escape(pitch_text) + "\",\"boxes\":" + sweep_boxes_json(o) + "}");
     return o;
 }
 
@@ -243,6 +246,8 @@ bool try_candidate(Ctx &X, const arb_t box, const Cand &cd, PitchBoxProof &out, 
             out.lo = fmt(ball_lo(box), 15);
             if (cd.at_start && floor) out.lo = floor->rk ? "R / start_turn" : floor->text;  // what it proves: from the floor up
             out.hi = fmt(ball_hi(box), 15);
+            out.box_lo = fmt(ball_lo(box), 17);
+            out.box_hi = fmt(ball_hi(box), 17);
             out.theta = th;
             out.p.k = cd.k;
             out.p.m = cd.m;
@@ -422,6 +427,18 @@ bool cover_infeasible(Ctx &X, const arb_t lo, const arb_t hi, const PitchFloor &
     return ok1 && ok2;
 }
 
+// The boxes for a certificate: each the box proven (its ends to 17 digits), the head's
+// angle or "start" (the configuration of t = 0), the pair.
+std::string pitch_boxes_cert(const std::vector<PitchBoxProof> &ps)
+{
+    std::string o = "\"pitch_boxes\":[";
+    for (size_t i = 0; i < ps.size(); ++i)
+        o += std::string(i ? "," : "") + "{\"lo\":\"" + ps[i].box_lo + "\",\"hi\":\"" + ps[i].box_hi + "\",\"theta\":\"" +
+             (ps[i].theta.rfind("2 pi x", 0) == 0 ? std::string("start") : ps[i].theta) + "\",\"pair\":[" +
+             std::to_string(ps[i].p.k) + "," + std::to_string(ps[i].p.m) + "]}";
+    return o + "]";
+}
+
 std::string boxes_json(const std::vector<PitchBoxProof> &ps)
 {
     std::ostringstream o;
@@ -508,13 +525,14 @@ Outcome decide_min_pitch(Ctx &X)
                          b0.theta + " rad (still outside " + c.radius.text + " m), " + label(b0.p.k, c.model.benches) +
                          " and " + label(b0.p.m, c.model.benches) + " overlap (" + b0.p.g.how + ")";
             o.witness_json = "{\"infeasible_boxes\":" + boxes_json(proofs) + "}";
+            o.cert_json = pitch_boxes_cert(proofs);
             return o;
         }
         o.sentence = "the solver finds the whole interval infeasible but the proof did not close: " + why;
         return o;
     }
     // p + tol feasible?
-    SweepOut sf = sweep_pitch(X, hi.v);
+    SweepOut sf = sweep_pitch(X, hi.v, decimal_add(c.pitch.text, c.tolerance.text, +1));
     std::string stats_json = "\"feasible_above\":" + sweep_json(sf);
     if (sf.result == Sweep::UNDECIDED) {
         o.sentence = "feasibility of pitch + tolerance is not certified: " + sweep_undecided(c, sf);
@@ -533,6 +551,7 @@ Outcome decide_min_pitch(Ctx &X)
                          " pitch box(es) (the solver saw the upper end feasible; the sweep found " +
                          label(sf.k, c.model.benches) + " and " + label(sf.m, c.model.benches) + " overlapping there)";
             o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(all) + "}";
+            o.cert_json = pitch_boxes_cert(all);
             return o;
         }
         o.sentence = "pitch + tolerance is proven infeasible (" + label(sf.k, c.model.benches) + " and " +
@@ -553,10 +572,10 @@ Outcome decide_min_pitch(Ctx &X)
                                    dragon_pitch_feasible(&ml, c.radius.value, 1e-6, &fl) == DRAGON_OK && fl.feasible &&
                                    fl.hit.margin_lo > 1e-6;
     SweepOut sl;
-    if (lo_looks_feasible) sl = sweep_pitch(X, lo.v);
+    if (lo_looks_feasible) sl = sweep_pitch(X, lo.v, lo_text);
     std::vector<PitchBoxProof> proofs;
     if ((lo_looks_feasible && sl.result == Sweep::SAFE) || !cover_infeasible(X, lo.v, lo.v, floor_lo, proofs, why)) {
-        if (!lo_looks_feasible) sl = sweep_pitch(X, lo.v);
+        if (!lo_looks_feasible) sl = sweep_pitch(X, lo.v, lo_text);
         if (sl.result == Sweep::SAFE) {
             o.verdict = Verdict::REFUTED;
             o.sentence = "pitch - tolerance is itself feasible (" + sweep_stats(sl) + "): the minimum lies lower";
@@ -597,7 +616,7 @@ Outcome decide_min_pitch(Ctx &X)
             if (dragon_model_check(&mq, nullptr, 0, nullptr, 0) != DRAGON_OK ||
                 dragon_pitch_feasible(&mq, c.radius.value, 1e-6, &fq) != DRAGON_OK || !fq.feasible)
                 continue;
-            SweepOut sq = sweep_pitch(X, qb.v);
+            SweepOut sq = sweep_pitch(X, qb.v, qt);
             if (sq.result != Sweep::SAFE) continue;
             o.verdict = Verdict::REFUTED;
             o.sentence = "pitch " + qt + " m, in [" + r0_text + ", pitch - tolerance], is proven feasible (" + sweep_stats(sq) +
@@ -624,6 +643,7 @@ Outcome decide_min_pitch(Ctx &X)
     o.sentence = what + " is in (" + std::string(c.pitch.text) + " - " + c.tolerance.text + ", " + c.pitch.text + " + " +
                  c.tolerance.text + "] m: pitch + tolerance is feasible (" + sweep_stats(sf) + "); " + below;
     o.witness_json = "{" + stats_json + ",\"infeasible_boxes\":" + boxes_json(proofs) + "}";
+    o.cert_json = pitch_boxes_cert(proofs);
     return o;
 }
 

@@ -1,0 +1,441 @@
+/* pitch.c - min_pitch claims on the spiral (check.h).
+ *
+ * A pitch p is feasible when no two benches touch while the head comes in from
+ * theta_s to the circle of radius R: head angles [R / b, theta_s], b = p / 2 pi (the
+ * head's angle falls with time, so these are the instants up to its arrival). The
+ * claim: the least feasible pitch from r0 up lies in (lo, hi], lo = pitch -
+ * tolerance, hi = pitch + tolerance; r0 is the claim's range[0] (at least R /
+ * start_turn, below which the head starts inside), else the larger of the widest
+ * bench's width and R / start_turn. Infeasibility is open in p (an overlap is strict),
+ * so the least feasible pitch exists.
+ *   CERTIFIED: hi feasible (a pitch sweep at hi, proven as sweep.c proves a sweep)
+ *     and every pitch of [r0, lo] infeasible (pitch boxes whose union covers it).
+ *   REFUTED: every pitch of [lo, hi] infeasible (pitch boxes), or some pitch q of
+ *     [r0, lo] feasible (a pitch sweep at q): the least lies outside (lo, hi].
+ * A pitch box [p1, p2] with a head angle theta* and a pair k, m: for every p in it,
+ * R < b theta* (p1 theta* > 2 pi R) and theta* < theta_s, so the head passes
+ * theta* on its way in; there a corner of one bench lies strictly inside the other.
+ * With the head at the start ("start": theta_s, the configuration of t = 0) the box
+ * covers only its pitches from R / start_turn up, where the head starts outside.
+ * Over a box, in mean-value form in b round the box's middle b_c (R_b = [b1, b2] -
+ * b_c): the handles' angles theta_k(b) in theta_k(b_c) + J_k R_b with J_0 = 0 and
+ * J_{k+1} = J_k (1 + d delta / d theta) + d delta / d b over the box (d delta / d b =
+ * -g_b / g_delta); the handles' points P_k = b theta_k (cos, sin), dP_k / db =
+ * P_k / b + J_k P'(theta_k); a corner Q of bench A in bench B's frame (centre M,
+ * axis u, normal n): s = (Q - M).u in s(b_c) + s'(xi) R_b with s' = (Q' - M').u +
+ * (Q - M).u', and likewise along n; inside when |s| < half length and |r| < half
+ * width for every b. A box whose chain or corners fail is tried by halves (down to 1/256).
+ */
+#include "check.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
+#define PITCH_SPLIT_DEPTH 8
+
+/* a bench over a pitch box: at the middle, and derivatives in b over the box */
+typedef struct pform {
+    mpfi_t C[4][2], D[4][2]; /* corners, their derivatives */
+    mpfi_t M[2], dM[2];      /* centre */
+    mpfi_t u[2], du[2];      /* unit axis (front to rear) */
+} pform;
+
+static void pform_init(pform *f)
+{
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 2; ++j) {
+            mpfi_init2(f->C[i][j], CHECK_PREC);
+            mpfi_init2(f->D[i][j], CHECK_PREC);
+        }
+    for (int j = 0; j < 2; ++j) {
+        mpfi_init2(f->M[j], CHECK_PREC); mpfi_init2(f->dM[j], CHECK_PREC);
+        mpfi_init2(f->u[j], CHECK_PREC); mpfi_init2(f->du[j], CHECK_PREC);
+    }
+}
+static void pform_clear(pform *f)
+{
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 2; ++j) {
+            mpfi_clear(f->C[i][j]);
+            mpfi_clear(f->D[i][j]);
+        }
+    for (int j = 0; j < 2; ++j) {
+        mpfi_clear(f->M[j]); mpfi_clear(f->dM[j]);
+        mpfi_clear(f->u[j]); mpfi_clear(f->du[j]);
+    }
+}
+
+/* bench k's form from its handles' points at the middle (p, q) and derivatives (dp, dq) */
+static void pform_set(pform *f, mpfi_t p[2], mpfi_t q[2], mpfi_t dp[2], mpfi_t dq[2], const check_model *m, int k)
+{
+    check_corners(f->C, p[0], p[1], q[0], q[1], m, k);
+    check_corners(f->D, dp[0], dp[1], dq[0], dq[1], m, k); /* corners are linear in the handles */
+    for (int j = 0; j < 2; ++j) {
+        mpfi_add(f->M[j], p[j], q[j]);
+        mpfi_div_ui(f->M[j], f->M[j], 2);
+        mpfi_add(f->dM[j], dp[j], dq[j]);
+        mpfi_div_ui(f->dM[j], f->dM[j], 2);
+        mpfi_sub(f->u[j], q[j], p[j]);
+        mpfi_div(f->u[j], f->u[j], m->d[k]);
+        mpfi_sub(f->du[j], dq[j], dp[j]);
+        mpfi_div(f->du[j], f->du[j], m->d[k]);
+    }
+}
+
+/* x_c + d R (out may be x_c itself) */
+static void mv(mpfi_t out, mpfi_srcptr xc, mpfi_srcptr d, mpfi_srcptr R)
+{
+    IV(t);
+    mpfi_mul(t, d, R);
+    mpfi_add(out, xc, t);
+    mpfi_clear(t);
+}
+
+/* corner i of A strictly inside B (half length hl, half width hw) for every b */
+static int corner_inside(const pform *A, int i, const pform *B, mpfi_srcptr hl, mpfi_srcptr hw, mpfi_srcptr R)
+{
+    IV(ax); IV(ay); IV(dax); IV(day); IV(wx); IV(wy); IV(dwx); IV(dwy); IV(t); IV(v); IV(d);
+    int ok = 1;
+    /* w = Q - M at the middle, dw its derivative over the box */
+    mpfi_sub(wx, A->C[i][0], B->M[0]);
+    mpfi_sub(wy, A->C[i][1], B->M[1]);
+    mpfi_sub(dwx, A->D[i][0], B->dM[0]);
+    mpfi_sub(dwy, A->D[i][1], B->dM[1]);
+    for (int axis = 0; ok && axis < 2; ++axis) {
+        /* a = u, or n = (-u_y, u_x) */
+        if (axis == 0) {
+            mpfi_set(ax, B->u[0]); mpfi_set(ay, B->u[1]); mpfi_set(dax, B->du[0]); mpfi_set(day, B->du[1]);
+        } else {
+            mpfi_neg(ax, B->u[1]); mpfi_set(ay, B->u[0]); mpfi_neg(dax, B->du[1]); mpfi_set(day, B->du[0]);
+        }
+        /* s' = dw . a_box + w_box . da over the box */
+        IV(abx); IV(aby); IV(wbx); IV(wby);
+        mv(abx, ax, dax, R);
+        mv(aby, ay, day, R);
+        mv(wbx, wx, dwx, R);
+        mv(wby, wy, dwy, R);
+        mpfi_mul(d, dwx, abx);
+        mpfi_mul(t, dwy, aby);
+        mpfi_add(d, d, t);
+        mpfi_mul(t, wbx, dax);
+        mpfi_add(d, d, t);
+        mpfi_mul(t, wby, day);
+        mpfi_add(d, d, t);
+        /* s at the middle, then over the box */
+        mpfi_mul(v, wx, ax);
+        mpfi_mul(t, wy, ay);
+        mpfi_add(v, v, t);
+        mv(v, v, d, R);
+        mpfi_abs(v, v);
+        ok = mpfi_cmp(v, axis == 0 ? hl : hw) < 0;
+        mpfi_clear(abx); mpfi_clear(aby); mpfi_clear(wbx); mpfi_clear(wby);
+    }
+    mpfi_clear(ax); mpfi_clear(ay); mpfi_clear(dax); mpfi_clear(day); mpfi_clear(wx); mpfi_clear(wy);
+    mpfi_clear(dwx); mpfi_clear(dwy); mpfi_clear(t); mpfi_clear(v); mpfi_clear(d);
+    return ok;
+}
+
+/* the pair's overlap over [p1, p2] with the head at th (an interval), benches k < m:
+   1 proven; 0 not, with why */
+static int overlap_over(const dragon_case_t *c, check_model *mc, check_model *mb, mpq_srcptr p1, mpq_srcptr p2, mpfi_srcptr th,
+                        double th_hint, int k, int m, int depth, char *why, size_t nwhy)
+{
+    const int nh = m + 2;
+    mpq_t pc;
+    mpq_init(pc);
+    mpq_add(pc, p1, p2);
+    mpq_div_2exp(pc, pc, 1);
+    IV(P); IV(Rb); IV(t); IV(u); IV(dl); IV(cs); IV(sn);
+    mpfi_set_q(P, pc);
+    check_model_set_pitch(mc, P);
+    mpfi_interv_q(P, p1, p2);
+    check_model_set_pitch(mb, P);
+    mpfi_sub(Rb, mb->b, mc->b); /* every b - b_c */
+    mpfi_t *Thc = malloc(sizeof(mpfi_t) * (size_t)nh * 3), *Th = Thc ? Thc + nh : NULL, *J = Thc ? Thc + 2 * nh : NULL;
+    double *h = malloc(sizeof(double) * (size_t)(c->model.benches + 1));
+    dragon_state_t *st = dragon_state_alloc(c->model.benches);
+    dragon_model_t md = c->model;
+    md.pitch = mpq_get_d(pc);
+    int ok = Thc && h && st && dragon_chain_solve(&md, th_hint, -1.0, st) == DRAGON_OK;
+    if (!ok) snprintf(why, nwhy, "the solver gives no chain to start from");
+    for (int i = 0; Thc && i < 3 * nh; ++i) mpfi_init2(Thc[i], CHECK_PREC);
+    if (ok) {
+        for (int i = 0; i < nh; ++i) h[i] = st->theta[i];
+        mpfi_set(Thc[0], th);
+        mpfi_set(Th[0], th);
+        mpfi_set_ui(J[0], 0);
+    }
+    for (int i = 0; ok && i + 1 < nh; ++i) {
+        const double hd = h[i + 1] - h[i];
+        int rc = check_link(mc, i, Thc[i], hd, dl);
+        if (rc == 1) mpfi_add(Thc[i + 1], Thc[i], dl);
+        int rb = rc == 1 ? check_link(mb, i, Th[i], hd, dl) : rc;
+        if (rb != 1) {
+            snprintf(why, nwhy, "handle %d: the link's root over the pitch box is not proven%s", i + 1,
+                     rb < 0 ? " inside (0, pi)" : " (no interval Newton step contracted)");
+            ok = 0;
+            break;
+        }
+        check_link_slope(mb, i, Th[i], dl, t);
+        mpfi_add_ui(t, t, 1);
+        mpfi_mul(J[i + 1], J[i], t);
+        check_link_bslope(mb, i, Th[i], dl, t);
+        mpfi_add(J[i + 1], J[i + 1], t);
+        mv(t, Thc[i + 1], J[i + 1], Rb);
+        mpfi_add(u, Th[i], dl);
+        if (mpfi_intersect(Th[i + 1], t, u) != 0 || mpfi_is_empty(Th[i + 1])) {
+            snprintf(why, nwhy, "handle %d: the pitch box chain's two enclosures do not meet", i + 1);
+            ok = 0;
+        }
+    }
+    /* handles k, k + 1, m, m + 1: points at the middle, derivatives over the box */
+    pform F[2];
+    pform_init(&F[0]);
+    pform_init(&F[1]);
+    for (int w = 0; ok && w < 2; ++w) {
+        const int bench = w ? m : k;
+        mpfi_t p[2][2], dp[2][2];
+        for (int e = 0; e < 2; ++e) {
+            const int i = bench + e;
+            mpfi_init2(p[e][0], CHECK_PREC); mpfi_init2(p[e][1], CHECK_PREC);
+            mpfi_init2(dp[e][0], CHECK_PREC); mpfi_init2(dp[e][1], CHECK_PREC);
+            check_point(p[e][0], p[e][1], Thc[i], mc);
+            /* dP / db = theta (cos, sin) + J P'(theta) */
+            mpfi_cos(cs, Th[i]);
+            mpfi_sin(sn, Th[i]);
+            check_tangent(t, u, Th[i], mb);
+            mpfi_mul(t, t, J[i]);
+            mpfi_mul(u, u, J[i]);
+            mpfi_mul(cs, cs, Th[i]);
+            mpfi_mul(sn, sn, Th[i]);
+            mpfi_add(dp[e][0], cs, t);
+            mpfi_add(dp[e][1], sn, u);
+        }
+        pform_set(&F[w], p[0], p[1], dp[0], dp[1], mc, bench);
+        for (int e = 0; e < 2; ++e) {
+            mpfi_clear(p[e][0]); mpfi_clear(p[e][1]); mpfi_clear(dp[e][0]); mpfi_clear(dp[e][1]);
+        }
+    }
+    int res = 0;
+    for (int w = 0; ok && !res && w < 2; ++w)
+        for (int i = 0; !res && i < 4; ++i)
+            res = corner_inside(&F[w], i, &F[1 - w], mc->half_len[w ? k : m], mc->half_wid[w ? k : m], Rb);
+    pform_clear(&F[0]);
+    pform_clear(&F[1]);
+    for (int i = 0; Thc && i < 3 * nh; ++i) mpfi_clear(Thc[i]);
+    free(Thc);
+    free(h);
+    dragon_state_free(st);
+    mpfi_clear(P); mpfi_clear(Rb); mpfi_clear(t); mpfi_clear(u); mpfi_clear(dl); mpfi_clear(cs); mpfi_clear(sn);
+    if (!res && depth > 0 && mpq_cmp(p1, p2) < 0) { /* by halves: the chain over a wide box, or the corners */
+        why[0] = 0;
+        res = overlap_over(c, mc, mb, p1, pc, th, th_hint, k, m, depth - 1, why, nwhy) &&
+              overlap_over(c, mc, mb, pc, p2, th, th_hint, k, m, depth - 1, why, nwhy);
+    } else if (ok && !res)
+        snprintf(why, nwhy, "no corner of benches %d and %d is proven inside the other (down to 1/%d of the box)", k, m,
+                 1 << PITCH_SPLIT_DEPTH);
+    mpq_clear(pc);
+    return res;
+}
+
+typedef struct pbox { mpq_t lo, hi; } pbox;
+static int pbox_cmp(const void *a, const void *b) { return mpq_cmp(((const pbox *)a)->lo, ((const pbox *)b)->lo); }
+
+/* the boxes' union covers [A, B] (boxes sorted by lo) */
+static int covers(const pbox *bx, size_t n, mpq_srcptr A, mpq_srcptr B)
+{
+    mpq_t reach;
+    mpq_init(reach);
+    mpq_set(reach, A);
+    int have = 0;
+    for (size_t i = 0; i < n && mpq_cmp(bx[i].lo, reach) <= 0; ++i)
+        if (mpq_cmp(bx[i].hi, reach) >= 0) { mpq_set(reach, bx[i].hi); have = 1; }
+    const int ok = have && mpq_cmp(reach, B) >= 0;
+    mpq_clear(reach);
+    return ok;
+}
+
+/* The pitch sweep at q proven: no two benches touch at pitch q for head angles
+   [2 pi R / q, theta_s]. 0 with why when the certificate has none or it fails. */
+static int feasible_at(const json_t *cert, const dragon_case_t *c, mpq_srcptr q, mpq_srcptr R, check_model *m, long *boxes,
+                       char *why, size_t nwhy)
+{
+    const json_t *sw = json_object_get(cert, "pitch_sweeps"), *s = NULL;
+    mpq_t x;
+    mpq_init(x);
+    for (size_t i = 0; i < json_array_size(sw) && !s; ++i) {
+        const json_t *e = json_array_get(sw, i);
+        if (check_decimal_q(x, json_string_value(json_object_get(e, "pitch"))) && mpq_equal(x, q)) s = e;
+    }
+    mpq_clear(x);
+    if (!s) { snprintf(why, nwhy, "the certificate has no pitch sweep at the pitch it needs"); return 0; }
+    /* feasibility is of every pair: a sweep that leaves a pair out, or looks at one alone, shows nothing here */
+    const json_t *ex = json_object_get(s, "ex"), *only = json_object_get(s, "only");
+    if ((ex && !json_is_null(ex)) || (only && !json_is_null(only))) {
+        snprintf(why, nwhy, "the pitch sweep at %s filters its pairs (\"ex\" or \"only\"): feasibility needs every pair",
+                 json_string_value(json_object_get(s, "pitch")));
+        return 0;
+    }
+    IV(P); IV(need); IV(t);
+    mpfi_set_q(P, q);
+    mpfi_set_q(t, R);
+    mpfi_mul(t, t, m->pi);
+    mpfi_mul_ui(t, t, 2);
+    mpfi_div(t, t, P);             /* the head's angle at the circle, 2 pi R / q */
+    mpfi_union(need, t, m->ths);   /* [2 pi R / q, theta_s] */
+    check_sweep_stats st = {0, 0, 0};
+    char w2[900] = "";
+    int ok = mpfi_cmp(t, m->ths) < 0;
+    if (!ok) snprintf(why, nwhy, "at pitch %s the head does not start outside the circle", json_string_value(json_object_get(s, "pitch")));
+    else if (!(ok = check_sweep(c, s, need, P, &st, w2, sizeof w2)))
+        snprintf(why, nwhy, "the pitch sweep at %s: %s", json_string_value(json_object_get(s, "pitch")), w2);
+    *boxes = st.boxes;
+    mpfi_clear(P); mpfi_clear(need); mpfi_clear(t);
+    return ok;
+}
+
+void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r)
+{
+    const int refuted = !strcmp(json_string_value(json_object_get(cert, "verdict")), "REFUTED");
+    mpq_t lo, hi, tol, R, rk, r0, x;
+    mpq_inits(lo, hi, tol, R, rk, r0, x, NULL);
+    check_model mc, mb;
+    int ok = check_model_init(&mc, c, r->why, sizeof r->why);
+    ok = check_model_init(&mb, c, r->why, sizeof r->why) && ok;
+    pbox *bx = NULL;
+    size_t nb = 0;
+    const int K = c->model.start_turn;
+    if (ok && !(check_decimal_q(lo, c->pitch.text) && check_decimal_q(tol, c->tolerance.text) && check_decimal_q(R, c->radius.text) &&
+                K > 0)) {
+        snprintf(r->why, sizeof r->why, "the claim's pitch, tolerance or radius is not a decimal");
+        ok = 0;
+    }
+    if (ok) {
+        mpq_add(hi, lo, tol);
+        mpq_sub(lo, lo, tol);
+        mpq_set_ui(x, (unsigned long)K, 1);
+        mpq_div(rk, R, x); /* R / start_turn */
+        /* the range's start: given, else the widest width or R / K, the larger */
+        if (c->range[0].present) {
+            ok = check_decimal_q(r0, c->range[0].text) && mpq_cmp(r0, rk) >= 0;
+            if (!ok) snprintf(r->why, sizeof r->why, "the claim's range[0] is no decimal at or above radius / start_turn");
+        } else {
+            const dragon_model_text_t *t = &c->model_text;
+            mpq_set(r0, rk);
+            for (int k = 0; ok && k < c->model.benches; ++k) {
+                ok = check_decimal_q(x, t->widths ? t->widths[k].text : t->width.text);
+                if (ok && mpq_cmp(x, r0) > 0) mpq_set(r0, x);
+            }
+            if (!ok) snprintf(r->why, sizeof r->why, "a bench's width is not a decimal");
+        }
+        if (ok && mpq_cmp(r0, lo) > 0) {
+            snprintf(r->why, sizeof r->why, "the claim does not fit its range: its start is above pitch - tolerance");
+            ok = 0;
+        }
+        if (ok && c->range[1].present && !(check_decimal_q(x, c->range[1].text) && mpq_cmp(hi, x) <= 0)) {
+            snprintf(r->why, sizeof r->why, "the claim does not fit its range: pitch + tolerance is above range[1]");
+            ok = 0;
+        }
+    }
+    /* every pitch box, proven */
+    const json_t *pb = json_object_get(cert, "pitch_boxes");
+    if (ok && pb && !json_is_array(pb)) { snprintf(r->why, sizeof r->why, "pitch_boxes is not an array"); ok = 0; }
+    nb = json_array_size(pb);
+    bx = calloc(nb ? nb : 1, sizeof *bx);
+    for (size_t i = 0; i < nb && bx; ++i) mpq_inits(bx[i].lo, bx[i].hi, NULL);
+    if (!bx) { snprintf(r->why, sizeof r->why, "out of memory"); ok = 0; }
+    IV(th); IV(t);
+    for (size_t i = 0; ok && i < nb; ++i) {
+        const json_t *b = json_array_get(pb, i), *pair = json_object_get(b, "pair");
+        const char *slo = json_string_value(json_object_get(b, "lo")), *shi = json_string_value(json_object_get(b, "hi"));
+        const char *sth = json_string_value(json_object_get(b, "theta"));
+        int k = -1, m = -1;
+        char w2[600] = "";
+        if (!check_decimal_q(bx[i].lo, slo) || !check_decimal_q(bx[i].hi, shi) || mpq_cmp(bx[i].lo, bx[i].hi) > 0 ||
+            mpq_sgn(bx[i].lo) <= 0 || !sth || json_array_size(pair) != 2 ||
+            !check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) ||
+            !check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m) || abs(k - m) < 2) {
+            snprintf(r->why, sizeof r->why, "pitch box %zu is not two pitches lo <= hi, a head angle and two benches apart", i);
+            ok = 0;
+            break;
+        }
+        if (k > m) { int s = k; k = m; m = s; }
+        const int start = !strcmp(sth, "start");
+        double hint = 0;
+        if (start) {
+            mpfi_set(th, mc.ths);
+            hint = 6.283185307179586 * K; /* a hint only */
+            /* on the way in for pitches from R / start_turn up: the box covers that part */
+            if (mpq_cmp(bx[i].lo, rk) < 0) mpq_set(bx[i].lo, rk);
+            if (mpq_cmp(bx[i].lo, bx[i].hi) > 0)
+                snprintf(w2, sizeof w2, "the start is on the way in only for pitches >= radius / start_turn");
+        } else if (!check_decimal(th, sth)) {
+            snprintf(w2, sizeof w2, "its head angle is not a decimal");
+        } else {
+            hint = strtod(sth, NULL);
+            mpfi_set_q(t, bx[i].lo); /* the head outside the circle at every pitch: lo theta* >= 2 pi R */
+            mpfi_mul(t, t, th);
+            IV(q);
+            mpfi_set_q(q, R);
+            mpfi_mul(q, q, mc.pi);
+            mpfi_mul_ui(q, q, 2);
+            if (!(mpfi_cmp(t, q) > 0) || mpfi_nan_p(t) || mpfi_nan_p(q)) snprintf(w2, sizeof w2, "the head is not proven outside the circle at theta = %s", sth);
+            else if (!(mpfi_cmp(th, mc.ths) < 0)) snprintf(w2, sizeof w2, "theta = %s is not proven below the start's angle", sth);
+            mpfi_clear(q);
+        }
+        if (!w2[0] && !overlap_over(c, &mc, &mb, bx[i].lo, bx[i].hi, th, hint, k, m, PITCH_SPLIT_DEPTH, w2, sizeof w2) && !w2[0])
+            snprintf(w2, sizeof w2, "not proven");
+        if (w2[0]) {
+            snprintf(r->why, sizeof r->why, "pitch box %zu [%s, %s] (benches %d and %d, head at %s): %s", i, slo, shi, k, m, sth, w2);
+            ok = 0;
+        }
+    }
+    mpfi_clear(th); mpfi_clear(t);
+    if (ok) qsort(bx, nb, sizeof *bx, pbox_cmp);
+    long sb = 0;
+    char w2[900] = "";
+    if (ok && !refuted) {
+        if (!covers(bx, nb, r0, lo)) {
+            snprintf(r->why, sizeof r->why, "the pitch boxes do not cover [range start, pitch - tolerance]: a pitch there is not shown infeasible");
+            ok = 0;
+        } else if (!feasible_at(cert, c, hi, R, &mc, &sb, w2, sizeof w2)) {
+            snprintf(r->why, sizeof r->why, "pitch + tolerance is not shown feasible: %s", w2);
+            ok = 0;
+        } else
+            snprintf(r->why, sizeof r->why, "the least feasible pitch from %s up is in (%s - %s, %s + %s]: every pitch below is infeasible "
+                     "(%zu pitch boxes) and pitch + tolerance is feasible (%ld boxes of head angles)",
+                     c->range[0].present ? c->range[0].text : "the range's start", c->pitch.text, c->tolerance.text,
+                     c->pitch.text, c->tolerance.text, nb, sb);
+    } else if (ok) {
+        if (nb && covers(bx, nb, lo, hi))
+            snprintf(r->why, sizeof r->why, "every pitch of [%s - %s, %s + %s] is infeasible (%zu pitch boxes)", c->pitch.text,
+                     c->tolerance.text, c->pitch.text, c->tolerance.text, nb);
+        else {
+            /* a feasible pitch q in [r0, lo]: the certificate's sweeps, each tried */
+            const json_t *sw = json_object_get(cert, "pitch_sweeps");
+            int found = 0;
+            for (size_t i = 0; i < json_array_size(sw) && found <= 0; ++i) {
+                if (!check_decimal_q(x, json_string_value(json_object_get(json_array_get(sw, i), "pitch"))) ||
+                    mpq_cmp(x, r0) < 0 || mpq_cmp(x, lo) > 0)
+                    continue;
+                if (!feasible_at(cert, c, x, R, &mc, &sb, w2, sizeof w2)) { found = -1; continue; }
+                found = 1;
+                snprintf(r->why, sizeof r->why, "pitch %s, at or below pitch - tolerance, is feasible (%ld boxes of head angles)",
+                         json_string_value(json_object_get(json_array_get(sw, i), "pitch")), sb);
+            }
+            if (found <= 0) {
+                snprintf(r->why, sizeof r->why, "%s%s", found < 0 ? "" : "neither is every pitch of [pitch - tolerance, pitch + tolerance] "
+                         "shown infeasible nor a pitch of the range below it shown feasible", found < 0 ? w2 : "");
+                ok = 0;
+            }
+        }
+    }
+    r->accepted = ok;
+    for (size_t i = 0; i < nb && bx; ++i) mpq_clears(bx[i].lo, bx[i].hi, NULL);
+    free(bx);
+    check_model_clear(&mc);
+    check_model_clear(&mb);
+    mpq_clears(lo, hi, tol, R, rk, r0, x, NULL);
+}
