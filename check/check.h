@@ -102,6 +102,16 @@ int check_json_int(const json_t *j, int lo, int hi, int *out);
 /* safe_until and first_collision claims on the spiral (safety.c) */
 void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
 void check_first_collision(const json_t *cert, const dragon_case_t *c, check_result *r);
+/* The U-turn's S-curve, derived from its definition (uturn.c): b, pi, the entry angle,
+   the entry A, its inward tangent T and right normal N, the radii, the centres, each
+   arc's sweep and length, and the whole length. */
+typedef struct check_uturn {
+    mpfi_t b, pi, tha, A[2], T[2], N[2], r1, r2, C1[2], C2[2], a1, a2, len1, len2, length;
+} check_uturn;
+int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, const char *ratio, char *why, size_t nwhy);
+void check_uturn_clear(check_uturn *u);
+/* uturn claims: the S-curve's length and radii within the tolerance, or one outside */
+void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* min_pitch claims on the spiral (pitch.c) */
 void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r);
 

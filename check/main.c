@@ -11,8 +11,9 @@ static const char *USAGE =
     "Re-checks certificates written by dragon-verify --certificates DIR, without its search and\n"
     "in its own arithmetic (MPFI intervals): ACCEPTED when the verdict follows, REJECTED with\n"
     "the first step that does not hold. This version checks state, collision_at, safe_until,\n"
-    "first_collision and min_pitch claims on the spiral; a certificate of another kind is\n"
-    "REJECTED as not checked. Exit 0 all accepted, 1 some rejected, 2 bad input.\n";
+    "first_collision and min_pitch claims on the spiral and uturn claims (the S-curve); a\n"
+    "certificate of another kind is REJECTED as not checked. Exit 0 all accepted, 1 some\n"
+    "rejected, 2 bad input.\n";
 
 /* 2: bad input (message printed), else r filled */
 static int check_file(const char *path, check_result *r)
@@ -60,6 +61,8 @@ static int check_file(const char *path, check_result *r)
                 check_first_collision(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_MIN_PITCH && !c.path && !c.uturn_path)
                 check_min_pitch(cert, &c, r);
+            else if (c.kind == DRAGON_CLAIM_UTURN)
+                check_uturn_claim(cert, &c, r);
             else
                 snprintf(r->why, sizeof r->why, "not checked: this checker does not yet check %s claims%s", kind,
                          c.path || c.uturn_path ? " on a path" : "");

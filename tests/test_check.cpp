@@ -358,6 +358,47 @@ BOOST_AUTO_TEST_CASE(min_pitch_certificates_are_accepted_and_their_boxes_checked
     }
 }
 
+// The U-turn's S-curve, derived by the checker from its definition (the arcs tangent to
+// the spirals and to each other), agrees with the verifier's closed form: the shipped
+// uturn certificates are accepted; a value moved, a tighter tolerance and the verdict
+// flipped are rejected.
+BOOST_AUTO_TEST_CASE(uturn_certificates_derive_the_s_curve)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path +
+               " cases/dragon-uturn.json cases/dragon-uturn-ratio-3.json cases/uturn-semicircle-slip.json");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    Run c = sh(CHECK + " " + d.path + "/dragon-uturn.json " + d.path + "/dragon-uturn-ratio-3.json " + d.path + "/uturn-semicircle-slip.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("dragon-uturn.json: every claimed value proven within 1e-10: length = 13.6212449068211 m, r1 = 3.00541766778904 m"),
+                   std::string::npos);
+    BOOST_CHECK_NE(c.out.find("uturn-semicircle-slip.json: length proven outside the claim +- 1e-7"), std::string::npos);
+    struct M { const char *name; void (*f)(json_t *); const char *reason; };
+    const M ms[] = {
+        {"moved", [](json_t *j) {
+             std::string t = json_string_value(json_object_get(j, "case"));
+             t.replace(t.find("3.0054176678"), 12, "3.0054176690");
+             json_object_set_new(j, "case", json_string(t.c_str()));
+         }, "2 of 3 claimed values proven inside, 1 outside"},
+        {"tighter", [](json_t *j) {
+             std::string t = json_string_value(json_object_get(j, "case"));
+             t.replace(t.find("1e-10"), 5, "1e-16");
+             json_object_set_new(j, "case", json_string(t.c_str()));
+         }, "0 of 3 claimed values proven inside, 3 outside"},
+        {"flipped", [](json_t *j) { json_object_set_new(j, "verdict", json_string("REFUTED")); },
+         "3 of 3 claimed values proven inside, 0 outside"},
+    };
+    for (const M &m : ms) {
+        std::string p = mutate(d, d.path + "/dragon-uturn.json", m.name, m.f);
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+    }
+}
+
 namespace {
 // a random node of j (objects and arrays walked at random), replaced by a value of
 // another type, or removed

@@ -63,6 +63,8 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
         if (!o.cert_json.empty()) extra += "," + o.cert_json;
         checkable = o.cert_json.find("\"pitch_boxes\"") != std::string::npos || o.cert_json.find("\"pitch_sweeps\"") != std::string::npos;
     }
+    if (c.kind == DRAGON_CLAIM_UTURN && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED))
+        checkable = true;  // the S-curve is derived from its definition: no data needed
     if (spiral && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
         (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION))
         checkable = o.witness_json.find("\"geometry\"") != std::string::npos;  // an overlap at an instant
