@@ -55,6 +55,14 @@ void check_model_clear(check_model *m);
 void check_model_set_pitch(check_model *m, mpfi_srcptr p);
 /* the head's angle at the decimal time (interval Newton from the hint): 1 when proven */
 int check_head_angle(const check_model *m, const char *time_text, double hint, mpfi_t out);
+/* Interval Newton from the hint (state.c): 1 with root holding the unique root of f in a
+   trial interval of radius about r0 or more; f(ctx, out, x, deriv) encloses f (deriv 0) or
+   f' (deriv 1) over the interval x, f continuously differentiable. */
+typedef void (*check_fn)(void *ctx, mpfi_t out, mpfi_srcptr x, int deriv);
+int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root);
+/* the spiral's angle theta > 0 whose arc length from the centre S(theta) is S (interval
+   Newton from the hint; S' = b sqrt(1 + theta^2) > 0: one root): 1 when proven */
+int check_spiral_angle(const check_model *m, mpfi_srcptr S, double hint, mpfi_t out);
 /* bench k's link from the leader's angle th (an interval): 1 with delta holding the
    first root behind, proven in (0, pi); 0 no Newton step contracted; -1 not in (0, pi) */
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta);
@@ -79,6 +87,9 @@ typedef struct check_troupe {
     mpfi_t *th, *x, *y, *sp;
 } check_troupe;
 /* 1 when enclosed; else 0 with why (the first step that failed). Clear it either way. */
+int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t nwhy); /* the model, n intervals each */
+/* the certificate's hints (an array of n decimal texts, named name in messages) into h */
+int check_hints_read(const json_t *hints, double *h, int n, const char *name, char *why, size_t nwhy);
 int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
                     char *why, size_t nwhy);
 void check_troupe_clear(check_troupe *t);
@@ -107,9 +118,14 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
    arc's sweep and length, and the whole length. */
 typedef struct check_uturn {
     mpfi_t b, pi, tha, A[2], T[2], N[2], r1, r2, C1[2], C2[2], a1, a2, len1, len2, length;
+    mpfi_t Sa, V2[2]; /* S(theta_a); arc 2's start ray (Tp - C2) / r2 */
 } check_uturn;
 int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, const char *ratio, char *why, size_t nwhy);
 void check_uturn_clear(check_uturn *u);
+/* The troupe on the U-turn path at the claim's instant (the head at arc length v t,
+   t = 0 at the entry): every handle's arc length (in th), position and speed enclosed,
+   each link's root proven the first behind (uturn.c), from the hints (arc lengths). */
+int check_uturn_troupe(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy);
 /* uturn claims: the S-curve's length and radii within the tolerance, or one outside */
 void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* min_pitch claims on the spiral (pitch.c) */

@@ -11,7 +11,8 @@ static const char *USAGE =
     "Re-checks certificates written by dragon-verify --certificates DIR, without its search and\n"
     "in its own arithmetic (MPFI intervals): ACCEPTED when the verdict follows, REJECTED with\n"
     "the first step that does not hold. This version checks state, collision_at, safe_until,\n"
-    "first_collision and min_pitch claims on the spiral and uturn claims (the S-curve); a\n"
+    "first_collision and min_pitch claims on the spiral, state claims on the U-turn and uturn\n"
+    "claims (the S-curve); a\n"
     "certificate of another kind is REJECTED as not checked. Exit 0 all accepted, 1 some\n"
     "rejected, 2 bad input.\n";
 
@@ -51,7 +52,7 @@ static int check_file(const char *path, check_result *r)
             if (strcmp(kind, dragon_claim_kind_name(c.kind)))
                 snprintf(r->why, sizeof r->why, "the certificate's kind %s is not its claim's (%s)", kind,
                          dragon_claim_kind_name(c.kind));
-            else if (c.kind == DRAGON_CLAIM_STATE && !c.path && !c.uturn_path)
+            else if (c.kind == DRAGON_CLAIM_STATE && !c.path)
                 check_state(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_COLLISION_AT && !c.path && !c.uturn_path)
                 check_collision_at(cert, &c, r);

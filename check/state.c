@@ -96,15 +96,21 @@ static void arclength(mpfi_t S, const mpfi_t th, const mpfi_t b)
 
 /* the one-dimensional functions whose roots are proven */
 typedef struct fn {
-    int kind;          /* 0: the head's angle; 1: a spiral link */
+    int kind;          /* 0: the head's angle; 1: a spiral link; 2: cb */
     const check_model *m;
     mpfi_srcptr th;    /* link: the leader's angle */
     mpfi_srcptr D2;    /* link: (d / b)^2 */
     mpfi_srcptr rhs;   /* head: S(theta_s) - v t */
+    check_fn cb;       /* 2: any function (check_newton) */
+    void *ctx;
 } fn;
 
 static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
 {
+    if (f->kind == 2) {
+        f->cb(f->ctx, out, x, deriv);
+        return;
+    }
     if (f->kind == 0) {
         if (!deriv) { /* S(x) - (S(theta_s) - v t) */
             arclength(out, x, f->m->b);
@@ -290,15 +296,34 @@ int check_head_angle(const check_model *m, const char *time_text, double hint, m
     int ok = check_decimal(t, time_text);
     mpfi_mul(rhs, m->v, t);
     mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
-    fn f = {0, m, NULL, NULL, rhs};
+    fn f = {0, m, NULL, NULL, rhs, NULL, NULL};
     ok = ok && newton(&f, hint, 0.0, out);
     mpfi_clear(t); mpfi_clear(rhs);
     return ok;
 }
 
+int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root)
+{
+    fn g = {2, NULL, NULL, NULL, NULL, f, ctx};
+    return newton(&g, hint, r0, root);
+}
+
+int check_spiral_angle(const check_model *m, mpfi_srcptr S, double hint, mpfi_t out)
+{
+    fn f = {0, m, NULL, NULL, S, NULL, NULL};
+    /* the root spreads by |S| / S'(theta) <= diam S / (b sqrt(1 + theta^2)) (a trial radius) */
+    mpfr_t w;
+    mpfr_init2(w, 53);
+    mpfi_diam_abs(w, S);
+    const double r0 = 1.25 * mpfr_get_d(w, MPFR_RNDU) / (mpfi_get_d(m->b) * sqrt(1 + hint * hint));
+    mpfr_clear(w);
+    return newton(&f, hint, r0, out) && mpfi_is_strictly_pos(out);
+}
+
+
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta)
 {
-    fn g = {1, m, th, m->d2b2[k], NULL};
+    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL};
     /* over a wide leader the root spreads by less than the leader's width (|delta'| < 1
        where the benches are shorter than the turn) */
     mpfr_t w;
@@ -313,7 +338,7 @@ int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t 
 void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
 {
     /* d delta / d theta = -g_theta / g_delta, g_theta = 4 (2 theta + delta) sin^2(delta / 2) */
-    fn g = {1, m, th, m->d2b2[k], NULL};
+    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL};
     IV(gd); IV(s); IV(h);
     fn_eval(&g, gd, delta, 1);
     mpfi_div_ui(h, delta, 2);
@@ -331,7 +356,7 @@ void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr d
 void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
 {
     /* d delta / d b = -g_b / g_delta, g_b = 2 (d / b)^2 / b (g's last term is -(d / b)^2) */
-    fn g = {1, m, th, m->d2b2[k], NULL};
+    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL};
     IV(gd);
     fn_eval(&g, gd, delta, 1);
     mpfi_mul_ui(out, m->d2b2[k], 2);
@@ -437,20 +462,13 @@ int check_hints(const dragon_case_t *c, double at, int by_angle, double *h, int 
     return ok;
 }
 
-int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
-                    char *why, size_t nwhy)
+int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t nwhy)
 {
     memset(t, 0, sizeof *t);
-    int ok = check_model_init(&t->m, c, why, nwhy);
-    if (!ok) return 0;
-    const int nb = t->m.n;
-    t->n = nb + 1;
+    if (!check_model_init(&t->m, c, why, nwhy)) return 0;
+    t->n = t->m.n + 1;
     t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 4);
-    double *h = malloc(sizeof(double) * (size_t)t->n);
-    if (!t->th || !h) {
-        free(t->th);
-        free(h);
-        t->th = NULL;
+    if (!t->th) {
         snprintf(why, nwhy, "out of memory");
         return 0;
     }
@@ -458,17 +476,35 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
     t->y = t->x + t->n;
     t->sp = t->y + t->n;
     for (int k = 0; k < t->n * 4; ++k) mpfi_init2(t->th[k], CHECK_PREC);
-    if (hints) {
-        if ((int)json_array_size(hints) != t->n) {
-            snprintf(why, nwhy, "hints.theta has %zu angles for %d handles", json_array_size(hints), t->n);
-            ok = 0;
+    return 1;
+}
+
+int check_hints_read(const json_t *hints, double *h, int n, const char *name, char *why, size_t nwhy)
+{
+    if ((int)json_array_size(hints) != n) {
+        snprintf(why, nwhy, "hints.%s has %zu values for %d handles", name, json_array_size(hints), n);
+        return 0;
+    }
+    for (int k = 0; k < n; ++k)
+        if (!hint_at(hints, k, &h[k])) {
+            snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
+            return 0;
         }
-        for (int k = 0; ok && k < t->n; ++k)
-            if (!hint_at(hints, k, &h[k])) {
-                snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
-                ok = 0;
-            }
-    } else if (!check_hints(c, angle ? *angle : strtod(time_text, NULL), angle != NULL, h, t->n)) {
+    return 1;
+}
+
+int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
+                    char *why, size_t nwhy)
+{
+    if (!check_troupe_init(c, t, why, nwhy)) return 0;
+    int ok = 1;
+    double *h = malloc(sizeof(double) * (size_t)t->n);
+    if (!h) {
+        snprintf(why, nwhy, "out of memory");
+        return 0;
+    }
+    if (hints) ok = check_hints_read(hints, h, t->n, "theta", why, nwhy);
+    else if (!check_hints(c, angle ? *angle : strtod(time_text, NULL), angle != NULL, h, t->n)) {
         snprintf(why, nwhy, "the solver gives no chain at t = %s s to start from", time_text);
         ok = 0;
     }
@@ -528,11 +564,15 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
 {
     r->accepted = 0;
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
-    const json_t *hints = json_object_get(json_object_get(cert, "hints"), "theta");
-    if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
+    const json_t *hints = json_object_get(json_object_get(cert, "hints"), c->uturn_path ? "s" : "theta");
+    if (!json_is_array(hints)) {
+        snprintf(r->why, sizeof r->why, c->uturn_path ? "no hints.s (the handles' arc lengths)" : "no hints.theta (the handles' angles)");
+        return;
+    }
     check_troupe st;
     IV(tol);
-    if (check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
+    if (c->uturn_path ? check_uturn_troupe(c, hints, &st, r->why, sizeof r->why)
+                      : check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {
             const json_t *w = json_object_get(cert, "refuted");

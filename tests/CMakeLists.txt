@@ -121,7 +121,7 @@ endif()
 if(DRAGON_VERIFY)
   add_dependencies(test_verify_cli dragon-verify)
   # the independent checker against dragon-verify's certificates (check/)
-  dragon_test(test_check SOURCES test_check.cpp LIBS PkgConfig::JANSSON LABELS "verify;sanitize")
+  dragon_test(test_check SOURCES test_check.cpp LIBS dragon::dragon PkgConfig::JANSSON LABELS "verify;sanitize")
   add_dependencies(test_check dragon-verify dragon-check)
   target_compile_definitions(test_check PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>" DRAGON_CHECK_BIN="$<TARGET_FILE:dragon-check>")
   # every shipped case's certificate re-checked (issue #27's "done when"; ~10 min on

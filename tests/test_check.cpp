@@ -13,6 +13,8 @@
 #include <vector>
 #include <unistd.h>
 #include "run_cmd.h"
+#include <cmath>
+#include <dragon.h>
 
 namespace {
 Run sh(const std::string &cmd) { return run_shell(std::string("cd ") + DRAGON_SOURCE_DIR + " && " + cmd); }
@@ -69,10 +71,13 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376.json: benches 0 and 8 are apart"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body9-claimed.json: benches 0 and 9 are apart"), std::string::npos);
     // a kind the checker does not check yet says so, and is not accepted
-    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/dragon-uturn-state-t0.json");
-    Run c2 = sh(CHECK + " " + d.path + "/dragon-uturn-state-t0.json");
+    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/path-straight-line.json");
+    BOOST_REQUIRE_EQUAL(v2.status, 0);
+    Run c2 = sh(CHECK + " " + d.path + "/path-straight-line.json");
+    BOOST_TEST_INFO(c2.out << c2.err);
     BOOST_CHECK_EQUAL(c2.status, 1);
-    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check state claims on a path"), std::string::npos);
+    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check"), std::string::npos);
+    BOOST_CHECK_NE(c2.out.find("claims on a path"), std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
@@ -100,7 +105,7 @@ BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
          "handle 0: the hint is not a finite number"},
         // a hint dropped
         {"short", [](json_t *j) { json_array_remove(json_object_get(json_object_get(j, "hints"), "theta"), 3); },
-         "hints.theta has 223 angles for 224 handles"},
+         "hints.theta has 223 values for 224 handles"},
         // a claimed value moved out of the tolerance, in the case text
         {"value", [](json_t *j) {
              std::string t = json_string_value(json_object_get(j, "case"));
@@ -397,6 +402,99 @@ BOOST_AUTO_TEST_CASE(uturn_certificates_derive_the_s_curve)
         BOOST_CHECK_EQUAL(r.status, 1);
         BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
     }
+}
+
+namespace {
+// the arc length of a root of |P(s) - P(s_k)| = d on the U-turn path behind s_k other
+// than the first: scanning back from the first root past the point where the distance
+// has come down below d again (libdragon's doubles: the certificate's hints are not trusted)
+double farther_root(const dragon_uturn_t &u, double sk, double first, double d)
+{
+    double pk[2], p[2];
+    dragon_uturn_eval(&u, sk, pk, nullptr, nullptr);
+    auto g = [&](double s) { dragon_uturn_eval(&u, s, p, nullptr, nullptr); return std::hypot(p[0] - pk[0], p[1] - pk[1]) - d; };
+    double s = first - 0.01, prev = g(s);
+    bool below = false;
+    for (; s > first - 200; s -= 0.01) {
+        const double v = g(s);
+        if (v < 0) below = true;
+        if (below && prev < 0 && v >= 0) {  // a crossing: bisect it
+            double lo = s, hi = s + 0.01;
+            for (int i = 0; i < 60; ++i) (g(0.5 * (lo + hi)) >= 0 ? lo : hi) = 0.5 * (lo + hi);
+            return 0.5 * (lo + hi);
+        }
+        prev = v;
+    }
+    return NAN;
+}
+}  // namespace
+
+// State claims on the U-turn path: every shipped one ACCEPTED (the refuted by their
+// witness); a hint moved to a root ahead, or to a root farther behind than the first
+// (the nearer one then lies between: a second root is not ruled out), REJECTED
+BOOST_AUTO_TEST_CASE(uturn_state_certificates_prove_each_handle_the_first_behind)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path +
+               " cases/dragon-uturn-state-t*.json cases/dragon-uturn-state-tm*.json cases/audit-2-7-uturn-state*.json");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    Run c = sh(CHECK + " " + d.path + "/*.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("dragon-uturn-state-t0.json: all 672 claimed values proven within 5e-07 (224 handles"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("dragon-uturn-state-tm100.json: all 672 claimed values proven within 5e-07"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("audit-2-7-uturn_state-near-miss.json: handle 1 x is proven farther than 1e-07"), std::string::npos);
+    // at t = 0 the head is at the entry and handle 1 on the spiral in; at t = 50 the
+    // troupe's front is on the spiral out and handles on both arcs
+    dragon_uturn_t u;
+    BOOST_REQUIRE_EQUAL(dragon_uturn_init(1.7, 4.5, 2, &u), DRAGON_OK);
+    const std::string t0 = d.path + "/dragon-uturn-state-t0.json", t50 = d.path + "/dragon-uturn-state-t50.json";
+    auto hint = [](const std::string &f, int k) {
+        json_error_t e;
+        json_t *j = json_load_file(f.c_str(), 0, &e);
+        const double h = std::atof(json_string_value(json_array_get(json_object_get(json_object_get(j, "hints"), "s"), k)));
+        json_decref(j);
+        return h;
+    };
+    struct M { std::string from; int k; double to; const char *reason; };
+    const double s0 = hint(t0, 0), s1 = hint(t0, 1);
+    std::vector<M> ms = {
+        {t0, 1, s0 + (s0 - s1), "handle 1: the link's root is not proven behind handle 0"},
+        {t0, 1, farther_root(u, s0, s1, 2.86), "handle 1: another root behind handle 0, nearer than this one, is not ruled out"},
+    };
+    for (int k : {3, 20}) {  // a body bench on an arc, and on the spiral in
+        const double a = hint(t50, k), b = hint(t50, k + 1);
+        ms.push_back({t50, k + 1, farther_root(u, a, b, 1.65), "nearer than this one, is not ruled out"});
+    }
+    int i = 0;
+    for (const M &m : ms) {
+        BOOST_REQUIRE(std::isfinite(m.to));
+        static int mk;
+        static double mto;
+        mk = m.k;
+        mto = m.to;
+        std::string p = mutate(d, m.from, "moved" + std::to_string(i++), [](json_t *j) {
+            char b[40];
+            std::snprintf(b, sizeof b, "%.17g", mto);
+            json_array_set_new(json_object_get(json_object_get(j, "hints"), "s"), (size_t)mk, json_string(b));
+        });
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.k << " -> " << m.to << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+    }
+    // the path's radius moved in the case text: the hints no longer fit
+    std::string p = mutate(d, t50, "radius", [](json_t *j) {
+        std::string t = json_string_value(json_object_get(j, "case"));
+        const size_t q = t.find("\"path\": \"uturn\"");
+        BOOST_REQUIRE(q != std::string::npos);
+        t.insert(q, "\"radius\": 4.6, ");
+        json_object_set_new(j, "case", json_string(t.c_str()));
+    });
+    Run r = sh(CHECK + " " + p);
+    BOOST_TEST_INFO(r.out << r.err);
+    BOOST_CHECK_EQUAL(r.status, 1);
 }
 
 namespace {

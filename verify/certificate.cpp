@@ -25,11 +25,17 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     const char *verdict = verdict_name(o.verdict);
     std::string extra;
     bool checkable = false;
-    if (instant_on_spiral(c) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
-        // the solver's angles: hints for the checker's interval Newton
+    const bool uturn_state = c.kind == DRAGON_CLAIM_STATE && c.uturn_path && !c.path;
+    if ((instant_on_spiral(c) || uturn_state) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
+        // the solver's angles (on the U-turn its arc lengths): hints for the checker's interval Newton
         std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(c.model.benches), dragon_state_free);
-        if (st && dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK) {
-            extra += ",\"hints\":{\"theta\":[";
+        dragon_uturn_t u;
+        const bool solved =
+            st && (uturn_state ? dragon_uturn_init(c.model.pitch, c.radius.value, c.ratio.value, &u) == DRAGON_OK &&
+                                     dragon_uturn_state_at_time(&c.model, &u, c.time.value, st.get()) == DRAGON_OK
+                               : dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK);
+        if (solved) {
+            extra += uturn_state ? ",\"hints\":{\"s\":[" : ",\"hints\":{\"theta\":[";
             for (int k = 0; k < st->n_handles; ++k) extra += (k ? ",\"" : "\"") + num17(st->theta[k]) + "\"";
             extra += "]}";
             checkable = true;
