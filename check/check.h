@@ -102,7 +102,7 @@ int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, m
                 size_t nwhy);
 
 /* benches k and m overlap at the decimal instant (or with the head at *angle, as for
-   check_troupe_at): the point (two rationals "num/den") is proven inside both
+   check_troupe_at; on the U-turn path at arc length *angle): the point (two rationals "num/den") is proven inside both
    (collision.c) */
 int check_overlap(const dragon_case_t *c, const char *time_text, const double *angle, int k, int m, const json_t *point,
                   char *why, size_t nwhy);
@@ -123,9 +123,13 @@ typedef struct check_uturn {
 int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, const char *ratio, char *why, size_t nwhy);
 void check_uturn_clear(check_uturn *u);
 /* The troupe on the U-turn path at the claim's instant (the head at arc length v t,
-   t = 0 at the entry): every handle's arc length (in th), position and speed enclosed,
-   each link's root proven the first behind (uturn.c), from the hints (arc lengths). */
-int check_uturn_troupe(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy);
+   t = 0 at the entry; or at arc length *s0, a double), every handle's arc length (in
+   th), position and speed enclosed, each link's root proven the first behind (uturn.c),
+   from the hints (arc lengths; NULL: libdragon's solver's). */
+int check_uturn_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
+                       char *why, size_t nwhy);
+/* safe_until on the U-turn, REFUTED: the witness's overlap at a head position in the window */
+void check_uturn_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* uturn claims: the S-curve's length and radii within the tolerance, or one outside */
 void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* min_pitch claims on the spiral (pitch.c) */

@@ -11,10 +11,9 @@ static const char *USAGE =
     "Re-checks certificates written by dragon-verify --certificates DIR, without its search and\n"
     "in its own arithmetic (MPFI intervals): ACCEPTED when the verdict follows, REJECTED with\n"
     "the first step that does not hold. This version checks state, collision_at, safe_until,\n"
-    "first_collision and min_pitch claims on the spiral, state claims on the U-turn and uturn\n"
-    "claims (the S-curve); a\n"
-    "certificate of another kind is REJECTED as not checked. Exit 0 all accepted, 1 some\n"
-    "rejected, 2 bad input.\n";
+    "first_collision and min_pitch claims on the spiral, state and refuted safe_until claims\n"
+    "on the U-turn and uturn claims (the S-curve); a certificate of another kind is REJECTED\n"
+    "as not checked. Exit 0 all accepted, 1 some rejected, 2 bad input.\n";
 
 /* 2: bad input (message printed), else r filled */
 static int check_file(const char *path, check_result *r)
@@ -58,6 +57,8 @@ static int check_file(const char *path, check_result *r)
                 check_collision_at(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && !c.path && !c.uturn_path)
                 check_safe_until(cert, &c, r);
+            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && c.uturn_path && !strcmp(verdict, "REFUTED"))
+                check_uturn_safe_until(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_FIRST_COLLISION && !c.path && !c.uturn_path)
                 check_first_collision(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_MIN_PITCH && !c.path && !c.uturn_path)

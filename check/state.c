@@ -571,7 +571,7 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
     }
     check_troupe st;
     IV(tol);
-    if (c->uturn_path ? check_uturn_troupe(c, hints, &st, r->why, sizeof r->why)
+    if (c->uturn_path ? check_uturn_troupe(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)
                       : check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {

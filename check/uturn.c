@@ -421,7 +421,20 @@ static int ut_link(ut_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mpfi_t
     return ok;
 }
 
-int check_uturn_troupe(const dragon_case_t *c, const json_t *hints, check_troupe *t, char *why, size_t nwhy)
+/* the solver's arc lengths with the head at s0 (libdragon's chain in doubles: hints) */
+static int uturn_hints(const dragon_case_t *c, double s0, double *h, int n)
+{
+    dragon_uturn_t du;
+    dragon_state_t *st = dragon_state_alloc(c->model.benches);
+    int ok = st && dragon_uturn_init(c->model.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
+             dragon_uturn_chain(&c->model, &du, s0, st) == DRAGON_OK && st->n_handles == n;
+    for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
+    dragon_state_free(st);
+    return ok;
+}
+
+int check_uturn_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
+                       char *why, size_t nwhy)
 {
     if (!check_troupe_init(c, t, why, nwhy)) return 0;
     const int n = t->n;
@@ -434,14 +447,19 @@ int check_uturn_troupe(const dragon_case_t *c, const json_t *hints, check_troupe
         ok = 0;
     }
     for (int k = 0; tg && k < 2 * n; ++k) mpfi_init2(tg[k], CHECK_PREC);
-    ok = ok && check_hints_read(hints, h, n, "s", why, nwhy);
     IV(q); IV(num); IV(den); IV(sd); IV(d2);
     ut_ctx x = {&u, &t->m, NULL, NULL, d2, 0};
-    if (ok && !check_decimal(q, c->time.text)) {
-        snprintf(why, nwhy, "claim.time is not a decimal");
+    if (ok && s0) mpfi_set_d(t->th[0], *s0); /* the head's arc length (a double: exact) */
+    else if (ok && check_decimal(q, time_text)) mpfi_mul(t->th[0], t->m.v, q); /* s_0 = v t */
+    else if (ok) {
+        snprintf(why, nwhy, "the instant %s is not a decimal", time_text);
         ok = 0;
     }
-    mpfi_mul(t->th[0], t->m.v, q); /* s_0 = v t */
+    if (ok && hints) ok = check_hints_read(hints, h, n, "s", why, nwhy);
+    else if (ok && !uturn_hints(c, s0 ? *s0 : mpfi_get_d(t->th[0]), h, n)) {
+        snprintf(why, nwhy, "the solver gives no chain on the U-turn at %s to start from", time_text);
+        ok = 0;
+    }
     for (int k = 0; ok && k < n; ++k) {
         if (!ut_eval(&x, t->th[k], t->x[k], t->y[k], tg[2 * k], tg[2 * k + 1])) {
             snprintf(why, nwhy, "handle %d: its spiral angle is not proven from its arc length", k);
@@ -482,4 +500,38 @@ int check_uturn_troupe(const dragon_case_t *c, const json_t *hints, check_troupe
     mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(sd); mpfi_clear(d2);
     check_uturn_clear(&u);
     return ok;
+}
+
+void check_uturn_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r)
+{
+    /* REFUTED: an overlap with the head at s0, v from <= s0 <= v time (exact rationals) */
+    r->accepted = 0;
+    const json_t *w = json_object_get(cert, "witness"), *hp = json_object_get(w, "head_positions"), *pair = json_object_get(w, "pair");
+    const double s0 = json_number_value(json_array_get(hp, 0));
+    int k = -1, m = -1;
+    if (!(json_array_size(hp) == 2 && json_is_real(json_array_get(hp, 0)) && json_is_real(json_array_get(hp, 1)) && isfinite(s0) &&
+          s0 == json_number_value(json_array_get(hp, 1)) && json_array_size(pair) == 2 &&
+          check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
+          check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m))) {
+        snprintf(r->why, sizeof r->why, "the witness has no head position (one number) and pair of an overlap");
+        return;
+    }
+    mpq_t q, v, lo, hi;
+    mpq_inits(q, v, lo, hi, NULL);
+    mpq_set_d(q, s0);
+    const int dec = check_decimal_q(v, c->model_text.head_speed.text) && check_decimal_q(lo, c->from.text) &&
+                    check_decimal_q(hi, c->time.text);
+    mpq_mul(lo, lo, v);
+    mpq_mul(hi, hi, v);
+    char at[96];
+    snprintf(at, sizeof at, "head position %.17g m", s0);
+    if (!dec) snprintf(r->why, sizeof r->why, "the head speed, claim.from or claim.time is not a decimal");
+    else if (mpq_cmp(q, lo) < 0 || mpq_cmp(q, hi) > 0)
+        snprintf(r->why, sizeof r->why, "the overlap's %s is not within v [%s, %s] s", at, c->from.text, c->time.text);
+    else if (check_overlap(c, at, &s0, k, m, json_object_get(json_object_get(w, "geometry"), "point"), r->why, sizeof r->why)) {
+        r->accepted = 1;
+        snprintf(r->why, sizeof r->why, "benches %d and %d overlap on the U-turn at %s, within [%s, %s] s", k, m, at, c->from.text,
+                 c->time.text);
+    }
+    mpq_clears(q, v, lo, hi, NULL);
 }

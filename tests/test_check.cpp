@@ -404,6 +404,47 @@ BOOST_AUTO_TEST_CASE(uturn_certificates_derive_the_s_curve)
     }
 }
 
+// A safe_until on the U-turn refuted by an overlap: the troupe at the witness's head
+// position, the point inside both benches; moved out of the window, or the point moved
+// off a bench, REJECTED
+BOOST_AUTO_TEST_CASE(uturn_overlaps_refute_safe_until_in_their_window)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/uturn-pitch-1-collides.json");
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    const std::string f = d.path + "/uturn-pitch-1-collides.json";
+    Run c = sh(CHECK + " " + f);
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("benches 0 and 15 overlap on the U-turn at head position 13.56510583355"), std::string::npos);
+    struct M { const char *name; void (*f)(json_t *); const char *reason; };
+    const M ms[] = {
+        {"late", [](json_t *j) {  // the window ends at 100 s (v = 1 m/s)
+             json_t *w = json_object_get(j, "witness");
+             json_object_set_new(w, "head_positions", json_pack("[f,f]", 100.5, 100.5));
+         }, "is not within v [-100, 100] s"},
+        {"window", [](json_t *j) {  // the claim's window cut to before the overlap
+             std::string t = json_string_value(json_object_get(j, "case"));
+             t.replace(t.find("\"time\": 100"), 12, "\"time\": 13.5");
+             json_object_set_new(j, "case", json_string(t.c_str()));
+         }, "is not within v [-100, 13.5] s"},
+        {"pair", [](json_t *j) { json_object_set_new(json_object_get(j, "witness"), "pair", json_pack("[i,i]", 0, 16)); },
+         "not proven inside bench 16"},
+        {"moved", [](json_t *j) {  // the overlap a metre earlier: the benches are elsewhere
+             json_t *w = json_object_get(j, "witness");
+             const double s = json_number_value(json_array_get(json_object_get(w, "head_positions"), 0)) - 1;
+             json_object_set_new(w, "head_positions", json_pack("[f,f]", s, s));
+         }, "not proven inside bench"},
+    };
+    for (const M &m : ms) {
+        std::string p = mutate(d, f, m.name, m.f);
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+    }
+}
+
 namespace {
 // the arc length of a root of |P(s) - P(s_k)| = d on the U-turn path behind s_k other
 // than the first: scanning back from the first root past the point where the distance
@@ -545,11 +586,11 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
     const std::string model = R"("model":{"benches":12})";
     std::ofstream(d.path + "/s.case") << R"({"id":"s",)" + model + R"(,"claim":{"kind":"safe_until","time":30}})";
     Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path + "/s.case cases/dragon-state-t60.json"
-               " cases/collide-head-body8-at-413.json cases/paper-safe-time.json");
+               " cases/collide-head-body8-at-413.json cases/paper-safe-time.json cases/dragon-uturn-state-t50.json");
     BOOST_REQUIRE_EQUAL(v.status, 0);
     unsigned seed = 12345;
     int runs = 0;
-    for (const char *f : {"s", "dragon-state-t60", "collide-head-body8-at-413", "paper-safe-time"}) {
+    for (const char *f : {"s", "dragon-state-t60", "collide-head-body8-at-413", "paper-safe-time", "dragon-uturn-state-t50"}) {
         for (int i = 0; i < 30; ++i) {
             json_error_t e;
             json_t *j = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
@@ -569,7 +610,7 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
             ++runs;
         }
     }
-    BOOST_CHECK_EQUAL(runs, 120);
+    BOOST_CHECK_EQUAL(runs, 150);
 }
 
 // What the review of the checker found (issue #27): a witness time that is no plain

@@ -71,7 +71,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     }
     if (c.kind == DRAGON_CLAIM_UTURN && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED))
         checkable = true;  // the S-curve is derived from its definition: no data needed
-    if (spiral && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
+    if ((spiral || (c.uturn_path && c.kind == DRAGON_CLAIM_SAFE_UNTIL)) && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
         (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION))
         checkable = o.witness_json.find("\"geometry\"") != std::string::npos;  // an overlap at an instant
     return std::string("{\"format\":\"dragon-certificate\",\"version\":1,\"id\":\"") + json_escape(c.id) + "\",\"file\":\"" +
