@@ -60,9 +60,11 @@ int check_head_angle(const check_model *m, const char *time_text, double hint, m
    f' (deriv 1) over the interval x, f continuously differentiable. */
 typedef void (*check_fn)(void *ctx, mpfi_t out, mpfi_srcptr x, int deriv);
 int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root);
-/* the spiral's angle theta > 0 whose arc length from the centre S(theta) is S (interval
-   Newton from the hint; S' = b sqrt(1 + theta^2) > 0: one root): 1 when proven */
-int check_spiral_angle(const check_model *m, mpfi_srcptr S, double hint, mpfi_t out);
+/* the angle theta > 0 of the spiral r = b theta whose arc length from the centre S(theta)
+   is S (an interval: for each of its values; interval Newton from the hint; S' = b
+   sqrt(1 + theta^2) > 0: one root): 1 when proven */
+int check_spiral_angle(mpfi_srcptr b, mpfi_srcptr S, double hint, mpfi_t out);
+void check_arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b); /* S(theta) = b / 2 (theta sqrt(1 + theta^2) + asinh theta) */
 /* bench k's link from the leader's angle th (an interval): 1 with delta holding the
    first root behind, proven in (0, pi); 0 no Newton step contracted; -1 not in (0, pi) */
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta);
@@ -76,11 +78,10 @@ void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
 void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
 void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k);
 
-/* The troupe on the spiral at a decimal instant (time_text), or with the head at
-   the angle *angle (a double; then time_text only names it in messages): every
-   handle's angle, position and speed enclosed, from hints (the certificate's "theta"
-   array, or NULL: the solver's angles, libdragon's chain in doubles, which are hints
-   as well). */
+/* The troupe on the spiral at a decimal instant (time_text), or with the head at the
+   angle *angle (a double; then time_text only names it in messages): every handle's arc
+   length from the start (th), position and speed enclosed, from hints (the certificate's
+   "theta" angles, or NULL: the solver's, libdragon's chain in doubles, hints as well). */
 typedef struct check_troupe {
     check_model m;
     int n;                 /* handles (benches + 1) */
@@ -102,11 +103,14 @@ int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, m
                 size_t nwhy);
 
 /* benches k and m overlap at the decimal instant (or with the head at *angle, as for
-   check_troupe_at; on the U-turn path at arc length *angle): the point (two rationals "num/den") is proven inside both
+   check_troupe_at; on a path at the head's arc length *angle): the point (two rationals "num/den") is proven inside both
    (collision.c) */
 int check_overlap(const dragon_case_t *c, const char *time_text, const double *angle, int k, int m, const json_t *point,
                   char *why, size_t nwhy);
 
+/* |val - claimed| against the tolerance: 1 proven within (sup <= inf tol), -1 proven
+   outside (inf > sup tol), 0 neither; *bad = 1 if claimed is no decimal (state.c) */
+int check_compare(mpfi_srcptr val, const char *claimed, mpfi_srcptr tol, int *bad);
 /* *out = the JSON integer j if it is one in [lo, hi]; else 0 (state.c) */
 int check_json_int(const json_t *j, int lo, int hi, int *out);
 
@@ -122,14 +126,32 @@ typedef struct check_uturn {
 } check_uturn;
 int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, const char *ratio, char *why, size_t nwhy);
 void check_uturn_clear(check_uturn *u);
-/* The troupe on the U-turn path at the claim's instant (the head at arc length v t,
-   t = 0 at the entry; or at arc length *s0, a double), every handle's arc length (in
-   th), position and speed enclosed, each link's root proven the first behind (uturn.c),
-   from the hints (arc lengths; NULL: libdragon's solver's). */
-int check_uturn_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
-                       char *why, size_t nwhy);
-/* safe_until on the U-turn, REFUTED: the witness's overlap at a head position in the window */
-void check_uturn_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
+/* A path in MPFI (path.c): the model's, built from its texts, or the U-turn's four
+   pieces from its S-curve (check_path_of picks the case's; NULL with why if it cannot be
+   built). check_path_eval: the point and unit tangent over the arc lengths X (the hull
+   over the pieces X meets), 0 if X is not inside the path or a spiral angle is not proven. */
+typedef struct check_path check_path;
+check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy);
+check_path *check_path_uturn(const check_uturn *u);
+check_path *check_path_spiral(const check_model *m); /* the spiral in from theta_s, s = 0 there */
+check_path *check_path_of(const dragon_case_t *c, char *why, size_t nwhy);
+void check_path_free(check_path *P);
+int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1, mpfi_ptr t0, mpfi_ptr t1);
+/* The troupe on the case's path (the U-turn or the model's) at the instant time_text (the
+   head at arc length head + v t; head = 0 on the U-turn, t = 0 at its entry), or with
+   the head at arc length *s0 (a double): every handle's arc length (in th), position and
+   speed enclosed, each link's root proven the first behind, from the hints (arc lengths;
+   NULL: libdragon's solver's). */
+int check_path_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
+                      char *why, size_t nwhy);
+/* the one chain: the troupe on P (t from check_troupe_init) with the head at arc length s0
+   (an interval) from the arc lengths' hints h: each handle the first root behind its leader
+   (interval Newton, then F' < 0 past it, halving, and the arc-length bound), speeds by the
+   rigid-bench relation D . (sdot_{k+1} T_{k+1} - sdot_k T_k) = 0 from sdot_0 = v */
+int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, check_troupe *t, char *why, size_t nwhy);
+/* safe_until on the U-turn or the model's path, REFUTED: the witness's overlap at a head
+   position in the window (path.c) */
+void check_path_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* uturn claims: the S-curve's length and radii within the tolerance, or one outside */
 void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* min_pitch claims on the spiral (pitch.c) */

@@ -165,7 +165,7 @@ int check_overlap(const dragon_case_t *c, const char *time_text, const double *a
 {
     if (!pair_ok(c, &k, &m, why, nwhy)) return 0;
     check_troupe t;
-    int ok = (c->uturn_path ? check_uturn_troupe(c, time_text, angle, NULL, &t, why, nwhy)
+    int ok = (c->uturn_path || c->path ? check_path_troupe(c, time_text, angle, NULL, &t, why, nwhy)
                             : check_troupe_at(c, time_text, angle, NULL, &t, why, nwhy)) &&
              overlap_in(&t, k, m, point, time_text, why, nwhy);
     check_troupe_clear(&t);

@@ -10,10 +10,8 @@ static const char *USAGE =
     "usage: dragon-check CERT...\n"
     "Re-checks certificates written by dragon-verify --certificates DIR, without its search and\n"
     "in its own arithmetic (MPFI intervals): ACCEPTED when the verdict follows, REJECTED with\n"
-    "the first step that does not hold. This version checks state, collision_at, safe_until,\n"
-    "first_collision and min_pitch claims on the spiral, state and refuted safe_until claims\n"
-    "on the U-turn and uturn claims (the S-curve); a certificate of another kind is REJECTED\n"
-    "as not checked. Exit 0 all accepted, 1 some rejected, 2 bad input.\n";
+    "the first step that does not hold, or \"not checked\" for a kind this version does not\n"
+    "check (dragon-check(1) lists them). Exit 0 all accepted, 1 some rejected, 2 bad input.\n";
 
 /* 2: bad input (message printed), else r filled */
 static int check_file(const char *path, check_result *r)
@@ -51,14 +49,14 @@ static int check_file(const char *path, check_result *r)
             if (strcmp(kind, dragon_claim_kind_name(c.kind)))
                 snprintf(r->why, sizeof r->why, "the certificate's kind %s is not its claim's (%s)", kind,
                          dragon_claim_kind_name(c.kind));
-            else if (c.kind == DRAGON_CLAIM_STATE && !c.path)
+            else if (c.kind == DRAGON_CLAIM_STATE)
                 check_state(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_COLLISION_AT && !c.path && !c.uturn_path)
                 check_collision_at(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && !c.path && !c.uturn_path)
                 check_safe_until(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && c.uturn_path && !strcmp(verdict, "REFUTED"))
-                check_uturn_safe_until(cert, &c, r);
+            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && !strcmp(verdict, "REFUTED"))
+                check_path_safe_until(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_FIRST_COLLISION && !c.path && !c.uturn_path)
                 check_first_collision(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_MIN_PITCH && !c.path && !c.uturn_path)

@@ -1,19 +1,14 @@
-/* state.c - the state of the troupe on the spiral at an instant, in MPFI, and a
- * state claim checked against it (check.h).
+/* state.c - decimals, the model in MPFI, roots by interval Newton, the spiral's links, the
+ * troupe on the spiral at an instant (the spiral as a path: path.c's chain), and state
+ * claims on the spiral or a path (check.h).
  *
- * The model (docs/design.md, section 1): the spiral r = b theta, b = pitch / 2 pi;
- * the head's front handle starts at theta_s = 2 pi start_turn and moves inward at
- * the head speed v along the arc, S(theta) = b/2 (theta sqrt(1 + theta^2) +
- * asinh theta), so at time t its angle theta_0 solves S(theta_s) - S(theta_0) = v t.
- * Handle k+1 is the first point behind handle k on the spiral (larger theta) at the
- * spacing d_k = length_k - 2 inset: theta_{k+1} = theta_k + delta with delta the root
- * in (0, pi) of g(delta) = delta^2 + 4 theta (theta + delta) sin^2(delta / 2) - (d_k / b)^2
- * (|P(theta + delta) - P(theta)|^2 / b^2 - (d_k / b)^2). g(0) < 0 and
- * g'(delta) = 2 delta + 4 theta sin^2(delta / 2) + 2 theta (theta + delta) sin(delta) >= 2 delta > 0
- * on (0, pi), so a root proven in a subinterval of (0, pi) is the first one behind.
- * Speeds: a bench is rigid, D . (v_{k+1} - v_k) = 0 with D = P_{k+1} - P_k and
- * v_k = thetadot_k P'(theta_k), so thetadot_{k+1} = thetadot_k (D . P'_k) / (D . P'_{k+1}),
- * and the speed is |thetadot_k| b sqrt(1 + theta_k^2).
+ * The model (docs/design.md, section 1): the spiral r = b theta, b = pitch / 2 pi; the
+ * head starts at theta_s = 2 pi start_turn and moves inward at v along the arc, S(theta)
+ * = b/2 (theta sqrt(1 + theta^2) + asinh theta). The spiral's link (the sweeps' and the
+ * pitch boxes' closed form): theta_{k+1} = theta_k + delta with delta the root in (0, pi)
+ * of g(delta) = delta^2 + 4 theta (theta + delta) sin^2(delta / 2) - (d_k / b)^2
+ * (|P(theta + delta) - P(theta)|^2 / b^2 - (d_k / b)^2); g(0) < 0 and g'(delta) >= 2 delta
+ * > 0 on (0, pi), so a root proven in a subinterval of (0, pi) is the first one behind.
  *
  * Roots by interval Newton: for X with 0 not in F'(X) and N(X) = m - F(m) / F'(X)
  * inside X, X holds exactly one root, and it lies in N(X) (also when F depends on
@@ -80,7 +75,7 @@ int check_decimal(mpfi_t x, const char *s)
 /* a scratch interval at the working precision */
 #define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
-static void arclength(mpfi_t S, const mpfi_t th, const mpfi_t b)
+static void arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b)
 {
     IV(t); IV(u);
     mpfi_sqr(t, th);
@@ -103,6 +98,7 @@ typedef struct fn {
     mpfi_srcptr rhs;   /* head: S(theta_s) - v t */
     check_fn cb;       /* 2: any function (check_newton) */
     void *ctx;
+    mpfi_srcptr b;     /* head: the spiral's b */
 } fn;
 
 static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
@@ -113,13 +109,13 @@ static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
     }
     if (f->kind == 0) {
         if (!deriv) { /* S(x) - (S(theta_s) - v t) */
-            arclength(out, x, f->m->b);
+            arclength(out, x, f->b);
             mpfi_sub(out, out, f->rhs);
         } else { /* S'(x) = b sqrt(1 + x^2) */
             mpfi_sqr(out, x);
             mpfi_add_ui(out, out, 1);
             mpfi_sqrt(out, out);
-            mpfi_mul(out, out, f->m->b);
+            mpfi_mul(out, out, f->b);
         }
         return;
     }
@@ -296,7 +292,7 @@ int check_head_angle(const check_model *m, const char *time_text, double hint, m
     int ok = check_decimal(t, time_text);
     mpfi_mul(rhs, m->v, t);
     mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
-    fn f = {0, m, NULL, NULL, rhs, NULL, NULL};
+    fn f = {0, m, NULL, NULL, rhs, NULL, NULL, m->b};
     ok = ok && newton(&f, hint, 0.0, out);
     mpfi_clear(t); mpfi_clear(rhs);
     return ok;
@@ -304,26 +300,27 @@ int check_head_angle(const check_model *m, const char *time_text, double hint, m
 
 int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root)
 {
-    fn g = {2, NULL, NULL, NULL, NULL, f, ctx};
+    fn g = {2, NULL, NULL, NULL, NULL, f, ctx, NULL};
     return newton(&g, hint, r0, root);
 }
 
-int check_spiral_angle(const check_model *m, mpfi_srcptr S, double hint, mpfi_t out)
+int check_spiral_angle(mpfi_srcptr b, mpfi_srcptr S, double hint, mpfi_t out)
 {
-    fn f = {0, m, NULL, NULL, S, NULL, NULL};
+    fn f = {0, NULL, NULL, NULL, S, NULL, NULL, b};
     /* the root spreads by |S| / S'(theta) <= diam S / (b sqrt(1 + theta^2)) (a trial radius) */
     mpfr_t w;
     mpfr_init2(w, 53);
     mpfi_diam_abs(w, S);
-    const double r0 = 1.25 * mpfr_get_d(w, MPFR_RNDU) / (mpfi_get_d(m->b) * sqrt(1 + hint * hint));
+    const double r0 = 1.25 * mpfr_get_d(w, MPFR_RNDU) / (mpfi_get_d(b) * sqrt(1 + hint * hint));
     mpfr_clear(w);
     return newton(&f, hint, r0, out) && mpfi_is_strictly_pos(out);
 }
 
+void check_arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b) { arclength(S, th, b); }
 
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta)
 {
-    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL};
+    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL, NULL};
     /* over a wide leader the root spreads by less than the leader's width (|delta'| < 1
        where the benches are shorter than the turn) */
     mpfr_t w;
@@ -338,7 +335,7 @@ int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t 
 void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
 {
     /* d delta / d theta = -g_theta / g_delta, g_theta = 4 (2 theta + delta) sin^2(delta / 2) */
-    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL};
+    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL, NULL};
     IV(gd); IV(s); IV(h);
     fn_eval(&g, gd, delta, 1);
     mpfi_div_ui(h, delta, 2);
@@ -356,7 +353,7 @@ void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr d
 void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
 {
     /* d delta / d b = -g_b / g_delta, g_b = 2 (d / b)^2 / b (g's last term is -(d / b)^2) */
-    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL};
+    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL, NULL};
     IV(gd);
     fn_eval(&g, gd, delta, 1);
     mpfi_mul_ui(out, m->d2b2[k], 2);
@@ -364,92 +361,6 @@ void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr 
     mpfi_div(out, out, gd);
     mpfi_neg(out, out);
     mpfi_clear(gd);
-}
-
-static int enclose(const check_model *m, const char *time_text, const double *angle, const double *h, check_troupe *st, char *why,
-                   size_t nwhy)
-{
-    const int n = m->n + 1;
-    IV(t); IV(a); IV(q);
-    int ok;
-    if (angle) { /* the head at that angle (a double: exact) */
-        ok = isfinite(*angle);
-        if (ok) mpfi_set_d(st->th[0], *angle);
-        else snprintf(why, nwhy, "the head angle is not a finite number");
-    } else {
-        ok = check_head_angle(m, time_text, h[0], st->th[0]);
-        if (!ok) snprintf(why, nwhy, "handle 0: no interval Newton step from the hint contracted onto the head's angle at t = %s s", time_text);
-    }
-    if (ok && !mpfi_is_strictly_pos(st->th[0])) {
-        snprintf(why, nwhy, "handle 0: the head's angle is not proven positive (past the spiral's centre)");
-        ok = 0;
-    }
-    for (int k = 0; ok && k + 1 < n; ++k) {
-        int r = check_link(m, k, st->th[k], h[k + 1] - h[k], a);
-        if (r != 1) {
-            snprintf(why, nwhy, r == 0 ? "handle %d: no interval Newton step from the hint contracted onto the link's root"
-                                       : "handle %d: the link's root is not proven inside (0, pi): it may not be the first behind", k + 1);
-            ok = 0;
-            break;
-        }
-        mpfi_add(st->th[k + 1], st->th[k], a);
-    }
-    /* positions, and speeds by the rigid-bench relation */
-    IV(td); IV(num); IV(den); IV(cs); IV(sn); IV(dx); IV(dy); IV(px); IV(py); IV(qx); IV(qy);
-    for (int k = 0; ok && k < n; ++k) {
-        mpfi_cos(cs, st->th[k]);
-        mpfi_sin(sn, st->th[k]);
-        mpfi_mul(a, m->b, st->th[k]);
-        mpfi_mul(st->x[k], a, cs);
-        mpfi_mul(st->y[k], a, sn);
-    }
-    if (ok) { /* thetadot_0 = -v / (b sqrt(1 + theta_0^2)) */
-        mpfi_sqr(q, st->th[0]);
-        mpfi_add_ui(q, q, 1);
-        mpfi_sqrt(q, q);
-        mpfi_mul(q, q, m->b);
-        mpfi_div(td, m->v, q);
-        mpfi_neg(td, td);
-    }
-    for (int k = 0; ok && k < n; ++k) {
-        /* the speed |thetadot_k| b sqrt(1 + theta_k^2) */
-        mpfi_sqr(q, st->th[k]);
-        mpfi_add_ui(q, q, 1);
-        mpfi_sqrt(q, q);
-        mpfi_mul(q, q, m->b);
-        mpfi_abs(a, td);
-        mpfi_mul(st->sp[k], a, q);
-        if (k + 1 == n) break;
-        /* P'(theta) / b = (cos - theta sin, sin + theta cos), at k and k + 1 */
-        mpfi_sub(dx, st->x[k + 1], st->x[k]);
-        mpfi_sub(dy, st->y[k + 1], st->y[k]);
-        for (int j = 0; j < 2; ++j) {
-            mpfi_srcptr th = st->th[k + j];
-            mpfi_cos(cs, th);
-            mpfi_sin(sn, th);
-            mpfi_mul(a, th, sn);
-            mpfi_sub(j ? qx : px, cs, a);
-            mpfi_mul(a, th, cs);
-            mpfi_add(j ? qy : py, sn, a);
-        }
-        mpfi_mul(num, dx, px);
-        mpfi_mul(a, dy, py);
-        mpfi_add(num, num, a);
-        mpfi_mul(den, dx, qx);
-        mpfi_mul(a, dy, qy);
-        mpfi_add(den, den, a);
-        if (!(mpfi_is_strictly_pos(den) || mpfi_is_strictly_neg(den))) {  /* also NaN */
-            snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero", k + 1);
-            ok = 0;
-            break;
-        }
-        mpfi_mul(td, td, num);
-        mpfi_div(td, td, den);
-    }
-    mpfi_clear(td); mpfi_clear(num); mpfi_clear(den); mpfi_clear(cs); mpfi_clear(sn); mpfi_clear(dx); mpfi_clear(dy);
-    mpfi_clear(px); mpfi_clear(py); mpfi_clear(qx); mpfi_clear(qy);
-    mpfi_clear(t); mpfi_clear(a); mpfi_clear(q);
-    return ok;
 }
 
 int check_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
@@ -496,19 +407,34 @@ int check_hints_read(const json_t *hints, double *h, int n, const char *name, ch
 int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
                     char *why, size_t nwhy)
 {
+    /* on the spiral as a path (check_path_spiral): the head at s_0 = v t, or S(theta_s) - S(angle) */
     if (!check_troupe_init(c, t, why, nwhy)) return 0;
-    int ok = 1;
     double *h = malloc(sizeof(double) * (size_t)t->n);
-    if (!h) {
-        snprintf(why, nwhy, "out of memory");
-        return 0;
-    }
-    if (hints) ok = check_hints_read(hints, h, t->n, "theta", why, nwhy);
-    else if (!check_hints(c, angle ? *angle : strtod(time_text, NULL), angle != NULL, h, t->n)) {
+    check_path *P = check_path_spiral(&t->m);
+    int ok = h && P;
+    if (!ok) snprintf(why, nwhy, "out of memory");
+    if (ok && hints) ok = check_hints_read(hints, h, t->n, "theta", why, nwhy);
+    else if (ok && !check_hints(c, angle ? *angle : strtod(time_text, NULL), angle != NULL, h, t->n)) {
         snprintf(why, nwhy, "the solver gives no chain at t = %s s to start from", time_text);
         ok = 0;
     }
-    if (ok) ok = enclose(&t->m, time_text, angle, h, t, why, nwhy);
+    /* the hints' angles as arc lengths from the start (doubles: hints still) */
+    const double b = mpfi_get_d(t->m.b), Ss = mpfi_get_d(t->m.S_s);
+    for (int k = 0; ok && k < t->n; ++k) h[k] = Ss - b / 2 * (h[k] * sqrt(1 + h[k] * h[k]) + asinh(h[k]));
+    IV(s0);
+    if (ok && !(angle ? isfinite(*angle) : check_decimal(s0, time_text))) {
+        snprintf(why, nwhy, "the instant %s is not a decimal, or the head angle not finite", time_text);
+        ok = 0;
+    }
+    if (angle) {
+        mpfi_set_d(s0, ok ? *angle : 1.0);
+        arclength(s0, s0, t->m.b);
+        mpfi_sub(s0, t->m.S_s, s0);
+    } else
+        mpfi_mul(s0, s0, t->m.v);
+    ok = ok && check_troupe_on(P, s0, h, t, why, nwhy);
+    mpfi_clear(s0);
+    check_path_free(P);
     free(h);
     return ok;
 }
@@ -532,8 +458,7 @@ int check_json_int(const json_t *j, int lo, int hi, int *out)
     return 1;
 }
 
-/* |val - claimed| against the tolerance: 1 proven within, -1 proven outside, 0 neither */
-static int compare(const mpfi_t val, const char *claimed, const mpfi_t tol, int *bad)
+int check_compare(mpfi_srcptr val, const char *claimed, mpfi_srcptr tol, int *bad)
 {
     IV(c); IV(d);
     int r = 0;
@@ -564,14 +489,14 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
 {
     r->accepted = 0;
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
-    const json_t *hints = json_object_get(json_object_get(cert, "hints"), c->uturn_path ? "s" : "theta");
+    const json_t *hints = json_object_get(json_object_get(cert, "hints"), c->uturn_path || c->path ? "s" : "theta");
     if (!json_is_array(hints)) {
-        snprintf(r->why, sizeof r->why, c->uturn_path ? "no hints.s (the handles' arc lengths)" : "no hints.theta (the handles' angles)");
+        snprintf(r->why, sizeof r->why, c->uturn_path || c->path ? "no hints.s (the handles' arc lengths)" : "no hints.theta (the handles' angles)");
         return;
     }
     check_troupe st;
     IV(tol);
-    if (c->uturn_path ? check_uturn_troupe(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)
+    if (c->uturn_path || c->path ? check_path_troupe(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)
                       : check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {
@@ -589,7 +514,7 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
                 mpfi_ptr val[3] = {st.x[h->index], st.y[h->index], st.sp[h->index]};
                 for (int j = 0; j < 3 && !bad; ++j) {
                     if (!v[j]->present) continue;
-                    int cmp = compare(val[j], v[j]->text, tol, &bad);
+                    int cmp = check_compare(val[j], v[j]->text, tol, &bad);
                     if (bad) snprintf(r->why, sizeof r->why, "handle %d %s: the claimed value is not a decimal", h->index, qn[j]);
                     else if (refuted) {
                         if (h->index == want_k && want_q && !strcmp(want_q, qn[j]) && cmp < 0) shown = 1;

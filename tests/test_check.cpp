@@ -6,6 +6,7 @@
 #include <jansson.h>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -93,13 +94,13 @@ BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
              json_t *th = json_object_get(json_object_get(j, "hints"), "theta");
              json_array_set_new(th, 40, json_string("0.5"));
          }, "handle 40: no interval Newton step from the hint contracted"},
-        // the head's hint half a turn off: its Newton still finds the one root (the arc
-        // length is monotone), but the first link's hint is the angles' difference
-        {"head", [](json_t *j) {
+        // handle 1's hint a turn out (the head's own hint is not needed: its arc length
+        // is v t): no root of the link there, or one farther than the first
+        {"turn", [](json_t *j) {
              json_t *th = json_object_get(json_object_get(j, "hints"), "theta");
-             double h = std::atof(json_string_value(json_array_get(th, 0)));
-             json_array_set_new(th, 0, json_string(std::to_string(h + 3.14159).c_str()));
-         }, "handle 1: no interval Newton step from the hint contracted onto the link's root"},
+             double h = std::atof(json_string_value(json_array_get(th, 1)));
+             json_array_set_new(th, 1, json_string(std::to_string(h + 6.283185).c_str()));
+         }, "handle 1: another root behind handle 0, nearer than this one, is not ruled out"},
         // a hint that is no number
         {"nan", [](json_t *j) { json_array_set_new(json_object_get(json_object_get(j, "hints"), "theta"), 0, json_string("nan")); },
          "handle 0: the hint is not a finite number"},
@@ -422,12 +423,12 @@ BOOST_AUTO_TEST_CASE(uturn_overlaps_refute_safe_until_in_their_window)
         {"late", [](json_t *j) {  // the window ends at 100 s (v = 1 m/s)
              json_t *w = json_object_get(j, "witness");
              json_object_set_new(w, "head_positions", json_pack("[f,f]", 100.5, 100.5));
-         }, "is not within v [-100, 100] s"},
+         }, "is not within head + v [-100, 100] s"},
         {"window", [](json_t *j) {  // the claim's window cut to before the overlap
              std::string t = json_string_value(json_object_get(j, "case"));
              t.replace(t.find("\"time\": 100"), 12, "\"time\": 13.5");
              json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "is not within v [-100, 13.5] s"},
+         }, "is not within head + v [-100, 13.5] s"},
         {"pair", [](json_t *j) { json_object_set_new(json_object_get(j, "witness"), "pair", json_pack("[i,i]", 0, 16)); },
          "not proven inside bench 16"},
         {"moved", [](json_t *j) {  // the overlap a metre earlier: the benches are elsewhere
@@ -442,6 +443,79 @@ BOOST_AUTO_TEST_CASE(uturn_overlaps_refute_safe_until_in_their_window)
         BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
         BOOST_CHECK_EQUAL(r.status, 1);
         BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+    }
+}
+
+namespace {
+// a state claim of every handle of the case's troupe on its path at time t, from
+// dragon trace --case (12 digits, tolerance 1e-9), written next to the case
+std::string path_state_case(const Dir &d, const std::string &name, const std::string &model, double t)
+{
+    const std::string m = d.path + "/" + name + ".model";
+    std::ofstream(m) << R"({"id":")" << name << R"(","model":)" << model
+                     << R"(,"claim":{"kind":"state","time":0,"tolerance":1,"handles":[{"index":0,"x":0}]}})";
+    Run tr = sh(DRAGON_BIN + std::string(" trace --case ") + m + " --from " + std::to_string(t) + " --to " + std::to_string(t) +
+                " --format json");
+    BOOST_REQUIRE_EQUAL(tr.status, 0);
+    json_error_t e;
+    json_t *j = json_loads(tr.out.c_str(), 0, &e);
+    BOOST_REQUIRE(j);
+    const json_t *hs = json_object_get(json_array_get(json_object_get(j, "instants"), 0), "handles");
+    std::ostringstream c;
+    c.precision(12);
+    c << R"({"id":")" << name << R"(","model":)" << model << R"(,"claim":{"kind":"state","time":)" << t
+      << R"(,"tolerance":1e-9,"handles":[)";
+    for (size_t i = 0; i < json_array_size(hs); ++i) {
+        const json_t *h = json_array_get(hs, i);
+        c << (i ? "," : "") << R"({"index":)" << i << R"(,"x":)" << json_number_value(json_object_get(h, "x")) << R"(,"y":)"
+          << json_number_value(json_object_get(h, "y")) << R"(,"speed":)" << json_number_value(json_object_get(h, "speed")) << "}";
+    }
+    c << "]}}";
+    json_decref(j);
+    const std::string f = d.path + "/" + name + ".case";
+    std::ofstream(f) << c.str();
+    return f;
+}
+}  // namespace
+
+// State claims on a model's path: a spiral first (it places itself), then arcs and
+// lines; a line first from a start point and heading. Every handle within 1e-9 of the
+// solver's; the path changed in the certificate's case text (an arc turned the other
+// way, the heading moved), REJECTED.
+BOOST_AUTO_TEST_CASE(path_state_certificates_follow_every_piece)
+{
+    Dir d;
+    const std::string a = path_state_case(d, "spiral-arc-line",
+        R"({"benches":30,"path":{"pieces":[{"spiral":{"pitch":1.7,"from":40,"to":22}},{"arc":{"radius":2.5,"sweep":-1.5}},)"
+        R"({"line":{"length":30}},{"arc":{"radius":4,"sweep":2}},{"line":{"length":20}}],"head":150}})", 7);
+    const std::string b = path_state_case(d, "line-first",
+        R"({"benches":12,"path":{"start":[1,-2],"heading":0.5,"pieces":[{"line":{"length":20}},{"arc":{"radius":3,"sweep":2.5}},)"
+        R"({"line":{"length":15}},{"arc":{"radius":2,"sweep":-1}}],"head":25}})", 3.5);
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + a + " " + b);
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    Run c = sh(CHECK + " " + d.path + "/spiral-arc-line.json " + d.path + "/line-first.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("spiral-arc-line.json: all 93 claimed values proven within 1e-9 (31 handles"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("line-first.json: all 39 claimed values proven within 1e-9 (13 handles"), std::string::npos);
+    struct M { const char *from, *was, *now; };
+    const M ms[] = {{"spiral-arc-line", "\"sweep\":-1.5", "\"sweep\":1.5"}, {"line-first", "\"heading\":0.5", "\"heading\":0.5000001"},
+                    {"line-first", "\"start\":[1,-2]", "\"start\":[1,-2.000001]"}};
+    for (const M &m : ms) {
+        static const M *cur;
+        cur = &m;
+        std::string p = mutate(d, d.path + "/" + m.from + ".json", std::string(m.from) + "-moved", [](json_t *j) {
+            std::string t = json_string_value(json_object_get(j, "case"));
+            const size_t q = t.find(cur->was);
+            BOOST_REQUIRE(q != std::string::npos);
+            t.replace(q, std::strlen(cur->was), cur->now);
+            json_object_set_new(j, "case", json_string(t.c_str()));
+        });
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.now << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find("REJECTED"), std::string::npos);
     }
 }
 

@@ -25,17 +25,19 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     const char *verdict = verdict_name(o.verdict);
     std::string extra;
     bool checkable = false;
-    const bool uturn_state = c.kind == DRAGON_CLAIM_STATE && c.uturn_path && !c.path;
-    if ((instant_on_spiral(c) || uturn_state) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
+    const bool path_state = c.kind == DRAGON_CLAIM_STATE && (c.uturn_path || c.path);
+    if ((instant_on_spiral(c) || path_state) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
         // the solver's angles (on the U-turn its arc lengths): hints for the checker's interval Newton
         std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(c.model.benches), dragon_state_free);
         dragon_uturn_t u;
         const bool solved =
-            st && (uturn_state ? dragon_uturn_init(c.model.pitch, c.radius.value, c.ratio.value, &u) == DRAGON_OK &&
-                                     dragon_uturn_state_at_time(&c.model, &u, c.time.value, st.get()) == DRAGON_OK
-                               : dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK);
+            st && (c.path ? dragon_path_chain(&c.model, c.path, c.path_text.head.value + c.model.head_speed * c.time.value,
+                                              st.get()) == DRAGON_OK
+                   : c.uturn_path ? dragon_uturn_init(c.model.pitch, c.radius.value, c.ratio.value, &u) == DRAGON_OK &&
+                                        dragon_uturn_state_at_time(&c.model, &u, c.time.value, st.get()) == DRAGON_OK
+                                  : dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK);
         if (solved) {
-            extra += uturn_state ? ",\"hints\":{\"s\":[" : ",\"hints\":{\"theta\":[";
+            extra += path_state ? ",\"hints\":{\"s\":[" : ",\"hints\":{\"theta\":[";
             for (int k = 0; k < st->n_handles; ++k) extra += (k ? ",\"" : "\"") + num17(st->theta[k]) + "\"";
             extra += "]}";
             checkable = true;
@@ -71,7 +73,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     }
     if (c.kind == DRAGON_CLAIM_UTURN && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED))
         checkable = true;  // the S-curve is derived from its definition: no data needed
-    if ((spiral || (c.uturn_path && c.kind == DRAGON_CLAIM_SAFE_UNTIL)) && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
+    if ((spiral || c.kind == DRAGON_CLAIM_SAFE_UNTIL) && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
         (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION))
         checkable = o.witness_json.find("\"geometry\"") != std::string::npos;  // an overlap at an instant
     return std::string("{\"format\":\"dragon-certificate\",\"version\":1,\"id\":\"") + json_escape(c.id) + "\",\"file\":\"" +

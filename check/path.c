@@ -1,0 +1,587 @@
+/* path.c - a path in MPFI, piece by piece, and the troupe on it at an instant (check.h).
+ *
+ * A path (docs/design.md section 1) is pieces in the order the head travels them, by arc
+ * length s: a line (start E, direction T), an arc (centre C, radius r, start ray u0,
+ * turning left sg = 1 or right sg = -1: C + r R(sg (s - s0) / r) u0, tangent sg u^perp),
+ * a spiral (the point m b theta (cos, sin), m = -1 mirrored, moved rigidly by the rotation
+ * R and the offset O: R (m P(theta)) + O, with S(theta) = S0 + dir (s - s0), dir = 1
+ * outward, tangent R (dir m P' / |P'|)). A model's path is built from its texts: each
+ * piece from the end point and tangent of the one before (a later spiral by the rotation
+ * taking its own start tangent to the current one, and the translation); the U-turn's
+ * four pieces from its S-curve (uturn.c), the spirals open. Over an interval of s the
+ * point and tangent are the hull over the pieces it meets, each piece's formula on its
+ * part of the interval with the piece's ends relaxed to their enclosures' outer ends:
+ * every true point lies on the piece whose range holds it. The path is C^1 and
+ * |P(s) - P(s')| <= |s - s'| (arc length); an interval not inside the path's stretch
+ * (from 0 to the inner end of its length's enclosure) has no enclosure.
+ */
+#include "check.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
+
+typedef struct lk_ctx {
+    const check_path *P;
+    mpfi_srcptr px, py, d2; /* the leader's point, d^2 */
+    int fail;               /* an evaluation had no enclosure */
+} lk_ctx;
+
+typedef struct piece {
+    int kind;          /* DRAGON_LINE, DRAGON_ARC, DRAGON_SPIRAL */
+    int sg, mirror;    /* arc: +1 left, -1 right; spiral: dir (+1 outward), m (-1 mirrored) */
+    mpfr_t lo, hi;     /* its stretch of s, relaxed (infinite for an open spiral) */
+    mpfi_t s0, r, S0;  /* where its parameter starts; the radius (arc) or b (spiral); S there */
+    mpfi_t p[2], u[2]; /* line: E, T; arc: C, u0; spiral: O, R's (cos, sin) */
+} piece;
+
+struct check_path {
+    int n;
+    piece *q;
+    mpfr_t lo, hi;     /* the path's stretch */
+};
+
+static check_path *path_new(int n)
+{
+    check_path *P = calloc(1, sizeof *P);
+    if (P) P->q = calloc((size_t)n, sizeof *P->q);
+    if (!P || !P->q) { free(P); return NULL; }
+    P->n = n;
+    mpfr_inits2(CHECK_PREC, P->lo, P->hi, (mpfr_ptr)0);
+    mpfr_set_inf(P->lo, -1);
+    mpfr_set_inf(P->hi, 1);
+    for (int i = 0; i < n; ++i) {
+        piece *q = &P->q[i];
+        mpfr_inits2(CHECK_PREC, q->lo, q->hi, (mpfr_ptr)0);
+        mpfi_t *all[] = {&q->s0, &q->r, &q->S0, &q->p[0], &q->p[1], &q->u[0], &q->u[1]};
+        for (size_t j = 0; j < sizeof all / sizeof *all; ++j) mpfi_init2(*all[j], CHECK_PREC), mpfi_set_ui(*all[j], 0);
+        mpfi_set_ui(q->u[0], 1); /* no rotation */
+        mpfr_set_inf(q->lo, -1);
+        mpfr_set_inf(q->hi, 1);
+        q->mirror = 1;
+    }
+    return P;
+}
+
+void check_path_free(check_path *P)
+{
+    if (!P) return;
+    for (int i = 0; i < P->n; ++i) {
+        piece *q = &P->q[i];
+        mpfr_clears(q->lo, q->hi, (mpfr_ptr)0);
+        mpfi_t *all[] = {&q->s0, &q->r, &q->S0, &q->p[0], &q->p[1], &q->u[0], &q->u[1]};
+        for (size_t j = 0; j < sizeof all / sizeof *all; ++j) mpfi_clear(*all[j]);
+    }
+    mpfr_clears(P->lo, P->hi, (mpfr_ptr)0);
+    free(P->q);
+    free(P);
+}
+
+/* piece q a spiral of b, S = S0 at s0, travelled inward (sg = -1) or outward, mirrored (m = -1) */
+static void set_spiral(piece *q, mpfi_srcptr b, mpfi_srcptr S0, int sg, int m)
+{
+    q->kind = DRAGON_SPIRAL;
+    q->sg = sg;
+    q->mirror = m;
+    mpfi_set(q->r, b);
+    mpfi_set(q->S0, S0);
+}
+
+check_path *check_path_spiral(const check_model *m)
+{
+    /* one open inward spiral piece, s = 0 at the start: S(theta) = S(theta_s) - s */
+    check_path *P = path_new(1);
+    if (P) set_spiral(P->q, m->b, m->S_s, -1, 1);
+    return P;
+}
+
+check_path *check_path_uturn(const check_uturn *u)
+{
+    check_path *P = path_new(4);
+    if (!P) return NULL;
+    piece *q = P->q;
+    /* the spiral in (s <= 0, inward) and out (s >= length, mirrored, outward): S = S_a there */
+    set_spiral(&q[0], u->b, u->Sa, -1, 1);
+    mpfr_set_zero(q[0].hi, 1);
+    set_spiral(&q[3], u->b, u->Sa, 1, -1);
+    mpfi_get_left(q[3].lo, u->length);
+    mpfi_set(q[3].s0, u->length);
+    /* arc 1 clockwise from A (ray -N about C1), arc 2 counter-clockwise from the joint */
+    q[1].kind = q[2].kind = DRAGON_ARC;
+    q[1].sg = -1;
+    q[2].sg = 1;
+    mpfr_set_zero(q[1].lo, 1);
+    mpfi_get_right(q[1].hi, u->len1);
+    mpfi_get_left(q[2].lo, u->len1);
+    mpfi_get_right(q[2].hi, u->length);
+    mpfi_set(q[2].s0, u->len1);
+    mpfi_set(q[1].r, u->r1);
+    mpfi_set(q[2].r, u->r2);
+    for (int i = 0; i < 2; ++i) {
+        mpfi_set(q[1].p[i], u->C1[i]);
+        mpfi_neg(q[1].u[i], u->N[i]);
+        mpfi_set(q[2].p[i], u->C2[i]);
+        mpfi_set(q[2].u[i], u->V2[i]);
+    }
+    return P;
+}
+
+/* a double theta with S(theta) ~ S (libdragon's: a hint only) */
+static double theta_hint(double b, double S)
+{
+    double th = 0;
+    return dragon_spiral_theta_of_arclength(b, fmax(S, 0), &th, NULL) == DRAGON_OK ? th : NAN;
+}
+
+/* (o0, o1) = the rotation with cosine c and sine s of (v0, v1) (o may not be v) */
+static void rotcs(mpfi_ptr o0, mpfi_ptr o1, mpfi_srcptr v0, mpfi_srcptr v1, mpfi_srcptr c, mpfi_srcptr s)
+{
+    IV(t);
+    mpfi_mul(o0, c, v0);
+    mpfi_mul(t, s, v1);
+    mpfi_sub(o0, o0, t);
+    mpfi_mul(o1, s, v0);
+    mpfi_mul(t, c, v1);
+    mpfi_add(o1, o1, t);
+    mpfi_clear(t);
+}
+
+/* a spiral piece at the angle th: its point R (m b th (cos, sin)) + O and unit tangent
+   R (dir m P' / |P'|), |P'| = b sqrt(1 + th^2) */
+static void spiral_at(const piece *q, mpfi_srcptr th, mpfi_ptr p[2], mpfi_ptr t[2])
+{
+    IV(c); IV(s); IV(a); IV(v0); IV(v1);
+    mpfi_cos(c, th);
+    mpfi_sin(s, th);
+    mpfi_mul(a, q->r, th);
+    if (q->mirror < 0) mpfi_neg(a, a);
+    mpfi_mul(v0, a, c);
+    mpfi_mul(v1, a, s);
+    rotcs(p[0], p[1], v0, v1, q->u[0], q->u[1]);
+    mpfi_add(p[0], p[0], q->p[0]);
+    mpfi_add(p[1], p[1], q->p[1]);
+    mpfi_mul(a, th, s);
+    mpfi_sub(v0, c, a); /* P' / b */
+    mpfi_mul(a, th, c);
+    mpfi_add(v1, s, a);
+    mpfi_sqr(a, th);
+    mpfi_add_ui(a, a, 1);
+    mpfi_sqrt(a, a);
+    if (q->sg * q->mirror < 0) mpfi_neg(a, a);
+    mpfi_div(v0, v0, a);
+    mpfi_div(v1, v1, a);
+    rotcs(t[0], t[1], v0, v1, q->u[0], q->u[1]);
+    mpfi_clear(c); mpfi_clear(s); mpfi_clear(a); mpfi_clear(v0); mpfi_clear(v1);
+}
+
+/* an arc piece at the turn a (radians, signed): point C + r R(a) u0, tangent sg u^perp */
+static void arc_at(const piece *q, mpfi_srcptr a, mpfi_ptr p[2], mpfi_ptr t[2])
+{
+    IV(c); IV(s);
+    mpfi_cos(c, a);
+    mpfi_sin(s, a);
+    rotcs(t[1], t[0], q->u[0], q->u[1], c, s); /* the ray (t[1], t[0]) */
+    for (int i = 0; i < 2; ++i) {
+        mpfi_mul(p[i], q->r, t[1 - i]);
+        mpfi_add(p[i], p[i], q->p[i]);
+    }
+    if (q->sg > 0) mpfi_neg(t[0], t[0]); /* sg (-ray_y, ray_x) */
+    else mpfi_neg(t[1], t[1]);
+    mpfi_clear(c); mpfi_clear(s);
+}
+
+/* piece q over J (inside its stretch): 0 if a spiral angle is not proven */
+static int piece_eval(const piece *q, mpfi_srcptr J, mpfi_ptr p[2], mpfi_ptr t[2])
+{
+    IV(a); IV(th);
+    int ok = 1;
+    mpfi_sub(a, J, q->s0);
+    if (q->kind == DRAGON_LINE)
+        for (int i = 0; i < 2; ++i) {
+            mpfi_mul(p[i], a, q->u[i]);
+            mpfi_add(p[i], p[i], q->p[i]);
+            mpfi_set(t[i], q->u[i]);
+        }
+    else if (q->kind == DRAGON_ARC) {
+        mpfi_div(a, a, q->r);
+        if (q->sg < 0) mpfi_neg(a, a);
+        arc_at(q, a, p, t);
+    } else {
+        if (q->sg < 0) mpfi_neg(a, a);
+        mpfi_add(a, a, q->S0); /* S = S0 + dir (s - s0) */
+        ok = mpfi_is_strictly_pos(a) && check_spiral_angle(q->r, a, theta_hint(mpfi_get_d(q->r), mpfi_get_d(a)), th);
+        if (ok) spiral_at(q, th, p, t);
+    }
+    mpfi_clear(a); mpfi_clear(th);
+    return ok;
+}
+
+int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1, mpfi_ptr t0, mpfi_ptr t1)
+{
+    mpfi_ptr p[2] = {p0, p1}, t[2] = {t0, t1};
+    IV(J); IV(dom);
+    mpfi_t pp[2], tt[2];
+    for (int i = 0; i < 2; ++i) { mpfi_init2(pp[i], CHECK_PREC); mpfi_init2(tt[i], CHECK_PREC); }
+    mpfi_ptr pq[2] = {pp[0], pp[1]}, tq[2] = {tt[0], tt[1]};
+    mpfi_interv_fr(dom, P->lo, P->hi);
+    int any = 0, ok = mpfi_bounded_p(X) && mpfi_is_inside(X, dom);
+    for (int j = 0; ok && j < P->n; ++j) {
+        mpfi_interv_fr(dom, P->q[j].lo, P->q[j].hi);
+        mpfi_intersect(J, X, dom);
+        if (mpfi_is_empty(J)) continue;
+        ok = piece_eval(&P->q[j], J, pq, tq);
+        for (int i = 0; ok && i < 2; ++i) {
+            if (any) {
+                mpfi_union(p[i], p[i], pp[i]);
+                mpfi_union(t[i], t[i], tt[i]);
+            } else {
+                mpfi_set(p[i], pp[i]);
+                mpfi_set(t[i], tt[i]);
+            }
+        }
+        any = 1;
+    }
+    for (int i = 0; i < 2; ++i) { mpfi_clear(pp[i]); mpfi_clear(tt[i]); }
+    mpfi_clear(J); mpfi_clear(dom);
+    return ok && any;
+}
+
+/* a piece's decimal text (an absent number: 0) */
+static int text(mpfi_t x, const dragon_number_t *n) { return check_decimal(x, n->present ? n->text : "0"); }
+
+check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
+{
+    const dragon_path_text_t *pt = &c->path_text;
+    check_path *P = pt->n > 0 ? path_new(pt->n) : NULL;
+    if (!P) { snprintf(why, nwhy, "the model has no path, or out of memory"); return NULL; }
+    IV(s); IV(L); IV(a); IV(w); IV(pi); IV(th);
+    mpfi_set_ui(s, 0);
+    mpfi_t E[2], T[2], v[2];
+    mpfi_ptr Ep[2] = {E[0], E[1]}, Tp[2] = {T[0], T[1]}, vp[2] = {v[0], v[1]};
+    for (int i = 0; i < 2; ++i) { mpfi_init2(E[i], CHECK_PREC); mpfi_init2(T[i], CHECK_PREC); mpfi_init2(v[i], CHECK_PREC); }
+    mpfi_const_pi(pi);
+    int ok = text(E[0], &pt->start[0]) && text(E[1], &pt->start[1]) && text(a, &pt->heading);
+    mpfi_cos(T[0], a);
+    mpfi_sin(T[1], a);
+    mpfr_set_zero(P->lo, 1);
+    for (int i = 0; ok && i < pt->n; ++i) {
+        piece *q = &P->q[i];
+        const dragon_piece_spec_t *sp = &pt->specs[i];
+        const dragon_piece_text_t *tx = &pt->text[i];
+        q->kind = sp->kind;
+        mpfi_set(q->s0, s);
+        mpfi_get_left(q->lo, s);
+        for (int j = 0; j < 2; ++j) mpfi_set(q->p[j], E[j]), mpfi_set(q->u[j], T[j]);
+        if (q->kind == DRAGON_LINE) {
+            ok = text(L, &tx->length);
+            for (int j = 0; j < 2; ++j) {
+                mpfi_mul(a, L, T[j]);
+                mpfi_add(E[j], E[j], a);
+            }
+        } else if (q->kind == DRAGON_ARC) {
+            ok = text(q->r, &tx->radius) && text(w, &tx->sweep);
+            q->sg = sp->sweep > 0 ? 1 : -1; /* the sign of a nonzero decimal */
+            /* centre E + sg r (-T_y, T_x); start ray u0 = sg (T_y, -T_x) */
+            mpfi_set(q->u[0], T[1]);
+            mpfi_neg(q->u[1], T[0]);
+            if (q->sg < 0) mpfi_neg(q->u[0], q->u[0]), mpfi_neg(q->u[1], q->u[1]);
+            for (int j = 0; j < 2; ++j) {
+                mpfi_mul(a, q->r, q->u[j]);
+                mpfi_sub(q->p[j], E[j], a);
+            }
+            mpfi_abs(L, w);
+            mpfi_mul(L, L, q->r);
+            arc_at(q, w, Ep, Tp);
+        } else {
+            ok = text(q->r, &tx->pitch) && text(th, &tx->from) && text(w, &tx->to) && mpfi_is_strictly_pos(q->r);
+            mpfi_div(q->r, q->r, pi);
+            mpfi_div_ui(q->r, q->r, 2); /* b */
+            q->sg = sp->to > sp->from ? 1 : -1;
+            q->mirror = sp->mirror ? -1 : 1;
+            check_arclength(q->S0, th, q->r);
+            check_arclength(L, w, q->r);
+            mpfi_sub(L, L, q->S0);
+            if (q->sg < 0) mpfi_neg(L, L);
+            /* its own start: unmoved */
+            for (int j = 0; j < 2; ++j) mpfi_set_ui(q->u[j], j == 0), mpfi_set_ui(q->p[j], 0);
+            mpfi_t o[2], r[2];
+            mpfi_ptr op[2] = {o[0], o[1]}, rp[2] = {r[0], r[1]};
+            for (int j = 0; j < 2; ++j) { mpfi_init2(o[j], CHECK_PREC); mpfi_init2(r[j], CHECK_PREC); }
+            spiral_at(q, th, op, rp);
+            if (i > 0) { /* the rotation taking its start tangent r to T, then O = E - R o */
+                mpfi_mul(a, r[0], T[0]);
+                mpfi_mul(w, r[1], T[1]);
+                mpfi_add(q->u[0], a, w);
+                mpfi_mul(a, r[0], T[1]);
+                mpfi_mul(w, r[1], T[0]);
+                mpfi_sub(q->u[1], a, w);
+                rotcs(v[0], v[1], o[0], o[1], q->u[0], q->u[1]);
+                mpfi_sub(q->p[0], E[0], v[0]);
+                mpfi_sub(q->p[1], E[1], v[1]);
+            }
+            for (int j = 0; j < 2; ++j) { mpfi_clear(o[j]); mpfi_clear(r[j]); }
+            ok = ok && text(w, &tx->to);
+            spiral_at(q, w, Ep, vp);
+            mpfi_set(T[0], v[0]);
+            mpfi_set(T[1], v[1]);
+        }
+        ok = ok && mpfi_is_strictly_pos(L);
+        mpfi_add(s, s, L);
+        mpfi_get_right(q->hi, s);
+    }
+    mpfi_get_left(P->hi, s);
+    if (!ok) snprintf(why, nwhy, "the path's pieces are not decimals of a path");
+    for (int i = 0; i < 2; ++i) { mpfi_clear(E[i]); mpfi_clear(T[i]); mpfi_clear(v[i]); }
+    mpfi_clear(s); mpfi_clear(L); mpfi_clear(a); mpfi_clear(w); mpfi_clear(pi); mpfi_clear(th);
+    if (!ok) { check_path_free(P); P = NULL; }
+    return P;
+}
+
+/* F(s) = |P(s) - P_k|^2 - d^2 and F'(s) = 2 (P(s) - P_k) . T(s) over the interval X */
+static void link_fn(void *ctx, mpfi_t out, mpfi_srcptr X, int deriv)
+{
+    lk_ctx *x = ctx;
+    mpfi_t p[2], t[2];
+    IV(e);
+    for (int i = 0; i < 2; ++i) { mpfi_init2(p[i], CHECK_PREC); mpfi_init2(t[i], CHECK_PREC); }
+    if (!check_path_eval(x->P, X, p[0], p[1], t[0], t[1])) {
+        x->fail = 1;
+        mpfi_interv_d(out, -INFINITY, INFINITY); /* no knowledge: no sign, no Newton step */
+    } else {
+        mpfi_sub(p[0], p[0], x->px);
+        mpfi_sub(p[1], p[1], x->py);
+        if (deriv) {
+            mpfi_mul(out, p[0], t[0]);
+            mpfi_mul(e, p[1], t[1]);
+            mpfi_add(out, out, e);
+            mpfi_mul_ui(out, out, 2);
+        } else {
+            mpfi_sqr(out, p[0]);
+            mpfi_sqr(e, p[1]);
+            mpfi_add(out, out, e);
+            mpfi_sub(out, out, x->d2);
+        }
+    }
+    for (int i = 0; i < 2; ++i) { mpfi_clear(p[i]); mpfi_clear(t[i]); }
+    mpfi_clear(e);
+}
+
+/* F < 0 over [a, b], halving up to depth times (budget: intervals left) */
+static int cover_negative(lk_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int depth, long *budget)
+{
+    IV(J); IV(F);
+    mpfi_interv_fr(J, a, b);
+    x->fail = 0;
+    link_fn(x, F, J, 0);
+    int ok = !x->fail && mpfi_is_strictly_neg(F);
+    if (!ok && depth > 0 && --*budget > 0) {
+        mpfr_t mid;
+        mpfr_init2(mid, CHECK_PREC);
+        mpfi_mid(mid, J);
+        ok = cover_negative(x, a, mid, depth - 1, budget) && cover_negative(x, mid, b, depth - 1, budget);
+        mpfr_clear(mid);
+    }
+    mpfi_clear(J); mpfi_clear(F);
+    return ok;
+}
+
+/* Handle k + 1 behind handle k (arc length Sk, point x->px, x->py, spacing d): s holds the
+   first root behind, F(s) = 0 with F < 0 on (s, s_k): F' < 0 on W = [inf s, sup s + delta]
+   gives F < 0 on (root, sup W]; halving shows it on [sup W, sup Sk - inf d]; and for s'
+   above that, |P(s') - P_k| <= s_k - s' < d. 1 when proven, else 0 with why. */
+static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mpfi_t s, int k, char *why, size_t nwhy)
+{
+    x->fail = 0;
+    if (!check_newton(link_fn, x, hint, 0.0, s) || x->fail) {
+        snprintf(why, nwhy, "handle %d: no interval Newton step from the hint contracted onto the link's root", k + 1);
+        return 0;
+    }
+    IV(W); IV(dF); IV(t);
+    mpfr_t a, b;
+    mpfr_inits2(CHECK_PREC, a, b, (mpfr_ptr)0);
+    mpfi_get_right(a, s);
+    mpfi_get_left(b, Sk);
+    int ok = mpfr_less_p(a, b);
+    if (!ok) snprintf(why, nwhy, "handle %d: the link's root is not proven behind handle %d", k + 1, k);
+    int shown = 0;
+    for (int i = 0; ok && i < 5 && !shown; ++i) {
+        mpfi_div_ui(t, d, 4u << (2 * i)); /* d / 4, d / 16, ... */
+        mpfi_get_left(b, t);
+        mpfr_add(b, a, b, MPFR_RNDD);
+        mpfi_get_left(a, s);
+        mpfi_interv_fr(W, a, b);
+        mpfi_get_right(a, s);
+        x->fail = 0;
+        link_fn(x, dF, W, 1);
+        shown = !x->fail && mpfi_is_strictly_neg(dF);
+    }
+    if (ok && !shown) {
+        snprintf(why, nwhy, "handle %d: the distance to handle %d is not proven to grow through the root", k + 1, k);
+        ok = 0;
+    }
+    if (ok) {
+        mpfr_t e;
+        mpfr_init2(e, CHECK_PREC);
+        mpfi_get_right(a, W);
+        mpfi_get_right(b, Sk);
+        mpfi_get_left(e, d);
+        mpfr_sub(b, b, e, MPFR_RNDU); /* sup Sk - inf d, rounded up */
+        long budget = 4096;
+        if (mpfr_less_p(a, b) && !cover_negative(x, a, b, 30, &budget)) {
+            snprintf(why, nwhy, "handle %d: another root behind handle %d, nearer than this one, is not ruled out", k + 1, k);
+            ok = 0;
+        }
+        mpfr_clear(e);
+    }
+    mpfr_clears(a, b, (mpfr_ptr)0);
+    mpfi_clear(W); mpfi_clear(dF); mpfi_clear(t);
+    return ok;
+}
+
+/* the solver's arc lengths with the head at s0 (libdragon's chain in doubles: hints) */
+static int path_hints(const dragon_case_t *c, double s0, double *h, int n)
+{
+    dragon_uturn_t du;
+    dragon_state_t *st = dragon_state_alloc(c->model.benches);
+    int ok = st && (c->uturn_path ? dragon_uturn_init(c->model.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
+                                        dragon_uturn_chain(&c->model, &du, s0, st) == DRAGON_OK
+                                  : c->path && dragon_path_chain(&c->model, c->path, s0, st) == DRAGON_OK) &&
+             st->n_handles == n;
+    for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
+    dragon_state_free(st);
+    return ok;
+}
+
+check_path *check_path_of(const dragon_case_t *c, char *why, size_t nwhy)
+{
+    if (!c->uturn_path) return check_path_model(c, why, nwhy);
+    check_uturn u;
+    check_path *P = NULL;
+    if (check_uturn_init(&u, c->model_text.pitch.text, c->radius.text, c->ratio.text, why, nwhy) && !(P = check_path_uturn(&u)))
+        snprintf(why, nwhy, "out of memory");
+    check_uturn_clear(&u);
+    return P;
+}
+
+/* the troupe on P with the head at arc length s0 (an interval) from the hints h (t from
+   check_troupe_init): arc lengths, points, speeds */
+int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, check_troupe *t, char *why, size_t nwhy)
+{
+    const int n = t->n;
+    mpfi_t *tg = malloc(sizeof(mpfi_t) * (size_t)n * 2);
+    int ok = tg != NULL;
+    if (!ok) snprintf(why, nwhy, "out of memory");
+    for (int k = 0; tg && k < 2 * n; ++k) mpfi_init2(tg[k], CHECK_PREC);
+    IV(q); IV(num); IV(den); IV(sd); IV(d2);
+    lk_ctx x = {P, NULL, NULL, d2, 0};
+    mpfi_set(t->th[0], s0);
+    for (int k = 0; ok && k < n; ++k) {
+        if (!check_path_eval(P, t->th[k], t->x[k], t->y[k], tg[2 * k], tg[2 * k + 1])) {
+            snprintf(why, nwhy, "handle %d: its place on the path is not enclosed (off the path, or a spiral angle not proven)", k);
+            ok = 0;
+            break;
+        }
+        if (k + 1 == n) break;
+        x.px = t->x[k];
+        x.py = t->y[k];
+        mpfi_sqr(d2, t->m.d[k]);
+        ok = link_behind(&x, t->th[k], t->m.d[k], h[k + 1], t->th[k + 1], k, why, nwhy);
+    }
+    /* speeds: D . (sdot_{k+1} T_{k+1} - sdot_k T_k) = 0, sdot_0 = v */
+    mpfi_set(sd, t->m.v);
+    for (int k = 0; ok && k < n; ++k) {
+        mpfi_abs(t->sp[k], sd);
+        if (k + 1 == n) break;
+        mpfi_sub(q, t->x[k + 1], t->x[k]);
+        mpfi_mul(num, q, tg[2 * k]);
+        mpfi_mul(den, q, tg[2 * k + 2]);
+        mpfi_sub(q, t->y[k + 1], t->y[k]);
+        mpfi_mul(q, q, tg[2 * k + 1]);
+        mpfi_add(num, num, q);
+        mpfi_sub(q, t->y[k + 1], t->y[k]);
+        mpfi_mul(q, q, tg[2 * k + 3]);
+        mpfi_add(den, den, q);
+        if (!(mpfi_is_strictly_pos(den) || mpfi_is_strictly_neg(den))) {
+            snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero", k + 1);
+            ok = 0;
+            break;
+        }
+        mpfi_mul(sd, sd, num);
+        mpfi_div(sd, sd, den);
+    }
+    for (int k = 0; tg && k < 2 * n; ++k) mpfi_clear(tg[k]);
+    free(tg);
+    mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(sd); mpfi_clear(d2);
+    return ok;
+}
+
+
+int check_path_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
+                      char *why, size_t nwhy)
+{
+    if (!check_troupe_init(c, t, why, nwhy)) return 0;
+    check_path *P = check_path_of(c, why, nwhy);
+    double *h = malloc(sizeof(double) * (size_t)t->n);
+    int ok = P && h;
+    if (P && !h) snprintf(why, nwhy, "out of memory");
+    IV(q); IV(hd);
+    /* the head: at arc length *s0 (a double: exact), or head + v t (head = 0 on the U-turn) */
+    if (ok && s0) mpfi_set_d(q, *s0);
+    else if (ok && check_decimal(q, time_text) && (c->uturn_path || check_decimal(hd, c->path_text.head.text))) {
+        mpfi_mul(q, t->m.v, q);
+        if (!c->uturn_path) mpfi_add(q, q, hd);
+    } else if (ok) {
+        snprintf(why, nwhy, "the instant %s or the path's head is not a decimal", time_text);
+        ok = 0;
+    }
+    if (ok && hints) ok = check_hints_read(hints, h, t->n, "s", why, nwhy);
+    else if (ok && !path_hints(c, mpfi_get_d(q), h, t->n)) {
+        snprintf(why, nwhy, "the solver gives no chain on the path at %s to start from", time_text);
+        ok = 0;
+    }
+    ok = ok && check_troupe_on(P, q, h, t, why, nwhy);
+    mpfi_clear(q); mpfi_clear(hd);
+    free(h);
+    check_path_free(P);
+    return ok;
+}
+
+void check_path_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r)
+{
+    /* REFUTED: an overlap with the head at s0, head + v from <= s0 <= head + v time (exact
+       rationals; head = 0 on the U-turn) */
+    r->accepted = 0;
+    const json_t *w = json_object_get(cert, "witness"), *hp = json_object_get(w, "head_positions"), *pair = json_object_get(w, "pair");
+    const double s0 = json_number_value(json_array_get(hp, 0));
+    int k = -1, m = -1;
+    if (!(json_array_size(hp) == 2 && json_is_real(json_array_get(hp, 0)) && json_is_real(json_array_get(hp, 1)) && isfinite(s0) &&
+          s0 == json_number_value(json_array_get(hp, 1)) && json_array_size(pair) == 2 &&
+          check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
+          check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m))) {
+        snprintf(r->why, sizeof r->why, "the witness has no head position (one number) and pair of an overlap");
+        return;
+    }
+    mpq_t q, v, lo, hi, h0;
+    mpq_inits(q, v, lo, hi, h0, NULL);
+    mpq_set_d(q, s0);
+    const int dec = check_decimal_q(v, c->model_text.head_speed.text) && check_decimal_q(lo, c->from.text) &&
+                    check_decimal_q(hi, c->time.text) && (c->uturn_path || check_decimal_q(h0, c->path_text.head.text));
+    mpq_mul(lo, lo, v);
+    mpq_mul(hi, hi, v);
+    mpq_add(lo, lo, h0);
+    mpq_add(hi, hi, h0);
+    char at[96];
+    snprintf(at, sizeof at, "head position %.17g m", s0);
+    if (!dec) snprintf(r->why, sizeof r->why, "the head speed, claim.from or claim.time is not a decimal");
+    else if (mpq_cmp(q, lo) < 0 || mpq_cmp(q, hi) > 0)
+        snprintf(r->why, sizeof r->why, "the overlap's %s is not within head + v [%s, %s] s", at, c->from.text, c->time.text);
+    else if (check_overlap(c, at, &s0, k, m, json_object_get(json_object_get(w, "geometry"), "point"), r->why, sizeof r->why)) {
+        r->accepted = 1;
+        snprintf(r->why, sizeof r->why, "benches %d and %d overlap on the %s at %s, within [%s, %s] s", k, m,
+                 c->uturn_path ? "U-turn" : "path", at, c->from.text,
+                 c->time.text);
+    }
+    mpq_clears(q, v, lo, hi, h0, NULL);
+}
