@@ -282,7 +282,8 @@ check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
             }
         } else if (q->kind == DRAGON_ARC) {
             ok = text(q->r, &tx->radius) && text(w, &tx->sweep);
-            q->sg = sp->sweep > 0 ? 1 : -1; /* the sign of a nonzero decimal */
+            q->sg = mpfi_is_strictly_pos(w) ? 1 : -1; /* the sweep's sign, proven below */
+            ok = ok && (mpfi_is_strictly_pos(w) || mpfi_is_strictly_neg(w));
             /* centre E + sg r (-T_y, T_x); start ray u0 = sg (T_y, -T_x) */
             mpfi_set(q->u[0], T[1]);
             mpfi_neg(q->u[1], T[0]);
@@ -298,7 +299,7 @@ check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
             ok = text(q->r, &tx->pitch) && text(th, &tx->from) && text(w, &tx->to) && mpfi_is_strictly_pos(q->r);
             mpfi_div(q->r, q->r, pi);
             mpfi_div_ui(q->r, q->r, 2); /* b */
-            q->sg = sp->to > sp->from ? 1 : -1;
+            q->sg = mpfi_cmp(w, th) > 0 ? 1 : -1; /* to > from, or below (L > 0 proves it) */
             q->mirror = sp->mirror ? -1 : 1;
             check_arclength(q->S0, th, q->r);
             check_arclength(L, w, q->r);
@@ -429,7 +430,7 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
         mpfi_get_left(e, d);
         mpfr_sub(b, b, e, MPFR_RNDU); /* sup Sk - inf d, rounded up */
         long budget = 4096;
-        if (mpfr_less_p(a, b) && !cover_negative(x, a, b, 30, &budget)) {
+        if (!mpfr_number_p(a) || !mpfr_number_p(b) || (mpfr_less_p(a, b) && !cover_negative(x, a, b, 30, &budget))) {
             snprintf(why, nwhy, "handle %d: another root behind handle %d, nearer than this one, is not ruled out", k + 1, k);
             ok = 0;
         }
@@ -556,7 +557,7 @@ void check_path_safe_until(const json_t *cert, const dragon_case_t *c, check_res
     const json_t *w = json_object_get(cert, "witness"), *hp = json_object_get(w, "head_positions"), *pair = json_object_get(w, "pair");
     const double s0 = json_number_value(json_array_get(hp, 0));
     int k = -1, m = -1;
-    if (!(json_array_size(hp) == 2 && json_is_real(json_array_get(hp, 0)) && json_is_real(json_array_get(hp, 1)) && isfinite(s0) &&
+    if (!(json_array_size(hp) == 2 && json_is_number(json_array_get(hp, 0)) && json_is_number(json_array_get(hp, 1)) && isfinite(s0) &&
           s0 == json_number_value(json_array_get(hp, 1)) && json_array_size(pair) == 2 &&
           check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
           check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m))) {
