@@ -79,7 +79,8 @@ void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
 void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k);
 
 /* The troupe on the spiral at a decimal instant (time_text), or with the head at the
-   angle *angle (a double; then time_text only names it in messages): every handle's arc
+   angle *angle (a double; then time_text only names it in messages; on a path: as
+   check_path_troupe, *angle the head's arc length): every handle's arc
    length from the start (th), position and speed enclosed, from hints (the certificate's
    "theta" angles, or NULL: the solver's, libdragon's chain in doubles, hints as well). */
 typedef struct check_troupe {

@@ -165,9 +165,7 @@ int check_overlap(const dragon_case_t *c, const char *time_text, const double *a
 {
     if (!pair_ok(c, &k, &m, why, nwhy)) return 0;
     check_troupe t;
-    int ok = (c->uturn_path || c->path ? check_path_troupe(c, time_text, angle, NULL, &t, why, nwhy)
-                            : check_troupe_at(c, time_text, angle, NULL, &t, why, nwhy)) &&
-             overlap_in(&t, k, m, point, time_text, why, nwhy);
+    int ok = check_troupe_at(c, time_text, angle, NULL, &t, why, nwhy) && overlap_in(&t, k, m, point, time_text, why, nwhy);
     check_troupe_clear(&t);
     return ok;
 }
@@ -176,8 +174,8 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
 {
     r->accepted = 0;
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
-    const json_t *hints = json_object_get(json_object_get(cert, "hints"), "theta");
-    if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.theta (the handles' angles)"); return; }
+    const json_t *hints = json_object_get(json_object_get(cert, "hints"), c->path ? "s" : "theta");
+    if (!json_is_array(hints)) { snprintf(r->why, sizeof r->why, "no hints.%s", c->path ? "s" : "theta"); return; }
     int k = c->pair[0], m = c->pair[1];
     if (!pair_ok(c, &k, &m, r->why, sizeof r->why)) return;
     check_troupe t;

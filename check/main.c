@@ -51,7 +51,7 @@ static int check_file(const char *path, check_result *r)
                          dragon_claim_kind_name(c.kind));
             else if (c.kind == DRAGON_CLAIM_STATE)
                 check_state(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_COLLISION_AT && !c.path && !c.uturn_path)
+            else if (c.kind == DRAGON_CLAIM_COLLISION_AT)
                 check_collision_at(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && !c.path && !c.uturn_path)
                 check_safe_until(cert, &c, r);

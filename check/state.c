@@ -407,6 +407,7 @@ int check_hints_read(const json_t *hints, double *h, int n, const char *name, ch
 int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
                     char *why, size_t nwhy)
 {
+    if (c->uturn_path || c->path) return check_path_troupe(c, time_text, angle, hints, t, why, nwhy);
     /* on the spiral as a path (check_path_spiral): the head at s_0 = v t, or S(theta_s) - S(angle) */
     if (!check_troupe_init(c, t, why, nwhy)) return 0;
     double *h = malloc(sizeof(double) * (size_t)t->n);
@@ -496,8 +497,7 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
     }
     check_troupe st;
     IV(tol);
-    if (c->uturn_path || c->path ? check_path_troupe(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)
-                      : check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
+    if (check_troupe_at(c, c->time.text, NULL, hints, &st, r->why, sizeof r->why)) {
         if (!check_decimal(tol, c->tolerance.text)) snprintf(r->why, sizeof r->why, "claim.tolerance is not a decimal");
         else {
             const json_t *w = json_object_get(cert, "refuted");

@@ -449,13 +449,19 @@ BOOST_AUTO_TEST_CASE(uturn_overlaps_refute_safe_until_in_their_window)
 namespace {
 // a state claim of every handle of the case's troupe on its path at time t, from
 // dragon trace --case (12 digits, tolerance 1e-9), written next to the case
-std::string path_state_case(const Dir &d, const std::string &name, const std::string &model, double t)
+// (trace: dragon trace's options for the troupe; none: the model's, by --case; claim:
+// the claim's members before its time)
+std::string path_state_case(const Dir &d, const std::string &name, const std::string &model, double t,
+                            const std::string &trace = "", const std::string &claim = "")
 {
     const std::string m = d.path + "/" + name + ".model";
     std::ofstream(m) << R"({"id":")" << name << R"(","model":)" << model
                      << R"(,"claim":{"kind":"state","time":0,"tolerance":1,"handles":[{"index":0,"x":0}]}})";
-    Run tr = sh(DRAGON_BIN + std::string(" trace --case ") + m + " --from " + std::to_string(t) + " --to " + std::to_string(t) +
+    char ts[40];
+    std::snprintf(ts, sizeof ts, "%.17g", t);
+    Run tr = sh(DRAGON_BIN + std::string(" trace ") + (trace.empty() ? "--case " + m : trace) + " --from " + ts + " --to " + ts +
                 " --format json");
+    BOOST_TEST_INFO(name << ": " << tr.err);
     BOOST_REQUIRE_EQUAL(tr.status, 0);
     json_error_t e;
     json_t *j = json_loads(tr.out.c_str(), 0, &e);
@@ -463,7 +469,7 @@ std::string path_state_case(const Dir &d, const std::string &name, const std::st
     const json_t *hs = json_object_get(json_array_get(json_object_get(j, "instants"), 0), "handles");
     std::ostringstream c;
     c.precision(12);
-    c << R"({"id":")" << name << R"(","model":)" << model << R"(,"claim":{"kind":"state","time":)" << t
+    c << R"({"id":")" << name << R"(","model":)" << model << R"(,"claim":{"kind":"state",)" << claim << R"("time":)" << ts
       << R"(,"tolerance":1e-9,"handles":[)";
     for (size_t i = 0; i < json_array_size(hs); ++i) {
         const json_t *h = json_array_get(hs, i);
@@ -516,6 +522,93 @@ BOOST_AUTO_TEST_CASE(path_state_certificates_follow_every_piece)
         BOOST_TEST_INFO(m.now << ": " << r.out << r.err);
         BOOST_CHECK_EQUAL(r.status, 1);
         BOOST_CHECK_NE(r.out.find("REJECTED"), std::string::npos);
+    }
+}
+
+// A property: every state claim dragon-verify certifies, at random instants of random
+// troupes on the spiral, the U-turn and random paths of lines and arcs, dragon-check
+// accepts (the claims are the solver's values to 12 digits, tolerance 1e-9).
+BOOST_AUTO_TEST_CASE(random_state_claims_certified_are_accepted)
+{
+    Dir d;
+    unsigned long long seed = 20261223;
+    auto rnd = [&](double lo, double hi) {
+        seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+        return lo + (hi - lo) * (double)(seed >> 11) / 9007199254740992.0;
+    };
+    auto num = [](double x) { char b[40]; std::snprintf(b, sizeof b, "%.6g", x); return std::string(b); };
+    std::string files;
+    for (int i = 0; i < 24; ++i) {
+        const std::string name = "r" + std::to_string(i), nb = std::to_string((int)rnd(5, 40));
+        std::string f;
+        if (i % 3 == 0) {
+            const std::string p = num(rnd(0.45, 1.2));
+            f = path_state_case(d, name, R"({"benches":)" + nb + R"(,"pitch":)" + p + "}", rnd(0, 200),
+                                "--pitch " + p + " --benches " + nb);
+        } else if (i % 3 == 1) {
+            const std::string p = num(rnd(1.2, 2)), r = num(rnd(3, 5.5)), q = num(rnd(0.6, 3));
+            f = path_state_case(d, name, R"({"benches":)" + nb + R"(,"pitch":)" + p + "}", rnd(-60, 60),
+                                "--path uturn --pitch " + p + " --radius " + r + " --ratio " + q + " --benches " + nb,
+                                R"("path":"uturn","radius":)" + r + R"(,"ratio":)" + q + ",");
+        } else {
+            const double L0 = rnd(70, 100);  // the troupe behind the head on it at t = 0
+            std::string pieces = R"({"line":{"length":)" + num(L0) + "}}";
+            for (int j = 0; j < 3; ++j)
+                pieces += j % 2 ? R"(,{"line":{"length":)" + num(rnd(5, 30)) + "}}"
+                                : R"(,{"arc":{"radius":)" + num(rnd(1.5, 6)) + R"(,"sweep":)" + num((rnd(0, 1) < 0.5 ? -1 : 1) * rnd(0.3, 2.5)) + "}}";
+            f = path_state_case(d, name, R"({"benches":)" + nb + R"(,"path":{"start":[)" + num(rnd(-5, 5)) + "," + num(rnd(-5, 5)) +
+                                R"(],"heading":)" + num(rnd(-3, 3)) + R"(,"pieces":[)" + pieces + R"(,{"line":{"length":60}}],"head":)" +
+                                num(L0 - 1) + "}}", rnd(0, 40));
+        }
+        files += " " + f;
+    }
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + files);
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE(v.status == 0 || v.status == 1);
+    int certified = 0, accepted = 0;
+    for (int i = 0; i < 24; ++i) {
+        const std::string cert = d.path + "/r" + std::to_string(i) + ".json";
+        if (slurp(cert).find("\"verdict\":\"CERTIFIED\"") == std::string::npos) continue;
+        ++certified;
+        Run c = sh(CHECK + " " + cert);
+        BOOST_TEST_INFO(cert << ": " << c.out << c.err << "\n" << slurp(cert).substr(0, 2000));
+        BOOST_CHECK_EQUAL(c.status, 0);
+        accepted += c.status == 0;
+    }
+    BOOST_TEST_MESSAGE(certified << " of 24 certified, " << accepted << " accepted");
+    BOOST_CHECK_GE(certified, 20);  // a random path can turn tighter than a bench: its chain jumps
+}
+
+// collision_at on a model's path (the loop of path-loop-collides-by.json): the overlap
+// by the witness's point, the separation by an edge normal; the claim turned round,
+// REJECTED
+BOOST_AUTO_TEST_CASE(path_collision_at_certificates_are_accepted)
+{
+    Dir d;
+    const std::string model = R"({"benches":16,"path":{"pieces":[{"line":{"length":40}},{"arc":{"radius":2.8,"sweep":4.71238898038469}},)"
+                              R"({"line":{"length":30}}],"head":38}})";
+    std::ofstream(d.path + "/at.case") << R"({"id":"loop-at","model":)" << model
+                                       << R"(,"claim":{"kind":"collision_at","time":17.6,"pair":[0,10],"collides":true}})";
+    std::ofstream(d.path + "/apart.case") << R"({"id":"loop-apart","model":)" << model
+                                          << R"(,"claim":{"kind":"collision_at","time":10,"pair":[0,10],"collides":false}})";
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path + "/at.case " + d.path + "/apart.case");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    Run c = sh(CHECK + " " + d.path + "/loop-at.json " + d.path + "/loop-apart.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("loop-at.json: benches 0 and 10 overlap at t = 17.6 s: the witness point lies inside both"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("loop-apart.json: benches 0 and 10 are apart at t = 10 s"), std::string::npos);
+    for (const char *f : {"loop-at", "loop-apart"}) {
+        std::string p = mutate(d, d.path + "/" + f + ".json", std::string(f) + "-turned", [](json_t *j) {
+            std::string t = json_string_value(json_object_get(j, "case"));
+            const bool yes = t.find("\"collides\":true") != std::string::npos;
+            t.replace(t.find(yes ? "\"collides\":true" : "\"collides\":false"), yes ? 15 : 16, yes ? "\"collides\":false" : "\"collides\":true");
+            json_object_set_new(j, "case", json_string(t.c_str()));
+        });
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(f << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
     }
 }
 

@@ -25,7 +25,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     const char *verdict = verdict_name(o.verdict);
     std::string extra;
     bool checkable = false;
-    const bool path_state = c.kind == DRAGON_CLAIM_STATE && (c.uturn_path || c.path);
+    const bool path_state = (c.kind == DRAGON_CLAIM_STATE || c.kind == DRAGON_CLAIM_COLLISION_AT) && (c.uturn_path || c.path);
     if ((instant_on_spiral(c) || path_state) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
         // the solver's angles (on the U-turn its arc lengths): hints for the checker's interval Newton
         std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(c.model.benches), dragon_state_free);
