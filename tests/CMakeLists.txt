@@ -129,6 +129,11 @@ if(DRAGON_VERIFY)
   add_test(NAME shipped_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-certificates.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(shipped_certificates PROPERTIES LABELS "long" TIMEOUT 3600
                        PASS_REGULAR_EXPRESSION "check-certificates: [0-9]+ certificates, [0-9]+ accepted, 0 rejected")
+  # the audit's random claims of every kind on the spiral and the U-turn, certified and
+  # re-checked (~3 min on 2 cores); those on random paths are in test_check
+  add_test(NAME audit_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-certificates.sh ${CMAKE_BINARY_DIR} --audit 40 --seed 3)
+  set_tests_properties(audit_certificates PROPERTIES LABELS "long" TIMEOUT 3600
+                       PASS_REGULAR_EXPRESSION "check-certificates: [0-9]+ certificates, [0-9]+ accepted, 0 rejected")
 endif()
 
 # the kinematics core links alone (no jansson, libxlsxwriter or cairo)

@@ -612,6 +612,29 @@ BOOST_AUTO_TEST_CASE(path_collision_at_certificates_are_accepted)
     }
 }
 
+// The audit's random troupes on random paths (tight hairpins, first spirals, mixed
+// benches), certified by dragon-verify --audit --certificates: every certificate the
+// checker reads (state and collision_at on a path) is accepted.
+BOOST_AUTO_TEST_CASE(audit_claims_on_random_paths_are_accepted)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --audit 30 --seed 4 --paths random --no-progress --certificates " + d.path);
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    Run c = sh(CHECK + " " + d.path + "/*.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    int accepted = 0, unchecked = 0, rejected = 0;
+    std::istringstream in(c.out);
+    for (std::string l; std::getline(in, l);) {
+        if (l.rfind("ACCEPTED", 0) == 0) ++accepted;
+        else if (l.find(": not checked:") != std::string::npos) ++unchecked;
+        else if (l.rfind("REJECTED", 0) == 0) ++rejected;
+    }
+    BOOST_TEST_MESSAGE(accepted << " accepted, " << unchecked << " not checked");
+    BOOST_CHECK_EQUAL(rejected, 0);
+    BOOST_CHECK_GE(accepted, 12);  // the state and collision_at claims: half the kinds
+}
+
 namespace {
 // the arc length of a root of |P(s) - P(s_k)| = d on the U-turn path behind s_k other
 // than the first: scanning back from the first root past the point where the distance

@@ -1,5 +1,6 @@
 // audit.cpp - dragon-verify --audit (see audit.h for the contract and ranges).
 #include "audit.h"
+#include "certificate.h"
 #include "progress.h"
 #include "claims.h"
 #include <dragon.h>
@@ -453,6 +454,7 @@ int run_audit(const AuditOptions &o, FILE *out)
     Gen g(o.seed);
     Options opt;
     opt.budget_seconds = o.budget_seconds;
+    opt.reuse = o.cert_dir.empty();  // a certificate holds its whole proof
     long cert = 0, ref = 0, und = 0, declined = 0;
     auto t0 = Clock::now();
     std::string js = "[";
@@ -539,6 +541,12 @@ int run_audit(const AuditOptions &o, FILE *out)
                 j.early = "UNDECIDED  " + j.id + ": the loader refused the drawn claim: " + dragon_error_format(&e, buf, sizeof buf) + "\n";
             } else {
                 j.oc = decide_case(c, opt);
+                if (!o.cert_dir.empty() && (j.oc.verdict == Verdict::CERTIFIED || j.oc.verdict == Verdict::REFUTED)) {
+                    const std::string body = certificate_json(c, j.id, j.text, j.oc), path = o.cert_dir + "/" + certificate_name(j.id);
+                    char why[512] = "";
+                    if (dragon_output_write_all(path.c_str(), body.data(), body.size(), why, sizeof why) != DRAGON_OK)
+                        j.oc.sentence += std::string(" [certificate not written: ") + why + "]";
+                }
                 dragon_case_free(&c);
             }
             std::lock_guard<std::mutex> g(mu);

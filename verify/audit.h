@@ -46,6 +46,7 @@ struct AuditOptions {
     /// a first spiral sometimes), the head anywhere the troupe fits; kinds state
     /// (1e-9), collision_at, first_collision and max_head_speed (window [0, w]).
     std::string paths;
+    std::string cert_dir;            ///< --certificates: DIR/<id>.json per CERTIFIED or REFUTED claim (no reuse then)
 };
 
 /// The kinds the audit draws, in the order of --kinds (with --paths random: those of

@@ -19,6 +19,15 @@ bool instant_on_spiral(const dragon_case_t &c)
 }
 }  // namespace
 
+std::string certificate_name(const std::string &id)
+{
+    std::string n = id;
+    for (char &ch : n)
+        if (ch == '/' || ch == '\\') ch = '_';
+    if (!n.empty() && n[0] == '.') n[0] = '_';
+    return n + ".json";
+}
+
 std::string certificate_json(const dragon_case_t &c, const std::string &file, const std::string &case_text,
                              const Outcome &o)
 {

@@ -39,7 +39,8 @@ void usage(FILE *f)
                  "                     [--progress | --no-progress] [--no-reuse] [--arb-only] [-j N] FILE...\n"
                  "       dragon-verify --workbook [--time T] [--tolerance 1e-6] [--json | --jsonl] [--report DIR] [--first]\n"
                  "                     [--max-wrong N|all] [--pitch P] [--speed V] [--benches N] [--start-turn K] [--radius R] [--ratio K] FILE.xlsx...\n"
-                 "       dragon-verify --audit N [--seed S] [--kinds K,...] [--paths random] [--out DIR] [--budget SECONDS] [--json] [--progress]\n"
+                 "       dragon-verify --audit N [--seed S] [--kinds K,...] [--paths random] [--out DIR] [--certificates DIR] [--budget SECONDS]\n"
+                 "                     [--json] [--progress]\n"
                  "       dragon-verify --atlas KIND --vary FIELD=LO:HI:STEP [--vary ...] [--set FIELD=V ...] [--case FILE]\n"
                  "                     [--tolerance 1e-12] [-j N] [--emit] [--json] -o DIR\n"
                  "       dragon-verify --resume DIR [-j N]   |   dragon-verify --atlas-merge DIR RESULTS.jsonl...\n"
@@ -366,6 +367,7 @@ int main(int argc, char **argv)
         }
         aopt.budget_seconds = std::min(opt.budget_seconds, aopt_budget_default ? 60.0 : opt.budget_seconds);
         aopt.json = json;
+        aopt.cert_dir = cert_dir;
         aopt.progress = progress_flag == 1 || (progress_flag < 0 && !json && isatty(STDERR_FILENO));
         return dv::run_audit(aopt, stdout);
     }
@@ -492,11 +494,7 @@ int main(int argc, char **argv)
             it.text += "  (no certificate: the case file could not be read again whole)\n";
         if (!cert_dir.empty() && (o.verdict == dv::Verdict::CERTIFIED || o.verdict == dv::Verdict::REFUTED) && !it.case_text.empty()) {
             // a proof to re-check: an UNDECIDED verdict has none (its reason is in the report)
-            // the id as a file name: no folder part, no hidden or parent name
-            it.cert_id = c.id;
-            for (char &ch : it.cert_id)
-                if (ch == '/' || ch == '\\') ch = '_';
-            if (!it.cert_id.empty() && it.cert_id[0] == '.') it.cert_id[0] = '_';
+            it.cert_id = dv::certificate_name(c.id);  // no folder part, no hidden or parent name
             it.cert_body = dv::certificate_json(c, f, it.case_text, o);
         }
     };
@@ -579,7 +577,7 @@ int main(int argc, char **argv)
             else if (json) report += std::string(n_json++ ? "," : "") + "\n" + it.record;
             else line.print(stdout, it.text);
             if (!it.cert_body.empty()) {
-                std::string path = cert_dir + "/" + it.cert_id + ".json";
+                std::string path = cert_dir + "/" + it.cert_id;
                 char why[512];
                 if (dragon_output_write_all(path.c_str(), it.cert_body.data(), it.cert_body.size(), why, sizeof why) != DRAGON_OK) {
                     line.print(stderr, std::string("dragon-verify: error: ") + why + "\n");
