@@ -78,11 +78,13 @@ void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
 void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
 void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k);
 
-/* The troupe on the spiral at a decimal instant (time_text), or with the head at the
-   angle *angle (a double; then time_text only names it in messages; on a path: as
-   check_path_troupe, *angle the head's arc length): every handle's arc
-   length from the start (th), position and speed enclosed, from hints (the certificate's
-   "theta" angles, or NULL: the solver's, libdragon's chain in doubles, hints as well). */
+/* The troupe at a decimal instant (time_text: the head at arc length head + v t; head = 0
+   on the spiral, where s = 0 at theta_s, and on the U-turn, where t = 0 at the entry), or
+   with the head at *angle (a double; then time_text only names it in messages): the
+   head's angle on the spiral, its arc length on a path. Every handle's arc length (th),
+   position and speed enclosed on the case's path by check_troupe_on (path.c), from hints
+   (the certificate's: angles "theta" on the spiral, arc lengths "s" on a path; or NULL:
+   libdragon's solver's, hints as well). */
 typedef struct check_troupe {
     check_model m;
     int n;                 /* handles (benches + 1) */
@@ -128,23 +130,16 @@ typedef struct check_uturn {
 int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, const char *ratio, char *why, size_t nwhy);
 void check_uturn_clear(check_uturn *u);
 /* A path in MPFI (path.c): the model's, built from its texts, or the U-turn's four
-   pieces from its S-curve (check_path_of picks the case's; NULL with why if it cannot be
+   pieces from its S-curve, the spiral as one piece (check_path_of picks the case's; NULL with why if it cannot be
    built). check_path_eval: the point and unit tangent over the arc lengths X (the hull
    over the pieces X meets), 0 if X is not inside the path or a spiral angle is not proven. */
 typedef struct check_path check_path;
 check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy);
 check_path *check_path_uturn(const check_uturn *u);
 check_path *check_path_spiral(const check_model *m); /* the spiral in from theta_s, s = 0 there */
-check_path *check_path_of(const dragon_case_t *c, char *why, size_t nwhy);
+check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy);
 void check_path_free(check_path *P);
 int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1, mpfi_ptr t0, mpfi_ptr t1);
-/* The troupe on the case's path (the U-turn or the model's) at the instant time_text (the
-   head at arc length head + v t; head = 0 on the U-turn, t = 0 at its entry), or with
-   the head at arc length *s0 (a double): every handle's arc length (in th), position and
-   speed enclosed, each link's root proven the first behind, from the hints (arc lengths;
-   NULL: libdragon's solver's). */
-int check_path_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
-                      char *why, size_t nwhy);
 /* the one chain: the troupe on P (t from check_troupe_init) with the head at arc length s0
    (an interval) from the arc lengths' hints h: each handle the first root behind its leader
    (interval Newton, then F' < 0 past it, halving, and the arc-length bound), speeds by the

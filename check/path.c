@@ -441,22 +441,29 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
     return ok;
 }
 
-/* the solver's arc lengths with the head at s0 (libdragon's chain in doubles: hints) */
-static int path_hints(const dragon_case_t *c, double s0, double *h, int n)
+/* the solver's arc lengths (libdragon's chain in doubles: hints) with the head at `at`:
+   on a path its arc length; on the spiral the instant, or the head's angle (by_angle) */
+static int solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
 {
+    if (!c->uturn_path && !c->path) return check_hints(c, at, by_angle, h, n);
     dragon_uturn_t du;
     dragon_state_t *st = dragon_state_alloc(c->model.benches);
     int ok = st && (c->uturn_path ? dragon_uturn_init(c->model.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
-                                        dragon_uturn_chain(&c->model, &du, s0, st) == DRAGON_OK
-                                  : c->path && dragon_path_chain(&c->model, c->path, s0, st) == DRAGON_OK) &&
+                                        dragon_uturn_chain(&c->model, &du, at, st) == DRAGON_OK
+                                  : dragon_path_chain(&c->model, c->path, at, st) == DRAGON_OK) &&
              st->n_handles == n;
     for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
     dragon_state_free(st);
     return ok;
 }
 
-check_path *check_path_of(const dragon_case_t *c, char *why, size_t nwhy)
+check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy)
 {
+    if (!c->uturn_path && !c->path) {
+        check_path *P = check_path_spiral(m);
+        if (!P) snprintf(why, nwhy, "out of memory");
+        return P;
+    }
     if (!c->uturn_path) return check_path_model(c, why, nwhy);
     check_uturn u;
     check_path *P = NULL;
@@ -519,29 +526,39 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, check_
 }
 
 
-int check_path_troupe(const dragon_case_t *c, const char *time_text, const double *s0, const json_t *hints, check_troupe *t,
-                      char *why, size_t nwhy)
+int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *at, const json_t *hints, check_troupe *t,
+                    char *why, size_t nwhy)
 {
     if (!check_troupe_init(c, t, why, nwhy)) return 0;
-    check_path *P = check_path_of(c, why, nwhy);
+    const int spiral = !c->uturn_path && !c->path;
+    check_path *P = check_path_of(c, &t->m, why, nwhy);
     double *h = malloc(sizeof(double) * (size_t)t->n);
     int ok = P && h;
     if (P && !h) snprintf(why, nwhy, "out of memory");
     IV(q); IV(hd);
-    /* the head: at arc length *s0 (a double: exact), or head + v t (head = 0 on the U-turn) */
-    if (ok && s0) mpfi_set_d(q, *s0);
-    else if (ok && check_decimal(q, time_text) && (c->uturn_path || check_decimal(hd, c->path_text.head.text))) {
+    /* the head: at arc length *at (a double: exact; on the spiral S(theta_s) - S(*at)), or
+       head + v t (head = 0 on the spiral and the U-turn) */
+    if (ok && at && isfinite(*at)) {
+        mpfi_set_d(q, *at);
+        if (spiral) {
+            check_arclength(q, q, t->m.b);
+            mpfi_sub(q, t->m.S_s, q);
+        }
+    } else if (ok && !at && check_decimal(q, time_text) && (!c->path || check_decimal(hd, c->path_text.head.text))) {
         mpfi_mul(q, t->m.v, q);
-        if (!c->uturn_path) mpfi_add(q, q, hd);
+        if (c->path) mpfi_add(q, q, hd);
     } else if (ok) {
         snprintf(why, nwhy, "the instant %s or the path's head is not a decimal", time_text);
         ok = 0;
     }
-    if (ok && hints) ok = check_hints_read(hints, h, t->n, "s", why, nwhy);
-    else if (ok && !path_hints(c, mpfi_get_d(q), h, t->n)) {
-        snprintf(why, nwhy, "the solver gives no chain on the path at %s to start from", time_text);
+    if (ok && hints) ok = check_hints_read(hints, h, t->n, spiral ? "theta" : "s", why, nwhy);
+    else if (ok && !solver_hints(c, at ? *at : spiral ? strtod(time_text, NULL) : mpfi_get_d(q), at != NULL, h, t->n)) {
+        snprintf(why, nwhy, "the solver gives no chain at %s to start from", time_text);
         ok = 0;
     }
+    /* on the spiral the hints are angles: as arc lengths from the start (doubles: hints still) */
+    const double b = mpfi_get_d(t->m.b), Ss = mpfi_get_d(t->m.S_s);
+    for (int k = 0; ok && spiral && k < t->n; ++k) h[k] = Ss - dragon_spiral_arclength(b, h[k]);
     ok = ok && check_troupe_on(P, q, h, t, why, nwhy);
     mpfi_clear(q); mpfi_clear(hd);
     free(h);

@@ -92,7 +92,6 @@ static void arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b)
 /* the one-dimensional functions whose roots are proven */
 typedef struct fn {
     int kind;          /* 0: the head's angle; 1: a spiral link; 2: cb */
-    const check_model *m;
     mpfi_srcptr th;    /* link: the leader's angle */
     mpfi_srcptr D2;    /* link: (d / b)^2 */
     mpfi_srcptr rhs;   /* head: S(theta_s) - v t */
@@ -292,21 +291,21 @@ int check_head_angle(const check_model *m, const char *time_text, double hint, m
     int ok = check_decimal(t, time_text);
     mpfi_mul(rhs, m->v, t);
     mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
-    fn f = {0, m, NULL, NULL, rhs, NULL, NULL, m->b};
-    ok = ok && newton(&f, hint, 0.0, out);
+    fn f = {0, NULL, NULL, rhs, NULL, NULL, m->b};
+    ok = ok && newton(&f, hint, 0.0, out); /* positive or not: the callers say what it must be */
     mpfi_clear(t); mpfi_clear(rhs);
     return ok;
 }
 
 int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root)
 {
-    fn g = {2, NULL, NULL, NULL, NULL, f, ctx, NULL};
+    fn g = {2, NULL, NULL, NULL, f, ctx, NULL};
     return newton(&g, hint, r0, root);
 }
 
 int check_spiral_angle(mpfi_srcptr b, mpfi_srcptr S, double hint, mpfi_t out)
 {
-    fn f = {0, NULL, NULL, NULL, S, NULL, NULL, b};
+    fn f = {0, NULL, NULL, S, NULL, NULL, b};
     /* the root spreads by |S| / S'(theta) <= diam S / (b sqrt(1 + theta^2)) (a trial radius) */
     mpfr_t w;
     mpfr_init2(w, 53);
@@ -320,7 +319,7 @@ void check_arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b) { arclength(S, th,
 
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta)
 {
-    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL, NULL};
+    fn g = {1, th, m->d2b2[k], NULL, NULL, NULL, NULL};
     /* over a wide leader the root spreads by less than the leader's width (|delta'| < 1
        where the benches are shorter than the turn) */
     mpfr_t w;
@@ -335,7 +334,7 @@ int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t 
 void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
 {
     /* d delta / d theta = -g_theta / g_delta, g_theta = 4 (2 theta + delta) sin^2(delta / 2) */
-    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL, NULL};
+    fn g = {1, th, m->d2b2[k], NULL, NULL, NULL, NULL};
     IV(gd); IV(s); IV(h);
     fn_eval(&g, gd, delta, 1);
     mpfi_div_ui(h, delta, 2);
@@ -353,7 +352,7 @@ void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr d
 void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
 {
     /* d delta / d b = -g_b / g_delta, g_b = 2 (d / b)^2 / b (g's last term is -(d / b)^2) */
-    fn g = {1, m, th, m->d2b2[k], NULL, NULL, NULL, NULL};
+    fn g = {1, th, m->d2b2[k], NULL, NULL, NULL, NULL};
     IV(gd);
     fn_eval(&g, gd, delta, 1);
     mpfi_mul_ui(out, m->d2b2[k], 2);
@@ -402,42 +401,6 @@ int check_hints_read(const json_t *hints, double *h, int n, const char *name, ch
             return 0;
         }
     return 1;
-}
-
-int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
-                    char *why, size_t nwhy)
-{
-    if (c->uturn_path || c->path) return check_path_troupe(c, time_text, angle, hints, t, why, nwhy);
-    /* on the spiral as a path (check_path_spiral): the head at s_0 = v t, or S(theta_s) - S(angle) */
-    if (!check_troupe_init(c, t, why, nwhy)) return 0;
-    double *h = malloc(sizeof(double) * (size_t)t->n);
-    check_path *P = check_path_spiral(&t->m);
-    int ok = h && P;
-    if (!ok) snprintf(why, nwhy, "out of memory");
-    if (ok && hints) ok = check_hints_read(hints, h, t->n, "theta", why, nwhy);
-    else if (ok && !check_hints(c, angle ? *angle : strtod(time_text, NULL), angle != NULL, h, t->n)) {
-        snprintf(why, nwhy, "the solver gives no chain at t = %s s to start from", time_text);
-        ok = 0;
-    }
-    /* the hints' angles as arc lengths from the start (doubles: hints still) */
-    const double b = mpfi_get_d(t->m.b), Ss = mpfi_get_d(t->m.S_s);
-    for (int k = 0; ok && k < t->n; ++k) h[k] = Ss - b / 2 * (h[k] * sqrt(1 + h[k] * h[k]) + asinh(h[k]));
-    IV(s0);
-    if (ok && !(angle ? isfinite(*angle) : check_decimal(s0, time_text))) {
-        snprintf(why, nwhy, "the instant %s is not a decimal, or the head angle not finite", time_text);
-        ok = 0;
-    }
-    if (angle) {
-        mpfi_set_d(s0, ok ? *angle : 1.0);
-        arclength(s0, s0, t->m.b);
-        mpfi_sub(s0, t->m.S_s, s0);
-    } else
-        mpfi_mul(s0, s0, t->m.v);
-    ok = ok && check_troupe_on(P, s0, h, t, why, nwhy);
-    mpfi_clear(s0);
-    check_path_free(P);
-    free(h);
-    return ok;
 }
 
 void check_troupe_clear(check_troupe *t)

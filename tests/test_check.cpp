@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -36,7 +37,7 @@ struct Dir {
     ~Dir() { std::system(("rm -rf " + path).c_str()); }
 };
 // a certificate changed by f, written to dir/name
-std::string mutate(const Dir &d, const std::string &from, const std::string &name, void (*f)(json_t *))
+std::string mutate(const Dir &d, const std::string &from, const std::string &name, const std::function<void(json_t *)> &f)
 {
     json_error_t e;
     json_t *j = json_load_file(from.c_str(), 0, &e);
@@ -49,6 +50,32 @@ std::string mutate(const Dir &d, const std::string &from, const std::string &nam
 }
 const std::string CHECK = DRAGON_CHECK_BIN;
 const std::string VERIFY = DRAGON_VERIFY_BIN;
+// a certificate's case text with the first `was` replaced by `now` (it must be there)
+void replace_in_case(json_t *j, const std::string &was, const std::string &now)
+{
+    std::string t = json_string_value(json_object_get(j, "case"));
+    const size_t q = t.find(was);
+    BOOST_REQUIRE(q != std::string::npos);
+    t.replace(q, was.size(), now);
+    json_object_set_new(j, "case", json_string(t.c_str()));
+}
+struct Mutation {
+    std::string name;
+    std::function<void(json_t *)> f;
+    std::string reason;
+};
+// each mutation of the certificate `from` exits 1 with its reason in the output (placed:
+// right after "REJECTED  FILE: ")
+void check_rejected(const Dir &d, const std::string &from, const std::vector<Mutation> &ms, bool placed = false)
+{
+    for (const Mutation &m : ms) {
+        const std::string p = mutate(d, from, m.name, m.f);
+        Run r = sh(CHECK + " " + p);
+        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
+        BOOST_CHECK_EQUAL(r.status, 1);
+        BOOST_CHECK_NE(r.out.find(placed ? "REJECTED  " + p + ": " + m.reason : m.reason), std::string::npos);
+    }
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
@@ -87,8 +114,7 @@ BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
     Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/dragon-state-t300.json cases/dragon-state-t60-one-off.json");
     BOOST_REQUIRE_EQUAL(v.status, 0);
     const std::string ok = d.path + "/dragon-state-t300.json", off = d.path + "/dragon-state-t60-one-off.json";
-    struct M { const char *name; void (*f)(json_t *); const char *reason; };
-    const M ms[] = {
+    check_rejected(d, ok, {
         // a hint on the other side of the spiral: no root near it
         {"hint", [](json_t *j) {
              json_t *th = json_object_get(json_object_get(j, "hints"), "theta");
@@ -108,26 +134,13 @@ BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
         {"short", [](json_t *j) { json_array_remove(json_object_get(json_object_get(j, "hints"), "theta"), 3); },
          "hints.theta has 223 values for 224 handles"},
         // a claimed value moved out of the tolerance, in the case text
-        {"value", [](json_t *j) {
-             std::string t = json_string_value(json_object_get(j, "case"));
-             size_t p = t.find("4.420274");
-             BOOST_REQUIRE(p != std::string::npos);
-             t.replace(p, 8, "4.420284");
-             json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "handle 0 x: not proven within the tolerance 5e-07 of the claimed 4.420284"},
+        {"value", [](json_t *j) { replace_in_case(j, "4.420274", "4.420284"); }, "handle 0 x: not proven within the tolerance 5e-07 of the claimed 4.420284"},
         // the verdict flipped: CERTIFIED claimed as REFUTED with a witness that is inside
         {"flip", [](json_t *j) {
              json_object_set_new(j, "verdict", json_string("REFUTED"));
              json_object_set_new(j, "refuted", json_pack("{s:i,s:s}", "handle", 5, "quantity", "x"));
          }, "the witness (handle 5 x) is not proven outside the tolerance"},
-    };
-    for (const M &m : ms) {
-        std::string p = mutate(d, ok, m.name, m.f);
-        Run c = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.name << ": " << c.out << c.err);
-        BOOST_CHECK_EQUAL(c.status, 1);
-        BOOST_CHECK_NE(c.out.find(std::string("REJECTED  ") + p + ": " + m.reason), std::string::npos);
-    }
+    }, true);
     // the refutation's witness moved to a value that is within
     std::string p = mutate(d, off, "witness", [](json_t *j) {
         json_object_set_new(j, "refuted", json_pack("{s:i,s:s}", "handle", 0, "quantity", "speed"));
@@ -136,13 +149,7 @@ BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("the witness (handle 0 speed) is not proven outside"), std::string::npos);
     // a tolerance made tighter than the enclosures can hold (the values are rounded to 6 decimals)
-    p = mutate(d, ok, "tight", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        size_t q = t.find("5e-07");
-        BOOST_REQUIRE(q != std::string::npos);
-        t.replace(q, 5, "1e-09");
-        json_object_set_new(j, "case", json_string(t.c_str()));
-    });
+    p = mutate(d, ok, "tight", [](json_t *j) { replace_in_case(j, "5e-07", "1e-09"); });
     c = sh(CHECK + " " + p);
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("not proven within the tolerance 1e-09"), std::string::npos);
@@ -166,13 +173,7 @@ BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("the witness point is not proven inside bench 0"), std::string::npos);
     // the case now claims no collision, the verdict still CERTIFIED: a separation is needed
-    p = mutate(d, over, "turned", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        size_t q = t.find("\"collides\": true");
-        BOOST_REQUIRE(q != std::string::npos);
-        t.replace(q, 16, "\"collides\": false");
-        json_object_set_new(j, "case", json_string(t.c_str()));
-    });
+    p = mutate(d, over, "turned", [](json_t *j) { replace_in_case(j, "\"collides\": true", "\"collides\": false"); });
     c = sh(CHECK + " " + p);
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("no edge normal of benches 0 and 8 is proven to separate them at t = 413 s"), std::string::npos);
@@ -180,13 +181,13 @@ BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
     json_error_t e;
     json_t *w = json_load_file(over.c_str(), 0, &e);
     BOOST_REQUIRE(w);
-    static std::string point;
+    std::string point;
     char *pt = json_dumps(json_object_get(json_object_get(json_object_get(w, "witness"), "geometry"), "point"), JSON_COMPACT);
     BOOST_REQUIRE(pt);
     point = pt;
     free(pt);
     json_decref(w);
-    p = mutate(d, apart, "claimed-overlap", [](json_t *j) {
+    p = mutate(d, apart, "claimed-overlap", [&point](json_t *j) {
         json_object_set_new(j, "verdict", json_string("REFUTED"));
         json_error_t e2;
         json_object_set_new(json_object_get(json_object_get(j, "witness"), "geometry"), "point", json_loads(point.c_str(), 0, &e2));
@@ -220,8 +221,7 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/su.json: no two benches touch for t in [0, 100] s:"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/fc.json: the first collision is in [time - tolerance, "), std::string::npos);
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/sr.json: benches 0 and 8 overlap at t = "), std::string::npos);
-    struct M { const char *name; void (*f)(json_t *); const char *reason; };
-    const M ms[] = {
+    check_rejected(d, d.path + "/su.json", {
         {"gap", [](json_t *j) {
              json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
              json_array_remove(b, 1);
@@ -235,20 +235,11 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
         {"until", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("99")); },
          "no sweep in the certificate covers the span it needs"},
 
-    };
-    for (const M &m : ms) {
-        std::string p = mutate(d, d.path + "/su.json", m.name, m.f);
-        Run r = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
-        BOOST_CHECK_EQUAL(r.status, 1);
-        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
-    }
+    });
     // the first collision claimed later, after the contact, and the first box stretched
     // down to reach it: the contact (head angle 26.1465 rad) lies inside that box, [26, 26.16]
     std::string q = mutate(d, d.path + "/fc.json", "late-claim", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        t.replace(t.find("412.47"), 6, "412.60");
-        json_object_set_new(j, "case", json_string(t.c_str()));
+        replace_in_case(j, "412.47", "412.60");
         json_t *sw = json_array_get(json_object_get(j, "sweeps"), 0);
         json_object_set_new(sw, "until", json_string("412.58"));
         json_array_set_new(json_array_get(json_object_get(sw, "boxes"), 0), 0, json_string("0x1.ap+4"));
@@ -259,11 +250,7 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
     BOOST_CHECK_NE(rl.out.find("box 0 [0x1.ap+4, "), std::string::npos);
     BOOST_CHECK_NE(rl.out.find("benches 0 and 8 are not proven apart"), std::string::npos);
     // the first collision claimed for another pair than the one that overlaps
-    q = mutate(d, d.path + "/fc.json", "pair", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        t.replace(t.find("\"tolerance\":0.02"), 16, "\"tolerance\":0.02,\"pair\":[0,9]");
-        json_object_set_new(j, "case", json_string(t.c_str()));
-    });
+    q = mutate(d, d.path + "/fc.json", "pair", [](json_t *j) { replace_in_case(j, "\"tolerance\":0.02", "\"tolerance\":0.02,\"pair\":[0,9]"); });
     Run rp = sh(CHECK + " " + q);
     BOOST_TEST_INFO(rp.out << rp.err);
     BOOST_CHECK_EQUAL(rp.status, 1);
@@ -276,11 +263,7 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
     BOOST_CHECK_EQUAL(rp.status, 1);
     BOOST_CHECK_NE(rp.out.find("the overlap's instant -1 s is before the start"), std::string::npos);
     // the refutation's overlap moved past the claimed time
-    std::string p = mutate(d, d.path + "/sr.json", "late", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        t.replace(t.find("420"), 3, "412");
-        json_object_set_new(j, "case", json_string(t.c_str()));
-    });
+    std::string p = mutate(d, d.path + "/sr.json", "late", [](json_t *j) { replace_in_case(j, "420", "412"); });
     Run r = sh(CHECK + " " + p);
     BOOST_CHECK_EQUAL(r.status, 1);
     BOOST_CHECK_NE(r.out.find("is not <= 412 s"), std::string::npos);
@@ -313,8 +296,7 @@ BOOST_AUTO_TEST_CASE(min_pitch_certificates_are_accepted_and_their_boxes_checked
                    std::string::npos);
     // the pitch boxes' part comes before the sweep's: a mutation of a box fails in
     // milliseconds, so the sweep is dropped from these (it is not reached)
-    struct M { const char *name; void (*f)(json_t *); const char *reason; };
-    const M ms[] = {
+    check_rejected(d, d.path + "/mp.json", {
         {"drop", [](json_t *j) { json_array_remove(json_object_get(j, "pitch_boxes"), 20); },
          "the pitch boxes do not cover [range start, pitch - tolerance]"},
         {"widen", [](json_t *j) {  // the last box, ending at pitch - tolerance, stretched past the critical pitch
@@ -337,11 +319,7 @@ BOOST_AUTO_TEST_CASE(min_pitch_certificates_are_accepted_and_their_boxes_checked
              json_object_set_new(b, "lo", json_string("0.2"));
              json_object_set_new(b, "hi", json_string("0.25"));
          }, "the start is on the way in only for pitches >= radius / start_turn"},
-        {"tighter", [](json_t *j) {
-             std::string t = json_string_value(json_object_get(j, "case"));
-             t.replace(t.find("1e-5"), 4, "1e-6");
-             json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "the pitch boxes do not cover [range start, pitch - tolerance]"},
+        {"tighter", [](json_t *j) { replace_in_case(j, "1e-5", "1e-6"); }, "the pitch boxes do not cover [range start, pitch - tolerance]"},
         {"flipped", [](json_t *j) { json_object_set_new(j, "verdict", json_string("REFUTED")); },
          "neither is every pitch of [pitch - tolerance, pitch + tolerance] shown infeasible nor a pitch of the range below it shown feasible"},
         {"cut", [](json_t *j) {
@@ -354,14 +332,7 @@ BOOST_AUTO_TEST_CASE(min_pitch_certificates_are_accepted_and_their_boxes_checked
          "the pitch sweep at 0.45035 filters its pairs"},
         {"nosweep", [](json_t *j) { json_object_del(j, "pitch_sweeps"); },
          "pitch + tolerance is not shown feasible: the certificate has no pitch sweep at the pitch it needs"},
-    };
-    for (const M &m : ms) {
-        std::string p = mutate(d, d.path + "/mp.json", m.name, m.f);
-        Run r = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
-        BOOST_CHECK_EQUAL(r.status, 1);
-        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
-    }
+    });
 }
 
 // The U-turn's S-curve, derived by the checker from its definition (the arcs tangent to
@@ -381,28 +352,12 @@ BOOST_AUTO_TEST_CASE(uturn_certificates_derive_the_s_curve)
     BOOST_CHECK_NE(c.out.find("dragon-uturn.json: every claimed value proven within 1e-10: length = 13.6212449068211 m, r1 = 3.00541766778904 m"),
                    std::string::npos);
     BOOST_CHECK_NE(c.out.find("uturn-semicircle-slip.json: length proven outside the claim +- 1e-7"), std::string::npos);
-    struct M { const char *name; void (*f)(json_t *); const char *reason; };
-    const M ms[] = {
-        {"moved", [](json_t *j) {
-             std::string t = json_string_value(json_object_get(j, "case"));
-             t.replace(t.find("3.0054176678"), 12, "3.0054176690");
-             json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "2 of 3 claimed values proven inside, 1 outside"},
-        {"tighter", [](json_t *j) {
-             std::string t = json_string_value(json_object_get(j, "case"));
-             t.replace(t.find("1e-10"), 5, "1e-16");
-             json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "0 of 3 claimed values proven inside, 3 outside"},
+    check_rejected(d, d.path + "/dragon-uturn.json", {
+        {"moved", [](json_t *j) { replace_in_case(j, "3.0054176678", "3.0054176690"); }, "2 of 3 claimed values proven inside, 1 outside"},
+        {"tighter", [](json_t *j) { replace_in_case(j, "1e-10", "1e-16"); }, "0 of 3 claimed values proven inside, 3 outside"},
         {"flipped", [](json_t *j) { json_object_set_new(j, "verdict", json_string("REFUTED")); },
          "3 of 3 claimed values proven inside, 0 outside"},
-    };
-    for (const M &m : ms) {
-        std::string p = mutate(d, d.path + "/dragon-uturn.json", m.name, m.f);
-        Run r = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
-        BOOST_CHECK_EQUAL(r.status, 1);
-        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
-    }
+    });
 }
 
 // A safe_until on the U-turn refuted by an overlap: the troupe at the witness's head
@@ -418,17 +373,13 @@ BOOST_AUTO_TEST_CASE(uturn_overlaps_refute_safe_until_in_their_window)
     BOOST_TEST_INFO(c.out << c.err);
     BOOST_CHECK_EQUAL(c.status, 0);
     BOOST_CHECK_NE(c.out.find("benches 0 and 15 overlap on the U-turn at head position 13.56510583355"), std::string::npos);
-    struct M { const char *name; void (*f)(json_t *); const char *reason; };
-    const M ms[] = {
+    check_rejected(d, f, {
         {"late", [](json_t *j) {  // the window ends at 100 s (v = 1 m/s)
              json_t *w = json_object_get(j, "witness");
              json_object_set_new(w, "head_positions", json_pack("[f,f]", 100.5, 100.5));
          }, "is not within head + v [-100, 100] s"},
-        {"window", [](json_t *j) {  // the claim's window cut to before the overlap
-             std::string t = json_string_value(json_object_get(j, "case"));
-             t.replace(t.find("\"time\": 100"), 12, "\"time\": 13.5");
-             json_object_set_new(j, "case", json_string(t.c_str()));
-         }, "is not within head + v [-100, 13.5] s"},
+        // the claim's window cut to before the overlap
+        {"window", [](json_t *j) { replace_in_case(j, "\"time\": 100", "\"time\": 13.5"); }, "is not within head + v [-100, 13.5] s"},
         {"pair", [](json_t *j) { json_object_set_new(json_object_get(j, "witness"), "pair", json_pack("[i,i]", 0, 16)); },
          "not proven inside bench 16"},
         {"moved", [](json_t *j) {  // the overlap a metre earlier: the benches are elsewhere
@@ -436,14 +387,7 @@ BOOST_AUTO_TEST_CASE(uturn_overlaps_refute_safe_until_in_their_window)
              const double s = json_number_value(json_array_get(json_object_get(w, "head_positions"), 0)) - 1;
              json_object_set_new(w, "head_positions", json_pack("[f,f]", s, s));
          }, "not proven inside bench"},
-    };
-    for (const M &m : ms) {
-        std::string p = mutate(d, f, m.name, m.f);
-        Run r = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.name << ": " << r.out << r.err);
-        BOOST_CHECK_EQUAL(r.status, 1);
-        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
-    }
+    });
 }
 
 namespace {
@@ -508,21 +452,9 @@ BOOST_AUTO_TEST_CASE(path_state_certificates_follow_every_piece)
     struct M { const char *from, *was, *now; };
     const M ms[] = {{"spiral-arc-line", "\"sweep\":-1.5", "\"sweep\":1.5"}, {"line-first", "\"heading\":0.5", "\"heading\":0.5000001"},
                     {"line-first", "\"start\":[1,-2]", "\"start\":[1,-2.000001]"}};
-    for (const M &m : ms) {
-        static const M *cur;
-        cur = &m;
-        std::string p = mutate(d, d.path + "/" + m.from + ".json", std::string(m.from) + "-moved", [](json_t *j) {
-            std::string t = json_string_value(json_object_get(j, "case"));
-            const size_t q = t.find(cur->was);
-            BOOST_REQUIRE(q != std::string::npos);
-            t.replace(q, std::strlen(cur->was), cur->now);
-            json_object_set_new(j, "case", json_string(t.c_str()));
-        });
-        Run r = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.now << ": " << r.out << r.err);
-        BOOST_CHECK_EQUAL(r.status, 1);
-        BOOST_CHECK_NE(r.out.find("REJECTED"), std::string::npos);
-    }
+    for (const M &m : ms)
+        check_rejected(d, d.path + "/" + m.from + ".json",
+                       {{std::string(m.from) + "-moved", [&m](json_t *j) { replace_in_case(j, m.was, m.now); }, "REJECTED"}});
 }
 
 // A property: every state claim dragon-verify certifies, at random instants of random
@@ -600,11 +532,9 @@ BOOST_AUTO_TEST_CASE(path_collision_at_certificates_are_accepted)
     BOOST_CHECK_NE(c.out.find("loop-at.json: benches 0 and 10 overlap at t = 17.6 s: the witness point lies inside both"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("loop-apart.json: benches 0 and 10 are apart at t = 10 s"), std::string::npos);
     for (const char *f : {"loop-at", "loop-apart"}) {
-        std::string p = mutate(d, d.path + "/" + f + ".json", std::string(f) + "-turned", [](json_t *j) {
-            std::string t = json_string_value(json_object_get(j, "case"));
-            const bool yes = t.find("\"collides\":true") != std::string::npos;
-            t.replace(t.find(yes ? "\"collides\":true" : "\"collides\":false"), yes ? 15 : 16, yes ? "\"collides\":false" : "\"collides\":true");
-            json_object_set_new(j, "case", json_string(t.c_str()));
+        const bool yes = std::string(f) == "loop-at";  // it claims the overlap
+        std::string p = mutate(d, d.path + "/" + f + ".json", std::string(f) + "-turned", [yes](json_t *j) {
+            replace_in_case(j, yes ? "\"collides\":true" : "\"collides\":false", yes ? "\"collides\":false" : "\"collides\":true");
         });
         Run r = sh(CHECK + " " + p);
         BOOST_TEST_INFO(f << ": " << r.out << r.err);
@@ -701,27 +631,15 @@ BOOST_AUTO_TEST_CASE(uturn_state_certificates_prove_each_handle_the_first_behind
     int i = 0;
     for (const M &m : ms) {
         BOOST_REQUIRE(std::isfinite(m.to));
-        static int mk;
-        static double mto;
-        mk = m.k;
-        mto = m.to;
-        std::string p = mutate(d, m.from, "moved" + std::to_string(i++), [](json_t *j) {
-            char b[40];
-            std::snprintf(b, sizeof b, "%.17g", mto);
-            json_array_set_new(json_object_get(json_object_get(j, "hints"), "s"), (size_t)mk, json_string(b));
-        });
-        Run r = sh(CHECK + " " + p);
-        BOOST_TEST_INFO(m.k << " -> " << m.to << ": " << r.out << r.err);
-        BOOST_CHECK_EQUAL(r.status, 1);
-        BOOST_CHECK_NE(r.out.find(m.reason), std::string::npos);
+        check_rejected(d, m.from, {{"moved" + std::to_string(i++), [&m](json_t *j) {
+                                        char b[40];
+                                        std::snprintf(b, sizeof b, "%.17g", m.to);
+                                        json_array_set_new(json_object_get(json_object_get(j, "hints"), "s"), (size_t)m.k, json_string(b));
+                                    }, m.reason}});
     }
     // the path's radius moved in the case text: the hints no longer fit
     std::string p = mutate(d, t50, "radius", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        const size_t q = t.find("\"path\": \"uturn\"");
-        BOOST_REQUIRE(q != std::string::npos);
-        t.insert(q, "\"radius\": 4.6, ");
-        json_object_set_new(j, "case", json_string(t.c_str()));
+        replace_in_case(j, "\"path\": \"uturn\"", "\"radius\": 4.6, \"path\": \"uturn\"");
     });
     Run r = sh(CHECK + " " + p);
     BOOST_TEST_INFO(r.out << r.err);
@@ -816,9 +734,7 @@ BOOST_AUTO_TEST_CASE(witness_times_are_plain_decimals_and_sweeps_stay_off_the_ce
     BOOST_REQUIRE(std::ifstream(d.path + "/a_b.json").good());  // the id's '/' is no folder
     // the head reaches the centre at about 64350.157465359 s: a span past it
     std::string p = mutate(d, d.path + "/a_b.json", "centre", [](json_t *j) {
-        std::string t = json_string_value(json_object_get(j, "case"));
-        t.replace(t.find("1000"), 4, "64350.1574653593155");
-        json_object_set_new(j, "case", json_string(t.c_str()));
+        replace_in_case(j, "1000", "64350.1574653593155");
         json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("64350.1574653593155"));
     });
     Run c = sh(CHECK + " " + p);
@@ -826,10 +742,8 @@ BOOST_AUTO_TEST_CASE(witness_times_are_plain_decimals_and_sweeps_stay_off_the_ce
     BOOST_CHECK_EQUAL(c.status, 1);
     BOOST_CHECK_NE(c.out.find("is not proven positive: past the spiral's centre"), std::string::npos);
     for (const char *tw : {"@0x1.ap+4", "412.474000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001"}) {
-        static std::string t;
-        t = tw;
-        p = mutate(d, d.path + "/paper-safe-time.json", "time", [](json_t *j) {
-            json_object_set_new(json_object_get(j, "witness"), "time", json_string(t.c_str()));
+        p = mutate(d, d.path + "/paper-safe-time.json", "time", [tw](json_t *j) {
+            json_object_set_new(json_object_get(j, "witness"), "time", json_string(tw));
         });
         c = sh(CHECK + " " + p);
         BOOST_CHECK_EQUAL(c.status, 1);

@@ -13,10 +13,6 @@ std::string num17(double x)
     std::snprintf(b, sizeof b, "%.17g", x);
     return b;
 }
-bool instant_on_spiral(const dragon_case_t &c)
-{
-    return (c.kind == DRAGON_CLAIM_STATE || c.kind == DRAGON_CLAIM_COLLISION_AT) && !c.path && !c.uturn_path;
-}
 }  // namespace
 
 std::string certificate_name(const std::string &id)
@@ -34,9 +30,10 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     const char *verdict = verdict_name(o.verdict);
     std::string extra;
     bool checkable = false;
-    const bool path_state = (c.kind == DRAGON_CLAIM_STATE || c.kind == DRAGON_CLAIM_COLLISION_AT) && (c.uturn_path || c.path);
-    if ((instant_on_spiral(c) || path_state) && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
-        // the solver's angles (on the U-turn its arc lengths): hints for the checker's interval Newton
+    const bool spiral = !c.path && !c.uturn_path;
+    if ((c.kind == DRAGON_CLAIM_STATE || c.kind == DRAGON_CLAIM_COLLISION_AT) &&
+        (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
+        // the solver's angles (on a path its arc lengths): hints for the checker's interval Newton
         std::unique_ptr<dragon_state_t, void (*)(dragon_state_t *)> st(dragon_state_alloc(c.model.benches), dragon_state_free);
         dragon_uturn_t u;
         const bool solved =
@@ -46,7 +43,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
                                         dragon_uturn_state_at_time(&c.model, &u, c.time.value, st.get()) == DRAGON_OK
                                   : dragon_state_at_time(&c.model, c.time.value, st.get()) == DRAGON_OK);
         if (solved) {
-            extra += path_state ? ",\"hints\":{\"s\":[" : ",\"hints\":{\"theta\":[";
+            extra += spiral ? ",\"hints\":{\"theta\":[" : ",\"hints\":{\"s\":[";
             for (int k = 0; k < st->n_handles; ++k) extra += (k ? ",\"" : "\"") + num17(st->theta[k]) + "\"";
             extra += "]}";
             checkable = true;
@@ -70,7 +67,6 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
             }
         }
     }
-    const bool spiral = !c.path && !c.uturn_path;
     if (spiral && !o.cert_json.empty() && (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION)) {
         extra += "," + o.cert_json;
         checkable = true;
