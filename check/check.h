@@ -22,6 +22,8 @@
 /* working precision (bits) of every enclosure */
 #define CHECK_PREC 128
 
+typedef struct check_path check_path; /* a path in MPFI (path.c) */
+
 typedef struct check_result {
     int accepted;     /* 1: ACCEPTED; 0: REJECTED */
     char why[1024];   /* the first step that failed, or what was shown */
@@ -89,6 +91,7 @@ typedef struct check_troupe {
     check_model m;
     int n;                 /* handles (benches + 1) */
     mpfi_t *th, *x, *y, *sp;
+    mpfi_t *r, *tx, *ty;   /* on a path: d s_k / d s_0 (signed) and the unit tangents */
 } check_troupe;
 /* 1 when enclosed; else 0 with why (the first step that failed). Clear it either way. */
 int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t nwhy); /* the model, n intervals each */
@@ -100,10 +103,13 @@ void check_troupe_clear(check_troupe *t);
 
 /* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
    its "ex" pair left out or "only" that pair) at the model's pitch, or at pitch (not
-   NULL): 1 when every box is proven (sweep.c). */
+   NULL); on the path P (not NULL) for any head arc length in need. With tau (not NULL):
+   instead every speed ratio |d s_k / d s_0| < tau there. strict: the boxes reach strictly
+   beyond need's lower (1) and upper (2) end. 1 when every box that meets need is proven
+   (sweep.c). */
 typedef struct check_sweep_stats { long boxes, pairs, halved; } check_sweep_stats;
-int check_sweep(const dragon_case_t *c, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, check_sweep_stats *st, char *why,
-                size_t nwhy);
+int check_sweep(const dragon_case_t *c, const check_path *P, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, mpfi_srcptr tau,
+                int strict, check_sweep_stats *st, char *why, size_t nwhy);
 
 /* benches k and m overlap at the decimal instant (or with the head at *angle, as for
    check_troupe_at; on a path at the head's arc length *angle): the point (two rationals "num/den") is proven inside both
@@ -133,21 +139,36 @@ void check_uturn_clear(check_uturn *u);
    pieces from its S-curve, the spiral as one piece (check_path_of picks the case's; NULL with why if it cannot be
    built). check_path_eval: the point and unit tangent over the arc lengths X (the hull
    over the pieces X meets), 0 if X is not inside the path or a spiral angle is not proven. */
-typedef struct check_path check_path;
 check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy);
 check_path *check_path_uturn(const check_uturn *u);
 check_path *check_path_spiral(const check_model *m); /* the spiral in from theta_s, s = 0 there */
 check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy);
 void check_path_free(check_path *P);
 int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1, mpfi_ptr t0, mpfi_ptr t1);
-/* the one chain: the troupe on P (t from check_troupe_init) with the head at arc length s0
-   (an interval) from the arc lengths' hints h: each handle the first root behind its leader
-   (interval Newton, then F' < 0 past it, halving, and the arc-length bound), speeds by the
-   rigid-bench relation D . (sdot_{k+1} T_{k+1} - sdot_k T_k) = 0 from sdot_0 = v */
-int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, check_troupe *t, char *why, size_t nwhy);
-/* safe_until on the U-turn or the model's path, REFUTED: the witness's overlap at a head
-   position in the window (path.c) */
-void check_path_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
+/* the one chain: the troupe on P (t from check_troupe_init; its first t->n handles) with the
+   head at arc length s0 (an interval) from the arc lengths' hints h: each handle the first
+   root behind its leader (interval Newton, then F' < 0 past it, halving, and the arc-length
+   bound), and r_k = d s_k / d s_0 by the rigid-bench relation D . (r_{k+1} T_{k+1} - r_k T_k)
+   = 0 from r_0 = 1 (speeds |v r_k|). Over a box s0 with ctr the troupe at a point c of it
+   (then h is unused: ctr's arc lengths are the hints), each arc length is also cut to
+   ctr's + r_k (s0 - c), the mean-value form, which keeps the box chain from spreading. */
+int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, check_troupe *t, char *why,
+                    size_t nwhy);
+/* hints (never trusted): the solver's arc lengths of the first n handles on the case's path
+   with the head at arc length at; on the spiral its angles at the instant at, or with the
+   head at angle at (by_angle) */
+int check_solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n);
+/* on the U-turn: the case's (a U-turn claim, or max_head_speed without a model path) */
+int check_on_uturn(const dragon_case_t *c);
+/* the head's arc length head + v t at the instant t (head = 0 on the U-turn; v the model's
+   head speed), exactly: 0 if the texts are no decimals (path.c) */
+int check_head_q(const dragon_case_t *c, mpq_srcptr t, mpq_t s);
+/* the witness w's overlap {"head_positions": [s0, s0], "pair", "geometry"} at a head arc
+   length lo <= s0 <= hi (< hi: strict_hi; window names [lo, hi] in messages), proven (path.c) */
+int check_path_overlap(const dragon_case_t *c, const json_t *w, mpq_srcptr lo, mpq_srcptr hi, int strict_hi, const char *window, char *why,
+                       size_t nwhy);
+/* max_head_speed on the U-turn or the model's path (safety.c) */
+void check_max_head_speed(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* uturn claims: the S-curve's length and radii within the tolerance, or one outside */
 void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* min_pitch claims on the spiral (pitch.c) */

@@ -53,12 +53,12 @@ static int check_file(const char *path, check_result *r)
                 check_state(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_COLLISION_AT)
                 check_collision_at(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && !c.path && !c.uturn_path)
+            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL)
                 check_safe_until(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL && !strcmp(verdict, "REFUTED"))
-                check_path_safe_until(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_FIRST_COLLISION && !c.path && !c.uturn_path)
+            else if (c.kind == DRAGON_CLAIM_FIRST_COLLISION)
                 check_first_collision(cert, &c, r);
+            else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED)
+                check_max_head_speed(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_MIN_PITCH && !c.path && !c.uturn_path)
                 check_min_pitch(cert, &c, r);
             else if (c.kind == DRAGON_CLAIM_UTURN)

@@ -369,14 +369,28 @@ static void link_fn(void *ctx, mpfi_t out, mpfi_srcptr X, int deriv)
     mpfi_clear(e);
 }
 
-/* F < 0 over [a, b], halving up to depth times (budget: intervals left) */
+/* F < 0 over [a, b] (F over it, or its mean-value form F(m) + F'([a, b]) ([a, b] - m)),
+   halving up to depth times (budget: intervals left) */
 static int cover_negative(lk_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int depth, long *budget)
 {
-    IV(J); IV(F);
+    IV(J); IV(F); IV(m); IV(dF);
     mpfi_interv_fr(J, a, b);
     x->fail = 0;
     link_fn(x, F, J, 0);
     int ok = !x->fail && mpfi_is_strictly_neg(F);
+    if (!ok && !x->fail) {
+        mpfr_t c;
+        mpfr_init2(c, CHECK_PREC);
+        mpfi_mid(c, J);
+        mpfi_set_fr(m, c);
+        link_fn(x, F, m, 0);
+        link_fn(x, dF, J, 1);
+        mpfi_sub(m, J, m);
+        mpfi_mul(dF, dF, m);
+        mpfi_add(F, F, dF);
+        ok = !x->fail && mpfi_is_strictly_neg(F);
+        mpfr_clear(c);
+    }
     if (!ok && depth > 0 && --*budget > 0) {
         mpfr_t mid;
         mpfr_init2(mid, CHECK_PREC);
@@ -384,7 +398,7 @@ static int cover_negative(lk_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int depth, lo
         ok = cover_negative(x, a, mid, depth - 1, budget) && cover_negative(x, mid, b, depth - 1, budget);
         mpfr_clear(mid);
     }
-    mpfi_clear(J); mpfi_clear(F);
+    mpfi_clear(J); mpfi_clear(F); mpfi_clear(m); mpfi_clear(dF);
     return ok;
 }
 
@@ -395,7 +409,12 @@ static int cover_negative(lk_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int depth, lo
 static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mpfi_t s, int k, char *why, size_t nwhy)
 {
     x->fail = 0;
-    if (!check_newton(link_fn, x, hint, 0.0, s) || x->fail) {
+    mpfr_t w; /* over a wide leader the root spreads about as wide: the first trial's radius */
+    mpfr_init2(w, 53);
+    mpfi_diam_abs(w, Sk);
+    const double r0 = mpfr_get_d(w, MPFR_RNDU);
+    mpfr_clear(w);
+    if (!check_newton(link_fn, x, hint, r0, s) || x->fail) {
         snprintf(why, nwhy, "handle %d: no interval Newton step from the hint contracted onto the link's root", k + 1);
         return 0;
     }
@@ -407,8 +426,8 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
     int ok = mpfr_less_p(a, b);
     if (!ok) snprintf(why, nwhy, "handle %d: the link's root is not proven behind handle %d", k + 1, k);
     int shown = 0;
-    for (int i = 0; ok && i < 5 && !shown; ++i) {
-        mpfi_div_ui(t, d, 4u << (2 * i)); /* d / 4, d / 16, ... */
+    for (int i = 0; ok && i < 12 && !shown; ++i) {
+        mpfi_div_ui(t, d, 4ul << (2 * i)); /* d / 4, d / 16, ..., d / 4^12 (a follower near-square to its chord) */
         mpfi_get_left(b, t);
         mpfr_add(b, a, b, MPFR_RNDD);
         mpfi_get_left(a, s);
@@ -441,17 +460,20 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
     return ok;
 }
 
-/* the solver's arc lengths (libdragon's chain in doubles: hints) with the head at `at`:
-   on a path its arc length; on the spiral the instant, or the head's angle (by_angle) */
-static int solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
+int check_on_uturn(const dragon_case_t *c) { return c->uturn_path || (c->kind == DRAGON_CLAIM_MAX_HEAD_SPEED && !c->path); }
+
+int check_solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
 {
-    if (!c->uturn_path && !c->path) return check_hints(c, at, by_angle, h, n);
+    const int uturn = check_on_uturn(c);
+    if (!uturn && !c->path) return check_hints(c, at, by_angle, h, n);
     dragon_uturn_t du;
+    dragon_model_t dm = c->model;
+    if (c->kind == DRAGON_CLAIM_MAX_HEAD_SPEED) dm.pitch = c->pitch.value;  /* the claim's U-turn pitch */
     dragon_state_t *st = dragon_state_alloc(c->model.benches);
-    int ok = st && (c->uturn_path ? dragon_uturn_init(c->model.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
-                                        dragon_uturn_chain(&c->model, &du, at, st) == DRAGON_OK
-                                  : dragon_path_chain(&c->model, c->path, at, st) == DRAGON_OK) &&
-             st->n_handles == n;
+    int ok = st && (uturn ? dragon_uturn_init(dm.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
+                                dragon_uturn_chain(&dm, &du, at, st) == DRAGON_OK
+                          : dragon_path_chain(&dm, c->path, at, st) == DRAGON_OK) &&
+             st->n_handles >= n;
     for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
     dragon_state_free(st);
     return ok;
@@ -459,69 +481,83 @@ static int solver_hints(const dragon_case_t *c, double at, int by_angle, double 
 
 check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy)
 {
-    if (!c->uturn_path && !c->path) {
+    if (!check_on_uturn(c) && !c->path) {
         check_path *P = check_path_spiral(m);
         if (!P) snprintf(why, nwhy, "out of memory");
         return P;
     }
-    if (!c->uturn_path) return check_path_model(c, why, nwhy);
+    if (c->path) return check_path_model(c, why, nwhy);
     check_uturn u;
     check_path *P = NULL;
-    if (check_uturn_init(&u, c->model_text.pitch.text, c->radius.text, c->ratio.text, why, nwhy) && !(P = check_path_uturn(&u)))
+    const char *pitch = c->kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? c->pitch.text : c->model_text.pitch.text;
+    if (check_uturn_init(&u, pitch, c->radius.text, c->ratio.text, why, nwhy) && !(P = check_path_uturn(&u)))
         snprintf(why, nwhy, "out of memory");
     check_uturn_clear(&u);
     return P;
 }
 
-/* the troupe on P with the head at arc length s0 (an interval) from the hints h (t from
-   check_troupe_init): arc lengths, points, speeds */
-int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, check_troupe *t, char *why, size_t nwhy)
+/* the point and unit tangent of handle k over its arc lengths */
+static int troupe_eval(const check_path *P, check_troupe *t, int k, char *why, size_t nwhy)
+{
+    if (check_path_eval(P, t->th[k], t->x[k], t->y[k], t->tx[k], t->ty[k])) return 1;
+    snprintf(why, nwhy, "handle %d: its place on the path is not enclosed (off the path, or a spiral angle not proven)", k);
+    return 0;
+}
+
+/* the troupe on P (check.h) */
+int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, check_troupe *t, char *why,
+                    size_t nwhy)
 {
     const int n = t->n;
-    mpfi_t *tg = malloc(sizeof(mpfi_t) * (size_t)n * 2);
-    int ok = tg != NULL;
-    if (!ok) snprintf(why, nwhy, "out of memory");
-    for (int k = 0; tg && k < 2 * n; ++k) mpfi_init2(tg[k], CHECK_PREC);
-    IV(q); IV(num); IV(den); IV(sd); IV(d2);
+    IV(q); IV(num); IV(den); IV(d2); IV(R);
     lk_ctx x = {P, NULL, NULL, d2, 0};
     mpfi_set(t->th[0], s0);
-    for (int k = 0; ok && k < n; ++k) {
-        if (!check_path_eval(P, t->th[k], t->x[k], t->y[k], tg[2 * k], tg[2 * k + 1])) {
-            snprintf(why, nwhy, "handle %d: its place on the path is not enclosed (off the path, or a spiral angle not proven)", k);
-            ok = 0;
-            break;
-        }
-        if (k + 1 == n) break;
+    mpfi_set_ui(t->r[0], 1);
+    if (ctr) mpfi_sub(R, s0, ctr->th[0]);  /* s0 - c: c is a point (ctr's head is exact or tight) */
+    int ok = troupe_eval(P, t, 0, why, nwhy);
+    for (int k = 0; ok && k + 1 < n; ++k) {
         x.px = t->x[k];
         x.py = t->y[k];
         mpfi_sqr(d2, t->m.d[k]);
-        ok = link_behind(&x, t->th[k], t->m.d[k], h[k + 1], t->th[k + 1], k, why, nwhy);
-    }
-    /* speeds: D . (sdot_{k+1} T_{k+1} - sdot_k T_k) = 0, sdot_0 = v */
-    mpfi_set(sd, t->m.v);
-    for (int k = 0; ok && k < n; ++k) {
-        mpfi_abs(t->sp[k], sd);
-        if (k + 1 == n) break;
+        ok = link_behind(&x, t->th[k], t->m.d[k], ctr ? mpfi_get_d(ctr->th[k + 1]) : h[k + 1], t->th[k + 1], k, why, nwhy) &&
+             troupe_eval(P, t, k + 1, why, nwhy);
+        if (!ok) break;
+        /* r_{k+1} = r_k (D . T_k) / (D . T_{k+1}) = r_k (1 + D . (T_k - T_{k+1}) / (D . T_{k+1})),
+           D = P_{k+1} - P_k: valid over every arc length the enclosures hold, so also after
+           the cut below (the second form keeps D's spread out of the leading 1) */
         mpfi_sub(q, t->x[k + 1], t->x[k]);
-        mpfi_mul(num, q, tg[2 * k]);
-        mpfi_mul(den, q, tg[2 * k + 2]);
+        mpfi_sub(num, t->tx[k], t->tx[k + 1]);
+        mpfi_mul(num, num, q);
+        mpfi_mul(den, q, t->tx[k + 1]);
         mpfi_sub(q, t->y[k + 1], t->y[k]);
-        mpfi_mul(q, q, tg[2 * k + 1]);
-        mpfi_add(num, num, q);
-        mpfi_sub(q, t->y[k + 1], t->y[k]);
-        mpfi_mul(q, q, tg[2 * k + 3]);
+        mpfi_sub(d2, t->ty[k], t->ty[k + 1]);
+        mpfi_mul(d2, d2, q);
+        mpfi_add(num, num, d2);
+        mpfi_mul(q, q, t->ty[k + 1]);
         mpfi_add(den, den, q);
         if (!(mpfi_is_strictly_pos(den) || mpfi_is_strictly_neg(den))) {
             snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero", k + 1);
             ok = 0;
             break;
         }
-        mpfi_mul(sd, sd, num);
-        mpfi_div(sd, sd, den);
+        mpfi_div(q, num, den);
+        mpfi_add_ui(q, q, 1);
+        mpfi_mul(t->r[k + 1], t->r[k], q);
+        if (ctr) { /* s_{k+1}(s0) = s_{k+1}(c) + r_{k+1}(xi) (s0 - c) for some xi in the box */
+            mpfi_mul(q, t->r[k + 1], R);
+            mpfi_add(q, q, ctr->th[k + 1]);
+            if (mpfi_intersect(t->th[k + 1], t->th[k + 1], q) != 0 || mpfi_is_empty(t->th[k + 1])) {
+                snprintf(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
+                ok = 0;
+            }
+            ok = ok && troupe_eval(P, t, k + 1, why, nwhy);
+        }
     }
-    for (int k = 0; tg && k < 2 * n; ++k) mpfi_clear(tg[k]);
-    free(tg);
-    mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(sd); mpfi_clear(d2);
+    for (int k = 0; ok && k < n; ++k) {
+        mpfi_mul(q, t->m.v, t->r[k]);
+        mpfi_abs(t->sp[k], q);
+    }
+    mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(d2); mpfi_clear(R);
     return ok;
 }
 
@@ -530,7 +566,7 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
                     char *why, size_t nwhy)
 {
     if (!check_troupe_init(c, t, why, nwhy)) return 0;
-    const int spiral = !c->uturn_path && !c->path;
+    const int spiral = !check_on_uturn(c) && !c->path;
     check_path *P = check_path_of(c, &t->m, why, nwhy);
     double *h = malloc(sizeof(double) * (size_t)t->n);
     int ok = P && h;
@@ -552,54 +588,59 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
         ok = 0;
     }
     if (ok && hints) ok = check_hints_read(hints, h, t->n, spiral ? "theta" : "s", why, nwhy);
-    else if (ok && !solver_hints(c, at ? *at : spiral ? strtod(time_text, NULL) : mpfi_get_d(q), at != NULL, h, t->n)) {
+    else if (ok && !check_solver_hints(c, at ? *at : spiral ? strtod(time_text, NULL) : mpfi_get_d(q), at != NULL, h, t->n)) {
         snprintf(why, nwhy, "the solver gives no chain at %s to start from", time_text);
         ok = 0;
     }
     /* on the spiral the hints are angles: as arc lengths from the start (doubles: hints still) */
     const double b = mpfi_get_d(t->m.b), Ss = mpfi_get_d(t->m.S_s);
     for (int k = 0; ok && spiral && k < t->n; ++k) h[k] = Ss - dragon_spiral_arclength(b, h[k]);
-    ok = ok && check_troupe_on(P, q, h, t, why, nwhy);
+    ok = ok && check_troupe_on(P, q, h, NULL, t, why, nwhy);
     mpfi_clear(q); mpfi_clear(hd);
     free(h);
     check_path_free(P);
     return ok;
 }
 
-void check_path_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r)
+int check_head_q(const dragon_case_t *c, mpq_srcptr t, mpq_t s)
 {
-    /* REFUTED: an overlap with the head at s0, head + v from <= s0 <= head + v time (exact
-       rationals; head = 0 on the U-turn) */
-    r->accepted = 0;
-    const json_t *w = json_object_get(cert, "witness"), *hp = json_object_get(w, "head_positions"), *pair = json_object_get(w, "pair");
+    mpq_t v, h;
+    mpq_inits(v, h, NULL);
+    mpq_set(s, t);
+    const int ok = check_decimal_q(v, c->model_text.head_speed.text) &&
+                   (check_on_uturn(c) || check_decimal_q(h, c->path_text.head.text));
+    mpq_mul(s, s, v);
+    mpq_add(s, s, h);
+    mpq_clears(v, h, NULL);
+    return ok;
+}
+
+int check_path_overlap(const dragon_case_t *c, const json_t *w, mpq_srcptr lo, mpq_srcptr hi, int strict_hi, const char *window, char *why,
+                       size_t nwhy)
+{
+    /* an overlap with the head at s0, lo <= s0 <= hi (< hi: strict_hi), exact rationals */
+    const json_t *hp = json_object_get(w, "head_positions"), *pair = json_object_get(w, "pair");
     const double s0 = json_number_value(json_array_get(hp, 0));
     int k = -1, m = -1;
     if (!(json_array_size(hp) == 2 && json_is_number(json_array_get(hp, 0)) && json_is_number(json_array_get(hp, 1)) && isfinite(s0) &&
           s0 == json_number_value(json_array_get(hp, 1)) && json_array_size(pair) == 2 &&
           check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
           check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m))) {
-        snprintf(r->why, sizeof r->why, "the witness has no head position (one number) and pair of an overlap");
-        return;
+        snprintf(why, nwhy, "the witness has no head position (one number) and pair of an overlap");
+        return 0;
     }
-    mpq_t q, v, lo, hi, h0;
-    mpq_inits(q, v, lo, hi, h0, NULL);
+    mpq_t q;
+    mpq_init(q);
     mpq_set_d(q, s0);
-    const int dec = check_decimal_q(v, c->model_text.head_speed.text) && check_decimal_q(lo, c->from.text) &&
-                    check_decimal_q(hi, c->time.text) && (c->uturn_path || check_decimal_q(h0, c->path_text.head.text));
-    mpq_mul(lo, lo, v);
-    mpq_mul(hi, hi, v);
-    mpq_add(lo, lo, h0);
-    mpq_add(hi, hi, h0);
     char at[96];
     snprintf(at, sizeof at, "head position %.17g m", s0);
-    if (!dec) snprintf(r->why, sizeof r->why, "the head speed, claim.from or claim.time is not a decimal");
-    else if (mpq_cmp(q, lo) < 0 || mpq_cmp(q, hi) > 0)
-        snprintf(r->why, sizeof r->why, "the overlap's %s is not within head + v [%s, %s] s", at, c->from.text, c->time.text);
-    else if (check_overlap(c, at, &s0, k, m, json_object_get(json_object_get(w, "geometry"), "point"), r->why, sizeof r->why)) {
-        r->accepted = 1;
-        snprintf(r->why, sizeof r->why, "benches %d and %d overlap on the %s at %s, within [%s, %s] s", k, m,
-                 c->uturn_path ? "U-turn" : "path", at, c->from.text,
-                 c->time.text);
+    int ok = 0;
+    if (mpq_cmp(q, lo) < 0 || mpq_cmp(q, hi) > 0 || (strict_hi && mpq_cmp(q, hi) == 0))
+        snprintf(why, nwhy, "the overlap's %s is not within %s", at, window);
+    else if (check_overlap(c, at, &s0, k, m, json_object_get(json_object_get(w, "geometry"), "point"), why, nwhy)) {
+        ok = 1;
+        snprintf(why, nwhy, "benches %d and %d overlap on the %s at %s, within %s", k, m, check_on_uturn(c) ? "U-turn" : "path", at, window);
     }
-    mpq_clears(q, v, lo, hi, h0, NULL);
+    mpq_clear(q);
+    return ok;
 }

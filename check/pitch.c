@@ -289,7 +289,7 @@ static int feasible_at(const json_t *cert, const dragon_case_t *c, mpq_srcptr q,
     char w2[900] = "";
     int ok = mpfi_cmp(t, m->ths) < 0;
     if (!ok) snprintf(why, nwhy, "at pitch %s the head does not start outside the circle", json_string_value(json_object_get(s, "pitch")));
-    else if (!(ok = check_sweep(c, s, need, P, &st, w2, sizeof w2)))
+    else if (!(ok = check_sweep(c, NULL, s, need, P, NULL, 0, &st, w2, sizeof w2)))
         snprintf(why, nwhy, "the pitch sweep at %s: %s", json_string_value(json_object_get(s, "pitch")), w2);
     *boxes = st.boxes;
     mpfi_clear(P); mpfi_clear(need); mpfi_clear(t);

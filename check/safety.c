@@ -15,6 +15,19 @@
  *     touches by t_w, so the first to touch is the claimed one.
  *   first_collision, REFUTED: an overlap at t_w < lo (T* <= t_w < lo), or a sweep
  *     from the start up to U >= hi (T* > hi).
+ * On a path (the U-turn or the model's) the same, with covers of the head's arc lengths
+ * s(t) = head + v t (exact rationals) for sweeps: a cover of collisions of [s(F), s(U)];
+ * T* > hi needs the cover strictly beyond s(hi) (where the first point behind jumps, the
+ * set of overlaps need not be closed), and a first collision certified also a cover of
+ * ratios below 10^6 over [s(lo), s(t_w)]: every handle the unique, so continuous, first
+ * root behind, so the overlap comes from a contact (as dragon-verify requires).
+ *   max_head_speed REFUTED, v_lo = speed - tolerance: a handle k and a head position s0
+ *     in head + v_lo [w0, w1] with |r_k(s0)| > limit / v_lo: at v_lo handle k is too
+ *     fast, and so at every speed above (the window grows with the speed), and by
+ *     continuity a little below: the largest head speed is below v_lo. (Certified, and
+ *     refuted by a cover, it needs covers of ratios near their peak: not yet checked.)
+ * Covers on the U-turn are not checked yet either (too slow without the spiral's closed
+ * form for the in-spiral).
  */
 #include "check.h"
 #include <math.h>
@@ -42,26 +55,73 @@ static int head_at(const dragon_case_t *c, const check_model *m, const char *tim
     return check_head_angle(m, time_text, hth, th);
 }
 
-/* A sweep leaving out exactly pair (exk, exm) (none: -1), from a time <= from_le
-   (NULL: from the start) up to a time >= until_ge, proven. */
-static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr until_ge, mpq_srcptr from_le, int exk, int exm,
-                     int onk, int onm, check_sweep_stats *st, char *why, size_t nwhy)
+/* the pair filter f ("ex" or "only") is exactly (k, m), or none for k < 0 */
+static int filter_is(const json_t *f, int k, int m)
 {
+    if (k < 0) return f == NULL || json_is_null(f);
+    return json_array_size(f) == 2 && json_is_integer(json_array_get(f, 0)) && json_is_integer(json_array_get(f, 1)) &&
+           json_integer_value(json_array_get(f, 0)) == k && json_integer_value(json_array_get(f, 1)) == m;
+}
+
+/* On a path: a cover "of" collisions (tau NULL) or ratios below tau, with exactly the
+   filter (exk, exm) / (onk, onm), of the head's arc lengths [lo, hi] (exact). */
+static int path_cover(const json_t *cert, const dragon_case_t *c, mpq_srcptr lo, mpq_srcptr hi, int exk, int exm, int onk, int onm,
+                      mpfi_srcptr tau, int strict, check_sweep_stats *st, char *why, size_t nwhy)
+{
+    const char *of = tau ? "ratios" : "collisions";
+    if (check_on_uturn(c)) {
+        snprintf(why, nwhy, "not checked: this checker does not yet check covers on the U-turn (without the spiral's closed form "
+                 "for the in-spiral its path chain is about 100 times too slow there)");
+        return 0;
+    }
+    IV(need); IV(t);
+    mpfi_set_q(need, lo);
+    mpfi_set_q(t, hi);
+    mpfi_union(need, need, t);
+    check_path *P = check_path_of(c, NULL, why, nwhy);
+    const json_t *cv = json_object_get(cert, "covers");
+    int ok = 0, found = 0;
+    for (size_t i = 0; P && !ok && i < json_array_size(cv); ++i) {
+        const json_t *x = json_array_get(cv, i);
+        const char *o = json_string_value(json_object_get(x, "of"));
+        if (!o || strcmp(o, of) || !filter_is(json_object_get(x, "ex"), exk, exm) || !filter_is(json_object_get(x, "only"), onk, onm))
+            continue;
+        found = 1;
+        char w2[700];
+        ok = check_sweep(c, P, x, need, NULL, tau, strict, st, w2, sizeof w2);
+        if (!ok) snprintf(why, nwhy, "the cover of %s: %s", of, w2);
+    }
+    if (P && !found)
+        snprintf(why, nwhy, "no cover of %s in the certificate%s", of,
+                 exk >= 0 ? " leaving the claimed pair out" : onk >= 0 ? " of the claimed pair alone" : "");
+    check_path_free(P);
+    mpfi_clear(need); mpfi_clear(t);
+    return ok;
+}
+
+/* A sweep leaving out exactly pair (exk, exm) (none: -1), or of (onk, onm) alone, from a
+   time <= from_le (NULL: from the start) up to a time >= until_ge, proven; on a path the
+   cover of [s(from_le or 0), s(until_ge)], strictly beyond its upper end with strict. */
+static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr until_ge, mpq_srcptr from_le, int exk, int exm,
+                     int onk, int onm, int strict, check_sweep_stats *st, char *why, size_t nwhy)
+{
+    if (c->path || check_on_uturn(c)) {
+        mpq_t lo, hi;
+        mpq_inits(lo, hi, NULL);
+        if (from_le) mpq_set(lo, from_le);
+        int ok = check_head_q(c, lo, lo) && check_head_q(c, until_ge, hi);
+        if (!ok) snprintf(why, nwhy, "the head speed or the path's head is not a decimal");
+        ok = ok && path_cover(cert, c, lo, hi, exk, exm, onk, onm, NULL, strict ? 2 : 0, st, why, nwhy);
+        mpq_clears(lo, hi, NULL);
+        return ok;
+    }
     const json_t *sw = json_object_get(cert, "sweeps");
     const json_t *s = NULL;
     for (size_t i = 0; i < json_array_size(sw) && !s; ++i) {
         const json_t *x = json_array_get(sw, i);
         const char *u = json_string_value(json_object_get(x, "until")), *f = json_string_value(json_object_get(x, "from"));
-        const json_t *ex = json_object_get(x, "ex"), *only = json_object_get(x, "only");
         if (!u || (json_object_get(x, "from") && !json_is_null(json_object_get(x, "from")) && !f)) continue;  /* from: a text or null */
-        if (exk < 0 ? !json_is_null(ex) && ex != NULL
-                    : !(json_array_size(ex) == 2 && json_is_integer(json_array_get(ex, 0)) && json_is_integer(json_array_get(ex, 1)) &&
-                        json_integer_value(json_array_get(ex, 0)) == exk && json_integer_value(json_array_get(ex, 1)) == exm))
-            continue;
-        if (onk < 0 ? !json_is_null(only) && only != NULL
-                    : !(json_array_size(only) == 2 && json_is_integer(json_array_get(only, 0)) && json_is_integer(json_array_get(only, 1)) &&
-                        json_integer_value(json_array_get(only, 0)) == onk && json_integer_value(json_array_get(only, 1)) == onm))
-            continue;
+        if (!filter_is(json_object_get(x, "ex"), exk, exm) || !filter_is(json_object_get(x, "only"), onk, onm)) continue;
         mpq_t uq;
         mpq_init(uq);
         int fits = check_decimal_q(uq, u) && mpq_cmp(uq, until_ge) >= 0;
@@ -89,7 +149,7 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
     }
     if (ok) {
         char w2[700];
-        ok = check_sweep(c, s, a, NULL, st, w2, sizeof w2);
+        ok = check_sweep(c, NULL, s, a, NULL, NULL, 0, st, w2, sizeof w2);
         if (!ok) snprintf(why, nwhy, "the sweep up to %s s: %s", until, w2);
     }
     mpfi_clear(a); mpfi_clear(b);
@@ -138,13 +198,24 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
     const char *verdict = json_string_value(json_object_get(cert, "verdict"));
     mpq_t T;
     mpq_init(T);
-    if (!check_decimal_q(T, c->time.text)) snprintf(r->why, sizeof r->why, "claim.time is not a decimal");
+    const int path = c->path || check_on_uturn(c);
+    mpq_t F, sF, sT;
+    mpq_inits(F, sF, sT, NULL);
+    if (!check_decimal_q(T, c->time.text) || (path && !check_decimal_q(F, c->from.text)))
+        snprintf(r->why, sizeof r->why, "claim.time or claim.from is not a decimal");
     else if (!strcmp(verdict, "CERTIFIED")) {
         check_sweep_stats st;
-        if (safe_span(cert, c, T, NULL, -1, -1, -1, -1, &st, r->why, sizeof r->why)) {
+        if (safe_span(cert, c, T, path ? F : NULL, -1, -1, -1, -1, 0, &st, r->why, sizeof r->why)) {
             r->accepted = 1;
-            snprintf(r->why, sizeof r->why, "no two benches touch for t in [0, %s] s: %ld boxes tile the head angles (%ld pairs, %ld on halves)",
-                     c->time.text, st.boxes, st.pairs, st.halved);
+            snprintf(r->why, sizeof r->why, "no two benches touch for t in [%s, %s] s: %ld boxes tile the head %s (%ld pairs, %ld on halves)",
+                     path ? c->from.text : "0", c->time.text, st.boxes, path ? "positions" : "angles", st.pairs, st.halved);
+        }
+    } else if (path) { /* an overlap at a head position s(from) <= s0 <= s(time) */
+        if (!check_head_q(c, F, sF) || !check_head_q(c, T, sT)) snprintf(r->why, sizeof r->why, "the head speed is not a decimal");
+        else {
+            char win[300];
+            snprintf(win, sizeof win, "head + v [%s, %s] s", c->from.text, c->time.text);
+            r->accepted = check_path_overlap(c, json_object_get(cert, "witness"), sF, sT, 0, win, r->why, sizeof r->why);
         }
     } else if (json_object_get(json_object_get(json_object_get(cert, "witness"), "collision"), "head_theta")) {
         /* an overlap at a head angle theta_w the head reaches by T: theta_0(T) <= theta_w <= theta_s */
@@ -185,7 +256,7 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
             }
         }
     }
-    mpq_clear(T);
+    mpq_clears(T, F, sF, sT, NULL);
 }
 
 void check_first_collision(const json_t *cert, const dragon_case_t *c, check_result *r)
@@ -205,26 +276,32 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
     check_sweep_stats st = {0, 0, 0}, st2 = {0, 0, 0};
     const char *tw;
     int k, m;
+    const int path = c->path || check_on_uturn(c);
+    mpq_t twq, s0, s1;
+    mpq_inits(twq, s0, s1, NULL);
+    mpq_srcptr lo0 = path && mpq_sgn(lo) <= 0 ? zero : lo; /* on a path the covers start at t = 0 */
+    IV(big);
+    mpfi_set_ui(big, 1000000);
     if (!strcmp(verdict, "CERTIFIED")) {
         const json_t *col = json_object_get(w, "collision");
         if (!witness_overlap(c, col, &tw, &k, &m, r->why, sizeof r->why)) {
         } else if (!q_le(tw, hi, 0)) {
             snprintf(r->why, sizeof r->why, "the overlap's instant %s s is not <= time + tolerance", tw);
-        } else if (mpq_cmp(lo, zero) > 0 && !safe_span(cert, c, lo, NULL, -1, -1, -1, -1, &st, r->why, sizeof r->why)) {
+        } else if (mpq_cmp(lo, zero) > 0 && !safe_span(cert, c, lo, NULL, -1, -1, -1, -1, 0, &st, r->why, sizeof r->why)) {
+        } else if (path && !(check_decimal_q(twq, tw) && check_head_q(c, lo0, s0) && check_head_q(c, twq, s1) &&
+                             path_cover(cert, c, s0, s1, -1, -1, -1, -1, big, 0, &st2, r->why, sizeof r->why))) {
+            /* the chain continuous from lo to the overlap (path_cover said why not) */
         } else if (c->has_pair) {
             int ck, cm;
             claimed_pair(c, &ck, &cm);
-            mpq_t twq;
-            mpq_init(twq);
             check_decimal_q(twq, tw);  /* witness_overlap read it */
             if (ck != k || cm != m)
                 snprintf(r->why, sizeof r->why, "the overlap is of benches %d and %d, not of the claimed pair", k, m);
-            else if (safe_span(cert, c, twq, lo, k, m, -1, -1, &st2, r->why, sizeof r->why)) {
+            else if (safe_span(cert, c, twq, lo0, k, m, -1, -1, 0, &st2, r->why, sizeof r->why)) {
                 r->accepted = 1;
                 snprintf(r->why, sizeof r->why, "the first collision is in [time - tolerance, %s] s and between benches %d and %d: "
                          "%ld + %ld boxes, the overlap at %s s", tw, k, m, st.boxes, st2.boxes, tw);
             }
-            mpq_clear(twq);
         } else {
             r->accepted = 1;
             snprintf(r->why, sizeof r->why, "the first collision is in [time - tolerance, %s] s: %ld boxes before it, benches %d and %d overlap at %s s",
@@ -236,17 +313,17 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
         int ck, cm;
         claimed_pair(c, &ck, &cm);
         if (witness_overlap(c, json_object_get(w, "collision"), &tw, &k, &m, r->why, sizeof r->why)) {
-            mpq_t twq;
-            mpq_init(twq);
             check_decimal_q(twq, tw);  /* witness_overlap read it */
             if (k == ck && m == cm) snprintf(r->why, sizeof r->why, "the overlap is of the claimed pair");
-            else if (safe_span(cert, c, twq, NULL, -1, -1, ck, cm, &st, r->why, sizeof r->why)) {
+            else if (safe_span(cert, c, twq, NULL, -1, -1, ck, cm, 0, &st, r->why, sizeof r->why)) {
                 r->accepted = 1;
                 snprintf(r->why, sizeof r->why, "benches %d and %d overlap at %s s while the claimed pair (%d, %d) is apart up to then: "
                          "%ld boxes", k, m, tw, ck, cm, st.boxes);
             }
-            mpq_clear(twq);
         }
+    } else if (path && json_object_get(w, "head_positions")) { /* an overlap at s(0) <= s0 < s(lo) */
+        if (check_head_q(c, zero, s0) && check_head_q(c, lo, s1))
+            r->accepted = check_path_overlap(c, w, s0, s1, 1, "head + v [0, time - tolerance) s", r->why, sizeof r->why);
     } else if (json_object_get(w, "time")) {
         if (witness_overlap(c, w, &tw, &k, &m, r->why, sizeof r->why)) {
             if (!q_le(tw, lo, 1)) snprintf(r->why, sizeof r->why, "the overlap's instant %s s is not < time - tolerance", tw);
@@ -255,9 +332,81 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
                 snprintf(r->why, sizeof r->why, "benches %d and %d overlap at t = %s s, before time - tolerance", k, m, tw);
             }
         }
-    } else if (safe_span(cert, c, hi, NULL, -1, -1, -1, -1, &st, r->why, sizeof r->why)) {
+    } else if (safe_span(cert, c, hi, NULL, -1, -1, -1, -1, path, &st, r->why, sizeof r->why)) {
         r->accepted = 1;
-        snprintf(r->why, sizeof r->why, "no two benches touch by time + tolerance: %ld boxes", st.boxes);
+        snprintf(r->why, sizeof r->why, "no two benches touch by time + tolerance%s: %ld boxes", path ? " (and a little beyond)" : "",
+                 st.boxes);
     }
-    mpq_clears(lo, hi, tol, zero, NULL);
+    mpq_clears(lo, hi, tol, zero, twq, s0, s1, NULL);
+    mpfi_clear(big);
+}
+
+/* handle k's |r_k(s0)| > tau at the witness's point {s0, handle}, s0 in [lo, hi] */
+static int excess_at(const dragon_case_t *c, const json_t *pt, mpq_srcptr lo, mpq_srcptr hi, mpfi_srcptr tau, char *why, size_t nwhy)
+{
+    const json_t *sj = json_object_get(pt, "s0");
+    const double s0 = json_number_value(sj);
+    int k = -1, ok = 0;
+    if (!json_is_number(sj) || !isfinite(s0) || !check_json_int(json_object_get(pt, "handle"), 0, c->model.benches, &k)) {
+        snprintf(why, nwhy, "the excess has no head position s0 and handle");
+        return 0;
+    }
+    mpq_t q;
+    mpq_init(q);
+    mpq_set_d(q, s0);
+    check_troupe t;
+    char at[96];
+    snprintf(at, sizeof at, "head position %.17g m", s0);
+    if (mpq_cmp(q, lo) < 0 || mpq_cmp(q, hi) > 0) snprintf(why, nwhy, "the excess's %s is not in the window of head positions", at);
+    else if (check_troupe_at(c, at, &s0, NULL, &t, why, nwhy)) {
+        IV(a);
+        mpfr_t lo_r, hi_t;
+        mpfr_inits2(CHECK_PREC, lo_r, hi_t, (mpfr_ptr)0);
+        mpfi_abs(a, t.r[k]);
+        mpfi_get_left(lo_r, a);
+        mpfi_get_right(hi_t, tau);
+        ok = mpfr_greater_p(lo_r, hi_t);  /* inf |r_k| > sup tau; false for a NaN */
+        mpfr_clears(lo_r, hi_t, (mpfr_ptr)0);
+        if (!ok) snprintf(why, nwhy, "handle %d's speed ratio at %s is not proven above the bound", k, at);
+        else snprintf(why, nwhy, "handle %d exceeds it at %s", k, at);
+        mpfi_clear(a);
+    }
+    check_troupe_clear(&t);
+    mpq_clear(q);
+    return ok;
+}
+
+void check_max_head_speed(const json_t *cert, const dragon_case_t *c, check_result *r)
+{
+    r->accepted = 0;
+    const json_t *w = json_object_get(cert, "witness");
+    if (!strcmp(json_string_value(json_object_get(cert, "verdict")), "CERTIFIED") || json_object_get(cert, "covers")) {
+        snprintf(r->why, sizeof r->why, "not checked: this checker does not yet check covers of speed ratios (near their peak "
+                 "they need a second-order enclosure of the ratios)");
+        return;
+    }
+    /* REFUTED by an excess at speed v = speed - tolerance: at a head position in W = head +
+       v [w0, w1] some handle's |r_k| > limit / v */
+    mpq_t v, tol, L, w0, w1, h, ql, qh;
+    mpq_inits(v, tol, L, w0, w1, h, ql, qh, NULL);
+    IV(tau);
+    if (!(check_decimal_q(v, c->speed.text) && check_decimal_q(tol, c->tolerance.text) && check_decimal_q(L, c->limit.text) &&
+          check_decimal_q(w0, c->window[0].text) && check_decimal_q(w1, c->window[1].text) &&
+          (!c->path || check_decimal_q(h, c->path_text.head.text))))
+        snprintf(r->why, sizeof r->why, "claim.speed, tolerance, limit, window or the path's head is not a decimal");
+    else if (mpq_sub(v, v, tol), mpq_sgn(w0) > 0 || mpq_sgn(w1) < 0 || mpq_sgn(v) <= 0)
+        snprintf(r->why, sizeof r->why, "the window does not hold t = 0, or speed - tolerance is not positive");
+    else {
+        mpq_mul(ql, v, w0);
+        mpq_add(ql, ql, h);
+        mpq_mul(qh, v, w1);
+        mpq_add(qh, qh, h);
+        mpq_div(v, L, v);
+        mpfi_set_q(tau, v);
+        char w2[600];
+        r->accepted = excess_at(c, json_object_get(w, json_object_get(w, "excess") ? "excess" : "peak"), ql, qh, tau, w2, sizeof w2);
+        snprintf(r->why, sizeof r->why, "%s%s", r->accepted ? "the largest head speed is below speed - tolerance: " : "at speed - tolerance: ", w2);
+    }
+    mpq_clears(v, tol, L, w0, w1, h, ql, qh, NULL);
+    mpfi_clear(tau);
 }

@@ -377,7 +377,7 @@ int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t
     memset(t, 0, sizeof *t);
     if (!check_model_init(&t->m, c, why, nwhy)) return 0;
     t->n = t->m.n + 1;
-    t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 4);
+    t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 7);
     if (!t->th) {
         snprintf(why, nwhy, "out of memory");
         return 0;
@@ -385,7 +385,10 @@ int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t
     t->x = t->th + t->n;
     t->y = t->x + t->n;
     t->sp = t->y + t->n;
-    for (int k = 0; k < t->n * 4; ++k) mpfi_init2(t->th[k], CHECK_PREC);
+    t->r = t->sp + t->n;
+    t->tx = t->r + t->n;
+    t->ty = t->tx + t->n;
+    for (int k = 0; k < t->n * 7; ++k) mpfi_init2(t->th[k], CHECK_PREC);
     return 1;
 }
 
@@ -406,7 +409,7 @@ int check_hints_read(const json_t *hints, double *h, int n, const char *name, ch
 void check_troupe_clear(check_troupe *t)
 {
     if (t->th) {
-        for (int k = 0; k < t->n * 4; ++k) mpfi_clear(t->th[k]);
+        for (int k = 0; k < t->n * 7; ++k) mpfi_clear(t->th[k]);
         free(t->th);
         t->th = NULL;
     }

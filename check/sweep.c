@@ -45,18 +45,32 @@ typedef struct bench_form {
 typedef struct box_eval {
     int n;           /* handles computed (benches n - 1) */
     mpfi_t *thc, *Th, *J;
+    mpfi_t *px, *py, *dx, *dy; /* each handle's point at the centre, its derivative over the box */
     bench_form *bf;  /* per bench */
     mpfi_t R;        /* every offset theta_0 - c over the box: [a, b] - c, outward */
 } box_eval;
 
+/* what the boxes are of, and what is proven on them */
+typedef struct sweep_ctx {
+    const dragon_case_t *c;
+    const check_model *m;
+    const check_path *P;    /* a path: boxes of head arc lengths; NULL: the spiral, of head angles */
+    check_troupe *ct, *bt;  /* on a path: the troupes at a box's centre and over the box */
+    mpfi_srcptr tau;        /* a ratio cover: every |d s_k / d s_0| < tau; NULL: every pair apart */
+} sweep_ctx;
+
 static void box_init(box_eval *e, int n)
 {
     e->n = n;
-    e->thc = malloc(sizeof(mpfi_t) * (size_t)n * 3);
+    e->thc = malloc(sizeof(mpfi_t) * (size_t)n * 7);
     e->Th = e->thc + n;
     e->J = e->Th + n;
+    e->px = e->J + n;
+    e->py = e->px + n;
+    e->dx = e->py + n;
+    e->dy = e->dx + n;
     e->bf = malloc(sizeof(bench_form) * (size_t)(n - 1));
-    for (int k = 0; k < 3 * n; ++k) mpfi_init2(e->thc[k], CHECK_PREC);
+    for (int k = 0; k < 7 * n; ++k) mpfi_init2(e->thc[k], CHECK_PREC);
     for (int k = 0; k + 1 < n; ++k)
         for (int i = 0; i < 4; ++i)
             for (int j = 0; j < 2; ++j) {
@@ -69,7 +83,7 @@ static void box_init(box_eval *e, int n)
 
 static void box_clear(box_eval *e)
 {
-    for (int k = 0; k < 3 * e->n; ++k) mpfi_clear(e->thc[k]);
+    for (int k = 0; k < 7 * e->n; ++k) mpfi_clear(e->thc[k]);
     for (int k = 0; k + 1 < e->n; ++k)
         for (int i = 0; i < 4; ++i)
             for (int j = 0; j < 2; ++j) {
@@ -143,23 +157,16 @@ static double end_d(mpfi_srcptr x, int upper)
     return isnan(d) ? (upper ? INFINITY : -INFINITY) : d;  /* a NaN end bounds nothing */
 }
 
-/* The chain and the benches' forms over [a, b] for handles 0..n-1; 0 with why if an
-   enclosure fails. hints: the solver's angles at the centre (n of them). */
-static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const double *hint, box_eval *e, char *why,
-                    size_t nwhy)
+/* The spiral's chain over [a, b] for handles 0..n-1 (head angles): each handle's point at
+   the centre and its derivative over the box; 0 with why if an enclosure fails. hints: the
+   solver's angles at the centre (n of them). */
+static int spiral_box(const check_model *m, mpfr_srcptr cm, const double *hint, box_eval *e, char *why, size_t nwhy)
 {
     const int n = e->n;
-    mpfr_t cm;
-    mpfr_init2(cm, CHECK_PREC + 8);
-    mpfr_add(cm, a, b, MPFR_RNDN); /* a point of [a, b]: R below is taken from it */
-    mpfr_div_2ui(cm, cm, 1, MPFR_RNDN);
     IV(t); IV(u); IV(Dl);
-    mpfi_interv_fr(e->Th[0], a, b);
     mpfi_set_fr(e->thc[0], cm);  /* the centre: any point of [a, b] (c rounded, if it was, stays inside) */
     mpfi_set_ui(e->J[0], 1);
-    mpfi_sub_fr(e->R, e->Th[0], cm);  /* the offsets theta_0 - c, whatever c's rounding */
-    mpfi_srcptr R = e->R;
-    int ok = mpfr_sgn(a) > 0;  /* the first root behind is proven for theta > 0 */
+    int ok = mpfi_is_strictly_pos(e->Th[0]);  /* the first root behind is proven for theta > 0 */
     if (!ok) snprintf(why, nwhy, "the box reaches the spiral's centre (head angles <= 0)");
     for (int k = 0; ok && k + 1 < n; ++k) {
         const double hd = hint[k + 1] - hint[k];
@@ -175,7 +182,7 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
         check_link_slope(m, k, e->Th[k], Dl, t);
         mpfi_add_ui(t, t, 1);
         mpfi_mul(e->J[k + 1], e->J[k], t);
-        mpfi_mul(t, e->J[k + 1], R);
+        mpfi_mul(t, e->J[k + 1], e->R);
         mpfi_add(t, t, e->thc[k + 1]);
         mpfi_add(u, e->Th[k], Dl);
         if (mpfi_intersect(e->Th[k + 1], t, u) != 0 || mpfi_is_empty(e->Th[k + 1])) {
@@ -183,38 +190,61 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
             ok = 0;
         }
     }
-    /* the benches' forms, from each handle's point at the centre and derivative over
-       the box (computed once a handle: a bench's rear handle is the next one's front) */
-    IV(px); IV(py); IV(qx); IV(qy); IV(dpx); IV(dpy); IV(dqx); IV(dqy);
-    if (ok) {
-        check_point(qx, qy, e->thc[0], m);
-        check_tangent(dqx, dqy, e->Th[0], m);
-        mpfi_mul(dqx, dqx, e->J[0]);
-        mpfi_mul(dqy, dqy, e->J[0]);
+    for (int k = 0; ok && k < n; ++k) { /* P(theta_k(c)), P'(Theta_k) J_k */
+        check_point(e->px[k], e->py[k], e->thc[k], m);
+        check_tangent(e->dx[k], e->dy[k], e->Th[k], m);
+        mpfi_mul(e->dx[k], e->dx[k], e->J[k]);
+        mpfi_mul(e->dy[k], e->dy[k], e->J[k]);
     }
-    for (int k = 0; ok && k + 1 < n; ++k) {
+    mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl);
+    return ok;
+}
+
+/* The chain over [a, b] (the spiral's, or the troupe on a path: at the centre, then over
+   the box with the centre's mean-value cut) and, for a collision sweep, the benches' forms;
+   0 with why if an enclosure fails. hints: the solver's angles or arc lengths at the centre. */
+static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const double *hint, box_eval *e, char *why, size_t nwhy)
+{
+    const int n = e->n;
+    mpfr_t cm;
+    mpfr_init2(cm, CHECK_PREC + 8);
+    mpfr_add(cm, a, b, MPFR_RNDN); /* a point of [a, b]: R below is taken from it */
+    mpfr_div_2ui(cm, cm, 1, MPFR_RNDN);
+    IV(t); IV(u);
+    mpfi_interv_fr(e->Th[0], a, b);
+    mpfi_sub_fr(e->R, e->Th[0], cm);  /* the offsets theta_0 - c, whatever c's rounding */
+    mpfi_srcptr R = e->R;
+    int ok;
+    if (!x->P) ok = spiral_box(x->m, cm, hint, e, why, nwhy);
+    else {
+        check_troupe ct = *x->ct, bt = *x->bt; /* their first n handles */
+        ct.n = bt.n = n;
+        mpfi_set_fr(t, cm);
+        ok = check_troupe_on(x->P, t, hint, NULL, &ct, why, nwhy) && check_troupe_on(x->P, e->Th[0], NULL, &ct, &bt, why, nwhy);
+        for (int k = 0; ok && k < n; ++k) { /* P_k(c), T_k r_k over the box */
+            mpfi_set(e->px[k], ct.x[k]);
+            mpfi_set(e->py[k], ct.y[k]);
+            mpfi_mul(e->dx[k], bt.tx[k], bt.r[k]);
+            mpfi_mul(e->dy[k], bt.ty[k], bt.r[k]);
+        }
+    }
+    /* the benches' forms from each handle's point at the centre and derivative over the box */
+    for (int k = 0; ok && !x->tau && k + 1 < n; ++k) {
         bench_form *f = &e->bf[k];
-        mpfi_swap(px, qx);
-        mpfi_swap(py, qy);
-        mpfi_swap(dpx, dqx);
-        mpfi_swap(dpy, dqy);
-        check_point(qx, qy, e->thc[k + 1], m);
-        check_corners(f->C, px, py, qx, qy, m, k);
-        check_tangent(dqx, dqy, e->Th[k + 1], m);
-        mpfi_mul(dqx, dqx, e->J[k + 1]);
-        mpfi_mul(dqy, dqy, e->J[k + 1]);
+        mpfi_srcptr px = e->px[k], py = e->py[k], qx = e->px[k + 1], qy = e->py[k + 1];
+        check_corners(f->C, px, py, qx, qy, x->m, k);
         /* the corners are linear in (P_k, P_{k+1}) (u is their difference over d_k and
            n is u turned), so their derivatives are the same map of the handles'
            derivatives: dP_k - e du +- w/2 dn with du = (dP_{k+1} - dP_k) / d_k */
-        check_corners(f->D, dpx, dpy, dqx, dqy, m, k);
+        check_corners(f->D, e->dx[k], e->dy[k], e->dx[k + 1], e->dy[k + 1], x->m, k);
         mpfi_sub(f->uc[0], qx, px);
-        mpfi_div(f->uc[0], f->uc[0], m->d[k]);
+        mpfi_div(f->uc[0], f->uc[0], x->m->d[k]);
         mpfi_sub(f->uc[1], qy, py);
-        mpfi_div(f->uc[1], f->uc[1], m->d[k]);
-        mpfi_sub(f->du[0], dqx, dpx);
-        mpfi_div(f->du[0], f->du[0], m->d[k]);
-        mpfi_sub(f->du[1], dqy, dpy);
-        mpfi_div(f->du[1], f->du[1], m->d[k]);
+        mpfi_div(f->uc[1], f->uc[1], x->m->d[k]);
+        mpfi_sub(f->du[0], e->dx[k + 1], e->dx[k]);
+        mpfi_div(f->du[0], f->du[0], x->m->d[k]);
+        mpfi_sub(f->du[1], e->dy[k + 1], e->dy[k]);
+        mpfi_div(f->du[1], f->du[1], x->m->d[k]);
         f->bb[0] = f->bb[2] = INFINITY;
         f->bb[1] = f->bb[3] = -INFINITY;
         for (int i = 0; i < 4; ++i)
@@ -233,10 +263,27 @@ static int eval_box(const check_model *m, mpfr_srcptr a, mpfr_srcptr b, const do
         f->n[0] = -f->u[1];
         f->n[1] = f->u[0];
     }
-    mpfi_clear(px); mpfi_clear(py); mpfi_clear(qx); mpfi_clear(qy);
-    mpfi_clear(dpx); mpfi_clear(dpy); mpfi_clear(dqx); mpfi_clear(dqy);
-    mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl);
+    mpfi_clear(t); mpfi_clear(u);
     mpfr_clear(cm);
+    return ok;
+}
+
+/* every |d s_k / d s_0| over the box proven below tau (a ratio cover, after eval_box) */
+static int ratios_below(const sweep_ctx *x, int n, char *why, size_t nwhy)
+{
+    IV(q);
+    mpfr_t hi, lim;
+    mpfr_inits2(CHECK_PREC, hi, lim, (mpfr_ptr)0);
+    mpfi_get_left(lim, x->tau);
+    int ok = 1;
+    for (int k = 0; ok && k < n; ++k) {
+        mpfi_abs(q, x->bt->r[k]);
+        mpfi_get_right(hi, q);
+        ok = mpfr_less_p(hi, lim);  /* false for a NaN */
+        if (!ok) snprintf(why, nwhy, "handle %d: its speed ratio is not proven below the bound", k);
+    }
+    mpfi_clear(q);
+    mpfr_clears(hi, lim, (mpfr_ptr)0);
     return ok;
 }
 
@@ -391,44 +438,46 @@ static int pair_filtered(int k, int m, const int ex[2], const int only[2])
     return ex[0] >= 0 && k == ex[0] && m == ex[1];
 }
 
+/* the midpoint of [a, b] (exact at the extra bits) and the solver's hints there */
+static int centre_hints(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, mpfr_t mid, double *h, int n)
+{
+    mpfr_init2(mid, CHECK_PREC + 8);
+    mpfr_add(mid, a, b, MPFR_RNDN);
+    mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
+    return h && check_solver_hints(x->c, mpfr_get_d(mid, MPFR_RNDN), 1, h, n);
+}
+
 /* pair (k, m) apart over [a, b], splitting at most depth more times */
-static int pair_by_halves(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr a, mpfr_srcptr b, int k, int m, int depth,
-                          char *why, size_t nwhy)
+static int pair_by_halves(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int k, int m, int depth, char *why, size_t nwhy)
 {
     box_eval e;
     box_init(&e, m + 2);
     double *h = malloc(sizeof(double) * (size_t)(m + 2));
     mpfr_t mid;
-    mpfr_init2(mid, CHECK_PREC + 8);
-    mpfr_add(mid, a, b, MPFR_RNDN);
-    mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
-    int ok = h && check_hints(c, mpfr_get_d(mid, MPFR_RNDN), 1, h, m + 2) && eval_box(mdl, a, b, h, &e, why, nwhy);
+    int ok = centre_hints(x, a, b, mid, h, m + 2) && eval_box(x, a, b, h, &e, why, nwhy);
     int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.R);
     box_clear(&e);
     free(h);
     if (!res && ok && depth > 0)
-        res = pair_by_halves(c, mdl, a, mid, k, m, depth - 1, why, nwhy) && pair_by_halves(c, mdl, mid, b, k, m, depth - 1, why, nwhy);
+        res = pair_by_halves(x, a, mid, k, m, depth - 1, why, nwhy) && pair_by_halves(x, mid, b, k, m, depth - 1, why, nwhy);
     mpfr_clear(mid);
     return res;
 }
 
-/* Every pair (but the filtered ones) apart over [a, b]: the box's chain, then each
-   pair (on its own halves where the box does not decide it); where the chain itself
-   cannot be enclosed over the box (a wide box: the links' Newton with a wide leader),
-   the box's halves, at most depth times. */
-static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr a, mpfr_srcptr b, const int exk[2],
-                     const int onk[2], int depth, box_eval *e, double *h, check_sweep_stats *st, char *why, size_t nwhy)
+/* Every pair (but the filtered ones) apart over [a, b], or every speed ratio below tau: the
+   box's chain, then each pair (on its own halves where the box does not decide it); where
+   the chain itself cannot be enclosed over the box (a wide box: the links' Newton with a
+   wide leader), or a ratio is not proven below tau, the box's halves, at most depth times. */
+static int check_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const int exk[2], const int onk[2], int depth, box_eval *e,
+                     double *h, check_sweep_stats *st, char *why, size_t nwhy)
 {
-    const int N = mdl->n;
+    const int N = x->m->n;
     mpfr_t mid;
-    mpfr_init2(mid, CHECK_PREC + 8);
-    mpfr_add(mid, a, b, MPFR_RNDN);
-    mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
-    int ok = check_hints(c, mpfr_get_d(mid, MPFR_RNDN), 1, h, N + 1);
+    int ok = centre_hints(x, a, b, mid, h, N + 1);
     if (!ok) snprintf(why, nwhy, "the solver gives no chain to start from");
-    else if (!eval_box(mdl, a, b, h, e, why, nwhy)) {
-        ok = depth > 0 && check_box(c, mdl, a, mid, exk, onk, depth - 1, e, h, st, why, nwhy) &&
-             check_box(c, mdl, mid, b, exk, onk, depth - 1, e, h, st, why, nwhy);
+    else if (!eval_box(x, a, b, h, e, why, nwhy) || (x->tau && !ratios_below(x, N + 1, why, nwhy))) {
+        ok = depth > 0 && check_box(x, a, mid, exk, onk, depth - 1, e, h, st, why, nwhy) &&
+             check_box(x, mid, b, exk, onk, depth - 1, e, h, st, why, nwhy);
         mpfr_clear(mid);
         return ok;
     }
@@ -436,13 +485,13 @@ static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr
     if (!ok) return 0;
     st->boxes++;
     char w2[512] = "";
-    for (int k = 0; ok && k < N; ++k)
+    for (int k = 0; ok && !x->tau && k < N; ++k)
         for (int m = k + 2; ok && m < N; ++m) {
             if (pair_filtered(k, m, exk, onk)) continue;
             st->pairs++;
             if (apart_over_box(&e->bf[k], &e->bf[m], e->R)) continue;
             st->halved++;
-            if (!pair_by_halves(c, mdl, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2)) {
+            if (!pair_by_halves(x, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2)) {
                 snprintf(why, nwhy, "benches %d and %d are not proven apart (down to 1/%d of the box)%s%s", k, m, 1 << SPLIT_DEPTH,
                          w2[0] ? ": " : "", w2);
                 ok = 0;
@@ -451,8 +500,18 @@ static int check_box(const dragon_case_t *c, const check_model *mdl, mpfr_srcptr
     return ok;
 }
 
-int check_sweep(const dragon_case_t *c0, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, check_sweep_stats *st, char *why,
-                size_t nwhy)
+/* box i's ends into a, b: 0 unless two numbers a < b */
+static int box_ends(const json_t *boxes, size_t i, mpfr_t a, mpfr_t b, const char **sa, const char **sb)
+{
+    const json_t *bx = json_array_get(boxes, i);
+    *sa = json_string_value(json_array_get(bx, 0));
+    *sb = json_string_value(json_array_get(bx, 1));
+    return *sa && *sb && mpfr_set_str(a, *sa, 0, MPFR_RNDN) == 0 && mpfr_set_str(b, *sb, 0, MPFR_RNDN) == 0 && mpfr_number_p(a) &&
+           mpfr_number_p(b) && mpfr_less_p(a, b);
+}
+
+int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, mpfi_srcptr tau,
+                int strict, check_sweep_stats *st, char *why, size_t nwhy)
 {
     /* at another pitch: the model's numbers at it, the solver's hints too */
     dragon_case_t cc = *c0;
@@ -473,49 +532,56 @@ int check_sweep(const dragon_case_t *c0, const json_t *sweep, mpfi_srcptr need, 
     const size_t nb = json_array_size(boxes);
     if (!json_is_array(boxes) || nb == 0) { snprintf(why, nwhy, "the sweep has no boxes"); return 0; }
     if (mpfi_nan_p(need) || !mpfi_bounded_p(need)) { snprintf(why, nwhy, "the range to cover is not enclosed"); return 0; }
+    mpfr_t a, b, prev, lo, hi;
+    mpfr_inits2(CHECK_PREC, a, b, prev, lo, hi, (mpfr_ptr)0);
+    mpfi_get_left(lo, need);
+    mpfi_get_right(hi, need);
+    /* the tiling first (no proof is spent on boxes that do not tile): a double written in
+       hexadecimal is exact; a decimal would be rounded: the tiling is checked on these
+       values, the boxes proven on these values. strict: the ends strictly beyond the range's
+       lower (1) or upper (2) end */
+    const char *sa, *sb;
     check_model mdl;
-    if (!check_model_init(&mdl, c, why, nwhy)) { check_model_clear(&mdl); return 0; }
-    if (pitch) check_model_set_pitch(&mdl, pitch);
-    const int N = mdl.n, n = N + 1;
-    mpfr_t a, b, prev, lim;
-    mpfr_inits2(CHECK_PREC, a, b, prev, lim, (mpfr_ptr)0);
+    check_troupe ct, bt;
+    int ok = check_model_init(&mdl, c, why, nwhy);
+    if (P) ok = check_troupe_init(c, &ct, why, nwhy) & check_troupe_init(c, &bt, why, nwhy) & ok; /* all three to clear */
+    for (size_t i = 0; ok && i < nb; ++i) {
+        if (!box_ends(boxes, i, a, b, &sa, &sb)) {
+            snprintf(why, nwhy, "box %zu is not two numbers lo < hi", i);
+            ok = 0;
+        } else if (i == 0 && (mpfr_greater_p(a, lo) || ((strict & 1) && mpfr_equal_p(a, lo)))) {
+            snprintf(why, nwhy, "the first box starts above the range's lower end%s", strict & 1 ? " or at it" : "");
+            ok = 0;
+        } else if (i > 0 && mpfr_greater_p(a, prev)) {
+            snprintf(why, nwhy, "a gap between box %zu and box %zu", i - 1, i);
+            ok = 0;
+        }
+        mpfr_set(prev, b, MPFR_RNDN);
+    }
+    if (ok && (mpfr_less_p(prev, hi) || ((strict & 2) && mpfr_equal_p(prev, hi)))) {
+        snprintf(why, nwhy, "the last box ends below the range's upper end%s", strict & 2 ? " or at it" : "");
+        ok = 0;
+    }
+    if (ok && pitch) check_model_set_pitch(&mdl, pitch);
+    const int n = c->model.benches + 1;
     double *h = malloc(sizeof(double) * (size_t)n);
     box_eval e;
     box_init(&e, n);
-    int ok = h != NULL;
+    sweep_ctx x = {c, &mdl, P, &ct, &bt, tau};
+    ok = ok && h;
     for (size_t i = 0; ok && i < nb; ++i) {
-        const json_t *bx = json_array_get(boxes, i);
-        const char *sa = json_string_value(json_array_get(bx, 0)), *sb = json_string_value(json_array_get(bx, 1));
-        if (!sa || !sb || mpfr_set_str(a, sa, 0, MPFR_RNDN) != 0 || mpfr_set_str(b, sb, 0, MPFR_RNDN) != 0 ||
-            !mpfr_number_p(a) || !mpfr_number_p(b) || !mpfr_less_p(a, b)) {
-            snprintf(why, nwhy, "box %zu is not two numbers lo < hi", i);
-            ok = 0;
-            break;
-        }
-        /* a double written in hexadecimal is exact; a decimal would be rounded: the
-           tiling is checked on these values, the boxes proven on these values */
-        if (i == 0) {
-            mpfi_get_left(lim, need);
-            if (mpfr_greater_p(a, lim)) { snprintf(why, nwhy, "the first box starts above the range's lower end"); ok = 0; break; }
-        } else if (mpfr_greater_p(a, prev)) {
-            snprintf(why, nwhy, "a gap between box %zu and box %zu", i - 1, i);
-            ok = 0;
-            break;
-        }
-        mpfr_set(prev, b, MPFR_RNDN);
+        box_ends(boxes, i, a, b, &sa, &sb);
+        if (mpfr_less_p(b, lo) || mpfr_greater_p(a, hi)) continue;  /* wholly outside the range: not needed */
         char w2[700] = "";
-        if (!check_box(c, &mdl, a, b, exk, onk, BOX_SPLIT_DEPTH, &e, h, st, w2, sizeof w2)) {
+        if (!check_box(&x, a, b, exk, onk, BOX_SPLIT_DEPTH, &e, h, st, w2, sizeof w2)) {
             snprintf(why, nwhy, "box %zu [%s, %s]: %s", i, sa, sb, w2);
             ok = 0;
         }
     }
-    if (ok) {
-        mpfi_get_right(lim, need);
-        if (mpfr_less_p(prev, lim)) { snprintf(why, nwhy, "the last box ends below the range's upper end"); ok = 0; }
-    }
     box_clear(&e);
     free(h);
-    mpfr_clears(a, b, prev, lim, (mpfr_ptr)0);
+    mpfr_clears(a, b, prev, lo, hi, (mpfr_ptr)0);
+    if (P) { check_troupe_clear(&ct); check_troupe_clear(&bt); }
     check_model_clear(&mdl);
     return ok;
 }

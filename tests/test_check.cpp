@@ -99,13 +99,13 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376.json: benches 0 and 8 are apart"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body9-claimed.json: benches 0 and 9 are apart"), std::string::npos);
     // a kind the checker does not check yet says so, and is not accepted
-    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/path-straight-line.json");
+    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/path-s-bend-max-head-speed.json");
     BOOST_REQUIRE_EQUAL(v2.status, 0);
-    Run c2 = sh(CHECK + " " + d.path + "/path-straight-line.json");
+    Run c2 = sh(CHECK + " " + d.path + "/path-s-bend-max-head-speed.json");
     BOOST_TEST_INFO(c2.out << c2.err);
     BOOST_CHECK_EQUAL(c2.status, 1);
-    BOOST_CHECK_NE(c2.out.find("not checked: this checker does not yet check"), std::string::npos);
-    BOOST_CHECK_NE(c2.out.find("claims on a path"), std::string::npos);
+    BOOST_CHECK_NE(c2.out.find("REJECTED  " + d.path + "/path-s-bend-max-head-speed.json: not checked: this checker does not yet check"),
+                   std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)

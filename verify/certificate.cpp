@@ -67,10 +67,13 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
             }
         }
     }
-    if (spiral && !o.cert_json.empty() && (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION)) {
-        extra += "," + o.cert_json;
+    if (!o.cert_json.empty() && (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION ||
+                                 c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED)) {
+        extra += "," + o.cert_json;  // the spiral's sweeps, or a path's covers
         checkable = true;
     }
+    if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED))
+        checkable = true;  // a point of excess, or covers of speed ratios
     if (spiral && c.kind == DRAGON_CLAIM_MIN_PITCH && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED)) {
         // the pitch boxes proven infeasible and the pitch sweeps proven feasible
         if (!o.cert_json.empty()) extra += "," + o.cert_json;
@@ -78,7 +81,7 @@ std::string certificate_json(const dragon_case_t &c, const std::string &file, co
     }
     if (c.kind == DRAGON_CLAIM_UTURN && (o.verdict == Verdict::CERTIFIED || o.verdict == Verdict::REFUTED))
         checkable = true;  // the S-curve is derived from its definition: no data needed
-    if ((spiral || c.kind == DRAGON_CLAIM_SAFE_UNTIL) && o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
+    if (o.cert_json.empty() && o.verdict == Verdict::REFUTED &&
         (c.kind == DRAGON_CLAIM_SAFE_UNTIL || c.kind == DRAGON_CLAIM_FIRST_COLLISION))
         checkable = o.witness_json.find("\"geometry\"") != std::string::npos;  // an overlap at an instant
     return std::string("{\"format\":\"dragon-certificate\",\"version\":1,\"id\":\"") + json_escape(c.id) + "\",\"file\":\"" +

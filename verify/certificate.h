@@ -13,7 +13,10 @@
 //   safe_until and first_collision on the spiral: "sweeps": [{"until", "from", "ex",
 //   "only", "boxes": [[lo, hi, how], ...]}], the SAFE sweeps of the proof with their
 //   boxes of head angles (exact doubles in hexadecimal; Outcome::cert_json); min_pitch
-//   "pitch_boxes" and "pitch_sweeps"; safe_until refuted on a path: the witness only.
+//   "pitch_boxes" and "pitch_sweeps". On a path (safe_until, first_collision,
+//   max_head_speed): "covers": [{"of": "collisions" | "ratios", "ex", "only", "boxes":
+//   [[a, b], ...]}], the proven covers with their boxes of head positions (arc lengths,
+//   exact doubles in hexadecimal, ascending); an overlap or an excess: the witness.
 // With --certificates no claim reuses another's proof (main.cpp, audit.cpp): each holds all of it.
 // Hints only steer the checker's root search: nothing in them is trusted.
 #ifndef DRAGON_VERIFY_CERTIFICATE_H

@@ -90,6 +90,7 @@ Outcome decide_case(const dragon_case_t &c, const Options &opt)
     };
     members("sweeps", X.cert_sweeps);
     members("pitch_sweeps", X.cert_pitch_sweeps);
+    members("covers", X.cert_covers);
     o.seconds = X.elapsed();
     for (const std::string &id : X.reused)
         if (("," + o.reused_from + ",").find("," + id + ",") == std::string::npos) o.reused_from += (o.reused_from.empty() ? "" : ",") + id;

@@ -31,6 +31,8 @@ struct Ctx {
     std::vector<std::string> cert_sweeps = {};
     /// the SAFE sweeps of a min_pitch claim at one pitch each, as certificate objects
     std::vector<std::string> cert_pitch_sweeps = {};
+    /// the proven covers of head positions on a path, as certificate objects
+    std::vector<std::string> cert_covers = {};
     double elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
     bool over_budget() const { return elapsed() > opt.budget_seconds; }
 };

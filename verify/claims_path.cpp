@@ -69,6 +69,25 @@ Outcome decide_uturn(Ctx &X)
     return o;
 }
 
+// A proven cover's boxes of head positions, for a certificate (certificate.h): each
+// [a, b] an exact double in hexadecimal, ascending; none when part of the range was an
+// earlier claim's proof. tau: the ratio bound (a ratio cover), or null (collisions).
+void cert_cover(Ctx &X, const CoverOut &cv, const arb_struct *tau, const PairFilter &f = PairFilter())
+{
+    if (cv.result != CoverOut::PROVEN || !cv.reused.empty()) return;
+    std::vector<CoverBound> b = cv.bounds;
+    std::sort(b.begin(), b.end());
+    auto pair = [](int k, int m) { return k >= 0 ? "[" + std::to_string(k) + "," + std::to_string(m) + "]" : std::string("null"); };
+    std::string j = std::string("{\"of\":\"") + (tau ? "ratios" : "collisions") + "\",\"ex\":" + pair(f.ex_k, f.ex_m) +
+                    ",\"only\":" + pair(f.only_k, f.only_m) + ",\"boxes\":[";
+    char t[80];
+    for (size_t i = 0; i < b.size(); ++i) {
+        std::snprintf(t, sizeof t, "%s[\"%a\",\"%a\"]", i ? "," : "", b[i][0], b[i][1]);
+        j += t;
+    }
+    X.cert_covers.push_back(j + "]}");
+}
+
 // cover_path with what earlier claims of this run proved (reuse.h): the stored
 // part of [lo, hi] is not covered again, the rest is, and the union is stored
 // when the rest is proven. key: reuse_key(c, path pitch text).
@@ -83,6 +102,7 @@ CoverOut cover_shared(Ctx &X, const std::string &key, const BallModel &m, const 
     {
         CoverOut cv = cover_path(m, p, lo, hi, tau, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
         if (cv.result == CoverOut::PROVEN && X.opt.reuse) reuse_uturn_store(key, tau, ilo, ihi, cv.bounds, X.c.id);
+        cert_cover(X, cv, tau);
         return cv;
     }
     // [a, b] (doubles, exact) is proven; cover [lo, a] and [b, hi] where they are not empty
@@ -209,6 +229,7 @@ CoverOut collision_cover(Ctx &X, const PathCtx &x, const dragon_number_t &t0, co
     if (filter.active()) {
         // a filtered cover proves less than "no pair touches": not stored, not reused
         cv = cover_path(x.m, x.p, lo, hi, nullptr, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress, filter);
+        cert_cover(X, cv, nullptr, filter);
     } else {
         cv = cover_shared(X, key, x.m, x.p, lo, hi, nullptr);
     }
@@ -330,6 +351,7 @@ Outcome decide_first_collision_path(Ctx &X)
             head_window(x, lo_positive ? t_lo : zero, "claim.time - claim.tolerance", t_w, "the witness instant", s_a, s_b, ca, cb, 128);
             arb_set_ui(big.v, 1000000);
             CoverOut cc = cover_path(x.m, x.p, ca, cb, big.v, X.opt.budget_seconds - X.elapsed(), 2, X.opt.progress);
+            cert_cover(X, cc, big.v);
             arf_clear(ca);
             arf_clear(cb);
             if (cc.result != CoverOut::PROVEN) {
@@ -704,7 +726,10 @@ Outcome decide_max_head_speed(Ctx &X)
     done();
     std::ostringstream w;
     w << "{" << peak.str() << up_json << ",\"boxes\":" << cv.boxes << ",\"splits\":" << cv.splits << ",\"cover_seconds\":" << fmt(cv.seconds, 4)
-      << ",\"largest_upper_bound\":" << fmt_up(cv.max_upper, 15) << "}";
+      << ",\"largest_upper_bound\":" << fmt_up(cv.max_upper, 15);
+    if (cv.result == CoverOut::EXCEEDED)  // the excess at speed - tolerance: a refutation's witness
+        w << ",\"excess\":{\"s0\":" << fmt(cv.witness_s, 17) << ",\"handle\":" << cv.witness_k << "}";
+    w << "}";
     o.witness_json = w.str();
     if (cv.result == CoverOut::EXCEEDED && !box_meets(cv.witness_s, cv.witness_s, x_lo.v, x_hi.v)) {
         cv.result = CoverOut::UNDECIDED;

@@ -185,9 +185,10 @@ void cover_range(const BallModel &m, const BallPath &p, double a, double b, cons
         if (bx.fresh) w *= 1.5;
         if (sh.pg) sh.pg->add((bx.b - bx.a) / sh.total, 1, pairs);
     };
-    auto collision_box_proven = [&](const Box &bx, long pairs) {
+    auto collision_box_proven = [&](const Box &bx, long pairs) {  // the box too, for a certificate
         o.pair_certs += pairs;
         box_proven(bx, pairs);
+        o.bounds.push_back({bx.a, bx.b, 0.0});
     };
     auto ratio_box_proven = [&](const Box &bx, double up) {  // and its bound, for reuse.h
         box_proven(bx, 0);
