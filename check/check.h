@@ -152,8 +152,13 @@ int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1
    = 0 from r_0 = 1 (speeds |v r_k|). Over a box s0 with ctr the troupe at a point c of it
    (then h is unused: ctr's arc lengths are the hints), each arc length is also cut to
    ctr's + r_k (s0 - c), the mean-value form, which keeps the box chain from spreading. */
-int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, check_troupe *t, char *why,
-                    size_t nwhy);
+int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, mpfr_srcptr stop, check_troupe *t,
+                    char *why, size_t nwhy);
+/* (stop not NULL: the chain ends at the first handle k >= 1 whose arc lengths are all below
+   stop, with t->n = k + 1.) On the U-turn piece 0 is the plain inward spiral b theta (cos,
+   sin) of s <= 0, open behind (S(theta) = S0 - s there): 1 with b and S0, else 0. Once a
+   handle lies on it, each handle behind is the first root behind along it, the spiral's link. */
+int check_path_plain0(const check_path *P, mpfi_ptr b, mpfi_ptr S0);
 /* hints (never trusted): the solver's arc lengths of the first n handles on the case's path
    with the head at arc length at; on the spiral its angles at the instant at, or with the
    head at angle at (by_angle) */

@@ -38,7 +38,7 @@ typedef struct piece {
 } piece;
 
 struct check_path {
-    int n;
+    int n, plain0;     /* plain0: piece 0 is the plain inward spiral b theta (cos, sin), open behind, s <= 0 */
     piece *q;
     mpfr_t lo, hi;     /* the path's stretch */
 };
@@ -105,6 +105,7 @@ check_path *check_path_uturn(const check_uturn *u)
     /* the spiral in (s <= 0, inward) and out (s >= length, mirrored, outward): S = S_a there */
     set_spiral(&q[0], u->b, u->Sa, -1, 1);
     mpfr_set_zero(q[0].hi, 1);
+    P->plain0 = 1;
     set_spiral(&q[3], u->b, u->Sa, 1, -1);
     mpfi_get_left(q[3].lo, u->length);
     mpfi_set(q[3].s0, u->length);
@@ -460,6 +461,14 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
     return ok;
 }
 
+int check_path_plain0(const check_path *P, mpfi_ptr b, mpfi_ptr S0)
+{
+    if (!P->plain0) return 0;  /* set by check_path_uturn only */
+    mpfi_set(b, P->q->r);
+    mpfi_set(S0, P->q->S0);
+    return 1;
+}
+
 int check_on_uturn(const dragon_case_t *c) { return c->uturn_path || (c->kind == DRAGON_CLAIM_MAX_HEAD_SPEED && !c->path); }
 
 int check_solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
@@ -505,10 +514,10 @@ static int troupe_eval(const check_path *P, check_troupe *t, int k, char *why, s
 }
 
 /* the troupe on P (check.h) */
-int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, check_troupe *t, char *why,
-                    size_t nwhy)
+int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, mpfr_srcptr stop, check_troupe *t,
+                    char *why, size_t nwhy)
 {
-    const int n = t->n;
+    int n = t->n; /* stop may end the chain early */
     IV(q); IV(num); IV(den); IV(d2); IV(R);
     lk_ctx x = {P, NULL, NULL, d2, 0};
     mpfi_set(t->th[0], s0);
@@ -552,6 +561,7 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
             }
             ok = ok && troupe_eval(P, t, k + 1, why, nwhy);
         }
+        if (ok && stop && mpfi_cmp_fr(t->th[k + 1], stop) < 0) n = t->n = k + 2; /* sup below stop: ends the loop */
     }
     for (int k = 0; ok && k < n; ++k) {
         mpfi_mul(q, t->m.v, t->r[k]);
@@ -595,7 +605,7 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
     /* on the spiral the hints are angles: as arc lengths from the start (doubles: hints still) */
     const double b = mpfi_get_d(t->m.b), Ss = mpfi_get_d(t->m.S_s);
     for (int k = 0; ok && spiral && k < t->n; ++k) h[k] = Ss - dragon_spiral_arclength(b, h[k]);
-    ok = ok && check_troupe_on(P, q, h, NULL, t, why, nwhy);
+    ok = ok && check_troupe_on(P, q, h, NULL, NULL, t, why, nwhy);
     mpfi_clear(q); mpfi_clear(hd);
     free(h);
     check_path_free(P);

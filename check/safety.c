@@ -69,11 +69,7 @@ static int path_cover(const json_t *cert, const dragon_case_t *c, mpq_srcptr lo,
                       mpfi_srcptr tau, int strict, check_sweep_stats *st, char *why, size_t nwhy)
 {
     const char *of = tau ? "ratios" : "collisions";
-    if (check_on_uturn(c)) {
-        snprintf(why, nwhy, "not checked: this checker does not yet check covers on the U-turn (without the spiral's closed form "
-                 "for the in-spiral its path chain is about 100 times too slow there)");
-        return 0;
-    }
+
     IV(need); IV(t);
     mpfi_set_q(need, lo);
     mpfi_set_q(t, hi);

@@ -57,6 +57,8 @@ typedef struct sweep_ctx {
     const check_path *P;    /* a path: boxes of head arc lengths; NULL: the spiral, of head angles */
     check_troupe *ct, *bt;  /* on a path: the troupes at a box's centre and over the box */
     mpfi_srcptr tau;        /* a ratio cover: every |d s_k / d s_0| < tau; NULL: every pair apart */
+    const check_model *m0;  /* collisions on the U-turn: the model at its in-spiral's b (the fast case), or NULL */
+    mpfi_srcptr S0;         /* S(theta) = S0 - s on the in-spiral */
 } sweep_ctx;
 
 static void box_init(box_eval *e, int n)
@@ -157,19 +159,19 @@ static double end_d(mpfi_srcptr x, int upper)
     return isnan(d) ? (upper ? INFINITY : -INFINITY) : d;  /* a NaN end bounds nothing */
 }
 
-/* The spiral's chain over [a, b] for handles 0..n-1 (head angles): each handle's point at
-   the centre and its derivative over the box; 0 with why if an enclosure fails. hints: the
-   solver's angles at the centre (n of them). */
-static int spiral_box(const check_model *m, mpfr_srcptr cm, const double *hint, box_eval *e, char *why, size_t nwhy)
+/* The spiral's chain over the box for handles ks..n-1 from handle ks's angle at the centre
+   (thc), over the box (Th) and its derivative J in the box's parameter: each handle's point
+   at the centre and its derivative over the box; 0 with why if an enclosure fails. hints:
+   the solver's angles at the centre (n of them), or NULL (then the first-order link). */
+static int spiral_box(const check_model *m, int ks, const double *hint, box_eval *e, char *why, size_t nwhy)
 {
     const int n = e->n;
     IV(t); IV(u); IV(Dl);
-    mpfi_set_fr(e->thc[0], cm);  /* the centre: any point of [a, b] (c rounded, if it was, stays inside) */
-    mpfi_set_ui(e->J[0], 1);
-    int ok = mpfi_is_strictly_pos(e->Th[0]);  /* the first root behind is proven for theta > 0 */
+    int ok = mpfi_is_strictly_pos(e->Th[ks]);  /* the first root behind is proven for theta > 0 */
     if (!ok) snprintf(why, nwhy, "the box reaches the spiral's centre (head angles <= 0)");
-    for (int k = 0; ok && k + 1 < n; ++k) {
-        const double hd = hint[k + 1] - hint[k];
+    for (int k = ks; ok && k + 1 < n; ++k) {
+        const double th = mpfi_get_d(e->thc[k]);
+        const double hd = hint ? hint[k + 1] - hint[k] : mpfi_get_d(m->d[k]) / (mpfi_get_d(m->b) * sqrt(1 + th * th));
         int rc = check_link(m, k, e->thc[k], hd, Dl);
         if (rc == 1) mpfi_add(e->thc[k + 1], e->thc[k], Dl);
         int rb = rc == 1 ? check_link(m, k, e->Th[k], hd, Dl) : rc;
@@ -190,7 +192,7 @@ static int spiral_box(const check_model *m, mpfr_srcptr cm, const double *hint, 
             ok = 0;
         }
     }
-    for (int k = 0; ok && k < n; ++k) { /* P(theta_k(c)), P'(Theta_k) J_k */
+    for (int k = ks; ok && k < n; ++k) { /* P(theta_k(c)), P'(Theta_k) J_k */
         check_point(e->px[k], e->py[k], e->thc[k], m);
         check_tangent(e->dx[k], e->dy[k], e->Th[k], m);
         mpfi_mul(e->dx[k], e->dx[k], e->J[k]);
@@ -215,18 +217,55 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
     mpfi_sub_fr(e->R, e->Th[0], cm);  /* the offsets theta_0 - c, whatever c's rounding */
     mpfi_srcptr R = e->R;
     int ok;
-    if (!x->P) ok = spiral_box(x->m, cm, hint, e, why, nwhy);
-    else {
+    if (!x->P) {
+        mpfi_set_fr(e->thc[0], cm);  /* the centre: any point of [a, b] (c rounded, if it was, stays inside) */
+        mpfi_set_ui(e->J[0], 1);
+        ok = spiral_box(x->m, 0, hint, e, why, nwhy);
+    } else {
         check_troupe ct = *x->ct, bt = *x->bt; /* their first n handles */
-        ct.n = bt.n = n;
-        mpfi_set_fr(t, cm);
-        ok = check_troupe_on(x->P, t, hint, NULL, &ct, why, nwhy) && check_troupe_on(x->P, e->Th[0], NULL, &ct, &bt, why, nwhy);
-        for (int k = 0; ok && k < n; ++k) { /* P_k(c), T_k r_k over the box */
+        mpfr_t stop; /* the fast case: the path's chain only until a handle is well inside the in-spiral */
+        mpfr_init2(stop, 53);
+        mpfr_sub(stop, a, b, MPFR_RNDD);
+        mpfr_mul_2ui(stop, stop, 1, MPFR_RNDD);
+        int ks = n - 1;
+        for (int pass = x->m0 ? 0 : 1; pass < 2; ++pass) { /* pass 1: the whole chain on the path */
+            ct.n = bt.n = n;
+            mpfi_set_fr(t, cm);
+            ok = check_troupe_on(x->P, t, hint, NULL, pass ? NULL : stop, &ct, why, nwhy);
+            bt.n = ct.n;
+            ok = ok && check_troupe_on(x->P, e->Th[0], NULL, &ct, NULL, &bt, why, nwhy);
+            ks = ct.n - 1;
+            if (!ok || ks == n - 1) break;
+            /* handle ks on the in-spiral over the whole box (s < 0): its angle there, at the
+               centre, and d theta / d s0 = -r_ks / S'(theta) (S = S0 - s); then the rest by
+               the spiral's link (the path's first root behind, check_path_plain0) */
+            mpfi_get_right(stop, bt.th[ks]);
+            int in = mpfr_sgn(stop) < 0;
+            mpfi_get_right(stop, ct.th[ks]);
+            in = in && mpfr_sgn(stop) < 0;
+            double th0 = 0;
+            for (int i = 0; in && i < 2; ++i) {
+                mpfi_sub(u, x->S0, i ? bt.th[ks] : ct.th[ks]);
+                in = dragon_spiral_theta_of_arclength(mpfi_get_d(x->m0->b), mpfi_get_d(u), &th0, NULL) == DRAGON_OK &&
+                     check_spiral_angle(x->m0->b, u, th0, i ? e->Th[ks] : e->thc[ks]);
+            }
+            if (!in) continue;  /* not proven on it: pass 1 */
+            mpfi_sqr(t, e->Th[ks]);
+            mpfi_add_ui(t, t, 1);
+            mpfi_sqrt(t, t);
+            mpfi_mul(t, t, x->m0->b);
+            mpfi_div(e->J[ks], bt.r[ks], t);
+            mpfi_neg(e->J[ks], e->J[ks]);
+            break;
+        }
+        mpfr_clear(stop);
+        for (int k = 0; ok && k <= ks; ++k) { /* P_k(c), T_k r_k over the box */
             mpfi_set(e->px[k], ct.x[k]);
             mpfi_set(e->py[k], ct.y[k]);
             mpfi_mul(e->dx[k], bt.tx[k], bt.r[k]);
             mpfi_mul(e->dy[k], bt.ty[k], bt.r[k]);
         }
+        if (ok && ks < n - 1) ok = spiral_box(x->m0, ks, NULL, e, why, nwhy);
     }
     /* the benches' forms from each handle's point at the centre and derivative over the box */
     for (int k = 0; ok && !x->tau && k + 1 < n; ++k) {
@@ -567,7 +606,16 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     double *h = malloc(sizeof(double) * (size_t)n);
     box_eval e;
     box_init(&e, n);
-    sweep_ctx x = {c, &mdl, P, &ct, &bt, tau};
+    check_model m0;
+    IV(b0); IV(S0);
+    const int fast = ok && P && !tau && check_path_plain0(P, b0, S0);
+    if (fast) { /* the model at the in-spiral's pitch 2 pi b */
+        ok = check_model_init(&m0, c, why, nwhy);
+        mpfi_mul(b0, b0, mdl.pi);
+        mpfi_mul_ui(b0, b0, 2);
+        check_model_set_pitch(&m0, b0);
+    }
+    sweep_ctx x = {c, &mdl, P, &ct, &bt, tau, fast ? &m0 : NULL, S0};
     ok = ok && h;
     for (size_t i = 0; ok && i < nb; ++i) {
         box_ends(boxes, i, a, b, &sa, &sb);
@@ -582,6 +630,8 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     free(h);
     mpfr_clears(a, b, prev, lo, hi, (mpfr_ptr)0);
     if (P) { check_troupe_clear(&ct); check_troupe_clear(&bt); }
+    if (fast) check_model_clear(&m0);
+    mpfi_clear(b0); mpfi_clear(S0);
     check_model_clear(&mdl);
     return ok;
 }
