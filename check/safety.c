@@ -353,7 +353,8 @@ static int excess_at(const dragon_case_t *c, const json_t *pt, mpq_srcptr lo, mp
     check_troupe t;
     char at[96];
     snprintf(at, sizeof at, "head position %.17g m", s0);
-    if (mpq_cmp(q, lo) < 0 || mpq_cmp(q, hi) > 0) snprintf(why, nwhy, "the excess's %s is not in the window of head positions", at);
+    const int in = mpq_cmp(q, lo) >= 0 && mpq_cmp(q, hi) <= 0;
+    if (!in) snprintf(why, nwhy, "the excess's %s is not in the window of head positions", at);
     else if (check_troupe_at(c, at, &s0, NULL, &t, why, nwhy)) {
         IV(a);
         mpfr_t lo_r, hi_t;
@@ -367,7 +368,7 @@ static int excess_at(const dragon_case_t *c, const json_t *pt, mpq_srcptr lo, mp
         else snprintf(why, nwhy, "handle %d exceeds it at %s", k, at);
         mpfi_clear(a);
     }
-    check_troupe_clear(&t);
+    if (in) check_troupe_clear(&t);  /* check_troupe_at initialised it */
     mpq_clear(q);
     return ok;
 }

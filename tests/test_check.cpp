@@ -545,6 +545,73 @@ BOOST_AUTO_TEST_CASE(path_collision_at_certificates_are_accepted)
 // The audit's random troupes on random paths (tight hairpins, first spirals, mixed
 // benches), certified by dragon-verify --audit --certificates: every certificate the
 // checker reads (state and collision_at on a path) is accepted.
+namespace {
+// cover i of a certificate's "covers"
+json_t *cover(json_t *j, size_t i) { return json_array_get(json_object_get(j, "covers"), i); }
+}  // namespace
+
+// Covers of head positions on a model's path: safe_until, first_collision (certified with
+// the continuity cover, refuted by safety strictly past the upper end, or by an early
+// overlap) and max_head_speed refuted by an excess, ACCEPTED; a box dropped, the window
+// past the cover, a cover's filter or kind changed, a cover missing, the cover ending at
+// the upper end instead of past it, the excess outside its window or of a slow handle,
+// each REJECTED with its reason
+BOOST_AUTO_TEST_CASE(path_covers_tile_their_window_and_are_rejected_when_cut)
+{
+    Dir d;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path +
+               " cases/path-loop-safe-until.json cases/path-loop-first-collision.json cases/path-straight-line-no-collision.json"
+               " cases/path-keyhole-legs-collide-late.json cases/near-miss-max-head-speed-high.json");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    const std::string su = d.path + "/path-loop-safe-until.json", fc = d.path + "/path-loop-first-collision.json",
+                      nc = d.path + "/path-straight-line-no-collision.json", ms = d.path + "/near-miss-max-head-speed-high.json";
+    Run c = sh(CHECK + " " + d.path + "/*.json");
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + su + ": no two benches touch for t in [0, 17.52] s"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + fc + ": the first collision is in [time - tolerance, 17.567482473] s and between benches 0 and 10"),
+                   std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + nc + ": no two benches touch by time + tolerance (and a little beyond)"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("path-keyhole-legs-collide-late.json: benches 0 and 6 overlap at t = 14.6572459 s, before time - tolerance"),
+                   std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + ms + ": the largest head speed is below speed - tolerance: handle 3 exceeds it"), std::string::npos);
+    check_rejected(d, su, {
+        {"gap", [](json_t *j) { json_array_remove(json_object_get(cover(j, 0), "boxes"), 10); }, "a gap between box 9 and box 10"},
+        {"longer", [](json_t *j) { replace_in_case(j, "17.52", "17.6"); }, "the last box ends below the range's upper end"},
+        {"filter", [](json_t *j) { json_object_set_new(cover(j, 0), "ex", json_pack("[i,i]", 0, 10)); }, "no cover of collisions in the certificate"},
+        {"kind", [](json_t *j) { json_object_set_new(cover(j, 0), "of", json_string("ratios")); }, "no cover of collisions in the certificate"},
+    });
+    // the first collision: without the continuity cover, or without the cover leaving the claimed pair out
+    auto drop = [](const char *of, bool filtered) {
+        return [of, filtered](json_t *j) {
+            json_t *cv = json_object_get(j, "covers");
+            for (size_t i = 0; i < json_array_size(cv); ++i)
+                if (std::string(json_string_value(json_object_get(json_array_get(cv, i), "of"))) == of &&
+                    json_is_array(json_object_get(json_array_get(cv, i), "ex")) == filtered) {
+                    json_array_remove(cv, i);
+                    return;
+                }
+            BOOST_FAIL("no such cover");
+        };
+    };
+    check_rejected(d, fc, {
+        {"continuity", drop("ratios", false), "no cover of ratios in the certificate"},
+        {"others", drop("collisions", true), "no cover of collisions in the certificate leaving the claimed pair out"},
+    });
+    // T* > 151 s needs the cover strictly past head + v 151 = 581 m
+    check_rejected(d, nc, {{"at-end", [](json_t *j) {
+                                json_t *b = json_object_get(cover(j, 0), "boxes");
+                                json_array_set_new(json_array_get(b, json_array_size(b) - 1), 1, json_string("0x1.228p+9"));
+                            }, "the last box ends below the range's upper end or at it"}});
+    check_rejected(d, ms, {
+        {"outside", [](json_t *j) { json_object_set_new(json_object_get(json_object_get(j, "witness"), "peak"), "s0", json_real(200)); },
+         "is not in the window of head positions"},
+        {"slow", [](json_t *j) { json_object_set_new(json_object_get(json_object_get(j, "witness"), "peak"), "handle", json_integer(100)); },
+         "handle 100's speed ratio at head position"},
+    });
+}
+
 BOOST_AUTO_TEST_CASE(audit_claims_on_random_paths_are_accepted)
 {
     Dir d;
@@ -694,11 +761,13 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
     const std::string model = R"("model":{"benches":12})";
     std::ofstream(d.path + "/s.case") << R"({"id":"s",)" + model + R"(,"claim":{"kind":"safe_until","time":30}})";
     Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path + "/s.case cases/dragon-state-t60.json"
-               " cases/collide-head-body8-at-413.json cases/paper-safe-time.json cases/dragon-uturn-state-t50.json");
+               " cases/collide-head-body8-at-413.json cases/paper-safe-time.json cases/dragon-uturn-state-t50.json"
+               " cases/path-loop-safe-until.json cases/near-miss-max-head-speed-high.json");
     BOOST_REQUIRE_EQUAL(v.status, 0);
     unsigned seed = 12345;
     int runs = 0;
-    for (const char *f : {"s", "dragon-state-t60", "collide-head-body8-at-413", "paper-safe-time", "dragon-uturn-state-t50"}) {
+    for (const char *f : {"s", "dragon-state-t60", "collide-head-body8-at-413", "paper-safe-time", "dragon-uturn-state-t50",
+                          "path-loop-safe-until", "near-miss-max-head-speed-high"}) {
         for (int i = 0; i < 30; ++i) {
             json_error_t e;
             json_t *j = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
@@ -718,7 +787,7 @@ BOOST_AUTO_TEST_CASE(shaken_certificates_never_crash_the_checker)
             ++runs;
         }
     }
-    BOOST_CHECK_EQUAL(runs, 150);
+    BOOST_CHECK_EQUAL(runs, 210);
 }
 
 // What the review of the checker found (issue #27): a witness time that is no plain
