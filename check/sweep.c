@@ -20,10 +20,12 @@
  *   - a pair is apart over the box when their bounding boxes (over the box, in
  *     doubles rounded outward) are disjoint, or when along one of four fixed
  *     directions v (the benches' axes and normals at c, as doubles: any fixed v
- *     will do) every corner of one projects below every corner of the other for
- *     every t: max v.(C + D R) of one < min of the other.
- * A pair neither test decides is tried on the halves of the box (the halves' own
- * chains, up to the pair's rear handle), down to 1/65536 of it; then the box fails.
+ *     will do) every corner difference v.(B_j - A_i)(t) has one sign for every t, or
+ *     every corner of one is outside an edge of the other, the edge turning with it.
+ * A pair no test decides is tried on the halves of the box (the halves' own chains, up
+ * to the pair's rear handle), down to 1/65536 of it; then the box fails. On a path the
+ * boxes are of the head's arc length and the chain is path.c's troupe at the centre and
+ * over the box, handing over on the U-turn's in-spiral to the spiral chain above.
  */
 #include "check.h"
 #include <math.h>
@@ -328,39 +330,13 @@ static int ratios_below(const sweep_ctx *x, int n, char *why, size_t nwhy)
 
 /* scratch for the projections (the program is one thread) */
 static mpfi_t P_p, P_q, P_dv, P_R;
-static mpfr_t P_l, P_h;
 static int P_ready;
 
 static void scratch(void)
 {
     if (!P_ready) {
         mpfi_init2(P_p, CHECK_PREC); mpfi_init2(P_q, CHECK_PREC); mpfi_init2(P_dv, CHECK_PREC); mpfi_init2(P_R, CHECK_PREC);
-        mpfr_init2(P_l, CHECK_PREC); mpfr_init2(P_h, CHECK_PREC);
         P_ready = 1;
-    }
-}
-
-/* the range [lo, hi] of v . (C + D t), t in R, over a bench's corners (infinite where
-   an end is NaN: nothing is concluded from it) */
-static void project(const bench_form *f, const double v[2], mpfi_srcptr R, mpfr_t lo, mpfr_t hi)
-{
-    scratch();
-    mpfi_set(P_R, R);
-    for (int i = 0; i < 4; ++i) {
-        mpfi_mul_d(P_p, f->C[i][0], v[0]);
-        mpfi_mul_d(P_q, f->C[i][1], v[1]);
-        mpfi_add(P_p, P_p, P_q);  /* v . C */
-        mpfi_mul_d(P_dv, f->D[i][0], v[0]);
-        mpfi_mul_d(P_q, f->D[i][1], v[1]);
-        mpfi_add(P_dv, P_dv, P_q);  /* v . D */
-        mpfi_mul(P_dv, P_dv, P_R);
-        mpfi_add(P_p, P_p, P_dv);
-        mpfi_get_left(P_l, P_p);
-        mpfi_get_right(P_h, P_p);
-        if (mpfr_nan_p(P_l)) mpfr_set_inf(P_l, -1);
-        if (mpfr_nan_p(P_h)) mpfr_set_inf(P_h, 1);
-        if (i == 0 || mpfr_less_p(P_l, lo)) mpfr_set(lo, P_l, MPFR_RNDD);
-        if (i == 0 || mpfr_greater_p(P_h, hi)) mpfr_set(hi, P_h, MPFR_RNDU);
     }
 }
 
@@ -455,19 +431,12 @@ static int apart_over_box(const bench_form *A, const bench_form *B, mpfi_srcptr 
 {
     if (A->bb[1] < B->bb[0] || B->bb[1] < A->bb[0] || A->bb[3] < B->bb[2] || B->bb[3] < A->bb[2]) return 1;
     const double *dirs[4] = {A->n, B->n, A->u, B->u};
-    mpfr_t al, ah, bl, bh;
-    mpfr_inits2(CHECK_PREC, al, ah, bl, bh, (mpfr_ptr)0);
     int sep = 0;
-    /* each bench's corners projected alone, then the pairs of corners moving together */
-    for (int d = 0; d < 4 && !sep; ++d) {
-        project(A, dirs[d], R, al, ah);
-        project(B, dirs[d], R, bl, bh);
-        sep = mpfr_less_p(ah, bl) || mpfr_less_p(bh, al);
-    }
+    /* the pairs of corners moving together along fixed directions (this holds the test of
+       each bench's corners projected alone: (a - b) R lies in a R - b R), then the edges'
+       lines turning with the benches */
     for (int d = 0; d < 4 && !sep; ++d) sep = corner_pairs(A, B, dirs[d], R) != 0;
-    /* the edges' lines turning with the benches */
     for (int e = 0; e < 4 && !sep; ++e) sep = outside_edge(A, B, e, R) || outside_edge(B, A, e, R);
-    mpfr_clears(al, ah, bl, bh, (mpfr_ptr)0);
     return sep;
 }
 

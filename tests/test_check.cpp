@@ -831,7 +831,7 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
     std::ofstream(d.path + "/s.case") << R"({"id":"s","model":{"benches":12},"claim":{"kind":"safe_until","time":30}})";
     Run v = sh(VERIFY + " --no-progress --certificates " + d.path + " " + d.path +
                "/s.case cases/dragon-state-t60-one-off.json cases/collide-head-body8-at-412.json cases/paper-safe-time.json"
-               " cases/paper-min-pitch.json");
+               " cases/paper-min-pitch.json cases/path-loop-first-collision.json");
     BOOST_REQUIRE_EQUAL(v.status, 0);
     json_error_t e;
     json_t *schema = json_load_file((std::string(DRAGON_SOURCE_DIR) + "/docs/schema/certificate-1.schema.json").c_str(), 0, &e);
@@ -844,8 +844,10 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
     };
     const std::regex hex(json_string_value(json_object_get(json_object_get(json_object_get(schema, "$defs"), "hexdouble"), "pattern")));
     const json_t *sweep_item = json_object_get(json_object_get(props, "sweeps"), "items");
-    int n = 0, sweeps = 0, pitch_boxes = 0;
-    for (const char *f : {"s", "dragon-state-t60-one-off", "collide-head-body8-at-412", "paper-safe-time", "paper-min-pitch"}) {
+    const json_t *cover_item = json_object_get(json_object_get(props, "covers"), "items");
+    int n = 0, sweeps = 0, pitch_boxes = 0, covers = 0;
+    for (const char *f : {"s", "dragon-state-t60-one-off", "collide-head-body8-at-412", "paper-safe-time", "paper-min-pitch",
+                          "path-loop-first-collision"}) {
         json_t *c = json_load_file((d.path + "/" + f + ".json").c_str(), 0, &e);
         BOOST_REQUIRE_MESSAGE(c, f);
         ++n;
@@ -874,6 +876,22 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
                             json_integer_value(json_array_get(bx, 2)) <= 2);
             }
         }
+        const json_t *cv = json_object_get(c, "covers");
+        for (size_t i = 0; i < json_array_size(cv); ++i) {
+            const json_t *x = json_array_get(cv, i);
+            ++covers;
+            const json_t *creq = json_object_get(cover_item, "required");
+            for (size_t q = 0; q < json_array_size(creq); ++q) BOOST_CHECK(json_object_get(x, json_string_value(json_array_get(creq, q))));
+            BOOST_CHECK(in_enum(json_object_get(json_object_get(json_object_get(cover_item, "properties"), "of"), "enum"), json_object_get(x, "of")));
+            const json_t *boxes = json_object_get(x, "boxes");
+            BOOST_CHECK_GE(json_array_size(boxes), 1u);
+            for (size_t b = 0; b < json_array_size(boxes); ++b) {
+                const json_t *bx = json_array_get(boxes, b);
+                BOOST_REQUIRE_EQUAL(json_array_size(bx), 2u);
+                BOOST_CHECK(std::regex_match(json_string_value(json_array_get(bx, 0)), hex));
+                BOOST_CHECK(std::regex_match(json_string_value(json_array_get(bx, 1)), hex));
+            }
+        }
         const json_t *pb = json_object_get(c, "pitch_boxes");
         const json_t *pbreq = json_object_get(json_object_get(json_object_get(props, "pitch_boxes"), "items"), "required");
         const std::regex dec("^-?[0-9]+(\\.[0-9]+)?(e[-+]?[0-9]+)?$");
@@ -895,8 +913,9 @@ BOOST_AUTO_TEST_CASE(written_certificates_follow_the_schema)
         }
         json_decref(c);
     }
-    BOOST_CHECK_EQUAL(n, 5);
+    BOOST_CHECK_EQUAL(n, 6);
     BOOST_CHECK_GE(sweeps, 1);
+    BOOST_CHECK_EQUAL(covers, 3);  // path-loop-first-collision: before, the continuity, the other pairs
     BOOST_CHECK_GE(pitch_boxes, 1);  // paper-min-pitch: refuted by boxes
     json_decref(schema);
 }
