@@ -39,9 +39,6 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r);
    interval holding it. 0 if s is no such decimal. */
 int check_decimal_q(mpq_t q, const char *s);
 int check_decimal(mpfi_t x, const char *s);
-/* Hints (never trusted): the solver's angles of the first n handles (libdragon's
-   chain in doubles) at time at, or with the head at angle at (by_angle); 0 if none. */
-int check_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n);
 
 /* The model's numbers in intervals (state.c): b = pitch / 2 pi, pi, the head speed,
    the start angle theta_s and its arc length S(theta_s), and per bench (d_k / b)^2,
@@ -101,6 +98,37 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
                     char *why, size_t nwhy);
 void check_troupe_clear(check_troupe *t);
 
+/* A box of a sweep (sweep.c, pitch.c): per handle its parameter at the box's centre thc
+   and over the box Th, the derivative J in the box's parameter, its point at the centre
+   (px, py) and derivative over the box (dx, dy); per bench the corners' mean-value forms
+   C + D t, t in R (every offset from the centre), the axis and its derivative, the
+   bounding box and the directions the pair tests use. */
+typedef struct bench_form {
+    mpfi_t C[4][2], D[4][2];  /* corners at the centre, their derivatives over the box */
+    mpfi_t uc[2], du[2];      /* the axis at the centre, its derivative over the box */
+    double bb[4];             /* bounding box over the box: x0, x1, y0, y1 (outward) */
+    double u[2], n[2];        /* axis and normal at the centre (doubles: directions only) */
+} bench_form;
+typedef struct box_eval {
+    int n; /* handles (benches n - 1) */
+    mpfi_t *thc, *Th, *J, *px, *py, *dx, *dy;
+    bench_form *bf;
+    mpfi_t R;
+} box_eval;
+void check_box_init(box_eval *e, int n);
+void check_box_clear(box_eval *e);
+/* The spiral's chain over the box for handles ks..n-1 from handle ks's angle at the centre
+   (thc), over the box (Th) and J, centre links at the model mc and the box's at m: J_{k+1}
+   = J_k (1 + d delta / d theta) (+ d delta / d b with by_b: a box of pitches, m over it),
+   Th_{k+1} = (thc_{k+1} + J_{k+1} R) meet (Th_k + delta); points and derivatives from ks
+   on (P(theta) = b theta (cos, sin): dP = P'(Th) J, + theta (cos, sin) with by_b). hints:
+   the solver's angles at the centre, or NULL (the first-order link). 0 with why if an
+   enclosure fails. */
+int check_spiral_box(const check_model *mc, const check_model *m, int ks, const double *hint, int by_b, box_eval *e, char *why,
+                     size_t nwhy);
+/* the benches' forms from the handles' points and derivatives (corners linear in them) */
+void check_box_forms(const check_model *m, box_eval *e);
+
 /* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
    its "ex" pair left out or "only" that pair) at the model's pitch, or at pitch (not
    NULL); on the path P (not NULL) for any head arc length in need. With tau (not NULL):
@@ -159,9 +187,9 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
    sin) of s <= 0, open behind (S(theta) = S0 - s there): 1 with b and S0, else 0. Once a
    handle lies on it, each handle behind is the first root behind along it, the spiral's link. */
 int check_path_plain0(const check_path *P, mpfi_ptr b, mpfi_ptr S0);
-/* hints (never trusted): the solver's arc lengths of the first n handles on the case's path
-   with the head at arc length at; on the spiral its angles at the instant at, or with the
-   head at angle at (by_angle) */
+/* hints (never trusted; libdragon's chain in doubles): the solver's arc lengths of the
+   first n handles on the case's path with the head at arc length at; on the spiral its
+   angles at the instant at, or with the head at angle at (by_angle); 0 if none */
 int check_solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n);
 /* on the U-turn: the case's (a U-turn claim, or max_head_speed without a model path) */
 int check_on_uturn(const dragon_case_t *c);

@@ -473,15 +473,16 @@ int check_on_uturn(const dragon_case_t *c) { return c->uturn_path || (c->kind ==
 
 int check_solver_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
 {
-    const int uturn = check_on_uturn(c);
-    if (!uturn && !c->path) return check_hints(c, at, by_angle, h, n);
+    const int uturn = check_on_uturn(c), spiral = !uturn && !c->path;
     dragon_uturn_t du;
     dragon_model_t dm = c->model;
     if (c->kind == DRAGON_CLAIM_MAX_HEAD_SPEED) dm.pitch = c->pitch.value;  /* the claim's U-turn pitch */
     dragon_state_t *st = dragon_state_alloc(c->model.benches);
-    int ok = st && (uturn ? dragon_uturn_init(dm.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
-                                dragon_uturn_chain(&dm, &du, at, st) == DRAGON_OK
-                          : dragon_path_chain(&dm, c->path, at, st) == DRAGON_OK) &&
+    int ok = st && isfinite(at) &&
+             (spiral ? (by_angle ? dragon_chain_solve(&dm, at, -1.0, st) : dragon_state_at_time(&dm, at, st)) == DRAGON_OK
+              : uturn ? dragon_uturn_init(dm.pitch, c->radius.value, c->ratio.value, &du) == DRAGON_OK &&
+                            dragon_uturn_chain(&dm, &du, at, st) == DRAGON_OK
+                      : dragon_path_chain(&dm, c->path, at, st) == DRAGON_OK) &&
              st->n_handles >= n;
     for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
     dragon_state_free(st);

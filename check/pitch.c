@@ -35,55 +35,6 @@
 #define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 #define PITCH_SPLIT_DEPTH 8
 
-/* a bench over a pitch box: at the middle, and derivatives in b over the box */
-typedef struct pform {
-    mpfi_t C[4][2], D[4][2]; /* corners, their derivatives */
-    mpfi_t M[2], dM[2];      /* centre */
-    mpfi_t u[2], du[2];      /* unit axis (front to rear) */
-} pform;
-
-static void pform_init(pform *f)
-{
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 2; ++j) {
-            mpfi_init2(f->C[i][j], CHECK_PREC);
-            mpfi_init2(f->D[i][j], CHECK_PREC);
-        }
-    for (int j = 0; j < 2; ++j) {
-        mpfi_init2(f->M[j], CHECK_PREC); mpfi_init2(f->dM[j], CHECK_PREC);
-        mpfi_init2(f->u[j], CHECK_PREC); mpfi_init2(f->du[j], CHECK_PREC);
-    }
-}
-static void pform_clear(pform *f)
-{
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 2; ++j) {
-            mpfi_clear(f->C[i][j]);
-            mpfi_clear(f->D[i][j]);
-        }
-    for (int j = 0; j < 2; ++j) {
-        mpfi_clear(f->M[j]); mpfi_clear(f->dM[j]);
-        mpfi_clear(f->u[j]); mpfi_clear(f->du[j]);
-    }
-}
-
-/* bench k's form from its handles' points at the middle (p, q) and derivatives (dp, dq) */
-static void pform_set(pform *f, mpfi_t p[2], mpfi_t q[2], mpfi_t dp[2], mpfi_t dq[2], const check_model *m, int k)
-{
-    check_corners(f->C, p[0], p[1], q[0], q[1], m, k);
-    check_corners(f->D, dp[0], dp[1], dq[0], dq[1], m, k); /* corners are linear in the handles */
-    for (int j = 0; j < 2; ++j) {
-        mpfi_add(f->M[j], p[j], q[j]);
-        mpfi_div_ui(f->M[j], f->M[j], 2);
-        mpfi_add(f->dM[j], dp[j], dq[j]);
-        mpfi_div_ui(f->dM[j], f->dM[j], 2);
-        mpfi_sub(f->u[j], q[j], p[j]);
-        mpfi_div(f->u[j], f->u[j], m->d[k]);
-        mpfi_sub(f->du[j], dq[j], dp[j]);
-        mpfi_div(f->du[j], f->du[j], m->d[k]);
-    }
-}
-
 /* x_c + d R (out may be x_c itself) */
 static void mv(mpfi_t out, mpfi_srcptr xc, mpfi_srcptr d, mpfi_srcptr R)
 {
@@ -93,22 +44,33 @@ static void mv(mpfi_t out, mpfi_srcptr xc, mpfi_srcptr d, mpfi_srcptr R)
     mpfi_clear(t);
 }
 
-/* corner i of A strictly inside B (half length hl, half width hw) for every b */
-static int corner_inside(const pform *A, int i, const pform *B, mpfi_srcptr hl, mpfi_srcptr hw, mpfi_srcptr R)
+/* corner i of bench a strictly inside bench b (half length hl, half width hw) for every
+   pitch of the box (e: its forms; b's centre M = (P_b + P_{b+1}) / 2) */
+static int corner_inside(const box_eval *e, int a, int i, int b, mpfi_srcptr hl, mpfi_srcptr hw)
 {
     IV(ax); IV(ay); IV(dax); IV(day); IV(wx); IV(wy); IV(dwx); IV(dwy); IV(t); IV(v); IV(d);
+    const bench_form *A = &e->bf[a], *B = &e->bf[b];
+    mpfi_srcptr R = e->R;
     int ok = 1;
     /* w = Q - M at the middle, dw its derivative over the box */
-    mpfi_sub(wx, A->C[i][0], B->M[0]);
-    mpfi_sub(wy, A->C[i][1], B->M[1]);
-    mpfi_sub(dwx, A->D[i][0], B->dM[0]);
-    mpfi_sub(dwy, A->D[i][1], B->dM[1]);
+    mpfi_add(t, e->px[b], e->px[b + 1]);
+    mpfi_div_ui(t, t, 2);
+    mpfi_sub(wx, A->C[i][0], t);
+    mpfi_add(t, e->py[b], e->py[b + 1]);
+    mpfi_div_ui(t, t, 2);
+    mpfi_sub(wy, A->C[i][1], t);
+    mpfi_add(t, e->dx[b], e->dx[b + 1]);
+    mpfi_div_ui(t, t, 2);
+    mpfi_sub(dwx, A->D[i][0], t);
+    mpfi_add(t, e->dy[b], e->dy[b + 1]);
+    mpfi_div_ui(t, t, 2);
+    mpfi_sub(dwy, A->D[i][1], t);
     for (int axis = 0; ok && axis < 2; ++axis) {
         /* a = u, or n = (-u_y, u_x) */
         if (axis == 0) {
-            mpfi_set(ax, B->u[0]); mpfi_set(ay, B->u[1]); mpfi_set(dax, B->du[0]); mpfi_set(day, B->du[1]);
+            mpfi_set(ax, B->uc[0]); mpfi_set(ay, B->uc[1]); mpfi_set(dax, B->du[0]); mpfi_set(day, B->du[1]);
         } else {
-            mpfi_neg(ax, B->u[1]); mpfi_set(ay, B->u[0]); mpfi_neg(dax, B->du[1]); mpfi_set(day, B->du[0]);
+            mpfi_neg(ax, B->uc[1]); mpfi_set(ay, B->uc[0]); mpfi_neg(dax, B->du[1]); mpfi_set(day, B->du[0]);
         }
         /* s' = dw . a_box + w_box . da over the box */
         IV(abx); IV(aby); IV(wbx); IV(wby);
@@ -147,88 +109,34 @@ static int overlap_over(const dragon_case_t *c, check_model *mc, check_model *mb
     mpq_init(pc);
     mpq_add(pc, p1, p2);
     mpq_div_2exp(pc, pc, 1);
-    IV(P); IV(Rb); IV(t); IV(u); IV(dl); IV(cs); IV(sn);
+    IV(P);
     mpfi_set_q(P, pc);
     check_model_set_pitch(mc, P);
     mpfi_interv_q(P, p1, p2);
     check_model_set_pitch(mb, P);
-    mpfi_sub(Rb, mb->b, mc->b); /* every b - b_c */
-    mpfi_t *Thc = malloc(sizeof(mpfi_t) * (size_t)nh * 3), *Th = Thc ? Thc + nh : NULL, *J = Thc ? Thc + 2 * nh : NULL;
+    box_eval e;
+    check_box_init(&e, nh);
+    mpfi_sub(e.R, mb->b, mc->b); /* every b - b_c */
     double *h = malloc(sizeof(double) * (size_t)(c->model.benches + 1));
     dragon_state_t *st = dragon_state_alloc(c->model.benches);
     dragon_model_t md = c->model;
     md.pitch = mpq_get_d(pc);
-    int ok = Thc && h && st && dragon_chain_solve(&md, th_hint, -1.0, st) == DRAGON_OK;
+    int ok = h && st && dragon_chain_solve(&md, th_hint, -1.0, st) == DRAGON_OK;
     if (!ok) snprintf(why, nwhy, "the solver gives no chain to start from");
-    for (int i = 0; Thc && i < 3 * nh; ++i) mpfi_init2(Thc[i], CHECK_PREC);
-    if (ok) {
-        for (int i = 0; i < nh; ++i) h[i] = st->theta[i];
-        mpfi_set(Thc[0], th);
-        mpfi_set(Th[0], th);
-        mpfi_set_ui(J[0], 0);
-    }
-    for (int i = 0; ok && i + 1 < nh; ++i) {
-        const double hd = h[i + 1] - h[i];
-        int rc = check_link(mc, i, Thc[i], hd, dl);
-        if (rc == 1) mpfi_add(Thc[i + 1], Thc[i], dl);
-        int rb = rc == 1 ? check_link(mb, i, Th[i], hd, dl) : rc;
-        if (rb != 1) {
-            snprintf(why, nwhy, "handle %d: the link's root over the pitch box is not proven%s", i + 1,
-                     rb < 0 ? " inside (0, pi)" : " (no interval Newton step contracted)");
-            ok = 0;
-            break;
-        }
-        check_link_slope(mb, i, Th[i], dl, t);
-        mpfi_add_ui(t, t, 1);
-        mpfi_mul(J[i + 1], J[i], t);
-        check_link_bslope(mb, i, Th[i], dl, t);
-        mpfi_add(J[i + 1], J[i + 1], t);
-        mv(t, Thc[i + 1], J[i + 1], Rb);
-        mpfi_add(u, Th[i], dl);
-        if (mpfi_intersect(Th[i + 1], t, u) != 0 || mpfi_is_empty(Th[i + 1])) {
-            snprintf(why, nwhy, "handle %d: the pitch box chain's two enclosures do not meet", i + 1);
-            ok = 0;
-        }
-    }
-    /* handles k, k + 1, m, m + 1: points at the middle, derivatives over the box */
-    pform F[2];
-    pform_init(&F[0]);
-    pform_init(&F[1]);
-    for (int w = 0; ok && w < 2; ++w) {
-        const int bench = w ? m : k;
-        mpfi_t p[2][2], dp[2][2];
-        for (int e = 0; e < 2; ++e) {
-            const int i = bench + e;
-            mpfi_init2(p[e][0], CHECK_PREC); mpfi_init2(p[e][1], CHECK_PREC);
-            mpfi_init2(dp[e][0], CHECK_PREC); mpfi_init2(dp[e][1], CHECK_PREC);
-            check_point(p[e][0], p[e][1], Thc[i], mc);
-            /* dP / db = theta (cos, sin) + J P'(theta) */
-            mpfi_cos(cs, Th[i]);
-            mpfi_sin(sn, Th[i]);
-            check_tangent(t, u, Th[i], mb);
-            mpfi_mul(t, t, J[i]);
-            mpfi_mul(u, u, J[i]);
-            mpfi_mul(cs, cs, Th[i]);
-            mpfi_mul(sn, sn, Th[i]);
-            mpfi_add(dp[e][0], cs, t);
-            mpfi_add(dp[e][1], sn, u);
-        }
-        pform_set(&F[w], p[0], p[1], dp[0], dp[1], mc, bench);
-        for (int e = 0; e < 2; ++e) {
-            mpfi_clear(p[e][0]); mpfi_clear(p[e][1]); mpfi_clear(dp[e][0]); mpfi_clear(dp[e][1]);
-        }
-    }
+    for (int i = 0; ok && i < nh; ++i) h[i] = st->theta[i];
+    mpfi_set(e.thc[0], th); /* the head at th for every pitch: J_0 = 0 */
+    mpfi_set(e.Th[0], th);
+    mpfi_set_ui(e.J[0], 0);
+    ok = ok && check_spiral_box(mc, mb, 0, h, 1, &e, why, nwhy);
+    if (ok) check_box_forms(mc, &e);
     int res = 0;
     for (int w = 0; ok && !res && w < 2; ++w)
         for (int i = 0; !res && i < 4; ++i)
-            res = corner_inside(&F[w], i, &F[1 - w], mc->half_len[w ? k : m], mc->half_wid[w ? k : m], Rb);
-    pform_clear(&F[0]);
-    pform_clear(&F[1]);
-    for (int i = 0; Thc && i < 3 * nh; ++i) mpfi_clear(Thc[i]);
-    free(Thc);
+            res = corner_inside(&e, w ? m : k, i, w ? k : m, mc->half_len[w ? k : m], mc->half_wid[w ? k : m]);
+    check_box_clear(&e);
     free(h);
     dragon_state_free(st);
-    mpfi_clear(P); mpfi_clear(Rb); mpfi_clear(t); mpfi_clear(u); mpfi_clear(dl); mpfi_clear(cs); mpfi_clear(sn);
+    mpfi_clear(P);
     if (!res && depth > 0 && mpq_cmp(p1, p2) < 0) { /* by halves: the chain over a wide box, or the corners */
         why[0] = 0;
         res = overlap_over(c, mc, mb, p1, pc, th, th_hint, k, m, depth - 1, why, nwhy) &&

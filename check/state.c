@@ -362,16 +362,6 @@ void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr 
     mpfi_clear(gd);
 }
 
-int check_hints(const dragon_case_t *c, double at, int by_angle, double *h, int n)
-{
-    dragon_state_t *st = dragon_state_alloc(c->model.benches);
-    int ok = st && isfinite(at) && n <= c->model.benches + 1 &&
-             (by_angle ? dragon_chain_solve(&c->model, at, -1.0, st) : dragon_state_at_time(&c->model, at, st)) == DRAGON_OK;
-    for (int k = 0; ok && k < n; ++k) h[k] = st->theta[k];
-    dragon_state_free(st);
-    return ok;
-}
-
 int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t nwhy)
 {
     memset(t, 0, sizeof *t);

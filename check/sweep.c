@@ -37,21 +37,6 @@
 #define SPLIT_DEPTH 16
 #define BOX_SPLIT_DEPTH 6
 
-typedef struct bench_form {
-    mpfi_t C[4][2], D[4][2];  /* corners at the centre, their derivatives over the box */
-    mpfi_t uc[2], du[2];      /* the axis at the centre, its derivative over the box */
-    double bb[4];             /* bounding box over the box: x0, x1, y0, y1 (outward) */
-    double u[2], n[2];        /* axis and normal at the centre (doubles: directions only) */
-} bench_form;
-
-typedef struct box_eval {
-    int n;           /* handles computed (benches n - 1) */
-    mpfi_t *thc, *Th, *J;
-    mpfi_t *px, *py, *dx, *dy; /* each handle's point at the centre, its derivative over the box */
-    bench_form *bf;  /* per bench */
-    mpfi_t R;        /* every offset theta_0 - c over the box: [a, b] - c, outward */
-} box_eval;
-
 /* what the boxes are of, and what is proven on them */
 typedef struct sweep_ctx {
     const dragon_case_t *c;
@@ -63,7 +48,7 @@ typedef struct sweep_ctx {
     mpfi_srcptr S0;         /* S(theta) = S0 - s on the in-spiral */
 } sweep_ctx;
 
-static void box_init(box_eval *e, int n)
+void check_box_init(box_eval *e, int n)
 {
     e->n = n;
     e->thc = malloc(sizeof(mpfi_t) * (size_t)n * 7);
@@ -85,7 +70,7 @@ static void box_init(box_eval *e, int n)
     mpfi_init2(e->R, CHECK_PREC);
 }
 
-static void box_clear(box_eval *e)
+void check_box_clear(box_eval *e)
 {
     for (int k = 0; k < 7 * e->n; ++k) mpfi_clear(e->thc[k]);
     for (int k = 0; k + 1 < e->n; ++k)
@@ -161,11 +146,9 @@ static double end_d(mpfi_srcptr x, int upper)
     return isnan(d) ? (upper ? INFINITY : -INFINITY) : d;  /* a NaN end bounds nothing */
 }
 
-/* The spiral's chain over the box for handles ks..n-1 from handle ks's angle at the centre
-   (thc), over the box (Th) and its derivative J in the box's parameter: each handle's point
-   at the centre and its derivative over the box; 0 with why if an enclosure fails. hints:
-   the solver's angles at the centre (n of them), or NULL (then the first-order link). */
-static int spiral_box(const check_model *m, int ks, const double *hint, box_eval *e, char *why, size_t nwhy)
+/* the spiral's chain over a box (check.h) */
+int check_spiral_box(const check_model *mc, const check_model *m, int ks, const double *hint, int by_b, box_eval *e, char *why,
+                     size_t nwhy)
 {
     const int n = e->n;
     IV(t); IV(u); IV(Dl);
@@ -174,7 +157,7 @@ static int spiral_box(const check_model *m, int ks, const double *hint, box_eval
     for (int k = ks; ok && k + 1 < n; ++k) {
         const double th = mpfi_get_d(e->thc[k]);
         const double hd = hint ? hint[k + 1] - hint[k] : mpfi_get_d(m->d[k]) / (mpfi_get_d(m->b) * sqrt(1 + th * th));
-        int rc = check_link(m, k, e->thc[k], hd, Dl);
+        int rc = check_link(mc, k, e->thc[k], hd, Dl);
         if (rc == 1) mpfi_add(e->thc[k + 1], e->thc[k], Dl);
         int rb = rc == 1 ? check_link(m, k, e->Th[k], hd, Dl) : rc;
         if (rb != 1) {
@@ -186,6 +169,10 @@ static int spiral_box(const check_model *m, int ks, const double *hint, box_eval
         check_link_slope(m, k, e->Th[k], Dl, t);
         mpfi_add_ui(t, t, 1);
         mpfi_mul(e->J[k + 1], e->J[k], t);
+        if (by_b) { /* + d delta / d b */
+            check_link_bslope(m, k, e->Th[k], Dl, t);
+            mpfi_add(e->J[k + 1], e->J[k + 1], t);
+        }
         mpfi_mul(t, e->J[k + 1], e->R);
         mpfi_add(t, t, e->thc[k + 1]);
         mpfi_add(u, e->Th[k], Dl);
@@ -194,11 +181,19 @@ static int spiral_box(const check_model *m, int ks, const double *hint, box_eval
             ok = 0;
         }
     }
-    for (int k = ks; ok && k < n; ++k) { /* P(theta_k(c)), P'(Theta_k) J_k */
-        check_point(e->px[k], e->py[k], e->thc[k], m);
+    for (int k = ks; ok && k < n; ++k) { /* P(theta_k(c)), P'(Theta_k) J_k (+ P / b = theta (cos, sin) in b) */
+        check_point(e->px[k], e->py[k], e->thc[k], mc);
         check_tangent(e->dx[k], e->dy[k], e->Th[k], m);
         mpfi_mul(e->dx[k], e->dx[k], e->J[k]);
         mpfi_mul(e->dy[k], e->dy[k], e->J[k]);
+        if (by_b) {
+            mpfi_cos(t, e->Th[k]);
+            mpfi_mul(t, t, e->Th[k]);
+            mpfi_add(e->dx[k], e->dx[k], t);
+            mpfi_sin(t, e->Th[k]);
+            mpfi_mul(t, t, e->Th[k]);
+            mpfi_add(e->dy[k], e->dy[k], t);
+        }
     }
     mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl);
     return ok;
@@ -217,12 +212,11 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
     IV(t); IV(u);
     mpfi_interv_fr(e->Th[0], a, b);
     mpfi_sub_fr(e->R, e->Th[0], cm);  /* the offsets theta_0 - c, whatever c's rounding */
-    mpfi_srcptr R = e->R;
     int ok;
     if (!x->P) {
         mpfi_set_fr(e->thc[0], cm);  /* the centre: any point of [a, b] (c rounded, if it was, stays inside) */
         mpfi_set_ui(e->J[0], 1);
-        ok = spiral_box(x->m, 0, hint, e, why, nwhy);
+        ok = check_spiral_box(x->m, x->m, 0, hint, 0, e, why, nwhy);
     } else {
         check_troupe ct = *x->ct, bt = *x->bt; /* their first n handles */
         mpfr_t stop; /* the fast case: the path's chain only until a handle is well inside the in-spiral */
@@ -267,25 +261,34 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
             mpfi_mul(e->dx[k], bt.tx[k], bt.r[k]);
             mpfi_mul(e->dy[k], bt.ty[k], bt.r[k]);
         }
-        if (ok && ks < n - 1) ok = spiral_box(x->m0, ks, NULL, e, why, nwhy);
+        if (ok && ks < n - 1) ok = check_spiral_box(x->m0, x->m0, ks, NULL, 0, e, why, nwhy);
     }
-    /* the benches' forms from each handle's point at the centre and derivative over the box */
-    for (int k = 0; ok && !x->tau && k + 1 < n; ++k) {
+    if (ok && !x->tau) check_box_forms(x->m, e);
+    mpfi_clear(t); mpfi_clear(u);
+    mpfr_clear(cm);
+    return ok;
+}
+
+void check_box_forms(const check_model *m, box_eval *e)
+{
+    IV(t); IV(u);
+    mpfi_srcptr R = e->R;
+    for (int k = 0; k + 1 < e->n; ++k) {
         bench_form *f = &e->bf[k];
         mpfi_srcptr px = e->px[k], py = e->py[k], qx = e->px[k + 1], qy = e->py[k + 1];
-        check_corners(f->C, px, py, qx, qy, x->m, k);
+        check_corners(f->C, px, py, qx, qy, m, k);
         /* the corners are linear in (P_k, P_{k+1}) (u is their difference over d_k and
            n is u turned), so their derivatives are the same map of the handles'
            derivatives: dP_k - e du +- w/2 dn with du = (dP_{k+1} - dP_k) / d_k */
-        check_corners(f->D, e->dx[k], e->dy[k], e->dx[k + 1], e->dy[k + 1], x->m, k);
+        check_corners(f->D, e->dx[k], e->dy[k], e->dx[k + 1], e->dy[k + 1], m, k);
         mpfi_sub(f->uc[0], qx, px);
-        mpfi_div(f->uc[0], f->uc[0], x->m->d[k]);
+        mpfi_div(f->uc[0], f->uc[0], m->d[k]);
         mpfi_sub(f->uc[1], qy, py);
-        mpfi_div(f->uc[1], f->uc[1], x->m->d[k]);
+        mpfi_div(f->uc[1], f->uc[1], m->d[k]);
         mpfi_sub(f->du[0], e->dx[k + 1], e->dx[k]);
-        mpfi_div(f->du[0], f->du[0], x->m->d[k]);
+        mpfi_div(f->du[0], f->du[0], m->d[k]);
         mpfi_sub(f->du[1], e->dy[k + 1], e->dy[k]);
-        mpfi_div(f->du[1], f->du[1], x->m->d[k]);
+        mpfi_div(f->du[1], f->du[1], m->d[k]);
         f->bb[0] = f->bb[2] = INFINITY;
         f->bb[1] = f->bb[3] = -INFINITY;
         for (int i = 0; i < 4; ++i)
@@ -305,8 +308,6 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
         f->n[1] = f->u[0];
     }
     mpfi_clear(t); mpfi_clear(u);
-    mpfr_clear(cm);
-    return ok;
 }
 
 /* every |d s_k / d s_0| over the box proven below tau (a ratio cover, after eval_box) */
@@ -459,12 +460,12 @@ static int centre_hints(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, mpfr_t
 static int pair_by_halves(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int k, int m, int depth, char *why, size_t nwhy)
 {
     box_eval e;
-    box_init(&e, m + 2);
+    check_box_init(&e, m + 2);
     double *h = malloc(sizeof(double) * (size_t)(m + 2));
     mpfr_t mid;
     int ok = centre_hints(x, a, b, mid, h, m + 2) && eval_box(x, a, b, h, &e, why, nwhy);
     int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.R);
-    box_clear(&e);
+    check_box_clear(&e);
     free(h);
     if (!res && ok && depth > 0)
         res = pair_by_halves(x, a, mid, k, m, depth - 1, why, nwhy) && pair_by_halves(x, mid, b, k, m, depth - 1, why, nwhy);
@@ -574,7 +575,7 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     const int n = c->model.benches + 1;
     double *h = malloc(sizeof(double) * (size_t)n);
     box_eval e;
-    box_init(&e, n);
+    check_box_init(&e, n);
     check_model m0;
     IV(b0); IV(S0);
     const int fast = ok && P && !tau && check_path_plain0(P, b0, S0);
@@ -595,7 +596,7 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
             ok = 0;
         }
     }
-    box_clear(&e);
+    check_box_clear(&e);
     free(h);
     mpfr_clears(a, b, prev, lo, hi, (mpfr_ptr)0);
     if (P) { check_troupe_clear(&ct); check_troupe_clear(&bt); }
