@@ -52,8 +52,8 @@ int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t n
 void check_model_clear(check_model *m);
 /* the model at the pitch p (an interval: then every number holds its values over it) */
 void check_model_set_pitch(check_model *m, mpfi_srcptr p);
-/* the head's angle at the decimal time (interval Newton from the hint): 1 when proven */
-int check_head_angle(const check_model *m, const char *time_text, double hint, mpfi_t out);
+/* the head's angle at the instant (interval Newton from the hint): 1 when proven */
+int check_head_angle(const check_model *m, mpq_srcptr time, double hint, mpfi_t out);
 /* Interval Newton from the hint (state.c): 1 with root holding the unique root of f in a
    trial interval of radius about r0 or more; f(ctx, out, x, deriv) encloses f (deriv 0) or
    f' (deriv 1) over the interval x, f continuously differentiable. */

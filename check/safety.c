@@ -47,12 +47,12 @@ static int q_le(const char *a, mpq_srcptr b, int strict)
     return ok;
 }
 
-/* the head angle at a decimal time (the hint is the solver's) */
-static int head_at(const dragon_case_t *c, const check_model *m, const char *time_text, mpfi_t th)
+/* the head angle at the instant t (the hint is the solver's) */
+static int head_at(const dragon_case_t *c, const check_model *m, mpq_srcptr t, mpfi_t th)
 {
     double hth = 0, hd = 0;
-    if (dragon_head_theta(&c->model, strtod(time_text, NULL), &hth, &hd) != DRAGON_OK) return 0;
-    return check_head_angle(m, time_text, hth, th);
+    if (dragon_head_theta(&c->model, mpq_get_d(t), &hth, &hd) != DRAGON_OK) return 0;
+    return check_head_angle(m, t, hth, th);
 }
 
 /* the pair filter f ("ex" or "only") is exactly (k, m), or none for k < 0 */
@@ -63,94 +63,60 @@ static int filter_is(const json_t *f, int k, int m)
            json_integer_value(json_array_get(f, 0)) == k && json_integer_value(json_array_get(f, 1)) == m;
 }
 
-/* On a path: a cover "of" collisions (tau NULL) or ratios below tau, with exactly the
-   filter (exk, exm) / (onk, onm), of the head's arc lengths [lo, hi] (exact). */
-static int path_cover(const json_t *cert, const dragon_case_t *c, mpq_srcptr lo, mpq_srcptr hi, int exk, int exm, int onk, int onm,
-                      mpfi_srcptr tau, int strict, check_sweep_stats *st, char *why, size_t nwhy)
+/* No two benches touch (but the pair (exk, exm), none: -1; only (onk, onm)) for t in [from
+   (NULL: 0), until] (exact): a sweep of the certificate with exactly that filter whose
+   boxes tile the range, proven. On the spiral "sweeps" of head angles [theta_0(until),
+   theta_0(from) or theta_s]; on a path "covers" of head positions [s(from), s(until)],
+   s = head + v t, of collisions, or with tau of ratios below tau; strict: strictly past
+   the upper end. The sweeps' own labels (until, from) are not read. */
+static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr until, mpq_srcptr from, int exk, int exm, int onk,
+                     int onm, mpfi_srcptr tau, int strict, check_sweep_stats *st, char *why, size_t nwhy)
 {
+    const int path = c->path || check_on_uturn(c);
     const char *of = tau ? "ratios" : "collisions";
-
     IV(need); IV(t);
-    mpfi_set_q(need, lo);
-    mpfi_set_q(t, hi);
+    mpq_t q;
+    mpq_init(q);
+    check_model m;
+    int ok = check_model_init(&m, c, why, nwhy);
+    if (ok && path) {
+        if (from) mpq_set(q, from);
+        ok = check_head_q(c, q, q);
+        mpfi_set_q(need, q);
+        ok = ok && check_head_q(c, until, q);
+        mpfi_set_q(t, q);
+        if (!ok) snprintf(why, nwhy, "the head speed or the path's head is not a decimal");
+    } else if (ok) {
+        ok = head_at(c, &m, until, need) && (from ? head_at(c, &m, from, t) : (mpfi_set(t, m.ths), 1));
+        if (!ok) snprintf(why, nwhy, "the head's angle at an end of the span is not enclosed");
+    }
     mpfi_union(need, need, t);
-    check_path *P = check_path_of(c, NULL, why, nwhy);
-    const json_t *cv = json_object_get(cert, "covers");
-    int ok = 0, found = 0;
-    for (size_t i = 0; P && !ok && i < json_array_size(cv); ++i) {
-        const json_t *x = json_array_get(cv, i);
+    if (ok && !path && !mpfi_is_strictly_pos(need)) { /* the chain's first-root-behind needs theta > 0 */
+        snprintf(why, nwhy, "the head's angle at the span's end is not proven positive: past the spiral's centre");
+        ok = 0;
+    }
+    check_path *P = ok && path ? check_path_of(c, NULL, why, nwhy) : NULL;
+    const json_t *list = json_object_get(cert, path ? "covers" : "sweeps");
+    int found = 0, done = 0;
+    for (size_t i = 0; ok && (P || !path) && !done && i < json_array_size(list); ++i) {
+        const json_t *x = json_array_get(list, i);
         const char *o = json_string_value(json_object_get(x, "of"));
-        if (!o || strcmp(o, of) || !filter_is(json_object_get(x, "ex"), exk, exm) || !filter_is(json_object_get(x, "only"), onk, onm))
+        if ((path && (!o || strcmp(o, of))) || !filter_is(json_object_get(x, "ex"), exk, exm) ||
+            !filter_is(json_object_get(x, "only"), onk, onm))
             continue;
         found = 1;
         char w2[700];
-        ok = check_sweep(c, P, x, need, NULL, tau, strict, st, w2, sizeof w2);
-        if (!ok) snprintf(why, nwhy, "the cover of %s: %s", of, w2);
+        done = check_sweep(c, P, x, need, NULL, tau, strict, st, w2, sizeof w2);
+        if (!done) snprintf(why, nwhy, "the %s of %s: %s", path ? "cover" : "sweep", of, w2);
     }
-    if (P && !found)
-        snprintf(why, nwhy, "no cover of %s in the certificate%s", of,
+    if (ok && (P || !path) && !found)
+        snprintf(why, nwhy, "no %s of %s in the certificate%s", path ? "cover" : "sweep", of,
                  exk >= 0 ? " leaving the claimed pair out" : onk >= 0 ? " of the claimed pair alone" : "");
     check_path_free(P);
-    mpfi_clear(need); mpfi_clear(t);
-    return ok;
-}
-
-/* A sweep leaving out exactly pair (exk, exm) (none: -1), or of (onk, onm) alone, from a
-   time <= from_le (NULL: from the start) up to a time >= until_ge, proven; on a path the
-   cover of [s(from_le or 0), s(until_ge)], strictly beyond its upper end with strict. */
-static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr until_ge, mpq_srcptr from_le, int exk, int exm,
-                     int onk, int onm, int strict, check_sweep_stats *st, char *why, size_t nwhy)
-{
-    if (c->path || check_on_uturn(c)) {
-        mpq_t lo, hi;
-        mpq_inits(lo, hi, NULL);
-        if (from_le) mpq_set(lo, from_le);
-        int ok = check_head_q(c, lo, lo) && check_head_q(c, until_ge, hi);
-        if (!ok) snprintf(why, nwhy, "the head speed or the path's head is not a decimal");
-        ok = ok && path_cover(cert, c, lo, hi, exk, exm, onk, onm, NULL, strict ? 2 : 0, st, why, nwhy);
-        mpq_clears(lo, hi, NULL);
-        return ok;
-    }
-    const json_t *sw = json_object_get(cert, "sweeps");
-    const json_t *s = NULL;
-    for (size_t i = 0; i < json_array_size(sw) && !s; ++i) {
-        const json_t *x = json_array_get(sw, i);
-        const char *u = json_string_value(json_object_get(x, "until")), *f = json_string_value(json_object_get(x, "from"));
-        if (!u || (json_object_get(x, "from") && !json_is_null(json_object_get(x, "from")) && !f)) continue;  /* from: a text or null */
-        if (!filter_is(json_object_get(x, "ex"), exk, exm) || !filter_is(json_object_get(x, "only"), onk, onm)) continue;
-        mpq_t uq;
-        mpq_init(uq);
-        int fits = check_decimal_q(uq, u) && mpq_cmp(uq, until_ge) >= 0;
-        mpq_clear(uq);
-        if (fits && (from_le ? f && q_le(f, from_le, 0) : f == NULL)) s = x;
-    }
-    if (!s) {
-        snprintf(why, nwhy, "no sweep in the certificate covers the span it needs%s",
-                 exk >= 0 ? " (leaving the claimed pair out)" : onk >= 0 ? " (of the claimed pair alone)" : "");
-        return 0;
-    }
-    const char *until = json_string_value(json_object_get(s, "until")), *from = json_string_value(json_object_get(s, "from"));
-    check_model m;
-    IV(a); IV(b);
-    int ok = check_model_init(&m, c, why, nwhy);
-    if (ok && !head_at(c, &m, until, a)) { snprintf(why, nwhy, "the head's angle at %s s is not enclosed", until); ok = 0; }
-    if (ok && from && !head_at(c, &m, from, b)) { snprintf(why, nwhy, "the head's angle at %s s is not enclosed", from); ok = 0; }
-    if (ok && !from) mpfi_set(b, m.ths);
-    if (ok) {
-        mpfi_union(a, a, b);
-        if (!mpfi_is_strictly_pos(a)) { /* the chain's first-root-behind needs theta > 0 */
-            snprintf(why, nwhy, "the head's angle at %s s is not proven positive: past the spiral's centre", until);
-            ok = 0;
-        }
-    }
-    if (ok) {
-        char w2[700];
-        ok = check_sweep(c, NULL, s, a, NULL, NULL, 0, st, w2, sizeof w2);
-        if (!ok) snprintf(why, nwhy, "the sweep up to %s s: %s", until, w2);
-    }
-    mpfi_clear(a); mpfi_clear(b);
     check_model_clear(&m);
-    return ok;
+    mpq_clear(q);
+    mpfi_clear(need); mpfi_clear(t);
+    return done;
 }
 
 /* the overlap of a witness {time, pair, geometry.point}; its time in tw (an exact
@@ -201,7 +167,7 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
         snprintf(r->why, sizeof r->why, "claim.time or claim.from is not a decimal");
     else if (!strcmp(verdict, "CERTIFIED")) {
         check_sweep_stats st;
-        if (safe_span(cert, c, T, path ? F : NULL, -1, -1, -1, -1, 0, &st, r->why, sizeof r->why)) {
+        if (safe_span(cert, c, T, path ? F : NULL, -1, -1, -1, -1, NULL, 0, &st, r->why, sizeof r->why)) {
             r->accepted = 1;
             snprintf(r->why, sizeof r->why, "no two benches touch for t in [%s, %s] s: %ld boxes tile the head %s (%ld pairs, %ld on halves)",
                      path ? c->from.text : "0", c->time.text, st.boxes, path ? "positions" : "angles", st.pairs, st.halved);
@@ -229,7 +195,7 @@ void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *
         if (!(json_array_size(ht) == 2 && json_is_number(json_array_get(ht, 0)) && json_is_number(json_array_get(ht, 1)) && isfinite(a) &&
               a == b && pair_ok))
             snprintf(r->why, sizeof r->why, "the refutation's head angle is not one angle with a pair");
-        else if (!model_ok || !head_at(c, &mdl, c->time.text, thT))
+        else if (!model_ok || !head_at(c, &mdl, T, thT))
             snprintf(r->why, sizeof r->why, "the head's angle at %s s is not enclosed", c->time.text);
         else if (mpfi_nan_p(thT) || mpfi_nan_p(mdl.ths) || !(mpfi_cmp_d(thT, a) < 0 && mpfi_cmp_d(mdl.ths, a) > 0))  /* theta_0(T) < a < theta_s */
             snprintf(r->why, sizeof r->why, "the head angle %.17g rad is not proven between its angle at %s s and the start", a,
@@ -275,7 +241,7 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
     const int path = c->path || check_on_uturn(c);
     mpq_t twq, s0, s1;
     mpq_inits(twq, s0, s1, NULL);
-    mpq_srcptr lo0 = path && mpq_sgn(lo) <= 0 ? zero : lo; /* on a path the covers start at t = 0 */
+    mpq_srcptr lo0 = mpq_sgn(lo) > 0 ? lo : NULL; /* from max(lo, 0) */
     IV(big);
     mpfi_set_ui(big, 1000000);
     if (!strcmp(verdict, "CERTIFIED")) {
@@ -283,17 +249,16 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
         if (!witness_overlap(c, col, &tw, &k, &m, r->why, sizeof r->why)) {
         } else if (!q_le(tw, hi, 0)) {
             snprintf(r->why, sizeof r->why, "the overlap's instant %s s is not <= time + tolerance", tw);
-        } else if (mpq_cmp(lo, zero) > 0 && !safe_span(cert, c, lo, NULL, -1, -1, -1, -1, 0, &st, r->why, sizeof r->why)) {
-        } else if (path && !(check_decimal_q(twq, tw) && check_head_q(c, lo0, s0) && check_head_q(c, twq, s1) &&
-                             path_cover(cert, c, s0, s1, -1, -1, -1, -1, big, 0, &st2, r->why, sizeof r->why))) {
-            /* the chain continuous from lo to the overlap (path_cover said why not) */
+        } else if (mpq_cmp(lo, zero) > 0 && !safe_span(cert, c, lo, NULL, -1, -1, -1, -1, NULL, 0, &st, r->why, sizeof r->why)) {
+        } else if (path && !(check_decimal_q(twq, tw) && safe_span(cert, c, twq, lo0, -1, -1, -1, -1, big, 0, &st2, r->why, sizeof r->why))) {
+            /* the chain continuous from lo to the overlap (safe_span said why not) */
         } else if (c->has_pair) {
             int ck, cm;
             claimed_pair(c, &ck, &cm);
             check_decimal_q(twq, tw);  /* witness_overlap read it */
             if (ck != k || cm != m)
                 snprintf(r->why, sizeof r->why, "the overlap is of benches %d and %d, not of the claimed pair", k, m);
-            else if (safe_span(cert, c, twq, lo0, k, m, -1, -1, 0, &st2, r->why, sizeof r->why)) {
+            else if (safe_span(cert, c, twq, lo0, k, m, -1, -1, NULL, 0, &st2, r->why, sizeof r->why)) {
                 r->accepted = 1;
                 snprintf(r->why, sizeof r->why, "the first collision is in [time - tolerance, %s] s and between benches %d and %d: "
                          "%ld + %ld boxes, the overlap at %s s", tw, k, m, st.boxes, st2.boxes, tw);
@@ -311,7 +276,7 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
         if (witness_overlap(c, json_object_get(w, "collision"), &tw, &k, &m, r->why, sizeof r->why)) {
             check_decimal_q(twq, tw);  /* witness_overlap read it */
             if (k == ck && m == cm) snprintf(r->why, sizeof r->why, "the overlap is of the claimed pair");
-            else if (safe_span(cert, c, twq, NULL, -1, -1, ck, cm, 0, &st, r->why, sizeof r->why)) {
+            else if (safe_span(cert, c, twq, NULL, -1, -1, ck, cm, NULL, 0, &st, r->why, sizeof r->why)) {
                 r->accepted = 1;
                 snprintf(r->why, sizeof r->why, "benches %d and %d overlap at %s s while the claimed pair (%d, %d) is apart up to then: "
                          "%ld boxes", k, m, tw, ck, cm, st.boxes);
@@ -328,7 +293,7 @@ void check_first_collision(const json_t *cert, const dragon_case_t *c, check_res
                 snprintf(r->why, sizeof r->why, "benches %d and %d overlap at t = %s s, before time - tolerance", k, m, tw);
             }
         }
-    } else if (safe_span(cert, c, hi, NULL, -1, -1, -1, -1, path, &st, r->why, sizeof r->why)) {
+    } else if (safe_span(cert, c, hi, NULL, -1, -1, -1, -1, NULL, path ? 2 : 0, &st, r->why, sizeof r->why)) {
         r->accepted = 1;
         snprintf(r->why, sizeof r->why, "no two benches touch by time + tolerance%s: %ld boxes", path ? " (and a little beyond)" : "",
                  st.boxes);

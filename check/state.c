@@ -285,10 +285,11 @@ static int hint_at(const json_t *hints, int k, double *h)
     return *end == 0 && isfinite(*h);
 }
 
-int check_head_angle(const check_model *m, const char *time_text, double hint, mpfi_t out)
+int check_head_angle(const check_model *m, mpq_srcptr time, double hint, mpfi_t out)
 {
     IV(t); IV(rhs);
-    int ok = check_decimal(t, time_text);
+    int ok = 1;
+    mpfi_set_q(t, time);
     mpfi_mul(rhs, m->v, t);
     mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
     fn f = {0, NULL, NULL, rhs, NULL, NULL, m->b};

@@ -29,4 +29,6 @@ unchecked=$(grep -c '^REJECTED .*: not checked:' "$dir/check.log" || true)
 rejected=$(grep '^REJECTED' "$dir/check.log" | grep -vc ': not checked:' || true)
 total=$(wc -l < "$dir/list")
 echo "check-certificates: $total certificates, $accepted accepted, $rejected rejected, $unchecked not checked"
+missing=$((total - accepted - rejected - unchecked))
+[ "$missing" -eq 0 ] || echo "check-certificates: $missing certificates got no verdict (the checker did not run on them)" >&2
 [ "$accepted" -eq $((total - unchecked)) ] && [ "$rejected" -eq 0 ] || exit 1

@@ -232,9 +232,10 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
              json_t *b = json_object_get(json_array_get(json_object_get(j, "sweeps"), 0), "boxes");
              json_array_remove(b, json_array_size(b) - 1);
          }, "the last box ends below the range's upper end"},
-        {"until", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "until", json_string("99")); },
-         "no sweep in the certificate covers the span it needs"},
-
+        // a longer claim: its head angles reach lower (the angle falls with time)
+        {"longer", [](json_t *j) { replace_in_case(j, "\"time\":100", "\"time\":101"); }, "the first box starts above the range's lower end"},
+        {"filter", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "ex", json_pack("[i,i]", 0, 8)); },
+         "no sweep of collisions in the certificate"},
     });
     // the first collision claimed later, after the contact, and the first box stretched
     // down to reach it: the contact (head angle 26.1465 rad) lies inside that box, [26, 26.16]
