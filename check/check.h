@@ -128,6 +128,13 @@ int check_spiral_box(const check_model *mc, const check_model *m, int ks, const 
                      size_t nwhy);
 /* the benches' forms from the handles' points and derivatives (corners linear in them) */
 void check_box_forms(const check_model *m, box_eval *e);
+/* benches A and B of a box proven apart for every t in R (sweep.c): bounding boxes, corner
+   differences along four fixed directions, or every corner outside an edge of the other */
+int check_apart(const bench_form *A, const bench_form *B, mpfi_srcptr R);
+/* the point Q + dQ t strictly inside bench b of the box (half length hl, half width hw) for
+   every t in R (pitch.c): its coordinates along b's axis and normal in mean-value form */
+int check_inside(const box_eval *e, mpfi_srcptr qx, mpfi_srcptr qy, mpfi_srcptr dqx, mpfi_srcptr dqy, int b, mpfi_srcptr hl,
+                 mpfi_srcptr hw);
 
 /* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
    its "ex" pair left out or "only" that pair) at the model's pitch, or at pitch (not
@@ -183,7 +190,8 @@ int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1
 int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, mpfr_srcptr stop, check_troupe *t,
                     char *why, size_t nwhy);
 /* (stop not NULL: the chain ends at the first handle k >= 1 whose arc lengths are all below
-   stop, with t->n = k + 1.) On the U-turn piece 0 is the plain inward spiral b theta (cos,
+   stop, with t->n = k + 1: pass a copy of the troupe, whose n check_troupe_clear needs.
+   ctr must be of a point of s0, with at least t->n handles: else 0.) On the U-turn piece 0 is the plain inward spiral b theta (cos,
    sin) of s <= 0, open behind (S(theta) = S0 - s there): 1 with b and S0, else 0. Once a
    handle lies on it, each handle behind is the first root behind along it, the spiral's link. */
 int check_path_plain0(const check_path *P, mpfi_ptr b, mpfi_ptr S0);

@@ -7,10 +7,10 @@
  * holds the true one:
  *   - a point p lies inside both when |(p - c).u| < half length and
  *     |(p - c).n| < half width are proven for each (then they overlap);
- *   - they are apart when, along one of the four edge normals a (u or n of
- *     either), |(c_m - c_k).a| - r_k(a) - r_m(a) > 0 is proven, with
- *     r(a) = half length |u.a| + half width |n.a| the rectangle's reach along a
- *     (separating axes: two disjoint rectangles have one among their edge normals).
+ *   - they are apart when the sweep's pair tests decide them over a box of width 0:
+ *     along one of four fixed directions (near the benches' axes and normals) the
+ *     corners of one lie beyond the other's, or every corner of one lies outside an
+ *     edge of the other (pitch.c and sweep.c: the same forms with no derivative).
  */
 #include "check.h"
 #include <stdio.h>
@@ -19,96 +19,19 @@
 
 #define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
-typedef struct rect {
-    mpfi_t cx, cy, ux, uy, hl, hw;
-} rect;
-
-static void rect_init(rect *q, const check_troupe *t, int k)
+/* the troupe's benches at the instant as forms of a box of width 0 (sweep.c: R = 0, no
+   derivatives) */
+static void instant_forms(const check_troupe *t, int n, box_eval *e)
 {
-    mpfi_init2(q->cx, CHECK_PREC); mpfi_init2(q->cy, CHECK_PREC); mpfi_init2(q->ux, CHECK_PREC);
-    mpfi_init2(q->uy, CHECK_PREC); mpfi_init2(q->hl, CHECK_PREC); mpfi_init2(q->hw, CHECK_PREC);
-    mpfi_add(q->cx, t->x[k], t->x[k + 1]);
-    mpfi_div_ui(q->cx, q->cx, 2);
-    mpfi_add(q->cy, t->y[k], t->y[k + 1]);
-    mpfi_div_ui(q->cy, q->cy, 2);
-    IV(L); IV(a);
-    mpfi_sub(q->ux, t->x[k + 1], t->x[k]);
-    mpfi_sub(q->uy, t->y[k + 1], t->y[k]);
-    mpfi_sqr(L, q->ux);
-    mpfi_sqr(a, q->uy);
-    mpfi_add(L, L, a);
-    mpfi_sqrt(L, L);
-    mpfi_div(q->ux, q->ux, L); /* an L holding 0 makes u unbounded, and every test below fail */
-    mpfi_div(q->uy, q->uy, L);
-    mpfi_set(q->hl, t->m.half_len[k]);
-    mpfi_set(q->hw, t->m.half_wid[k]);
-    mpfi_clear(L); mpfi_clear(a);
-}
-
-static void rect_clear(rect *q)
-{
-    mpfi_clear(q->cx); mpfi_clear(q->cy); mpfi_clear(q->ux); mpfi_clear(q->uy); mpfi_clear(q->hl); mpfi_clear(q->hw);
-}
-
-/* out = |v.a| for v = (vx, vy), a = (ax, ay) */
-static void abs_dot(mpfi_t out, mpfi_srcptr vx, mpfi_srcptr vy, mpfi_srcptr ax, mpfi_srcptr ay)
-{
-    IV(t);
-    mpfi_mul(out, vx, ax);
-    mpfi_mul(t, vy, ay);
-    mpfi_add(out, out, t);
-    mpfi_abs(out, out);
-    mpfi_clear(t);
-}
-
-/* q's reach along a: hl |u.a| + hw |n.a|, n = (-uy, ux) */
-static void reach(mpfi_t out, const rect *q, mpfi_srcptr ax, mpfi_srcptr ay)
-{
-    IV(t); IV(nx);
-    abs_dot(out, q->ux, q->uy, ax, ay);
-    mpfi_mul(out, out, q->hl);
-    mpfi_neg(nx, q->uy);
-    abs_dot(t, nx, q->ux, ax, ay);
-    mpfi_mul(t, t, q->hw);
-    mpfi_add(out, out, t);
-    mpfi_clear(t); mpfi_clear(nx);
-}
-
-/* 1: a separating edge normal is proven; axis: which (0..3) */
-static int apart(const rect *A, const rect *B, int *axis)
-{
-    IV(ax); IV(ay); IV(g); IV(t); IV(dx); IV(dy);
-    mpfi_sub(dx, B->cx, A->cx);
-    mpfi_sub(dy, B->cy, A->cy);
-    int found = 0;
-    for (int i = 0; i < 4 && !found; ++i) {
-        const rect *q = i < 2 ? A : B;
-        if (i % 2 == 0) { mpfi_set(ax, q->ux); mpfi_set(ay, q->uy); }
-        else { mpfi_neg(ax, q->uy); mpfi_set(ay, q->ux); }
-        abs_dot(g, dx, dy, ax, ay);
-        reach(t, A, ax, ay);
-        mpfi_sub(g, g, t);
-        reach(t, B, ax, ay);
-        mpfi_sub(g, g, t);
-        if (mpfi_is_strictly_pos(g)) { found = 1; *axis = i; }
+    check_box_init(e, n);
+    mpfi_set_ui(e->R, 0);
+    for (int k = 0; k < n; ++k) {
+        mpfi_set(e->px[k], t->x[k]);
+        mpfi_set(e->py[k], t->y[k]);
+        mpfi_set_ui(e->dx[k], 0);
+        mpfi_set_ui(e->dy[k], 0);
     }
-    mpfi_clear(ax); mpfi_clear(ay); mpfi_clear(g); mpfi_clear(t); mpfi_clear(dx); mpfi_clear(dy);
-    return found;
-}
-
-/* 1: p = (px, py) proven strictly inside q */
-static int inside(const rect *q, mpfi_srcptr px, mpfi_srcptr py)
-{
-    IV(dx); IV(dy); IV(t); IV(nx);
-    mpfi_sub(dx, px, q->cx);
-    mpfi_sub(dy, py, q->cy);
-    abs_dot(t, dx, dy, q->ux, q->uy);
-    int in = mpfi_cmp(t, q->hl) < 0;
-    mpfi_neg(nx, q->uy);
-    abs_dot(t, dx, dy, nx, q->ux);
-    in = in && mpfi_cmp(t, q->hw) < 0;
-    mpfi_clear(dx); mpfi_clear(dy); mpfi_clear(t); mpfi_clear(nx);
-    return in;
+    check_box_forms(&t->m, e);
 }
 
 /* a rational "num/den" or integer text into x (the interval holding it) */
@@ -132,22 +55,21 @@ static int rational(mpfi_t x, const json_t *j)
 /* the witness point proven inside benches k and m of t */
 static int overlap_in(const check_troupe *t, int k, int m, const json_t *point, const char *time_text, char *why, size_t nwhy)
 {
-    rect A, B;
-    rect_init(&A, t, k);
-    rect_init(&B, t, m);
-    IV(px); IV(py);
+    box_eval e;
+    instant_forms(t, m + 2, &e);
+    IV(px); IV(py); IV(z);
+    mpfi_set_ui(z, 0);
     int ok = 0;
     if (!json_is_array(point) || json_array_size(point) != 2 || !rational(px, json_array_get(point, 0)) ||
         !rational(py, json_array_get(point, 1)))
         snprintf(why, nwhy, "the witness has no point (\"geometry\": {\"point\": [\"num/den\", \"num/den\"]}) for the overlap");
-    else if (!inside(&A, px, py))
+    else if (!check_inside(&e, px, py, z, z, k, t->m.half_len[k], t->m.half_wid[k]))
         snprintf(why, nwhy, "the witness point is not proven inside bench %d at %s", k, time_text);
-    else if (!inside(&B, px, py))
+    else if (!check_inside(&e, px, py, z, z, m, t->m.half_len[m], t->m.half_wid[m]))
         snprintf(why, nwhy, "the witness point is not proven inside bench %d at %s", m, time_text);
     else ok = 1;
-    mpfi_clear(px); mpfi_clear(py);
-    rect_clear(&A);
-    rect_clear(&B);
+    mpfi_clear(px); mpfi_clear(py); mpfi_clear(z);
+    check_box_clear(&e);
     return ok;
 }
 
@@ -192,19 +114,15 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
                      c->time.text);
         }
     } else {
-        rect A, B;
-        rect_init(&A, &t, k);
-        rect_init(&B, &t, m);
-        int axis = -1;
-        if (apart(&A, &B, &axis)) {
+        box_eval e;
+        instant_forms(&t, m + 2, &e);
+        if (check_apart(&e.bf[k], &e.bf[m], e.R)) {
             r->accepted = 1;
-            snprintf(r->why, sizeof r->why, "benches %d and %d are apart at t = %s s: the %s of bench %d separates them", k, m,
-                     c->time.text, axis % 2 ? "normal" : "axis", axis < 2 ? k : m);
+            snprintf(r->why, sizeof r->why, "benches %d and %d are apart at t = %s s: a line along an edge or a fixed direction "
+                     "separates them", k, m, c->time.text);
         } else
-            snprintf(r->why, sizeof r->why, "no edge normal of benches %d and %d is proven to separate them at t = %s s", k, m,
-                     c->time.text);
-        rect_clear(&A);
-        rect_clear(&B);
+            snprintf(r->why, sizeof r->why, "no line is proven to separate benches %d and %d at t = %s s", k, m, c->time.text);
+        check_box_clear(&e);
     }
     check_troupe_clear(&t);
 }

@@ -519,6 +519,10 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
                     char *why, size_t nwhy)
 {
     int n = t->n; /* stop may end the chain early */
+    if (ctr && (ctr->n < n || !mpfi_is_inside(ctr->th[0], s0))) { /* the mean-value cut's hypotheses */
+        snprintf(why, nwhy, "the centre's troupe is not of a point of the box, or has fewer handles");
+        return 0;
+    }
     IV(q); IV(num); IV(den); IV(d2); IV(R);
     lk_ctx x = {P, NULL, NULL, d2, 0};
     mpfi_set(t->th[0], s0);

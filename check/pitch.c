@@ -44,27 +44,23 @@ static void mv(mpfi_t out, mpfi_srcptr xc, mpfi_srcptr d, mpfi_srcptr R)
     mpfi_clear(t);
 }
 
-/* corner i of bench a strictly inside bench b (half length hl, half width hw) for every
-   pitch of the box (e: its forms; b's centre M = (P_b + P_{b+1}) / 2) */
-static int corner_inside(const box_eval *e, int a, int i, int b, mpfi_srcptr hl, mpfi_srcptr hw)
+/* the point Q + dQ t strictly inside bench b for every t of the box (check.h) */
+int check_inside(const box_eval *e, mpfi_srcptr qx, mpfi_srcptr qy, mpfi_srcptr dqx, mpfi_srcptr dqy, int b, mpfi_srcptr hl,
+                 mpfi_srcptr hw)
 {
     IV(ax); IV(ay); IV(dax); IV(day); IV(wx); IV(wy); IV(dwx); IV(dwy); IV(t); IV(v); IV(d);
-    const bench_form *A = &e->bf[a], *B = &e->bf[b];
+    const bench_form *B = &e->bf[b];
     mpfi_srcptr R = e->R;
     int ok = 1;
-    /* w = Q - M at the middle, dw its derivative over the box */
-    mpfi_add(t, e->px[b], e->px[b + 1]);
-    mpfi_div_ui(t, t, 2);
-    mpfi_sub(wx, A->C[i][0], t);
-    mpfi_add(t, e->py[b], e->py[b + 1]);
-    mpfi_div_ui(t, t, 2);
-    mpfi_sub(wy, A->C[i][1], t);
-    mpfi_add(t, e->dx[b], e->dx[b + 1]);
-    mpfi_div_ui(t, t, 2);
-    mpfi_sub(dwx, A->D[i][0], t);
-    mpfi_add(t, e->dy[b], e->dy[b + 1]);
-    mpfi_div_ui(t, t, 2);
-    mpfi_sub(dwy, A->D[i][1], t);
+    /* w = Q - M at the middle (M = (P_b + P_{b+1}) / 2), dw its derivative over the box */
+    mpfi_srcptr q[4] = {qx, qy, dqx, dqy};
+    mpfi_ptr w[4] = {wx, wy, dwx, dwy}, h0[4] = {e->px[b], e->py[b], e->dx[b], e->dy[b]}, h1[4] = {e->px[b + 1], e->py[b + 1],
+                                                                                               e->dx[b + 1], e->dy[b + 1]};
+    for (int j = 0; j < 4; ++j) {
+        mpfi_add(t, h0[j], h1[j]);
+        mpfi_div_ui(t, t, 2);
+        mpfi_sub(w[j], q[j], t);
+    }
     for (int axis = 0; ok && axis < 2; ++axis) {
         /* a = u, or n = (-u_y, u_x) */
         if (axis == 0) {
@@ -131,8 +127,11 @@ static int overlap_over(const dragon_case_t *c, check_model *mc, check_model *mb
     if (ok) check_box_forms(mc, &e);
     int res = 0;
     for (int w = 0; ok && !res && w < 2; ++w)
-        for (int i = 0; !res && i < 4; ++i)
-            res = corner_inside(&e, w ? m : k, i, w ? k : m, mc->half_len[w ? k : m], mc->half_wid[w ? k : m]);
+        for (int i = 0; !res && i < 4; ++i) { /* corner i of one bench inside the other */
+            const bench_form *A = &e.bf[w ? m : k];
+            res = check_inside(&e, A->C[i][0], A->C[i][1], A->D[i][0], A->D[i][1], w ? k : m, mc->half_len[w ? k : m],
+                               mc->half_wid[w ? k : m]);
+        }
     check_box_clear(&e);
     free(h);
     dragon_state_free(st);

@@ -26,8 +26,6 @@
  *     fast, and so at every speed above (the window grows with the speed), and by
  *     continuity a little below: the largest head speed is below v_lo. (Certified, and
  *     refuted by a cover, it needs covers of ratios near their peak: not yet checked.)
- * Covers on the U-turn are not checked yet either (too slow without the spiral's closed
- * form for the in-spiral).
  */
 #include "check.h"
 #include <math.h>

@@ -52,13 +52,14 @@ void check_box_init(box_eval *e, int n)
 {
     e->n = n;
     e->thc = malloc(sizeof(mpfi_t) * (size_t)n * 7);
+    e->bf = malloc(sizeof(bench_form) * (size_t)(n - 1));
+    if (!e->thc || !e->bf) { fputs("dragon-check: out of memory\n", stderr); exit(2); } /* no verdict */
     e->Th = e->thc + n;
     e->J = e->Th + n;
     e->px = e->J + n;
     e->py = e->px + n;
     e->dx = e->py + n;
     e->dy = e->dx + n;
-    e->bf = malloc(sizeof(bench_form) * (size_t)(n - 1));
     for (int k = 0; k < 7 * n; ++k) mpfi_init2(e->thc[k], CHECK_PREC);
     for (int k = 0; k + 1 < n; ++k)
         for (int i = 0; i < 4; ++i)
@@ -428,7 +429,7 @@ static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_sr
     return 1;
 }
 
-static int apart_over_box(const bench_form *A, const bench_form *B, mpfi_srcptr R)
+int check_apart(const bench_form *A, const bench_form *B, mpfi_srcptr R)
 {
     if (A->bb[1] < B->bb[0] || B->bb[1] < A->bb[0] || A->bb[3] < B->bb[2] || B->bb[3] < A->bb[2]) return 1;
     const double *dirs[4] = {A->n, B->n, A->u, B->u};
@@ -464,7 +465,7 @@ static int pair_by_halves(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int 
     double *h = malloc(sizeof(double) * (size_t)(m + 2));
     mpfr_t mid;
     int ok = centre_hints(x, a, b, mid, h, m + 2) && eval_box(x, a, b, h, &e, why, nwhy);
-    int res = ok && apart_over_box(&e.bf[k], &e.bf[m], e.R);
+    int res = ok && check_apart(&e.bf[k], &e.bf[m], e.R);
     check_box_clear(&e);
     free(h);
     if (!res && ok && depth > 0)
@@ -498,7 +499,7 @@ static int check_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const int
         for (int m = k + 2; ok && m < N; ++m) {
             if (pair_filtered(k, m, exk, onk)) continue;
             st->pairs++;
-            if (apart_over_box(&e->bf[k], &e->bf[m], e->R)) continue;
+            if (check_apart(&e->bf[k], &e->bf[m], e->R)) continue;
             st->halved++;
             if (!pair_by_halves(x, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2)) {
                 snprintf(why, nwhy, "benches %d and %d are not proven apart (down to 1/%d of the box)%s%s", k, m, 1 << SPLIT_DEPTH,
@@ -509,14 +510,20 @@ static int check_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const int
     return ok;
 }
 
-/* box i's ends into a, b: 0 unless two numbers a < b */
+/* the number text s into x, exactly (a double in hexadecimal is; a longer decimal is not) */
+static int exact(mpfr_t x, const char *s)
+{
+    char *end;
+    return s && mpfr_strtofr(x, s, &end, 0, MPFR_RNDN) == 0 && end != s && *end == 0 && mpfr_number_p(x);
+}
+
+/* box i's ends into a, b: 0 unless two numbers a < b, each read exactly */
 static int box_ends(const json_t *boxes, size_t i, mpfr_t a, mpfr_t b, const char **sa, const char **sb)
 {
     const json_t *bx = json_array_get(boxes, i);
     *sa = json_string_value(json_array_get(bx, 0));
     *sb = json_string_value(json_array_get(bx, 1));
-    return *sa && *sb && mpfr_set_str(a, *sa, 0, MPFR_RNDN) == 0 && mpfr_set_str(b, *sb, 0, MPFR_RNDN) == 0 && mpfr_number_p(a) &&
-           mpfr_number_p(b) && mpfr_less_p(a, b);
+    return exact(a, *sa) && exact(b, *sb) && mpfr_less_p(a, b);
 }
 
 int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, mpfi_srcptr tau,
@@ -556,7 +563,7 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     if (P) ok = check_troupe_init(c, &ct, why, nwhy) & check_troupe_init(c, &bt, why, nwhy) & ok; /* all three to clear */
     for (size_t i = 0; ok && i < nb; ++i) {
         if (!box_ends(boxes, i, a, b, &sa, &sb)) {
-            snprintf(why, nwhy, "box %zu is not two numbers lo < hi", i);
+            snprintf(why, nwhy, "box %zu is not two numbers lo < hi, each exact at %d bits", i, CHECK_PREC);
             ok = 0;
         } else if (i == 0 && (mpfr_greater_p(a, lo) || ((strict & 1) && mpfr_equal_p(a, lo)))) {
             snprintf(why, nwhy, "the first box starts above the range's lower end%s", strict & 1 ? " or at it" : "");

@@ -94,7 +94,7 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
     // a refuted state claim: its witness value is proven outside the tolerance
     BOOST_CHECK_NE(c.out.find("ACCEPTED  " + d.path + "/dragon-state-t60-one-off.json: handle"), std::string::npos);
     // collision_at: an overlap by its interior point (1e-13 m deep at 412.4738376821147 s),
-    // a separation by an edge normal, a refuted claim of an overlap
+    // a separation by a line along an edge or a fixed direction, a refuted claim of an overlap
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376821147.json: benches 0 and 8 overlap"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376.json: benches 0 and 8 are apart"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body9-claimed.json: benches 0 and 9 are apart"), std::string::npos);
@@ -176,7 +176,7 @@ BOOST_AUTO_TEST_CASE(mutated_collision_certificates_are_rejected)
     p = mutate(d, over, "turned", [](json_t *j) { replace_in_case(j, "\"collides\": true", "\"collides\": false"); });
     c = sh(CHECK + " " + p);
     BOOST_CHECK_EQUAL(c.status, 1);
-    BOOST_CHECK_NE(c.out.find("no edge normal of benches 0 and 8 is proven to separate them at t = 413 s"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("no line is proven to separate benches 0 and 8 at t = 413 s"), std::string::npos);
     // apart at 412 s, claimed REFUTED with the 413 s witness point: not inside at 412 s
     json_error_t e;
     json_t *w = json_load_file(over.c_str(), 0, &e);
@@ -582,6 +582,10 @@ BOOST_AUTO_TEST_CASE(path_covers_tile_their_window_and_are_rejected_when_cut)
         {"longer", [](json_t *j) { replace_in_case(j, "17.52", "17.6"); }, "the last box ends below the range's upper end"},
         {"filter", [](json_t *j) { json_object_set_new(cover(j, 0), "ex", json_pack("[i,i]", 0, 10)); }, "no cover of collisions in the certificate"},
         {"kind", [](json_t *j) { json_object_set_new(cover(j, 0), "of", json_string("ratios")); }, "no cover of collisions in the certificate"},
+        // a box end no 128-bit number holds: read as written or not at all
+        {"inexact", [](json_t *j) {
+             json_array_set_new(json_array_get(json_object_get(cover(j, 0), "boxes"), 3), 1, json_string("40.1000000000000000000000000000000000000001"));
+         }, "box 3 is not two numbers lo < hi, each exact at 128 bits"},
     });
     // the first collision: without the continuity cover, or without the cover leaving the claimed pair out
     auto drop = [](const char *of, bool filtered) {
