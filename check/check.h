@@ -215,9 +215,9 @@ void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result 
 /* min_pitch claims on the spiral (pitch.c) */
 void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r);
 
-/* A collision_at claim on the spiral: benches k and m at the instant overlap (an
-   interior point of both, the witness's) or are apart (a separating axis among
-   their four edge normals), as the verdict says (collision.c). */
+/* A collision_at claim (on the spiral or a model's path): benches k and m at the instant
+   overlap (an interior point of both, the witness's) or are apart (check_apart on their
+   forms at the instant), as the verdict says (collision.c). */
 void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result *r);
 
 #endif

@@ -1,20 +1,20 @@
 /* safety.c - safe_until and first_collision claims on the spiral (check.h).
  *
- * A sweep of the certificate up to time U (from time F, or from the start) with no
- * pair left out says: no two benches touch at any t in [0, U] ([F, U]); the
- * checker proves it over the head angles [theta_0(U), theta_0(F) or theta_s] (the
- * head's angle falls with time). Times are exact decimals, compared exactly (GMP
- * rationals).
- *   safe_until T, CERTIFIED: a sweep from the start up to U >= T.
+ * "A sweep over [F, U]" (no pair left out, unless said): one of the certificate's sweeps,
+ * with exactly that pair filter, whose boxes tile the head angles [theta_0(U),
+ * theta_0(F)] (F = 0: theta_s; the head's angle falls with time), computed from the
+ * claim's times; proven, it says no two benches touch at any t in [F, U]. Times are
+ * exact decimals, compared exactly (GMP rationals); a sweep's own labels are not read.
+ *   safe_until T, CERTIFIED: a sweep over [0, T].
  *   safe_until T, REFUTED: two benches overlap at an instant t_w <= T (the
  *     witness's time, pair and interior point).
  *   first_collision, [lo, hi] = [time - tolerance, time + tolerance], CERTIFIED: an
- *     overlap at t_w <= hi and, when lo > 0, a sweep from the start up to U >= lo:
- *     then lo <= T* <= t_w. With a claimed pair, the overlap is that pair's and a
- *     sweep leaving it out covers [F, U] with F <= lo and U >= t_w: no other pair
- *     touches by t_w, so the first to touch is the claimed one.
- *   first_collision, REFUTED: an overlap at t_w < lo (T* <= t_w < lo), or a sweep
- *     from the start up to U >= hi (T* > hi).
+ *     overlap at t_w <= hi and, when lo > 0, a sweep over [0, lo]: then lo <= T* <= t_w.
+ *     With a claimed pair, the overlap is that pair's and a sweep leaving it out over
+ *     [max(lo, 0), t_w]: no other pair touches by t_w, so the first to touch is the
+ *     claimed one.
+ *   first_collision, REFUTED: an overlap at t_w < lo (T* <= t_w < lo), or a sweep over
+ *     [0, hi] (T* > hi).
  * On a path (the U-turn or the model's) the same, with covers of the head's arc lengths
  * s(t) = head + v t (exact rationals) for sweeps: a cover of collisions of [s(F), s(U)];
  * T* > hi needs the cover strictly beyond s(hi) (where the first point behind jumps, the
@@ -105,10 +105,10 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
         found = 1;
         char w2[700];
         done = check_sweep(c, P, x, need, NULL, tau, strict, st, w2, sizeof w2);
-        if (!done) snprintf(why, nwhy, "the %s of %s: %s", path ? "cover" : "sweep", of, w2);
+        if (!done) snprintf(why, nwhy, "the %s%s: %s", path ? "cover of " : "sweep", path ? of : "", w2);
     }
     if (ok && (P || !path) && !found)
-        snprintf(why, nwhy, "no %s of %s in the certificate%s", path ? "cover" : "sweep", of,
+        snprintf(why, nwhy, "no %s%s in the certificate%s", path ? "cover of " : "sweep", path ? of : "",
                  exk >= 0 ? " leaving the claimed pair out" : onk >= 0 ? " of the claimed pair alone" : "");
     check_path_free(P);
     check_model_clear(&m);

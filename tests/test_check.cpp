@@ -235,7 +235,7 @@ BOOST_AUTO_TEST_CASE(sweep_certificates_tile_their_range_and_are_rejected_when_c
         // a longer claim: its head angles reach lower (the angle falls with time)
         {"longer", [](json_t *j) { replace_in_case(j, "\"time\":100", "\"time\":101"); }, "the first box starts above the range's lower end"},
         {"filter", [](json_t *j) { json_object_set_new(json_array_get(json_object_get(j, "sweeps"), 0), "ex", json_pack("[i,i]", 0, 8)); },
-         "no sweep of collisions in the certificate"},
+         "no sweep in the certificate"},
     });
     // the first collision claimed later, after the contact, and the first box stretched
     // down to reach it: the contact (head angle 26.1465 rad) lies inside that box, [26, 26.16]
