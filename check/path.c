@@ -523,7 +523,7 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
         snprintf(why, nwhy, "the centre's troupe is not of a point of the box, or has fewer handles");
         return 0;
     }
-    IV(q); IV(num); IV(den); IV(d2); IV(R);
+    IV(q); IV(num); IV(den); IV(d2); IV(R); IV(g);
     lk_ctx x = {P, NULL, NULL, d2, 0};
     mpfi_set(t->th[0], s0);
     mpfi_set_ui(t->r[0], 1);
@@ -544,9 +544,9 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
         mpfi_mul(num, num, q);
         mpfi_mul(den, q, t->tx[k + 1]);
         mpfi_sub(q, t->y[k + 1], t->y[k]);
-        mpfi_sub(d2, t->ty[k], t->ty[k + 1]);
-        mpfi_mul(d2, d2, q);
-        mpfi_add(num, num, d2);
+        mpfi_sub(g, t->ty[k], t->ty[k + 1]);
+        mpfi_mul(g, g, q);
+        mpfi_add(num, num, g);
         mpfi_mul(q, q, t->ty[k + 1]);
         mpfi_add(den, den, q);
         if (!(mpfi_is_strictly_pos(den) || mpfi_is_strictly_neg(den))) {
@@ -572,7 +572,7 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
         mpfi_mul(q, t->m.v, t->r[k]);
         mpfi_abs(t->sp[k], q);
     }
-    mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(d2); mpfi_clear(R);
+    mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(d2); mpfi_clear(R); mpfi_clear(g);
     return ok;
 }
 

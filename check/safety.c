@@ -354,9 +354,10 @@ void check_max_head_speed(const json_t *cert, const dragon_case_t *c, check_resu
           check_decimal_q(w0, c->window[0].text) && check_decimal_q(w1, c->window[1].text) &&
           (!c->path || check_decimal_q(h, c->path_text.head.text))))
         snprintf(r->why, sizeof r->why, "claim.speed, tolerance, limit, window or the path's head is not a decimal");
-    else if (mpq_sub(v, v, tol), mpq_sgn(w0) > 0 || mpq_sgn(w1) < 0 || mpq_sgn(v) <= 0)
+    else if (mpq_sgn(w0) > 0 || mpq_sgn(w1) < 0 || mpq_cmp(v, tol) <= 0)
         snprintf(r->why, sizeof r->why, "the window does not hold t = 0, or speed - tolerance is not positive");
     else {
+        mpq_sub(v, v, tol);
         mpq_mul(ql, v, w0);
         mpq_add(ql, ql, h);
         mpq_mul(qh, v, w1);
