@@ -89,6 +89,7 @@ typedef struct check_troupe {
     int n;                 /* handles (benches + 1) */
     mpfi_t *th, *x, *y, *sp;
     mpfi_t *r, *tx, *ty;   /* on a path: d s_k / d s_0 (signed) and the unit tangents */
+    mpfi_t *dr, *kap;      /* over a box: d r_k / d s_0; the path's curvature at each handle */
 } check_troupe;
 /* 1 when enclosed; else 0 with why (the first step that failed). Clear it either way. */
 int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t nwhy); /* the model, n intervals each */
@@ -172,14 +173,12 @@ int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, cons
 void check_uturn_clear(check_uturn *u);
 /* A path in MPFI (path.c): the model's, built from its texts, or the U-turn's four
    pieces from its S-curve, the spiral as one piece (check_path_of picks the case's; NULL with why if it cannot be
-   built). check_path_eval: the point and unit tangent over the arc lengths X (the hull
-   over the pieces X meets), 0 if X is not inside the path or a spiral angle is not proven. */
+   built). */
 check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy);
 check_path *check_path_uturn(const check_uturn *u);
 check_path *check_path_spiral(const check_model *m); /* the spiral in from theta_s, s = 0 there */
 check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy);
 void check_path_free(check_path *P);
-int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1, mpfi_ptr t0, mpfi_ptr t1);
 /* the one chain: the troupe on P (t from check_troupe_init; its first t->n handles) with the
    head at arc length s0 (an interval) from the arc lengths' hints h: each handle the first
    root behind its leader (interval Newton, then F' < 0 past it, halving, and the arc-length

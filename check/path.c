@@ -27,6 +27,8 @@ typedef struct lk_ctx {
     const check_path *P;
     mpfi_srcptr px, py, d2; /* the leader's point, d^2 */
     int fail;               /* an evaluation had no enclosure */
+    mpfi_srcptr cx, cy, tx, ty, dev; /* over a box (cx not NULL): the leader's point at the centre's arc
+                                        length s_c, its tangent over the box, and Sk - s_c */
 } lk_ctx;
 
 typedef struct piece {
@@ -193,58 +195,67 @@ static void arc_at(const piece *q, mpfi_srcptr a, mpfi_ptr p[2], mpfi_ptr t[2])
     mpfi_clear(c); mpfi_clear(s);
 }
 
-/* piece q over J (inside its stretch): 0 if a spiral angle is not proven */
-static int piece_eval(const piece *q, mpfi_srcptr J, mpfi_ptr p[2], mpfi_ptr t[2])
+/* piece q over J (inside its stretch), and with kap its signed curvature (T' = kap T turned
+   left): 0 on a line, sg / r on an arc, dir (2 + th^2) / (b (1 + th^2)^(3/2)) on a spiral
+   (the rotation by R or by pi, m = -1, keeps it); 0 if a spiral angle is not proven */
+static int piece_eval(const piece *q, mpfi_srcptr J, mpfi_ptr p[2], mpfi_ptr t[2], mpfi_ptr kap)
 {
     IV(a); IV(th);
     int ok = 1;
     mpfi_sub(a, J, q->s0);
-    if (q->kind == DRAGON_LINE)
+    if (q->kind == DRAGON_LINE) {
         for (int i = 0; i < 2; ++i) {
             mpfi_mul(p[i], a, q->u[i]);
             mpfi_add(p[i], p[i], q->p[i]);
             mpfi_set(t[i], q->u[i]);
         }
-    else if (q->kind == DRAGON_ARC) {
+        mpfi_set_ui(kap, 0);
+    } else if (q->kind == DRAGON_ARC) {
         mpfi_div(a, a, q->r);
         if (q->sg < 0) mpfi_neg(a, a);
         arc_at(q, a, p, t);
+        mpfi_ui_div(kap, 1, q->r);
     } else {
         if (q->sg < 0) mpfi_neg(a, a);
         mpfi_add(a, a, q->S0); /* S = S0 + dir (s - s0) */
         ok = mpfi_is_strictly_pos(a) && check_spiral_angle(q->r, a, theta_hint(mpfi_get_d(q->r), mpfi_get_d(a)), th);
         if (ok) spiral_at(q, th, p, t);
+        mpfi_sqr(th, th);
+        mpfi_add_ui(a, th, 1);
+        mpfi_add_ui(th, th, 2);
+        mpfi_div(kap, th, a);
+        mpfi_sqrt(a, a);
+        mpfi_div(kap, kap, a);
+        mpfi_div(kap, kap, q->r);
     }
+    if (q->sg < 0) mpfi_neg(kap, kap);
     mpfi_clear(a); mpfi_clear(th);
     return ok;
 }
 
-int check_path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p0, mpfi_ptr p1, mpfi_ptr t0, mpfi_ptr t1)
+/* The point p, unit tangent t and signed curvature kap over the arc lengths X: the hull over
+   the pieces X meets (at a joint the curvature of either side); 0 if X is not inside the
+   path or a spiral angle is not proven. */
+static int path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p[2], mpfi_ptr t[2], mpfi_ptr kap)
 {
-    mpfi_ptr p[2] = {p0, p1}, t[2] = {t0, t1};
     IV(J); IV(dom);
-    mpfi_t pp[2], tt[2];
-    for (int i = 0; i < 2; ++i) { mpfi_init2(pp[i], CHECK_PREC); mpfi_init2(tt[i], CHECK_PREC); }
-    mpfi_ptr pq[2] = {pp[0], pp[1]}, tq[2] = {tt[0], tt[1]};
+    mpfi_t v[5]; /* one piece's p, t, kap */
+    for (int i = 0; i < 5; ++i) mpfi_init2(v[i], CHECK_PREC);
+    mpfi_ptr pq[2] = {v[0], v[1]}, tq[2] = {v[2], v[3]}, all[5] = {p[0], p[1], t[0], t[1], kap};
     mpfi_interv_fr(dom, P->lo, P->hi);
     int any = 0, ok = mpfi_bounded_p(X) && mpfi_is_inside(X, dom);
     for (int j = 0; ok && j < P->n; ++j) {
         mpfi_interv_fr(dom, P->q[j].lo, P->q[j].hi);
         mpfi_intersect(J, X, dom);
         if (mpfi_is_empty(J)) continue;
-        ok = piece_eval(&P->q[j], J, pq, tq);
-        for (int i = 0; ok && i < 2; ++i) {
-            if (any) {
-                mpfi_union(p[i], p[i], pp[i]);
-                mpfi_union(t[i], t[i], tt[i]);
-            } else {
-                mpfi_set(p[i], pp[i]);
-                mpfi_set(t[i], tt[i]);
-            }
+        ok = piece_eval(&P->q[j], J, pq, tq, v[4]);
+        for (int i = 0; ok && i < 5; ++i) {
+            if (any) mpfi_union(all[i], all[i], v[i]);
+            else mpfi_set(all[i], v[i]);
         }
         any = 1;
     }
-    for (int i = 0; i < 2; ++i) { mpfi_clear(pp[i]); mpfi_clear(tt[i]); }
+    for (int i = 0; i < 5; ++i) mpfi_clear(v[i]);
     mpfi_clear(J); mpfi_clear(dom);
     return ok && any;
 }
@@ -341,33 +352,58 @@ check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
     return P;
 }
 
+/* a . (bx, by) */
+static void dot(mpfi_ptr o, mpfi_srcptr ax, mpfi_srcptr ay, mpfi_srcptr bx, mpfi_srcptr by)
+{
+    IV(e);
+    mpfi_mul(o, ax, bx);
+    mpfi_mul(e, ay, by);
+    mpfi_add(o, o, e);
+    mpfi_clear(e);
+}
+
 /* F(s) = |P(s) - P_k|^2 - d^2 and F'(s) = 2 (P(s) - P_k) . T(s) over the interval X */
 static void link_fn(void *ctx, mpfi_t out, mpfi_srcptr X, int deriv)
 {
     lk_ctx *x = ctx;
-    mpfi_t p[2], t[2];
-    IV(e);
-    for (int i = 0; i < 2; ++i) { mpfi_init2(p[i], CHECK_PREC); mpfi_init2(t[i], CHECK_PREC); }
-    if (!check_path_eval(x->P, X, p[0], p[1], t[0], t[1])) {
+    mpfi_t p[2], t[2], q[2];
+    mpfi_ptr pp[2] = {p[0], p[1]}, tp[2] = {t[0], t[1]};
+    IV(e); IV(c);
+    for (int i = 0; i < 2; ++i) { mpfi_init2(p[i], CHECK_PREC); mpfi_init2(t[i], CHECK_PREC); mpfi_init2(q[i], CHECK_PREC); }
+    if (!path_eval(x->P, X, pp, tp, e)) {
         x->fail = 1;
         mpfi_interv_d(out, -INFINITY, INFINITY); /* no knowledge: no sign, no Newton step */
     } else {
-        mpfi_sub(p[0], p[0], x->px);
-        mpfi_sub(p[1], p[1], x->py);
+        mpfi_sub(q[0], p[0], x->px);
+        mpfi_sub(q[1], p[1], x->py);
         if (deriv) {
-            mpfi_mul(out, p[0], t[0]);
-            mpfi_mul(e, p[1], t[1]);
-            mpfi_add(out, out, e);
+            dot(out, q[0], q[1], t[0], t[1]);
             mpfi_mul_ui(out, out, 2);
         } else {
-            mpfi_sqr(out, p[0]);
-            mpfi_sqr(e, p[1]);
+            mpfi_sqr(out, q[0]);
+            mpfi_sqr(e, q[1]);
             mpfi_add(out, out, e);
             mpfi_sub(out, out, x->d2);
         }
+        if (!deriv && x->cx) {
+            /* also the mean-value form in the leader's arc length s: F(X; s) = F(X; s_c) -
+               2 (P(X) - P(xi)) . T(xi) (s - s_c), xi in Sk: far tighter where the leader's box
+               moves F much but each leader of it little (met with the direct form) */
+            dot(c, q[0], q[1], x->tx, x->ty);
+            mpfi_mul(c, c, x->dev);
+            mpfi_mul_si(c, c, -2);
+            mpfi_sub(q[0], p[0], x->cx);
+            mpfi_sub(q[1], p[1], x->cy);
+            mpfi_sqr(e, q[0]);
+            mpfi_add(c, c, e);
+            mpfi_sqr(e, q[1]);
+            mpfi_add(c, c, e);
+            mpfi_sub(c, c, x->d2);
+            if (mpfi_intersect(out, out, c) != 0 || mpfi_is_empty(out)) mpfi_interv_d(out, -INFINITY, INFINITY); /* cannot be */
+        }
     }
-    for (int i = 0; i < 2; ++i) { mpfi_clear(p[i]); mpfi_clear(t[i]); }
-    mpfi_clear(e);
+    for (int i = 0; i < 2; ++i) { mpfi_clear(p[i]); mpfi_clear(t[i]); mpfi_clear(q[i]); }
+    mpfi_clear(e); mpfi_clear(c);
 }
 
 /* F < 0 over [a, b] (F over it, or its mean-value form F(m) + F'([a, b]) ([a, b] - m)),
@@ -461,6 +497,35 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
     return ok;
 }
 
+/* A link on one line or arc, closed: if every leader of Sk and its follower lie on piece j
+   (inside its inner range [sup s0_j, inf s0_{j+1}]) of radius r > d / 2 (or a line), the
+   follower is s_k - c, c = 2 r asin(d / 2r) (c = d): the chord 2 r sin(x / 2r) grows with the
+   arc x < pi r, so no nearer point is at distance d; and r_{k+1} = r_k. 1 with s, else 0. */
+static int same_piece(const check_path *P, mpfi_srcptr Sk, mpfi_srcptr d, mpfi_t s)
+{
+    int ok = 0;
+    IV(c); IV(lo);
+    for (int j = 0; j < P->n && !ok; ++j) {
+        const piece *q = &P->q[j];
+        if (q->kind == DRAGON_SPIRAL) continue;
+        mpfi_set(c, d);
+        if (q->kind == DRAGON_ARC) {
+            mpfi_div(c, d, q->r);
+            mpfi_div_ui(c, c, 2);
+            ok = mpfi_cmp_ui(c, 1) < 0; /* d < 2 r */
+            mpfi_asin(c, c);
+            mpfi_mul(c, c, q->r);
+            mpfi_mul_ui(c, c, 2);
+        } else ok = 1;
+        mpfi_sub(s, Sk, c);
+        mpfi_interv_fr(lo, P->hi, P->hi);
+        if (j + 1 < P->n) mpfi_set(lo, P->q[j + 1].s0);
+        ok = ok && mpfi_cmp(s, q->s0) > 0 && mpfi_cmp(Sk, lo) < 0; /* inf s > sup s0_j, sup Sk < inf s0_{j+1} */
+    }
+    mpfi_clear(c); mpfi_clear(lo);
+    return ok;
+}
+
 int check_path_plain0(const check_path *P, mpfi_ptr b, mpfi_ptr S0)
 {
     if (!P->plain0) return 0;  /* set by check_path_uturn only */
@@ -509,10 +574,104 @@ check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *wh
 /* the point and unit tangent of handle k over its arc lengths */
 static int troupe_eval(const check_path *P, check_troupe *t, int k, char *why, size_t nwhy)
 {
-    if (check_path_eval(P, t->th[k], t->x[k], t->y[k], t->tx[k], t->ty[k])) return 1;
+    mpfi_ptr p[2] = {t->x[k], t->y[k]}, d[2] = {t->tx[k], t->ty[k]};
+    if (path_eval(P, t->th[k], p, d, t->kap[k])) return 1;
     snprintf(why, nwhy, "handle %d: its place on the path is not enclosed (off the path, or a spiral angle not proven)", k);
     return 0;
 }
+
+/* x meets y (x := x meet y); 0 if they are disjoint (two enclosures of one value: a bug) */
+static int meet(mpfi_ptr x, mpfi_srcptr y) { return mpfi_intersect(x, x, y) == 0 && !mpfi_is_empty(x); }
+
+/* x meets c + d R (a mean-value form); 0 if they are disjoint */
+static int meet_mv(mpfi_ptr x, mpfi_srcptr c, mpfi_srcptr d, mpfi_srcptr R)
+{
+    IV(e);
+    mpfi_mul(e, d, R);
+    mpfi_add(e, e, c);
+    const int ok = meet(x, e);
+    mpfi_clear(e);
+    return ok;
+}
+
+/* r_j = r_k rho (j = k + 1) by the rigid bench: rho = (D . T_k) / (D . T_j) = 1 + D . (T_k -
+   T_j) / (D . T_j), D = P_j - P_k (the second form keeps D's spread out of the leading 1),
+   valid over every arc length the enclosures hold. Over a box (ctr: the troupe at its
+   centre c, R = s0 - c) also dr_j, from X_i' = r_i T_i and T_i' = kap_i r_i n_i (n = T turned
+   left; at a joint either side's kap: the one-sided derivatives): D' = r_k Q, Q = rho T_j -
+   T_k, num' = r_k nq, nq = Q . T_k + kap_k D . n_k, den' = r_k dq, dq = Q . T_j + rho kap_j
+   D . n_j, rho' = r_k (nq - rho dq) / den, dr_j = dr_k rho + r_k rho'; and D, num = D . T_k,
+   den = D . T_j and rho are each met with their mean-value forms f(c) + f' R (the two
+   handles move together: the difference of their wide places would lose it). 0 if D . T_j
+   is not proven nonzero, or two enclosures of one value do not meet. */
+static int ratio_link(check_troupe *t, int k, const check_troupe *ctr, mpfi_srcptr R)
+{
+    const int j = k + 1;
+    enum { DX, DY, NUM, DEN, RHO, QX, QY, NQ, DQ, A, B, CX, CY, CN, CD, CR, NV };
+    mpfi_t v[NV];
+    for (int i = 0; i < NV; ++i) mpfi_init2(v[i], CHECK_PREC);
+    mpfi_sub(v[DX], t->x[j], t->x[k]);
+    mpfi_sub(v[DY], t->y[j], t->y[k]);
+    if (ctr) { /* at the centre: D, num, den, rho */
+        mpfi_sub(v[CX], ctr->x[j], ctr->x[k]);
+        mpfi_sub(v[CY], ctr->y[j], ctr->y[k]);
+        dot(v[CN], v[CX], v[CY], ctr->tx[k], ctr->ty[k]);
+        dot(v[CD], v[CX], v[CY], ctr->tx[j], ctr->ty[j]);
+        mpfi_div(v[CR], v[CN], v[CD]);
+    }
+    int ok = 1;
+    for (int pass = 0; ok && pass < (ctr ? 3 : 1); ++pass) {
+        if (pass) { /* the derivatives over the box from the last pass's enclosures */
+            mpfi_mul(v[QX], v[RHO], t->tx[j]);
+            mpfi_sub(v[QX], v[QX], t->tx[k]);
+            mpfi_mul(v[QY], v[RHO], t->ty[j]);
+            mpfi_sub(v[QY], v[QY], t->ty[k]);
+            mpfi_neg(v[A], v[DX]); /* D . n = Dy T_x - Dx T_y */
+            dot(v[NQ], v[DY], v[A], t->tx[k], t->ty[k]);
+            mpfi_mul(v[NQ], v[NQ], t->kap[k]);
+            dot(v[B], v[QX], v[QY], t->tx[k], t->ty[k]);
+            mpfi_add(v[NQ], v[NQ], v[B]);
+            dot(v[DQ], v[DY], v[A], t->tx[j], t->ty[j]);
+            mpfi_mul(v[DQ], v[DQ], t->kap[j]);
+            mpfi_mul(v[DQ], v[DQ], v[RHO]);
+            dot(v[B], v[QX], v[QY], t->tx[j], t->ty[j]);
+            mpfi_add(v[DQ], v[DQ], v[B]);
+            for (int i = QX; i <= DQ; ++i) mpfi_mul(v[i], v[i], t->r[k]); /* D', num', den' */
+            ok = meet_mv(v[DX], v[CX], v[QX], R) && meet_mv(v[DY], v[CY], v[QY], R);
+        }
+        mpfi_set(v[A], v[NUM]);
+        mpfi_set(v[B], v[DEN]);
+        dot(v[NUM], v[DX], v[DY], t->tx[k], t->ty[k]);
+        dot(v[DEN], v[DX], v[DY], t->tx[j], t->ty[j]);
+        if (pass) ok = ok && meet(v[NUM], v[A]) && meet(v[DEN], v[B]) && meet_mv(v[NUM], v[CN], v[NQ], R) && meet_mv(v[DEN], v[CD], v[DQ], R);
+        ok = ok && (mpfi_is_strictly_pos(v[DEN]) || mpfi_is_strictly_neg(v[DEN]));
+        mpfi_sub(v[A], t->tx[k], t->tx[j]);
+        mpfi_sub(v[B], t->ty[k], t->ty[j]);
+        dot(v[A], v[DX], v[DY], v[A], v[B]);
+        mpfi_div(v[A], v[A], v[DEN]);
+        mpfi_add_ui(v[A], v[A], 1);
+        mpfi_div(v[B], v[NUM], v[DEN]);
+        if (pass) {
+            ok = ok && meet(v[A], v[RHO]);
+            mpfi_mul(v[RHO], v[RHO], v[DQ]); /* rho' over the box: (num' - rho den') / den */
+            mpfi_sub(v[RHO], v[NQ], v[RHO]);
+            mpfi_div(v[RHO], v[RHO], v[DEN]);
+            ok = ok && meet_mv(v[A], v[CR], v[RHO], R);
+            mpfi_set(v[QX], v[RHO]); /* rho' */
+        }
+        ok = ok && meet(v[A], v[B]);
+        mpfi_set(v[RHO], v[A]);
+    }
+    mpfi_mul(t->r[j], t->r[k], v[RHO]);
+    if (ctr) { /* dr_j = dr_k rho + r_k rho' */
+        mpfi_mul(v[A], t->dr[k], v[RHO]);
+        mpfi_mul(v[B], t->r[k], v[QX]);
+        mpfi_add(t->dr[j], v[A], v[B]);
+    }
+    for (int i = 0; i < NV; ++i) mpfi_clear(v[i]);
+    return ok;
+}
+
 
 /* the troupe on P (check.h) */
 int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, mpfr_srcptr stop, check_troupe *t,
@@ -523,47 +682,55 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
         snprintf(why, nwhy, "the centre's troupe is not of a point of the box, or has fewer handles");
         return 0;
     }
-    IV(q); IV(num); IV(den); IV(d2); IV(R); IV(g);
-    lk_ctx x = {P, NULL, NULL, d2, 0};
+    IV(q); IV(d2); IV(R); IV(dev); IV(r1); IV(dr1);
+    lk_ctx x = {P, NULL, NULL, d2, 0, NULL, NULL, NULL, NULL, NULL};
     mpfi_set(t->th[0], s0);
     mpfi_set_ui(t->r[0], 1);
+    mpfi_set_ui(t->dr[0], 0);
     if (ctr) mpfi_sub(R, s0, ctr->th[0]);  /* s0 - c: c is a point (ctr's head is exact or tight) */
     int ok = troupe_eval(P, t, 0, why, nwhy);
     for (int k = 0; ok && k + 1 < n; ++k) {
         x.px = t->x[k];
         x.py = t->y[k];
+        if (ctr) { /* s_c = ctr's arc length of handle k, inside t's (the cut below meets them) */
+            x.cx = ctr->x[k];
+            x.cy = ctr->y[k];
+            x.tx = t->tx[k];
+            x.ty = t->ty[k];
+            mpfi_sub(dev, t->th[k], ctr->th[k]);
+            x.dev = dev;
+        }
         mpfi_sqr(d2, t->m.d[k]);
+        if (same_piece(P, t->th[k], t->m.d[k], t->th[k + 1])) {
+            mpfi_set(t->r[k + 1], t->r[k]);
+            mpfi_set(t->dr[k + 1], t->dr[k]);
+            ok = troupe_eval(P, t, k + 1, why, nwhy);
+            if (ok && stop && mpfi_cmp_fr(t->th[k + 1], stop) < 0) n = t->n = k + 2;
+            continue;
+        }
         ok = link_behind(&x, t->th[k], t->m.d[k], ctr ? mpfi_get_d(ctr->th[k + 1]) : h[k + 1], t->th[k + 1], k, why, nwhy) &&
              troupe_eval(P, t, k + 1, why, nwhy);
-        if (!ok) break;
-        /* r_{k+1} = r_k (D . T_k) / (D . T_{k+1}) = r_k (1 + D . (T_k - T_{k+1}) / (D . T_{k+1})),
-           D = P_{k+1} - P_k: valid over every arc length the enclosures hold, so also after
-           the cut below (the second form keeps D's spread out of the leading 1) */
-        mpfi_sub(q, t->x[k + 1], t->x[k]);
-        mpfi_sub(num, t->tx[k], t->tx[k + 1]);
-        mpfi_mul(num, num, q);
-        mpfi_mul(den, q, t->tx[k + 1]);
-        mpfi_sub(q, t->y[k + 1], t->y[k]);
-        mpfi_sub(g, t->ty[k], t->ty[k + 1]);
-        mpfi_mul(g, g, q);
-        mpfi_add(num, num, g);
-        mpfi_mul(q, q, t->ty[k + 1]);
-        mpfi_add(den, den, q);
-        if (!(mpfi_is_strictly_pos(den) || mpfi_is_strictly_neg(den))) {
-            snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero", k + 1);
+        if (ok && !ratio_link(t, k, ctr, R)) {
+            snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero (or disjoint enclosures)", k + 1);
             ok = 0;
-            break;
         }
-        mpfi_div(q, num, den);
-        mpfi_add_ui(q, q, 1);
-        mpfi_mul(t->r[k + 1], t->r[k], q);
-        if (ctr) { /* s_{k+1}(s0) = s_{k+1}(c) + r_{k+1}(xi) (s0 - c) for some xi in the box */
+        /* Over the box, mean-value forms about the centre c (s_{k+1} and r_{k+1} are continuous
+           in s0, with one-sided derivatives in the enclosures everywhere: so f(s0) in f(c) +
+           [f'] (s0 - c)): r_{k+1} in r_{k+1}(c) + dr_{k+1} (s0 - c), then s_{k+1} in
+           s_{k+1}(c) + r_{k+1} (s0 - c), and the handle's place again */
+        for (int pass = 0; ok && ctr && pass < 2; ++pass) { /* pass 1: r, dr again from the tighter place */
+            if (pass) {
+                mpfi_set(r1, t->r[k + 1]);
+                mpfi_set(dr1, t->dr[k + 1]);
+                ok = ratio_link(t, k, ctr, R) && meet(t->r[k + 1], r1) && meet(t->dr[k + 1], dr1);
+            }
+            mpfi_mul(q, t->dr[k + 1], R);
+            mpfi_add(q, q, ctr->r[k + 1]);
+            ok = ok && meet(t->r[k + 1], q);
             mpfi_mul(q, t->r[k + 1], R);
             mpfi_add(q, q, ctr->th[k + 1]);
-            if (mpfi_intersect(t->th[k + 1], t->th[k + 1], q) != 0 || mpfi_is_empty(t->th[k + 1])) {
-                snprintf(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
-                ok = 0;
-            }
+            ok = ok && meet(t->th[k + 1], q);
+            if (!ok) snprintf(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
             ok = ok && troupe_eval(P, t, k + 1, why, nwhy);
         }
         if (ok && stop && mpfi_cmp_fr(t->th[k + 1], stop) < 0) n = t->n = k + 2; /* sup below stop: ends the loop */
@@ -572,7 +739,7 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
         mpfi_mul(q, t->m.v, t->r[k]);
         mpfi_abs(t->sp[k], q);
     }
-    mpfi_clear(q); mpfi_clear(num); mpfi_clear(den); mpfi_clear(d2); mpfi_clear(R); mpfi_clear(g);
+    mpfi_clear(q); mpfi_clear(d2); mpfi_clear(R); mpfi_clear(dev); mpfi_clear(r1); mpfi_clear(dr1);
     return ok;
 }
 

@@ -61,17 +61,46 @@ static int filter_is(const json_t *f, int k, int m)
            json_integer_value(json_array_get(f, 0)) == k && json_integer_value(json_array_get(f, 1)) == m;
 }
 
-/* No two benches touch (but the pair (exk, exm), none: -1; only (onk, onm)) for t in [from
-   (NULL: 0), until] (exact): a sweep of the certificate with exactly that filter whose
-   boxes tile the range, proven. On the spiral "sweeps" of head angles [theta_0(until),
-   theta_0(from) or theta_s]; on a path "covers" of head positions [s(from), s(until)],
-   s = head + v t, of collisions, or with tau of ratios below tau; strict: strictly past
-   the upper end. The sweeps' own labels (until, from) are not read. */
+/* The certificate's sweep (spiral) or cover (path: of "collisions", or with tau of
+   "ratios") with exactly the pair filter (exk, exm) left out (none: -1) or (onk, onm) alone
+   whose boxes tile need (on the spiral of head angles, on a path of head arc lengths),
+   proven by check_sweep (strict: strictly past need's lower (1) and upper (2) end). The
+   sweeps' own labels (until, from) are not read. */
+static int span_proven(const json_t *cert, const dragon_case_t *c, mpfi_srcptr need, int exk, int exm, int onk, int onm,
+                       mpfi_srcptr tau, int strict, check_sweep_stats *st, char *why, size_t nwhy)
+{
+    const int path = c->path || check_on_uturn(c);
+    const char *of = tau ? "ratios" : "collisions";
+    check_path *P = path ? check_path_of(c, NULL, why, nwhy) : NULL;
+    const json_t *list = json_object_get(cert, path ? "covers" : "sweeps");
+    int found = 0, done = 0;
+    for (size_t i = 0; (P || !path) && !done && i < json_array_size(list); ++i) {
+        const json_t *x = json_array_get(list, i);
+        const char *o = json_string_value(json_object_get(x, "of"));
+        if ((path && (!o || strcmp(o, of))) || !filter_is(json_object_get(x, "ex"), exk, exm) ||
+            !filter_is(json_object_get(x, "only"), onk, onm))
+            continue;
+        found = 1;
+        char w2[700];
+        done = check_sweep(c, P, x, need, NULL, tau, strict, st, w2, sizeof w2);
+        if (!done) snprintf(why, nwhy, "the %s%s: %s", path ? "cover of " : "sweep", path ? of : "", w2);
+    }
+    if ((P || !path) && !found)
+        snprintf(why, nwhy, "no %s%s in the certificate%s", path ? "cover of " : "sweep", path ? of : "",
+                 exk >= 0 ? " leaving the claimed pair out" : onk >= 0 ? " of the claimed pair alone" : "");
+    check_path_free(P);
+    return done;
+}
+
+/* No two benches touch (but the filtered pair, as for span_proven) for t in [from (NULL:
+   0), until] (exact): span_proven over the head angles [theta_0(until), theta_0(from) or
+   theta_s] on the spiral, over the head positions [s(from), s(until)], s = head + v t, on a
+   path; with tau every speed ratio below it there instead; strict: strictly past the
+   upper end. */
 static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr until, mpq_srcptr from, int exk, int exm, int onk,
                      int onm, mpfi_srcptr tau, int strict, check_sweep_stats *st, char *why, size_t nwhy)
 {
     const int path = c->path || check_on_uturn(c);
-    const char *of = tau ? "ratios" : "collisions";
     IV(need); IV(t);
     mpq_t q;
     mpq_init(q);
@@ -93,28 +122,11 @@ static int safe_span(const json_t *cert, const dragon_case_t *c, mpq_srcptr unti
         snprintf(why, nwhy, "the head's angle at the span's end is not proven positive: past the spiral's centre");
         ok = 0;
     }
-    check_path *P = ok && path ? check_path_of(c, NULL, why, nwhy) : NULL;
-    const json_t *list = json_object_get(cert, path ? "covers" : "sweeps");
-    int found = 0, done = 0;
-    for (size_t i = 0; ok && (P || !path) && !done && i < json_array_size(list); ++i) {
-        const json_t *x = json_array_get(list, i);
-        const char *o = json_string_value(json_object_get(x, "of"));
-        if ((path && (!o || strcmp(o, of))) || !filter_is(json_object_get(x, "ex"), exk, exm) ||
-            !filter_is(json_object_get(x, "only"), onk, onm))
-            continue;
-        found = 1;
-        char w2[700];
-        done = check_sweep(c, P, x, need, NULL, tau, strict, st, w2, sizeof w2);
-        if (!done) snprintf(why, nwhy, "the %s%s: %s", path ? "cover of " : "sweep", path ? of : "", w2);
-    }
-    if (ok && (P || !path) && !found)
-        snprintf(why, nwhy, "no %s%s in the certificate%s", path ? "cover of " : "sweep", path ? of : "",
-                 exk >= 0 ? " leaving the claimed pair out" : onk >= 0 ? " of the claimed pair alone" : "");
-    check_path_free(P);
+    ok = ok && span_proven(cert, c, need, exk, exm, onk, onm, tau, strict, st, why, nwhy);
     check_model_clear(&m);
     mpq_clear(q);
     mpfi_clear(need); mpfi_clear(t);
-    return done;
+    return ok;
 }
 
 /* the overlap of a witness {time, pair, geometry.point}; its time in tw (an exact
@@ -336,38 +348,78 @@ static int excess_at(const dragon_case_t *c, const json_t *pt, mpq_srcptr lo, mp
     return ok;
 }
 
+/* the exact window of head positions at the speed v: head + v [w0, w1] (head = 0 on the U-turn) */
+static void window_at(mpq_srcptr v, mpq_srcptr w0, mpq_srcptr w1, mpq_srcptr h, mpq_t lo, mpq_t hi, mpfi_t need)
+{
+    mpq_mul(lo, v, w0);
+    mpq_add(lo, lo, h);
+    mpq_mul(hi, v, w1);
+    mpq_add(hi, hi, h);
+    mpfi_set_q(need, lo);
+    mpfi_put_q(need, hi);
+}
+
 void check_max_head_speed(const json_t *cert, const dragon_case_t *c, check_result *r)
 {
     r->accepted = 0;
     const json_t *w = json_object_get(cert, "witness");
-    if (!strcmp(json_string_value(json_object_get(cert, "verdict")), "CERTIFIED") || json_object_get(cert, "covers")) {
-        snprintf(r->why, sizeof r->why, "not checked: this checker does not yet check covers of speed ratios (near their peak "
-                 "they need a second-order enclosure of the ratios)");
-        return;
-    }
-    /* REFUTED by an excess at speed v = speed - tolerance: at a head position in W = head +
-       v [w0, w1] some handle's |r_k| > limit / v */
-    mpq_t v, tol, L, w0, w1, h, ql, qh;
-    mpq_inits(v, tol, L, w0, w1, h, ql, qh, NULL);
-    IV(tau);
-    if (!(check_decimal_q(v, c->speed.text) && check_decimal_q(tol, c->tolerance.text) && check_decimal_q(L, c->limit.text) &&
+    const int certified = !strcmp(json_string_value(json_object_get(cert, "verdict")), "CERTIFIED");
+    /* v_lo = speed - tolerance, v_hi = speed + tolerance, tau = limit / v, windows head + v [w0, w1] */
+    mpq_t vlo, vhi, tol, L, w0, w1, h, ql, qh, q;
+    mpq_inits(vlo, vhi, tol, L, w0, w1, h, ql, qh, q, NULL);
+    IV(tau); IV(need);
+    check_sweep_stats st = {0, 0, 0};
+    char w2[600] = "";
+    if (!(check_decimal_q(vlo, c->speed.text) && check_decimal_q(tol, c->tolerance.text) && check_decimal_q(L, c->limit.text) &&
           check_decimal_q(w0, c->window[0].text) && check_decimal_q(w1, c->window[1].text) &&
           (!c->path || check_decimal_q(h, c->path_text.head.text))))
         snprintf(r->why, sizeof r->why, "claim.speed, tolerance, limit, window or the path's head is not a decimal");
-    else if (mpq_sgn(w0) > 0 || mpq_sgn(w1) < 0 || mpq_cmp(v, tol) <= 0)
+    else if (mpq_sgn(w0) > 0 || mpq_sgn(w1) < 0 || mpq_cmp(vlo, tol) <= 0)
         snprintf(r->why, sizeof r->why, "the window does not hold t = 0, or speed - tolerance is not positive");
     else {
-        mpq_sub(v, v, tol);
-        mpq_mul(ql, v, w0);
-        mpq_add(ql, ql, h);
-        mpq_mul(qh, v, w1);
-        mpq_add(qh, qh, h);
-        mpq_div(v, L, v);
-        mpfi_set_q(tau, v);
-        char w2[600];
-        r->accepted = excess_at(c, json_object_get(w, json_object_get(w, "excess") ? "excess" : "peak"), ql, qh, tau, w2, sizeof w2);
-        snprintf(r->why, sizeof r->why, "%s%s", r->accepted ? "the largest head speed is below speed - tolerance: " : "at speed - tolerance: ", w2);
+        mpq_add(vhi, vlo, tol);
+        mpq_sub(vlo, vlo, tol);
+        const json_t *up = json_object_get(w, json_object_get(w, "upper_witness") ? "upper_witness" : "peak");
+        if (certified) {
+            /* v* <= v_hi: at v_hi a handle exceeds the limit, and at every speed above (the
+               window grows with the speed); v* >= v_lo: at v_lo every |r_k| < limit / v_lo
+               over its window, so at every speed below (its window lies inside) */
+            mpq_div(q, L, vhi);
+            mpfi_set_q(tau, q);
+            window_at(vhi, w0, w1, h, ql, qh, need);
+            if (!excess_at(c, up, ql, qh, tau, w2, sizeof w2))
+                snprintf(r->why, sizeof r->why, "at speed + tolerance: %s", w2);
+            else {
+                mpq_div(q, L, vlo);
+                mpfi_set_q(tau, q);
+                window_at(vlo, w0, w1, h, ql, qh, need);
+                r->accepted = span_proven(cert, c, need, -1, -1, -1, -1, tau, 0, &st, r->why, sizeof r->why);
+                if (r->accepted)
+                    snprintf(r->why, sizeof r->why, "the largest head speed is in [speed - tolerance, speed + tolerance]: every "
+                             "speed ratio is below limit / (speed - tolerance) over its window (%ld boxes), and %s", st.boxes, w2);
+            }
+        } else {
+            /* v* < v_lo: at v_lo a handle exceeds (and by continuity a little below), or v* >
+               v_hi: every |r_k| < limit / v_hi over a stretch reaching strictly past both ends
+               of v_hi's window (the bound holds with room on the compact stretch, so also at a
+               speed a little above v_hi) */
+            mpq_div(q, L, vlo);
+            mpfi_set_q(tau, q);
+            window_at(vlo, w0, w1, h, ql, qh, need);
+            r->accepted = excess_at(c, json_object_get(w, json_object_get(w, "excess") ? "excess" : "peak"), ql, qh, tau, w2, sizeof w2);
+            if (r->accepted) snprintf(r->why, sizeof r->why, "the largest head speed is below speed - tolerance: %s", w2);
+            else if (!json_object_get(cert, "covers")) snprintf(r->why, sizeof r->why, "at speed - tolerance: %s", w2);
+            else {
+                mpq_div(q, L, vhi);
+                mpfi_set_q(tau, q);
+                window_at(vhi, w0, w1, h, ql, qh, need);
+                r->accepted = span_proven(cert, c, need, -1, -1, -1, -1, tau, 3, &st, r->why, sizeof r->why);
+                if (r->accepted)
+                    snprintf(r->why, sizeof r->why, "the largest head speed is above speed + tolerance: every speed ratio is below "
+                             "limit / (speed + tolerance) a little past both ends of its window (%ld boxes)", st.boxes);
+            }
+        }
     }
-    mpq_clears(v, tol, L, w0, w1, h, ql, qh, NULL);
-    mpfi_clear(tau);
+    mpq_clears(vlo, vhi, tol, L, w0, w1, h, ql, qh, q, NULL);
+    mpfi_clear(tau); mpfi_clear(need);
 }

@@ -157,7 +157,7 @@ static int newton(const fn *f, double hint, double r0, mpfi_t root)
     int proven = 0;
     /* the first trial's radius: r0 (the spread the root may have), at least 1e-12 relative */
     double r = fmax(r0, 1e-12 * (1 + fabs(hint)));
-    for (int trial = 0; trial < 12 && !proven; ++trial, r *= 16) {
+    for (int trial = 0; trial < 14 && !proven; ++trial, r *= trial < 4 ? 2 : 16) { /* 2 r0, 4 r0, 8 r0, then by 16 */
         mpfi_set_d(X, hint);
         mpfi_set_d(N, r);
         mpfi_neg(m, N);
@@ -368,7 +368,7 @@ int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t
     memset(t, 0, sizeof *t);
     if (!check_model_init(&t->m, c, why, nwhy)) return 0;
     t->n = t->m.n + 1;
-    t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 7);
+    t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 9);
     if (!t->th) {
         snprintf(why, nwhy, "out of memory");
         return 0;
@@ -379,7 +379,9 @@ int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t
     t->r = t->sp + t->n;
     t->tx = t->r + t->n;
     t->ty = t->tx + t->n;
-    for (int k = 0; k < t->n * 7; ++k) mpfi_init2(t->th[k], CHECK_PREC);
+    t->dr = t->ty + t->n;
+    t->kap = t->dr + t->n;
+    for (int k = 0; k < t->n * 9; ++k) mpfi_init2(t->th[k], CHECK_PREC);
     return 1;
 }
 
@@ -400,7 +402,7 @@ int check_hints_read(const json_t *hints, double *h, int n, const char *name, ch
 void check_troupe_clear(check_troupe *t)
 {
     if (t->th) {
-        for (int k = 0; k < t->n * 7; ++k) mpfi_clear(t->th[k]);
+        for (int k = 0; k < t->n * 9; ++k) mpfi_clear(t->th[k]);
         free(t->th);
         t->th = NULL;
     }

@@ -263,6 +263,14 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
             mpfi_mul(e->dy[k], bt.ty[k], bt.r[k]);
         }
         if (ok && ks < n - 1) ok = check_spiral_box(x->m0, x->m0, ks, NULL, 0, e, why, nwhy);
+        for (int k = ks + 1; ok && x->tau && k < n; ++k) { /* r_k = -S'(theta_k) J_k there */
+            mpfi_sqr(t, e->Th[k]);
+            mpfi_add_ui(t, t, 1);
+            mpfi_sqrt(t, t);
+            mpfi_mul(t, t, x->m0->b);
+            mpfi_mul(t, t, e->J[k]);
+            mpfi_neg(bt.r[k], t);
+        }
     }
     if (ok && !x->tau) check_box_forms(x->m, e);
     mpfi_clear(t); mpfi_clear(u);
@@ -585,7 +593,7 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     check_box_init(&e, n);
     check_model m0;
     IV(b0); IV(S0);
-    const int fast = ok && P && !tau && check_path_plain0(P, b0, S0);
+    const int fast = ok && P && check_path_plain0(P, b0, S0);
     if (fast) { /* the model at the in-spiral's pitch 2 pi b */
         ok = check_model_init(&m0, c, why, nwhy);
         mpfi_mul(b0, b0, mdl.pi);

@@ -98,14 +98,6 @@ BOOST_AUTO_TEST_CASE(shipped_state_certificates_are_accepted)
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376821147.json: benches 0 and 8 overlap"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body8-at-412.4738376.json: benches 0 and 8 are apart"), std::string::npos);
     BOOST_CHECK_NE(c.out.find("collide-head-body9-claimed.json: benches 0 and 9 are apart"), std::string::npos);
-    // a kind the checker does not check yet says so, and is not accepted
-    Run v2 = sh(VERIFY + " --no-progress --certificates " + d.path + " cases/path-s-bend-max-head-speed.json");
-    BOOST_REQUIRE_EQUAL(v2.status, 0);
-    Run c2 = sh(CHECK + " " + d.path + "/path-s-bend-max-head-speed.json");
-    BOOST_TEST_INFO(c2.out << c2.err);
-    BOOST_CHECK_EQUAL(c2.status, 1);
-    BOOST_CHECK_NE(c2.out.find("REJECTED  " + d.path + "/path-s-bend-max-head-speed.json: not checked: this checker does not yet check"),
-                   std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(mutated_certificates_are_rejected_with_the_reason)
@@ -615,6 +607,93 @@ BOOST_AUTO_TEST_CASE(path_covers_tile_their_window_and_are_rejected_when_cut)
         {"slow", [](json_t *j) { json_object_set_new(json_object_get(json_object_get(j, "witness"), "peak"), "handle", json_integer(100)); },
          "handle 100's speed ratio at head position"},
     });
+}
+
+// max_head_speed certified (a cover of speed ratios below limit / (speed - tolerance) over
+// its window, and an excess at speed + tolerance) and refuted by a cover (every ratio below
+// limit / (speed + tolerance) a little past both ends of its window), on a model's path and
+// on the U-turn's flank of a ratio spike (ratio 2.3), ACCEPTED. A claim whose speed -
+// tolerance lies above the largest head speed by 3.5e-10 relative, a box dropped, the
+// window longer than the cover, a cover's kind changed, a slow handle as the excess, the
+// cover at speed + tolerance not reaching past its window: each REJECTED with its reason.
+BOOST_AUTO_TEST_CASE(max_head_speed_ratio_covers_are_checked_to_the_margin)
+{
+    Dir d;
+    // the S-bend at a speed below its limit (1.4373525501 m/s): refuted by a cover
+    std::string t = slurp(std::string(DRAGON_SOURCE_DIR) + "/cases/path-s-bend-max-head-speed.json");
+    const std::string bend = d.path + "/slow-bend.json";
+    for (const auto &r : std::vector<std::pair<std::string, std::string>>{
+             {"\"path-s-bend-max-head-speed\"", "\"slow-bend\""}, {"\"speed\": 1.43735255", "\"speed\": 1.4373525"},
+             {"\"certified\"", "\"refuted\""}}) {
+        BOOST_REQUIRE(t.find(r.first) != std::string::npos);
+        t.replace(t.find(r.first), r.first.size(), r.second);
+    }
+    std::ofstream(bend) << t;
+    Run v = sh(VERIFY + " --no-progress --certificates " + d.path + "/c cases/path-s-bend-max-head-speed.json " + bend +
+               " cases/max-head-speed-ratio-2.3-window-end.json");
+    BOOST_TEST_INFO(v.out << v.err);
+    BOOST_REQUIRE_EQUAL(v.status, 0);
+    const std::string sb = d.path + "/c/path-s-bend-max-head-speed.json", sl = d.path + "/c/slow-bend.json",
+                      sp = d.path + "/c/max-head-speed-ratio-2.3-window-end.json";
+    Run c = sh(CHECK + " " + sb + " " + sl + " " + sp);
+    BOOST_TEST_INFO(c.out << c.err);
+    BOOST_CHECK_EQUAL(c.status, 0);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + sb + ": the largest head speed is in [speed - tolerance, speed + tolerance]: every speed ratio "
+                              "is below limit / (speed - tolerance) over its window"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + sl + ": the largest head speed is above speed + tolerance"), std::string::npos);
+    BOOST_CHECK_NE(c.out.find("ACCEPTED  " + sp + ": the largest head speed is in"), std::string::npos);
+    check_rejected(d, sb, {
+        // v_lo = 1.4373525506 > v* = 1.4373525501: at the peak (54.9 m) a ratio exceeds limit /
+        // v_lo by 3.5e-10 relative, which the cover's box enclosures must not hide
+        {"tighter", [](json_t *j) {
+             replace_in_case(j, "\"speed\": 1.43735255", "\"speed\": 1.4373525516");
+             replace_in_case(j, "\"tolerance\": 1e-08", "\"tolerance\": 1e-09");
+             replace_in_case(j, "      30\n", "      29.99\n");  // the window of head positions inside the cover's
+         }, "its speed ratio is not proven below the bound"},
+        {"gap", [](json_t *j) { json_array_remove(json_object_get(cover(j, 0), "boxes"), 20); }, "a gap between box 19 and box 20"},
+        {"longer", [](json_t *j) { replace_in_case(j, "      30\n", "      31\n"); }, "the last box ends below the range's upper end"},
+        {"kind", [](json_t *j) { json_object_set_new(cover(j, 0), "of", json_string("collisions")); }, "no cover of ratios in the certificate"},
+        {"slow", [](json_t *j) { json_object_set_new(json_object_get(json_object_get(j, "witness"), "peak"), "handle", json_integer(0)); },
+         "at speed + tolerance: handle 0's speed ratio at head position"},
+    });
+    // the shortcuts' own tests (each ACCEPTED by a checker without it, measured): the peak
+    // at the joint of two wide boxes, at the tighter claim, needs the ratios' derivative
+    // (the mean-value form's r_k rho' term); the ratio-2.3 cover's last box stretched past
+    // the spike, where a nearer root appears, needs the link's centred form in the leader's
+    // arc length to keep its leader term
+    auto hex = [](double x) { char b[40]; std::snprintf(b, sizeof b, "%a", x); return std::string(b); };
+    check_rejected(d, sb, {{"split", [&hex](json_t *j) {
+                                replace_in_case(j, "\"speed\": 1.43735255", "\"speed\": 1.4373525516");
+                                replace_in_case(j, "\"tolerance\": 1e-08", "\"tolerance\": 1e-09");
+                                replace_in_case(j, "      30\n", "      29.99\n");
+                                const double s = json_real_value(json_object_get(json_object_get(json_object_get(j, "witness"), "peak"), "s0"));
+                                json_t *b = json_object_get(cover(j, 0), "boxes"), *nb = json_array();
+                                double lo = NAN, hi = NAN;
+                                for (size_t i = 0; i < json_array_size(b); ++i) {
+                                    const double a = std::strtod(json_string_value(json_array_get(json_array_get(b, i), 0)), nullptr),
+                                                 e = std::strtod(json_string_value(json_array_get(json_array_get(b, i), 1)), nullptr);
+                                    if (e <= s - 1e-4 || a >= s + 1e-4) {
+                                        if (a >= s + 1e-4 && std::isfinite(lo)) {  // the two boxes meeting at the peak, once
+                                            json_array_append_new(nb, json_pack("[s,s]", hex(lo).c_str(), hex(s).c_str()));
+                                            json_array_append_new(nb, json_pack("[s,s]", hex(s).c_str(), hex(hi).c_str()));
+                                            lo = NAN;
+                                        }
+                                        json_array_append(nb, json_array_get(b, i));
+                                    } else {
+                                        if (!(lo <= a)) lo = a;
+                                        hi = e;
+                                    }
+                                }
+                                json_object_set_new(cover(j, 0), "boxes", nb);
+                            }, "its speed ratio is not proven below the bound"}});
+    check_rejected(d, sp, {{"past-spike", [&hex](json_t *j) {
+                                json_t *b = json_object_get(cover(j, 0), "boxes");
+                                json_array_set_new(json_array_get(b, json_array_size(b) - 1), 1, json_string(hex(14.346261).c_str()));
+                            }, "handle 1: another root behind handle 0, nearer than this one, is not ruled out"}});
+    check_rejected(d, sl, {{"short", [](json_t *j) {
+                                json_t *b = json_object_get(cover(j, 0), "boxes");
+                                json_array_remove(b, json_array_size(b) - 1);
+                            }, "the last box ends below the range's upper end or at it"}});
 }
 
 BOOST_AUTO_TEST_CASE(audit_claims_on_random_paths_are_accepted)
