@@ -21,17 +21,25 @@
 
 /* working precision (bits) of every enclosure */
 #define CHECK_PREC 128
+/* a scratch interval at the working precision */
+#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
 typedef struct check_path check_path; /* a path in MPFI (path.c) */
+
+/* why := the message (printf-style); returns 0, the failed step's value (state.c) */
+int check_fail(char *why, size_t nwhy, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* count arrays of n intervals in one block (*a[0] its start: free it), initialised; 0 if out of memory */
+int check_ivs_alloc(mpfi_t **a[], int count, int n);
 
 typedef struct check_result {
     int accepted;     /* 1: ACCEPTED; 0: REJECTED */
     char why[1024];   /* the first step that failed, or what was shown */
 } check_result;
+/* r ACCEPTED, with why := the message (printf-style) (state.c) */
+void check_accept(check_result *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-/* A state claim on the spiral (claim kind "state", no path): every claimed
-   position and speed within the tolerance (CERTIFIED), or the named one outside
-   it (REFUTED). cert: the certificate object; c: its loaded case. */
+/* A state claim (on the spiral or a path): every claimed position and speed within the tolerance
+   (CERTIFIED), or the named one outside it (REFUTED). cert: the certificate object; c: its loaded case. */
 void check_state(const json_t *cert, const dragon_case_t *c, check_result *r);
 
 /* The one reading of decimal texts (state.c): digits with at most one point, an
@@ -55,35 +63,30 @@ void check_model_set_pitch(check_model *m, mpfi_srcptr p);
 /* the head's angle at the instant (interval Newton from the hint): 1 when proven */
 int check_head_angle(const check_model *m, mpq_srcptr time, double hint, mpfi_t out);
 /* Interval Newton from the hint (state.c): 1 with root holding the unique root of f in a
-   trial interval of radius about r0 or more; f(ctx, out, x, deriv) encloses f (deriv 0) or
-   f' (deriv 1) over the interval x, f continuously differentiable. */
+   trial interval of radius about scale times spread's width (NULL: 0) or more; f(ctx, out,
+   x, deriv) encloses f (deriv 0) or f' (deriv 1) over the interval x, f continuously differentiable. */
 typedef void (*check_fn)(void *ctx, mpfi_t out, mpfi_srcptr x, int deriv);
-int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root);
+int check_newton(check_fn f, void *ctx, double hint, mpfi_srcptr spread, double scale, mpfi_t root);
 /* the angle theta > 0 of the spiral r = b theta whose arc length from the centre S(theta)
    is S (an interval: for each of its values; interval Newton from the hint; S' = b
    sqrt(1 + theta^2) > 0: one root): 1 when proven */
 int check_spiral_angle(mpfi_srcptr b, mpfi_srcptr S, double hint, mpfi_t out);
 void check_arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b); /* S(theta) = b / 2 (theta sqrt(1 + theta^2) + asinh theta) */
+void check_sprime(mpfi_t out, mpfi_srcptr th, mpfi_srcptr b); /* S'(theta) = b sqrt(1 + theta^2) (b NULL: 1) */
 /* bench k's link from the leader's angle th (an interval): 1 with delta holding the
    first root behind, proven in (0, pi); 0 no Newton step contracted; -1 not in (0, pi) */
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta);
-/* d delta / d theta over th, delta (intervals): -g_theta / g_delta */
-void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out);
-/* d delta / d b over th, delta and the model's b (intervals): -g_b / g_delta */
-void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out);
-/* the spiral's point b theta (cos, sin) and its derivative in theta (sweep.c), and bench
-   k's corners FL, FR, RR, RL from its handles' points (linear in them) */
-void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
-void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m);
-void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k);
+/* d delta / d theta (out) and, bout not NULL, d delta / d b (the model's b) over th, delta (intervals) */
+void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out, mpfi_ptr bout);
+/* the spiral's point b theta (cos, sin) and its derivative in theta (b NULL: 1) (sweep.c) */
+void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, mpfi_srcptr b);
+void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, mpfi_srcptr b);
 
-/* The troupe at a decimal instant (time_text: the head at arc length head + v t; head = 0
-   on the spiral, where s = 0 at theta_s, and on the U-turn, where t = 0 at the entry), or
-   with the head at *angle (a double; then time_text only names it in messages): the
-   head's angle on the spiral, its arc length on a path. Every handle's arc length (th),
-   position and speed enclosed on the case's path by check_troupe_on (path.c), from hints
-   (the certificate's: angles "theta" on the spiral, arc lengths "s" on a path; or NULL:
-   libdragon's solver's, hints as well). */
+/* The troupe at a decimal instant (time_text: the head at arc length head + v t; head = 0 on the
+   spiral, s = 0 at theta_s, and on the U-turn, t = 0 at the entry), or with the head at *angle (a
+   double, its angle on the spiral, its arc length on a path; time_text only names it): each handle's
+   arc length (th), position and speed by check_troupe_on (path.c), from hints (the certificate's:
+   "theta" on the spiral, "s" on a path; or NULL: libdragon's solver's, hints as well). */
 typedef struct check_troupe {
     check_model m;
     int n;                 /* handles (benches + 1) */
@@ -98,6 +101,8 @@ int check_hints_read(const json_t *hints, double *h, int n, const char *name, ch
 int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *angle, const json_t *hints, check_troupe *t,
                     char *why, size_t nwhy);
 void check_troupe_clear(check_troupe *t);
+/* a . (bx, by) (path.c) */
+void check_dot(mpfi_ptr o, mpfi_srcptr ax, mpfi_srcptr ay, mpfi_srcptr bx, mpfi_srcptr by);
 
 /* A box of a sweep (sweep.c, pitch.c): per handle its parameter at the box's centre thc
    and over the box Th, the derivative J in the box's parameter, its point at the centre
@@ -118,13 +123,10 @@ typedef struct box_eval {
 } box_eval;
 void check_box_init(box_eval *e, int n);
 void check_box_clear(box_eval *e);
-/* The spiral's chain over the box for handles ks..n-1 from handle ks's angle at the centre
-   (thc), over the box (Th) and J, centre links at the model mc and the box's at m: J_{k+1}
-   = J_k (1 + d delta / d theta) (+ d delta / d b with by_b: a box of pitches, m over it),
-   Th_{k+1} = (thc_{k+1} + J_{k+1} R) meet (Th_k + delta); points and derivatives from ks
-   on (P(theta) = b theta (cos, sin): dP = P'(Th) J, + theta (cos, sin) with by_b). hints:
-   the solver's angles at the centre, or NULL (the first-order link). 0 with why if an
-   enclosure fails. */
+/* The spiral's chain over the box (sweep.c's header) for handles ks..n-1 from handle ks's
+   thc, Th and J, the centre's links at the model mc, the box's at m (by_b: a box of pitches,
+   m over it, J also in b: pitch.c's header), then points and derivatives. hints: the solver's
+   angles at the centre, or NULL (the first-order link). 0 with why if an enclosure fails. */
 int check_spiral_box(const check_model *mc, const check_model *m, int ks, const double *hint, int by_b, box_eval *e, char *why,
                      size_t nwhy);
 /* the benches' forms from the handles' points and derivatives (corners linear in them) */
@@ -137,19 +139,16 @@ int check_apart(const bench_form *A, const bench_form *B, mpfi_srcptr R);
 int check_inside(const box_eval *e, mpfi_srcptr qx, mpfi_srcptr qy, mpfi_srcptr dqx, mpfi_srcptr dqy, int b, mpfi_srcptr hl,
                  mpfi_srcptr hw);
 
-/* No two benches touch for any head angle in need (the sweep's "boxes" tiling it;
-   its "ex" pair left out or "only" that pair) at the model's pitch, or at pitch (not
-   NULL); on the path P (not NULL) for any head arc length in need. With tau (not NULL):
-   instead every speed ratio |d s_k / d s_0| < tau there. strict: the boxes reach strictly
-   beyond need's lower (1) and upper (2) end. 1 when every box that meets need is proven
-   (sweep.c). */
+/* No two benches touch for any head angle in need (the sweep's "boxes" tiling it; its "ex" pair left
+   out or "only" that pair) at the model's pitch, or at pitch (not NULL); on the path P (not NULL) for
+   any head arc length in need; with tau (not NULL) every |d s_k / d s_0| < tau there instead. strict:
+   the boxes reach strictly beyond need's lower (1) and upper (2) end. 1 when proven (sweep.c). */
 typedef struct check_sweep_stats { long boxes, pairs, halved; } check_sweep_stats;
 int check_sweep(const dragon_case_t *c, const check_path *P, const json_t *sweep, mpfi_srcptr need, mpfi_srcptr pitch, mpfi_srcptr tau,
                 int strict, check_sweep_stats *st, char *why, size_t nwhy);
 
-/* benches k and m overlap at the decimal instant (or with the head at *angle, as for
-   check_troupe_at; on a path at the head's arc length *angle): the point (two rationals "num/den") is proven inside both
-   (collision.c) */
+/* benches k and m overlap at the decimal instant, or with the head at *angle (as for check_troupe_at):
+   the point (two rationals "num/den") is proven inside both (collision.c) */
 int check_overlap(const dragon_case_t *c, const char *time_text, const double *angle, int k, int m, const json_t *point,
                   char *why, size_t nwhy);
 
@@ -159,7 +158,7 @@ int check_compare(mpfi_srcptr val, const char *claimed, mpfi_srcptr tol, int *ba
 /* *out = the JSON integer j if it is one in [lo, hi]; else 0 (state.c) */
 int check_json_int(const json_t *j, int lo, int hi, int *out);
 
-/* safe_until and first_collision claims on the spiral (safety.c) */
+/* safe_until and first_collision claims, on the spiral or a path (safety.c) */
 void check_safe_until(const json_t *cert, const dragon_case_t *c, check_result *r);
 void check_first_collision(const json_t *cert, const dragon_case_t *c, check_result *r);
 /* The U-turn's S-curve, derived from its definition (uturn.c): b, pi, the entry angle,
@@ -171,28 +170,22 @@ typedef struct check_uturn {
 } check_uturn;
 int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, const char *ratio, char *why, size_t nwhy);
 void check_uturn_clear(check_uturn *u);
-/* A path in MPFI (path.c): the model's, built from its texts, or the U-turn's four
-   pieces from its S-curve, the spiral as one piece (check_path_of picks the case's; NULL with why if it cannot be
-   built). */
-check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy);
-check_path *check_path_uturn(const check_uturn *u);
-check_path *check_path_spiral(const check_model *m); /* the spiral in from theta_s, s = 0 there */
+/* The case's path in MPFI (path.c): the model's, built from its texts, the U-turn's four pieces
+   from its S-curve, or the spiral in from theta_s as one piece, s = 0 there; NULL with why if it cannot be built */
 check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy);
 void check_path_free(check_path *P);
-/* the one chain: the troupe on P (t from check_troupe_init; its first t->n handles) with the
+/* The one chain: the troupe on P (t from check_troupe_init; its first t->n handles) with the
    head at arc length s0 (an interval) from the arc lengths' hints h: each handle the first
-   root behind its leader (interval Newton, then F' < 0 past it, halving, and the arc-length
-   bound), and r_k = d s_k / d s_0 by the rigid-bench relation D . (r_{k+1} T_{k+1} - r_k T_k)
-   = 0 from r_0 = 1 (speeds |v r_k|). Over a box s0 with ctr the troupe at a point c of it
-   (then h is unused: ctr's arc lengths are the hints), each arc length is also cut to
-   ctr's + r_k (s0 - c), the mean-value form, which keeps the box chain from spreading. */
+   root behind its leader, r_k = d s_k / d s_0 from r_0 = 1 by the rigid bench (path.c:
+   link_behind, ratio_link), speeds |v r_k|. Over a box s0 with ctr the troupe at a point c of
+   it (at least t->n handles, else 0; h unused: ctr's arc lengths are the hints), each arc
+   length is also cut to ctr's + r_k (s0 - c), the mean-value form. stop not NULL: the chain
+   ends at the first handle k >= 1 whose arc lengths are all below stop, with t->n = k + 1
+   (pass a copy of the troupe, whose n check_troupe_clear needs). */
 int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, mpfr_srcptr stop, check_troupe *t,
                     char *why, size_t nwhy);
-/* (stop not NULL: the chain ends at the first handle k >= 1 whose arc lengths are all below
-   stop, with t->n = k + 1: pass a copy of the troupe, whose n check_troupe_clear needs.
-   ctr must be of a point of s0, with at least t->n handles: else 0.) On the U-turn piece 0 is the plain inward spiral b theta (cos,
-   sin) of s <= 0, open behind (S(theta) = S0 - s there): 1 with b and S0, else 0. Once a
-   handle lies on it, each handle behind is the first root behind along it, the spiral's link. */
+/* On the U-turn piece 0 is the plain inward spiral b theta (cos, sin) of s <= 0, open behind
+   (S(theta) = S0 - s there): 1 with b and S0, else 0 */
 int check_path_plain0(const check_path *P, mpfi_ptr b, mpfi_ptr S0);
 /* hints (never trusted; libdragon's chain in doubles): the solver's arc lengths of the
    first n handles on the case's path with the head at arc length at; on the spiral its

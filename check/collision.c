@@ -7,17 +7,12 @@
  * holds the true one:
  *   - a point p lies inside both when |(p - c).u| < half length and
  *     |(p - c).n| < half width are proven for each (then they overlap);
- *   - they are apart when the sweep's pair tests decide them over a box of width 0:
- *     along one of four fixed directions (near the benches' axes and normals) the
- *     corners of one lie beyond the other's, or every corner of one lies outside an
- *     edge of the other (pitch.c and sweep.c: the same forms with no derivative).
+ *   - they are apart when the sweep's pair tests (check_apart) decide them over a box
+ *     of width 0 (the same forms with no derivative).
  */
 #include "check.h"
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-
-#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
 /* the troupe's benches at the instant as forms of a box of width 0 (sweep.c: R = 0, no
    derivatives) */
@@ -77,9 +72,8 @@ static int overlap_in(const check_troupe *t, int k, int m, const json_t *point, 
 static int pair_ok(const dragon_case_t *c, int *k, int *m, char *why, size_t nwhy)
 {
     if (*k > *m) { int q = *k; *k = *m; *m = q; }
-    if (*k >= 0 && *m > *k + 1 && *m < c->model.benches) return 1;
-    snprintf(why, nwhy, "the pair (%d, %d) is not two benches that are not neighbours", *k, *m);
-    return 0;
+    return (*k >= 0 && *m > *k + 1 && *m < c->model.benches) ||
+           check_fail(why, nwhy, "the pair (%d, %d) is not two benches that are not neighbours", *k, *m);
 }
 
 int check_overlap(const dragon_case_t *c, const char *time_text, const double *angle, int k, int m, const json_t *point,
@@ -108,19 +102,15 @@ void check_collision_at(const json_t *cert, const dragon_case_t *c, check_result
         char at[96];
         snprintf(at, sizeof at, "t = %s s", c->time.text);
         if (overlap_in(&t, k, m, json_object_get(json_object_get(json_object_get(cert, "witness"), "geometry"), "point"), at, r->why,
-                       sizeof r->why)) {
-            r->accepted = 1;
-            snprintf(r->why, sizeof r->why, "benches %d and %d overlap at t = %s s: the witness point lies inside both", k, m,
-                     c->time.text);
-        }
+                       sizeof r->why))
+            check_accept(r, "benches %d and %d overlap at t = %s s: the witness point lies inside both", k, m, c->time.text);
     } else {
         box_eval e;
         instant_forms(&t, m + 2, &e);
-        if (check_apart(&e.bf[k], &e.bf[m], e.R)) {
-            r->accepted = 1;
-            snprintf(r->why, sizeof r->why, "benches %d and %d are apart at t = %s s: a line along an edge or a fixed direction "
-                     "separates them", k, m, c->time.text);
-        } else
+        if (check_apart(&e.bf[k], &e.bf[m], e.R))
+            check_accept(r, "benches %d and %d are apart at t = %s s: a line along an edge or a fixed direction separates them", k, m,
+                         c->time.text);
+        else
             snprintf(r->why, sizeof r->why, "no line is proven to separate benches %d and %d at t = %s s", k, m, c->time.text);
         check_box_clear(&e);
     }

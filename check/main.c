@@ -46,26 +46,20 @@ static int check_file(const char *path, check_result *r)
             fprintf(stderr, "%s\n", dragon_error_format(&de, buf, sizeof buf));
         } else {
             rc = 0;
+            static void (*const by_kind[DRAGON_CLAIM_KIND_COUNT])(const json_t *, const dragon_case_t *, check_result *) = {
+                [DRAGON_CLAIM_STATE] = check_state, [DRAGON_CLAIM_COLLISION_AT] = check_collision_at,
+                [DRAGON_CLAIM_SAFE_UNTIL] = check_safe_until, [DRAGON_CLAIM_FIRST_COLLISION] = check_first_collision,
+                [DRAGON_CLAIM_MAX_HEAD_SPEED] = check_max_head_speed, [DRAGON_CLAIM_MIN_PITCH] = check_min_pitch,
+                [DRAGON_CLAIM_UTURN] = check_uturn_claim};
+            const int on_path = c.path || c.uturn_path; /* min_pitch: on the spiral only */
             if (strcmp(kind, dragon_claim_kind_name(c.kind)))
                 snprintf(r->why, sizeof r->why, "the certificate's kind %s is not its claim's (%s)", kind,
                          dragon_claim_kind_name(c.kind));
-            else if (c.kind == DRAGON_CLAIM_STATE)
-                check_state(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_COLLISION_AT)
-                check_collision_at(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_SAFE_UNTIL)
-                check_safe_until(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_FIRST_COLLISION)
-                check_first_collision(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_MAX_HEAD_SPEED)
-                check_max_head_speed(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_MIN_PITCH && !c.path && !c.uturn_path)
-                check_min_pitch(cert, &c, r);
-            else if (c.kind == DRAGON_CLAIM_UTURN)
-                check_uturn_claim(cert, &c, r);
+            else if ((unsigned)c.kind < DRAGON_CLAIM_KIND_COUNT && by_kind[c.kind] && !(c.kind == DRAGON_CLAIM_MIN_PITCH && on_path))
+                by_kind[c.kind](cert, &c, r);
             else
                 snprintf(r->why, sizeof r->why, "not checked: this checker does not yet check %s claims%s", kind,
-                         c.path || c.uturn_path ? " on a path" : "");
+                         on_path ? " on a path" : "");
             dragon_case_free(&c);
         }
     }

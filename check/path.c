@@ -19,9 +19,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
-
-#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
 typedef struct lk_ctx {
     const check_path *P;
@@ -91,15 +88,8 @@ static void set_spiral(piece *q, mpfi_srcptr b, mpfi_srcptr S0, int sg, int m)
     mpfi_set(q->S0, S0);
 }
 
-check_path *check_path_spiral(const check_model *m)
-{
-    /* one open inward spiral piece, s = 0 at the start: S(theta) = S(theta_s) - s */
-    check_path *P = path_new(1);
-    if (P) set_spiral(P->q, m->b, m->S_s, -1, 1);
-    return P;
-}
-
-check_path *check_path_uturn(const check_uturn *u)
+/* the U-turn's four pieces from its S-curve */
+static check_path *path_uturn(const check_uturn *u)
 {
     check_path *P = path_new(4);
     if (!P) return NULL;
@@ -169,9 +159,7 @@ static void spiral_at(const piece *q, mpfi_srcptr th, mpfi_ptr p[2], mpfi_ptr t[
     mpfi_sub(v0, c, a); /* P' / b */
     mpfi_mul(a, th, c);
     mpfi_add(v1, s, a);
-    mpfi_sqr(a, th);
-    mpfi_add_ui(a, a, 1);
-    mpfi_sqrt(a, a);
+    check_sprime(a, th, NULL);
     if (q->sg * q->mirror < 0) mpfi_neg(a, a);
     mpfi_div(v0, v0, a);
     mpfi_div(v1, v1, a);
@@ -263,16 +251,17 @@ static int path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p[2], mpfi_ptr
 /* a piece's decimal text (an absent number: 0) */
 static int text(mpfi_t x, const dragon_number_t *n) { return check_decimal(x, n->present ? n->text : "0"); }
 
-check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
+/* the model's path, built from its texts */
+static check_path *path_model(const dragon_case_t *c, char *why, size_t nwhy)
 {
     const dragon_path_text_t *pt = &c->path_text;
     check_path *P = pt->n > 0 ? path_new(pt->n) : NULL;
     if (!P) { snprintf(why, nwhy, "the model has no path, or out of memory"); return NULL; }
     IV(s); IV(L); IV(a); IV(w); IV(pi); IV(th);
     mpfi_set_ui(s, 0);
-    mpfi_t E[2], T[2], v[2];
-    mpfi_ptr Ep[2] = {E[0], E[1]}, Tp[2] = {T[0], T[1]}, vp[2] = {v[0], v[1]};
-    for (int i = 0; i < 2; ++i) { mpfi_init2(E[i], CHECK_PREC); mpfi_init2(T[i], CHECK_PREC); mpfi_init2(v[i], CHECK_PREC); }
+    mpfi_t E[2], T[2], v[2], o[2], r[2], *all[] = {E, T, v, o, r}; /* o, r: a spiral's own start and tangent */
+    mpfi_ptr Ep[2] = {E[0], E[1]}, Tp[2] = {T[0], T[1]}, vp[2] = {v[0], v[1]}, op[2] = {o[0], o[1]}, rp[2] = {r[0], r[1]};
+    for (int i = 0; i < 10; ++i) mpfi_init2(all[i / 2][i % 2], CHECK_PREC);
     mpfi_const_pi(pi);
     int ok = text(E[0], &pt->start[0]) && text(E[1], &pt->start[1]) && text(a, &pt->heading);
     mpfi_cos(T[0], a);
@@ -319,14 +308,9 @@ check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
             if (q->sg < 0) mpfi_neg(L, L);
             /* its own start: unmoved */
             for (int j = 0; j < 2; ++j) mpfi_set_ui(q->u[j], j == 0), mpfi_set_ui(q->p[j], 0);
-            mpfi_t o[2], r[2];
-            mpfi_ptr op[2] = {o[0], o[1]}, rp[2] = {r[0], r[1]};
-            for (int j = 0; j < 2; ++j) { mpfi_init2(o[j], CHECK_PREC); mpfi_init2(r[j], CHECK_PREC); }
             spiral_at(q, th, op, rp);
             if (i > 0) { /* the rotation taking its start tangent r to T, then O = E - R o */
-                mpfi_mul(a, r[0], T[0]);
-                mpfi_mul(w, r[1], T[1]);
-                mpfi_add(q->u[0], a, w);
+                check_dot(q->u[0], r[0], r[1], T[0], T[1]);
                 mpfi_mul(a, r[0], T[1]);
                 mpfi_mul(w, r[1], T[0]);
                 mpfi_sub(q->u[1], a, w);
@@ -334,7 +318,6 @@ check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
                 mpfi_sub(q->p[0], E[0], v[0]);
                 mpfi_sub(q->p[1], E[1], v[1]);
             }
-            for (int j = 0; j < 2; ++j) { mpfi_clear(o[j]); mpfi_clear(r[j]); }
             ok = ok && text(w, &tx->to);
             spiral_at(q, w, Ep, vp);
             mpfi_set(T[0], v[0]);
@@ -346,14 +329,13 @@ check_path *check_path_model(const dragon_case_t *c, char *why, size_t nwhy)
     }
     mpfi_get_left(P->hi, s);
     if (!ok) snprintf(why, nwhy, "the path's pieces are not decimals of a path");
-    for (int i = 0; i < 2; ++i) { mpfi_clear(E[i]); mpfi_clear(T[i]); mpfi_clear(v[i]); }
+    for (int i = 0; i < 10; ++i) mpfi_clear(all[i / 2][i % 2]);
     mpfi_clear(s); mpfi_clear(L); mpfi_clear(a); mpfi_clear(w); mpfi_clear(pi); mpfi_clear(th);
     if (!ok) { check_path_free(P); P = NULL; }
     return P;
 }
 
-/* a . (bx, by) */
-static void dot(mpfi_ptr o, mpfi_srcptr ax, mpfi_srcptr ay, mpfi_srcptr bx, mpfi_srcptr by)
+void check_dot(mpfi_ptr o, mpfi_srcptr ax, mpfi_srcptr ay, mpfi_srcptr bx, mpfi_srcptr by)
 {
     IV(e);
     mpfi_mul(o, ax, bx);
@@ -377,7 +359,7 @@ static void link_fn(void *ctx, mpfi_t out, mpfi_srcptr X, int deriv)
         mpfi_sub(q[0], p[0], x->px);
         mpfi_sub(q[1], p[1], x->py);
         if (deriv) {
-            dot(out, q[0], q[1], t[0], t[1]);
+            check_dot(out, q[0], q[1], t[0], t[1]);
             mpfi_mul_ui(out, out, 2);
         } else {
             mpfi_sqr(out, q[0]);
@@ -389,7 +371,7 @@ static void link_fn(void *ctx, mpfi_t out, mpfi_srcptr X, int deriv)
             /* also the mean-value form in the leader's arc length s: F(X; s) = F(X; s_c) -
                2 (P(X) - P(xi)) . T(xi) (s - s_c), xi in Sk: far tighter where the leader's box
                moves F much but each leader of it little (met with the direct form) */
-            dot(c, q[0], q[1], x->tx, x->ty);
+            check_dot(c, q[0], q[1], x->tx, x->ty);
             mpfi_mul(c, c, x->dev);
             mpfi_mul_si(c, c, -2);
             mpfi_sub(q[0], p[0], x->cx);
@@ -415,26 +397,21 @@ static int cover_negative(lk_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int depth, lo
     x->fail = 0;
     link_fn(x, F, J, 0);
     int ok = !x->fail && mpfi_is_strictly_neg(F);
+    mpfr_t mid;
+    mpfr_init2(mid, CHECK_PREC);
+    mpfi_mid(mid, J);
     if (!ok && !x->fail) {
-        mpfr_t c;
-        mpfr_init2(c, CHECK_PREC);
-        mpfi_mid(c, J);
-        mpfi_set_fr(m, c);
+        mpfi_set_fr(m, mid);
         link_fn(x, F, m, 0);
         link_fn(x, dF, J, 1);
         mpfi_sub(m, J, m);
         mpfi_mul(dF, dF, m);
         mpfi_add(F, F, dF);
         ok = !x->fail && mpfi_is_strictly_neg(F);
-        mpfr_clear(c);
     }
-    if (!ok && depth > 0 && --*budget > 0) {
-        mpfr_t mid;
-        mpfr_init2(mid, CHECK_PREC);
-        mpfi_mid(mid, J);
+    if (!ok && depth > 0 && --*budget > 0)
         ok = cover_negative(x, a, mid, depth - 1, budget) && cover_negative(x, mid, b, depth - 1, budget);
-        mpfr_clear(mid);
-    }
+    mpfr_clear(mid);
     mpfi_clear(J); mpfi_clear(F); mpfi_clear(m); mpfi_clear(dF);
     return ok;
 }
@@ -446,18 +423,12 @@ static int cover_negative(lk_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int depth, lo
 static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mpfi_t s, int k, char *why, size_t nwhy)
 {
     x->fail = 0;
-    mpfr_t w; /* over a wide leader the root spreads about as wide: the first trial's radius */
-    mpfr_init2(w, 53);
-    mpfi_diam_abs(w, Sk);
-    const double r0 = mpfr_get_d(w, MPFR_RNDU);
-    mpfr_clear(w);
-    if (!check_newton(link_fn, x, hint, r0, s) || x->fail) {
-        snprintf(why, nwhy, "handle %d: no interval Newton step from the hint contracted onto the link's root", k + 1);
-        return 0;
-    }
+    /* over a wide leader the root spreads about as wide: the first trial's radius */
+    if (!check_newton(link_fn, x, hint, Sk, 1, s) || x->fail)
+        return check_fail(why, nwhy, "handle %d: no interval Newton step from the hint contracted onto the link's root", k + 1);
     IV(W); IV(dF); IV(t);
-    mpfr_t a, b;
-    mpfr_inits2(CHECK_PREC, a, b, (mpfr_ptr)0);
+    mpfr_t a, b, e;
+    mpfr_inits2(CHECK_PREC, a, b, e, (mpfr_ptr)0);
     mpfi_get_right(a, s);
     mpfi_get_left(b, Sk);
     int ok = mpfr_less_p(a, b);
@@ -474,25 +445,17 @@ static int link_behind(lk_ctx *x, mpfi_srcptr Sk, mpfi_srcptr d, double hint, mp
         link_fn(x, dF, W, 1);
         shown = !x->fail && mpfi_is_strictly_neg(dF);
     }
-    if (ok && !shown) {
-        snprintf(why, nwhy, "handle %d: the distance to handle %d is not proven to grow through the root", k + 1, k);
-        ok = 0;
-    }
+    if (ok && !shown) ok = check_fail(why, nwhy, "handle %d: the distance to handle %d is not proven to grow through the root", k + 1, k);
     if (ok) {
-        mpfr_t e;
-        mpfr_init2(e, CHECK_PREC);
         mpfi_get_right(a, W);
         mpfi_get_right(b, Sk);
         mpfi_get_left(e, d);
         mpfr_sub(b, b, e, MPFR_RNDU); /* sup Sk - inf d, rounded up */
         long budget = 4096;
-        if (!mpfr_number_p(a) || !mpfr_number_p(b) || (mpfr_less_p(a, b) && !cover_negative(x, a, b, 30, &budget))) {
-            snprintf(why, nwhy, "handle %d: another root behind handle %d, nearer than this one, is not ruled out", k + 1, k);
-            ok = 0;
-        }
-        mpfr_clear(e);
+        if (!mpfr_number_p(a) || !mpfr_number_p(b) || (mpfr_less_p(a, b) && !cover_negative(x, a, b, 30, &budget)))
+            ok = check_fail(why, nwhy, "handle %d: another root behind handle %d, nearer than this one, is not ruled out", k + 1, k);
     }
-    mpfr_clears(a, b, (mpfr_ptr)0);
+    mpfr_clears(a, b, e, (mpfr_ptr)0);
     mpfi_clear(W); mpfi_clear(dF); mpfi_clear(t);
     return ok;
 }
@@ -520,7 +483,7 @@ static int same_piece(const check_path *P, mpfi_srcptr Sk, mpfi_srcptr d, mpfi_t
         mpfi_sub(s, Sk, c);
         mpfi_interv_fr(lo, P->hi, P->hi);
         if (j + 1 < P->n) mpfi_set(lo, P->q[j + 1].s0);
-        ok = ok && mpfi_cmp(s, q->s0) > 0 && mpfi_cmp(Sk, lo) < 0; /* inf s > sup s0_j, sup Sk < inf s0_{j+1} */
+        ok = ok && mpfi_cmp(q->s0, s) < 0 && mpfi_cmp(Sk, lo) < 0; /* sup s0_j < inf s, sup Sk < inf s0_{j+1}; no NaN */
     }
     mpfi_clear(c); mpfi_clear(lo);
     return ok;
@@ -556,16 +519,16 @@ int check_solver_hints(const dragon_case_t *c, double at, int by_angle, double *
 
 check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *why, size_t nwhy)
 {
-    if (!check_on_uturn(c) && !c->path) {
-        check_path *P = check_path_spiral(m);
-        if (!P) snprintf(why, nwhy, "out of memory");
+    check_path *P = NULL;
+    if (!check_on_uturn(c) && !c->path) { /* one open inward spiral piece, s = 0 at the start: S(theta) = S(theta_s) - s */
+        if ((P = path_new(1))) set_spiral(P->q, m->b, m->S_s, -1, 1);
+        else snprintf(why, nwhy, "out of memory");
         return P;
     }
-    if (c->path) return check_path_model(c, why, nwhy);
+    if (c->path) return path_model(c, why, nwhy);
     check_uturn u;
-    check_path *P = NULL;
     const char *pitch = c->kind == DRAGON_CLAIM_MAX_HEAD_SPEED ? c->pitch.text : c->model_text.pitch.text;
-    if (check_uturn_init(&u, pitch, c->radius.text, c->ratio.text, why, nwhy) && !(P = check_path_uturn(&u)))
+    if (check_uturn_init(&u, pitch, c->radius.text, c->ratio.text, why, nwhy) && !(P = path_uturn(&u)))
         snprintf(why, nwhy, "out of memory");
     check_uturn_clear(&u);
     return P;
@@ -575,9 +538,8 @@ check_path *check_path_of(const dragon_case_t *c, const check_model *m, char *wh
 static int troupe_eval(const check_path *P, check_troupe *t, int k, char *why, size_t nwhy)
 {
     mpfi_ptr p[2] = {t->x[k], t->y[k]}, d[2] = {t->tx[k], t->ty[k]};
-    if (path_eval(P, t->th[k], p, d, t->kap[k])) return 1;
-    snprintf(why, nwhy, "handle %d: its place on the path is not enclosed (off the path, or a spiral angle not proven)", k);
-    return 0;
+    return path_eval(P, t->th[k], p, d, t->kap[k]) ||
+           check_fail(why, nwhy, "handle %d: its place on the path is not enclosed (off the path, or a spiral angle not proven)", k);
 }
 
 /* x meets y (x := x meet y); 0 if they are disjoint (two enclosures of one value: a bug) */
@@ -594,16 +556,15 @@ static int meet_mv(mpfi_ptr x, mpfi_srcptr c, mpfi_srcptr d, mpfi_srcptr R)
     return ok;
 }
 
-/* r_j = r_k rho (j = k + 1) by the rigid bench: rho = (D . T_k) / (D . T_j) = 1 + D . (T_k -
-   T_j) / (D . T_j), D = P_j - P_k (the second form keeps D's spread out of the leading 1),
-   valid over every arc length the enclosures hold. Over a box (ctr: the troupe at its
-   centre c, R = s0 - c) also dr_j, from X_i' = r_i T_i and T_i' = kap_i r_i n_i (n = T turned
-   left; at a joint either side's kap: the one-sided derivatives): D' = r_k Q, Q = rho T_j -
-   T_k, num' = r_k nq, nq = Q . T_k + kap_k D . n_k, den' = r_k dq, dq = Q . T_j + rho kap_j
-   D . n_j, rho' = r_k (nq - rho dq) / den, dr_j = dr_k rho + r_k rho'; and D, num = D . T_k,
-   den = D . T_j and rho are each met with their mean-value forms f(c) + f' R (the two
-   handles move together: the difference of their wide places would lose it). 0 if D . T_j
-   is not proven nonzero, or two enclosures of one value do not meet. */
+/* r_j = r_k rho (j = k + 1) by the rigid bench: rho = (D . T_k) / (D . T_j) = 1 + D . (T_k - T_j) /
+   (D . T_j), D = P_j - P_k (the second form keeps D's spread out of the 1), over every arc length the
+   enclosures hold. Over a box (ctr: the troupe at its centre c, R = s0 - c) also dr_j, from X_i' =
+   r_i T_i, T_i' = kap_i r_i n_i (n = T turned left; at a joint either side's kap: the one-sided
+   derivatives): D' = r_k Q, Q = rho T_j - T_k, num' = r_k (Q . T_k + kap_k D . n_k), den' = r_k (Q .
+   T_j + rho kap_j D . n_j), rho' = (num' - rho den') / den, dr_j = dr_k rho + r_k rho'; D, num = D .
+   T_k, den = D . T_j and rho are each met with their mean-value forms f(c) + f' R (the handles move
+   together: the difference of their wide places loses it). 0 if D . T_j is not proven nonzero, or two
+   enclosures of one value do not meet. */
 static int ratio_link(check_troupe *t, int k, const check_troupe *ctr, mpfi_srcptr R)
 {
     const int j = k + 1;
@@ -615,8 +576,8 @@ static int ratio_link(check_troupe *t, int k, const check_troupe *ctr, mpfi_srcp
     if (ctr) { /* at the centre: D, num, den, rho */
         mpfi_sub(v[CX], ctr->x[j], ctr->x[k]);
         mpfi_sub(v[CY], ctr->y[j], ctr->y[k]);
-        dot(v[CN], v[CX], v[CY], ctr->tx[k], ctr->ty[k]);
-        dot(v[CD], v[CX], v[CY], ctr->tx[j], ctr->ty[j]);
+        check_dot(v[CN], v[CX], v[CY], ctr->tx[k], ctr->ty[k]);
+        check_dot(v[CD], v[CX], v[CY], ctr->tx[j], ctr->ty[j]);
         mpfi_div(v[CR], v[CN], v[CD]);
     }
     int ok = 1;
@@ -627,27 +588,27 @@ static int ratio_link(check_troupe *t, int k, const check_troupe *ctr, mpfi_srcp
             mpfi_mul(v[QY], v[RHO], t->ty[j]);
             mpfi_sub(v[QY], v[QY], t->ty[k]);
             mpfi_neg(v[A], v[DX]); /* D . n = Dy T_x - Dx T_y */
-            dot(v[NQ], v[DY], v[A], t->tx[k], t->ty[k]);
+            check_dot(v[NQ], v[DY], v[A], t->tx[k], t->ty[k]);
             mpfi_mul(v[NQ], v[NQ], t->kap[k]);
-            dot(v[B], v[QX], v[QY], t->tx[k], t->ty[k]);
+            check_dot(v[B], v[QX], v[QY], t->tx[k], t->ty[k]);
             mpfi_add(v[NQ], v[NQ], v[B]);
-            dot(v[DQ], v[DY], v[A], t->tx[j], t->ty[j]);
+            check_dot(v[DQ], v[DY], v[A], t->tx[j], t->ty[j]);
             mpfi_mul(v[DQ], v[DQ], t->kap[j]);
             mpfi_mul(v[DQ], v[DQ], v[RHO]);
-            dot(v[B], v[QX], v[QY], t->tx[j], t->ty[j]);
+            check_dot(v[B], v[QX], v[QY], t->tx[j], t->ty[j]);
             mpfi_add(v[DQ], v[DQ], v[B]);
             for (int i = QX; i <= DQ; ++i) mpfi_mul(v[i], v[i], t->r[k]); /* D', num', den' */
             ok = meet_mv(v[DX], v[CX], v[QX], R) && meet_mv(v[DY], v[CY], v[QY], R);
         }
         mpfi_set(v[A], v[NUM]);
         mpfi_set(v[B], v[DEN]);
-        dot(v[NUM], v[DX], v[DY], t->tx[k], t->ty[k]);
-        dot(v[DEN], v[DX], v[DY], t->tx[j], t->ty[j]);
+        check_dot(v[NUM], v[DX], v[DY], t->tx[k], t->ty[k]);
+        check_dot(v[DEN], v[DX], v[DY], t->tx[j], t->ty[j]);
         if (pass) ok = ok && meet(v[NUM], v[A]) && meet(v[DEN], v[B]) && meet_mv(v[NUM], v[CN], v[NQ], R) && meet_mv(v[DEN], v[CD], v[DQ], R);
         ok = ok && (mpfi_is_strictly_pos(v[DEN]) || mpfi_is_strictly_neg(v[DEN]));
         mpfi_sub(v[A], t->tx[k], t->tx[j]);
         mpfi_sub(v[B], t->ty[k], t->ty[j]);
-        dot(v[A], v[DX], v[DY], v[A], v[B]);
+        check_dot(v[A], v[DX], v[DY], v[A], v[B]);
         mpfi_div(v[A], v[A], v[DEN]);
         mpfi_add_ui(v[A], v[A], 1);
         mpfi_div(v[B], v[NUM], v[DEN]);
@@ -672,16 +633,12 @@ static int ratio_link(check_troupe *t, int k, const check_troupe *ctr, mpfi_srcp
     return ok;
 }
 
-
-/* the troupe on P (check.h) */
 int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const check_troupe *ctr, mpfr_srcptr stop, check_troupe *t,
                     char *why, size_t nwhy)
 {
     int n = t->n; /* stop may end the chain early */
-    if (ctr && (ctr->n < n || !mpfi_is_inside(ctr->th[0], s0))) { /* the mean-value cut's hypotheses */
-        snprintf(why, nwhy, "the centre's troupe is not of a point of the box, or has fewer handles");
-        return 0;
-    }
+    if (ctr && (ctr->n < n || !mpfi_is_inside(ctr->th[0], s0))) /* the mean-value cut's hypotheses */
+        return check_fail(why, nwhy, "the centre's troupe is not of a point of the box, or has fewer handles");
     IV(q); IV(d2); IV(R); IV(dev); IV(r1); IV(dr1);
     lk_ctx x = {P, NULL, NULL, d2, 0, NULL, NULL, NULL, NULL, NULL};
     mpfi_set(t->th[0], s0);
@@ -701,35 +658,25 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
             x.dev = dev;
         }
         mpfi_sqr(d2, t->m.d[k]);
-        if (same_piece(P, t->th[k], t->m.d[k], t->th[k + 1])) {
-            mpfi_set(t->r[k + 1], t->r[k]);
-            mpfi_set(t->dr[k + 1], t->dr[k]);
-            ok = troupe_eval(P, t, k + 1, why, nwhy);
-            if (ok && stop && mpfi_cmp_fr(t->th[k + 1], stop) < 0) n = t->n = k + 2;
-            continue;
-        }
-        ok = link_behind(&x, t->th[k], t->m.d[k], ctr ? mpfi_get_d(ctr->th[k + 1]) : h[k + 1], t->th[k + 1], k, why, nwhy) &&
+        const int same = same_piece(P, t->th[k], t->m.d[k], t->th[k + 1]); /* then r_{k+1} = r_k exactly */
+        if (same) { mpfi_set(t->r[k + 1], t->r[k]); mpfi_set(t->dr[k + 1], t->dr[k]); }
+        ok = (same || link_behind(&x, t->th[k], t->m.d[k], ctr ? mpfi_get_d(ctr->th[k + 1]) : h[k + 1], t->th[k + 1], k, why, nwhy)) &&
              troupe_eval(P, t, k + 1, why, nwhy);
-        if (ok && !ratio_link(t, k, ctr, R)) {
-            snprintf(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero (or disjoint enclosures)", k + 1);
-            ok = 0;
-        }
+        if (ok && !same && !ratio_link(t, k, ctr, R))
+            ok = check_fail(why, nwhy, "handle %d: the bench's rigidity relation has a denominator not proven nonzero (or disjoint enclosures)",
+                            k + 1);
         /* Over the box, mean-value forms about the centre c (s_{k+1} and r_{k+1} are continuous
            in s0, with one-sided derivatives in the enclosures everywhere: so f(s0) in f(c) +
            [f'] (s0 - c)): r_{k+1} in r_{k+1}(c) + dr_{k+1} (s0 - c), then s_{k+1} in
            s_{k+1}(c) + r_{k+1} (s0 - c), and the handle's place again */
-        for (int pass = 0; ok && ctr && pass < 2; ++pass) { /* pass 1: r, dr again from the tighter place */
+        for (int pass = 0; ok && ctr && !same && pass < 2; ++pass) { /* pass 1: r, dr again from the tighter place */
             if (pass) {
                 mpfi_set(r1, t->r[k + 1]);
                 mpfi_set(dr1, t->dr[k + 1]);
                 ok = ratio_link(t, k, ctr, R) && meet(t->r[k + 1], r1) && meet(t->dr[k + 1], dr1);
             }
-            mpfi_mul(q, t->dr[k + 1], R);
-            mpfi_add(q, q, ctr->r[k + 1]);
-            ok = ok && meet(t->r[k + 1], q);
-            mpfi_mul(q, t->r[k + 1], R);
-            mpfi_add(q, q, ctr->th[k + 1]);
-            ok = ok && meet(t->th[k + 1], q);
+            ok = ok && meet_mv(t->r[k + 1], ctr->r[k + 1], t->dr[k + 1], R);
+            ok = ok && meet_mv(t->th[k + 1], ctr->th[k + 1], t->r[k + 1], R);
             if (!ok) snprintf(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
             ok = ok && troupe_eval(P, t, k + 1, why, nwhy);
         }
@@ -742,7 +689,6 @@ int check_troupe_on(const check_path *P, mpfi_srcptr s0, const double *h, const 
     mpfi_clear(q); mpfi_clear(d2); mpfi_clear(R); mpfi_clear(dev); mpfi_clear(r1); mpfi_clear(dr1);
     return ok;
 }
-
 
 int check_troupe_at(const dragon_case_t *c, const char *time_text, const double *at, const json_t *hints, check_troupe *t,
                     char *why, size_t nwhy)
@@ -765,15 +711,11 @@ int check_troupe_at(const dragon_case_t *c, const char *time_text, const double 
     } else if (ok && !at && check_decimal(q, time_text) && (!c->path || check_decimal(hd, c->path_text.head.text))) {
         mpfi_mul(q, t->m.v, q);
         if (c->path) mpfi_add(q, q, hd);
-    } else if (ok) {
-        snprintf(why, nwhy, "the instant %s or the path's head is not a decimal", time_text);
-        ok = 0;
-    }
+    } else if (ok)
+        ok = check_fail(why, nwhy, "the instant %s or the path's head is not a decimal", time_text);
     if (ok && hints) ok = check_hints_read(hints, h, t->n, spiral ? "theta" : "s", why, nwhy);
-    else if (ok && !check_solver_hints(c, at ? *at : spiral ? strtod(time_text, NULL) : mpfi_get_d(q), at != NULL, h, t->n)) {
-        snprintf(why, nwhy, "the solver gives no chain at %s to start from", time_text);
-        ok = 0;
-    }
+    else if (ok && !check_solver_hints(c, at ? *at : spiral ? strtod(time_text, NULL) : mpfi_get_d(q), at != NULL, h, t->n))
+        ok = check_fail(why, nwhy, "the solver gives no chain at %s to start from", time_text);
     /* on the spiral the hints are angles: as arc lengths from the start (doubles: hints still) */
     const double b = mpfi_get_d(t->m.b), Ss = mpfi_get_d(t->m.S_s);
     for (int k = 0; ok && spiral && k < t->n; ++k) h[k] = Ss - dragon_spiral_arclength(b, h[k]);
@@ -807,10 +749,8 @@ int check_path_overlap(const dragon_case_t *c, const json_t *w, mpq_srcptr lo, m
     if (!(json_array_size(hp) == 2 && json_is_number(json_array_get(hp, 0)) && json_is_number(json_array_get(hp, 1)) && isfinite(s0) &&
           s0 == json_number_value(json_array_get(hp, 1)) && json_array_size(pair) == 2 &&
           check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) &&
-          check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m))) {
-        snprintf(why, nwhy, "the witness has no head position (one number) and pair of an overlap");
-        return 0;
-    }
+          check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m)))
+        return check_fail(why, nwhy, "the witness has no head position (one number) and pair of an overlap");
     mpq_t q;
     mpq_init(q);
     mpq_set_d(q, s0);

@@ -27,12 +27,10 @@
  * width for every b. A box whose chain or corners fail is tried by halves (down to 1/256).
  */
 #include "check.h"
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 #define PITCH_SPLIT_DEPTH 8
 
 /* x_c + d R (out may be x_c itself) */
@@ -44,11 +42,10 @@ static void mv(mpfi_t out, mpfi_srcptr xc, mpfi_srcptr d, mpfi_srcptr R)
     mpfi_clear(t);
 }
 
-/* the point Q + dQ t strictly inside bench b for every t of the box (check.h) */
 int check_inside(const box_eval *e, mpfi_srcptr qx, mpfi_srcptr qy, mpfi_srcptr dqx, mpfi_srcptr dqy, int b, mpfi_srcptr hl,
                  mpfi_srcptr hw)
 {
-    IV(ax); IV(ay); IV(dax); IV(day); IV(wx); IV(wy); IV(dwx); IV(dwy); IV(t); IV(v); IV(d);
+    IV(ax); IV(ay); IV(dax); IV(day); IV(wx); IV(wy); IV(dwx); IV(dwy); IV(t); IV(v); IV(d); IV(abx); IV(aby); IV(wbx); IV(wby);
     const bench_form *B = &e->bf[b];
     mpfi_srcptr R = e->R;
     int ok = 1;
@@ -69,29 +66,21 @@ int check_inside(const box_eval *e, mpfi_srcptr qx, mpfi_srcptr qy, mpfi_srcptr 
             mpfi_neg(ax, B->uc[1]); mpfi_set(ay, B->uc[0]); mpfi_neg(dax, B->du[1]); mpfi_set(day, B->du[0]);
         }
         /* s' = dw . a_box + w_box . da over the box */
-        IV(abx); IV(aby); IV(wbx); IV(wby);
         mv(abx, ax, dax, R);
         mv(aby, ay, day, R);
         mv(wbx, wx, dwx, R);
         mv(wby, wy, dwy, R);
-        mpfi_mul(d, dwx, abx);
-        mpfi_mul(t, dwy, aby);
-        mpfi_add(d, d, t);
-        mpfi_mul(t, wbx, dax);
-        mpfi_add(d, d, t);
-        mpfi_mul(t, wby, day);
+        check_dot(d, dwx, dwy, abx, aby);
+        check_dot(t, wbx, wby, dax, day);
         mpfi_add(d, d, t);
         /* s at the middle, then over the box */
-        mpfi_mul(v, wx, ax);
-        mpfi_mul(t, wy, ay);
-        mpfi_add(v, v, t);
+        check_dot(v, wx, wy, ax, ay);
         mv(v, v, d, R);
         mpfi_abs(v, v);
         ok = mpfi_cmp(v, axis == 0 ? hl : hw) < 0;
-        mpfi_clear(abx); mpfi_clear(aby); mpfi_clear(wbx); mpfi_clear(wby);
     }
-    mpfi_clear(ax); mpfi_clear(ay); mpfi_clear(dax); mpfi_clear(day); mpfi_clear(wx); mpfi_clear(wy);
-    mpfi_clear(dwx); mpfi_clear(dwy); mpfi_clear(t); mpfi_clear(v); mpfi_clear(d);
+    mpfi_clear(ax); mpfi_clear(ay); mpfi_clear(dax); mpfi_clear(day); mpfi_clear(wx); mpfi_clear(wy); mpfi_clear(dwx); mpfi_clear(dwy);
+    mpfi_clear(t); mpfi_clear(v); mpfi_clear(d); mpfi_clear(abx); mpfi_clear(aby); mpfi_clear(wbx); mpfi_clear(wby);
     return ok;
 }
 
@@ -180,11 +169,9 @@ static int feasible_at(const json_t *cert, const dragon_case_t *c, mpq_srcptr q,
     if (!s) { snprintf(why, nwhy, "the certificate has no pitch sweep at the pitch it needs"); return 0; }
     /* feasibility is of every pair: a sweep that leaves a pair out, or looks at one alone, shows nothing here */
     const json_t *ex = json_object_get(s, "ex"), *only = json_object_get(s, "only");
-    if ((ex && !json_is_null(ex)) || (only && !json_is_null(only))) {
-        snprintf(why, nwhy, "the pitch sweep at %s filters its pairs (\"ex\" or \"only\"): feasibility needs every pair",
-                 json_string_value(json_object_get(s, "pitch")));
-        return 0;
-    }
+    if ((ex && !json_is_null(ex)) || (only && !json_is_null(only)))
+        return check_fail(why, nwhy, "the pitch sweep at %s filters its pairs (\"ex\" or \"only\"): feasibility needs every pair",
+                          json_string_value(json_object_get(s, "pitch")));
     IV(P); IV(need); IV(t);
     mpfi_set_q(P, q);
     mpfi_set_q(t, R);
@@ -211,14 +198,10 @@ void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r
     check_model mc, mb;
     int ok = check_model_init(&mc, c, r->why, sizeof r->why);
     ok = check_model_init(&mb, c, r->why, sizeof r->why) && ok;
-    pbox *bx = NULL;
-    size_t nb = 0;
     const int K = c->model.start_turn;
     if (ok && !(check_decimal_q(lo, c->pitch.text) && check_decimal_q(tol, c->tolerance.text) && check_decimal_q(R, c->radius.text) &&
-                K > 0)) {
-        snprintf(r->why, sizeof r->why, "the claim's pitch, tolerance or radius is not a decimal");
-        ok = 0;
-    }
+                K > 0))
+        ok = check_fail(r->why, sizeof r->why, "the claim's pitch, tolerance or radius is not a decimal");
     if (ok) {
         mpq_add(hi, lo, tol);
         mpq_sub(lo, lo, tol);
@@ -237,23 +220,19 @@ void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r
             }
             if (!ok) snprintf(r->why, sizeof r->why, "a bench's width is not a decimal");
         }
-        if (ok && mpq_cmp(r0, lo) > 0) {
-            snprintf(r->why, sizeof r->why, "the claim does not fit its range: its start is above pitch - tolerance");
-            ok = 0;
-        }
-        if (ok && c->range[1].present && !(check_decimal_q(x, c->range[1].text) && mpq_cmp(hi, x) <= 0)) {
-            snprintf(r->why, sizeof r->why, "the claim does not fit its range: pitch + tolerance is above range[1]");
-            ok = 0;
-        }
+        if (ok && mpq_cmp(r0, lo) > 0)
+            ok = check_fail(r->why, sizeof r->why, "the claim does not fit its range: its start is above pitch - tolerance");
+        if (ok && c->range[1].present && !(check_decimal_q(x, c->range[1].text) && mpq_cmp(hi, x) <= 0))
+            ok = check_fail(r->why, sizeof r->why, "the claim does not fit its range: pitch + tolerance is above range[1]");
     }
     /* every pitch box, proven */
     const json_t *pb = json_object_get(cert, "pitch_boxes");
-    if (ok && pb && !json_is_array(pb)) { snprintf(r->why, sizeof r->why, "pitch_boxes is not an array"); ok = 0; }
-    nb = json_array_size(pb);
-    bx = calloc(nb ? nb : 1, sizeof *bx);
+    if (ok && pb && !json_is_array(pb)) ok = check_fail(r->why, sizeof r->why, "pitch_boxes is not an array");
+    const size_t nb = json_array_size(pb);
+    pbox *bx = calloc(nb ? nb : 1, sizeof *bx);
     for (size_t i = 0; i < nb && bx; ++i) mpq_inits(bx[i].lo, bx[i].hi, NULL);
-    if (!bx) { snprintf(r->why, sizeof r->why, "out of memory"); ok = 0; }
-    IV(th); IV(t);
+    if (!bx) ok = check_fail(r->why, sizeof r->why, "out of memory");
+    IV(th); IV(t); IV(q);
     for (size_t i = 0; ok && i < nb; ++i) {
         const json_t *b = json_array_get(pb, i), *pair = json_object_get(b, "pair");
         const char *slo = json_string_value(json_object_get(b, "lo")), *shi = json_string_value(json_object_get(b, "hi"));
@@ -264,8 +243,7 @@ void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r
             mpq_sgn(bx[i].lo) <= 0 || !sth || json_array_size(pair) != 2 ||
             !check_json_int(json_array_get(pair, 0), 0, c->model.benches - 1, &k) ||
             !check_json_int(json_array_get(pair, 1), 0, c->model.benches - 1, &m) || abs(k - m) < 2) {
-            snprintf(r->why, sizeof r->why, "pitch box %zu is not two pitches lo <= hi, a head angle and two benches apart", i);
-            ok = 0;
+            ok = check_fail(r->why, sizeof r->why, "pitch box %zu is not two pitches lo <= hi, a head angle and two benches apart", i);
             break;
         }
         if (k > m) { int s = k; k = m; m = s; }
@@ -284,33 +262,28 @@ void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r
             hint = strtod(sth, NULL);
             mpfi_set_q(t, bx[i].lo); /* the head outside the circle at every pitch: lo theta* >= 2 pi R */
             mpfi_mul(t, t, th);
-            IV(q);
             mpfi_set_q(q, R);
             mpfi_mul(q, q, mc.pi);
             mpfi_mul_ui(q, q, 2);
-            if (!(mpfi_cmp(t, q) > 0) || mpfi_nan_p(t) || mpfi_nan_p(q)) snprintf(w2, sizeof w2, "the head is not proven outside the circle at theta = %s", sth);
+            if (!(mpfi_cmp(q, t) < 0)) snprintf(w2, sizeof w2, "the head is not proven outside the circle at theta = %s", sth);
             else if (!(mpfi_cmp(th, mc.ths) < 0)) snprintf(w2, sizeof w2, "theta = %s is not proven below the start's angle", sth);
-            mpfi_clear(q);
         }
         if (!w2[0] && !overlap_over(c, &mc, &mb, bx[i].lo, bx[i].hi, th, hint, k, m, PITCH_SPLIT_DEPTH, w2, sizeof w2) && !w2[0])
             snprintf(w2, sizeof w2, "not proven");
-        if (w2[0]) {
-            snprintf(r->why, sizeof r->why, "pitch box %zu [%s, %s] (benches %d and %d, head at %s): %s", i, slo, shi, k, m, sth, w2);
-            ok = 0;
-        }
+        if (w2[0])
+            ok = check_fail(r->why, sizeof r->why, "pitch box %zu [%s, %s] (benches %d and %d, head at %s): %s", i, slo, shi, k, m, sth, w2);
     }
-    mpfi_clear(th); mpfi_clear(t);
+    mpfi_clear(th); mpfi_clear(t); mpfi_clear(q);
     if (ok) qsort(bx, nb, sizeof *bx, pbox_cmp);
     long sb = 0;
     char w2[900] = "";
     if (ok && !refuted) {
-        if (!covers(bx, nb, r0, lo)) {
-            snprintf(r->why, sizeof r->why, "the pitch boxes do not cover [range start, pitch - tolerance]: a pitch there is not shown infeasible");
-            ok = 0;
-        } else if (!feasible_at(cert, c, hi, R, &mc, &sb, w2, sizeof w2)) {
-            snprintf(r->why, sizeof r->why, "pitch + tolerance is not shown feasible: %s", w2);
-            ok = 0;
-        } else
+        if (!covers(bx, nb, r0, lo))
+            ok = check_fail(r->why, sizeof r->why,
+                            "the pitch boxes do not cover [range start, pitch - tolerance]: a pitch there is not shown infeasible");
+        else if (!feasible_at(cert, c, hi, R, &mc, &sb, w2, sizeof w2))
+            ok = check_fail(r->why, sizeof r->why, "pitch + tolerance is not shown feasible: %s", w2);
+        else
             snprintf(r->why, sizeof r->why, "the least feasible pitch from %s up is in (%s - %s, %s + %s]: every pitch below is infeasible "
                      "(%zu pitch boxes) and pitch + tolerance is feasible (%ld boxes of head angles)",
                      c->range[0].present ? c->range[0].text : "the range's start", c->pitch.text, c->tolerance.text,
@@ -332,11 +305,9 @@ void check_min_pitch(const json_t *cert, const dragon_case_t *c, check_result *r
                 snprintf(r->why, sizeof r->why, "pitch %s, at or below pitch - tolerance, is feasible (%ld boxes of head angles)",
                          json_string_value(json_object_get(json_array_get(sw, i), "pitch")), sb);
             }
-            if (found <= 0) {
-                snprintf(r->why, sizeof r->why, "%s%s", found < 0 ? "" : "neither is every pitch of [pitch - tolerance, pitch + tolerance] "
-                         "shown infeasible nor a pitch of the range below it shown feasible", found < 0 ? w2 : "");
-                ok = 0;
-            }
+            if (found <= 0)
+                ok = check_fail(r->why, sizeof r->why, "%s%s", found < 0 ? "" : "neither is every pitch of [pitch - tolerance, pitch + tolerance] "
+                                "shown infeasible nor a pitch of the range below it shown feasible", found < 0 ? w2 : "");
         }
     }
     r->accepted = ok;

@@ -19,6 +19,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <stdlib.h>
+#include <stdarg.h>
 
 int check_decimal_q(mpq_t q, const char *s)
 {
@@ -72,15 +73,36 @@ int check_decimal(mpfi_t x, const char *s)
     return ok;
 }
 
-/* a scratch interval at the working precision */
-#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
+int check_fail(char *why, size_t nwhy, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, nwhy, fmt, ap);
+    va_end(ap);
+    return 0;
+}
 
-static void arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b)
+void check_accept(check_result *r, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(r->why, sizeof r->why, fmt, ap);
+    va_end(ap);
+    r->accepted = 1;
+}
+
+void check_sprime(mpfi_t out, mpfi_srcptr th, mpfi_srcptr b)
+{
+    mpfi_sqr(out, th);
+    mpfi_add_ui(out, out, 1);
+    mpfi_sqrt(out, out);
+    if (b) mpfi_mul(out, out, b);
+}
+
+void check_arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b)
 {
     IV(t); IV(u);
-    mpfi_sqr(t, th);
-    mpfi_add_ui(t, t, 1);
-    mpfi_sqrt(t, t);
+    check_sprime(t, th, NULL);
     mpfi_mul(t, t, th);
     mpfi_asinh(u, th);
     mpfi_add(t, t, u);
@@ -89,35 +111,23 @@ static void arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b)
     mpfi_clear(t); mpfi_clear(u);
 }
 
-/* the one-dimensional functions whose roots are proven */
-typedef struct fn {
-    int kind;          /* 0: the head's angle; 1: a spiral link; 2: cb */
-    mpfi_srcptr th;    /* link: the leader's angle */
-    mpfi_srcptr D2;    /* link: (d / b)^2 */
-    mpfi_srcptr rhs;   /* head: S(theta_s) - v t */
-    check_fn cb;       /* 2: any function (check_newton) */
-    void *ctx;
-    mpfi_srcptr b;     /* head: the spiral's b */
-} fn;
-
-static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
+/* the head's angle: S(x) - rhs (rhs = S(theta_s) - v t, or an arc length), S'(x) > 0 */
+typedef struct head_ctx { mpfi_srcptr b, rhs; } head_ctx;
+static void head_fn(void *ctx, mpfi_t out, mpfi_srcptr x, int deriv)
 {
-    if (f->kind == 2) {
-        f->cb(f->ctx, out, x, deriv);
-        return;
+    const head_ctx *f = ctx;
+    if (deriv) check_sprime(out, x, f->b);
+    else {
+        check_arclength(out, x, f->b);
+        mpfi_sub(out, out, f->rhs);
     }
-    if (f->kind == 0) {
-        if (!deriv) { /* S(x) - (S(theta_s) - v t) */
-            arclength(out, x, f->b);
-            mpfi_sub(out, out, f->rhs);
-        } else { /* S'(x) = b sqrt(1 + x^2) */
-            mpfi_sqr(out, x);
-            mpfi_add_ui(out, out, 1);
-            mpfi_sqrt(out, out);
-            mpfi_mul(out, out, f->b);
-        }
-        return;
-    }
+}
+
+/* a spiral link: g(x) (the header's) and g'(x), leader's angle th, D2 = (d / b)^2 */
+typedef struct link_ctx { mpfi_srcptr th, D2; } link_ctx;
+static void link_g(void *ctx, mpfi_t out, mpfi_srcptr x, int deriv)
+{
+    const link_ctx *f = ctx;
     IV(h); IV(s); IV(t); IV(u);
     mpfi_div_ui(h, x, 2);
     mpfi_sin(s, h);
@@ -144,19 +154,17 @@ static void fn_eval(const fn *f, mpfi_t out, const mpfi_t x, int deriv)
     mpfi_clear(h); mpfi_clear(s); mpfi_clear(t); mpfi_clear(u);
 }
 
-/* Interval Newton from the hint: 1 with root holding the unique root of f in a
-   trial interval (and root inside it); 0 if no trial interval contracted. */
-static int newton(const fn *f, double hint, double r0, mpfi_t root)
+int check_newton(check_fn f, void *ctx, double hint, mpfi_srcptr spread, double scale, mpfi_t root)
 {
     if (!isfinite(hint)) return 0;
     IV(X); IV(N); IV(m); IV(fm); IV(dfx);
     mpfr_t mid, wx, wn;
     mpfr_init2(mid, CHECK_PREC);
-    mpfr_init2(wx, 53);
-    mpfr_init2(wn, 53);
+    mpfr_inits2(53, wx, wn, (mpfr_ptr)0);
     int proven = 0;
-    /* the first trial's radius: r0 (the spread the root may have), at least 1e-12 relative */
-    double r = fmax(r0, 1e-12 * (1 + fabs(hint)));
+    /* the first trial's radius: scale times the width of spread (the spread the root may have), at least 1e-12 relative */
+    if (spread) mpfi_diam_abs(wx, spread);
+    double r = fmax(spread ? scale * mpfr_get_d(wx, MPFR_RNDU) : 0, 1e-12 * (1 + fabs(hint)));
     for (int trial = 0; trial < 14 && !proven; ++trial, r *= trial < 4 ? 2 : 16) { /* 2 r0, 4 r0, 8 r0, then by 16 */
         mpfi_set_d(X, hint);
         mpfi_set_d(N, r);
@@ -166,11 +174,11 @@ static int newton(const fn *f, double hint, double r0, mpfi_t root)
         for (int it = 0; it < 8; ++it) {
             mpfi_mid(mid, X);
             mpfi_set_fr(m, mid);
-            fn_eval(f, fm, m, 0);
+            f(ctx, fm, m, 0);
             /* once proven, X only shrinks: the derivative over the X that proved it
                holds the derivative over every later X (a valid, slower, Newton step
                that saves the derivative's two sines) */
-            if (!proven) fn_eval(f, dfx, X, 1);
+            if (!proven) f(ctx, dfx, X, 1);
             if (mpfi_has_zero(dfx) || !mpfi_bounded_p(dfx) || !mpfi_bounded_p(fm)) break;
             mpfi_div(N, fm, dfx);
             mpfi_sub(N, m, N);
@@ -194,9 +202,7 @@ static int newton(const fn *f, double hint, double r0, mpfi_t root)
     }
     if (proven) mpfi_set(root, X);
     mpfi_clear(X); mpfi_clear(N); mpfi_clear(m); mpfi_clear(fm); mpfi_clear(dfx);
-    mpfr_clear(mid);
-    mpfr_clear(wx);
-    mpfr_clear(wn);
+    mpfr_clears(mid, wx, wn, (mpfr_ptr)0);
     return proven;
 }
 
@@ -216,12 +222,8 @@ int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t n
     mpfi_init2(m->b, CHECK_PREC); mpfi_init2(m->pi, CHECK_PREC); mpfi_init2(m->v, CHECK_PREC);
     mpfi_init2(m->ths, CHECK_PREC); mpfi_init2(m->S_s, CHECK_PREC); mpfi_init2(m->inset, CHECK_PREC);
     if (!(m->n >= 1 && m->n <= 100000)) { m->n = 0; snprintf(why, nwhy, "the model's bench count is out of range"); return 0; }
-    m->d2b2 = malloc(sizeof(mpfi_t) * (size_t)m->n * 4);
-    if (!m->d2b2) { m->n = 0; snprintf(why, nwhy, "out of memory"); return 0; }
-    m->d = m->d2b2 + m->n;
-    m->half_len = m->d + m->n;
-    m->half_wid = m->half_len + m->n;
-    for (int k = 0; k < 4 * m->n; ++k) mpfi_init2(m->d2b2[k], CHECK_PREC);
+    mpfi_t **a[] = {&m->d2b2, &m->d, &m->half_len, &m->half_wid};
+    if (!check_ivs_alloc(a, 4, m->n)) { m->n = 0; return check_fail(why, nwhy, "out of memory"); }
     IV(p);
     int ok = check_decimal(p, t->pitch.text) && check_decimal(m->v, t->head_speed.text) &&
              check_decimal(m->inset, t->handle_inset.text);
@@ -231,12 +233,11 @@ int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t n
     mpfi_div_ui(m->b, m->b, 2);
     mpfi_mul_ui(m->ths, m->pi, 2);
     mpfi_mul_ui(m->ths, m->ths, (unsigned long)c->model.start_turn);
-    arclength(m->S_s, m->ths, m->b);
+    check_arclength(m->S_s, m->ths, m->b);
     for (int k = 0; ok && k < m->n; ++k) {
         const char *wt = t->widths ? t->widths[k].text : t->width.text;
         if (!check_decimal(p, bench_length_text(c, k)) || !check_decimal(m->half_wid[k], wt)) {
-            snprintf(why, nwhy, "bench %d's length or width is not a decimal", k);
-            ok = 0;
+            ok = check_fail(why, nwhy, "bench %d's length or width is not a decimal", k);
             break;
         }
         mpfi_div_ui(m->half_len[k], p, 2);     /* the handles sit the inset inside the ends */
@@ -244,8 +245,7 @@ int check_model_init(check_model *m, const dragon_case_t *c, char *why, size_t n
         mpfi_mul_ui(m->d[k], m->inset, 2);
         mpfi_sub(m->d[k], p, m->d[k]);          /* d_k = length_k - 2 inset */
         if (!mpfi_is_strictly_pos(m->d[k])) {
-            snprintf(why, nwhy, "bench %d's handle spacing is not positive", k);
-            ok = 0;
+            ok = check_fail(why, nwhy, "bench %d's handle spacing is not positive", k);
             break;
         }
         mpfi_div(m->d2b2[k], m->d[k], m->b);
@@ -259,7 +259,7 @@ void check_model_set_pitch(check_model *m, mpfi_srcptr p)
 {
     mpfi_div(m->b, p, m->pi);
     mpfi_div_ui(m->b, m->b, 2);
-    arclength(m->S_s, m->ths, m->b);
+    check_arclength(m->S_s, m->ths, m->b);
     for (int k = 0; k < m->n; ++k) {
         mpfi_div(m->d2b2[k], m->d[k], m->b);
         mpfi_sqr(m->d2b2[k], m->d2b2[k]);
@@ -274,70 +274,49 @@ void check_model_clear(check_model *m)
     m->d2b2 = NULL;
 }
 
-
-static int hint_at(const json_t *hints, int k, double *h)
+int check_ivs_alloc(mpfi_t **a[], int count, int n)
 {
-    const json_t *e = json_array_get(hints, (size_t)k);
-    const char *s = json_string_value(e);
-    if (!s) return 0;
-    char *end;
-    *h = strtod(s, &end);
-    return *end == 0 && isfinite(*h);
+    mpfi_t *v = malloc(sizeof(mpfi_t) * (size_t)n * (size_t)count);
+    for (int i = 0; v && i < count; ++i) *a[i] = v + (size_t)i * (size_t)n;
+    for (int k = 0; v && k < n * count; ++k) mpfi_init2(v[k], CHECK_PREC);
+    return v != NULL;
 }
 
 int check_head_angle(const check_model *m, mpq_srcptr time, double hint, mpfi_t out)
 {
     IV(t); IV(rhs);
-    int ok = 1;
     mpfi_set_q(t, time);
     mpfi_mul(rhs, m->v, t);
     mpfi_sub(rhs, m->S_s, rhs);  /* S(theta_0) = S(theta_s) - v t */
-    fn f = {0, NULL, NULL, rhs, NULL, NULL, m->b};
-    ok = ok && newton(&f, hint, 0.0, out); /* positive or not: the callers say what it must be */
+    head_ctx f = {m->b, rhs};
+    const int ok = check_newton(head_fn, &f, hint, NULL, 0, out); /* positive or not: the callers say what it must be */
     mpfi_clear(t); mpfi_clear(rhs);
     return ok;
 }
 
-int check_newton(check_fn f, void *ctx, double hint, double r0, mpfi_t root)
-{
-    fn g = {2, NULL, NULL, NULL, f, ctx, NULL};
-    return newton(&g, hint, r0, root);
-}
-
 int check_spiral_angle(mpfi_srcptr b, mpfi_srcptr S, double hint, mpfi_t out)
 {
-    fn f = {0, NULL, NULL, S, NULL, NULL, b};
+    head_ctx f = {b, S};
     /* the root spreads by |S| / S'(theta) <= diam S / (b sqrt(1 + theta^2)) (a trial radius) */
-    mpfr_t w;
-    mpfr_init2(w, 53);
-    mpfi_diam_abs(w, S);
-    const double r0 = 1.25 * mpfr_get_d(w, MPFR_RNDU) / (mpfi_get_d(b) * sqrt(1 + hint * hint));
-    mpfr_clear(w);
-    return newton(&f, hint, r0, out) && mpfi_is_strictly_pos(out);
+    return check_newton(head_fn, &f, hint, S, 1.25 / (mpfi_get_d(b) * sqrt(1 + hint * hint)), out) && mpfi_is_strictly_pos(out);
 }
-
-void check_arclength(mpfi_t S, mpfi_srcptr th, mpfi_srcptr b) { arclength(S, th, b); }
 
 int check_link(const check_model *m, int k, mpfi_srcptr th, double hint, mpfi_t delta)
 {
-    fn g = {1, th, m->d2b2[k], NULL, NULL, NULL, NULL};
+    link_ctx g = {th, m->d2b2[k]};
     /* over a wide leader the root spreads by less than the leader's width (|delta'| < 1
        where the benches are shorter than the turn) */
-    mpfr_t w;
-    mpfr_init2(w, 53);
-    mpfi_diam_abs(w, th);
-    const double r0 = mpfr_get_d(w, MPFR_RNDU);
-    mpfr_clear(w);
-    if (!newton(&g, hint, r0, delta)) return 0;
+    if (!check_newton(link_g, &g, hint, th, 1, delta)) return 0;
     return mpfi_is_strictly_pos(delta) && mpfi_cmp(delta, m->pi) < 0 ? 1 : -1;
 }
 
-void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
+void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out, mpfi_ptr bout)
 {
-    /* d delta / d theta = -g_theta / g_delta, g_theta = 4 (2 theta + delta) sin^2(delta / 2) */
-    fn g = {1, th, m->d2b2[k], NULL, NULL, NULL, NULL};
+    /* d delta / d theta = -g_theta / g_delta, g_theta = 4 (2 theta + delta) sin^2(delta / 2);
+       d delta / d b = -g_b / g_delta, g_b = 2 (d / b)^2 / b (g's last term is -(d / b)^2) */
+    link_ctx g = {th, m->d2b2[k]};
     IV(gd); IV(s); IV(h);
-    fn_eval(&g, gd, delta, 1);
+    link_g(&g, gd, delta, 1);
     mpfi_div_ui(h, delta, 2);
     mpfi_sin(s, h);
     mpfi_sqr(s, s);
@@ -347,20 +326,13 @@ void check_link_slope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr d
     mpfi_mul_ui(h, h, 4);
     mpfi_div(out, h, gd);
     mpfi_neg(out, out);
+    if (bout) {
+        mpfi_mul_ui(bout, m->d2b2[k], 2);
+        mpfi_div(bout, bout, m->b);
+        mpfi_div(bout, bout, gd);
+        mpfi_neg(bout, bout);
+    }
     mpfi_clear(gd); mpfi_clear(s); mpfi_clear(h);
-}
-
-void check_link_bslope(const check_model *m, int k, mpfi_srcptr th, mpfi_srcptr delta, mpfi_t out)
-{
-    /* d delta / d b = -g_b / g_delta, g_b = 2 (d / b)^2 / b (g's last term is -(d / b)^2) */
-    fn g = {1, th, m->d2b2[k], NULL, NULL, NULL, NULL};
-    IV(gd);
-    fn_eval(&g, gd, delta, 1);
-    mpfi_mul_ui(out, m->d2b2[k], 2);
-    mpfi_div(out, out, m->b);
-    mpfi_div(out, out, gd);
-    mpfi_neg(out, out);
-    mpfi_clear(gd);
 }
 
 int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t nwhy)
@@ -368,34 +340,20 @@ int check_troupe_init(const dragon_case_t *c, check_troupe *t, char *why, size_t
     memset(t, 0, sizeof *t);
     if (!check_model_init(&t->m, c, why, nwhy)) return 0;
     t->n = t->m.n + 1;
-    t->th = malloc(sizeof(mpfi_t) * (size_t)t->n * 9);
-    if (!t->th) {
-        snprintf(why, nwhy, "out of memory");
-        return 0;
-    }
-    t->x = t->th + t->n;
-    t->y = t->x + t->n;
-    t->sp = t->y + t->n;
-    t->r = t->sp + t->n;
-    t->tx = t->r + t->n;
-    t->ty = t->tx + t->n;
-    t->dr = t->ty + t->n;
-    t->kap = t->dr + t->n;
-    for (int k = 0; k < t->n * 9; ++k) mpfi_init2(t->th[k], CHECK_PREC);
-    return 1;
+    mpfi_t **a[] = {&t->th, &t->x, &t->y, &t->sp, &t->r, &t->tx, &t->ty, &t->dr, &t->kap};
+    return check_ivs_alloc(a, 9, t->n) || check_fail(why, nwhy, "out of memory");
 }
 
 int check_hints_read(const json_t *hints, double *h, int n, const char *name, char *why, size_t nwhy)
 {
-    if ((int)json_array_size(hints) != n) {
-        snprintf(why, nwhy, "hints.%s has %zu values for %d handles", name, json_array_size(hints), n);
-        return 0;
+    if ((int)json_array_size(hints) != n)
+        return check_fail(why, nwhy, "hints.%s has %zu values for %d handles", name, json_array_size(hints), n);
+    for (int k = 0; k < n; ++k) {
+        const char *s = json_string_value(json_array_get(hints, (size_t)k));
+        char *end = NULL;
+        if (s) h[k] = strtod(s, &end);
+        if (!s || *end || !isfinite(h[k])) return check_fail(why, nwhy, "handle %d: the hint is not a finite number", k);
     }
-    for (int k = 0; k < n; ++k)
-        if (!hint_at(hints, k, &h[k])) {
-            snprintf(why, nwhy, "handle %d: the hint is not a finite number", k);
-            return 0;
-        }
     return 1;
 }
 
@@ -426,20 +384,13 @@ int check_compare(mpfi_srcptr val, const char *claimed, mpfi_srcptr tol, int *ba
     else {
         mpfi_sub(d, val, c);
         mpfi_abs(d, d);
-        /* within: sup |d| <= inf tol; outside: inf |d| > sup tol */
+        /* within: sup |d| <= inf tol; outside: inf |d| > sup tol (mpfi_cmp < 0: sup tol < inf |d|, no NaN) */
         mpfr_t a, b;
-        mpfr_init2(a, CHECK_PREC);
-        mpfr_init2(b, CHECK_PREC);
+        mpfr_inits2(CHECK_PREC, a, b, (mpfr_ptr)0);
         mpfi_get_right(a, d);
         mpfi_get_left(b, tol);
-        if (mpfr_lessequal_p(a, b)) r = 1;
-        else {
-            mpfi_get_left(a, d);
-            mpfi_get_right(b, tol);
-            if (mpfr_greater_p(a, b)) r = -1;
-        }
-        mpfr_clear(a);
-        mpfr_clear(b);
+        r = mpfr_lessequal_p(a, b) ? 1 : mpfi_cmp(tol, d) < 0 ? -1 : 0;
+        mpfr_clears(a, b, (mpfr_ptr)0);
     }
     mpfi_clear(c); mpfi_clear(d);
     return r;
@@ -486,18 +437,13 @@ void check_state(const json_t *cert, const dragon_case_t *c, check_result *r)
                 }
             }
             if (!bad && refuted) {
-                if (shown) {
-                    r->accepted = 1;
-                    snprintf(r->why, sizeof r->why, "handle %d %s is proven farther than %s from its claimed value", want_k,
-                             want_q, c->tolerance.text);
-                } else
+                if (shown) check_accept(r, "handle %d %s is proven farther than %s from its claimed value", want_k, want_q, c->tolerance.text);
+                else
                     snprintf(r->why, sizeof r->why, "the witness (handle %d %s) is not proven outside the tolerance %s",
                              want_k, want_q ? want_q : "?", c->tolerance.text);
-            } else if (!bad && !shown) {
-                r->accepted = 1;
-                snprintf(r->why, sizeof r->why, "all %d claimed values proven within %s (%d handles enclosed at %d bits)",
-                         within, c->tolerance.text, st.n, CHECK_PREC);
-            }
+            } else if (!bad && !shown)
+                check_accept(r, "all %d claimed values proven within %s (%d handles enclosed at %d bits)", within, c->tolerance.text, st.n,
+                             CHECK_PREC);
         }
     }
     mpfi_clear(tol);

@@ -17,11 +17,8 @@
  *     e u +- w/2 n and P_{k+1} + e u +- w/2 n, u = (P_{k+1} - P_k) / d_k exactly,
  *     n = u turned by a right angle, P(theta) = b theta (cos theta, sin theta),
  *     so D = dP_k - e du +- w/2 dn, ... with dP_k = P'(Theta_k) J_k);
- *   - a pair is apart over the box when their bounding boxes (over the box, in
- *     doubles rounded outward) are disjoint, or when along one of four fixed
- *     directions v (the benches' axes and normals at c, as doubles: any fixed v
- *     will do) every corner difference v.(B_j - A_i)(t) has one sign for every t, or
- *     every corner of one is outside an edge of the other, the edge turning with it.
+ *   - a pair is apart over the box by check_apart: disjoint bounding boxes (doubles
+ *     rounded outward), corner_pairs or outside_edge below.
  * A pair no test decides is tried on the halves of the box (the halves' own chains, up
  * to the pair's rear handle), down to 1/65536 of it; then the box fails. On a path the
  * boxes are of the head's arc length and the chain is path.c's troupe at the centre and
@@ -33,7 +30,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 #define SPLIT_DEPTH 16
 #define BOX_SPLIT_DEPTH 6
 
@@ -48,26 +44,20 @@ typedef struct sweep_ctx {
     mpfi_srcptr S0;         /* S(theta) = S0 - s on the in-spiral */
 } sweep_ctx;
 
+/* bench form f's intervals one by one, i < 20: C, D, uc, du */
+static mpfi_ptr form_iv(bench_form *f, int i)
+{
+    return i < 8 ? f->C[i / 2][i % 2] : i < 16 ? f->D[i / 2 - 4][i % 2] : i < 18 ? f->uc[i % 2] : f->du[i % 2];
+}
+
 void check_box_init(box_eval *e, int n)
 {
+    mpfi_t **a[] = {&e->thc, &e->Th, &e->J, &e->px, &e->py, &e->dx, &e->dy};
     e->n = n;
-    e->thc = malloc(sizeof(mpfi_t) * (size_t)n * 7);
     e->bf = malloc(sizeof(bench_form) * (size_t)(n - 1));
-    if (!e->thc || !e->bf) { fputs("dragon-check: out of memory\n", stderr); exit(2); } /* no verdict */
-    e->Th = e->thc + n;
-    e->J = e->Th + n;
-    e->px = e->J + n;
-    e->py = e->px + n;
-    e->dx = e->py + n;
-    e->dy = e->dx + n;
-    for (int k = 0; k < 7 * n; ++k) mpfi_init2(e->thc[k], CHECK_PREC);
+    if (!check_ivs_alloc(a, 7, n) || !e->bf) { fputs("dragon-check: out of memory\n", stderr); exit(2); } /* no verdict */
     for (int k = 0; k + 1 < n; ++k)
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 2; ++j) {
-                mpfi_init2(e->bf[k].C[i][j], CHECK_PREC);
-                mpfi_init2(e->bf[k].D[i][j], CHECK_PREC);
-                if (i == 0) { mpfi_init2(e->bf[k].uc[j], CHECK_PREC); mpfi_init2(e->bf[k].du[j], CHECK_PREC); }
-            }
+        for (int i = 0; i < 20; ++i) mpfi_init2(form_iv(&e->bf[k], i), CHECK_PREC);
     mpfi_init2(e->R, CHECK_PREC);
 }
 
@@ -75,30 +65,23 @@ void check_box_clear(box_eval *e)
 {
     for (int k = 0; k < 7 * e->n; ++k) mpfi_clear(e->thc[k]);
     for (int k = 0; k + 1 < e->n; ++k)
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 2; ++j) {
-                mpfi_clear(e->bf[k].C[i][j]);
-                mpfi_clear(e->bf[k].D[i][j]);
-                if (i == 0) { mpfi_clear(e->bf[k].uc[j]); mpfi_clear(e->bf[k].du[j]); }
-            }
+        for (int i = 0; i < 20; ++i) mpfi_clear(form_iv(&e->bf[k], i));
     mpfi_clear(e->R);
     free(e->thc);
     free(e->bf);
 }
 
-/* P(theta) and P'(theta) (check.h) */
-void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
+void check_point(mpfi_t x, mpfi_t y, mpfi_srcptr th, mpfi_srcptr b)
 {
     IV(c); IV(s);
     mpfi_cos(c, th);
     mpfi_sin(s, th);
     mpfi_mul(x, th, c);
     mpfi_mul(y, th, s);
-    mpfi_mul(x, x, m->b);
-    mpfi_mul(y, y, m->b);
+    if (b) { mpfi_mul(x, x, b); mpfi_mul(y, y, b); }
     mpfi_clear(c); mpfi_clear(s);
 }
-void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
+void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, mpfi_srcptr b)
 {
     IV(c); IV(s); IV(t);
     mpfi_cos(c, th);
@@ -107,15 +90,17 @@ void check_tangent(mpfi_t x, mpfi_t y, mpfi_srcptr th, const check_model *m)
     mpfi_sub(x, c, t);
     mpfi_mul(t, th, c);
     mpfi_add(y, s, t);
-    mpfi_mul(x, x, m->b);
-    mpfi_mul(y, y, m->b);
+    if (b) { mpfi_mul(x, x, b); mpfi_mul(y, y, b); }
     mpfi_clear(c); mpfi_clear(s); mpfi_clear(t);
 }
 
-/* bench k's corners from its handles' points (front f, rear r): FL, FR, RR, RL (check.h) */
-void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m, int k)
+/* bench k's corners FL, FR, RR, RL from its handles' points (front f, rear r; linear in them)
+   and its axis u = (r - f) / d_k */
+static void corners(mpfi_t out[4][2], mpfi_t u[2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr rx, mpfi_srcptr ry, const check_model *m,
+                    int k)
 {
-    IV(ux); IV(uy); IV(t);
+    mpfi_ptr ux = u[0], uy = u[1];
+    IV(t);
     mpfi_sub(ux, rx, fx);
     mpfi_sub(uy, ry, fy);
     mpfi_div(ux, ux, m->d[k]);
@@ -133,7 +118,7 @@ void check_corners(mpfi_t out[4][2], mpfi_srcptr fx, mpfi_srcptr fy, mpfi_srcptr
         mpfi_mul(t, ux, m->half_wid[k]);
         if (side > 0) mpfi_add(out[i][1], out[i][1], t); else mpfi_sub(out[i][1], out[i][1], t);
     }
-    mpfi_clear(ux); mpfi_clear(uy); mpfi_clear(t);
+    mpfi_clear(t);
 }
 
 /* an end of x as a double rounded outward: the lower (upper = 0) or the upper */
@@ -147,7 +132,6 @@ static double end_d(mpfi_srcptr x, int upper)
     return isnan(d) ? (upper ? INFINITY : -INFINITY) : d;  /* a NaN end bounds nothing */
 }
 
-/* the spiral's chain over a box (check.h) */
 int check_spiral_box(const check_model *mc, const check_model *m, int ks, const double *hint, int by_b, box_eval *e, char *why,
                      size_t nwhy)
 {
@@ -162,54 +146,43 @@ int check_spiral_box(const check_model *mc, const check_model *m, int ks, const 
         if (rc == 1) mpfi_add(e->thc[k + 1], e->thc[k], Dl);
         int rb = rc == 1 ? check_link(m, k, e->Th[k], hd, Dl) : rc;
         if (rb != 1) {
-            snprintf(why, nwhy, "handle %d: the link's root over the box is not proven%s", k + 1,
-                     rb < 0 ? " inside (0, pi)" : " (no interval Newton step contracted)");
-            ok = 0;
+            ok = check_fail(why, nwhy, "handle %d: the link's root over the box is not proven%s", k + 1,
+                            rb < 0 ? " inside (0, pi)" : " (no interval Newton step contracted)");
             break;
         }
-        check_link_slope(m, k, e->Th[k], Dl, t);
+        check_link_slope(m, k, e->Th[k], Dl, t, by_b ? u : NULL);
         mpfi_add_ui(t, t, 1);
         mpfi_mul(e->J[k + 1], e->J[k], t);
-        if (by_b) { /* + d delta / d b */
-            check_link_bslope(m, k, e->Th[k], Dl, t);
-            mpfi_add(e->J[k + 1], e->J[k + 1], t);
-        }
+        if (by_b) mpfi_add(e->J[k + 1], e->J[k + 1], u); /* + d delta / d b */
         mpfi_mul(t, e->J[k + 1], e->R);
         mpfi_add(t, t, e->thc[k + 1]);
         mpfi_add(u, e->Th[k], Dl);
-        if (mpfi_intersect(e->Th[k + 1], t, u) != 0 || mpfi_is_empty(e->Th[k + 1])) {
-            snprintf(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
-            ok = 0;
-        }
+        if (mpfi_intersect(e->Th[k + 1], t, u) != 0 || mpfi_is_empty(e->Th[k + 1]))
+            ok = check_fail(why, nwhy, "handle %d: the box chain's two enclosures do not meet", k + 1);
     }
     for (int k = ks; ok && k < n; ++k) { /* P(theta_k(c)), P'(Theta_k) J_k (+ P / b = theta (cos, sin) in b) */
-        check_point(e->px[k], e->py[k], e->thc[k], mc);
-        check_tangent(e->dx[k], e->dy[k], e->Th[k], m);
+        check_point(e->px[k], e->py[k], e->thc[k], mc->b);
+        check_tangent(e->dx[k], e->dy[k], e->Th[k], m->b);
         mpfi_mul(e->dx[k], e->dx[k], e->J[k]);
         mpfi_mul(e->dy[k], e->dy[k], e->J[k]);
         if (by_b) {
-            mpfi_cos(t, e->Th[k]);
-            mpfi_mul(t, t, e->Th[k]);
+            check_point(t, u, e->Th[k], NULL);
             mpfi_add(e->dx[k], e->dx[k], t);
-            mpfi_sin(t, e->Th[k]);
-            mpfi_mul(t, t, e->Th[k]);
-            mpfi_add(e->dy[k], e->dy[k], t);
+            mpfi_add(e->dy[k], e->dy[k], u);
         }
     }
     mpfi_clear(t); mpfi_clear(u); mpfi_clear(Dl);
     return ok;
 }
 
-/* The chain over [a, b] (the spiral's, or the troupe on a path: at the centre, then over
-   the box with the centre's mean-value cut) and, for a collision sweep, the benches' forms;
-   0 with why if an enclosure fails. hints: the solver's angles or arc lengths at the centre. */
-static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const double *hint, box_eval *e, char *why, size_t nwhy)
+/* The chain over [a, b] (the spiral's, or the troupe on a path: at the centre cm, a point of
+   [a, b], then over the box with the centre's mean-value cut) and, for a collision sweep, the
+   benches' forms; 0 with why if an enclosure fails. hints: the solver's angles or arc lengths
+   at the centre. */
+static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, mpfr_srcptr cm, const double *hint, box_eval *e, char *why,
+                    size_t nwhy)
 {
     const int n = e->n;
-    mpfr_t cm;
-    mpfr_init2(cm, CHECK_PREC + 8);
-    mpfr_add(cm, a, b, MPFR_RNDN); /* a point of [a, b]: R below is taken from it */
-    mpfr_div_2ui(cm, cm, 1, MPFR_RNDN);
     IV(t); IV(u);
     mpfi_interv_fr(e->Th[0], a, b);
     mpfi_sub_fr(e->R, e->Th[0], cm);  /* the offsets theta_0 - c, whatever c's rounding */
@@ -236,10 +209,7 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
             /* handle ks on the in-spiral over the whole box (s < 0): its angle there, at the
                centre, and d theta / d s0 = -r_ks / S'(theta) (S = S0 - s); then the rest by
                the spiral's link (the path's first root behind, check_path_plain0) */
-            mpfi_get_right(stop, bt.th[ks]);
-            int in = mpfr_sgn(stop) < 0;
-            mpfi_get_right(stop, ct.th[ks]);
-            in = in && mpfr_sgn(stop) < 0;
+            int in = mpfi_is_strictly_neg(bt.th[ks]) && mpfi_is_strictly_neg(ct.th[ks]);
             double th0 = 0;
             for (int i = 0; in && i < 2; ++i) {
                 mpfi_sub(u, x->S0, i ? bt.th[ks] : ct.th[ks]);
@@ -247,10 +217,7 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
                      check_spiral_angle(x->m0->b, u, th0, i ? e->Th[ks] : e->thc[ks]);
             }
             if (!in) continue;  /* not proven on it: pass 1 */
-            mpfi_sqr(t, e->Th[ks]);
-            mpfi_add_ui(t, t, 1);
-            mpfi_sqrt(t, t);
-            mpfi_mul(t, t, x->m0->b);
+            check_sprime(t, e->Th[ks], x->m0->b);
             mpfi_div(e->J[ks], bt.r[ks], t);
             mpfi_neg(e->J[ks], e->J[ks]);
             break;
@@ -264,17 +231,13 @@ static int eval_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const doub
         }
         if (ok && ks < n - 1) ok = check_spiral_box(x->m0, x->m0, ks, NULL, 0, e, why, nwhy);
         for (int k = ks + 1; ok && x->tau && k < n; ++k) { /* r_k = -S'(theta_k) J_k there */
-            mpfi_sqr(t, e->Th[k]);
-            mpfi_add_ui(t, t, 1);
-            mpfi_sqrt(t, t);
-            mpfi_mul(t, t, x->m0->b);
+            check_sprime(t, e->Th[k], x->m0->b);
             mpfi_mul(t, t, e->J[k]);
             mpfi_neg(bt.r[k], t);
         }
     }
     if (ok && !x->tau) check_box_forms(x->m, e);
     mpfi_clear(t); mpfi_clear(u);
-    mpfr_clear(cm);
     return ok;
 }
 
@@ -285,19 +248,9 @@ void check_box_forms(const check_model *m, box_eval *e)
     for (int k = 0; k + 1 < e->n; ++k) {
         bench_form *f = &e->bf[k];
         mpfi_srcptr px = e->px[k], py = e->py[k], qx = e->px[k + 1], qy = e->py[k + 1];
-        check_corners(f->C, px, py, qx, qy, m, k);
-        /* the corners are linear in (P_k, P_{k+1}) (u is their difference over d_k and
-           n is u turned), so their derivatives are the same map of the handles'
-           derivatives: dP_k - e du +- w/2 dn with du = (dP_{k+1} - dP_k) / d_k */
-        check_corners(f->D, e->dx[k], e->dy[k], e->dx[k + 1], e->dy[k + 1], m, k);
-        mpfi_sub(f->uc[0], qx, px);
-        mpfi_div(f->uc[0], f->uc[0], m->d[k]);
-        mpfi_sub(f->uc[1], qy, py);
-        mpfi_div(f->uc[1], f->uc[1], m->d[k]);
-        mpfi_sub(f->du[0], e->dx[k + 1], e->dx[k]);
-        mpfi_div(f->du[0], f->du[0], m->d[k]);
-        mpfi_sub(f->du[1], e->dy[k + 1], e->dy[k]);
-        mpfi_div(f->du[1], f->du[1], m->d[k]);
+        corners(f->C, f->uc, px, py, qx, qy, m, k);
+        /* the corners are linear in (P_k, P_{k+1}): D, du the same map of their derivatives (the header) */
+        corners(f->D, f->du, e->dx[k], e->dy[k], e->dx[k + 1], e->dy[k + 1], m, k);
         f->bb[0] = f->bb[2] = INFINITY;
         f->bb[1] = f->bb[3] = -INFINITY;
         for (int i = 0; i < 4; ++i)
@@ -323,31 +276,25 @@ void check_box_forms(const check_model *m, box_eval *e)
 static int ratios_below(const sweep_ctx *x, int n, char *why, size_t nwhy)
 {
     IV(q);
-    mpfr_t hi, lim;
-    mpfr_inits2(CHECK_PREC, hi, lim, (mpfr_ptr)0);
-    mpfi_get_left(lim, x->tau);
     int ok = 1;
     for (int k = 0; ok && k < n; ++k) {
         mpfi_abs(q, x->bt->r[k]);
-        mpfi_get_right(hi, q);
-        ok = mpfr_less_p(hi, lim);  /* false for a NaN */
+        ok = mpfi_cmp(q, x->tau) < 0;  /* sup |r_k| < inf tau; false for a NaN */
         if (!ok) snprintf(why, nwhy, "handle %d: its speed ratio is not proven below the bound", k);
     }
     mpfi_clear(q);
-    mpfr_clears(hi, lim, (mpfr_ptr)0);
     return ok;
 }
 
-/* scratch for the projections (the program is one thread) */
-static mpfi_t P_p, P_q, P_dv, P_R;
-static int P_ready;
-
+/* scratch for the pair tests, initialised once (the program is one thread; they run for every pair) */
+static mpfi_t P_p, P_q, P_dv, oc[2], od[2], ob[2], g0, g1, t1, t2, xa, xe;
 static void scratch(void)
 {
-    if (!P_ready) {
-        mpfi_init2(P_p, CHECK_PREC); mpfi_init2(P_q, CHECK_PREC); mpfi_init2(P_dv, CHECK_PREC); mpfi_init2(P_R, CHECK_PREC);
-        P_ready = 1;
-    }
+    static int ready;
+    if (ready) return;
+    mpfi_ptr all[] = {P_p, P_q, P_dv, oc[0], oc[1], od[0], od[1], ob[0], ob[1], g0, g1, t1, t2, xa, xe};
+    for (size_t i = 0; i < sizeof all / sizeof *all; ++i) mpfi_init2(all[i], CHECK_PREC);
+    ready = 1;
 }
 
 /* the same offset t moves both benches (both forms are in the head's angle): v.(B_j(t)
@@ -356,7 +303,6 @@ static void scratch(void)
 static int corner_pairs(const bench_form *A, const bench_form *B, const double v[2], mpfi_srcptr R)
 {
     scratch();
-    mpfi_set(P_R, R);
     int pos = 1, neg = 1;
     for (int i = 0; i < 4 && (pos || neg); ++i)
         for (int j = 0; j < 4 && (pos || neg); ++j) {
@@ -370,7 +316,7 @@ static int corner_pairs(const bench_form *A, const bench_form *B, const double v
             mpfi_sub(P_q, B->D[j][1], A->D[i][1]);
             mpfi_mul_d(P_q, P_q, v[1]);
             mpfi_add(P_dv, P_dv, P_q);
-            mpfi_mul(P_dv, P_dv, P_R);
+            mpfi_mul(P_dv, P_dv, R);
             mpfi_add(P_p, P_p, P_dv);
             pos = pos && mpfi_is_strictly_pos(P_p);
             neg = neg && mpfi_is_strictly_neg(P_p);
@@ -387,15 +333,6 @@ static int corner_pairs(const bench_form *A, const bench_form *B, const double v
 static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_srcptr R)
 {
     scratch();
-    mpfi_set(P_R, R);
-    static mpfi_t oc[2], od[2], ob[2], g0, g1, t1, t2, xa, xe;
-    static int ready;
-    if (!ready) {
-        for (int j = 0; j < 2; ++j) { mpfi_init2(oc[j], CHECK_PREC); mpfi_init2(od[j], CHECK_PREC); mpfi_init2(ob[j], CHECK_PREC); }
-        mpfi_init2(g0, CHECK_PREC); mpfi_init2(g1, CHECK_PREC); mpfi_init2(t1, CHECK_PREC); mpfi_init2(t2, CHECK_PREC);
-        mpfi_init2(xa, CHECK_PREC); mpfi_init2(xe, CHECK_PREC);
-        ready = 1;
-    }
     /* o = +-n = +-(-uy, ux) or +-u, at the centre and its derivative */
     const int sg = (e == 1 || e == 3) ? -1 : 1;
     if (e < 2) {
@@ -408,7 +345,7 @@ static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_sr
     if (sg < 0)
         for (int j = 0; j < 2; ++j) { mpfi_neg(oc[j], oc[j]); mpfi_neg(od[j], od[j]); }
     for (int j = 0; j < 2; ++j) { /* o over the box: oc + od R */
-        mpfi_mul(ob[j], od[j], P_R);
+        mpfi_mul(ob[j], od[j], R);
         mpfi_add(ob[j], ob[j], oc[j]);
     }
     const int E = e == 1 ? 1 : e == 2 ? 2 : 0;
@@ -419,9 +356,9 @@ static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_sr
             mpfi_sub(t1, A->C[i][j], B->C[E][j]);
             mpfi_mul(t1, t1, oc[j]);
             mpfi_add(g0, g0, t1);            /* o(0).(A_i(0) - E(0)) */
-            mpfi_mul(xa, A->D[i][j], P_R);
+            mpfi_mul(xa, A->D[i][j], R);
             mpfi_add(xa, xa, A->C[i][j]);    /* A_i over the box */
-            mpfi_mul(xe, B->D[E][j], P_R);
+            mpfi_mul(xe, B->D[E][j], R);
             mpfi_add(xe, xe, B->C[E][j]);    /* E over the box */
             mpfi_sub(t1, xa, xe);
             mpfi_mul(t1, t1, od[j]);
@@ -430,7 +367,7 @@ static int outside_edge(const bench_form *A, const bench_form *B, int e, mpfi_sr
             mpfi_add(g1, g1, t1);
             mpfi_add(g1, g1, t2);            /* g_i' over the box */
         }
-        mpfi_mul(g1, g1, P_R);
+        mpfi_mul(g1, g1, R);
         mpfi_add(g0, g0, g1);
         if (!mpfi_is_strictly_pos(g0)) return 0;
     }
@@ -450,12 +387,6 @@ int check_apart(const bench_form *A, const bench_form *B, mpfi_srcptr R)
     return sep;
 }
 
-static int pair_filtered(int k, int m, const int ex[2], const int only[2])
-{
-    if (only[0] >= 0) return !(k == only[0] && m == only[1]);
-    return ex[0] >= 0 && k == ex[0] && m == ex[1];
-}
-
 /* the midpoint of [a, b] (exact at the extra bits) and the solver's hints there */
 static int centre_hints(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, mpfr_t mid, double *h, int n)
 {
@@ -472,7 +403,7 @@ static int pair_by_halves(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, int 
     check_box_init(&e, m + 2);
     double *h = malloc(sizeof(double) * (size_t)(m + 2));
     mpfr_t mid;
-    int ok = centre_hints(x, a, b, mid, h, m + 2) && eval_box(x, a, b, h, &e, why, nwhy);
+    int ok = centre_hints(x, a, b, mid, h, m + 2) && eval_box(x, a, b, mid, h, &e, why, nwhy);
     int res = ok && check_apart(&e.bf[k], &e.bf[m], e.R);
     check_box_clear(&e);
     free(h);
@@ -493,27 +424,22 @@ static int check_box(const sweep_ctx *x, mpfr_srcptr a, mpfr_srcptr b, const int
     mpfr_t mid;
     int ok = centre_hints(x, a, b, mid, h, N + 1);
     if (!ok) snprintf(why, nwhy, "the solver gives no chain to start from");
-    else if (!eval_box(x, a, b, h, e, why, nwhy) || (x->tau && !ratios_below(x, N + 1, why, nwhy))) {
-        ok = depth > 0 && check_box(x, a, mid, exk, onk, depth - 1, e, h, st, why, nwhy) &&
-             check_box(x, mid, b, exk, onk, depth - 1, e, h, st, why, nwhy);
-        mpfr_clear(mid);
-        return ok;
-    }
+    const int halves = ok && (!eval_box(x, a, b, mid, h, e, why, nwhy) || (x->tau && !ratios_below(x, N + 1, why, nwhy)));
+    if (halves) ok = depth > 0 && check_box(x, a, mid, exk, onk, depth - 1, e, h, st, why, nwhy) &&
+                     check_box(x, mid, b, exk, onk, depth - 1, e, h, st, why, nwhy);
     mpfr_clear(mid);
-    if (!ok) return 0;
+    if (!ok || halves) return ok;
     st->boxes++;
     char w2[512] = "";
     for (int k = 0; ok && !x->tau && k < N; ++k)
         for (int m = k + 2; ok && m < N; ++m) {
-            if (pair_filtered(k, m, exk, onk)) continue;
+            if (onk[0] >= 0 ? !(k == onk[0] && m == onk[1]) : k == exk[0] && m == exk[1]) continue; /* only that pair, or not ex */
             st->pairs++;
             if (check_apart(&e->bf[k], &e->bf[m], e->R)) continue;
             st->halved++;
-            if (!pair_by_halves(x, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2)) {
-                snprintf(why, nwhy, "benches %d and %d are not proven apart (down to 1/%d of the box)%s%s", k, m, 1 << SPLIT_DEPTH,
-                         w2[0] ? ": " : "", w2);
-                ok = 0;
-            }
+            if (!pair_by_halves(x, a, b, k, m, SPLIT_DEPTH, w2, sizeof w2))
+                ok = check_fail(why, nwhy, "benches %d and %d are not proven apart (down to 1/%d of the box)%s%s", k, m, 1 << SPLIT_DEPTH,
+                                w2[0] ? ": " : "", w2);
         }
     return ok;
 }
@@ -549,13 +475,11 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     if ((ex && !json_is_null(ex) && !(json_array_size(ex) == 2 && check_json_int(json_array_get(ex, 0), 0, nbench - 1, &exk[0]) &&
                                       check_json_int(json_array_get(ex, 1), 0, nbench - 1, &exk[1]))) ||
         (only && !json_is_null(only) && !(json_array_size(only) == 2 && check_json_int(json_array_get(only, 0), 0, nbench - 1, &onk[0]) &&
-                                          check_json_int(json_array_get(only, 1), 0, nbench - 1, &onk[1])))) {
-        snprintf(why, nwhy, "the sweep's pair filter is not two benches");
-        return 0;
-    }
+                                          check_json_int(json_array_get(only, 1), 0, nbench - 1, &onk[1]))))
+        return check_fail(why, nwhy, "the sweep's pair filter is not two benches");
     const size_t nb = json_array_size(boxes);
-    if (!json_is_array(boxes) || nb == 0) { snprintf(why, nwhy, "the sweep has no boxes"); return 0; }
-    if (mpfi_nan_p(need) || !mpfi_bounded_p(need)) { snprintf(why, nwhy, "the range to cover is not enclosed"); return 0; }
+    if (!json_is_array(boxes) || nb == 0) return check_fail(why, nwhy, "the sweep has no boxes");
+    if (mpfi_nan_p(need) || !mpfi_bounded_p(need)) return check_fail(why, nwhy, "the range to cover is not enclosed");
     mpfr_t a, b, prev, lo, hi;
     mpfr_inits2(CHECK_PREC, a, b, prev, lo, hi, (mpfr_ptr)0);
     mpfi_get_left(lo, need);
@@ -570,22 +494,16 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
     int ok = check_model_init(&mdl, c, why, nwhy);
     if (P) ok = check_troupe_init(c, &ct, why, nwhy) & check_troupe_init(c, &bt, why, nwhy) & ok; /* all three to clear */
     for (size_t i = 0; ok && i < nb; ++i) {
-        if (!box_ends(boxes, i, a, b, &sa, &sb)) {
-            snprintf(why, nwhy, "box %zu is not two numbers lo < hi, each exact at %d bits", i, CHECK_PREC);
-            ok = 0;
-        } else if (i == 0 && (mpfr_greater_p(a, lo) || ((strict & 1) && mpfr_equal_p(a, lo)))) {
-            snprintf(why, nwhy, "the first box starts above the range's lower end%s", strict & 1 ? " or at it" : "");
-            ok = 0;
-        } else if (i > 0 && mpfr_greater_p(a, prev)) {
-            snprintf(why, nwhy, "a gap between box %zu and box %zu", i - 1, i);
-            ok = 0;
-        }
+        if (!box_ends(boxes, i, a, b, &sa, &sb))
+            ok = check_fail(why, nwhy, "box %zu is not two numbers lo < hi, each exact at %d bits", i, CHECK_PREC);
+        else if (i == 0 && (mpfr_greater_p(a, lo) || ((strict & 1) && mpfr_equal_p(a, lo))))
+            ok = check_fail(why, nwhy, "the first box starts above the range's lower end%s", strict & 1 ? " or at it" : "");
+        else if (i > 0 && mpfr_greater_p(a, prev))
+            ok = check_fail(why, nwhy, "a gap between box %zu and box %zu", i - 1, i);
         mpfr_set(prev, b, MPFR_RNDN);
     }
-    if (ok && (mpfr_less_p(prev, hi) || ((strict & 2) && mpfr_equal_p(prev, hi)))) {
-        snprintf(why, nwhy, "the last box ends below the range's upper end%s", strict & 2 ? " or at it" : "");
-        ok = 0;
-    }
+    if (ok && (mpfr_less_p(prev, hi) || ((strict & 2) && mpfr_equal_p(prev, hi))))
+        ok = check_fail(why, nwhy, "the last box ends below the range's upper end%s", strict & 2 ? " or at it" : "");
     if (ok && pitch) check_model_set_pitch(&mdl, pitch);
     const int n = c->model.benches + 1;
     double *h = malloc(sizeof(double) * (size_t)n);
@@ -606,10 +524,8 @@ int check_sweep(const dragon_case_t *c0, const check_path *P, const json_t *swee
         box_ends(boxes, i, a, b, &sa, &sb);
         if (mpfr_less_p(b, lo) || mpfr_greater_p(a, hi)) continue;  /* wholly outside the range: not needed */
         char w2[700] = "";
-        if (!check_box(&x, a, b, exk, onk, BOX_SPLIT_DEPTH, &e, h, st, w2, sizeof w2)) {
-            snprintf(why, nwhy, "box %zu [%s, %s]: %s", i, sa, sb, w2);
-            ok = 0;
-        }
+        if (!check_box(&x, a, b, exk, onk, BOX_SPLIT_DEPTH, &e, h, st, w2, sizeof w2))
+            ok = check_fail(why, nwhy, "box %zu [%s, %s]: %s", i, sa, sb, w2);
     }
     check_box_clear(&e);
     free(h);

@@ -13,22 +13,16 @@
  * by its cosine (a dot product) and the sign of its sine (a cross product), proven.
  */
 #include "check.h"
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <dragon/uturn.h>
-
-#define IV(name) mpfi_t name; mpfi_init2(name, CHECK_PREC)
 
 /* the angle from unit u to unit w, clockwise (cw = 1) or counter-clockwise: 0 when its
    sine's sign is not proven */
 static int turn(mpfi_t out, mpfi_t u[2], mpfi_t w[2], int cw, mpfi_srcptr pi)
 {
     IV(c); IV(s); IV(t);
-    mpfi_mul(c, u[0], w[0]);
-    mpfi_mul(t, u[1], w[1]);
-    mpfi_add(c, c, t);
+    check_dot(c, u[0], u[1], w[0], w[1]);
     mpfi_mul(s, u[0], w[1]);
     mpfi_mul(t, u[1], w[0]);
     mpfi_sub(s, s, t); /* sin of the ccw angle */
@@ -61,19 +55,9 @@ int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, cons
     mpfi_div(u->b, p, u->pi);
     mpfi_div_ui(u->b, u->b, 2);
     mpfi_div(u->tha, R, u->b);
-    mpfi_cos(c, u->tha);
-    mpfi_sin(s, u->tha);
-    mpfi_mul(t, u->b, u->tha);
-    mpfi_mul(u->A[0], t, c);
-    mpfi_mul(u->A[1], t, s);
-    /* P' / b = (cos - theta sin, sin + theta cos); T = -P' / |P'| */
-    mpfi_mul(t, u->tha, s);
-    mpfi_sub(u->T[0], c, t);
-    mpfi_mul(t, u->tha, c);
-    mpfi_add(u->T[1], s, t);
-    mpfi_sqr(n, u->tha);
-    mpfi_add_ui(n, n, 1);
-    mpfi_sqrt(n, n);
+    check_point(u->A[0], u->A[1], u->tha, u->b);
+    check_tangent(u->T[0], u->T[1], u->tha, NULL); /* P' / b; T = -P' / |P'| */
+    check_sprime(n, u->tha, NULL);
     for (int i = 0; i < 2; ++i) {
         mpfi_div(u->T[i], u->T[i], n);
         mpfi_neg(u->T[i], u->T[i]);
@@ -81,10 +65,8 @@ int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, cons
     mpfi_set(u->N[0], u->T[1]);
     mpfi_neg(u->N[1], u->T[0]);
     /* s = r1 + r2 = -|A|^2 / (A.N) */
-    mpfi_mul(t, u->A[0], u->N[0]);
-    mpfi_mul(s, u->A[1], u->N[1]);
-    mpfi_add(t, t, s); /* A.N */
-    if (ok && !mpfi_is_strictly_neg(t)) { snprintf(why, nwhy, "the entry's normal is not proven to point to the centre's side"); ok = 0; }
+    check_dot(t, u->A[0], u->A[1], u->N[0], u->N[1]); /* A.N */
+    if (ok && !mpfi_is_strictly_neg(t)) ok = check_fail(why, nwhy, "the entry's normal is not proven to point to the centre's side");
     mpfi_sqr(s, u->A[0]);
     mpfi_sqr(c, u->A[1]);
     mpfi_add(s, s, c);
@@ -95,8 +77,7 @@ int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, cons
     mpfi_mul(u->r1, q, u->r2);
     mpfi_t w[2], v[2];
     for (int i = 0; i < 2; ++i) {
-        mpfi_init2(w[i], CHECK_PREC);
-        mpfi_init2(v[i], CHECK_PREC);
+        mpfi_init2(w[i], CHECK_PREC); mpfi_init2(v[i], CHECK_PREC);
         mpfi_mul(t, u->r1, u->N[i]);
         mpfi_add(u->C1[i], u->A[i], t);
         mpfi_mul(t, u->r2, u->N[i]);
@@ -109,14 +90,14 @@ int check_uturn_init(check_uturn *u, const char *pitch, const char *radius, cons
         mpfi_sub(w[i], u->C2[i], u->C1[i]);
         mpfi_div(w[i], w[i], s);
     }
-    if (ok && !turn(u->a1, v, w, 1, u->pi)) { snprintf(why, nwhy, "arc 1's sweep is not proven"); ok = 0; }
+    if (ok && !turn(u->a1, v, w, 1, u->pi)) ok = check_fail(why, nwhy, "arc 1's sweep is not proven");
     /* arc 2: from Tp - C2, along (C1 - C2) / s, to B - C2 = r2 N, counter-clockwise */
     for (int i = 0; i < 2; ++i) {
         mpfi_neg(v[i], w[i]);
         mpfi_set(u->V2[i], v[i]);
         mpfi_set(w[i], u->N[i]);
     }
-    if (ok && !turn(u->a2, v, w, 0, u->pi)) { snprintf(why, nwhy, "arc 2's sweep is not proven"); ok = 0; }
+    if (ok && !turn(u->a2, v, w, 0, u->pi)) ok = check_fail(why, nwhy, "arc 2's sweep is not proven");
     check_arclength(u->Sa, u->tha, u->b);
     mpfi_mul(u->len1, u->r1, u->a1);
     mpfi_mul(u->len2, u->r2, u->a2);
@@ -144,12 +125,12 @@ void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result 
     IV(tol);
     int inside = 0, outside = 0, claimed = 0, bad = 0;
     const char *out_name = "";
-    if (ok && !check_decimal(tol, c->tolerance.text)) { snprintf(r->why, sizeof r->why, "the tolerance is not a decimal"); ok = 0; }
+    if (ok && !check_decimal(tol, c->tolerance.text)) ok = check_fail(r->why, sizeof r->why, "the tolerance is not a decimal");
     for (int i = 0; ok && i < 3; ++i) {
         if (!qs[i].n->present) continue;
         ++claimed;
         const int w = check_compare(qs[i].v, qs[i].n->text, tol, &bad);
-        if (bad) { snprintf(r->why, sizeof r->why, "%s is not a decimal", qs[i].name); ok = 0; break; }
+        if (bad) { ok = check_fail(r->why, sizeof r->why, "%s is not a decimal", qs[i].name); break; }
         inside += w > 0;
         if (w < 0 && !outside++) out_name = qs[i].name;
     }
@@ -162,11 +143,9 @@ void check_uturn_claim(const json_t *cert, const dragon_case_t *c, check_result 
         else if (refuted && outside)
             snprintf(r->why, sizeof r->why, "%s proven outside the claim +- %s: length = %s (the S-curve derived at %d bits)", out_name,
                      c->tolerance.text, buf, CHECK_PREC);
-        else {
-            snprintf(r->why, sizeof r->why, "the S-curve (length = %s) does not show the verdict: %d of %d claimed values proven inside, %d outside",
-                     buf, inside, claimed, outside);
-            ok = 0;
-        }
+        else
+            ok = check_fail(r->why, sizeof r->why, "the S-curve (length = %s) does not show the verdict: %d of %d claimed values proven "
+                            "inside, %d outside", buf, inside, claimed, outside);
     }
     r->accepted = ok;
     mpfi_clear(tol);
