@@ -123,6 +123,9 @@ if(DRAGON_VERIFY)
   # the independent checker against dragon-verify's certificates (check/)
   dragon_test(test_check SOURCES test_check.cpp LIBS dragon::dragon PkgConfig::JANSSON LABELS "verify;sanitize")
   add_dependencies(test_check dragon-verify dragon-check)
+  # the checker's box chains against its point chains, and its ratios' derivatives against
+  # their difference quotients (linked with check/'s code, not with verify/'s)
+  dragon_test(test_check_chain SOURCES test_check_chain.cpp LIBS dragon_check_core LABELS "verify;sanitize")
   target_compile_definitions(test_check PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>" DRAGON_CHECK_BIN="$<TARGET_FILE:dragon-check>")
   # every shipped case's certificate re-checked (issue #27's "done when"; ~10 min on
   # 2 cores: a sweep costs the checker 30-60 times its proof)

@@ -713,7 +713,9 @@ BOOST_AUTO_TEST_CASE(audit_claims_on_random_paths_are_accepted)
     }
     BOOST_TEST_MESSAGE(accepted << " accepted, " << unchecked << " not checked");
     BOOST_CHECK_EQUAL(rejected, 0);
-    BOOST_CHECK_GE(accepted, 12);  // the state and collision_at claims: half the kinds
+    BOOST_CHECK_EQUAL(unchecked, 0);  // every kind the random-path audit draws is checked,
+    BOOST_CHECK_EQUAL(accepted, std::stoi(sh("ls " + d.path + "/*.json | wc -l").out));  // and every certificate accepted
+    BOOST_CHECK_GE(accepted, 20);
 }
 
 namespace {
