@@ -128,7 +128,7 @@ if(DRAGON_VERIFY)
   dragon_test(test_check_chain SOURCES test_check_chain.cpp LIBS dragon_check_core LABELS "verify;sanitize")
   target_compile_definitions(test_check PRIVATE DRAGON_VERIFY_BIN="$<TARGET_FILE:dragon-verify>" DRAGON_CHECK_BIN="$<TARGET_FILE:dragon-check>")
   # every shipped case's certificate re-checked and accepted, none left unchecked (issue
-  # #27's "done when"; ~12 min on 2 cores: a sweep costs the checker 20-35 times its proof)
+  # #27's "done when"; ~12 min on 2 cores: a sweep costs the checker 16-35 times its proof)
   add_test(NAME shipped_certificates COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-certificates.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(shipped_certificates PROPERTIES LABELS "long" TIMEOUT 3600
                        PASS_REGULAR_EXPRESSION "check-certificates: [0-9]+ certificates, [0-9]+ accepted, 0 rejected, 0 not checked")
