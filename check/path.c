@@ -197,37 +197,39 @@ static int piece_eval(const piece *q, mpfi_srcptr J, mpfi_ptr p[2], mpfi_ptr t[2
             mpfi_add(p[i], p[i], q->p[i]);
             mpfi_set(t[i], q->u[i]);
         }
-        mpfi_set_ui(kap, 0);
+        if (kap) mpfi_set_ui(kap, 0);
     } else if (q->kind == DRAGON_ARC) {
         mpfi_div(a, a, q->r);
         if (q->sg < 0) mpfi_neg(a, a);
         arc_at(q, a, p, t);
-        mpfi_ui_div(kap, 1, q->r);
+        if (kap) mpfi_ui_div(kap, 1, q->r);
     } else {
         if (q->sg < 0) mpfi_neg(a, a);
         mpfi_add(a, a, q->S0); /* S = S0 + dir (s - s0) */
         ok = mpfi_is_strictly_pos(a) && check_spiral_angle(q->r, a, theta_hint(mpfi_get_d(q->r), mpfi_get_d(a)), th);
         if (ok) spiral_at(q, th, p, t);
-        mpfi_sqr(th, th);
-        mpfi_add_ui(a, th, 1);
-        mpfi_add_ui(th, th, 2);
-        mpfi_div(kap, th, a);
-        mpfi_sqrt(a, a);
-        mpfi_div(kap, kap, a);
-        mpfi_div(kap, kap, q->r);
+        if (kap) { /* (2 + th^2) / ((1 + th^2) S'(th)) */
+            check_sprime(a, th, q->r);
+            mpfi_sqr(th, th);
+            mpfi_add_ui(kap, th, 1);
+            mpfi_mul(a, a, kap);
+            mpfi_add_ui(th, th, 2);
+            mpfi_div(kap, th, a);
+        }
     }
-    if (q->sg < 0) mpfi_neg(kap, kap);
+    if (kap && q->sg < 0) mpfi_neg(kap, kap);
     mpfi_clear(a); mpfi_clear(th);
     return ok;
 }
 
 /* The point p, unit tangent t and signed curvature kap over the arc lengths X: the hull over
-   the pieces X meets (at a joint the curvature of either side); 0 if X is not inside the
-   path or a spiral angle is not proven. */
+   the pieces X meets (at a joint the curvature of either side; kap NULL: not asked); 0 if X
+   is not inside the path or a spiral angle is not proven. */
 static int path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p[2], mpfi_ptr t[2], mpfi_ptr kap)
 {
     IV(J); IV(dom);
     mpfi_t v[5]; /* one piece's p, t, kap */
+    const int nv = kap ? 5 : 4;
     for (int i = 0; i < 5; ++i) mpfi_init2(v[i], CHECK_PREC);
     mpfi_ptr pq[2] = {v[0], v[1]}, tq[2] = {v[2], v[3]}, all[5] = {p[0], p[1], t[0], t[1], kap};
     mpfi_interv_fr(dom, P->lo, P->hi);
@@ -236,8 +238,8 @@ static int path_eval(const check_path *P, mpfi_srcptr X, mpfi_ptr p[2], mpfi_ptr
         mpfi_interv_fr(dom, P->q[j].lo, P->q[j].hi);
         mpfi_intersect(J, X, dom);
         if (mpfi_is_empty(J)) continue;
-        ok = piece_eval(&P->q[j], J, pq, tq, v[4]);
-        for (int i = 0; ok && i < 5; ++i) {
+        ok = piece_eval(&P->q[j], J, pq, tq, kap ? v[4] : NULL);
+        for (int i = 0; ok && i < nv; ++i) {
             if (any) mpfi_union(all[i], all[i], v[i]);
             else mpfi_set(all[i], v[i]);
         }
@@ -352,7 +354,7 @@ static void link_fn(void *ctx, mpfi_t out, mpfi_srcptr X, int deriv)
     mpfi_ptr pp[2] = {p[0], p[1]}, tp[2] = {t[0], t[1]};
     IV(e); IV(c);
     for (int i = 0; i < 2; ++i) { mpfi_init2(p[i], CHECK_PREC); mpfi_init2(t[i], CHECK_PREC); mpfi_init2(q[i], CHECK_PREC); }
-    if (!path_eval(x->P, X, pp, tp, e)) {
+    if (!path_eval(x->P, X, pp, tp, NULL)) { /* F, F' need no curvature */
         x->fail = 1;
         mpfi_interv_d(out, -INFINITY, INFINITY); /* no knowledge: no sign, no Newton step */
     } else {
@@ -470,7 +472,9 @@ static int same_piece(const check_path *P, mpfi_srcptr Sk, mpfi_srcptr d, mpfi_t
     IV(c); IV(lo);
     for (int j = 0; j < P->n && !ok; ++j) {
         const piece *q = &P->q[j];
-        if (q->kind == DRAGON_SPIRAL) continue;
+        mpfi_interv_fr(lo, P->hi, P->hi);
+        if (j + 1 < P->n) mpfi_set(lo, P->q[j + 1].s0);
+        if (q->kind == DRAGON_SPIRAL || !(mpfi_cmp(q->s0, Sk) < 0 && mpfi_cmp(Sk, lo) < 0)) continue; /* the leaders not inside it */
         mpfi_set(c, d);
         if (q->kind == DRAGON_ARC) {
             mpfi_div(c, d, q->r);
@@ -481,9 +485,7 @@ static int same_piece(const check_path *P, mpfi_srcptr Sk, mpfi_srcptr d, mpfi_t
             mpfi_mul_ui(c, c, 2);
         } else ok = 1;
         mpfi_sub(s, Sk, c);
-        mpfi_interv_fr(lo, P->hi, P->hi);
-        if (j + 1 < P->n) mpfi_set(lo, P->q[j + 1].s0);
-        ok = ok && mpfi_cmp(q->s0, s) < 0 && mpfi_cmp(Sk, lo) < 0; /* sup s0_j < inf s, sup Sk < inf s0_{j+1}; no NaN */
+        ok = ok && mpfi_cmp(q->s0, s) < 0; /* sup s0_j < inf s (and sup Sk < inf s0_{j+1}); no NaN */
     }
     mpfi_clear(c); mpfi_clear(lo);
     return ok;
