@@ -325,19 +325,21 @@ static float float_below(double x)
     return u;
 }
 
-/* The step controller's memory: per-bench data and, for each pair looked
-   at, when it was last looked at, its separation's rate then, and the time up
-   to which its own step bound held (pairs are remembered for troupes of up to
-   STEP_MEMORY_MAX benches: N^2 entries of 12 bytes, a pair's two entries (i, j)
-   and (j, i) kept equal, so that a row of the sweep reads one row). */
+/* The step controller's memory: for each pair looked at, when it was last
+   looked at, its separation's rate then, and the time up to which its own step
+   bound held (pairs are remembered for troupes of up to STEP_MEMORY_MAX benches).
+   The times "until" are read for every pair the distance tests let through, so
+   they have an array of their own, n x n floats (199 kB for the contest's 223
+   benches: it stays in the level-2 cache, where the 12-byte records of all three
+   did not), a pair's two entries (i, j) and (j, i) kept equal so that a row of
+   the sweep reads one row; "seen" and "rate", read only for the pairs looked
+   at, are kept once per pair, at (min, max). */
 #define STEP_MEMORY_MAX 1000
 /* A rate older than this (s) is not used to estimate how fast it changes. */
 #define STEP_MEMORY_AGE 10.0
-/* One pair's memory, packed (one cache line serves four pairs); times in
-   float, rounded so that they err to the short side. */
+/* One pair's history; times in float, rounded so that they err to the short side. */
 struct pair_memory {
     float seen;  /* when last looked at (-INFINITY: never) */
-    float until; /* the end of the step its bound allowed then */
     float rate;  /* its separation's rate then */
 };
 typedef struct stepper {
@@ -347,11 +349,16 @@ typedef struct stepper {
     int *idx;            /* the bench at each place in x order */
     double *gap;         /* the pre-filter's verdict, per place in x order: through when <= 0 */
     int *through;        /* the places it lets through, in order */
+    int *cb;             /* the places the exact tests with the row's first h let through */
+    double *cd2, *cL, *clb; /* their squared distance, closing speed bound, distance bound */
+    double *cg, *crate, *chp; /* their separation, its rate, their own step bound */
     bench_info *bi;
     bench_motion *bm;
     double *reach;  /* each bench's reach from its front handle (fill_motion) */
     int *order;     /* benches sorted by centre x, kept from step to step */
-    struct pair_memory *mem; /* n x n, NULL for larger troupes */
+    float *until;            /* n x n: the end of the step its bound allowed then (-INFINITY:
+                                never); NULL for larger troupes */
+    struct pair_memory *mem; /* n x n, at (min, max); NULL with until */
 } stepper;
 
 static int stepper_init(const dragon_model_t *m, stepper *sp)
@@ -366,8 +373,17 @@ static int stepper_init(const dragon_model_t *m, stepper *sp)
     sp->soa = malloc(sizeof *sp->soa * (size_t)n * 7);
     sp->gap = malloc(sizeof *sp->gap * (size_t)n);
     sp->through = malloc(sizeof *sp->through * (size_t)n);
+    sp->cb = malloc(sizeof *sp->cb * (size_t)n);
+    sp->cd2 = malloc(sizeof *sp->cd2 * (size_t)n * 6);
+    if (sp->cd2) {
+        sp->cL = sp->cd2 + n;
+        sp->clb = sp->cd2 + 2 * (size_t)n;
+        sp->cg = sp->cd2 + 3 * (size_t)n;
+        sp->crate = sp->cd2 + 4 * (size_t)n;
+        sp->chp = sp->cd2 + 5 * (size_t)n;
+    }
     sp->reach = malloc(sizeof *sp->reach * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->gap || !sp->through || !sp->reach)
+    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->gap || !sp->through || !sp->cb || !sp->cd2 || !sp->reach)
         return 0;
     for (int k = 0; k < n; ++k) {
         sp->order[k] = k;
@@ -377,8 +393,18 @@ static int stepper_init(const dragon_model_t *m, stepper *sp)
     if (n <= STEP_MEMORY_MAX) {
         size_t nn = (size_t)n * (size_t)n;
         sp->mem = malloc(sizeof *sp->mem * nn);
-        if (sp->mem)
-            for (size_t q = 0; q < nn; ++q) sp->mem[q] = (struct pair_memory){-INFINITY, -INFINITY, 0.0f};
+        sp->until = malloc(sizeof *sp->until * nn);
+        if (sp->mem && sp->until)
+            for (size_t q = 0; q < nn; ++q) {
+                sp->mem[q] = (struct pair_memory){-INFINITY, 0.0f};
+                sp->until[q] = -INFINITY;
+            }
+        else {
+            free(sp->mem);
+            free(sp->until);
+            sp->mem = NULL;
+            sp->until = NULL;
+        }
     }
     return 1;
 }
@@ -392,8 +418,11 @@ static void stepper_free(stepper *sp)
     free(sp->soa);
     free(sp->gap);
     free(sp->through);
+    free(sp->cb);
+    free(sp->cd2);
     free(sp->reach);
     free(sp->mem);
+    free(sp->until);
 }
 
 /* The step over which no non-adjacent pair is predicted to lose more than
@@ -499,42 +528,87 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
             through[n_through] = b;
             n_through += !(gap[b] > 0); /* NaN too: the exact tests decide it */
         }
+        /* Then, without branches too, the exact tests below with h0 for h: the
+           other bench, the distance of the centres, the memory, and the distance
+           less the circumradii against 2 h0 L. Each lets fewer pairs through as h
+           falls (reach, t + h and 2 h L only fall with h), so a pair they stop
+           would be stopped below too, and the pairs left go through every test in
+           the same order, with the same numbers (the same expressions): the same
+           steps as without them. Their point is the branches: most pairs these
+           tests stop, the processor could not predict. */
+        const float *urow = sp->until ? sp->until + (size_t)i * (size_t)N : NULL;
+        int *restrict cb = sp->cb, nc = 0;
+        double *restrict cd2 = sp->cd2, *restrict cL = sp->cL, *restrict clb = sp->clb;
         for (int c = 0; c < n_through; ++c) {
-            const int b = through[c];
-            double dx = X[b] - xa;
-            if (dx > ra + Rmax + 2 * h * (si + smax)) break;
-            int j = idx[b];
-            if (abs(i - j) < 2) continue;
-            double dy = Y[b] - ya, d2 = dx * dx + dy * dy;
-            double reach = ra + Rr[b] + 2 * h * (si + smax);
-            if (d2 > reach * reach) continue;
-            /* the memory's test, then the distance test (each only skips a pair, so
-               their order does not change the step; the memory is read along bench
-               i's row, which stays in cache, and saves the two square roots) */
-            struct pair_memory *pm = sp->mem ? &sp->mem[(size_t)i * (size_t)N + (size_t)j] : NULL;
-            if (pm && pm->until >= t + h) continue;
+            const int b = through[c], j = idx[b];
+            double dx = X[b] - xa, dy = Y[b] - ya, d2 = dx * dx + dy * dy;
+            double reach = ra + Rr[b] + 2 * h0 * (si + smax);
+            int keep = (abs(i - j) >= 2) & !(d2 > reach * reach) & !(urow && urow[j] >= t + h0);
+            cb[nc] = b;
+            cd2[nc] = d2;
+            nc += keep;
+        }
+        int nk = 0;
+        for (int c = 0; c < nc; ++c) {
+            const int b = cb[c];
             double ux = vxa - VX[b], uy = vya - VY[b];
             double L = sqrt(ux * ux + uy * uy) + wa + W[b];
-            double lb = sqrt(d2) - ra - Rr[b];
-            if (lb >= 2 * h * L) continue;
+            double lb = sqrt(cd2[c]) - ra - Rr[b];
+            cb[nk] = b;
+            cd2[nk] = cd2[c];
+            cL[nk] = L;
+            clb[nk] = lb;
+            nk += !(lb >= 2 * h0 * L);
+        }
+        /* Each pair's separation, its rate and its own step bound do not depend
+           on h (only whether the pair is looked at does), nor on the other
+           pairs (a pair has one memory entry, read here before this step's
+           writes, and it is written at most once a step): computed for all the
+           pairs left before the replay below, they are the numbers the replay
+           would compute, and the processor overlaps the pairs' long chains of
+           divisions and square roots. */
+        double *restrict cg = sp->cg, *restrict crate = sp->crate, *restrict chp = sp->chp;
+        for (int c = 0; c < nk; ++c) {
+            const int j = idx[cb[c]];
             double rate, g = sat_rate(bi, bm, i, j, &rate);
-            if (!(g > 0)) return 0.0;
-            if (g < *gmin) *gmin = g;
+            double L = cL[c];
             double hp = L > 0 ? g / (2 * L) : INFINITY;
             double A = (fabs(bm[i].omega) + fabs(bm[j].omega)) * (L + bm[i].speed + bm[j].speed);
+            const struct pair_memory *pm =
+                sp->mem ? &sp->mem[(size_t)(i < j ? i : j) * (size_t)N + (size_t)(i < j ? j : i)] : NULL;
             if (pm) {
                 double dt = t - pm->seen;
                 if (dt > 0 && dt <= STEP_MEMORY_AGE)
                     A = fmax(4.0 * fabs(rate - (double)pm->rate) / dt, A / 16.0);
-                pm->rate = (float)rate;
-                pm->seen = (float)t;
             }
             double hq = A > 0 ? (rate + sqrt(rate * rate + A * g)) / A
                               : rate < 0 ? 0.5 * g / -rate : INFINITY;
             if (hq > hp) hp = hq;
-            if (pm) {
-                pm->until = float_below(t + hp);
-                sp->mem[(size_t)j * (size_t)N + (size_t)i] = *pm; /* the pair's two entries alike */
+            cg[c] = g;
+            crate[c] = rate;
+            chp[c] = hp;
+        }
+        /* the replay: the tests with the running h, in the order of the row */
+        for (int c = 0; c < nk; ++c) {
+            const int b = cb[c];
+            double dx = X[b] - xa;
+            if (dx > ra + Rmax + 2 * h * (si + smax)) break;
+            int j = idx[b];
+            double d2 = cd2[c];
+            double reach = ra + Rr[b] + 2 * h * (si + smax);
+            if (d2 > reach * reach) continue;
+            if (urow && urow[j] >= t + h) continue;
+            if (clb[c] >= 2 * h * cL[c]) continue;
+            double g = cg[c], hp = chp[c];
+            if (!(g > 0)) return 0.0;
+            if (g < *gmin) *gmin = g;
+            if (sp->mem) {
+                struct pair_memory *pm = &sp->mem[(size_t)(i < j ? i : j) * (size_t)N + (size_t)(i < j ? j : i)];
+                pm->rate = (float)crate[c];
+                pm->seen = (float)t;
+                float u = float_below(t + hp); /* the pair's two entries alike */
+                sp->until[(size_t)i * (size_t)N + (size_t)j] = u;
+                sp->until[(size_t)j * (size_t)N + (size_t)i] = u;
             }
             if (hp < h) h = hp;
         }
