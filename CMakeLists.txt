@@ -61,7 +61,7 @@ set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUIL
 # the step control's pre-filter is a loop of plain double arithmetic that GCC's -O2
 # leaves scalar under its "very cheap" cost model (collide.c, safe_step); vector code
 # computes the same numbers (no reassociation without -ffast-math)
-set_source_files_properties(src/core/collide.c PROPERTIES COMPILE_OPTIONS "$<$<C_COMPILER_ID:GNU>:-fvect-cost-model=cheap;-fno-math-errno>")
+set_source_files_properties(src/core/collide.c PROPERTIES COMPILE_OPTIONS "$<$<C_COMPILER_ID:GNU>:-fvect-cost-model=cheap;-fno-math-errno;-fno-trapping-math;--param=vect-max-version-for-alias-checks=100>")
 add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
 add_library(dragon_io_obj OBJECT ${DRAGON_IO_SOURCES})
 foreach(t dragon_core_obj dragon_io_obj)

@@ -6,6 +6,8 @@
 #include <array>
 #include <set>
 #include <vector>
+#include <cstring>
+#include <string>
 #include <dragon.h>
 #include "state_guard.h"
 
@@ -290,4 +292,71 @@ BOOST_AUTO_TEST_CASE(no_grid_sample_before_the_bracket_collides)
         BOOST_CHECK_EQUAL(bad, 0);
     }
     BOOST_CHECK_GT(collided, 3); // the draw reaches collisions
+}
+
+// The step control's default form (each row's pairs through the tests with the
+// row's first step, their separations and step bounds in a vectorised batch, then
+// a replay with the running step) takes the same steps as its plain form (each
+// pair through every test one after the other), bit for bit: the same hash of
+// every step's length and smallest separation, the same result. Over the audit's
+// spiral ranges and the shipped cases on paths, mixed troupes and the U-turn.
+namespace {
+void same_search_both_forms(const dragon_model_t &m, double t0, double t1, const std::string &what)
+{
+    dragon_collide_opts_t fast{}, plain{};
+    plain.plain = 1;
+    dragon_collision_t a, b;
+    dragon_status sa = dragon_collide_first_ex(&m, t0, t1, 1e-9, &fast, &a);
+    dragon_status sb = dragon_collide_first_ex(&m, t0, t1, 1e-9, &plain, &b);
+    BOOST_TEST_INFO(what);
+    BOOST_CHECK_EQUAL(sa, sb);
+    BOOST_CHECK_EQUAL(fast.steps, plain.steps);
+    BOOST_CHECK_EQUAL(fast.steps_hash, plain.steps_hash);
+    BOOST_CHECK_EQUAL(std::memcmp(&a.t_lo, &b.t_lo, sizeof a.t_lo), 0);
+    BOOST_CHECK_EQUAL(std::memcmp(&a.t_hi, &b.t_hi, sizeof a.t_hi), 0);
+    BOOST_CHECK_EQUAL(std::memcmp(&a.margin_lo, &b.margin_lo, sizeof a.margin_lo), 0);
+    BOOST_CHECK_EQUAL(a.k, b.k);
+    BOOST_CHECK_EQUAL(a.m, b.m);
+    BOOST_CHECK_EQUAL(a.evaluations, b.evaluations);
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(step_control_batch_and_plain_forms_take_the_same_steps)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> pp(0.32, 0.7), vv(0.3, 3.0);
+    std::uniform_int_distribution<int> nn(5, 223), kk(8, 30);
+    int searched = 0, steps = 0;
+    for (int i = 0; i < 30; ++i) {
+        dragon_model_t m = dragon_model_default();
+        m.pitch = pp(rng);
+        m.head_speed = vv(rng);
+        m.benches = nn(rng);
+        m.start_turn = kk(rng);
+        if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
+        double t_end = 0.0;
+        if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        same_search_both_forms(m, 0, t_end, "pitch " + std::to_string(m.pitch) + " speed " +
+                                                std::to_string(m.head_speed) + " benches " + std::to_string(m.benches));
+        dragon_collide_opts_t o{};
+        dragon_collision_t c;
+        dragon_collide_first_ex(&m, 0, t_end, 1e-9, &o, &c);
+        steps += o.steps;
+        ++searched;
+    }
+    BOOST_CHECK_GT(searched, 20);
+    BOOST_CHECK_GT(steps, 2000);
+    dragon_model_t contest = dragon_model_default();
+    same_search_both_forms(contest, 0, 450, "the contest's model");
+    for (const char *name : {"path-loop-first-collision", "path-keyhole-legs-collide", "mixed-troupe-first-collision",
+                             "path-hairpin-jump", "dragon-uturn", "path-loop-collides-by", "path-straight-line"}) {
+        std::string file = std::string(DRAGON_SOURCE_DIR) + "/cases/" + name + ".json";
+        dragon_case_t cs;
+        dragon_error_t err;
+        BOOST_REQUIRE_MESSAGE(dragon_case_load_file(file.c_str(), &cs, &err) == DRAGON_OK, file);
+        double t0, t1;
+        dragon_model_time_range(&cs.model, &t0, &t1);
+        same_search_both_forms(cs.model, t0, t1, name);
+        dragon_case_free(&cs);
+    }
 }

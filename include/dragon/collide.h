@@ -1,6 +1,7 @@
 /* dragon/collide.h - the smallest bench-to-bench margin and the first collision instant. */
 #ifndef DRAGON_COLLIDE_H
 #define DRAGON_COLLIDE_H
+#include <stdint.h>
 #include "status.h"
 #include "model.h"
 #include "chain.h"
@@ -83,6 +84,23 @@ typedef struct dragon_collision_t {
  */
 dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, double t_to,
                                    double tol, dragon_collision_t *out);
+
+/** Options of dragon_collide_first_ex. */
+typedef struct dragon_collide_opts_t {
+    int plain;    /**< nonzero: the step control in its plain form, each pair through every test one
+                       after the other (its definition; slower). The same result, bit for bit: the
+                       default form lists each row's pairs through the tests with the row's first
+                       step, in a batch, then replays them in order with the running step. */
+    uint64_t steps_hash; /**< out: a hash of every step's length and smallest separation, bit for bit,
+                              to compare two runs step by step */
+    int steps;    /**< out: the steps taken */
+} dragon_collide_opts_t;
+
+/**
+ * dragon_collide_first with options (@p opts may be NULL: the default form).
+ */
+dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, double t_to, double tol,
+                                      dragon_collide_opts_t *opts, dragon_collision_t *out);
 
 #ifdef __cplusplus
 }

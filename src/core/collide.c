@@ -342,16 +342,25 @@ struct pair_memory {
     float seen;  /* when last looked at (-INFINITY: never) */
     float rate;  /* its separation's rate then */
 };
+/* batch_gather's arrays, one of n a quantity */
+enum { BQ_CX, BQ_CY, BQ_UX, BQ_UY, BQ_HL, BQ_HW, BQ_CVX, BQ_CVY, BQ_OM, BQ_SP, BQ_DT, BQ_PR, BQ_COUNT };
+
+/* The rows' first pass (row_candidates): its scratch, and the pairs a row
+   leaves for the replay, with their numbers. */
+typedef struct row_scratch {
+    double *gap;   /* n: the pre-filter's verdict, per place in x order: through when <= 0 */
+    int *through;  /* n: the places it lets through, in order */
+    double *q;     /* n x BQ_COUNT: batch_gather's arrays */
+    int *cb;       /* n: the pairs left: the other bench's place in x order */
+    double *cd2, *cL, *clb; /* n each: squared distance of the centres, closing speed bound, distance bound */
+    double *cg, *crate, *chp; /* n each: separation, its rate, the pair's own step bound */
+} row_scratch;
+
 typedef struct stepper {
     int n;
     double *soa;         /* the benches in x order, one array of n a quantity: centre x, y,
                             circumradius, front handle's vx, vy, |omega| reach, speed bound */
     int *idx;            /* the bench at each place in x order */
-    double *gap;         /* the pre-filter's verdict, per place in x order: through when <= 0 */
-    int *through;        /* the places it lets through, in order */
-    int *cb;             /* the places the exact tests with the row's first h let through */
-    double *cd2, *cL, *clb; /* their squared distance, closing speed bound, distance bound */
-    double *cg, *crate, *chp; /* their separation, its rate, their own step bound */
     bench_info *bi;
     bench_motion *bm;
     double *reach;  /* each bench's reach from its front handle (fill_motion) */
@@ -359,7 +368,24 @@ typedef struct stepper {
     float *until;            /* n x n: the end of the step its bound allowed then (-INFINITY:
                                 never); NULL for larger troupes */
     struct pair_memory *mem; /* n x n, at (min, max); NULL with until */
+    double t, Rmax, smax;    /* this step's time, largest circumradius and speed bound */
+    row_scratch rows;     /* the rows' first pass */
 } stepper;
+
+static void scratch_free(row_scratch *ln)
+{
+    free(ln->gap);
+    free(ln->through);
+    free(ln->q);
+    free(ln->cb);
+    free(ln->cd2);
+    free(ln->cL);
+    free(ln->clb);
+    free(ln->cg);
+    free(ln->crate);
+    free(ln->chp);
+    memset(ln, 0, sizeof *ln);
+}
 
 static int stepper_init(const dragon_model_t *m, stepper *sp)
 {
@@ -371,19 +397,17 @@ static int stepper_init(const dragon_model_t *m, stepper *sp)
     sp->order = malloc(sizeof *sp->order * (size_t)n);
     sp->idx = malloc(sizeof *sp->idx * (size_t)n);
     sp->soa = malloc(sizeof *sp->soa * (size_t)n * 7);
-    sp->gap = malloc(sizeof *sp->gap * (size_t)n);
-    sp->through = malloc(sizeof *sp->through * (size_t)n);
-    sp->cb = malloc(sizeof *sp->cb * (size_t)n);
-    sp->cd2 = malloc(sizeof *sp->cd2 * (size_t)n * 6);
-    if (sp->cd2) {
-        sp->cL = sp->cd2 + n;
-        sp->clb = sp->cd2 + 2 * (size_t)n;
-        sp->cg = sp->cd2 + 3 * (size_t)n;
-        sp->crate = sp->cd2 + 4 * (size_t)n;
-        sp->chp = sp->cd2 + 5 * (size_t)n;
-    }
     sp->reach = malloc(sizeof *sp->reach * (size_t)n);
-    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->gap || !sp->through || !sp->cb || !sp->cd2 || !sp->reach)
+    if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->reach) return 0;
+    row_scratch *ln = &sp->rows;
+    ln->gap = malloc(sizeof *ln->gap * (size_t)n);
+    ln->through = malloc(sizeof *ln->through * (size_t)n);
+    ln->q = malloc(sizeof *ln->q * (size_t)n * BQ_COUNT);
+    ln->cb = malloc(sizeof *ln->cb * (size_t)n);
+    double **arr[6] = {&ln->cd2, &ln->cL, &ln->clb, &ln->cg, &ln->crate, &ln->chp};
+    for (int k = 0; k < 6; ++k) *arr[k] = malloc(sizeof(double) * (size_t)n);
+    if (!ln->gap || !ln->through || !ln->q || !ln->cb || !ln->cd2 || !ln->cL || !ln->clb || !ln->cg || !ln->crate ||
+        !ln->chp)
         return 0;
     for (int k = 0; k < n; ++k) {
         sp->order[k] = k;
@@ -416,13 +440,307 @@ static void stepper_free(stepper *sp)
     free(sp->order);
     free(sp->idx);
     free(sp->soa);
-    free(sp->gap);
-    free(sp->through);
-    free(sp->cb);
-    free(sp->cd2);
     free(sp->reach);
+    scratch_free(&sp->rows);
     free(sp->mem);
     free(sp->until);
+    memset(sp, 0, sizeof *sp);
+}
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+/* built twice, for AVX2 and for the baseline, picked when the program loads: the
+   pre-filter's vector loop runs 4 doubles wide where the processor can. The same
+   IEEE operations in the same order (GCC contracts to FMA only for an FMA target,
+   and AVX2 alone is none), so the same steps either way: a build without the
+   clones gave byte-identical `dragon collide --json` and `dragon pitch --json` on
+   the 17 runs of bench/solver_identity.sh. */
+#define SAFE_STEP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SAFE_STEP_CLONES
+#endif
+
+/* The pairs left in a row, bench i against each j = idx[cb[c]]: the other
+   bench's data side by side (one array a quantity, in q), and the pair's memory
+   (its last rate and when; dt = NaN where there is none). */
+static void batch_gather(const stepper *sp, double *restrict q, const int *restrict cb, int nk, int i)
+{
+    const int N = sp->n;
+    const bench_info *bi = sp->bi;
+    const bench_motion *bm = sp->bm;
+    for (int c = 0; c < nk; ++c) {
+        const int j = sp->idx[cb[c]];
+        q[BQ_CX * N + c] = bi[j].cx;
+        q[BQ_CY * N + c] = bi[j].cy;
+        q[BQ_UX * N + c] = bi[j].ux;
+        q[BQ_UY * N + c] = bi[j].uy;
+        q[BQ_HL * N + c] = bi[j].hl;
+        q[BQ_HW * N + c] = bi[j].hw;
+        q[BQ_CVX * N + c] = bm[j].cvx;
+        q[BQ_CVY * N + c] = bm[j].cvy;
+        q[BQ_OM * N + c] = bm[j].omega;
+        q[BQ_SP * N + c] = bm[j].speed;
+        double dt = NAN, pr = 0.0;
+        if (sp->mem) {
+            const struct pair_memory *pm = &sp->mem[(size_t)(i < j ? i : j) * (size_t)N + (size_t)(i < j ? j : i)];
+            dt = sp->t - pm->seen;
+            pr = pm->rate;
+        }
+        q[BQ_DT * N + c] = dt;
+        q[BQ_PR * N + c] = pr;
+    }
+}
+
+/* sat_rate and the pair's own step bound (step_bound) for the pairs
+   batch_gather laid out, without branches: the same operations in the same
+   order as theirs (the first of equal axes, NaN never the best, +-0 kept
+   apart where a sign is taken), one pair a vector lane, so that the compiler runs
+   them side by side in vector registers (collide.c is built without
+   -ftrapping-math for this: the operations are computed either way and
+   selected, which the trapping rules forbid; the values are IEEE's all the
+   same). The results are bit for bit theirs: tests/test_collide.cpp runs the
+   search with the plain per-pair code too and compares every step. */
+SAFE_STEP_CLONES
+static void batch_bounds(int N, const bench_info *P, const bench_motion *PM, const double *restrict q, int nk,
+                         const double *restrict cL, double *restrict cg, double *restrict crate, double *restrict chp)
+{
+    const double icx = P->cx, icy = P->cy, iux = P->ux, iuy = P->uy, ihl = P->hl, ihw = P->hw;
+    const double icvx = PM->cvx, icvy = PM->cvy, iom = PM->omega, isp = PM->speed;
+    for (int c = 0; c < nk; ++c) {
+        const double jcx = q[BQ_CX * N + c], jcy = q[BQ_CY * N + c], jux = q[BQ_UX * N + c], juy = q[BQ_UY * N + c];
+        const double jhl = q[BQ_HL * N + c], jhw = q[BQ_HW * N + c], jcvx = q[BQ_CVX * N + c], jcvy = q[BQ_CVY * N + c];
+        const double jom = q[BQ_OM * N + c], jsp = q[BQ_SP * N + c];
+        /* the four separations, in sat_rate's order: P = i then P = j, axis u then its perpendicular */
+#define BATCH_SEP(pcx, pcy, pux, puy, phl, phw, qcx, qcy, qux, quy, qhl, qhw, ax, out)                          \
+    do {                                                                                                          \
+        const double Dx_ = (qcx) - (pcx), Dy_ = (qcy) - (pcy);                                                   \
+        const double axx_ = (ax) ? -(puy) : (pux), axy_ = (ax) ? (pux) : (puy), rp_ = (ax) ? (phw) : (phl);    \
+        const double Da_ = Dx_ * axx_ + Dy_ * axy_;                                                               \
+        const double sg_ = Da_ < 0 ? -1.0 : 1.0;                                                                  \
+        const double ua_ = (qux) * axx_ + (quy) * axy_, upa_ = -(quy) * axx_ + (qux) * axy_;                     \
+        (out) = sg_ * Da_ - rp_ - (qhl) * fabs(ua_) - (qhw) * fabs(upa_);                                        \
+    } while (0)
+        double f00, f01, f10, f11;
+        BATCH_SEP(icx, icy, iux, iuy, ihl, ihw, jcx, jcy, jux, juy, jhl, jhw, 0, f00);
+        BATCH_SEP(icx, icy, iux, iuy, ihl, ihw, jcx, jcy, jux, juy, jhl, jhw, 1, f01);
+        BATCH_SEP(jcx, jcy, jux, juy, jhl, jhw, icx, icy, iux, iuy, ihl, ihw, 0, f10);
+        BATCH_SEP(jcx, jcy, jux, juy, jhl, jhw, icx, icy, iux, iuy, ihl, ihw, 1, f11);
+#undef BATCH_SEP
+        /* the first strictly larger wins, as in sat_rate (NaN never); bs: the side
+           (-1: none), ba: the axis, as doubles so that every select is one width */
+        double best = -INFINITY, bs = -1.0, ba = 0.0;
+        if (f00 > best) { best = f00; bs = 0.0; ba = 0.0; }
+        if (f01 > best) { best = f01; bs = 0.0; ba = 1.0; }
+        if (f10 > best) { best = f10; bs = 1.0; ba = 0.0; }
+        if (f11 > best) { best = f11; bs = 1.0; ba = 1.0; }
+        /* the rate along the axis that gave it */
+        const double pcx = (bs > 0.5) ? jcx : icx, pcy = (bs > 0.5) ? jcy : icy, pux = (bs > 0.5) ? jux : iux,
+                     puy = (bs > 0.5) ? juy : iuy;
+        const double qcx = (bs > 0.5) ? icx : jcx, qcy = (bs > 0.5) ? icy : jcy, qux = (bs > 0.5) ? iux : jux,
+                     quy = (bs > 0.5) ? iuy : juy;
+        const double qhl = (bs > 0.5) ? ihl : jhl, qhw = (bs > 0.5) ? ihw : jhw;
+        const double pcvx = (bs > 0.5) ? jcvx : icvx, pcvy = (bs > 0.5) ? jcvy : icvy;
+        const double qcvx = (bs > 0.5) ? icvx : jcvx, qcvy = (bs > 0.5) ? icvy : jcvy;
+        const double wp = (bs > 0.5) ? jom : iom, wq = (bs > 0.5) ? iom : jom;
+        double Dx = qcx - pcx, Dy = qcy - pcy;
+        double Dvx = qcvx - pcvx, Dvy = qcvy - pcvy;
+        double axx = (ba > 0.5) ? -puy : pux, axy = (ba > 0.5) ? pux : puy;
+        double apx = -axy, apy = axx;
+        double Da = Dx * axx + Dy * axy;
+        double sg = Da < 0 ? -1.0 : 1.0;
+        double ua = qux * axx + quy * axy, upa = -quy * axx + qux * axy;
+        double dDa = Dvx * axx + Dvy * axy + wp * (Dx * apx + Dy * apy);
+        double ua_p = qux * apx + quy * apy, upa_p = -quy * apx + qux * apy;
+        double dua = wq * upa + wp * ua_p, dupa = -wq * ua + wp * upa_p;
+        double rate = sg * dDa - qhl * (ua < 0 ? -dua : dua) - qhw * (upa < 0 ? -dupa : dupa);
+        rate = bs >= 0.0 ? rate : 0.0;
+        const double g = best, L = cL[c];
+        /* step_bound's operations */
+        const double hp0 = g / (2 * L);
+        double hp = L > 0 ? hp0 : INFINITY;
+        double A = (fabs(iom) + fabs(jom)) * (L + isp + jsp);
+        const double dt = q[BQ_DT * N + c];
+        double Am = 4.0 * fabs(rate - q[BQ_PR * N + c]) / dt, A16 = A / 16.0;
+        double Af = (Am > A16 || A16 != A16) ? Am : A16; /* fmax(Am, A16) */
+        A = (dt > 0 && dt <= STEP_MEMORY_AGE) ? Af : A;
+        double hq1 = (rate + sqrt(rate * rate + A * g)) / A, hq2 = 0.5 * g / -rate;
+        double hq = A > 0 ? hq1 : rate < 0 ? hq2 : INFINITY;
+        hp = hq > hp ? hq : hp;
+        cg[c] = g;
+        crate[c] = rate;
+        chp[c] = hp;
+    }
+}
+
+/* A pair's own step bound (see safe_step): separation g, its rate, closing
+   speed bound L, the two benches' motions, and its memory (or NULL). */
+static double step_bound(const stepper *sp, const bench_motion *bm, int i, int j, double g, double rate, double L)
+{
+    double hp = L > 0 ? g / (2 * L) : INFINITY;
+    double A = (fabs(bm[i].omega) + fabs(bm[j].omega)) * (L + bm[i].speed + bm[j].speed);
+    if (sp->mem) {
+        const struct pair_memory *pm = &sp->mem[(size_t)(i < j ? i : j) * (size_t)sp->n + (size_t)(i < j ? j : i)];
+        double dt = sp->t - pm->seen;
+        if (dt > 0 && dt <= STEP_MEMORY_AGE) A = fmax(4.0 * fabs(rate - (double)pm->rate) / dt, A / 16.0);
+    }
+    double hq = A > 0 ? (rate + sqrt(rate * rate + A * g)) / A : rate < 0 ? 0.5 * g / -rate : INFINITY;
+    if (hq > hp) hp = hq;
+    return hp;
+}
+
+/* A pair looked at: its memory now says so (the pair's two entries alike). */
+static void step_remember(stepper *sp, int i, int j, double rate, double hp)
+{
+    if (!sp->mem) return;
+    const size_t N = (size_t)sp->n;
+    struct pair_memory *pm = &sp->mem[(size_t)(i < j ? i : j) * N + (size_t)(i < j ? j : i)];
+    pm->rate = (float)rate;
+    pm->seen = (float)sp->t;
+    float u = float_below(sp->t + hp);
+    sp->until[(size_t)i * N + (size_t)j] = u;
+    sp->until[(size_t)j * N + (size_t)i] = u;
+}
+
+/* The row of place a in its plain form: each pair after it in x order
+   through every test, one after the other, with the running step *h (the
+   definition that row_candidates and replay_row follow). Returns 0 if a pair
+   looked at has separation <= 0. */
+static int plain_row(stepper *sp, int a, double *h, double *gmin)
+{
+    const int N = sp->n;
+    const double *X = sp->soa, *Y = X + N, *Rr = Y + N, *VX = Rr + N, *VY = VX + N, *W = VY + N, *S = W + N;
+    const int *idx = sp->idx;
+    const double Rmax = sp->Rmax, smax = sp->smax, t = sp->t;
+    const int i = idx[a];
+    const double si = S[a], xa = X[a], ya = Y[a], ra = Rr[a], wa = W[a], vxa = VX[a], vya = VY[a];
+    for (int b = a + 1; b < N; ++b) {
+        double dx = X[b] - xa;
+        if (dx > ra + Rmax + 2 * *h * (si + smax)) break;
+        int j = idx[b];
+        if (abs(i - j) < 2) continue;
+        double dy = Y[b] - ya, d2 = dx * dx + dy * dy;
+        double reach = ra + Rr[b] + 2 * *h * (si + smax);
+        if (d2 > reach * reach) continue;
+        if (sp->until && sp->until[(size_t)i * (size_t)N + (size_t)j] >= t + *h) continue;
+        double ux = vxa - VX[b], uy = vya - VY[b];
+        double L = sqrt(ux * ux + uy * uy) + wa + W[b];
+        double lb = sqrt(d2) - ra - Rr[b];
+        if (lb >= 2 * *h * L) continue;
+        double rate, g = sat_rate(sp->bi, sp->bm, i, j, &rate);
+        if (!(g > 0)) return 0;
+        if (g < *gmin) *gmin = g;
+        double hp = step_bound(sp, sp->bm, i, j, g, rate, L);
+        step_remember(sp, i, j, rate, hp);
+        if (hp < *h) *h = hp;
+    }
+    return 1;
+}
+
+/* The first pass over the row of place a in x order, with a step h0 at least
+   the h that the replay will test the row's pairs with: lists in ln
+   every pair of the row that the replay's tests could let through with such an
+   h, in the row's order, with the numbers the replay and the step bound need
+   (none of which depends on h). Each test below lets fewer pairs through as h
+   falls (the reach, t + h and 2 h L only fall with it), so a pair it stops with
+   h0, the replay would stop too.
+   - The end of the row in x (X is sorted).
+   - A pre-filter for lb < 2 h0 L without square roots: with A = R_i + R_j +
+     2 h0 (w_i + w_j) and u = |v_i - v_j|, lb < 2 h0 L says |c_i - c_j| < A + 2 h0 u,
+     so d^2 < A^2 + 4 h0^2 u^2 + 4 h0 A u <= A^2 + 4 h0^2 u^2 + 2 h0 A (u^2 + 1)
+     (u <= (u^2 + 1) / 2), with room for rounding; vectorised, then compacted
+     without branches.
+   - The replay's tests with h0, also without branches (most pairs they stop,
+     a processor could not predict): the other bench not adjacent, the centres'
+     distance within the reach, the memory's bound not covering [t, t + h0],
+     the distance less the circumradii below 2 h0 L.
+   - Each pair's separation, its rate and its own step bound, in a batch
+     (batch_bounds). A pair has one memory entry, read here before this step's
+     writes, and the replay writes it at most once a step, so these are the
+     numbers the replay would compute.
+   Returns how many pairs it left, in ln's arrays from 0 on. */
+SAFE_STEP_CLONES
+static int row_candidates(const stepper *sp, row_scratch *ln, int a, double h0)
+{
+    const int N = sp->n;
+    const double *restrict X = sp->soa, *restrict Y = X + N, *restrict Rr = Y + N, *restrict VX = Rr + N,
+                           *restrict VY = VX + N, *restrict W = VY + N, *restrict S = W + N;
+    const int *idx = sp->idx;
+    const double Rmax = sp->Rmax, smax = sp->smax, t = sp->t;
+    const int i = idx[a];
+    const double si = S[a], xa = X[a], ya = Y[a], ra = Rr[a], wa = W[a], vxa = VX[a], vya = VY[a];
+    int lo = a + 1, hi = N; /* the first b with X[b] - xa > its bound */
+    while (lo < hi) {
+        int mid = lo + (hi - lo) / 2;
+        if (X[mid] - xa > ra + Rmax + 2 * h0 * (si + smax)) hi = mid; else lo = mid + 1;
+    }
+    const int bend = lo;
+    double *restrict gap = ln->gap;
+    for (int b = a + 1; b < bend; ++b) {
+        double dx = X[b] - xa, dy = Y[b] - ya, ux = vxa - VX[b], uy = vya - VY[b];
+        double u2 = ux * ux + uy * uy, A = ra + Rr[b] + 2 * h0 * (wa + W[b]);
+        double rhs = A * A + 4 * h0 * h0 * u2 + 2 * h0 * A * (u2 + 1);
+        gap[b] = dx * dx + dy * dy - (rhs * (1 + 1e-9) + 1e-12);
+    }
+    int *restrict through = ln->through, n_through = 0;
+    for (int b = a + 1; b < bend; ++b) {
+        through[n_through] = b;
+        n_through += !(gap[b] > 0); /* NaN too: the exact tests decide it */
+    }
+    const float *urow = sp->until ? sp->until + (size_t)i * (size_t)N : NULL;
+    int *restrict cb = ln->cb;
+    double *restrict cd2 = ln->cd2, *restrict cL = ln->cL, *restrict clb = ln->clb;
+    int nc = 0;
+    for (int c = 0; c < n_through; ++c) {
+        const int b = through[c], j = idx[b];
+        double dx = X[b] - xa, dy = Y[b] - ya, d2 = dx * dx + dy * dy;
+        double reach = ra + Rr[b] + 2 * h0 * (si + smax);
+        int keep = (abs(i - j) >= 2) & !(d2 > reach * reach) & !(urow && urow[j] >= t + h0);
+        cb[nc] = b;
+        cd2[nc] = d2;
+        nc += keep;
+    }
+    int nk = 0;
+    for (int c = 0; c < nc; ++c) {
+        const int b = cb[c];
+        double ux = vxa - VX[b], uy = vya - VY[b];
+        double L = sqrt(ux * ux + uy * uy) + wa + W[b];
+        double lb = sqrt(cd2[c]) - ra - Rr[b];
+        cb[nk] = b;
+        cd2[nk] = cd2[c];
+        cL[nk] = L;
+        clb[nk] = lb;
+        nk += !(lb >= 2 * h0 * L);
+    }
+    batch_gather(sp, ln->q, cb, nk, i);
+    batch_bounds(N, &sp->bi[i], &sp->bm[i], ln->q, nk, cL, ln->cg, ln->crate, ln->chp);
+    return nk;
+}
+
+/* The replay of the row of place a: its pairs left, in order, through every
+   test with the running step *h, those looked at remembered, *h lowered to
+   their step bounds. Returns 0 if a pair looked at has separation <= 0. */
+static int replay_row(stepper *sp, const row_scratch *ln, int a, int n, double *h, double *gmin)
+{
+    const int N = sp->n;
+    const double *X = sp->soa, *Rr = X + 2 * (size_t)N, *S = X + 6 * (size_t)N;
+    const int i = sp->idx[a];
+    const double si = S[a], xa = X[a], ra = Rr[a], t = sp->t, Rmax = sp->Rmax, smax = sp->smax;
+    const float *urow = sp->until ? sp->until + (size_t)i * (size_t)N : NULL;
+    for (int c = 0; c < n; ++c) {
+        const int b = ln->cb[c];
+        double dx = X[b] - xa;
+        if (dx > ra + Rmax + 2 * *h * (si + smax)) break;
+        const int j = sp->idx[b];
+        double reach = ra + Rr[b] + 2 * *h * (si + smax);
+        if (ln->cd2[c] > reach * reach) continue;
+        if (urow && urow[j] >= t + *h) continue;
+        if (ln->clb[c] >= 2 * *h * ln->cL[c]) continue;
+        double g = ln->cg[c], hp = ln->chp[c];
+        if (!(g > 0)) return 0;
+        if (g < *gmin) *gmin = g;
+        step_remember(sp, i, j, ln->crate[c], hp);
+        if (hp < *h) *h = hp;
+    }
+    return 1;
 }
 
 /* The step over which no non-adjacent pair is predicted to lose more than
@@ -444,23 +762,18 @@ static void stepper_free(stepper *sp)
    within R_i + R_j + 2 h (s_i + s_max) in x, and then only if the distance
    of its centres less the circumradii is below 2 h L: every other pair's
    margin exceeds 2 h L and its own step is at least h.
+   The pairs are taken row by row (a bench against those after it in x order),
+   in order, h falling as they go; which pairs are looked at depends on that
+   order, and so do the memory's writes and the next steps.
+   @p plain: each pair through the tests one after the other, as stated here
+   (the definition, kept for the tests); otherwise each row's first pass
+   (row_candidates, with the h the row starts with) and its replay
+   (replay_row), which give the same steps.
    Returns 0 if some pair looked at has separation <= 0 (the benches touch or
    overlap: the separating-axis bound is exact in its sign for two
    rectangles). *gmin: the smallest separation of the pairs looked at. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-/* built twice, for AVX2 and for the baseline, picked when the program loads: the
-   pre-filter's vector loop runs 4 doubles wide where the processor can. The same
-   IEEE operations in the same order (GCC contracts to FMA only for an FMA target,
-   and AVX2 alone is none), so the same steps either way: a build without the
-   clones gave byte-identical `dragon collide --json` and `dragon pitch --json` on
-   the 17 runs of bench/solver_identity.sh. */
-#define SAFE_STEP_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SAFE_STEP_CLONES
-#endif
-SAFE_STEP_CLONES
 static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepper *sp, double t,
-                        double hmax, double *gmin)
+                        double hmax, int plain, double *gmin)
 {
     int N = m->benches;
     bench_info *bi = sp->bi;
@@ -480,11 +793,12 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         order[b + 1] = k;
     }
     if (!isfinite(smax)) return 0.0;
-    /* the sweep's data in x order, one array a quantity (the pre-filter's vector loop
-       and the exact tests read the same arrays) */
+    sp->t = t;
+    sp->Rmax = Rmax;
+    sp->smax = smax;
+    /* the sweep's data in x order, one array a quantity */
     double *restrict X = sp->soa, *restrict Y = X + N, *restrict Rr = Y + N, *restrict VX = Rr + N,
                      *restrict VY = VX + N, *restrict W = VY + N, *restrict S = W + N;
-    double *restrict gap = sp->gap;
     int *idx = sp->idx;
     for (int a = 0; a < N; ++a) {
         int k = order[a];
@@ -498,121 +812,14 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         W[a] = bm[k].w;
     }
     double h = hmax;
-    for (int a = 0; a < N; ++a) {
-        const int i = idx[a];
-        const double si = S[a];
-        /* Pre-filter, with the step h0 = h as this row starts (h only falls in
-           the row, and every test below only lets fewer pairs through as it
-           falls): the end of the row in x, then for each pair a necessary
-           condition of lb < 2 h L without square roots. With A = R_i + R_j +
-           2 h0 (w_i + w_j) and u = |v_i - v_j|, lb < 2 h0 L says |c_i - c_j| <
-           A + 2 h0 u, so d^2 < A^2 + 4 h0^2 u^2 + 4 h0 A u <= A^2 + 4 h0^2 u^2 +
-           2 h0 A (u^2 + 1) (u <= (u^2 + 1) / 2), with room for rounding. The
-           pairs it lets through go through the exact tests in the same order as
-           if there were no pre-filter, so the steps are the same. */
-        const double h0 = h, xa = X[a], ya = Y[a], ra = Rr[a], wa = W[a], vxa = VX[a], vya = VY[a];
-        int lo = a + 1, hi = N; /* the first b with X[b] - xa > its bound: X is sorted */
-        while (lo < hi) {
-            int mid = lo + (hi - lo) / 2;
-            if (X[mid] - xa > ra + Rmax + 2 * h0 * (si + smax)) hi = mid; else lo = mid + 1;
-        }
-        const int bend = lo;
-        for (int b = a + 1; b < bend; ++b) {
-            double dx = X[b] - xa, dy = Y[b] - ya, ux = vxa - VX[b], uy = vya - VY[b];
-            double u2 = ux * ux + uy * uy, A = ra + Rr[b] + 2 * h0 * (wa + W[b]);
-            double rhs = A * A + 4 * h0 * h0 * u2 + 2 * h0 * A * (u2 + 1);
-            gap[b] = dx * dx + dy * dy - (rhs * (1 + 1e-9) + 1e-12);
-        }
-        int *through = sp->through, n_through = 0;
-        for (int b = a + 1; b < bend; ++b) { /* without branches: most are not through */
-            through[n_through] = b;
-            n_through += !(gap[b] > 0); /* NaN too: the exact tests decide it */
-        }
-        /* Then, without branches too, the exact tests below with h0 for h: the
-           other bench, the distance of the centres, the memory, and the distance
-           less the circumradii against 2 h0 L. Each lets fewer pairs through as h
-           falls (reach, t + h and 2 h L only fall with h), so a pair they stop
-           would be stopped below too, and the pairs left go through every test in
-           the same order, with the same numbers (the same expressions): the same
-           steps as without them. Their point is the branches: most pairs these
-           tests stop, the processor could not predict. */
-        const float *urow = sp->until ? sp->until + (size_t)i * (size_t)N : NULL;
-        int *restrict cb = sp->cb, nc = 0;
-        double *restrict cd2 = sp->cd2, *restrict cL = sp->cL, *restrict clb = sp->clb;
-        for (int c = 0; c < n_through; ++c) {
-            const int b = through[c], j = idx[b];
-            double dx = X[b] - xa, dy = Y[b] - ya, d2 = dx * dx + dy * dy;
-            double reach = ra + Rr[b] + 2 * h0 * (si + smax);
-            int keep = (abs(i - j) >= 2) & !(d2 > reach * reach) & !(urow && urow[j] >= t + h0);
-            cb[nc] = b;
-            cd2[nc] = d2;
-            nc += keep;
-        }
-        int nk = 0;
-        for (int c = 0; c < nc; ++c) {
-            const int b = cb[c];
-            double ux = vxa - VX[b], uy = vya - VY[b];
-            double L = sqrt(ux * ux + uy * uy) + wa + W[b];
-            double lb = sqrt(cd2[c]) - ra - Rr[b];
-            cb[nk] = b;
-            cd2[nk] = cd2[c];
-            cL[nk] = L;
-            clb[nk] = lb;
-            nk += !(lb >= 2 * h0 * L);
-        }
-        /* Each pair's separation, its rate and its own step bound do not depend
-           on h (only whether the pair is looked at does), nor on the other
-           pairs (a pair has one memory entry, read here before this step's
-           writes, and it is written at most once a step): computed for all the
-           pairs left before the replay below, they are the numbers the replay
-           would compute, and the processor overlaps the pairs' long chains of
-           divisions and square roots. */
-        double *restrict cg = sp->cg, *restrict crate = sp->crate, *restrict chp = sp->chp;
-        for (int c = 0; c < nk; ++c) {
-            const int j = idx[cb[c]];
-            double rate, g = sat_rate(bi, bm, i, j, &rate);
-            double L = cL[c];
-            double hp = L > 0 ? g / (2 * L) : INFINITY;
-            double A = (fabs(bm[i].omega) + fabs(bm[j].omega)) * (L + bm[i].speed + bm[j].speed);
-            const struct pair_memory *pm =
-                sp->mem ? &sp->mem[(size_t)(i < j ? i : j) * (size_t)N + (size_t)(i < j ? j : i)] : NULL;
-            if (pm) {
-                double dt = t - pm->seen;
-                if (dt > 0 && dt <= STEP_MEMORY_AGE)
-                    A = fmax(4.0 * fabs(rate - (double)pm->rate) / dt, A / 16.0);
-            }
-            double hq = A > 0 ? (rate + sqrt(rate * rate + A * g)) / A
-                              : rate < 0 ? 0.5 * g / -rate : INFINITY;
-            if (hq > hp) hp = hq;
-            cg[c] = g;
-            crate[c] = rate;
-            chp[c] = hp;
-        }
-        /* the replay: the tests with the running h, in the order of the row */
-        for (int c = 0; c < nk; ++c) {
-            const int b = cb[c];
-            double dx = X[b] - xa;
-            if (dx > ra + Rmax + 2 * h * (si + smax)) break;
-            int j = idx[b];
-            double d2 = cd2[c];
-            double reach = ra + Rr[b] + 2 * h * (si + smax);
-            if (d2 > reach * reach) continue;
-            if (urow && urow[j] >= t + h) continue;
-            if (clb[c] >= 2 * h * cL[c]) continue;
-            double g = cg[c], hp = chp[c];
-            if (!(g > 0)) return 0.0;
-            if (g < *gmin) *gmin = g;
-            if (sp->mem) {
-                struct pair_memory *pm = &sp->mem[(size_t)(i < j ? i : j) * (size_t)N + (size_t)(i < j ? j : i)];
-                pm->rate = (float)crate[c];
-                pm->seen = (float)t;
-                float u = float_below(t + hp); /* the pair's two entries alike */
-                sp->until[(size_t)i * (size_t)N + (size_t)j] = u;
-                sp->until[(size_t)j * (size_t)N + (size_t)i] = u;
-            }
-            if (hp < h) h = hp;
-        }
+    if (plain) {
+        for (int a = 0; a < N; ++a)
+            if (!plain_row(sp, a, &h, gmin)) return 0.0;
+        return h;
     }
+    /* each row's first pass with the h the row starts with, then its replay */
+    for (int a = 0; a < N; ++a)
+        if (!replay_row(sp, &sp->rows, a, row_candidates(sp, &sp->rows, a, h), &h, gmin)) return 0.0;
     return h;
 }
 
@@ -627,11 +834,38 @@ static dragon_status eval_at(tracker *tr, double t)
 #define STEP_MIN 1e-4
 #define STEP_MAX 1.0
 
+/* One step into the steps' hash (FNV-1a over the bits of its length and of
+   its smallest separation). */
+static void hash_step(dragon_collide_opts_t *o, double h, double gmin)
+{
+    if (!o) return;
+    uint64_t v[2];
+    memcpy(&v[0], &h, sizeof h);
+    memcpy(&v[1], &gmin, sizeof gmin);
+    for (int k = 0; k < 2; ++k)
+        for (int b = 0; b < 8; ++b) {
+            o->steps_hash ^= (v[k] >> (8 * b)) & 0xffu;
+            o->steps_hash *= 1099511628211ull;
+        }
+    o->steps++;
+}
+
 dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, double t_to, double tol,
                                    dragon_collision_t *out)
 {
+    return dragon_collide_first_ex(m, t_from, t_to, tol, NULL, out);
+}
+
+dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, double t_to, double tol,
+                                      dragon_collide_opts_t *opts, dragon_collision_t *out)
+{
     if (!m || !out || !isfinite(t_from) || !isfinite(t_to) || !(t_to >= t_from) || !(tol >= 1e-12))
         return DRAGON_E_INVAL;
+    int plain = opts && opts->plain;
+    if (opts) {
+        opts->steps_hash = 14695981039346656037ull;
+        opts->steps = 0;
+    }
     memset(out, 0, sizeof *out);
     out->jump = -1;
     tracker tr = {m, dragon_state_alloc(m->benches), {INFINITY, -1, -1, {0, 0, 0}, 0}, 0};
@@ -662,7 +896,8 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
         lo = t_from;
         s = eval_at(&tr, lo);
         if (s != DRAGON_OK) goto done;
-        double h = safe_step(m, tr.st, &sp, lo, step_max, &gmin);
+        double h = safe_step(m, tr.st, &sp, lo, step_max, plain, &gmin);
+        hash_step(opts, h, gmin);
         for (;;) {
             if (!(h >= step_min)) h = step_min;
             double tn = fmin(lo + h, t_to);
@@ -674,7 +909,8 @@ dragon_status dragon_collide_first(const dragon_model_t *m, double t_from, doubl
             tr.count++;
             /* at most twice the last step: steps grow gradually, and the
                pairs the step bound must look at stay few */
-            double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h), &gmin);
+            double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h), plain, &gmin);
+            hash_step(opts, hn, gmin);
             if (hn == 0.0 || gmin < gseen) {
                 /* safe_step filled the benches of this state */
                 /* only a margin below the smallest so far matters (a contact, or
