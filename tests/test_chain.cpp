@@ -115,3 +115,12 @@ BOOST_AUTO_TEST_CASE(domain_and_invalid)
     BOOST_CHECK_EQUAL(dragon_state_at_time(&m, 2000.0, st.s), DRAGON_E_DOMAIN);
     BOOST_CHECK(dragon_state_alloc(0) == nullptr);
 }
+
+// dragon_chain_link tests g(pi) > 0 without computing sin(pi / 2): it takes the
+// sine as 1.0, which it is in double (1 - 2e-33 rounded to nearest) if this C
+// library's sin rounds within an ulp; were it not, the two forms could differ.
+BOOST_AUTO_TEST_CASE(sine_of_half_pi_is_one_in_double)
+{
+    volatile double h = 0.5 * 3.14159265358979323846;
+    BOOST_CHECK_EQUAL(std::sin(h), 1.0);
+}

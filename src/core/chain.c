@@ -54,7 +54,9 @@ dragon_status dragon_chain_link(double b, double theta, double d, double hint, d
         return DRAGON_E_INVAL;
     double D = d / b, D2 = D * D;
     double lo = 0.0, hi = PI;
-    if (!(link_g(theta, D2, hi, NULL) > 0.0)) return DRAGON_E_DOMAIN;
+    /* link_g(theta, D2, PI, NULL) without its sine: sin(PI / 2) is 1.0 in double
+       (1 - 2e-33 rounded; test_chain checks the library's), the same bits */
+    if (!(PI * PI + 4.0 * theta * (theta + PI) * 1.0 - D2 > 0.0)) return DRAGON_E_DOMAIN;
     double x = (hint > 0.0 && hint < PI) ? hint : fmin(0.5 * PI, D / sqrt(1.0 + theta * theta));
     for (int it = 0; it < 100; ++it) {
         double dg, g = link_g(theta, D2, x, &dg);

@@ -23,16 +23,27 @@ static void fill_shape(const dragon_model_t *m, int k, bench_info *bi)
     bi->R = hypot(bi->hl, bi->hw);
 }
 
-/* The bench's place at @p st; its shape (fill_shape) already in @p bi. */
-static void fill_place(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
+/* The bench's centre and axis at @p st (its rectangle not: fill_rect). */
+static void fill_axis(const dragon_state_t *st, int k, bench_info *bi)
 {
-    dragon_bench_rect(m, st, k, &bi->r);
     double dx = st->x[k + 1] - st->x[k], dy = st->y[k + 1] - st->y[k];
     double L = hypot(dx, dy);
     bi->cx = 0.5 * (st->x[k] + st->x[k + 1]);
     bi->cy = 0.5 * (st->y[k] + st->y[k + 1]);
     bi->ux = dx / L;
     bi->uy = dy / L;
+}
+
+static void fill_rect(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
+{
+    dragon_bench_rect(m, st, k, &bi->r);
+}
+
+/* The bench's place at @p st; its shape (fill_shape) already in @p bi. */
+static void fill_place(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
+{
+    fill_rect(m, st, k, bi);
+    fill_axis(st, k, bi);
 }
 
 static void fill_bench(const dragon_model_t *m, const dragon_state_t *st, int k, bench_info *bi)
@@ -94,7 +105,7 @@ static dragon_status evaluate_with(const dragon_model_t *m, const dragon_state_t
 {
     int N = m->benches;
     bench_info *own = given ? NULL : malloc(sizeof *own * (size_t)N);
-    int *cell = malloc(sizeof(int) * (size_t)(2 * N + 2));
+    int *cell = malloc(sizeof(int) * (size_t)(3 * N + 2));
     if ((!given && !own) || !cell) { free(own); free(cell); return DRAGON_E_NOMEM; }
     const bench_info *bi = given ? given : own;
     double xmin = INFINITY, ymin = INFINITY, xmax = -INFINITY, ymax = -INFINITY, Rb = 0;
@@ -132,17 +143,29 @@ static dragon_status evaluate_with(const dragon_model_t *m, const dragon_state_t
         for (long c = 0; c < ncell; ++c) fillp[c] = start[c];
         for (int k = 1; k < N; ++k) items[fillp[cid[k]]++] = k;
         free(fillp);
+        int *cand = cell + 2 * N; /* N entries */
         for (int k = 1; k < N; ++k) {
             int gx = cid[k] % nx, gy = cid[k] / nx;
+            /* the pairs in visiting order whose centres are within R_k + R_j + the
+               bound as k starts, without branches; consider tests them again with
+               the running bound, which only falls, so the result is the same */
+            const double bound0 = best.margin < cutoff ? best.margin : cutoff;
+            const double xk = bi[k].cx, yk = bi[k].cy, rk = bi[k].R;
+            int nc = 0;
             for (int yy = gy - 1; yy <= gy + 1; ++yy) {
                 if (yy < 0 || yy >= ny) continue;
                 for (int xx = gx - 1; xx <= gx + 1; ++xx) {
                     if (xx < 0 || xx >= nx) continue;
                     int c = yy * nx + xx;
-                    for (int q = start[c]; q < start[c + 1]; ++q)
-                        if (items[q] > k) consider(bi, k, items[q], cutoff, &best);
+                    for (int q = start[c]; q < start[c + 1]; ++q) {
+                        const int j = items[q];
+                        double dx = xk - bi[j].cx, dy = yk - bi[j].cy, lim = rk + bi[j].R + bound0;
+                        cand[nc] = j;
+                        nc += (j > k + 1) & !(dx * dx + dy * dy > lim * lim);
+                    }
                 }
             }
+            for (int c = 0; c < nc; ++c) consider(bi, k, cand[c], cutoff, &best);
         }
         free(start);
         if (best.margin > GRID_GAP && cutoff > GRID_GAP) grid_ok = 0; /* the rest could be smaller */
@@ -780,7 +803,9 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
     bench_motion *bm = sp->bm;
     int *order = sp->order;
     *gmin = INFINITY;
-    for (int k = 0; k < N; ++k) fill_place(m, st, k, &bi[k]); /* their shapes: stepper_init */
+    /* their shapes: stepper_init; their rectangles only where the exact margins are
+       wanted (fill_rect, before evaluate_with) */
+    for (int k = 0; k < N; ++k) fill_axis(st, k, &bi[k]);
     fill_motion(m, st, sp->reach, bm);
     double smax = 0.0, Rmax = 0.0;
     for (int k = 0; k < N; ++k) {
@@ -916,6 +941,7 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
                 /* only a margin below the smallest so far matters (a contact, or
                    the report's smallest): pairs whose bounds exceed it are skipped,
                    and `smallest` and the contact test come out as with no cutoff */
+                for (int k = 0; k < m->benches; ++k) fill_rect(m, tr.st, k, &sp.bi[k]);
                 s = evaluate_with(m, tr.st, sp.bi, smallest, tr.last.k, tr.last.m, &tr.last);
                 if (s != DRAGON_OK) goto done;
                 if (tr.last.margin <= 0) { hi = tn; break; }
