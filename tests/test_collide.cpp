@@ -360,3 +360,73 @@ BOOST_AUTO_TEST_CASE(step_control_batch_and_plain_forms_take_the_same_steps)
         dragon_case_free(&cs);
     }
 }
+
+// The time shift of alike benches: once every bench has passed where the one
+// before it was at t_from, the search looks only at the head's and bench 1's
+// pairs (the others replay them). Against the search over every pair, on models
+// drawn from the audit's spiral ranges: the same verdict, the same first
+// collision instant within the tolerance, and a pair of the head or of bench 1.
+BOOST_AUTO_TEST_CASE(alike_benches_front_pairs_find_the_first_collision_of_all_pairs)
+{
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> pp(0.31, 0.7), vv(0.3, 3.0), ll(1.2, 3.5);
+    std::uniform_int_distribution<int> nn(4, 223), kk(3, 30);
+    int collided = 0, searched = 0, front_pairs = 0, turned = 0;
+    for (int i = 0; i < 40; ++i) {
+        dragon_model_t m = dragon_model_default();
+        m.pitch = pp(rng);
+        m.head_speed = vv(rng);
+        m.benches = nn(rng);
+        m.start_turn = kk(rng);
+        if (i % 3 == 1) m.head_length = ll(rng);
+        if (i % 3 == 2) m.body_length = m.tail_length = ll(rng);
+        if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
+        double t_end = 0.0;
+        if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        dragon_collide_opts_t all{}, def{};
+        all.all_pairs = 1;
+        dragon_collision_t a, b;
+        dragon_status sa = dragon_collide_first_ex(&m, 0, t_end, 1e-9, &all, &a);
+        dragon_status sb = dragon_collide_first_ex(&m, 0, t_end, 1e-9, &def, &b);
+        BOOST_TEST_INFO("pitch " << m.pitch << " speed " << m.head_speed << " benches " << m.benches << " turn "
+                                 << m.start_turn << " head " << m.head_length << " body " << m.body_length);
+        BOOST_CHECK_EQUAL(sa, sb);
+        ++searched;
+        turned += std::isfinite(def.front_from);
+        if (sa != DRAGON_OK || sb != DRAGON_OK) continue;
+        ++collided;
+        BOOST_CHECK_SMALL(a.t_hi - b.t_hi, 2e-9);
+        // a pair behind the front collides first only before the search turned to the front
+        if (std::min(b.k, b.m) > 1) BOOST_CHECK(!(b.t_hi > def.front_from));
+        else ++front_pairs;
+        BOOST_CHECK_EQUAL(a.k, b.k);
+        BOOST_CHECK_EQUAL(a.m, b.m);
+    }
+    BOOST_CHECK_GT(searched, 30);
+    BOOST_CHECK_GT(collided, 15);
+    BOOST_TEST_MESSAGE("searched " << searched << ", collided " << collided << ", first at the front " << front_pairs
+                                   << ", turned to the front " << turned);
+    BOOST_CHECK_GT(front_pairs, 10);
+    BOOST_CHECK_GT(turned, 20);
+}
+
+// Where benches 1..N-1 are not alike, every pair is searched throughout: a body
+// longer than the others can collide first away from the front.
+BOOST_AUTO_TEST_CASE(benches_not_alike_search_every_pair)
+{
+    dragon_model_t m = dragon_model_default();
+    std::vector<double> len(m.benches, m.body_length), wid(m.benches, m.width);
+    len[0] = m.head_length;
+    len[60] = 3.5; // one long bench far behind the head
+    m.lengths = len.data();
+    m.widths = wid.data();
+    BOOST_REQUIRE_EQUAL(dragon_model_check(&m, nullptr, 0, nullptr, 0), DRAGON_OK);
+    dragon_collide_opts_t all{}, def{};
+    all.all_pairs = 1;
+    dragon_collision_t a, b;
+    BOOST_REQUIRE_EQUAL(dragon_collide_first_ex(&m, 0, 450, 1e-9, &all, &a), DRAGON_OK);
+    BOOST_REQUIRE_EQUAL(dragon_collide_first_ex(&m, 0, 450, 1e-9, &def, &b), DRAGON_OK);
+    BOOST_CHECK_EQUAL(def.steps, all.steps);
+    BOOST_CHECK_EQUAL(def.steps_hash, all.steps_hash);
+    BOOST_CHECK_EQUAL(a.t_hi, b.t_hi);
+}

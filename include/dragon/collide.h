@@ -78,6 +78,12 @@ typedef struct dragon_collision_t {
  * refutes the answer, and `dragon-verify --audit` measures how often this
  * fails (README "The audit"). Then bisection on the sign of the minimum
  * margin.
+ * On the spiral with benches 1..N-1 alike (the same spacing and width), once
+ * every handle k >= 2 is past where handle k - 1 was at t_from, only the
+ * head's and bench 1's pairs are stepped and compared: any other pair (k, j)
+ * is then where (k - 1, j - 1) was earlier in [t_from, t], so the first
+ * collision is not among them (exact, not a heuristic; see
+ * dragon_collide_opts_t.all_pairs).
  * If the troupe already collides at t_from, t_lo = t_hi = t_from.
  * Returns DRAGON_E_NOTFOUND if no collision is found on [t_from, t_to]; then
  * out->t_lo = t_to and out->margin_lo is the smallest margin seen at a sample.
@@ -91,9 +97,15 @@ typedef struct dragon_collide_opts_t {
                        after the other (its definition; slower). The same result, bit for bit: the
                        default form lists each row's pairs through the tests with the row's first
                        step, in a batch, then replays them in order with the running step. */
+    int all_pairs; /**< nonzero: search every pair throughout. By default, on the spiral with benches
+                        1..N-1 alike, once every bench has passed where the one before it was at
+                        t_from, only the head's and bench 1's pairs are searched: every other pair
+                        then replays what a pair with a smaller first index did earlier in the
+                        search (docs/design.md §6). */
     uint64_t steps_hash; /**< out: a hash of every step's length and smallest separation, bit for bit,
                               to compare two runs step by step */
     int steps;    /**< out: the steps taken */
+    double front_from; /**< out: when the search went to the head's and bench 1's pairs only, or NaN */
 } dragon_collide_opts_t;
 
 /**

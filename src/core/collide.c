@@ -179,6 +179,16 @@ static dragon_status evaluate_with(const dragon_model_t *m, const dragon_state_t
     return DRAGON_OK;
 }
 
+/* evaluate_with over the head's and bench 1's pairs only (front_only), the benches
+   filled (fill_bench). */
+static void evaluate_front(const bench_info *bi, int N, double cutoff, dragon_pair_margin_t *out)
+{
+    dragon_pair_margin_t best = {INFINITY, -1, -1, {0, 0, 0}, 0};
+    for (int i = 0; i < 2 && i < N; ++i)
+        for (int j = i + 2; j < N; ++j) consider(bi, i, j, cutoff, &best);
+    *out = best;
+}
+
 static dragon_status evaluate(const dragon_model_t *m, const dragon_state_t *st, double cutoff, int hk, int hm,
                               dragon_pair_margin_t *out)
 {
@@ -766,6 +776,38 @@ static int replay_row(stepper *sp, const row_scratch *ln, int a, int n, double *
     return 1;
 }
 
+/* The pairs of the head and of bench 1 with every bench not adjacent, in index
+   order, each through every test with the running step *h (those of plain_row):
+   the only pairs that can collide first once the others replay their past
+   (front_only). Returns 0 if a pair looked at has separation <= 0. */
+static int front_pairs(stepper *sp, double *h, double *gmin)
+{
+    const int N = sp->n;
+    const bench_info *bi = sp->bi;
+    const bench_motion *bm = sp->bm;
+    const double smax = sp->smax, t = sp->t;
+    for (int i = 0; i < 2 && i < N; ++i) {
+        const double si = bm[i].speed + bm[i].w;
+        for (int j = i + 2; j < N; ++j) {
+            double dx = bi[j].cx - bi[i].cx, dy = bi[j].cy - bi[i].cy, d2 = dx * dx + dy * dy;
+            double reach = bi[i].R + bi[j].R + 2 * *h * (si + smax);
+            if (d2 > reach * reach) continue;
+            if (sp->until && sp->until[(size_t)i * (size_t)N + (size_t)j] >= t + *h) continue;
+            double ux = bm[i].vx - bm[j].vx, uy = bm[i].vy - bm[j].vy;
+            double L = sqrt(ux * ux + uy * uy) + bm[i].w + bm[j].w;
+            double lb = sqrt(d2) - bi[i].R - bi[j].R;
+            if (lb >= 2 * *h * L) continue;
+            double rate, g = sat_rate(bi, bm, i, j, &rate);
+            if (!(g > 0)) return 0;
+            if (g < *gmin) *gmin = g;
+            double hp = step_bound(sp, bm, i, j, g, rate, L);
+            step_remember(sp, i, j, rate, hp);
+            if (hp < *h) *h = hp;
+        }
+    }
+    return 1;
+}
+
 /* The step over which no non-adjacent pair is predicted to lose more than
    half its margin, up to @p hmax, from the state at time @p t. For a pair with
    separation g (the bound above), its rate g' and closing speed L, the step is
@@ -788,15 +830,17 @@ static int replay_row(stepper *sp, const row_scratch *ln, int a, int n, double *
    The pairs are taken row by row (a bench against those after it in x order),
    in order, h falling as they go; which pairs are looked at depends on that
    order, and so do the memory's writes and the next steps.
-   @p plain: each pair through the tests one after the other, as stated here
-   (the definition, kept for the tests); otherwise each row's first pass
+   @p mode STEP_FRONT: only the head's and bench 1's pairs (front_pairs).
+   STEP_PLAIN: each pair through the tests one after the other, as stated here
+   (the definition, kept for the tests). STEP_ROWS: each row's first pass
    (row_candidates, with the h the row starts with) and its replay
    (replay_row), which give the same steps.
    Returns 0 if some pair looked at has separation <= 0 (the benches touch or
    overlap: the separating-axis bound is exact in its sign for two
    rectangles). *gmin: the smallest separation of the pairs looked at. */
+enum { STEP_ROWS, STEP_PLAIN, STEP_FRONT };
 static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepper *sp, double t,
-                        double hmax, int plain, double *gmin)
+                        double hmax, int mode, double *gmin)
 {
     int N = m->benches;
     bench_info *bi = sp->bi;
@@ -812,15 +856,17 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         smax = fmax(smax, bm[k].speed + bm[k].w);
         Rmax = fmax(Rmax, bi[k].R);
     }
+    sp->t = t;
+    sp->Rmax = Rmax;
+    sp->smax = smax;
+    double h = hmax;
+    if (mode == STEP_FRONT) return isfinite(smax) && front_pairs(sp, &h, gmin) ? h : 0.0;
     for (int a = 1; a < N; ++a) { /* insertion sort by centre x */
         int k = order[a], b = a - 1;
         while (b >= 0 && bi[order[b]].cx > bi[k].cx) { order[b + 1] = order[b]; --b; }
         order[b + 1] = k;
     }
     if (!isfinite(smax)) return 0.0;
-    sp->t = t;
-    sp->Rmax = Rmax;
-    sp->smax = smax;
     /* the sweep's data in x order, one array a quantity */
     double *restrict X = sp->soa, *restrict Y = X + N, *restrict Rr = Y + N, *restrict VX = Rr + N,
                      *restrict VY = VX + N, *restrict W = VY + N, *restrict S = W + N;
@@ -836,8 +882,7 @@ static double safe_step(const dragon_model_t *m, const dragon_state_t *st, stepp
         VY[a] = bm[k].vy;
         W[a] = bm[k].w;
     }
-    double h = hmax;
-    if (plain) {
+    if (mode == STEP_PLAIN) {
         for (int a = 0; a < N; ++a)
             if (!plain_row(sp, a, &h, gmin)) return 0.0;
         return h;
@@ -858,6 +903,36 @@ static dragon_status eval_at(tracker *tr, double t)
 
 #define STEP_MIN 1e-4
 #define STEP_MAX 1.0
+
+/* The time shift of alike benches (docs/design.md §6). On the spiral each handle
+   behind the head is the first point behind the one before at that bench's
+   spacing, a function of that handle's angle alone. Where benches 1..N-1 are
+   alike (the same spacing and width), bench k's place is then one function P
+   of its front handle's angle, and bench k + m's is P of F^m of it: a pair
+   (k, k + m) with k >= 2 is at time t where the pair (k - 1, k - 1 + m) was at
+   the time tau < t when handle k - 1 had handle k's angle now. Once handle k
+   is past where handle k - 1 was at t_from, for every k >= 2 (front_only),
+   tau lies in [t_from, t): whatever such a pair does, a pair with a smaller
+   first index did earlier, within the search, and by induction a pair of the
+   head or of bench 1. From then on the first collision is among those 2N - 5
+   pairs, and only they are searched. */
+static int alike_behind(const dragon_model_t *m)
+{
+    if (m->path || m->benches < 4) return 0;
+    const double d = dragon_model_spacing(m, 1), w = dragon_model_bench_width(m, 1);
+    for (int k = 2; k < m->benches; ++k)
+        if (!(dragon_model_spacing(m, k) == d && dragon_model_bench_width(m, k) == w)) return 0;
+    return 1;
+}
+
+/* Every handle k = 2..N-1 past (inward of) handle k - 1's angle at t_from,
+   @p th_from, with room for rounding. */
+static int front_only(const dragon_state_t *st, const double *th_from, int N)
+{
+    for (int k = 2; k < N; ++k)
+        if (!(st->theta[k] < th_from[k - 1] - 1e-9 * (1.0 + fabs(th_from[k - 1])))) return 0;
+    return 1;
+}
 
 /* One step into the steps' hash (FNV-1a over the bits of its length and of
    its smallest separation). */
@@ -886,10 +961,14 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
 {
     if (!m || !out || !isfinite(t_from) || !isfinite(t_to) || !(t_to >= t_from) || !(tol >= 1e-12))
         return DRAGON_E_INVAL;
-    int plain = opts && opts->plain;
+    const int plain = opts && opts->plain;
+    const int shift = !(opts && opts->all_pairs) && alike_behind(m);
+    double *th_from = NULL;
+    int front = 0;
     if (opts) {
         opts->steps_hash = 14695981039346656037ull;
         opts->steps = 0;
+        opts->front_from = NAN;
     }
     memset(out, 0, sizeof *out);
     out->jump = -1;
@@ -901,6 +980,11 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
     double lo = t_from, hi = t_from;
     double glo = tr.last.margin, smallest = glo;
     if (s != DRAGON_OK) goto done;
+    if (glo > 0 && shift) {
+        th_from = malloc(sizeof *th_from * (size_t)tr.st->n_handles);
+        if (!th_from) { s = DRAGON_E_NOMEM; goto done; }
+        memcpy(th_from, tr.st->theta, sizeof *th_from * (size_t)tr.st->n_handles);
+    }
     if (glo > 0) {
         /* Step control (safe_step): every close pair's separation, its rate
            and a bound on how fast it can change give a step over which none is
@@ -919,9 +1003,11 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
     restart:;
         double gmin, gseen = INFINITY, prev = t_from;
         lo = t_from;
+        front = 0;
+        if (opts) opts->front_from = NAN;
         s = eval_at(&tr, lo);
         if (s != DRAGON_OK) goto done;
-        double h = safe_step(m, tr.st, &sp, lo, step_max, plain, &gmin);
+        double h = safe_step(m, tr.st, &sp, lo, step_max, plain ? STEP_PLAIN : STEP_ROWS, &gmin);
         hash_step(opts, h, gmin);
         for (;;) {
             if (!(h >= step_min)) h = step_min;
@@ -932,9 +1018,11 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
             s = dragon_state_at_time(m, tn, tr.st);
             if (s != DRAGON_OK) goto done;
             tr.count++;
+            if (th_from && !front && (front = front_only(tr.st, th_from, m->benches)) && opts) opts->front_from = tn;
             /* at most twice the last step: steps grow gradually, and the
                pairs the step bound must look at stay few */
-            double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h), plain, &gmin);
+            double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h),
+                                  front ? STEP_FRONT : plain ? STEP_PLAIN : STEP_ROWS, &gmin);
             hash_step(opts, hn, gmin);
             if (hn == 0.0 || gmin < gseen) {
                 /* safe_step filled the benches of this state */
@@ -942,7 +1030,8 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
                    the report's smallest): pairs whose bounds exceed it are skipped,
                    and `smallest` and the contact test come out as with no cutoff */
                 for (int k = 0; k < m->benches; ++k) fill_rect(m, tr.st, k, &sp.bi[k]);
-                s = evaluate_with(m, tr.st, sp.bi, smallest, tr.last.k, tr.last.m, &tr.last);
+                if (front) evaluate_front(sp.bi, m->benches, smallest, &tr.last);
+                else s = evaluate_with(m, tr.st, sp.bi, smallest, tr.last.k, tr.last.m, &tr.last);
                 if (s != DRAGON_OK) goto done;
                 if (tr.last.margin <= 0) { hi = tn; break; }
                 if (tr.last.margin < smallest) smallest = tr.last.margin;
@@ -1030,6 +1119,7 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
     out->head_theta = tr.st->theta[0];
     out->evaluations = tr.count;
 done:
+    free(th_from);
     stepper_free(&sp);
     dragon_state_free(tr.st);
     return s;
