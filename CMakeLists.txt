@@ -58,10 +58,14 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/view_html.c
 set(DRAGON_IO_SOURCES src/io/casefile.c src/io/xlsx.c src/io/draw.c src/io/output.c src/io/view.c ${CMAKE_CURRENT_BINARY_DIR}/view_html.c)
 set(DRAGON_INCLUDE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# the step control's pre-filter is a loop of plain double arithmetic that GCC's -O2
-# leaves scalar under its "very cheap" cost model (collide.c, safe_step); vector code
-# computes the same numbers (no reassociation without -ffast-math)
-set_source_files_properties(src/core/collide.c PROPERTIES COMPILE_OPTIONS "$<$<C_COMPILER_ID:GNU>:-fvect-cost-model=cheap;-fno-math-errno;-fno-trapping-math;--param=vect-max-version-for-alias-checks=100>")
+# the step control's pre-filter and its batch of pairs (collide.c) are loops of plain
+# double arithmetic that GCC's -O2 leaves scalar under its "very cheap" cost model;
+# vector code computes the same numbers (no reassociation without -ffast-math, no
+# contraction to FMA: -ffp-contract=off). The batch computes both sides of each select
+# (-fno-trapping-math lets GCC if-convert; no value changes, and no code here reads the
+# floating-point flags), its square roots inline (-fno-math-errno: the same correctly
+# rounded sqrt), and reads a dozen arrays (more alias checks than GCC's default 10).
+set_source_files_properties(src/core/collide.c PROPERTIES COMPILE_OPTIONS "$<$<C_COMPILER_ID:GNU>:-fvect-cost-model=cheap;-fno-math-errno;-fno-trapping-math;-ffp-contract=off;--param=vect-max-version-for-alias-checks=100>")
 add_library(dragon_core_obj OBJECT ${DRAGON_CORE_SOURCES})
 add_library(dragon_io_obj OBJECT ${DRAGON_IO_SOURCES})
 foreach(t dragon_core_obj dragon_io_obj)

@@ -301,10 +301,12 @@ BOOST_AUTO_TEST_CASE(no_grid_sample_before_the_bracket_collides)
 // every step's length and smallest separation, the same result. Over the audit's
 // spiral ranges and the shipped cases on paths, mixed troupes and the U-turn.
 namespace {
-void same_search_both_forms(const dragon_model_t &m, double t0, double t1, const std::string &what)
+// returns the steps taken
+int same_search_both_forms(const dragon_model_t &m, double t0, double t1, const std::string &what)
 {
     dragon_collide_opts_t fast{}, plain{};
     plain.plain = 1;
+    fast.all_pairs = plain.all_pairs = 1; // the step control over every pair throughout
     dragon_collision_t a, b;
     dragon_status sa = dragon_collide_first_ex(&m, t0, t1, 1e-9, &fast, &a);
     dragon_status sb = dragon_collide_first_ex(&m, t0, t1, 1e-9, &plain, &b);
@@ -318,6 +320,7 @@ void same_search_both_forms(const dragon_model_t &m, double t0, double t1, const
     BOOST_CHECK_EQUAL(a.k, b.k);
     BOOST_CHECK_EQUAL(a.m, b.m);
     BOOST_CHECK_EQUAL(a.evaluations, b.evaluations);
+    return fast.steps;
 }
 } // namespace
 
@@ -333,15 +336,14 @@ BOOST_AUTO_TEST_CASE(step_control_batch_and_plain_forms_take_the_same_steps)
         m.head_speed = vv(rng);
         m.benches = nn(rng);
         m.start_turn = kk(rng);
+        if (i % 4 == 1) m.body_length = m.tail_length = 1.8;
         if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
         double t_end = 0.0;
         if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
-        same_search_both_forms(m, 0, t_end, "pitch " + std::to_string(m.pitch) + " speed " +
-                                                std::to_string(m.head_speed) + " benches " + std::to_string(m.benches));
-        dragon_collide_opts_t o{};
-        dragon_collision_t c;
-        dragon_collide_first_ex(&m, 0, t_end, 1e-9, &o, &c);
-        steps += o.steps;
+        const double t0 = i % 3 == 1 ? -20.0 : i % 3 == 2 ? 0.5 * t_end : 0.0;
+        steps += same_search_both_forms(m, t0, t_end, "pitch " + std::to_string(m.pitch) + " speed " +
+                                                          std::to_string(m.head_speed) + " benches " +
+                                                          std::to_string(m.benches) + " from " + std::to_string(t0));
         ++searched;
     }
     BOOST_CHECK_GT(searched, 20);
@@ -380,16 +382,20 @@ BOOST_AUTO_TEST_CASE(alike_benches_front_pairs_find_the_first_collision_of_all_p
         m.start_turn = kk(rng);
         if (i % 3 == 1) m.head_length = ll(rng);
         if (i % 3 == 2) m.body_length = m.tail_length = ll(rng);
+        if (i % 4 == 3) m.width = std::uniform_real_distribution<double>(0.15, 0.9 * m.pitch)(rng);
         if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
         double t_end = 0.0;
         if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        // the search from 0, from before the troupe's start, or from well into the approach
+        const double t0 = i % 5 == 1 ? -30.0 : i % 5 == 2 ? 0.6 * t_end : 0.0;
         dragon_collide_opts_t all{}, def{};
         all.all_pairs = 1;
         dragon_collision_t a, b;
-        dragon_status sa = dragon_collide_first_ex(&m, 0, t_end, 1e-9, &all, &a);
-        dragon_status sb = dragon_collide_first_ex(&m, 0, t_end, 1e-9, &def, &b);
+        dragon_status sa = dragon_collide_first_ex(&m, t0, t_end, 1e-9, &all, &a);
+        dragon_status sb = dragon_collide_first_ex(&m, t0, t_end, 1e-9, &def, &b);
         BOOST_TEST_INFO("pitch " << m.pitch << " speed " << m.head_speed << " benches " << m.benches << " turn "
-                                 << m.start_turn << " head " << m.head_length << " body " << m.body_length);
+                                 << m.start_turn << " head " << m.head_length << " body " << m.body_length
+                                 << " width " << m.width << " from " << t0);
         BOOST_CHECK_EQUAL(sa, sb);
         ++searched;
         turned += std::isfinite(def.front_from);
@@ -410,23 +416,93 @@ BOOST_AUTO_TEST_CASE(alike_benches_front_pairs_find_the_first_collision_of_all_p
     BOOST_CHECK_GT(turned, 20);
 }
 
-// Where benches 1..N-1 are not alike, every pair is searched throughout: a body
-// longer than the others can collide first away from the front.
+// Where benches 1..N-1 are not alike, every pair is searched throughout (the
+// same steps as all_pairs): one long bench, one wide bench (its pair with a bench
+// on the next turn collides first, away from the front), a tail of its own length.
 BOOST_AUTO_TEST_CASE(benches_not_alike_search_every_pair)
 {
+    for (int variant = 0; variant < 3; ++variant) {
+        dragon_model_t m = dragon_model_default();
+        std::vector<double> len(m.benches, m.body_length), wid(m.benches, m.width);
+        len[0] = m.head_length;
+        len[m.benches - 1] = m.tail_length;
+        if (variant == 0) len[60] = 3.5;
+        if (variant == 1) wid[3] = 0.54;
+        if (variant < 2) {
+            m.lengths = len.data();
+            m.widths = wid.data();
+        } else {
+            m.tail_length = 2.5;
+        }
+        BOOST_TEST_INFO("variant " << variant);
+        BOOST_REQUIRE_EQUAL(dragon_model_check(&m, nullptr, 0, nullptr, 0), DRAGON_OK);
+        dragon_collide_opts_t all{}, def{};
+        all.all_pairs = 1;
+        dragon_collision_t a, b;
+        dragon_status sa = dragon_collide_first_ex(&m, 0, 450, 1e-9, &all, &a);
+        BOOST_REQUIRE_EQUAL(dragon_collide_first_ex(&m, 0, 450, 1e-9, &def, &b), sa);
+        BOOST_CHECK(std::isnan(def.front_from));
+        BOOST_CHECK_EQUAL(def.steps, all.steps);
+        BOOST_CHECK_EQUAL(def.steps_hash, all.steps_hash);
+        BOOST_CHECK_EQUAL(a.t_hi, b.t_hi);
+        BOOST_CHECK_EQUAL(a.k, b.k);
+        BOOST_CHECK_EQUAL(a.m, b.m);
+        if (variant == 1) BOOST_CHECK_GT(std::min(b.k, b.m), 1); // the wide bench's pair, behind the front
+    }
+}
+
+// The premise of the time shift: with benches 1..N-1 alike, pair (k, k + m) at time
+// t is where pair (k - 1, k - 1 + m) was at the time tau when handle k - 1 had
+// handle k's angle now (their margins agree to rounding); with one bench wider, the
+// same replay does not hold.
+namespace {
+double pair_margin(const dragon_model_t &m, double t, int i, int j)
+{
+    State st(m.benches);
+    BOOST_REQUIRE_EQUAL(dragon_state_at_time(&m, t, st.s), DRAGON_OK);
+    dragon_rect_t a, b;
+    dragon_bench_rect(&m, st.s, i, &a);
+    dragon_bench_rect(&m, st.s, j, &b);
+    return dragon_rect_margin(&a, &b, nullptr);
+}
+double handle_angle(const dragon_model_t &m, double t, int k)
+{
+    State st(m.benches);
+    BOOST_REQUIRE_EQUAL(dragon_state_at_time(&m, t, st.s), DRAGON_OK);
+    return st.s->theta[k];
+}
+// the time at which handle k had angle th (angles fall with time here), by bisection
+double time_of_angle(const dragon_model_t &m, int k, double th, double lo, double hi)
+{
+    for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
+        double mid = 0.5 * (lo + hi);
+        (handle_angle(m, mid, k) > th ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(alike_benches_replay_the_pairs_ahead_of_them)
+{
     dragon_model_t m = dragon_model_default();
-    std::vector<double> len(m.benches, m.body_length), wid(m.benches, m.width);
-    len[0] = m.head_length;
-    len[60] = 3.5; // one long bench far behind the head
-    m.lengths = len.data();
+    int checked = 0;
+    for (double t : {50.0, 200.0, 380.0})
+        for (int k : {2, 9, 40}) {
+            for (int mm : {2, 13, 17}) {
+                double th = handle_angle(m, t, k);
+                double tau = time_of_angle(m, k - 1, th, t - 20, t);
+                BOOST_TEST_INFO("t " << t << " pair " << k << ", " << k + mm << " tau " << tau);
+                BOOST_CHECK_LT(tau, t);
+                BOOST_CHECK_SMALL(pair_margin(m, t, k, k + mm) - pair_margin(m, tau, k - 1, k - 1 + mm), 1e-9);
+                ++checked;
+            }
+        }
+    BOOST_CHECK_EQUAL(checked, 27);
+    // one wider bench (bench 20) breaks it for the pairs it is in
+    std::vector<double> wid(m.benches, m.width);
+    wid[20] = 0.4;
     m.widths = wid.data();
-    BOOST_REQUIRE_EQUAL(dragon_model_check(&m, nullptr, 0, nullptr, 0), DRAGON_OK);
-    dragon_collide_opts_t all{}, def{};
-    all.all_pairs = 1;
-    dragon_collision_t a, b;
-    BOOST_REQUIRE_EQUAL(dragon_collide_first_ex(&m, 0, 450, 1e-9, &all, &a), DRAGON_OK);
-    BOOST_REQUIRE_EQUAL(dragon_collide_first_ex(&m, 0, 450, 1e-9, &def, &b), DRAGON_OK);
-    BOOST_CHECK_EQUAL(def.steps, all.steps);
-    BOOST_CHECK_EQUAL(def.steps_hash, all.steps_hash);
-    BOOST_CHECK_EQUAL(a.t_hi, b.t_hi);
+    double th = handle_angle(m, 200.0, 8);
+    double tau = time_of_angle(m, 7, th, 180.0, 200.0);
+    BOOST_CHECK_GT(std::fabs(pair_margin(m, 200.0, 8, 21) - pair_margin(m, tau, 7, 20)), 1e-3);
 }

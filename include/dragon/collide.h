@@ -82,8 +82,11 @@ typedef struct dragon_collision_t {
  * every handle k >= 2 is past where handle k - 1 was at t_from, only the
  * head's and bench 1's pairs are stepped and compared: any other pair (k, j)
  * is then where (k - 1, j - 1) was earlier in [t_from, t], so the first
- * collision is not among them (exact, not a heuristic; see
- * dragon_collide_opts_t.all_pairs).
+ * collision is not among them (tested at each step; see
+ * dragon_collide_opts_t.all_pairs). The argument is exact; the steps, bounded by
+ * fewer pairs, can be longer, which the audit backs as it does the step rule.
+ * With no collision found, margin_lo is then the smallest margin of the pairs
+ * searched at the samples.
  * If the troupe already collides at t_from, t_lo = t_hi = t_from.
  * Returns DRAGON_E_NOTFOUND if no collision is found on [t_from, t_to]; then
  * out->t_lo = t_to and out->margin_lo is the smallest margin seen at a sample.
@@ -105,7 +108,8 @@ typedef struct dragon_collide_opts_t {
     uint64_t steps_hash; /**< out: a hash of every step's length and smallest separation, bit for bit,
                               to compare two runs step by step */
     int steps;    /**< out: the steps taken */
-    double front_from; /**< out: when the search went to the head's and bench 1's pairs only, or NaN */
+    double front_from; /**< out: the first step at which the search went to the head's and bench 1's
+                            pairs only, or NaN */
 } dragon_collide_opts_t;
 
 /**

@@ -1018,7 +1018,11 @@ dragon_status dragon_collide_first_ex(const dragon_model_t *m, double t_from, do
             s = dragon_state_at_time(m, tn, tr.st);
             if (s != DRAGON_OK) goto done;
             tr.count++;
-            if (th_from && !front && (front = front_only(tr.st, th_from, m->benches)) && opts) opts->front_from = tn;
+            if (th_from) { /* at every step: near the centre a handle can move outward again */
+                int was = front;
+                front = front_only(tr.st, th_from, m->benches);
+                if (front && !was && opts && !(opts->front_from <= tn)) opts->front_from = tn;
+            }
             /* at most twice the last step: steps grow gradually, and the
                pairs the step bound must look at stay few */
             double hn = safe_step(m, tr.st, &sp, tn, fmin(step_max, 2 * h),
