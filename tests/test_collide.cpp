@@ -248,24 +248,36 @@ BOOST_AUTO_TEST_CASE(a_second_pair_closing_while_the_closest_opens_is_not_steppe
     BOOST_CHECK_EQUAL(c.m, 21);
 }
 
+namespace {
+// A spiral model drawn from the audit's ranges (pitch in [p0, p1], head speed 0.3-3
+// m/s, n0..n1 benches, start turn k0..30), changed by tweak before it is checked, and
+// the time its head reaches a radius of 1 m; false if the draw is not a valid model.
+template <class Tweak>
+bool draw_spiral(std::mt19937_64 &rng, double p0, double p1, int n0, int n1, int k0, Tweak tweak, dragon_model_t &m,
+                 double &t_end)
+{
+    m = dragon_model_default();
+    m.pitch = std::uniform_real_distribution<double>(p0, p1)(rng);
+    m.head_speed = std::uniform_real_distribution<double>(0.3, 3.0)(rng);
+    m.benches = std::uniform_int_distribution<int>(n0, n1)(rng);
+    m.start_turn = std::uniform_int_distribution<int>(k0, 30)(rng);
+    tweak(m);
+    return dragon_model_check(&m, nullptr, 0, nullptr, 0) == DRAGON_OK &&
+           dragon_head_time_at_radius(&m, 1.0, &t_end) == DRAGON_OK;
+}
+} // namespace
+
 // Property: no sample of a fine time grid before the reported bracket collides
 // (the search stepped over no contact the grid sees), over models drawn from the
 // audit's ranges: small pitches, fast heads, few and many benches.
 BOOST_AUTO_TEST_CASE(no_grid_sample_before_the_bracket_collides)
 {
     std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> pp(0.32, 0.6), vv(0.3, 3.0);
-    std::uniform_int_distribution<int> nn(5, 120), kk(8, 30);
     int collided = 0;
     for (int i = 0; i < 12; ++i) {
-        dragon_model_t m = dragon_model_default();
-        m.pitch = pp(rng);
-        m.head_speed = vv(rng);
-        m.benches = nn(rng);
-        m.start_turn = kk(rng);
-        if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
+        dragon_model_t m;
         double t_end = 0.0;
-        if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        if (!draw_spiral(rng, 0.32, 0.6, 5, 120, 8, [](dragon_model_t &) {}, m, t_end)) continue;
         dragon_collision_t c;
         dragon_status s = dragon_collide_first(&m, 0, t_end, 1e-9, &c);
         BOOST_REQUIRE(s == DRAGON_OK || s == DRAGON_E_NOTFOUND);
@@ -327,19 +339,14 @@ int same_search_both_forms(const dragon_model_t &m, double t0, double t1, const 
 BOOST_AUTO_TEST_CASE(step_control_batch_and_plain_forms_take_the_same_steps)
 {
     std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> pp(0.32, 0.7), vv(0.3, 3.0);
-    std::uniform_int_distribution<int> nn(5, 223), kk(8, 30);
     int searched = 0, steps = 0;
     for (int i = 0; i < 30; ++i) {
-        dragon_model_t m = dragon_model_default();
-        m.pitch = pp(rng);
-        m.head_speed = vv(rng);
-        m.benches = nn(rng);
-        m.start_turn = kk(rng);
-        if (i % 4 == 1) m.body_length = m.tail_length = 1.8;
-        if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
+        dragon_model_t m;
         double t_end = 0.0;
-        if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        auto tweak = [i](dragon_model_t &x) {
+            if (i % 4 == 1) x.body_length = x.tail_length = 1.8;
+        };
+        if (!draw_spiral(rng, 0.32, 0.7, 5, 223, 8, tweak, m, t_end)) continue;
         const double t0 = i % 3 == 1 ? -20.0 : i % 3 == 2 ? 0.5 * t_end : 0.0;
         steps += same_search_both_forms(m, t0, t_end, "pitch " + std::to_string(m.pitch) + " speed " +
                                                           std::to_string(m.head_speed) + " benches " +
@@ -371,21 +378,17 @@ BOOST_AUTO_TEST_CASE(step_control_batch_and_plain_forms_take_the_same_steps)
 BOOST_AUTO_TEST_CASE(alike_benches_front_pairs_find_the_first_collision_of_all_pairs)
 {
     std::mt19937_64 rng(23);
-    std::uniform_real_distribution<double> pp(0.31, 0.7), vv(0.3, 3.0), ll(1.2, 3.5);
-    std::uniform_int_distribution<int> nn(4, 223), kk(3, 30);
+    std::uniform_real_distribution<double> ll(1.2, 3.5);
     int collided = 0, searched = 0, front_pairs = 0, turned = 0;
     for (int i = 0; i < 40; ++i) {
-        dragon_model_t m = dragon_model_default();
-        m.pitch = pp(rng);
-        m.head_speed = vv(rng);
-        m.benches = nn(rng);
-        m.start_turn = kk(rng);
-        if (i % 3 == 1) m.head_length = ll(rng);
-        if (i % 3 == 2) m.body_length = m.tail_length = ll(rng);
-        if (i % 4 == 3) m.width = std::uniform_real_distribution<double>(0.15, 0.9 * m.pitch)(rng);
-        if (dragon_model_check(&m, nullptr, 0, nullptr, 0) != DRAGON_OK) continue;
+        dragon_model_t m;
         double t_end = 0.0;
-        if (dragon_head_time_at_radius(&m, 1.0, &t_end) != DRAGON_OK) continue;
+        auto tweak = [&](dragon_model_t &x) {
+            if (i % 3 == 1) x.head_length = ll(rng);
+            if (i % 3 == 2) x.body_length = x.tail_length = ll(rng);
+            if (i % 4 == 3) x.width = std::uniform_real_distribution<double>(0.15, 0.9 * x.pitch)(rng);
+        };
+        if (!draw_spiral(rng, 0.31, 0.7, 4, 223, 3, tweak, m, t_end)) continue;
         // the search from 0, from before the troupe's start, or from well into the approach
         const double t0 = i % 5 == 1 ? -30.0 : i % 5 == 2 ? 0.6 * t_end : 0.0;
         dragon_collide_opts_t all{}, def{};
