@@ -363,10 +363,11 @@ static float float_below(double x)
    bound held (pairs are remembered for troupes of up to STEP_MEMORY_MAX benches).
    The times "until" are read for every pair the distance tests let through, so
    they have an array of their own, n x n floats (199 kB for the contest's 223
-   benches: it stays in the level-2 cache, where the 12-byte records of all three
-   did not), a pair's two entries (i, j) and (j, i) kept equal so that a row of
-   the sweep reads one row; "seen" and "rate", read only for the pairs looked
-   at, are kept once per pair, at (min, max). */
+   benches), a pair's two entries (i, j) and (j, i) kept equal so that a row of
+   the sweep reads one row; "seen" and "rate", read only for the pairs left for
+   the batch, are kept once per pair, at (min, max). (Split from one 12-byte
+   record a pair: no faster by itself, measured, but the rows' first pass then
+   reads 4 bytes a pair.) */
 #define STEP_MEMORY_MAX 1000
 /* A rate older than this (s) is not used to estimate how fast it changes. */
 #define STEP_MEMORY_AGE 10.0
@@ -482,11 +483,12 @@ static void stepper_free(stepper *sp)
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 /* built twice, for AVX2 and for the baseline, picked when the program loads: the
-   pre-filter's vector loop runs 4 doubles wide where the processor can. The same
-   IEEE operations in the same order (GCC contracts to FMA only for an FMA target,
-   and AVX2 alone is none), so the same steps either way: a build without the
-   clones gave byte-identical `dragon collide --json` and `dragon pitch --json` on
-   the 17 runs of bench/solver_identity.sh. */
+   pre-filter's and the batch's vector loops run 4 doubles wide where the processor
+   can. The same IEEE operations in the same order (no contraction to FMA:
+   -ffp-contract=off), so the same steps either way: a build without the clones
+   gave byte-identical `dragon collide --json` and `dragon pitch --json` on the 17
+   runs of bench/solver_identity.sh, and the baseline clone of the batch the same
+   steps as the plain loop (a reviewer's run on 894 models). */
 #define SAFE_STEP_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define SAFE_STEP_CLONES
@@ -605,7 +607,7 @@ static void batch_bounds(int N, const bench_info *P, const bench_motion *PM, con
 }
 
 /* A pair's own step bound (see safe_step): separation g, its rate, closing
-   speed bound L, the two benches' motions, and its memory (or NULL). */
+   speed bound L, the two benches' motions, and the pair's memory where there is one. */
 static double step_bound(const stepper *sp, const bench_motion *bm, int i, int j, double g, double rate, double L)
 {
     double hp = L > 0 ? g / (2 * L) : INFINITY;
@@ -907,15 +909,17 @@ static dragon_status eval_at(tracker *tr, double t)
 /* The time shift of alike benches (docs/design.md §6). On the spiral each handle
    behind the head is the first point behind the one before at that bench's
    spacing, a function of that handle's angle alone. Where benches 1..N-1 are
-   alike (the same spacing and width), bench k's place is then one function P
-   of its front handle's angle, and bench k + m's is P of F^m of it: a pair
-   (k, k + m) with k >= 2 is at time t where the pair (k - 1, k - 1 + m) was at
-   the time tau < t when handle k - 1 had handle k's angle now. Once handle k
-   is past where handle k - 1 was at t_from, for every k >= 2 (front_only),
-   tau lies in [t_from, t): whatever such a pair does, a pair with a smaller
-   first index did earlier, within the search, and by induction a pair of the
-   head or of bench 1. From then on the first collision is among those 2N - 5
-   pairs, and only they are searched. */
+   alike (the same spacing and width; the inset is the troupe's), bench k's place
+   is then one function P of its front handle's angle, and bench k + m's is P of
+   F^m of it: a pair (k, k + m) with k >= 2 is at time t where the pair
+   (k - 1, k - 1 + m) was at a time tau when handle k - 1 had handle k's angle
+   now. At a t where handle k is inward of where handle k - 1 was at t_from, for
+   every k >= 2 (front_only), such a tau lies in [t_from, t) by continuity alone
+   (handle k - 1 is ahead of handle k at t): whatever such a pair does, a pair
+   with a smaller first index did earlier, within the search, and by induction a
+   pair of the head or of bench 1. So at the steps where front_only holds (tested
+   at each: near the centre a handle can move outward again) only those 2N - 5
+   pairs are searched. */
 static int alike_behind(const dragon_model_t *m)
 {
     if (m->path || m->benches < 4) return 0;
