@@ -388,6 +388,8 @@ typedef struct row_scratch {
     int *cb;       /* n: the pairs left: the other bench's place in x order */
     double *cd2, *cL, *clb; /* n each: squared distance of the centres, closing speed bound, distance bound */
     double *cg, *crate, *chp; /* n each: separation, its rate, the pair's own step bound */
+    double *dbl;   /* the one block of the doubles above */
+    int *ints;     /* the one block of through and cb */
 } row_scratch;
 
 typedef struct stepper {
@@ -408,16 +410,8 @@ typedef struct stepper {
 
 static void scratch_free(row_scratch *ln)
 {
-    free(ln->gap);
-    free(ln->through);
-    free(ln->q);
-    free(ln->cb);
-    free(ln->cd2);
-    free(ln->cL);
-    free(ln->clb);
-    free(ln->cg);
-    free(ln->crate);
-    free(ln->chp);
+    free(ln->dbl);
+    free(ln->ints);
     memset(ln, 0, sizeof *ln);
 }
 
@@ -434,15 +428,13 @@ static int stepper_init(const dragon_model_t *m, stepper *sp)
     sp->reach = malloc(sizeof *sp->reach * (size_t)n);
     if (!sp->bi || !sp->bm || !sp->order || !sp->idx || !sp->soa || !sp->reach) return 0;
     row_scratch *ln = &sp->rows;
-    ln->gap = malloc(sizeof *ln->gap * (size_t)n);
-    ln->through = malloc(sizeof *ln->through * (size_t)n);
-    ln->q = malloc(sizeof *ln->q * (size_t)n * BQ_COUNT);
-    ln->cb = malloc(sizeof *ln->cb * (size_t)n);
-    double **arr[6] = {&ln->cd2, &ln->cL, &ln->clb, &ln->cg, &ln->crate, &ln->chp};
-    for (int k = 0; k < 6; ++k) *arr[k] = malloc(sizeof(double) * (size_t)n);
-    if (!ln->gap || !ln->through || !ln->q || !ln->cb || !ln->cd2 || !ln->cL || !ln->clb || !ln->cg || !ln->crate ||
-        !ln->chp)
-        return 0;
+    ln->dbl = malloc(sizeof(double) * (size_t)n * (7 + BQ_COUNT));
+    ln->ints = malloc(sizeof(int) * (size_t)n * 2);
+    if (!ln->dbl || !ln->ints) return 0;
+    double **slice[8] = {&ln->gap, &ln->cd2, &ln->cL, &ln->clb, &ln->cg, &ln->crate, &ln->chp, &ln->q};
+    for (int k = 0; k < 8; ++k) *slice[k] = ln->dbl + (size_t)k * (size_t)n; /* q last: n x BQ_COUNT */
+    ln->through = ln->ints;
+    ln->cb = ln->ints + n;
     for (int k = 0; k < n; ++k) {
         sp->order[k] = k;
         fill_shape(m, k, &sp->bi[k]);
@@ -635,6 +627,17 @@ static void step_remember(stepper *sp, int i, int j, double rate, double hp)
     sp->until[(size_t)j * N + (size_t)i] = u;
 }
 
+/* A pair looked at, its separation g, the rate and its own step bound hp
+   known: 0 if it touches; else *gmin and the memory updated, *h lowered to hp. */
+static int take_pair(stepper *sp, int i, int j, double g, double rate, double hp, double *h, double *gmin)
+{
+    if (!(g > 0)) return 0;
+    if (g < *gmin) *gmin = g;
+    step_remember(sp, i, j, rate, hp);
+    if (hp < *h) *h = hp;
+    return 1;
+}
+
 /* The row of place a in its plain form: each pair after it in x order
    through every test, one after the other, with the running step *h (the
    definition that row_candidates and replay_row follow). Returns 0 if a pair
@@ -661,11 +664,7 @@ static int plain_row(stepper *sp, int a, double *h, double *gmin)
         double lb = sqrt(d2) - ra - Rr[b];
         if (lb >= 2 * *h * L) continue;
         double rate, g = sat_rate(sp->bi, sp->bm, i, j, &rate);
-        if (!(g > 0)) return 0;
-        if (g < *gmin) *gmin = g;
-        double hp = step_bound(sp, sp->bm, i, j, g, rate, L);
-        step_remember(sp, i, j, rate, hp);
-        if (hp < *h) *h = hp;
+        if (!take_pair(sp, i, j, g, rate, step_bound(sp, sp->bm, i, j, g, rate, L), h, gmin)) return 0;
     }
     return 1;
 }
@@ -769,11 +768,7 @@ static int replay_row(stepper *sp, const row_scratch *ln, int a, int n, double *
         if (ln->cd2[c] > reach * reach) continue;
         if (urow && urow[j] >= t + *h) continue;
         if (ln->clb[c] >= 2 * *h * ln->cL[c]) continue;
-        double g = ln->cg[c], hp = ln->chp[c];
-        if (!(g > 0)) return 0;
-        if (g < *gmin) *gmin = g;
-        step_remember(sp, i, j, ln->crate[c], hp);
-        if (hp < *h) *h = hp;
+        if (!take_pair(sp, i, j, ln->cg[c], ln->crate[c], ln->chp[c], h, gmin)) return 0;
     }
     return 1;
 }
@@ -800,11 +795,7 @@ static int front_pairs(stepper *sp, double *h, double *gmin)
             double lb = sqrt(d2) - bi[i].R - bi[j].R;
             if (lb >= 2 * *h * L) continue;
             double rate, g = sat_rate(bi, bm, i, j, &rate);
-            if (!(g > 0)) return 0;
-            if (g < *gmin) *gmin = g;
-            double hp = step_bound(sp, bm, i, j, g, rate, L);
-            step_remember(sp, i, j, rate, hp);
-            if (hp < *h) *h = hp;
+            if (!take_pair(sp, i, j, g, rate, step_bound(sp, bm, i, j, g, rate, L), h, gmin)) return 0;
         }
     }
     return 1;
