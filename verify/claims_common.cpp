@@ -245,11 +245,20 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
         if (!arb_is_nonnegative(tb.v)) continue;  // and an instant of the motion (t >= 0)
         double t = std::strtod(ts.c_str(), nullptr);
         if (!(t > after)) continue;
-        auto pairs = overlapping_pairs(X.c.model, t);
-        if (hint_k >= 0) pairs.insert(pairs.begin(), {std::min(hint_k, hint_m), std::max(hint_k, hint_m)});
-        int tried = 0;
-        for (auto &pr : pairs) {
-            if (tried++ >= 3) break;
+        // the hint's pair first; the solver's overlapping pairs (up to three pairs in all)
+        // are listed only when it proves no overlap
+        std::vector<std::pair<int, int>> pairs;
+        if (hint_k >= 0) pairs.push_back({std::min(hint_k, hint_m), std::max(hint_k, hint_m)});
+        bool listed = false;
+        for (size_t i = 0; i < 3; ++i) {
+            if (i == pairs.size()) {
+                if (listed) break;
+                listed = true;
+                for (const auto &q : overlapping_pairs(X.c.model, t))
+                    if (hint_k < 0 || q != pairs[0]) pairs.push_back(q);
+                if (i == pairs.size()) break;
+            }
+            const std::pair<int, int> pr = pairs[i];
             PairProof p;
             if (!decide_pair_at_time(X.c, ts.c_str(), pr.first, pr.second, X.opt.max_prec, p)) continue;
             if (p.g.verdict != Geo::OVERLAP) continue;
@@ -411,7 +420,9 @@ std::string sweep_stats(const SweepOut &s)
 {
     if (!s.reused.empty() && s.boxes == 0 && s.splits == 0) return s.reused;  // nothing swept afresh
     std::ostringstream o;
-    o << s.boxes << " head-angle boxes, " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by interval projections), "
+    o << s.boxes << " head-angle boxes";
+    if (s.shifted) o << " (" << s.shifted << " of them for the head's and bench 1's pairs alone, by the time shift of alike benches)";
+    o << ", " << s.pairs << " pair certificates (" << s.exact << " exact CGAL, the rest by interval projections), "
       << s.pruned << " pairs apart by bounding boxes, " << s.splits << " splits, ";
     if (s.lemma) o << s.lemma << " pair(s) by the tangency lemma, ";
     o << fmt(s.seconds, 3) << " s";
