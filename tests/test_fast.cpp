@@ -13,6 +13,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 #include "ball.h"
 #include "boxes.h"
 #include "fast.h"
@@ -238,6 +239,10 @@ BOOST_AUTO_TEST_CASE(a_sweep_decides_as_arb_alone_does)
     BallModel bm;
     std::string why;
     BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+    // the same boxes at both levels: the time shift, which only the double level has,
+    // would take other boxes (tests/test_sweep.cpp compares its verdicts)
+    const bool shift = time_shift;
+    time_shift = false;
     struct R { double t0, t1; Sweep expect; };
     for (R r : {R{300.0, 310.0, Sweep::SAFE}, R{412.4738, 412.474, Sweep::COLLISION}}) {
         double lo = head_theta_at(c.model, r.t1), hi = head_theta_at(c.model, r.t0);
@@ -254,7 +259,106 @@ BOOST_AUTO_TEST_CASE(a_sweep_decides_as_arb_alone_does)
         BOOST_CHECK_EQUAL(a.m, b.m);
         BOOST_CHECK_EQUAL(a.box_lo, b.box_lo);
     }
+    time_shift = shift;
     dragon_case_free(&c);
+}
+
+namespace {
+// the least distance from the origin to a rectangle (0 when it holds the origin)
+double origin_distance(const dragon_rect_t &r)
+{
+    double best = INFINITY;
+    bool inside = true;
+    for (int e = 0; e < 4; ++e) {
+        const double *a = r.c[e], *b = r.c[(e + 1) % 4];
+        const double ex = b[0] - a[0], ey = b[1] - a[1];
+        if (ex * (-a[1]) - ey * (-a[0]) < 0) inside = false;  // the corners run counter-clockwise
+        double s = -(a[0] * ex + a[1] * ey) / (ex * ex + ey * ey);
+        s = std::min(1.0, std::max(0.0, s));
+        best = std::min(best, std::hypot(a[0] + s * ex, a[1] + s * ey));
+    }
+    return inside ? 0.0 : best;
+}
+}  // namespace
+
+// The time shift's reach (fast::front_radius, fast::beyond_front): at head angles
+// sampled in random boxes of random troupes (some with benches of several widths and
+// a tail of its own length), the solver's corners of benches 0 and 1 lie within
+// front_radius, and wherever beyond_front says benches J .. N-1 are outside that disc,
+// each of their rectangles keeps more than that radius from the centre.
+BOOST_AUTO_TEST_CASE(benches_beyond_the_fronts_reach_lie_outside_its_disc)
+{
+    std::mt19937_64 g(21);
+    std::uniform_real_distribution<double> U(0, 1);
+    long claimed = 0, refused = 0, bad = 0, front_bad = 0;
+    for (int i = 0; i < 40; ++i) {
+        const int N = 20 + (int)(U(g) * 100);
+        std::string t = R"({"id":"x","model":{"pitch":)" + std::to_string(0.42 + 0.5 * U(g)) + R"(,"benches":)" + std::to_string(N) +
+                        R"(,"start_turn":12,"head_length":)" + std::to_string(1.5 + 2 * U(g)) + R"(,"body_length":)" +
+                        std::to_string(1.4 + 1.4 * U(g)) + R"(,"tail_length":)" + std::to_string(1.4 + 1.4 * U(g));
+        if (i % 3 == 0) {
+            t += R"(,"widths":[)";
+            for (int k = 0; k < N; ++k) t += (k ? "," : "") + std::to_string(0.15 + 0.25 * U(g));
+            t += "]";
+        } else {
+            t += R"(,"width":)" + std::to_string(0.15 + 0.25 * U(g));
+        }
+        t += R"(},"claim":{"kind":"safe_until","time":1}})";
+        dragon_case_t c = load(t);
+        if (dragon_model_check(&c.model, nullptr, 0, nullptr, 0) != DRAGON_OK) { dragon_case_free(&c); continue; }
+        BallModel bm;
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+        fast::Model fm = fast::model_from(bm);
+        BOOST_REQUIRE(fm.ok);
+        const double thmax = 24 * M_PI, thmin = 2 * M_PI * 3.0 / c.model.pitch;
+        const double lo = thmin + U(g) * (thmax - thmin), w = i % 4 == 0 ? 0.0 : std::pow(10.0, -6 + 5 * U(g)), hi = lo + w;
+        dragon_state_t *ds = dragon_state_alloc(N);
+        if (dragon_chain_solve(&c.model, 0.5 * (lo + hi), -1, ds) != DRAGON_OK) { dragon_state_free(ds); dragon_case_free(&c); continue; }
+        std::vector<CornerIv> civ;
+        std::vector<CornerMV> mv;
+        std::vector<fast::Iv> th;
+        if (!fast::chain_corners(fm, lo, hi, ds->theta, -1, civ, mv, why, 0, &th)) {
+            BOOST_TEST_MESSAGE("model " << i << ": no double-level chain: " << why);
+            dragon_state_free(ds);
+            dragon_case_free(&c);
+            continue;
+        }
+        BOOST_REQUIRE_EQUAL((int)th.size(), N + 1);
+        const double rho = fast::front_radius(civ[0], civ[1]);
+        BOOST_REQUIRE(std::isfinite(rho));
+        std::vector<char> says(N + 1, 0);
+        for (int J = 3; J <= N; ++J) {
+            says[J] = fast::beyond_front(fm, rho, th[J], J);
+            (says[J] ? claimed : refused)++;
+        }
+        BOOST_CHECK(says[N]);  // no bench from N on
+        for (int q = 0; q < 5; ++q) {
+            const double h = q == 0 ? lo : q == 1 ? hi : lo + U(g) * w;
+            ds->valid = 0;
+            BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, std::min(h, hi), -1, ds), DRAGON_OK);
+            std::vector<dragon_rect_t> r(N);
+            for (int k = 0; k < N; ++k) dragon_bench_rect(&c.model, ds, k, &r[k]);
+            for (int k = 0; k < 2; ++k)
+                for (int e = 0; e < 4; ++e)
+                    if (std::hypot(r[k].c[e][0], r[k].c[e][1]) > rho + 1e-9) front_bad++;
+            double dmin = INFINITY;  // over benches J .. N-1, J falling
+            for (int J = N - 1; J >= 3; --J) {
+                dmin = std::min(dmin, origin_distance(r[J]));
+                if (says[J] && !(dmin > rho - 1e-9)) {
+                    bad++;
+                    BOOST_TEST_MESSAGE("model " << i << " J " << J << ": a bench at " << dmin << " m, the front's disc " << rho << " m");
+                }
+            }
+        }
+        dragon_state_free(ds);
+        dragon_case_free(&c);
+    }
+    BOOST_TEST_MESSAGE("beyond_front: " << claimed << " reaches claimed, " << refused << " refused");
+    BOOST_CHECK_EQUAL(front_bad, 0);
+    BOOST_CHECK_EQUAL(bad, 0);
+    BOOST_CHECK_GT(claimed, 200);
+    BOOST_CHECK_GT(refused, 200);
 }
 
 BOOST_AUTO_TEST_CASE(ulp_up_and_down_move_at_least_one_ulp_outward)

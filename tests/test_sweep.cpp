@@ -3,11 +3,14 @@
 #define BOOST_TEST_MODULE sweep
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 #include "ball.h"
 #include "boxes.h"
 #include "claims.h"
+#include "fast.h"
 #include "case_util.h"
 
 using namespace dv;
@@ -110,4 +113,160 @@ BOOST_AUTO_TEST_CASE(near_tangent_pitches, *boost::unit_test::label("long") * bo
         else BOOST_CHECK(s.result != Sweep::SAFE);
         dragon_case_free(&c);
     }
+}
+
+// ---- The time shift of alike benches (boxes.cpp's Front) ----
+namespace {
+struct ShiftSwitch {  // time_shift on or off for one scope
+    bool was;
+    explicit ShiftSwitch(bool on) : was(time_shift) { time_shift = on; }
+    ~ShiftSwitch() { time_shift = was; }
+};
+std::string num(double v)
+{
+    char b[40];
+    snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+}  // namespace
+
+// Property: sweeping with the shift (only the head's and bench 1's pairs where handle 2
+// is inside handle 1's start) gives every verdict that sweeping every pair gives, on
+// random alike troupes (pitch, speed, benches, start turn, head, body, width), over the
+// approach up to just before the solver's first contact and over a range through it.
+BOOST_AUTO_TEST_CASE(the_time_shift_keeps_every_verdict)
+{
+    std::mt19937_64 rng(11);
+    auto U = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    int compared = 0, safe = 0, collided = 0, shifted = 0, bench1 = 0;
+    for (int i = 0; i < 40 && compared < 30; ++i) {
+        const double body = U(1.6, 2.6), width = U(0.2, 0.34);
+        const int N = std::uniform_int_distribution<int>(10, 60)(rng);
+        std::string t = R"({"id":"r","model":{"pitch":)" + num(U(0.4, 0.75)) + R"(,"head_speed":)" + num(U(0.5, 2.0)) +
+                        R"(,"benches":)" + std::to_string(N) + R"(,"start_turn":)" +
+                        std::to_string(std::uniform_int_distribution<int>(5, 10)(rng)) + R"(,"head_length":)" + num(U(1.5, 3.5)) +
+                        R"(,"body_length":)" + num(body) + R"(,"tail_length":)" + num(body);
+        if (i % 2 == 0) {
+            // a narrow head: bench 1's pairs touch first, and then the pairs behind it
+            t += R"(,"widths":[)" + num(0.3 * width);
+            for (int k = 1; k < N; ++k) t += "," + num(width);
+            t += "]";
+        } else {
+            t += R"(,"width":)" + num(width);
+        }
+        t += R"(},"claim":{"kind":"safe_until","time":1}})";
+        dragon_case_t c = load(t);
+        if (dragon_model_check(&c.model, nullptr, 0, nullptr, 0) != DRAGON_OK) { dragon_case_free(&c); continue; }
+        BallModel bm;
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+        double t_end;
+        BOOST_REQUIRE_EQUAL(dragon_head_time_at_radius(&c.model, 1.5, &t_end), DRAGON_OK);
+        dragon_collision_t hit;
+        dragon_status s = dragon_collide_first(&c.model, 0, t_end, 1e-9, &hit);
+        BOOST_REQUIRE(s == DRAGON_OK || s == DRAGON_E_NOTFOUND);
+        std::vector<std::pair<double, double>> ranges;  // times [a, b]
+        if (s == DRAGON_E_NOTFOUND) ranges.push_back({0, 0.98 * t_end});
+        else if (hit.t_lo > 5) {
+            ranges.push_back({0, hit.t_lo - 0.05});
+            ranges.push_back({std::max(0.0, hit.t_lo - 30), hit.t_hi + 0.5});
+        }
+        for (auto r : ranges) {
+            const double lo = head_theta_at(c.model, r.second), hi = head_theta_at(c.model, r.first);
+            SweepOut on, off;
+            {
+                ShiftSwitch sw(true);
+                on = sweep_head_angles(bm, lo, hi, 120, 2);
+            }
+            {
+                ShiftSwitch sw(false);
+                off = sweep_head_angles(bm, lo, hi, 120, 2);
+            }
+            BOOST_TEST_INFO(t << " times [" << r.first << ", " << r.second << "]: " << on.why << " / " << off.why);
+            BOOST_CHECK(on.result == off.result);
+            BOOST_CHECK(on.result != Sweep::UNDECIDED);
+            BOOST_CHECK_EQUAL(off.shifted, 0);
+            compared++;
+            safe += on.result == Sweep::SAFE;
+            collided += on.result == Sweep::COLLISION;
+            bench1 += on.result == Sweep::COLLISION && std::min(on.k, on.m) == 1;
+            shifted += on.shifted > 0;
+        }
+        dragon_case_free(&c);
+    }
+    BOOST_TEST_MESSAGE("time shift: " << compared << " ranges, " << safe << " safe, " << collided << " collided, " << shifted
+                                      << " with shifted boxes, " << bench1 << " bench 1's pair first");
+    BOOST_CHECK_GE(compared, 24);
+    BOOST_CHECK_GE(bench1, 1);
+    BOOST_CHECK_GE(safe, 3);
+    BOOST_CHECK_GE(collided, 5);
+    BOOST_CHECK_GE(shifted, compared / 2);
+}
+
+// The shift's condition: a box is decided for the front's pairs alone only when its
+// handle 2 is proven inside handle 1's angle at the range's top. Within the first
+// second of the contest's approach handle 2 is still outside it (it trails handle 1 by
+// 1.65 m, the head moves 1 m), so no box of that range shifts; over 40 s most do, and
+// the highest that does satisfies the condition in the solver's doubles too.
+BOOST_AUTO_TEST_CASE(the_time_shift_waits_for_handle_2_to_pass_handle_1s_start)
+{
+    ShiftSwitch on(true);
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    BallModel bm;
+    std::string why;
+    BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+    const double top = head_theta_at(c.model, 0);
+    SweepOut early = sweep_head_angles(bm, head_theta_at(c.model, 1.0), top, 60, 2);
+    BOOST_CHECK(early.result == Sweep::SAFE);
+    BOOST_CHECK_EQUAL(early.shifted, 0);
+    SweepOut longer = sweep_head_angles(bm, head_theta_at(c.model, 40), top, 60, 2);
+    BOOST_CHECK(longer.result == Sweep::SAFE);
+    BOOST_CHECK_GT(longer.shifted, longer.boxes / 2);
+    BOOST_CHECK_LT(longer.shift_top, top);
+    dragon_state_t *ds = dragon_state_alloc(c.model.benches);
+    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, top, -1, ds), DRAGON_OK);
+    const double th1_top = ds->theta[1];
+    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, longer.shift_top, -1, ds), DRAGON_OK);
+    BOOST_CHECK_LE(ds->theta[2], th1_top + 1e-9);
+    dragon_state_free(ds);
+    dragon_case_free(&c);
+}
+
+// Where the induction does not hold, the shift is off: a pair left out behind the
+// head (pairs (k, k + m) step down to (1, m + 1), never to the head), one pair alone,
+// benches 1 .. N-1 not alike (one wider, or a tail of its own length), the Arb level
+// alone. The head's own pair left out, or a head unlike the body, keeps it on.
+BOOST_AUTO_TEST_CASE(the_time_shift_keeps_out_of_what_it_does_not_cover)
+{
+    ShiftSwitch on(true);
+    auto shifted = [](const std::string &model, int ex_k, int ex_m, int only_k, int only_m, bool fast_level = true,
+                      double until = 20) {
+        dragon_case_t c = load(R"({"id":"x",)" + model + R"("claim":{"kind":"safe_until","time":1}})");
+        BallModel bm;
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
+        const bool was = fast::enabled;
+        fast::enabled = fast_level;
+        SweepOut s = sweep_head_angles(bm, head_theta_at(c.model, until), head_theta_at(c.model, 0), 120, 2, ex_k, ex_m, only_k,
+                                       only_m);
+        fast::enabled = was;
+        BOOST_TEST_INFO(model << " ex " << ex_k << "," << ex_m << " only " << only_k << "," << only_m << ": " << s.why);
+        BOOST_CHECK(s.result == Sweep::SAFE);
+        dragon_case_free(&c);
+        return s.shifted;
+    };
+    BOOST_CHECK_GT(shifted("", -1, -1, -1, -1), 0);
+    BOOST_CHECK_GT(shifted("", 0, 8, -1, -1), 0);
+    BOOST_CHECK_GT(shifted("", 8, 0, -1, -1), 0);
+    BOOST_CHECK_EQUAL(shifted("", 1, 9, -1, -1), 0);
+    BOOST_CHECK_EQUAL(shifted("", 9, 1, -1, -1), 0);
+    BOOST_CHECK_EQUAL(shifted("", 5, 12, -1, -1), 0);
+    BOOST_CHECK_EQUAL(shifted("", -1, -1, 0, 8), 0);
+    BOOST_CHECK_EQUAL(shifted(R"("model":{"tail_length":2.3},)", -1, -1, -1, -1), 0);
+    std::string widths;
+    for (int k = 0; k < 223; ++k) widths += std::string(k ? "," : "") + (k == 5 ? "0.31" : "0.30");
+    BOOST_CHECK_EQUAL(shifted(R"("model":{"widths":[)" + widths + "]},", -1, -1, -1, -1), 0);
+    BOOST_CHECK_GT(shifted(R"("model":{"head_length":2.2},)", -1, -1, -1, -1), 0);
+    BOOST_CHECK_GT(shifted("", -1, -1, -1, -1, true, 4), 0);
+    BOOST_CHECK_EQUAL(shifted("", -1, -1, -1, -1, false, 4), 0);
 }

@@ -27,6 +27,7 @@ struct BoxEval {
     BoxResult r = BoxResult::UNKNOWN;
     int k = -1, m = -1;
     long pairs = 0, pruned = 0, exact = 0;
+    bool shifted = false;  // decided for the front's pairs alone (Front)
     std::string detail, cert;
 };
 
@@ -363,13 +364,175 @@ FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<
     return out;
 }
 
+bool time_shift = true;
+
 namespace {
+
+// The time shift of alike benches (design.md §6, "The time shift in the sweep").
+// On the spiral, when benches 1 .. N-1 are of one class (the same spacing and width),
+// handle j + 1 is the same function F of handle j for every j >= 1, so the troupe
+// from handle 1 back is a function of handle 1's angle alone. Let the sweep prove
+// "no collision for head angles in [lo, top]". Take a box whose handle 2 is proven
+// at most handle 1's angle at the range's top: sup theta_2(box) <= inf theta_1(top).
+// For a head angle phi of the box, theta_1(phi) < theta_2(phi) <= theta_1(top), and
+// theta_1 is continuous on [phi, top], so some psi in [phi, top] has theta_1(psi) =
+// theta_2(phi); then handle j + 1 at phi is handle j at psi for every j >= 1, and the
+// pair (k, k + m) at phi, k >= 2, is exactly the pair (k - 1, k - 1 + m) at psi. By
+// induction on k, every pair with k >= 2 at phi is one with k = 1 at some angle of
+// the range. So where every box proves the head's and bench 1's pairs, and the
+// other pairs on the boxes that fail the condition, the range is proven for every
+// pair. The induction is on the pair's first bench, not on time: the order in which
+// boxes are swept does not matter. It does not hold with a pair left out (ex) unless
+// that pair is the head's (k >= 2 steps down to k = 1, never to the head), nor for
+// one pair alone (only), nor off the spiral (fast::Model has no path).
+// Benches from J on are then proven apart from benches 0 and 1 by fast::beyond_front,
+// so the chain is solved only as far as handle J.
+struct Front {
+    bool on = false;
+    double th1_top = 0;  // a lower bound of handle 1's angle at the range's top, every pitch of the box
+    fast::Model fm;
+    // for choosing J (hints only; beyond_front decides): b, the front's and the body's extents
+    double b = 0, e_front = 0, d_body = 0, e_body = 0;
+};
+
+// The solver's handle angles at one head angle c: Newton's starting points only (no
+// enclosure rests on them), solved only as far back as a box asks. On the spiral link
+// by link (dragon_chain_link, seeded by the links of the previous box that ds holds);
+// on a path the whole chain at once.
+struct Hints {
+    const BallModel &m;
+    double c;
+    dragon_state_t *ds;
+    int have = 0;         // handles 0 .. have - 1 are solved at c
+    double old_last = 0;  // the previous box's angle of handle have - 1 (a seed's end)
+    bool failed = false;
+    // handles 0 .. n - 1 (n <= N + 1), or null when the solver fails
+    const double *upto(int n)
+    {
+        n = std::min(n, m.N + 1);
+        if (failed) return nullptr;
+        if (n <= have) return ds->theta;
+        double *t = ds->theta;
+        if (m.dbl.path || (have == 0 && n == m.N + 1)) {
+            ds->valid = 0;  // the links below may have left two boxes' angles mixed
+            failed = dragon_chain_solve(&m.dbl, c, -1.0, ds) != DRAGON_OK;
+            have = failed ? 0 : m.N + 1;
+            return failed ? nullptr : t;
+        }
+        const double b = dragon_model_b(&m.dbl);
+        if (have == 0) {
+            old_last = t[0];
+            t[0] = c;
+            have = 1;
+        }
+        for (int k = have - 1; k + 1 < n; ++k) {
+            const double old_next = t[k + 1], seed = old_next - old_last;  // the previous box's link k
+            double delta;
+            if (dragon_chain_link(b, t[k], dragon_model_spacing(&m.dbl, k), seed > 0 && seed < M_PI ? seed : -1.0, &delta) !=
+                DRAGON_OK) {
+                failed = true;
+                return nullptr;
+            }
+            t[k + 1] = t[k] + delta;
+            old_last = old_next;
+        }
+        have = n;
+        ds->valid = 0;
+        return t;
+    }
+};
+
+// A lower bound of handle 1's angle at the top of the range, and whether the shift
+// applies at all (see Front).
+Front front_of(const BallModel &m, double top, int ex_k, int ex_m, int only_k, int only_m)
+{
+    Front f;
+    if (!time_shift || !fast::enabled || only_k >= 0 || m.N < 4) return f;
+    if (ex_k >= 0 && std::min(ex_k, ex_m) != 0) return f;
+    for (int k = 2; k < m.N; ++k)
+        if (m.cls[k] != m.cls[1]) return f;
+    f.fm = fast::model_from(m);
+    if (!f.fm.ok) return f;
+    dragon_state_t *ds = dragon_state_alloc(m.N);
+    std::vector<fast::Iv> th, x, y;
+    std::string why;
+    bool ok = ds && dragon_chain_solve(&m.dbl, top, -1.0, ds) == DRAGON_OK &&
+              fast::chain_handles(f.fm, top, top, ds->theta, 1, th, x, y, why) && th.size() >= 2 && std::isfinite(th[1].lo);
+    dragon_state_free(ds);
+    if (!ok) return f;
+    f.th1_top = th[1].lo;
+    f.b = m.dbl.pitch / (2 * M_PI);
+    const double ins = m.dbl.handle_inset;
+    auto ext = [&](int k) { double hw = 0.5 * dragon_model_bench_width(&m.dbl, k); return std::sqrt(ins * ins + hw * hw); };
+    f.e_front = std::max(ext(0), ext(1));
+    f.d_body = dragon_model_spacing(&m.dbl, 1);
+    f.e_body = ext(1);
+    f.on = f.b > 0 && std::isfinite(f.e_front) && std::isfinite(f.d_body);
+    return f;
+}
+
+// The chain and the front's pair tests of one box in the double level, when the
+// shift applies to it (Front): the pairs (0, j), j >= 2, and (1, j), j >= 3, for j
+// below the J that beyond_front proves out of reach. False when it does not apply or
+// is not proven here (then the box is decided for every pair).
+bool front_pairs_fast(const Front &f, int N, double lo, double hi, int ex_k, int ex_m, Hints &H,
+                      std::vector<CornerIv> &civ, std::vector<CornerMV> &fmv, FastPairs &fp)
+{
+    const double *hints = f.on ? H.upto(4) : nullptr;
+    if (!hints || !(hints[2] < f.th1_top)) return false;
+    std::vector<fast::Iv> th;
+    std::string why;
+    // the front alone first (the three handles' chain): the condition, and rho
+    if (!fast::chain_corners(f.fm, lo, hi, hints, 2, civ, fmv, why, 0, &th) || th.size() < 3) return false;
+    if (!(th[2].hi <= f.th1_top)) return false;  // the shift's condition, proven
+    const double rho = fast::front_radius(civ[0], civ[1]);
+    if (!std::isfinite(rho)) return false;
+    // J from the solver's chain at the box's middle: the first handle proven far enough
+    // out, were its enclosure to reach down by 0.6 of the box (a handle behind turns
+    // by less than the head: it is farther out at about the same speed) and 1 cm more;
+    // then once eight handles more if that was not enough (beyond_front decides)
+    const double w = hi - lo, d2 = 0.25 * f.d_body * f.d_body;
+    int J = 3;
+    while (J < N) {
+        if (!(hints = H.upto(J + 1))) return false;
+        const double R = f.b * (hints[J] - 0.6 * w);
+        if (R * R > d2 && std::sqrt(R * R - d2) - f.e_body > rho + 0.01) break;
+        ++J;
+    }
+    int upto = std::min(N, J + 1), reach = -1;
+    for (int attempt = 0; attempt < 2 && reach < 0; ++attempt, upto = std::min(N, upto + 8)) {
+        if (!(hints = H.upto(upto + 1))) return false;
+        if (!fast::chain_corners(f.fm, lo, hi, hints, upto, civ, fmv, why, 0, &th) || (int)th.size() < upto + 1) return false;
+        // the least proven reach in [3, upto], from J (beyond_front is monotone in J:
+        // the later handle is farther out, and it covers fewer benches; only speed
+        // depends on that)
+        auto apart = [&](int r) { return fast::beyond_front(f.fm, rho, th[(size_t)r], r); };
+        int r = std::min(J, upto);
+        if (apart(r)) {
+            while (r > 3 && apart(r - 1)) --r;
+            reach = r;
+        } else {
+            do ++r; while (r <= upto && !apart(r));
+            if (r <= upto) reach = r;
+        }
+        if (upto == N) break;
+    }
+    if (reach < 0) return false;
+    std::vector<PairKM> list;
+    for (int k = 0; k < 2; ++k)
+        for (int j = k + 2; j < reach; ++j)
+            if (!(k == std::min(ex_k, ex_m) && j == std::max(ex_k, ex_m))) list.push_back({k, j});
+    fp = fast_pairs(N, civ, fmv, -1, -1, -1, -1, &list);
+    return true;
+}
 
 // Decide one box of head angles [lo, hi] (exact doubles): every pair, or only
 // the pairs of subset (then the chain is solved only as far back as they reach).
-// failed: as in decide_pairs.
+// failed: as in decide_pairs. front: the time shift of the sweep's range (Front), or
+// null.
 BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m,
-                 dragon_state_t *ds, const std::vector<PairKM> *subset = nullptr, std::vector<PairKM> *failed = nullptr)
+                 dragon_state_t *ds, const std::vector<PairKM> *subset = nullptr, std::vector<PairKM> *failed = nullptr,
+                 const Front *front = nullptr)
 {
     BoxEval out;
     slong prec = m.prec;
@@ -377,11 +540,13 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
     arb_set_d(a.v, lo);
     arb_set_d(b.v, hi);
     arb_union(th.v, a.v, b.v, prec);
-    // hints from the double chain at the box's middle angle
-    if (dragon_chain_solve(&m.dbl, 0.5 * (lo + hi), -1.0, ds) != DRAGON_OK) {
-        out.detail = "the solver's chain failed at this head angle";
-        return out;
-    }
+    // hints from the double chain at the box's middle angle, as far back as needed
+    Hints H{m, 0.5 * (lo + hi), ds};
+    auto hints = [&](int benches) {  // for the chain of benches 0 .. benches - 1 (all: < 0)
+        const double *h = H.upto(benches < 0 ? m.N + 1 : benches + 2);
+        if (!h) out.detail = "the solver's chain failed at this head angle";
+        return h;
+    };
     int N = m.N, upto = -1;
     std::vector<char> need;
     if (subset) {
@@ -401,11 +566,19 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
     // rests on fewer digits than it needs.
     std::vector<PairKM> fast_failed;
     if (fast::enabled) {
-        fast::Model fm = fast::model_from(m);
         std::vector<CornerIv> civ;
         std::vector<CornerMV> fmv;
-        if (fm.ok && fast::chain_corners(fm, lo, hi, ds->theta, upto, civ, fmv, why)) {
-            FastPairs fp = fast_pairs(N, civ, fmv, ex_k, ex_m, only_k, only_m, subset);
+        FastPairs fp;
+        bool have = !subset && front && front_pairs_fast(*front, N, lo, hi, ex_k, ex_m, H, civ, fmv, fp);
+        if (have) out.shifted = true;
+        else {
+            fast::Model fm = front && front->on ? front->fm : fast::model_from(m);
+            const double *h = fm.ok ? hints(upto) : nullptr;
+            if (!h && H.failed) return out;
+            have = h && fast::chain_corners(fm, lo, hi, h, upto, civ, fmv, why);
+            if (have) fp = fast_pairs(N, civ, fmv, ex_k, ex_m, only_k, only_m, subset);
+        }
+        if (have) {
             if (fp.finite) {
                 fast_failed = fp.failed;
                 out.pairs = fp.pairs;
@@ -445,11 +618,14 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
                 }
             } else {
                 fast_failed.clear();
+                out.shifted = false;  // every pair, in Arb
             }
         }
     }
     BallState st;
-    if (!ball_chain(m, th.v, ds->theta, st, why, nullptr, upto)) {
+    const double *h = hints(upto);
+    if (!h) return out;
+    if (!ball_chain(m, th.v, h, st, why, nullptr, upto)) {
         out.detail = "chain enclosure failed: " + why;
         return out;
     }
@@ -612,8 +788,8 @@ bool worth_refining(const std::vector<PairKM> &failed, int N)
 }
 
 // Sweep [lo, hi] from hi (early in the approach) down to lo with adaptive widths.
-void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m, Shared &sh,
-                 SweepOut &out)
+void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m, int only_k, int only_m, const Front &front,
+                 Shared &sh, SweepOut &out)
 {
     BallModel m = base;  // private copy of the balls
     dragon_state_t *ds = dragon_state_alloc(m.N);
@@ -633,15 +809,22 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
         }
         double a = std::max(lo, pos - w);
         std::vector<PairKM> failed;
-        BoxEval e = eval_box(m, a, pos, ex_k, ex_m, only_k, only_m, ds, nullptr, &failed);
+        BoxEval e = eval_box(m, a, pos, ex_k, ex_m, only_k, only_m, ds, nullptr, &failed, &front);
         out.pairs += e.pairs;
         out.pruned += e.pruned;
         out.exact += e.exact;
+        auto proven = [&](int how) {  // the box [a, pos] is proven
+            out.boxes++;
+            out.leaves.push_back({a, pos, how});
+            if (e.shifted) {
+                out.shifted++;
+                out.shift_top = std::max(out.shift_top, pos);
+            }
+            pos = a;
+        };
         if (e.r == BoxResult::SAFE) {
             if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
-            out.boxes++;
-            out.leaves.push_back({a, pos, 0});
-            pos = a;
+            proven(0);
             w *= 1.5;
             continue;
         }
@@ -659,9 +842,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
             if (r == 1) break;  // a collision, proven at the lemma's point
             if (r == 0) {
                 if (sh.pg) sh.pg->add((pos - a) / sh.total, 1, e.pairs);
-                out.boxes++;
-                out.leaves.push_back({a, pos, 1});
-                pos = a;
+                proven(1);
                 continue;
             }
         }
@@ -670,9 +851,7 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
             int r = ref.split(a, pos, failed, e);
             if (r == 0) {
                 if (sh.pg) sh.pg->add((pos - a) / sh.total, 1 + out.refined - before, e.pairs);
-                out.boxes++;
-                out.leaves.push_back({a, pos, 2});
-                pos = a;
+                proven(2);
                 continue;  // the bulk decided this width: keep it
             }
             if (r == 2) out.result = Sweep::UNDECIDED;  // run() said why
@@ -719,8 +898,9 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
     cut[0] = lo;
     cut[n_chunks] = hi;
     std::vector<SweepOut> parts(n_chunks);
+    const Front front = front_of(m, hi, ex_k, ex_m, only_k, only_m);
     parallel_for(n_chunks, threads, [&](int i) {
-        sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, sh, parts[i]);
+        sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, front, sh, parts[i]);
         if (parts[i].result != Sweep::SAFE) sh.stop.store(true);
     });
     total.result = Sweep::SAFE;
@@ -734,6 +914,8 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
         total.splits += p.splits;
         total.refined += p.refined;
         total.lemma += p.lemma;
+        total.shifted += p.shifted;
+        total.shift_top = std::max(total.shift_top, p.shift_top);
         total.leaves.insert(total.leaves.end(), p.leaves.rbegin(), p.leaves.rend());  // each chunk swept downward
         // a chunk never started (stopped early) has result UNDECIDED with no reason
         if (p.result != Sweep::SAFE) all_done = false;

@@ -34,6 +34,10 @@ struct SweepOut {
     long splits = 0;         ///< boxes that had to be split
     long refined = 0;        ///< sub-boxes decided for a box's few undecided pairs alone
     long lemma = 0;          ///< pairs proven over a whole sub-box by the tangency lemma (tangency.h)
+    /// boxes decided for the head's and bench 1's pairs alone, by the time shift of
+    /// alike benches (boxes.cpp's Front), and the top of the highest of them (-inf: none)
+    long shifted = 0;
+    double shift_top = -INFINITY;
     double seconds = 0;
     int k = -1, m = -1;      ///< the deciding pair (collision) or the offending pair (undecided)
     double box_lo = 0, box_hi = 0;  ///< the deciding / offending box of head angles
@@ -137,6 +141,10 @@ const double ARB_MIN_BOX = 1e-9;
 /// second-derivative enclosure is still tight there, and wider boxes are decided
 /// by the projections anyway (any width would be sound).
 const double LEMMA_MAX_WIDTH = 1e-3;
+
+/// The time shift of alike benches in the sweeps (default true; tests turn it off to
+/// compare verdicts with and without it).
+extern bool time_shift;
 
 /// Cover head angles [lo, hi] (doubles; lo is rounded down and hi up to dyadics,
 /// so the true range must lie inside) for the model m (which may have a pitch box).

@@ -473,7 +473,7 @@ bool chain_handles(const Model &m, double lo, double hi, const double *hints, in
 }
 
 bool chain_corners(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<CornerIv> &civ,
-                   std::vector<CornerMV> &mv, std::string &why, int first)
+                   std::vector<CornerMV> &mv, std::string &why, int first, std::vector<Iv> *theta)
 {
     if (!m.ok) { why = "the model has no double level"; return false; }
     if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) { why = "no box"; return false; }
@@ -481,8 +481,8 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
     consts();
     if (flushing(why)) return false;
     const int left = m.N - first, benches = upto >= 0 && upto < left ? upto : left;
-    civ.resize(left);
-    mv.assign(left, CornerMV());
+    civ.resize(benches);
+    mv.assign(benches, CornerMV());
     Guard guard;
     Scope sc(m);
     sc.fm.first = first;
@@ -526,6 +526,56 @@ bool chain_corners(const Model &m, double lo, double hi, const double *hints, in
             civ[k].x0[i] = cx[i].inf(); civ[k].x1[i] = cx[i].sup();
             civ[k].y0[i] = cy[i].inf(); civ[k].y1[i] = cy[i].sup();
         }
+    }
+    if (theta) {
+        theta->resize((size_t)benches + 1);
+        for (int k = 0; k <= benches; ++k) (*theta)[k] = out(ch.th[k]);
+    }
+    return true;
+}
+
+double front_radius(const CornerIv &f0, const CornerIv &f1)
+{
+    consts();
+    std::string why;
+    if (flushing(why)) return INFINITY;
+    Guard guard;
+    double rho = 0;
+    for (const CornerIv *f : {&f0, &f1})
+        for (int i = 0; i < 4; ++i) {
+            if (!std::isfinite(f->x0[i]) || !std::isfinite(f->x1[i]) || !std::isfinite(f->y0[i]) || !std::isfinite(f->y1[i]) ||
+                !(f->x0[i] <= f->x1[i]) || !(f->y0[i] <= f->y1[i]))
+                return INFINITY;
+            const I r = CGAL::sqrt(CGAL::square(I(f->x0[i], f->x1[i])) + CGAL::square(I(f->y0[i], f->y1[i])));
+            if (!finite(r)) return INFINITY;
+            rho = std::max(rho, r.sup());
+        }
+    return rho;
+}
+
+bool beyond_front(const Model &m, double rho, Iv thJ, int J)
+{
+    if (!m.ok || J < 2 || !std::isfinite(thJ.lo) || !std::isfinite(thJ.hi) || !(thJ.lo <= thJ.hi) || !std::isfinite(rho) ||
+        !(rho >= 0))
+        return false;
+    if (J >= m.N) return true;  // no bench from J on
+    consts();
+    std::string why;
+    if (flushing(why)) return false;
+    Guard guard;
+    const I R = iv(m.b) * I(thJ.lo, thJ.hi), R2 = CGAL::square(R), inset = iv(m.inset);
+    if (!(R.inf() > 0)) return false;
+    std::vector<char> seen(m.d.size(), 0);
+    for (int j = J; j < m.N; ++j) {
+        const int c = m.cls[j];
+        if (c < 0 || c >= (int)m.d.size()) return false;
+        if (seen[c]) continue;
+        seen[c] = 1;
+        const I d = iv(m.d[c]), hw = iv(m.halfw[c]);
+        const I h2 = R2 - CGAL::square(d) / 4;
+        if (!(h2.inf() > 0)) return false;
+        const I gap = CGAL::sqrt(h2) - CGAL::sqrt(CGAL::square(inset) + CGAL::square(hw)) - I(rho);
+        if (!finite(gap) || !(gap.inf() > 0)) return false;
     }
     return true;
 }

@@ -63,13 +63,32 @@ extern bool mutate_rounding;
 
 /// The troupe over head angles [lo, hi] (exact doubles, lo <= hi): corner intervals
 /// (civ) and mean-value forms (mv) of benches 0 .. upto-1 (every bench when upto <
-/// 0). hints: the solver's angles (size N+1), starting points only. False, with
+/// 0; civ and mv have that many entries). hints: the solver's angles (size N+1), starting points only. False, with
 /// why, when an enclosure cannot be proven at this level (then ask Arb).
 /// first: the chain starts at handle `first` (its angle in [lo, hi]) and encloses
 /// benches first .. N-1, civ[j] and mv[j] being bench first + j's (hints[j] is handle
 /// first + j's angle; upto counts from there).
+/// theta (optional): the enclosures of the handles' angles, handles first .. first + benches
+/// (theta[j] for handle first + j), from the same chain.
 bool chain_corners(const Model &m, double lo, double hi, const double *hints, int upto, std::vector<CornerIv> &civ,
-                   std::vector<CornerMV> &mv, std::string &why, int first = 0);
+                   std::vector<CornerMV> &mv, std::string &why, int first = 0, std::vector<Iv> *theta = nullptr);
+
+/// The largest radius of the corners of benches 0 and 1 (f0, f1: enclosures of their
+/// corners), rounded upward: benches 0 and 1, the convex hulls of their corners, lie in
+/// the disc of that radius. +inf when an enclosure is not finite.
+double front_radius(const CornerIv &f0, const CornerIv &f1);
+
+/// The reach of the front (boxes.cpp's time shift): true only if every bench j >= J
+/// (J <= j <= N - 1) is proven disjoint from the disc of radius rho (front_radius) for
+/// every configuration of the box, given thJ (an enclosure of handle J's angle). Why it
+/// holds, with nothing of benches J .. N - 1 computed: the handles' angles increase
+/// along the chain (each link's root lies in (0, pi), the model's definition), so
+/// handles j and j + 1 of bench j lie at radius at least R = b inf thJ; the segment
+/// between two points at radius >= R, d apart, keeps sqrt(R^2 - d^2 / 4) from the
+/// centre; bench j's rectangle lies within e = sqrt(inset^2 + halfw^2) of that segment.
+/// So sqrt(R^2 - d^2 / 4) - e > rho, for bench j's own class, keeps them apart. All of
+/// it in the outward-rounded interval arithmetic.
+bool beyond_front(const Model &m, double rho, Iv thJ, int J);
 
 /// The signed speed ratios R = ds / ds0 of handles first .. N on an inward spiral
 /// (R[j] for handle first + j), from R[0] in R0 (handle first's, every head position

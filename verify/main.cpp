@@ -56,7 +56,8 @@ void usage(FILE *f)
                  "-j N: claims decided at once (default 2, at most the cores); reported in the files' order,\n"
                  "with the verdicts of one after the other (but where a claim runs out of its wall-time --budget).\n"
                  "--certificates DIR: per CERTIFIED or REFUTED claim, DIR/ID.json with its witness, the claim's\n"
-                 "text and what dragon-check needs to re-check it (no claim then reuses another's proof).\n"
+                 "text and what dragon-check needs to re-check it (no claim then reuses another's proof, and\n"
+                 "the sweeps prove every pair on every box, as the checker does: no time shift).\n"
                  "--arb-only: decide every box of a spiral sweep, every state claim and workbook cell in Arb\n"
                  "alone, without the double-interval level first (slower; the same verdicts: for\n"
                  "comparison and benchmarks).\n"
@@ -300,6 +301,11 @@ int main(int argc, char **argv)
             cert_dir = v;
             ++i;
             if (out_folder("--certificates", cert_dir)) return 2;
+            // A certificate's boxes are re-proven by dragon-check for every pair. The time
+            // shift (boxes.cpp) proves only the front's pairs on most boxes, and lets them
+            // grow several times wider than every pair allows: there the checker would
+            // halve pair after pair (about 10x its time). So certificates take every pair.
+            dv::time_shift = false;
         } else if (a == "--budget") {
             aopt_budget_default = false;
             if (!parse_num(v, 0.01, 1e6, opt.budget_seconds)) {
