@@ -17,6 +17,17 @@ inline dragon_case_t load(const std::string &t)
     return c;
 }
 
+// A randomly drawn model (fields: the "model" object's members) in a safe_until case:
+// false (nothing to free) when the model fails its own check, a draw to skip; the text
+// itself must load.
+inline bool load_drawn(const std::string &fields, dragon_case_t &c)
+{
+    c = load(R"({"id":"x","model":{)" + fields + R"(},"claim":{"kind":"safe_until","time":1}})");
+    if (dragon_model_check(&c.model, nullptr, 0, nullptr, 0) == DRAGON_OK) return true;
+    dragon_case_free(&c);
+    return false;
+}
+
 inline double head_theta_at(const dragon_model_t &m, double t)
 {
     double th, thd;

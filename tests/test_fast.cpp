@@ -293,7 +293,7 @@ BOOST_AUTO_TEST_CASE(benches_beyond_the_fronts_reach_lie_outside_its_disc)
     long claimed = 0, refused = 0, bad = 0, front_bad = 0;
     for (int i = 0; i < 40; ++i) {
         const int N = 20 + (int)(U(g) * 100);
-        std::string t = R"({"id":"x","model":{"pitch":)" + std::to_string(0.42 + 0.5 * U(g)) + R"(,"benches":)" + std::to_string(N) +
+        std::string t = R"("pitch":)" + std::to_string(0.42 + 0.5 * U(g)) + R"(,"benches":)" + std::to_string(N) +
                         R"(,"start_turn":12,"head_length":)" + std::to_string(1.5 + 2 * U(g)) + R"(,"body_length":)" +
                         std::to_string(1.4 + 1.4 * U(g)) + R"(,"tail_length":)" + std::to_string(1.4 + 1.4 * U(g));
         if (i % 3 == 0) {
@@ -303,9 +303,8 @@ BOOST_AUTO_TEST_CASE(benches_beyond_the_fronts_reach_lie_outside_its_disc)
         } else {
             t += R"(,"width":)" + std::to_string(0.15 + 0.25 * U(g));
         }
-        t += R"(},"claim":{"kind":"safe_until","time":1}})";
-        dragon_case_t c = load(t);
-        if (dragon_model_check(&c.model, nullptr, 0, nullptr, 0) != DRAGON_OK) { dragon_case_free(&c); continue; }
+        dragon_case_t c;
+        if (!load_drawn(t, c)) continue;
         BallModel bm;
         std::string why;
         BOOST_REQUIRE(ball_model_init(bm, c, 128, why));

@@ -142,7 +142,7 @@ BOOST_AUTO_TEST_CASE(the_time_shift_keeps_every_verdict)
     for (int i = 0; i < 40 && compared < 30; ++i) {
         const double body = U(1.6, 2.6), width = U(0.2, 0.34);
         const int N = std::uniform_int_distribution<int>(10, 60)(rng);
-        std::string t = R"({"id":"r","model":{"pitch":)" + num(U(0.4, 0.75)) + R"(,"head_speed":)" + num(U(0.5, 2.0)) +
+        std::string t = R"("pitch":)" + num(U(0.4, 0.75)) + R"(,"head_speed":)" + num(U(0.5, 2.0)) +
                         R"(,"benches":)" + std::to_string(N) + R"(,"start_turn":)" +
                         std::to_string(std::uniform_int_distribution<int>(5, 10)(rng)) + R"(,"head_length":)" + num(U(1.5, 3.5)) +
                         R"(,"body_length":)" + num(body) + R"(,"tail_length":)" + num(body);
@@ -154,9 +154,8 @@ BOOST_AUTO_TEST_CASE(the_time_shift_keeps_every_verdict)
         } else {
             t += R"(,"width":)" + num(width);
         }
-        t += R"(},"claim":{"kind":"safe_until","time":1}})";
-        dragon_case_t c = load(t);
-        if (dragon_model_check(&c.model, nullptr, 0, nullptr, 0) != DRAGON_OK) { dragon_case_free(&c); continue; }
+        dragon_case_t c;
+        if (!load_drawn(t, c)) continue;
         BallModel bm;
         std::string why;
         BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
