@@ -8,6 +8,7 @@
 // the double level only takes work off Arb, it never changes what is proven.
 #define BOOST_TEST_MODULE fast
 #include <boost/test/unit_test.hpp>
+#include <cfenv>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
@@ -47,7 +48,8 @@ struct Contest {
 
 struct Mutation {  // the mutated level for one scope
     explicit Mutation(bool on) { fast::mutate_rounding = on; }
-    ~Mutation() { fast::mutate_rounding = false; }
+    // and round-to-nearest again: CGAL's sqrt sets the mode itself and leaves it upward
+    ~Mutation() { fast::mutate_rounding = false; std::fesetround(FE_TONEAREST); }
 };
 
 // sin/cos on n random intervals: the number of Arb point enclosures outside
@@ -241,15 +243,13 @@ BOOST_AUTO_TEST_CASE(a_sweep_decides_as_arb_alone_does)
     BOOST_REQUIRE(ball_model_init(bm, c, 128, why));
     // the same boxes at both levels: the time shift, which only the double level has,
     // would take other boxes (tests/test_sweep.cpp compares its verdicts)
-    const bool shift = time_shift;
-    time_shift = false;
     struct R { double t0, t1; Sweep expect; };
     for (R r : {R{300.0, 310.0, Sweep::SAFE}, R{412.4738, 412.474, Sweep::COLLISION}}) {
         double lo = head_theta_at(c.model, r.t1), hi = head_theta_at(c.model, r.t0);
         fast::enabled = false;
-        SweepOut a = sweep_head_angles(bm, lo, hi, 120, 1);
+        SweepOut a = sweep_head_angles(bm, lo, hi, 120, 1, -1, -1, -1, -1, nullptr, false);
         fast::enabled = true;
-        SweepOut b = sweep_head_angles(bm, lo, hi, 120, 1);
+        SweepOut b = sweep_head_angles(bm, lo, hi, 120, 1, -1, -1, -1, -1, nullptr, false);
         BOOST_TEST_INFO("t in [" << r.t0 << ", " << r.t1 << "]: " << a.why << " / " << b.why);
         BOOST_CHECK(a.result == r.expect);
         BOOST_CHECK(b.result == r.expect);
@@ -259,7 +259,6 @@ BOOST_AUTO_TEST_CASE(a_sweep_decides_as_arb_alone_does)
         BOOST_CHECK_EQUAL(a.m, b.m);
         BOOST_CHECK_EQUAL(a.box_lo, b.box_lo);
     }
-    time_shift = shift;
     dragon_case_free(&c);
 }
 
@@ -358,6 +357,75 @@ BOOST_AUTO_TEST_CASE(benches_beyond_the_fronts_reach_lie_outside_its_disc)
     BOOST_CHECK_EQUAL(bad, 0);
     BOOST_CHECK_GT(claimed, 200);
     BOOST_CHECK_GT(refused, 200);
+}
+
+namespace {
+// front_radius and beyond_front a hair past their exact boundary, on n random inputs:
+// the number of claims the exact value contradicts. rho is the least double above
+// the reach's exact boundary sqrt((b th)^2 - d^2 / 4) - sqrt(inset^2 + halfw^2) (Arb
+// at 256 bits from the same doubles), so the true gap is negative and no reach may be
+// claimed; and a corner's exact radius may not exceed front_radius.
+long reach_violations(int n, unsigned seed)
+{
+    std::mt19937_64 g(seed);
+    std::uniform_real_distribution<double> U(0, 1);
+    long bad = 0;
+    Ball B, T, D, H, S, E, G, X, Y;
+    for (int i = 0; i < n; ++i) {
+        const double b = 0.05 + 0.2 * U(g), th = 10 + 100 * U(g), d = 1 + 2 * U(g), hw = 0.1 + 0.1 * U(g), inset = 0.1 + 0.2 * U(g);
+        fast::Model m;
+        m.ok = true;
+        m.N = 5;
+        m.b = {b, b};
+        m.pi = {3.141592653589793, 3.1415926535897936};
+        m.inset = {inset, inset};
+        m.cls.assign(5, 0);
+        m.d = {{d, d}};
+        m.D2 = {{1, 1}};
+        m.halfw = {{hw, hw}};
+        arb_set_d(B.v, b); arb_set_d(T.v, th); arb_set_d(D.v, d); arb_set_d(H.v, hw); arb_set_d(E.v, inset);
+        arb_mul(S.v, B.v, T.v, 256);
+        arb_sqr(S.v, S.v, 256);
+        arb_sqr(X.v, D.v, 256);
+        arb_mul_2exp_si(X.v, X.v, -2);
+        arb_sub(S.v, S.v, X.v, 256);
+        arb_sqrt(S.v, S.v, 256);
+        arb_sqr(X.v, E.v, 256);
+        arb_sqr(Y.v, H.v, 256);
+        arb_add(X.v, X.v, Y.v, 256);
+        arb_sqrt(X.v, X.v, 256);
+        arb_sub(G.v, S.v, X.v, 256);
+        const double rho = ball_hi(G.v);
+        // round-to-nearest before each call: the guard sets the mode and restores it, but
+        // in the mutated level CGAL's sqrt leaves it upward (it sets both ends' modes itself)
+        std::fesetround(FE_TONEAREST);
+        if (fast::beyond_front(m, rho, {th, th}, 3)) bad++;
+        // a corner at (x, y): front_radius at least its exact radius
+        CornerIv f{};
+        const double x = -10 + 20 * U(g), y = -10 + 20 * U(g);
+        for (int c = 0; c < 4; ++c) { f.x0[c] = f.x1[c] = x; f.y0[c] = f.y1[c] = y; }
+        std::fesetround(FE_TONEAREST);
+        const double fr = fast::front_radius(f, f);
+        arb_set_d(X.v, x); arb_set_d(Y.v, y);
+        arb_sqr(X.v, X.v, 256);
+        arb_sqr(Y.v, Y.v, 256);
+        arb_add(X.v, X.v, Y.v, 256);
+        arb_sqrt(X.v, X.v, 256);
+        arb_set_d(Y.v, fr);
+        if (!arb_le(X.v, Y.v)) bad++;
+    }
+    return bad;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_fronts_reach_rounds_outward)
+{
+    BOOST_CHECK_EQUAL(reach_violations(20000, 31), 0);
+    Mutation on(true);
+    const long caught = reach_violations(20000, 32);
+    BOOST_TEST_MESSAGE("the front's reach rounded to nearest: " << caught << " of 40000 claims contradicted");
+    BOOST_CHECK_GT(caught, 0);
+    std::fesetround(FE_TONEAREST);
 }
 
 BOOST_AUTO_TEST_CASE(ulp_up_and_down_move_at_least_one_ulp_outward)

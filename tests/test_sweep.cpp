@@ -117,11 +117,6 @@ BOOST_AUTO_TEST_CASE(near_tangent_pitches, *boost::unit_test::label("long") * bo
 
 // ---- The time shift of alike benches (boxes.cpp's Front) ----
 namespace {
-struct ShiftSwitch {  // time_shift on or off for one scope
-    bool was;
-    explicit ShiftSwitch(bool on) : was(time_shift) { time_shift = on; }
-    ~ShiftSwitch() { time_shift = was; }
-};
 std::string num(double v)
 {
     char b[40];
@@ -172,15 +167,8 @@ BOOST_AUTO_TEST_CASE(the_time_shift_keeps_every_verdict)
         }
         for (auto r : ranges) {
             const double lo = head_theta_at(c.model, r.second), hi = head_theta_at(c.model, r.first);
-            SweepOut on, off;
-            {
-                ShiftSwitch sw(true);
-                on = sweep_head_angles(bm, lo, hi, 120, 2);
-            }
-            {
-                ShiftSwitch sw(false);
-                off = sweep_head_angles(bm, lo, hi, 120, 2);
-            }
+            SweepOut on = sweep_head_angles(bm, lo, hi, 120, 2, -1, -1, -1, -1, nullptr, true);
+            SweepOut off = sweep_head_angles(bm, lo, hi, 120, 2, -1, -1, -1, -1, nullptr, false);
             BOOST_TEST_INFO(t << " times [" << r.first << ", " << r.second << "]: " << on.why << " / " << off.why);
             BOOST_CHECK(on.result == off.result);
             BOOST_CHECK(on.result != Sweep::UNDECIDED);
@@ -209,7 +197,6 @@ BOOST_AUTO_TEST_CASE(the_time_shift_keeps_every_verdict)
 // the highest that does satisfies the condition in the solver's doubles too.
 BOOST_AUTO_TEST_CASE(the_time_shift_waits_for_handle_2_to_pass_handle_1s_start)
 {
-    ShiftSwitch on(true);
     dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
     BallModel bm;
     std::string why;
@@ -237,7 +224,6 @@ BOOST_AUTO_TEST_CASE(the_time_shift_waits_for_handle_2_to_pass_handle_1s_start)
 // alone. The head's own pair left out, or a head unlike the body, keeps it on.
 BOOST_AUTO_TEST_CASE(the_time_shift_keeps_out_of_what_it_does_not_cover)
 {
-    ShiftSwitch on(true);
     auto shifted = [](const std::string &model, int ex_k, int ex_m, int only_k, int only_m, bool fast_level = true,
                       double until = 20) {
         dragon_case_t c = load(R"({"id":"x",)" + model + R"("claim":{"kind":"safe_until","time":1}})");
@@ -268,4 +254,49 @@ BOOST_AUTO_TEST_CASE(the_time_shift_keeps_out_of_what_it_does_not_cover)
     BOOST_CHECK_GT(shifted(R"("model":{"head_length":2.2},)", -1, -1, -1, -1), 0);
     BOOST_CHECK_GT(shifted("", -1, -1, -1, -1, true, 4), 0);
     BOOST_CHECK_EQUAL(shifted("", -1, -1, -1, -1, false, 4), 0);
+}
+
+// With a box of pitches (min_pitch's feasibility sweeps) the shift argues for each pitch
+// of the box: handle 1's angle at the top is bounded below over the whole box, and so
+// is every enclosure. Verdicts with and without it agree on pitch boxes that collide
+// before the head reaches 4.5 m and on ones that do not. (A colliding box stays
+// undecided: at its first contact some of its pitches touch and others not yet, and
+// an overlap is proven only for every pitch of a box at once.)
+BOOST_AUTO_TEST_CASE(the_time_shift_keeps_the_verdicts_of_pitch_boxes)
+{
+    dragon_case_t c = load(R"({"id":"x","claim":{"kind":"safe_until","time":1}})");
+    struct P { const char *lo, *hi; Sweep expect; };
+    for (P p : {P{"0.44", "0.44001", Sweep::UNDECIDED}, P{"0.43", "0.43002", Sweep::UNDECIDED},
+                P{"0.46", "0.46001", Sweep::SAFE}, P{"0.5", "0.50002", Sweep::SAFE}}) {
+        BallModel bm;
+        std::string why;
+        BOOST_REQUIRE(ball_model_init(bm, c, 128, why, p.lo, p.hi));
+        const double lo = 2 * M_PI * 4.5 / std::strtod(p.lo, nullptr), hi = ball_hi(bm.theta0.v);
+        SweepOut on = sweep_head_angles(bm, lo, hi, 120, 2, -1, -1, -1, -1, nullptr, true);
+        SweepOut off = sweep_head_angles(bm, lo, hi, 120, 2, -1, -1, -1, -1, nullptr, false);
+        BOOST_TEST_INFO("pitches [" << p.lo << ", " << p.hi << "]: " << on.why << " / " << off.why);
+        BOOST_CHECK(on.result == p.expect);
+        BOOST_CHECK(off.result == p.expect);
+        if (p.expect == Sweep::SAFE) BOOST_CHECK_GT(on.shifted, on.boxes / 2);
+        BOOST_CHECK_EQUAL(off.shifted, 0);
+    }
+    dragon_case_free(&c);
+}
+
+// Certificates take every pair: a claim decided with Options::time_shift off (what
+// --certificates sets, in main and in the audit) shifts no box, and says so by not
+// counting any; with it on the same claim does.
+BOOST_AUTO_TEST_CASE(claims_for_certificates_prove_every_pair)
+{
+    dragon_case_t a = load(R"({"id":"s","claim":{"kind":"safe_until","time":60}})");
+    Options on, off;
+    on.reuse = off.reuse = false;
+    off.time_shift = false;
+    Outcome o1 = decide_case(a, on), o2 = decide_case(a, off);
+    BOOST_TEST_INFO(o1.sentence << " / " << o2.sentence);
+    BOOST_CHECK(o1.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(o2.verdict == Verdict::CERTIFIED);
+    BOOST_CHECK(o1.sentence.find("by the time shift") != std::string::npos);
+    BOOST_CHECK(o2.sentence.find("time shift") == std::string::npos);
+    dragon_case_free(&a);
 }

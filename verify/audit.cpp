@@ -455,6 +455,7 @@ int run_audit(const AuditOptions &o, FILE *out)
     Options opt;
     opt.budget_seconds = o.budget_seconds;
     opt.reuse = o.cert_dir.empty();  // a certificate holds its whole proof
+    opt.time_shift = o.cert_dir.empty();  // and boxes the checker can re-prove pair by pair (main.cpp)
     long cert = 0, ref = 0, und = 0, declined = 0;
     auto t0 = Clock::now();
     std::string js = "[";

@@ -364,8 +364,6 @@ FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<
     return out;
 }
 
-bool time_shift = true;
-
 namespace {
 
 // The time shift of alike benches (design.md §6, "The time shift in the sweep").
@@ -444,7 +442,7 @@ struct Hints {
 
 // A lower bound of handle 1's angle at the top of the range, and whether the shift
 // applies at all (see Front).
-Front front_of(const BallModel &m, double top, int ex_k, int ex_m, int only_k, int only_m)
+Front front_of(const BallModel &m, double top, int ex_k, int ex_m, int only_k, int only_m, bool time_shift)
 {
     Front f;
     if (!time_shift || !fast::enabled || only_k >= 0 || m.N < 4) return f;
@@ -503,9 +501,9 @@ bool front_pairs_fast(const Front &f, int N, double lo, double hi, int ex_k, int
     for (int attempt = 0; attempt < 2 && reach < 0; ++attempt, upto = std::min(N, upto + 8)) {
         if (!(hints = H.upto(upto + 1))) return false;
         if (!fast::chain_corners(f.fm, lo, hi, hints, upto, civ, fmv, why, 0, &th) || (int)th.size() < upto + 1) return false;
-        // the least proven reach in [3, upto], from J (beyond_front is monotone in J:
-        // the later handle is farther out, and it covers fewer benches; only speed
-        // depends on that)
+        // the least proven reach in [3, upto], searched from J (beyond_front is nearly
+        // monotone in J: the later handle is farther out and covers fewer benches, but
+        // its enclosure is wider; only speed depends on it, each reach is proven)
         auto apart = [&](int r) { return fast::beyond_front(f.fm, rho, th[(size_t)r], r); };
         int r = std::min(J, upto);
         if (apart(r)) {
@@ -871,8 +869,11 @@ void sweep_range(const BallModel &base, double lo, double hi, int ex_k, int ex_m
 }  // namespace
 
 SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budget, int threads, int ex_k, int ex_m,
-                           int only_k, int only_m, Progress *progress)
+                           int only_k, int only_m, Progress *progress, bool time_shift)
 {
+    // one reading of a pair for every test below (sweep_pairs, the shift's gate and list)
+    if (ex_k > ex_m) std::swap(ex_k, ex_m);
+    if (only_k > only_m) std::swap(only_k, only_m);
     SweepOut total;
     Shared sh;
     sh.start = Clock::now();
@@ -898,7 +899,7 @@ SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budg
     cut[0] = lo;
     cut[n_chunks] = hi;
     std::vector<SweepOut> parts(n_chunks);
-    const Front front = front_of(m, hi, ex_k, ex_m, only_k, only_m);
+    const Front front = front_of(m, hi, ex_k, ex_m, only_k, only_m, time_shift);
     parallel_for(n_chunks, threads, [&](int i) {
         sweep_range(m, cut[i], cut[i + 1], ex_k, ex_m, only_k, only_m, front, sh, parts[i]);
         if (parts[i].result != Sweep::SAFE) sh.stop.store(true);

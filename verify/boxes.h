@@ -142,17 +142,17 @@ const double ARB_MIN_BOX = 1e-9;
 /// by the projections anyway (any width would be sound).
 const double LEMMA_MAX_WIDTH = 1e-3;
 
-/// The time shift of alike benches in the sweeps (default true; tests turn it off to
-/// compare verdicts with and without it).
-extern bool time_shift;
-
 /// Cover head angles [lo, hi] (doubles; lo is rounded down and hi up to dyadics,
 /// so the true range must lie inside) for the model m (which may have a pitch box).
-/// exclude_k/m: one pair to leave out (-1 for none); only_k/m: decide only that pair.
+/// exclude_k/m: one pair to leave out (-1 for none); only_k/m: decide only that pair
+/// (either pair in either order). time_shift: prove only the head's and bench 1's pairs
+/// where the time shift of alike benches allows it (boxes.cpp's Front); false proves
+/// every pair on every box, as certificates need (dragon-check re-proves every pair of
+/// their boxes, and the shift's wider boxes would cost it ~10x).
 struct Progress;
 SweepOut sweep_head_angles(const BallModel &m, double lo, double hi, double budget_seconds, int threads,
                            int exclude_k = -1, int exclude_m = -1, int only_k = -1, int only_m = -1,
-                           Progress *progress = nullptr);
+                           Progress *progress = nullptr, bool time_shift = true);
 
 }  // namespace dv
 #endif

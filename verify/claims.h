@@ -19,6 +19,9 @@ struct Options {
     /// Read and add to the run's store of proven ranges (reuse.h, when the program
     /// turned it on); false: this claim is proven on its own, whatever ran before it.
     bool reuse = true;
+    /// The sweeps' time shift of alike benches (boxes.h); false: every pair proven on
+    /// every box, for certificates.
+    bool time_shift = true;
 };
 
 struct Outcome {

@@ -246,7 +246,7 @@ bool witness_collision(Ctx &X, double solver_t_hi, double after, const Ball &upt
         double t = std::strtod(ts.c_str(), nullptr);
         if (!(t > after)) continue;
         // the hint's pair first; the solver's overlapping pairs (up to three pairs in all)
-        // are listed only when it proves no overlap
+        // are listed only when it does not prove an overlap
         std::vector<std::pair<int, int>> pairs;
         if (hint_k >= 0) pairs.push_back({std::min(hint_k, hint_m), std::max(hint_k, hint_m)});
         bool listed = false;
@@ -367,7 +367,8 @@ SweepOut sweep_until_time(Ctx &X, const char *T_text, int ex_k, int ex_m, int on
         if (X.opt.progress) X.opt.progress->add(1.0, 0, 0);
         return o;
     }
-    o = sweep_head_angles(bm, lo, todo_hi, budget, sweep_threads(), ex_k, ex_m, only_k, only_m, X.opt.progress);
+    o = sweep_head_angles(bm, lo, todo_hi, budget, sweep_threads(), ex_k, ex_m, only_k, only_m, X.opt.progress,
+                          X.opt.time_shift);
     o.reused = note;
     o.reused_from = owner;
     if (!owner.empty()) X.reused.push_back(owner);

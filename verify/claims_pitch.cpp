@@ -35,7 +35,7 @@ SweepOut sweep_pitch(Ctx &X, const arb_t pitch, const std::string &pitch_text)
     if (!arb_lt(thR.v, bm.theta0.v)) { o.why = "the head starts inside the circle"; return o; }
     if (X.opt.progress) X.opt.progress->begin_phase("feasibility of pitch " + fmt(ball_mid(pitch), 12) + " m");
     o = sweep_head_angles(bm, ball_lo(thR.v), ball_hi(bm.theta0.v), X.opt.budget_seconds - X.elapsed(), sweep_threads(), -1, -1,
-                          -1, -1, X.opt.progress);
+                          -1, -1, X.opt.progress, X.opt.time_shift);
     witness_in_range(o, thR.v, bm.theta0.v);
     if (o.result == Sweep::SAFE)  // the boxes, for a certificate (a pitch sweep is never reused)
         X.cert_pitch_sweeps.push_back("{\"pitch\":\"" + json_escape(pitch_text) + "\",\"boxes\":" + sweep_boxes_json(o) + "}");

@@ -87,7 +87,10 @@ double front_radius(const CornerIv &f0, const CornerIv &f1);
 /// between two points at radius >= R, d apart, keeps sqrt(R^2 - d^2 / 4) from the
 /// centre; bench j's rectangle lies within e = sqrt(inset^2 + halfw^2) of that segment.
 /// So sqrt(R^2 - d^2 / 4) - e > rho, for bench j's own class, keeps them apart. All of
-/// it in the outward-rounded interval arithmetic.
+/// it in the outward-rounded interval arithmetic. The chain exists beyond J too: the
+/// test needs d < 2R <= 2 b theta_j, and then the link equation at delta = pi,
+/// b^2 pi^2 + 4 b^2 theta_j (theta_j + pi) - d^2, is positive, so each link has its root
+/// in (0, pi).
 bool beyond_front(const Model &m, double rho, Iv thJ, int J);
 
 /// The signed speed ratios R = ds / ds0 of handles first .. N on an inward spiral

@@ -301,11 +301,6 @@ int main(int argc, char **argv)
             cert_dir = v;
             ++i;
             if (out_folder("--certificates", cert_dir)) return 2;
-            // A certificate's boxes are re-proven by dragon-check for every pair. The time
-            // shift (boxes.cpp) proves only the front's pairs on most boxes, and lets them
-            // grow several times wider than every pair allows: there the checker would
-            // halve pair after pair (about 10x its time). So certificates take every pair.
-            dv::time_shift = false;
         } else if (a == "--budget") {
             aopt_budget_default = false;
             if (!parse_num(v, 0.01, 1e6, opt.budget_seconds)) {
@@ -464,6 +459,11 @@ int main(int argc, char **argv)
         std::string interval;
         dv::Options copt = opt;
         copt.reuse = !it.own && cert_dir.empty();  // a certificate holds its whole proof: nothing reused
+        // A certificate's boxes are re-proven by dragon-check for every pair. The time
+        // shift (boxes.h) proves only the front's pairs on most boxes and lets them grow
+        // wider than every pair allows: there the checker would halve pair after pair
+        // (about 10x its time). So certificates take every pair.
+        copt.time_shift = cert_dir.empty();
         if (show_progress) copt.progress = &it.pg;
         auto t0 = std::chrono::steady_clock::now();
         dv::Outcome o = tighten ? dv::tighten_case(c, copt, &interval) : dv::decide_case(c, copt);
