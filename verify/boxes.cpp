@@ -366,7 +366,7 @@ FastPairs fast_pairs(int N, const std::vector<CornerIv> &civ, const std::vector<
 
 namespace {
 
-// The time shift of alike benches (design.md §6, "The time shift in the sweep").
+// The time shift of alike benches (design.md §5a, "The time shift in the sweep").
 // On the spiral, when benches 1 .. N-1 are of one class (the same spacing and width),
 // handle j + 1 is the same function F of handle j for every j >= 1, so the troupe
 // from handle 1 back is a function of handle 1's angle alone. Let the sweep prove
@@ -412,12 +412,13 @@ struct Hints {
         if (n <= have) return ds->theta;
         double *t = ds->theta;
         if (m.dbl.path || (have == 0 && n == m.N + 1)) {
-            ds->valid = 0;  // the links below may have left two boxes' angles mixed
+            // warm from the last whole chain, unless the links below have touched it since
             failed = dragon_chain_solve(&m.dbl, c, -1.0, ds) != DRAGON_OK;
             have = failed ? 0 : m.N + 1;
             return failed ? nullptr : t;
         }
         const double b = dragon_model_b(&m.dbl);
+        ds->valid = 0;  // ds now holds a mix of two boxes' angles: no warm start from it
         if (have == 0) {
             old_last = t[0];
             t[0] = c;
@@ -435,7 +436,6 @@ struct Hints {
             old_last = old_next;
         }
         have = n;
-        ds->valid = 0;
         return t;
     }
 };
