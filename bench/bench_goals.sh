@@ -20,8 +20,14 @@ done
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 
-# wall and CPU (user + sys) seconds of one command, its output discarded
-run1() { /usr/bin/time -f "%e %U %S" -o "$T/t" "$@" >/dev/null 2>&1 || true; awk '{printf "%.2f %.3f\n", $1, $2 + $3}' "$T/t"; }
+# wall and CPU (user + sys) seconds of one command, its output discarded; bash's own
+# `time` (getrusage, printed to the millisecond: /usr/bin/time's %U and %S are in
+# hundredths, too coarse for the 20 ms of `dragon collide`)
+run1() {
+  local TIMEFORMAT='%R %U %S'
+  { time "$@" >/dev/null 2>&1 || true; } 2> "$T/t"
+  awk '{printf "%.3f %.3f\n", $1, $2 + $3}' "$T/t"
+}
 # the median over N runs (by wall time): "wall cpu"
 median() { local n=$1; shift; for _ in $(seq "$n"); do run1 "$@"; done | sort -n | sed -n "$(( (n + 1) / 2 ))p"; }
 
