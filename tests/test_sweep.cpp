@@ -214,6 +214,22 @@ BOOST_AUTO_TEST_CASE(the_time_shift_waits_for_handle_2_to_pass_handle_1s_start)
     const double th1_top = ds->theta[1];
     BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, longer.shift_top, -1, ds), DRAGON_OK);
     BOOST_CHECK_LE(ds->theta[2], th1_top + 1e-9);
+    // and from other tops, so that boxes fall across the condition's boundary in other
+    // places: the highest shifted box's top meets it every time (a gate on the box's
+    // middle alone would let a box straddle the boundary)
+    for (int i = 0; i < 24; ++i) {
+        const double t0 = 3.0 + 7.3 * i, top_i = head_theta_at(c.model, t0);
+        SweepOut s = sweep_head_angles(bm, head_theta_at(c.model, t0 + 3.0), top_i, 60, 1);
+        BOOST_REQUIRE(s.result == Sweep::SAFE);
+        BOOST_REQUIRE_GT(s.shifted, 0);
+        ds->valid = 0;
+        BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, top_i, -1, ds), DRAGON_OK);
+        const double t1 = ds->theta[1];
+        ds->valid = 0;
+        BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, s.shift_top, -1, ds), DRAGON_OK);
+        BOOST_TEST_INFO("top at " << t0 << " s: the highest shifted box ends at " << s.shift_top);
+        BOOST_CHECK_LE(ds->theta[2], t1 + 1e-9);
+    }
     dragon_state_free(ds);
     dragon_case_free(&c);
 }
