@@ -205,23 +205,14 @@ BOOST_AUTO_TEST_CASE(the_time_shift_waits_for_handle_2_to_pass_handle_1s_start)
     SweepOut early = sweep_head_angles(bm, head_theta_at(c.model, 1.0), top, 60, 2);
     BOOST_CHECK(early.result == Sweep::SAFE);
     BOOST_CHECK_EQUAL(early.shifted, 0);
-    SweepOut longer = sweep_head_angles(bm, head_theta_at(c.model, 40), top, 60, 2);
-    BOOST_CHECK(longer.result == Sweep::SAFE);
-    BOOST_CHECK_GT(longer.shifted, longer.boxes / 2);
-    BOOST_CHECK_LT(longer.shift_top, top);
     dragon_state_t *ds = dragon_state_alloc(c.model.benches);
-    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, top, -1, ds), DRAGON_OK);
-    const double th1_top = ds->theta[1];
-    BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, longer.shift_top, -1, ds), DRAGON_OK);
-    BOOST_CHECK_LE(ds->theta[2], th1_top + 1e-9);
-    // and from other tops, so that boxes fall across the condition's boundary in other
-    // places: the highest shifted box's top meets it every time (a gate on the box's
-    // middle alone would let a box straddle the boundary)
-    for (int i = 0; i < 24; ++i) {
-        const double t0 = 3.0 + 7.3 * i, top_i = head_theta_at(c.model, t0);
-        SweepOut s = sweep_head_angles(bm, head_theta_at(c.model, t0 + 3.0), top_i, 60, 1);
+    // the sweep of [t0, t0 + span] s: the highest shifted box's top meets the condition
+    auto highest_meets = [&](double t0, double span, int threads) {
+        const double top_i = head_theta_at(c.model, t0);
+        SweepOut s = sweep_head_angles(bm, head_theta_at(c.model, t0 + span), top_i, 60, threads);
         BOOST_REQUIRE(s.result == Sweep::SAFE);
         BOOST_REQUIRE_GT(s.shifted, 0);
+        BOOST_CHECK_LT(s.shift_top, top_i);
         ds->valid = 0;
         BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, top_i, -1, ds), DRAGON_OK);
         const double t1 = ds->theta[1];
@@ -229,7 +220,13 @@ BOOST_AUTO_TEST_CASE(the_time_shift_waits_for_handle_2_to_pass_handle_1s_start)
         BOOST_REQUIRE_EQUAL(dragon_chain_solve(&c.model, s.shift_top, -1, ds), DRAGON_OK);
         BOOST_TEST_INFO("top at " << t0 << " s: the highest shifted box ends at " << s.shift_top);
         BOOST_CHECK_LE(ds->theta[2], t1 + 1e-9);
-    }
+        return s;
+    };
+    SweepOut longer = highest_meets(0, 40, 2);
+    BOOST_CHECK_GT(longer.shifted, longer.boxes / 2);
+    // and from other tops, so that boxes fall across the condition's boundary in other
+    // places (a gate on the box's middle alone would let a box straddle the boundary)
+    for (int i = 0; i < 24; ++i) highest_meets(3.0 + 7.3 * i, 3.0, 1);
     dragon_state_free(ds);
     dragon_case_free(&c);
 }

@@ -452,10 +452,12 @@ Front front_of(const BallModel &m, double top, int ex_k, int ex_m, int only_k, i
     f.fm = fast::model_from(m);
     if (!f.fm.ok) return f;
     dragon_state_t *ds = dragon_state_alloc(m.N);
+    if (!ds) return f;
+    Hints H{m, top, ds};
+    const double *h = H.upto(2);
     std::vector<fast::Iv> th, x, y;
     std::string why;
-    bool ok = ds && dragon_chain_solve(&m.dbl, top, -1.0, ds) == DRAGON_OK &&
-              fast::chain_handles(f.fm, top, top, ds->theta, 1, th, x, y, why) && th.size() >= 2 && std::isfinite(th[1].lo);
+    bool ok = h && fast::chain_handles(f.fm, top, top, h, 1, th, x, y, why) && th.size() >= 2 && std::isfinite(th[1].lo);
     dragon_state_free(ds);
     if (!ok) return f;
     f.th1_top = th[1].lo;
@@ -476,7 +478,7 @@ Front front_of(const BallModel &m, double top, int ex_k, int ex_m, int only_k, i
 bool front_pairs_fast(const Front &f, int N, double lo, double hi, int ex_k, int ex_m, Hints &H,
                       std::vector<CornerIv> &civ, std::vector<CornerMV> &fmv, FastPairs &fp)
 {
-    const double *hints = f.on ? H.upto(4) : nullptr;
+    const double *hints = f.on ? H.upto(3) : nullptr;
     if (!hints || !(hints[2] < f.th1_top)) return false;
     std::vector<fast::Iv> th;
     std::string why;
@@ -541,7 +543,7 @@ BoxEval eval_box(const BallModel &m, double lo, double hi, int ex_k, int ex_m, i
     // hints from the double chain at the box's middle angle, as far back as needed
     Hints H{m, 0.5 * (lo + hi), ds};
     auto hints = [&](int benches) {  // for the chain of benches 0 .. benches - 1 (all: < 0)
-        const double *h = H.upto(benches < 0 ? m.N + 1 : benches + 2);
+        const double *h = H.upto(benches < 0 ? m.N + 1 : benches + 1);
         if (!h) out.detail = "the solver's chain failed at this head angle";
         return h;
     };

@@ -13,6 +13,10 @@
 // most LEMMA_MAX_WIDTH wide is handed to the tangency lemma (tangency.h), which
 // proves it apart over the whole sub-box when it passes at a clearance far below
 // the enclosures' width; only what the lemma cannot prove is split further.
+// On the spiral with benches 1..N-1 alike, a box whose handle 2 is proven inside
+// handle 1's angle at the range's top is safe once the head's and bench 1's pairs
+// are: every other pair of it is a pair with a smaller first bench at another angle
+// of the range (the time shift, boxes.cpp's Front; design.md §5a).
 #ifndef DRAGON_VERIFY_BOXES_H
 #define DRAGON_VERIFY_BOXES_H
 #include <arb.h>
